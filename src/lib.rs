@@ -11,3 +11,6 @@
 
 pub mod dynamics;
 pub mod linalg;
+pub mod control;
+pub mod fmi2;
+pub mod fmus;

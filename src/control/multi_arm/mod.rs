@@ -1,0 +1,1 @@
+//! Cooperative multi-arm impedance control (Caccavale & Villani).

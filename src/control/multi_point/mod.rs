@@ -1,0 +1,1 @@
+//! Multi-point impedance control (Tsuji, Jazidie, Kaneko & Nagamachi).

@@ -1,0 +1,1 @@
+//! Generic FMI 2.0 co-simulation layer: C ABI, state machine, variable table, model description.
