@@ -14,3 +14,4 @@ pub mod linalg;
 pub mod control;
 pub mod fmi2;
 pub mod fmus;
+pub mod plant;

@@ -178,3 +178,34 @@ pub fn orthonormalize(r: &Mat3) -> Mat3 {
     }
     u * d * vt
 }
+
+/// Rotation vector θ u of R (log map), robust near θ = 0 and θ = π.
+pub fn rotation_log(r: &Mat3) -> Vec3 {
+    let cos = ((r.trace() - 1.0) * 0.5).clamp(-1.0, 1.0);
+    let angle = cos.acos();
+    let axial = Vec3::new(r[(2, 1)] - r[(1, 2)], r[(0, 2)] - r[(2, 0)], r[(1, 0)] - r[(0, 1)]);
+    if angle < 1e-6 {
+        // sin θ ≈ θ: axial = 2 sin θ u ≈ 2 θ u
+        return axial * 0.5;
+    }
+    if angle > std::f64::consts::PI - 1e-6 {
+        // R ≈ 2 u uᵀ − I: take the best-conditioned column of (R + I) / 2
+        let b = (r + Mat3::identity()) * 0.5;
+        let k = (0..3).max_by(|&i, &j| b[(i, i)].total_cmp(&b[(j, j)])).unwrap_or(0);
+        let mut u = b.column(k).into_owned() / b[(k, k)].max(1e-300).sqrt();
+        if u.dot(&axial) < 0.0 {
+            u = -u;
+        }
+        return u.normalize() * angle;
+    }
+    axial * (angle / (2.0 * angle.sin()))
+}
+
+/// Exponential map: rotation of angle |φ| about φ / |φ|.
+pub fn rotation_exp(phi: &Vec3) -> Mat3 {
+    let angle = phi.norm();
+    if angle < 1e-12 {
+        return Mat3::identity() + skew(phi);
+    }
+    rotation_about_axis(&(phi / angle), angle)
+}

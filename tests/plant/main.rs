@@ -1,0 +1,122 @@
+//! Physical invariants of the Rust plant (N arms + grasped object + compliant plate).
+
+use std::path::Path;
+use tandem::plant::{MultiArmPlant, PlantConfig};
+
+fn config(extra: &str, grasp_damping: f64) -> PlantConfig {
+    let text = format!(
+        r#"
+        max_substep = 1e-4
+        [[arms]]
+        urdf = "iiwa14.urdf"
+        flange_frame = "iiwa_link_ee"
+        base_xyz = [0.0, 0.0, 0.0]
+        q0 = [0.0, 0.6, 0.0, -1.2, 0.0, 0.9, 0.0]
+        [[arms]]
+        urdf = "iiwa14.urdf"
+        flange_frame = "iiwa_link_ee"
+        base_xyz = [1.2, 0.0, 0.0]
+        base_rpy = [0.0, 0.0, 3.141592653589793]
+        q0 = [0.0, 0.6, 0.0, -1.2, 0.0, 0.9, 0.0]
+        [object]
+        mass = 2.0
+        inertia = [0.01, 0.02, 0.02]
+        size = [0.3, 0.15, 0.15]
+        xyz = [0.6, 0.0, 0.5]
+        [grasp]
+        stiffness = 2e4
+        damping = {grasp_damping}
+        angular_stiffness = 500.0
+        angular_damping = {angular}
+        {extra}
+        "#,
+        angular = grasp_damping * 0.02
+    );
+    toml::from_str(&text).unwrap()
+}
+
+fn models() -> &'static Path {
+    Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/models"))
+}
+
+/// Without damping or torques, semi-implicit Euler keeps the total energy bounded near its start.
+#[test]
+fn undamped_plant_conserves_energy() {
+    let mut plant = MultiArmPlant::new(&config("", 0.0), models()).unwrap();
+    for (i, v) in plant.arms[0].v.iter_mut().enumerate() {
+        *v = 0.3 * (i as f64 + 1.0).sin();
+    }
+    plant.evaluate_grasps();
+    let e0 = plant.energy();
+    let zero = [0.0; 7];
+    let mut worst: f64 = 0.0;
+    for _ in 0..1000 {
+        plant.step(&[&zero, &zero], 1e-3).unwrap();
+        worst = worst.max((plant.energy() - e0).abs());
+    }
+    // the arms fall under gravity from a non-equilibrium posture: tens of joules exchanged
+    let scale = plant.arms.iter().map(|a| a.v.norm()).fold(0.0, f64::max);
+    assert!(scale > 0.5, "the system should be moving, |v| = {scale}");
+    eprintln!("energy {e0} J, worst drift {worst} J, max joint speed {scale} rad/s");
+    assert!(worst < 0.02 * e0.abs().max(10.0), "energy drift {worst} J from {e0} J");
+}
+
+/// With damping in the grasp and zero torques the energy never grows (passivity).
+#[test]
+fn damped_plant_dissipates_energy() {
+    let mut plant = MultiArmPlant::new(&config("", 200.0), models()).unwrap();
+    let zero = [0.0; 7];
+    let mut last = plant.energy();
+    for _ in 0..500 {
+        plant.step(&[&zero, &zero], 1e-3).unwrap();
+        let e = plant.energy();
+        assert!(e <= last + 1e-6 * last.abs().max(1.0), "energy grew from {last} to {e}");
+        last = e;
+    }
+}
+
+/// The plate spring at rest under a constant push settles at F / K, and the contact force equals it.
+#[test]
+fn plate_settles_at_force_over_stiffness() {
+    let plate = r#"
+        [plate]
+        surface_point = [0.6, 0.0, 0.5]
+        direction = [0.0, 0.0, -1.0]
+        stiffness = 5000.0
+        damping = 200.0
+        mass = 1.0
+        contact_stiffness = 1e5
+        contact_damping = 500.0
+    "#;
+    // arms held by joint torques equal to their gravity + grasp terms at q0 is not needed here:
+    // only the object and plate matter, so use one arm with a very soft grasp and let gravity push
+    let mut cfg = config(plate, 50.0);
+    cfg.grasp.stiffness = 1e-3;
+    cfg.grasp.angular_stiffness = 1e-3;
+    cfg.grasp.damping = 0.0;
+    cfg.grasp.angular_damping = 0.0;
+    // the box bottom face starts on the plate surface
+    cfg.plate.as_mut().unwrap().surface_point = [0.6, 0.0, 0.5 - 0.075];
+    let mut plant = MultiArmPlant::new(&cfg, models()).unwrap();
+    let hold: Vec<Vec<f64>> = plant.arms.iter().map(|a| a.q.iter().map(|_| 0.0).collect()).collect();
+    for _ in 0..3000 {
+        // keep the arms from falling: their own gravity torques (arms are irrelevant to the plate)
+        let taus: Vec<Vec<f64>> = plant
+            .arms
+            .iter()
+            .map(|a| {
+                let mut m = a.model.clone();
+                let mut d = tandem::dynamics::Data::new(&m);
+                m.gravity = a.model.gravity;
+                tandem::dynamics::gravity(&m, &mut d, a.q.as_slice()).iter().copied().collect()
+            })
+            .collect();
+        let refs: Vec<&[f64]> = taus.iter().map(|t| t.as_slice()).collect();
+        plant.step(&refs, 1e-3).unwrap();
+    }
+    let _ = hold;
+    let weight = 2.0 * 9.81;
+    let expected = weight / 5000.0;
+    assert!((plant.plate_x - expected).abs() < 0.01 * expected, "plate x {} vs {}", plant.plate_x, expected);
+    assert!((plant.contact_force - weight).abs() < 0.01 * weight, "contact {} vs {}", plant.contact_force, weight);
+}
