@@ -167,8 +167,8 @@
     <pair name="object_plate" geom1="object_geom" geom2="plate_geom" condim="1" solref="0.002 1" solimp="0.99 0.999 0.001" />
   </contact>
   <equality>
-    <weld name="grasp1" site1="arm1_iiwa_link_ee" site2="object_grasp1" solref="0.002 1" solimp="0.99 0.999 0.001" />
-    <weld name="grasp2" site1="arm2_iiwa_link_ee" site2="object_grasp2" solref="0.002 1" solimp="0.99 0.999 0.001" />
+    <weld name="grasp1" site1="arm1_iiwa_link_ee" site2="object_grasp1" solref="0.002 1" solimp="0.999 0.9999 0.001" />
+    <weld name="grasp2" site1="arm2_iiwa_link_ee" site2="object_grasp2" solref="0.002 1" solimp="0.999 0.9999 0.001" />
   </equality>
   <actuator>
     <motor name="arm1_iiwa_joint_1" joint="arm1_iiwa_joint_1" gear="1" ctrlrange="-320 320" forcerange="-320 320" />

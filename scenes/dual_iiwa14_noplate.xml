@@ -157,8 +157,8 @@
     </body>
   </worldbody>
   <equality>
-    <weld name="grasp1" site1="arm1_iiwa_link_ee" site2="object_grasp1" solref="0.002 1" solimp="0.99 0.999 0.001" />
-    <weld name="grasp2" site1="arm2_iiwa_link_ee" site2="object_grasp2" solref="0.002 1" solimp="0.99 0.999 0.001" />
+    <weld name="grasp1" site1="arm1_iiwa_link_ee" site2="object_grasp1" solref="0.002 1" solimp="0.999 0.9999 0.001" />
+    <weld name="grasp2" site1="arm2_iiwa_link_ee" site2="object_grasp2" solref="0.002 1" solimp="0.999 0.9999 0.001" />
   </equality>
   <actuator>
     <motor name="arm1_iiwa_joint_1" joint="arm1_iiwa_joint_1" gear="1" ctrlrange="-320 320" forcerange="-320 320" />

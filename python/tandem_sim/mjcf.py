@@ -208,7 +208,7 @@ class DualArmOptions:
     plate_half_size: tuple[float, float, float] = (0.2, 0.01, 0.15)
     # weld and plate-contact softness: (time constant s, damping ratio) and solimp
     weld_solref: tuple[float, float] = (0.002, 1.0)
-    weld_solimp: tuple[float, float, float] = (0.99, 0.999, 0.001)
+    weld_solimp: tuple[float, float, float] = (0.999, 0.9999, 0.001)
     contact_solref: tuple[float, float] = (0.002, 1.0)
     contact_solimp: tuple[float, float, float] = (0.99, 0.999, 0.001)
     timestep: float = 0.001
@@ -340,7 +340,18 @@ def build_dual_arm(opt: DualArmOptions = DualArmOptions()) -> tuple[str, dict]:
     keyframe = _sub(root, "keyframe")
     _sub(keyframe, "key", name="home", qpos=vec(data.qpos))
     geo["home_qpos"] = data.qpos.tolist()
-    return _to_xml(root), geo
+    return _to_xml(root), _clean_zeros(geo)
+
+
+def _clean_zeros(tree):
+    """-0.0 -> 0.0 everywhere in a JSON-like tree (cosmetic)."""
+    if isinstance(tree, dict):
+        return {k: _clean_zeros(v) for k, v in tree.items()}
+    if isinstance(tree, list):
+        return [_clean_zeros(v) for v in tree]
+    if isinstance(tree, float):
+        return tree + 0.0
+    return tree
 
 
 # --------------------------------------------------------------------------------------------------
@@ -356,8 +367,8 @@ class ArmSceneSpec:
     sensor_link: str | None
     style: ArmStyle = ArmStyle()
     floor_z: float = 0.0
-    camera_pos: tuple[float, float, float] = (1.8, -1.8, 1.4)
-    camera_target: tuple[float, float, float] = (0.0, 0.0, 0.6)
+    camera_pos: tuple[float, float, float] = (1.4, -1.5, 1.1)
+    camera_target: tuple[float, float, float] = (0.2, 0.0, 0.5)
     joint_damping: float | tuple[float, ...] = 0.0
     timestep: float = 0.001
 
@@ -365,10 +376,10 @@ class ArmSceneSpec:
 IIWA14_SCENE = ArmSceneSpec(paths.IIWA14_URDF, "iiwa14", (0.0, 0.6, 0.0, -1.4, 0.0, 0.6, 0.0), "iiwa_link_ee")
 PLANAR3_SCENE = ArmSceneSpec(paths.PLANAR3_URDF, "planar3", (np.pi / 6, np.pi / 3, np.pi / 3), "tip",
                              style=ArmStyle(radius=0.025, rgba="0.2 0.5 0.85 1"), floor_z=-0.1,
-                             camera_pos=(0.3, -0.9, 2.6), camera_target=(0.3, 0.4, 0.0))
+                             camera_pos=(0.0, -0.5, 1.9), camera_target=(0.0, 0.4, 0.0))
 PLANAR6_SCENE = ArmSceneSpec(paths.PLANAR6_URDF, "planar6", (0.4, 0.4, 0.4, 0.4, 0.4, 0.4), "tip",
                              style=ArmStyle(radius=0.02, rgba="0.2 0.5 0.85 1"), floor_z=-0.1,
-                             camera_pos=(0.2, -0.9, 2.8), camera_target=(0.2, 0.5, 0.0))
+                             camera_pos=(0.3, -0.6, 2.2), camera_target=(0.3, 0.5, 0.0))
 
 
 def build_arm(spec: ArmSceneSpec) -> tuple[str, dict]:

@@ -135,6 +135,10 @@ class Plant:
     def measure(self) -> dict:
         raise NotImplementedError
 
+    def applied_torques(self) -> np.ndarray:
+        """Motor torques the last step really applied, after clamping to +-effort (nu)."""
+        return self.data.actuator_force.copy()
+
     def truth(self) -> dict:
         return {}
 
@@ -535,7 +539,8 @@ class DualArmPlant(Plant):
 
     def truth(self) -> dict:
         pos, quat = self.object_pose()
-        return {"object_pos": pos, "object_quat": quat, "object_twist": self.object_twist(),
+        return {"qpos": self.data.qpos.copy(), "tau_applied": self.applied_torques()[self.uadr],
+                "object_pos": pos, "object_quat": quat, "object_twist": self.object_twist(),
                 "flange_pos": np.array([self.flange_pose(k)[0] for k in range(2)]),
                 "weld_violation": self.weld_violation(), "plate_x": self.plate_state()[0],
                 "plate_force": self.plate_force()}

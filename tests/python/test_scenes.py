@@ -328,6 +328,35 @@ def test_step_has_no_delay():
         plant.step(np.zeros(13))
 
 
+@pytest.mark.parametrize("axis,magnitude,bound", [(0, 50.0, 1e8), (1, 50.0, 1e8), (3, 5.0, 1e5), (5, 5.0, 1e5)])
+def test_welds_are_stiff(axis, magnitude, bound):
+    """A self-equilibrated internal wrench (+h at the box centre from arm 1, -h from arm 2) strains each
+    weld by |h| / K: translational K > 1e8 N/m, rotational K > 1e5 N m/rad; the box stays put and
+    the sensors read the internal wrench."""
+    plant = DualArmPlant(plate=False)
+    hold = HoldController(plant, kd=[5.0, 5.0, 3.0, 3.0, 1.0, 0.5, 0.2])
+    h = np.zeros(6)
+    h[axis] = magnitude
+
+    def squeeze(t, meas):
+        tau = hold(t, meas)
+        centre = plant.object_pose()[0]
+        for k, sign in enumerate((1.0, -1.0)):
+            tau[k] += plant.jacobian(k).T @ shift_wrench(sign * h, centre, plant.flange_pose(k)[0])
+        return tau
+
+    run_loop(plant, squeeze, 0.3)
+    viol = plant.weld_violation()
+    strain = viol[:, 0] if axis < 3 else viol[:, 1]
+    assert np.all(strain > 0) and np.all(magnitude / strain > bound), strain
+    assert np.linalg.norm(plant.object_pose()[0] - np.asarray(mjcf.DualArmOptions().object_center)) < 1e-5
+    centre = plant.object_pose()[0]
+    shares = hold.shares()
+    for k, sign in enumerate((1.0, -1.0)):
+        expected = shift_wrench(shares[k], plant.flange_pose(k)[0], centre) + sign * h
+        np.testing.assert_allclose(plant.wrench_world(k, point=centre), expected, atol=0.01 * magnitude)
+
+
 # ------------------------------------------------------------------------------------- plate
 
 
@@ -335,6 +364,9 @@ def test_plate_displacement_is_force_over_stiffness(geometry):
     """Push the box into the plate with 20 N (xfrc_applied): the slide settles at F / K."""
     plant = DualArmPlant()
     stiffness = geometry["plate"]["stiffness"]
+    model_plate = plant.geometry()["plate"]
+    assert (model_plate["stiffness"], model_plate["damping"], model_plate["mass"]) == (5000.0, 50.0, 0.5)
+    assert stiffness == model_plate["stiffness"] and geometry["plate"]["damping"] == model_plate["damping"]
     force = 20.0
     plant.apply_object_wrench([0.0, force, 0.0, 0.0, 0.0, 0.0])
     run_loop(plant, HoldController(plant, kd=[5.0, 5.0, 3.0, 3.0, 1.0, 0.5, 0.2]), 2.5)
@@ -411,6 +443,42 @@ def test_runtime_damping_mass_and_external_wrench():
     w = np.array([1.0, -2.0, 29.0, 0.3, 0.1, -0.2])
     shares = load_share_wrenches(p, [0, 0, 0.5], w)
     np.testing.assert_allclose(sum(shift_wrench(h, pk, [0, 0, 0.5]) for h, pk in zip(shares, p)), w, atol=1e-12)
+
+
+def test_torques_saturate_at_the_urdf_effort_limits():
+    plant = DualArmPlant(plate=False)
+    command = np.full((2, 7), 1000.0)
+    command[1] *= -1
+    plant.step(command)
+    applied = plant.applied_torques()[plant.uadr]
+    np.testing.assert_array_equal(applied, [plant.effort_limits[0], -plant.effort_limits[1]])
+    assert plant.truth()["tau_applied"].shape == (2, 7)
+
+
+def test_wrench_sensor_faults_freeze_or_zero_one_arm():
+    from tandem_sim.faults import wrench_sensor_fault
+
+    seen = []
+
+    def controller(t, meas):
+        seen.append(np.array(meas["wrench"]))
+        return np.zeros((2, 7))
+
+    def meas(value):
+        return {"q": np.zeros((2, 7)), "dq": np.zeros((2, 7)), "wrench": np.full((2, 6), value)}
+
+    frozen = wrench_sensor_fault(controller, 1, "freeze", t_start=0.002, t_end=0.004)
+    for k in range(6):
+        frozen(k * 0.001, meas(float(k)))
+    np.testing.assert_array_equal([w[1, 0] for w in seen], [0, 1, 1, 1, 4, 5])
+    np.testing.assert_array_equal([w[0, 0] for w in seen], [0, 1, 2, 3, 4, 5])
+    seen.clear()
+    zeroed = wrench_sensor_fault(controller, 0, "zero", t_start=0.001)
+    for k in range(3):
+        zeroed(k * 0.001, meas(7.0))
+    np.testing.assert_array_equal([w[0, 0] for w in seen], [7, 0, 0])
+    with pytest.raises(ValueError, match="fault kind"):
+        wrench_sensor_fault(controller, 0, "drift", 0.0)
 
 
 # ------------------------------------------------------------------------------ plots, pictures
