@@ -65,6 +65,9 @@ def add_arm(worldbody: ET.Element, actuators: ET.Element, sensors: ET.Element | 
             sensor_link: str | None = None, style: ArmStyle = ArmStyle()) -> list[str]:
     """Append the arm `robot` under `worldbody` at the base pose; returns its MJCF joint names in q order."""
     moving = robot.moving_joints()
+    for j in moving:
+        if j.limit is None or not j.limit.effort > 0:
+            raise ValueError(f"URDF joint {j.name!r}: a torque motor needs <limit effort> > 0, got {j.limit}")
     damping = np.broadcast_to(np.asarray(joint_damping, dtype=float), (len(moving),))
     damping_of = {j.name: d for j, d in zip(moving, damping)}
     joint_names: list[str] = []
@@ -168,7 +171,7 @@ def _to_xml(root: ET.Element) -> str:
     return ET.tostring(root, encoding="unicode") + "\n"
 
 
-def _finish_sections(root: ET.Element) -> tuple[ET.Element, ET.Element]:
+def _new_sections() -> tuple[ET.Element, ET.Element]:
     actuators = ET.Element("actuator")
     sensors = ET.Element("sensor")
     return actuators, sensors
@@ -276,7 +279,7 @@ def _dual_arm_tree(opt: DualArmOptions, geo: dict, robot: Robot) -> ET.Element:
          xyaxes=vis(_camera_xyaxes(cam_pos, np.asarray(opt.object_center) - [0, 0, 0.15])))
     front = np.asarray(opt.object_center) + np.array([0.0, -2.4, 0.2])
     _sub(world, "camera", name="front", pos=vis(front), xyaxes=vis(_camera_xyaxes(front, opt.object_center)))
-    actuators, sensors = _finish_sections(root)
+    actuators, sensors = _new_sections()
     styles = [ArmStyle(rgba="1 0.45 0.05 1"), ArmStyle(rgba="0.95 0.6 0.15 1")]
     for k, arm in enumerate(geo["arms"]):
         add_arm(world, actuators, sensors, robot, arm["prefix"], arm["base_xyz"], arm["base_rpy"],
@@ -391,7 +394,7 @@ def build_arm(spec: ArmSceneSpec) -> tuple[str, dict]:
     world = sec["worldbody"]
     _sub(world, "camera", name="overview", pos=vis(spec.camera_pos),
          xyaxes=vis(_camera_xyaxes(spec.camera_pos, spec.camera_target)))
-    actuators, sensors = _finish_sections(root)
+    actuators, sensors = _new_sections()
     joints = add_arm(world, actuators, sensors, robot, "", joint_damping=spec.joint_damping,
                      sensor_link=spec.sensor_link, style=spec.style)
     root.append(actuators)
@@ -401,7 +404,7 @@ def build_arm(spec: ArmSceneSpec) -> tuple[str, dict]:
     keyframe = _sub(root, "keyframe")
     _sub(keyframe, "key", name="home", qpos=vec(spec.q_home))
     info = {"urdf": src, "joints": joints, "q_home": list(spec.q_home), "sensor_link": spec.sensor_link,
-            "sites": [prefix_free for prefix_free in robot.links]}
+            "sites": list(robot.links)}
     return _to_xml(root), info
 
 

@@ -170,7 +170,7 @@ class Plant:
         return self._mass.copy()
 
     def bias_forces(self) -> np.ndarray:
-        """C(q, qdot) qdot + g(q) plus passive spring/damper forces excluded (nv)."""
+        """C(q, qdot) qdot + g(q) of the whole model (qfrc_bias; passive spring/damper forces not included) (nv)."""
         return self.data.qfrc_bias.copy()
 
     # ---------------------------------------------------------------- disturbances and plant options
@@ -486,8 +486,8 @@ class DualArmPlant(Plant):
             if {c.geom1, c.geom2} != {self._plate_geom, self._object_geom}:
                 continue
             mujoco.mj_contactForce(self.model, self.data, i, f6)
-            frame = c.frame.reshape(3, 3)
-            f_world = frame.T @ f6[:3]  # force on geom2 from geom1... sign fixed below
+            # f6 is in the contact frame (rows of c.frame, normal from geom1 to geom2) and acts on geom2
+            f_world = c.frame.reshape(3, 3).T @ f6[:3]
             total += f_world if c.geom2 == self._object_geom else -f_world
         return total
 

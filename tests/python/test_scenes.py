@@ -18,7 +18,7 @@ import pinocchio as pin  # noqa: E402
 from tandem_sim import mjcf, paths  # noqa: E402
 from tandem_sim.controllers import HoldController, load_share_wrenches  # noqa: E402
 from tandem_sim.loop import Recorder, run_loop  # noqa: E402
-from tandem_sim.plant import ArmPlant, DualArmPlant, PlanarArmPlant, rotation_angle, shift_wrench  # noqa: E402
+from tandem_sim.plant import ArmPlant, DualArmPlant, PlanarArmPlant, shift_wrench  # noqa: E402
 
 ARTIFACTS = REPO / "build" / "test_scenes"
 
