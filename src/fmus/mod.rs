@@ -1,1 +1,13 @@
-//! The models exported as FMUs; each fills in the hooks of [`crate::fmi2`].
+//! The models exported as FMUs, and the registry that maps the `model = "..."` key of an FMU's
+//! `resources/config.toml` to a model type. To add a model: implement [`crate::fmi2::Model`],
+//! add one line to [`REGISTRY`], and add a configuration in `configs/`.
+
+pub mod gravity_pd;
+
+use crate::fmi2::ModelEntry;
+
+/// Every model kind this binary can instantiate (kind name → constructor).
+pub static REGISTRY: &[ModelEntry] = &[
+    ModelEntry::of::<gravity_pd::GravityPd>("GravityPD"),
+    ModelEntry::of::<crate::fmi2::probe::Probe>("Fmi2Probe"),
+];
