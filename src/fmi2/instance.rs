@@ -54,6 +54,8 @@ pub struct Instance {
     initial_dirty: bool,
     /// store indices of the Real outputs (checked finite after each step)
     real_outputs: Vec<u32>,
+    /// their values before the current step (restored if the model produced a non-finite one)
+    output_backup: Vec<f64>,
     /// strings handed out by the last fmi2GetString (valid until the next one)
     string_out: Vec<CString>,
     /// live FMU states, by address
@@ -117,8 +119,9 @@ impl Instance {
     fn from_built(log: Logger, config_text: String, built: Built, registry: &'static [ModelEntry]) -> Instance {
         let identity = snapshot::sha256(built.guid.as_bytes());
         let values = built.table.start_values.clone();
-        let real_outputs =
+        let real_outputs: Vec<u32> =
             built.table.variables.iter().filter(|v| v.causality == Causality::Output && v.ty == VarType::Real).map(|v| v.index).collect();
+        let output_backup = vec![0.0; real_outputs.len()];
         let n_tunables = built.table.variables.iter().filter(|v| v.settable_in(SetPhase::Stepping)).count();
         Instance {
             log,
@@ -133,6 +136,7 @@ impl Instance {
             last_successful_time: 0.0,
             initial_dirty: true,
             real_outputs,
+            output_backup,
             string_out: Vec::new(),
             states: HashMap::new(),
             changes: Changes { vrs: Vec::with_capacity(n_tunables) },
@@ -416,6 +420,9 @@ impl Instance {
                 return self.error(call, format_args!("step to t = {} s goes beyond stopTime = {stop} s", t + h));
             }
         }
+        for (b, &ix) in self.output_backup.iter_mut().zip(&self.real_outputs) {
+            *b = self.values.real[ix as usize];
+        }
         let outcome = self.built.model.do_step(&mut self.values, t, h, &self.log);
         let status = match outcome {
             StepOutcome::Ok => Status::Ok,
@@ -435,7 +442,13 @@ impl Instance {
             let y = self.values.real[ix as usize];
             if !y.is_finite() {
                 let name = self.built.table.variables.iter().find(|v| v.ty == VarType::Real && v.index == ix).map_or("?", |v| v.name.as_str());
-                return self.error(call, format_args!("at t = {t} s the model produced the non-finite output '{name}' = {y}; refusing to deliver it"));
+                for (b, &jx) in self.output_backup.iter().zip(&self.real_outputs) {
+                    self.values.real[jx as usize] = *b;
+                }
+                return self.error(
+                    call,
+                    format_args!("at t = {t} s the model produced the non-finite output '{name}' = {y}; refusing to deliver it (the outputs keep their previous values)"),
+                );
             }
         }
         self.time = t + h;
