@@ -8,7 +8,7 @@
   version="0.1.0"
   license="Apache-2.0"
   generationTool="tandem 0.1.0 (Rust FMI 2.0 layer)"
-  generationDateAndTime="2026-12-13T03:18:04Z"
+  generationDateAndTime="2026-12-13T03:57:41Z"
   variableNamingConvention="structured"
   numberOfEventIndicators="0">
   <CoSimulation

@@ -54,7 +54,11 @@ fn parse_args() -> Result<Args, String> {
     };
     let mut it = std::env::args().skip(1);
     while let Some(arg) = it.next() {
-        let mut value = |name: &str| it.next().map(PathBuf::from).ok_or_else(|| format!("{name} needs a value\n{USAGE}"));
+        let mut value = |name: &str| {
+            it.next()
+                .map(PathBuf::from)
+                .ok_or_else(|| format!("{name} needs a value\n{USAGE}"))
+        };
         match arg.as_str() {
             "--all" => a.all = true,
             "--out" => a.out = value("--out")?,
@@ -91,7 +95,9 @@ fn parse_args() -> Result<Args, String> {
 }
 
 fn target_dir() -> PathBuf {
-    std::env::var_os("CARGO_TARGET_DIR").map(PathBuf::from).unwrap_or_else(|| repo_root().join("target"))
+    std::env::var_os("CARGO_TARGET_DIR")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| repo_root().join("target"))
 }
 
 /// `cargo build --release --lib` in the repository.
@@ -114,10 +120,19 @@ fn generation_date() -> String {
         .ok()
         .and_then(|s| s.trim().parse::<i64>().ok())
         .or_else(|| {
-            let out = Command::new("git").args(["log", "-1", "--format=%ct"]).current_dir(repo_root()).output().ok()?;
+            let out = Command::new("git")
+                .args(["log", "-1", "--format=%ct"])
+                .current_dir(repo_root())
+                .output()
+                .ok()?;
             String::from_utf8(out.stdout).ok()?.trim().parse().ok()
         })
-        .unwrap_or_else(|| std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map(|d| d.as_secs() as i64).unwrap_or(0));
+        .unwrap_or_else(|| {
+            std::time::SystemTime::now()
+                .duration_since(std::time::UNIX_EPOCH)
+                .map(|d| d.as_secs() as i64)
+                .unwrap_or(0)
+        });
     iso8601_utc(secs)
 }
 
@@ -126,9 +141,15 @@ fn run() -> Result<(), String> {
     if args.build && args.lib.is_none() {
         build_library()?;
     }
-    let lib = args.lib.clone().unwrap_or_else(|| target_dir().join("release").join("libtandem.so"));
+    let lib = args
+        .lib
+        .clone()
+        .unwrap_or_else(|| target_dir().join("release").join("libtandem.so"));
     if !lib.is_file() {
-        return Err(format!("library {} not found (build it with cargo build --release --lib, or pass --lib)", lib.display()));
+        return Err(format!(
+            "library {} not found (build it with cargo build --release --lib, or pass --lib)",
+            lib.display()
+        ));
     }
     let date = generation_date();
     let mut failures = Vec::new();
@@ -138,7 +159,9 @@ fn run() -> Result<(), String> {
                 println!("{} -> {} (GUID {})", config.display(), p.fmu.display(), p.guid);
                 if let Some(dir) = &args.md_dir {
                     let path = dir.join(format!("{}.xml", p.identifier));
-                    std::fs::create_dir_all(dir).and_then(|_| std::fs::write(&path, &p.description)).map_err(|e| format!("{}: {e}", path.display()))?;
+                    std::fs::create_dir_all(dir)
+                        .and_then(|_| std::fs::write(&path, &p.description))
+                        .map_err(|e| format!("{}: {e}", path.display()))?;
                 }
             }
             Err(e) => {
@@ -148,7 +171,11 @@ fn run() -> Result<(), String> {
         }
     }
     if !failures.is_empty() {
-        return Err(format!("{} configuration(s) failed: {}", failures.len(), failures.join(", ")));
+        return Err(format!(
+            "{} configuration(s) failed: {}",
+            failures.len(),
+            failures.join(", ")
+        ));
     }
     Ok(())
 }

@@ -56,7 +56,11 @@ pub fn xml_f64(x: f64) -> String {
 }
 
 fn bound(v: &Variable, x: f64) -> String {
-    if v.ty == VarType::Integer { format!("{}", x as i64) } else { xml_f64(x) }
+    if v.ty == VarType::Integer {
+        format!("{}", x as i64)
+    } else {
+        xml_f64(x)
+    }
 }
 
 /// The description text with the given GUID and optional generation date.
@@ -97,7 +101,12 @@ pub fn render(input: &DescriptionInput<'_>, guid: &str, date: Option<&str>) -> S
             }
             x.push_str("/>\n");
             if let Some((name, factor)) = u.display {
-                let _ = writeln!(x, "      <DisplayUnit name=\"{}\" factor=\"{}\"/>", xml_escape(name), xml_f64(factor));
+                let _ = writeln!(
+                    x,
+                    "      <DisplayUnit name=\"{}\" factor=\"{}\"/>",
+                    xml_escape(name),
+                    xml_f64(factor)
+                );
             }
             x.push_str("    </Unit>\n");
         }
@@ -106,14 +115,23 @@ pub fn render(input: &DescriptionInput<'_>, guid: &str, date: Option<&str>) -> S
 
     x.push_str("  <LogCategories>\n");
     for (_, name, desc) in CATEGORIES {
-        let _ = writeln!(x, "    <Category name=\"{name}\" description=\"{}\"/>", xml_escape(desc));
+        let _ = writeln!(
+            x,
+            "    <Category name=\"{name}\" description=\"{}\"/>",
+            xml_escape(desc)
+        );
     }
     x.push_str("  </LogCategories>\n");
 
     let de = info.default_experiment;
     if de.start_time.is_some() || de.stop_time.is_some() || de.step_size.is_some() || de.tolerance.is_some() {
         x.push_str("  <DefaultExperiment");
-        for (k, v) in [("startTime", de.start_time), ("stopTime", de.stop_time), ("tolerance", de.tolerance), ("stepSize", de.step_size)] {
+        for (k, v) in [
+            ("startTime", de.start_time),
+            ("stopTime", de.stop_time),
+            ("tolerance", de.tolerance),
+            ("stepSize", de.step_size),
+        ] {
             if let Some(v) = v {
                 let _ = write!(x, " {k}=\"{}\"", xml_f64(v));
             }
@@ -168,7 +186,11 @@ pub fn render(input: &DescriptionInput<'_>, guid: &str, date: Option<&str>) -> S
     x.push_str("  </ModelVariables>\n");
 
     x.push_str("  <ModelStructure>\n");
-    let outputs: Vec<&Variable> = table.variables.iter().filter(|v| v.causality == Causality::Output).collect();
+    let outputs: Vec<&Variable> = table
+        .variables
+        .iter()
+        .filter(|v| v.causality == Causality::Output)
+        .collect();
     if !outputs.is_empty() {
         // Outputs change only inside fmi2DoStep, never when an input is set, so no output
         // depends directly on an input at the same communication point.
@@ -203,7 +225,14 @@ pub fn render(input: &DescriptionInput<'_>, guid: &str, date: Option<&str>) -> S
 pub fn guid(input: &DescriptionInput<'_>) -> String {
     let h = sha256(render(input, "", None).as_bytes());
     let hex: String = h[..16].iter().map(|b| format!("{b:02x}")).collect();
-    format!("{{{}-{}-{}-{}-{}}}", &hex[0..8], &hex[8..12], &hex[12..16], &hex[16..20], &hex[20..32])
+    format!(
+        "{{{}-{}-{}-{}-{}}}",
+        &hex[0..8],
+        &hex[8..12],
+        &hex[12..16],
+        &hex[16..20],
+        &hex[20..32]
+    )
 }
 
 /// Civil date and time (UTC, ISO 8601 with 'Z') of a UNIX time in seconds.
@@ -220,7 +249,12 @@ pub fn iso8601_utc(secs: i64) -> String {
     let day = doy - (153 * mp + 2) / 5 + 1;
     let month = if mp < 10 { mp + 3 } else { mp - 9 };
     let year = yoe + era * 400 + i64::from(month <= 2);
-    format!("{year:04}-{month:02}-{day:02}T{:02}:{:02}:{:02}Z", rem / 3600, rem % 3600 / 60, rem % 60)
+    format!(
+        "{year:04}-{month:02}-{day:02}T{:02}:{:02}:{:02}Z",
+        rem / 3600,
+        rem % 3600 / 60,
+        rem % 60
+    )
 }
 
 /// documentation/index.html: inputs, outputs, parameters (with units, start values, bounds and
@@ -238,7 +272,11 @@ pub fn documentation_html(input: &DescriptionInput<'_>, guid: &str) -> String {
         xml_escape(GENERATION_TOOL)
     );
     if !info.equations.trim().is_empty() {
-        let _ = write!(h, "<h2>Equations</h2>\n<pre>{}</pre>\n", xml_escape(info.equations.trim()).replace("&#10;", "\n"));
+        let _ = write!(
+            h,
+            "<h2>Equations</h2>\n<pre>{}</pre>\n",
+            xml_escape(info.equations.trim()).replace("&#10;", "\n")
+        );
     }
     let sections = [
         ("Inputs", vec![Causality::Input]),
@@ -247,7 +285,11 @@ pub fn documentation_html(input: &DescriptionInput<'_>, guid: &str) -> String {
         ("Other variables", vec![Causality::Local]),
     ];
     for (title, causalities) in sections {
-        let groups: Vec<_> = table.groups.iter().filter(|g| causalities.contains(&table.variables[g.first as usize].causality)).collect();
+        let groups: Vec<_> = table
+            .groups
+            .iter()
+            .filter(|g| causalities.contains(&table.variables[g.first as usize].causality))
+            .collect();
         if groups.is_empty() {
             continue;
         }
@@ -288,7 +330,11 @@ pub fn documentation_html(input: &DescriptionInput<'_>, guid: &str) -> String {
                     hi.map_or("∞".to_string(), |x| bound(v0, x))
                 ),
             };
-            let desc = if g.len == 1 { v0.description.clone() } else { strip_index(&v0.description) };
+            let desc = if g.len == 1 {
+                v0.description.clone()
+            } else {
+                strip_index(&v0.description)
+            };
             let _ = writeln!(
                 h,
                 "<tr><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>",

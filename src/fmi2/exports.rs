@@ -15,7 +15,7 @@ use std::panic::{AssertUnwindSafe, catch_unwind};
 
 use super::Status;
 use super::ffi::*;
-use super::instance::{InstantiateArgs, Instance, MAX_NVR, StatusAnswer};
+use super::instance::{Instance, InstantiateArgs, MAX_NVR, StatusAnswer};
 use super::state_machine::{Call, State};
 use crate::fmus::REGISTRY;
 
@@ -49,24 +49,37 @@ fn escalate(inst: &mut Instance, status: Status) {
 }
 
 fn panic_text(p: &(dyn std::any::Any + Send)) -> String {
-    p.downcast_ref::<&str>().map(|s| s.to_string()).or_else(|| p.downcast_ref::<String>().cloned()).unwrap_or_else(|| "unknown panic".into())
+    p.downcast_ref::<&str>()
+        .map(|s| s.to_string())
+        .or_else(|| p.downcast_ref::<String>().cloned())
+        .unwrap_or_else(|| "unknown panic".into())
 }
 
 /// Runs `f` on the instance behind `c` if `call` is legal in its state.
 fn with(c: fmi2Component, call: Call, f: impl FnOnce(&mut Instance) -> Status) -> fmi2Status {
     let r = catch_unwind(AssertUnwindSafe(|| {
         // SAFETY: see `handle`.
-        let Some(h) = (unsafe { handle(c) }) else { return Status::Error };
+        let Some(h) = (unsafe { handle(c) }) else {
+            return Status::Error;
+        };
         let inst = h.inner.as_deref_mut().expect("live handle");
         if !call.allowed_in(inst.state) {
-            inst.log.error(format_args!("{}: Illegal call sequence (the instance is in state {})", call.name(), inst.state.name()));
+            inst.log.error(format_args!(
+                "{}: Illegal call sequence (the instance is in state {})",
+                call.name(),
+                inst.state.name()
+            ));
             escalate(inst, Status::Error);
             return Status::Error;
         }
         let status = match catch_unwind(AssertUnwindSafe(|| f(inst))) {
             Ok(s) => s,
             Err(p) => {
-                inst.log.error(format_args!("{}: internal error (panic: {}); the instance must be reset", call.name(), panic_text(&*p)));
+                inst.log.error(format_args!(
+                    "{}: internal error (panic: {}); the instance must be reset",
+                    call.name(),
+                    panic_text(&*p)
+                ));
                 Status::Error
             }
         };
@@ -132,7 +145,12 @@ pub extern "C" fn fmi2GetVersion() -> *const c_char {
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetDebugLogging(c: fmi2Component, loggingOn: fmi2Boolean, nCategories: usize, categories: *const fmi2String) -> fmi2Status {
+pub unsafe extern "C" fn fmi2SetDebugLogging(
+    c: fmi2Component,
+    loggingOn: fmi2Boolean,
+    nCategories: usize,
+    categories: *const fmi2String,
+) -> fmi2Status {
     let call = Call::SetDebugLogging;
     with(c, call, |inst| {
         if let Err(s) = check_nvr(inst, call, nCategories) {
@@ -140,7 +158,10 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(c: fmi2Component, loggingOn: fmi2Bo
         }
         // SAFETY: FMI contract.
         let Some(cats) = (unsafe { slice(categories, nCategories) }) else {
-            return inst.error(call, format_args!("categories is NULL with nCategories = {nCategories}"));
+            return inst.error(
+                call,
+                format_args!("categories is NULL with nCategories = {nCategories}"),
+            );
         };
         let mut names = Vec::with_capacity(cats.len());
         for (i, &p) in cats.iter().enumerate() {
@@ -175,7 +196,8 @@ pub unsafe extern "C" fn fmi2Instantiate(
             return std::ptr::null_mut();
         }
         // SAFETY: NUL-terminated strings by FMI contract (NULL checked).
-        let resource = (!fmuResourceLocation.is_null()).then(|| unsafe { CStr::from_ptr(fmuResourceLocation) }.to_bytes());
+        let resource =
+            (!fmuResourceLocation.is_null()).then(|| unsafe { CStr::from_ptr(fmuResourceLocation) }.to_bytes());
         let args = InstantiateArgs {
             // SAFETY: as above.
             instance_name: unsafe { c_str(instanceName) },
@@ -186,7 +208,10 @@ pub unsafe extern "C" fn fmi2Instantiate(
             logging_on: loggingOn != 0,
         };
         match Instance::instantiate(args, REGISTRY) {
-            Some(inst) => Box::into_raw(Box::new(Handle { magic: MAGIC_LIVE, inner: Some(Box::new(inst)) })) as fmi2Component,
+            Some(inst) => Box::into_raw(Box::new(Handle {
+                magic: MAGIC_LIVE,
+                inner: Some(Box::new(inst)),
+            })) as fmi2Component,
             None => std::ptr::null_mut(),
         }
     }));
@@ -200,7 +225,10 @@ pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
         let Some(h) = (unsafe { handle(c) }) else { return };
         if let Some(inst) = h.inner.take() {
             if !Call::FreeInstance.allowed_in(inst.state) {
-                inst.log.error(format_args!("fmi2FreeInstance: Illegal call sequence (state {}); freed anyway", inst.state.name()));
+                inst.log.error(format_args!(
+                    "fmi2FreeInstance: Illegal call sequence (state {}); freed anyway",
+                    inst.state.name()
+                ));
             }
             drop(inst);
         }
@@ -218,13 +246,19 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
     stopTime: fmi2Real,
 ) -> fmi2Status {
     with(c, Call::SetupExperiment, |inst| {
-        inst.setup_experiment((toleranceDefined != 0).then_some(tolerance), startTime, (stopTimeDefined != 0).then_some(stopTime))
+        inst.setup_experiment(
+            (toleranceDefined != 0).then_some(tolerance),
+            startTime,
+            (stopTimeDefined != 0).then_some(stopTime),
+        )
     })
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
-    with(c, Call::EnterInitializationMode, |inst| inst.enter_initialization_mode())
+    with(c, Call::EnterInitializationMode, |inst| {
+        inst.enter_initialization_mode()
+    })
 }
 
 #[unsafe(no_mangle)]
@@ -245,84 +279,154 @@ pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
 // -------------------------------------------------------------------- get / set
 
 /// Shared shell of the numeric getters.
-fn get_values<T: super::variables::Scalar, C>(c: fmi2Component, call: Call, vr: *const fmi2ValueReference, nvr: usize, value: *mut C, conv: impl Fn(&T) -> C) -> fmi2Status {
+fn get_values<T: super::variables::Scalar, C>(
+    c: fmi2Component,
+    call: Call,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut C,
+    conv: impl Fn(&T) -> C,
+) -> fmi2Status {
     with(c, call, |inst| {
         if let Err(s) = check_nvr(inst, call, nvr) {
             return s;
         }
         // SAFETY: FMI contract (arrays of nvr elements).
-        let Some(vrs) = (unsafe { slice(vr, nvr) }) else { return null_arg(inst, call, "vr", nvr) };
-        let Some(out) = (unsafe { slice_mut(value, nvr) }) else { return null_arg(inst, call, "value", nvr) };
+        let Some(vrs) = (unsafe { slice(vr, nvr) }) else {
+            return null_arg(inst, call, "vr", nvr);
+        };
+        let Some(out) = (unsafe { slice_mut(value, nvr) }) else {
+            return null_arg(inst, call, "value", nvr);
+        };
         inst.get::<T, C>(call, vrs, out, conv)
     })
 }
 
-fn set_values<T: super::variables::Scalar, C: Copy>(c: fmi2Component, call: Call, vr: *const fmi2ValueReference, nvr: usize, value: *const C, conv: impl Fn(C) -> T) -> fmi2Status {
+fn set_values<T: super::variables::Scalar, C: Copy>(
+    c: fmi2Component,
+    call: Call,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const C,
+    conv: impl Fn(C) -> T,
+) -> fmi2Status {
     with(c, call, |inst| {
         if let Err(s) = check_nvr(inst, call, nvr) {
             return s;
         }
         // SAFETY: FMI contract (arrays of nvr elements).
-        let Some(vrs) = (unsafe { slice(vr, nvr) }) else { return null_arg(inst, call, "vr", nvr) };
-        let Some(vals) = (unsafe { slice(value, nvr) }) else { return null_arg(inst, call, "value", nvr) };
+        let Some(vrs) = (unsafe { slice(vr, nvr) }) else {
+            return null_arg(inst, call, "vr", nvr);
+        };
+        let Some(vals) = (unsafe { slice(value, nvr) }) else {
+            return null_arg(inst, call, "value", nvr);
+        };
         inst.set::<T>(call, vrs, |i| conv(vals[i]))
     })
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetReal(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Real) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetReal(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Real,
+) -> fmi2Status {
     get_values::<f64, f64>(c, Call::GetReal, vr, nvr, value, |x| *x)
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetInteger(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Integer) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetInteger(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Integer,
+) -> fmi2Status {
     get_values::<i32, i32>(c, Call::GetInteger, vr, nvr, value, |x| *x)
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetBoolean(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2Boolean) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetBoolean(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Boolean,
+) -> fmi2Status {
     get_values::<bool, fmi2Boolean>(c, Call::GetBoolean, vr, nvr, value, |x| *x as fmi2Boolean)
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetString(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *mut fmi2String) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetString(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2String,
+) -> fmi2Status {
     let call = Call::GetString;
     with(c, call, |inst| {
         if let Err(s) = check_nvr(inst, call, nvr) {
             return s;
         }
         // SAFETY: FMI contract.
-        let Some(vrs) = (unsafe { slice(vr, nvr) }) else { return null_arg(inst, call, "vr", nvr) };
-        let Some(out) = (unsafe { slice_mut(value, nvr) }) else { return null_arg(inst, call, "value", nvr) };
+        let Some(vrs) = (unsafe { slice(vr, nvr) }) else {
+            return null_arg(inst, call, "vr", nvr);
+        };
+        let Some(out) = (unsafe { slice_mut(value, nvr) }) else {
+            return null_arg(inst, call, "value", nvr);
+        };
         inst.get_string(vrs, out)
     })
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetReal(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Real) -> fmi2Status {
+pub unsafe extern "C" fn fmi2SetReal(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Real,
+) -> fmi2Status {
     set_values::<f64, f64>(c, Call::SetReal, vr, nvr, value, |x| x)
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetInteger(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Integer) -> fmi2Status {
+pub unsafe extern "C" fn fmi2SetInteger(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Integer,
+) -> fmi2Status {
     set_values::<i32, i32>(c, Call::SetInteger, vr, nvr, value, |x| x)
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetBoolean(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2Boolean) -> fmi2Status {
+pub unsafe extern "C" fn fmi2SetBoolean(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Boolean,
+) -> fmi2Status {
     set_values::<bool, fmi2Boolean>(c, Call::SetBoolean, vr, nvr, value, |x| x != 0)
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SetString(c: fmi2Component, vr: *const fmi2ValueReference, nvr: usize, value: *const fmi2String) -> fmi2Status {
+pub unsafe extern "C" fn fmi2SetString(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2String,
+) -> fmi2Status {
     let call = Call::SetString;
     with(c, call, |inst| {
         if let Err(s) = check_nvr(inst, call, nvr) {
             return s;
         }
         // SAFETY: FMI contract.
-        let Some(vrs) = (unsafe { slice(vr, nvr) }) else { return null_arg(inst, call, "vr", nvr) };
-        let Some(ptrs) = (unsafe { slice(value, nvr) }) else { return null_arg(inst, call, "value", nvr) };
+        let Some(vrs) = (unsafe { slice(vr, nvr) }) else {
+            return null_arg(inst, call, "vr", nvr);
+        };
+        let Some(ptrs) = (unsafe { slice(value, nvr) }) else {
+            return null_arg(inst, call, "value", nvr);
+        };
         let mut strings = Vec::with_capacity(nvr);
         for (i, &p) in ptrs.iter().enumerate() {
             // SAFETY: FMI contract.
@@ -378,7 +482,11 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, FMUstate: *mut fmi2F
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: fmi2Component, FMUstate: fmi2FMUstate, size: *mut usize) -> fmi2Status {
+pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
+    c: fmi2Component,
+    FMUstate: fmi2FMUstate,
+    size: *mut usize,
+) -> fmi2Status {
     let call = Call::SerializedFMUstateSize;
     with(c, call, |inst| {
         if size.is_null() {
@@ -396,7 +504,12 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(c: fmi2Component, FMUstate: 
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2SerializeFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate, serializedState: *mut fmi2Byte, size: usize) -> fmi2Status {
+pub unsafe extern "C" fn fmi2SerializeFMUstate(
+    c: fmi2Component,
+    FMUstate: fmi2FMUstate,
+    serializedState: *mut fmi2Byte,
+    size: usize,
+) -> fmi2Status {
     let call = Call::SerializeFMUstate;
     with(c, call, |inst| {
         // SAFETY: FMI contract (buffer of `size` bytes).
@@ -408,7 +521,12 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(c: fmi2Component, FMUstate: fmi2F
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2DeSerializeFMUstate(c: fmi2Component, serializedState: *const fmi2Byte, size: usize, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
+pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
+    c: fmi2Component,
+    serializedState: *const fmi2Byte,
+    size: usize,
+    FMUstate: *mut fmi2FMUstate,
+) -> fmi2Status {
     let call = Call::DeSerializeFMUstate;
     with(c, call, |inst| {
         if FMUstate.is_null() {
@@ -443,7 +561,12 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
 ) -> fmi2Status {
     let _ = (vUnknown_ref, nUnknown, vKnown_ref, nKnown, dvKnown, dvUnknown);
     let call = Call::GetDirectionalDerivative;
-    with(c, call, |inst| inst.error(call, format_args!("not supported (providesDirectionalDerivative=\"false\")")))
+    with(c, call, |inst| {
+        inst.error(
+            call,
+            format_args!("not supported (providesDirectionalDerivative=\"false\")"),
+        )
+    })
 }
 
 #[unsafe(no_mangle)]
@@ -456,7 +579,12 @@ pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
 ) -> fmi2Status {
     let _ = (vr, nvr, order, value);
     let call = Call::SetRealInputDerivatives;
-    with(c, call, |inst| inst.error(call, format_args!("not supported (canInterpolateInputs=\"false\": inputs are held constant over a step)")))
+    with(c, call, |inst| {
+        inst.error(
+            call,
+            format_args!("not supported (canInterpolateInputs=\"false\": inputs are held constant over a step)"),
+        )
+    })
 }
 
 #[unsafe(no_mangle)]
@@ -469,7 +597,9 @@ pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
 ) -> fmi2Status {
     let _ = (vr, nvr, order, value);
     let call = Call::GetRealOutputDerivatives;
-    with(c, call, |inst| inst.error(call, format_args!("not supported (maxOutputDerivativeOrder=\"0\")")))
+    with(c, call, |inst| {
+        inst.error(call, format_args!("not supported (maxOutputDerivativeOrder=\"0\")"))
+    })
 }
 
 // -------------------------------------------------------------------- stepping
@@ -482,18 +612,31 @@ pub unsafe extern "C" fn fmi2DoStep(
     noSetFMUStatePriorToCurrentPoint: fmi2Boolean,
 ) -> fmi2Status {
     let _ = noSetFMUStatePriorToCurrentPoint;
-    with(c, Call::DoStep, |inst| inst.do_step(currentCommunicationPoint, communicationStepSize))
+    with(c, Call::DoStep, |inst| {
+        inst.do_step(currentCommunicationPoint, communicationStepSize)
+    })
 }
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
     // Legal only in StepInProgress, which this FMU never enters: the table rejects every call.
     let call = Call::CancelStep;
-    with(c, call, |inst| inst.error(call, format_args!("no asynchronous step to cancel (canRunAsynchronuously=\"false\")")))
+    with(c, call, |inst| {
+        inst.error(
+            call,
+            format_args!("no asynchronous step to cancel (canRunAsynchronuously=\"false\")"),
+        )
+    })
 }
 
 /// Shared shell of the status queries.
-fn status_query<T>(c: fmi2Component, call: Call, s: fmi2StatusKind, value: *mut T, write: impl Fn(StatusAnswer) -> Option<T>) -> fmi2Status {
+fn status_query<T>(
+    c: fmi2Component,
+    call: Call,
+    s: fmi2StatusKind,
+    value: *mut T,
+    write: impl Fn(StatusAnswer) -> Option<T>,
+) -> fmi2Status {
     with(c, call, |inst| {
         if value.is_null() {
             return inst.error(call, format_args!("value is NULL"));
@@ -532,12 +675,20 @@ pub unsafe extern "C" fn fmi2GetRealStatus(c: fmi2Component, s: fmi2StatusKind, 
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetIntegerStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Integer) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetIntegerStatus(
+    c: fmi2Component,
+    s: fmi2StatusKind,
+    value: *mut fmi2Integer,
+) -> fmi2Status {
     status_query(c, Call::GetIntegerStatus, s, value, |_| None)
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetBooleanStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Boolean) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetBooleanStatus(
+    c: fmi2Component,
+    s: fmi2StatusKind,
+    value: *mut fmi2Boolean,
+) -> fmi2Status {
     status_query(c, Call::GetBooleanStatus, s, value, |a| match a {
         StatusAnswer::Boolean(b) => Some(b as fmi2Boolean),
         _ => None,
@@ -545,6 +696,10 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(c: fmi2Component, s: fmi2StatusKin
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetStringStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2String) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetStringStatus(
+    c: fmi2Component,
+    s: fmi2StatusKind,
+    value: *mut fmi2String,
+) -> fmi2Status {
     status_query(c, Call::GetStringStatus, s, value, |_| None)
 }

@@ -12,7 +12,7 @@ use super::model::{Experiment, Model, ModelEntry, StepOutcome};
 use super::resources::{Built, build_from_cache, build_from_dir, read_config, resource_dir_from_uri};
 use super::snapshot::{self, StateReader, StateWriter};
 use super::state_machine::{Call, State};
-use super::variables::{Causality, Changes, Scalar, SetPhase, VarType, Values, Variable, VariableTable};
+use super::variables::{Causality, Changes, Scalar, SetPhase, Values, VarType, Variable, VariableTable};
 
 /// Relative part of the tolerance on `currentCommunicationPoint`: 1e-6 of the step size.
 pub const COMM_POINT_REL_TOL: f64 = 1e-6;
@@ -72,7 +72,12 @@ impl Instance {
     /// fmi2Instantiate. On failure the reason has been logged and `None` is returned.
     pub fn instantiate(args: InstantiateArgs<'_>, registry: &'static [ModelEntry]) -> Option<Instance> {
         let name = args.instance_name.unwrap_or("");
-        let log = Logger::from_callback(args.callbacks.logger, args.callbacks.componentEnvironment, name, args.logging_on);
+        let log = Logger::from_callback(
+            args.callbacks.logger,
+            args.callbacks.componentEnvironment,
+            name,
+            args.logging_on,
+        );
         let fail = |m: String| {
             log.error(format_args!("fmi2Instantiate: {m}"));
         };
@@ -81,7 +86,10 @@ impl Instance {
             return None;
         }
         if args.fmu_type != super::ffi::FMI2_CO_SIMULATION {
-            fail(format!("fmuType = {} but this FMU supports co-simulation only (fmi2CoSimulation = 1)", args.fmu_type));
+            fail(format!(
+                "fmuType = {} but this FMU supports co-simulation only (fmi2CoSimulation = 1)",
+                args.fmu_type
+            ));
             return None;
         }
         let Some(guid) = args.guid else {
@@ -90,7 +98,8 @@ impl Instance {
         };
         let built = match resource_dir_from_uri(args.resource_location).and_then(|dir| {
             let text = read_config(&dir)?;
-            let built = build_from_dir(&text, &dir, registry).map_err(|e| format!("{}: {e}", dir.join("config.toml").display()))?;
+            let built = build_from_dir(&text, &dir, registry)
+                .map_err(|e| format!("{}: {e}", dir.join("config.toml").display()))?;
             Ok((text, built))
         }) {
             Ok(b) => b,
@@ -119,10 +128,20 @@ impl Instance {
     fn from_built(log: Logger, config_text: String, built: Built, registry: &'static [ModelEntry]) -> Instance {
         let identity = snapshot::sha256(built.guid.as_bytes());
         let values = built.table.start_values.clone();
-        let real_outputs: Vec<u32> =
-            built.table.variables.iter().filter(|v| v.causality == Causality::Output && v.ty == VarType::Real).map(|v| v.index).collect();
+        let real_outputs: Vec<u32> = built
+            .table
+            .variables
+            .iter()
+            .filter(|v| v.causality == Causality::Output && v.ty == VarType::Real)
+            .map(|v| v.index)
+            .collect();
         let output_backup = vec![0.0; real_outputs.len()];
-        let n_tunables = built.table.variables.iter().filter(|v| v.settable_in(SetPhase::Stepping)).count();
+        let n_tunables = built
+            .table
+            .variables
+            .iter()
+            .filter(|v| v.settable_in(SetPhase::Stepping))
+            .count();
         Instance {
             log,
             state: State::Instantiated,
@@ -139,7 +158,9 @@ impl Instance {
             output_backup,
             string_out: Vec::new(),
             states: HashMap::new(),
-            changes: Changes { vrs: Vec::with_capacity(n_tunables) },
+            changes: Changes {
+                vrs: Vec::with_capacity(n_tunables),
+            },
         }
     }
 
@@ -178,8 +199,11 @@ impl Instance {
             return self.error(call, format_args!("startTime = {start} is not finite"));
         }
         if let Some(stop) = stop {
-            if !(stop >= start) {
-                return self.error(call, format_args!("stopTime = {stop} s is before startTime = {start} s"));
+            if stop.is_nan() || stop < start {
+                return self.error(
+                    call,
+                    format_args!("stopTime = {stop} s is before startTime = {start} s"),
+                );
             }
         }
         if let Some(tol) = tolerance {
@@ -187,7 +211,11 @@ impl Instance {
                 return self.error(call, format_args!("tolerance = {tol} must be positive and finite"));
             }
         }
-        self.experiment = Experiment { start_time: start, stop_time: stop, tolerance };
+        self.experiment = Experiment {
+            start_time: start,
+            stop_time: stop,
+            tolerance,
+        };
         self.time = start;
         self.last_successful_time = start;
         Status::Ok
@@ -216,13 +244,20 @@ impl Instance {
             return Status::Error;
         }
         let experiment = self.experiment;
-        if let Err(e) = self.built.model.exit_initialization(&mut self.values, &experiment, &self.log) {
+        if let Err(e) = self
+            .built
+            .model
+            .exit_initialization(&mut self.values, &experiment, &self.log)
+        {
             return self.error(call, format_args!("{e}"));
         }
         self.time = experiment.start_time;
         self.last_successful_time = experiment.start_time;
         self.state = State::StepComplete;
-        self.log.event(format_args!("fmi2ExitInitializationMode: initialized at t = {} s", experiment.start_time));
+        self.log.event(format_args!(
+            "fmi2ExitInitializationMode: initialized at t = {} s",
+            experiment.start_time
+        ));
         Status::Ok
     }
 
@@ -242,7 +277,13 @@ impl Instance {
             Err(e) => return self.error(call, format_args!("rebuilding the model failed: {e}")),
         };
         if rebuilt.guid != self.built.guid {
-            return self.error(call, format_args!("the rebuilt model has another description (GUID {} instead of {})", rebuilt.guid, self.built.guid));
+            return self.error(
+                call,
+                format_args!(
+                    "the rebuilt model has another description (GUID {} instead of {})",
+                    rebuilt.guid, self.built.guid
+                ),
+            );
         }
         self.values = rebuilt.table.start_values.clone();
         self.built = rebuilt;
@@ -252,7 +293,9 @@ impl Instance {
         self.initial_dirty = true;
         self.string_out.clear();
         self.state = State::Instantiated;
-        self.log.event(format_args!("fmi2Reset: instance reset to its state after instantiation"));
+        self.log.event(format_args!(
+            "fmi2Reset: instance reset to its state after instantiation"
+        ));
         Status::Ok
     }
 
@@ -260,10 +303,21 @@ impl Instance {
 
     fn lookup(&self, call: Call, vr: u32, ty: VarType) -> Result<&Variable, Status> {
         match self.built.table.by_vr(vr) {
-            None => Err(self.error(call, format_args!("unknown value reference {vr} (this FMU has {} variables)", self.built.table.variables.len()))),
+            None => Err(self.error(
+                call,
+                format_args!(
+                    "unknown value reference {vr} (this FMU has {} variables)",
+                    self.built.table.variables.len()
+                ),
+            )),
             Some(v) if v.ty != ty => Err(self.error(
                 call,
-                format_args!("value reference {vr} is the {} variable '{}', not a {} variable", v.ty.name(), v.name, ty.name()),
+                format_args!(
+                    "value reference {vr} is the {} variable '{}', not a {} variable",
+                    v.ty.name(),
+                    v.name,
+                    ty.name()
+                ),
             )),
             Some(v) => Ok(v),
         }
@@ -318,8 +372,12 @@ impl Instance {
         if !v.settable_in(phase) {
             let why = match phase {
                 SetPhase::Stepping => "after initialization only inputs and tunable parameters can be set",
-                SetPhase::Initialization => "in initialization mode only inputs and variables with initial=\"exact\" can be set",
-                SetPhase::Instantiated => "before initialization only inputs and variables with initial=\"exact\" or \"approx\" can be set",
+                SetPhase::Initialization => {
+                    "in initialization mode only inputs and variables with initial=\"exact\" can be set"
+                }
+                SetPhase::Instantiated => {
+                    "before initialization only inputs and variables with initial=\"exact\" or \"approx\" can be set"
+                }
             };
             return Err(self.error(
                 call,
@@ -338,10 +396,16 @@ impl Instance {
                     return Err(self.error(call, format_args!("parameter '{}' = NaN rejected", v.name)));
                 }
                 if let Some(lo) = v.min.filter(|&lo| f < lo) {
-                    return Err(self.error(call, format_args!("parameter '{}' = {f} is below its minimum {lo}", v.name)));
+                    return Err(self.error(
+                        call,
+                        format_args!("parameter '{}' = {f} is below its minimum {lo}", v.name),
+                    ));
                 }
                 if let Some(hi) = v.max.filter(|&hi| f > hi) {
-                    return Err(self.error(call, format_args!("parameter '{}' = {f} is above its maximum {hi}", v.name)));
+                    return Err(self.error(
+                        call,
+                        format_args!("parameter '{}' = {f} is above its maximum {hi}", v.name),
+                    ));
                 }
             }
         }
@@ -379,8 +443,18 @@ impl Instance {
                 self.values = old;
                 return self.error(call, format_args!("{e}; the values accepted before stay in force"));
             }
-            let names: Vec<&str> = self.changes.vrs.iter().map(|&vr| self.built.table.variables[vr as usize].name.as_str()).collect();
-            self.log.event(format_args!("{}: tunable parameters changed at t = {} s: {}", call.name(), self.time, names.join(", ")));
+            let names: Vec<&str> = self
+                .changes
+                .vrs
+                .iter()
+                .map(|&vr| self.built.table.variables[vr as usize].name.as_str())
+                .collect();
+            self.log.event(format_args!(
+                "{}: tunable parameters changed at t = {} s: {}",
+                call.name(),
+                self.time,
+                names.join(", ")
+            ));
         } else {
             for (i, &vr) in vrs.iter().enumerate() {
                 let ix = self.built.table.variables[vr as usize].index as usize;
@@ -398,7 +472,10 @@ impl Instance {
     pub fn do_step(&mut self, t: f64, h: f64) -> Status {
         let call = Call::DoStep;
         if !(h.is_finite() && h > 0.0) {
-            return self.error(call, format_args!("communicationStepSize = {h} s must be positive and finite"));
+            return self.error(
+                call,
+                format_args!("communicationStepSize = {h} s must be positive and finite"),
+            );
         }
         if !t.is_finite() {
             return self.error(call, format_args!("currentCommunicationPoint = {t} is not finite"));
@@ -417,7 +494,10 @@ impl Instance {
         }
         if let Some(stop) = self.experiment.stop_time {
             if t + h > stop + tol {
-                return self.error(call, format_args!("step to t = {} s goes beyond stopTime = {stop} s", t + h));
+                return self.error(
+                    call,
+                    format_args!("step to t = {} s goes beyond stopTime = {stop} s", t + h),
+                );
             }
         }
         for (b, &ix) in self.output_backup.iter_mut().zip(&self.real_outputs) {
@@ -431,7 +511,8 @@ impl Instance {
                 Status::Warning
             }
             StepOutcome::Discard(m) => {
-                self.log.discard(format_args!("fmi2DoStep at t = {t} s: step discarded: {m}"));
+                self.log
+                    .discard(format_args!("fmi2DoStep at t = {t} s: step discarded: {m}"));
                 self.last_successful_time = t;
                 self.state = State::StepFailed;
                 return Status::Discard;
@@ -441,7 +522,13 @@ impl Instance {
         for &ix in &self.real_outputs {
             let y = self.values.real[ix as usize];
             if !y.is_finite() {
-                let name = self.built.table.variables.iter().find(|v| v.ty == VarType::Real && v.index == ix).map_or("?", |v| v.name.as_str());
+                let name = self
+                    .built
+                    .table
+                    .variables
+                    .iter()
+                    .find(|v| v.ty == VarType::Real && v.index == ix)
+                    .map_or("?", |v| v.name.as_str());
                 for (b, &jx) in self.output_backup.iter().zip(&self.real_outputs) {
                     self.values.real[jx as usize] = *b;
                 }
@@ -504,7 +591,10 @@ impl Instance {
         let mut r = StateReader::new(payload);
         let state = State::from_u8(r.u8()?).ok_or("FMU state corrupted: unknown machine state")?;
         if matches!(state, State::StartAndEnd | State::StepInProgress | State::Fatal) {
-            return Err(format!("FMU state corrupted: machine state {} cannot be restored", state.name()));
+            return Err(format!(
+                "FMU state corrupted: machine state {} cannot be restored",
+                state.name()
+            ));
         }
         let time = r.f64()?;
         let last_successful_time = r.f64()?;
@@ -513,10 +603,19 @@ impl Instance {
         let tol = (r.bool()?, r.f64()?);
         let initial_dirty = r.bool()?;
         let t = &self.built.table.start_values;
-        let mut values = Values { real: vec![0.0; t.real.len()], ..Values::default() };
+        let mut values = Values {
+            real: vec![0.0; t.real.len()],
+            ..Values::default()
+        };
         r.f64s_into(&mut values.real)?;
         let expect = |n: usize, want: usize, what: &str| -> Result<(), String> {
-            if n != want { Err(format!("FMU state does not fit: {n} {what} values stored, {want} expected")) } else { Ok(()) }
+            if n != want {
+                Err(format!(
+                    "FMU state does not fit: {n} {what} values stored, {want} expected"
+                ))
+            } else {
+                Ok(())
+            }
         };
         let n = r.len_prefix(4)?;
         expect(n, t.integer.len(), "Integer")?;
@@ -553,7 +652,14 @@ impl Instance {
                     s.bytes = bytes;
                     return Ok(existing);
                 }
-                None => return Err(self.error(Call::GetFMUstate, format_args!("*FMUstate = {existing:#x} is not an FMU state of this instance (pass NULL for a new one)"))),
+                None => {
+                    return Err(self.error(
+                        Call::GetFMUstate,
+                        format_args!(
+                            "*FMUstate = {existing:#x} is not an FMU state of this instance (pass NULL for a new one)"
+                        ),
+                    ));
+                }
             }
         }
         Ok(self.insert_state(bytes))
@@ -591,7 +697,11 @@ impl Instance {
         };
         self.values = d.values;
         let mut r = StateReader::new(d.model);
-        let loaded = self.built.model.load_state(&self.values, &mut r).and_then(|_| r.finish());
+        let loaded = self
+            .built
+            .model
+            .load_state(&self.values, &mut r)
+            .and_then(|_| r.finish());
         if let Err(e) = loaded {
             return self.error(call, format_args!("the model rejected the saved state: {e}"));
         }
@@ -600,7 +710,12 @@ impl Instance {
         self.last_successful_time = d.last_successful_time;
         self.experiment = d.experiment;
         self.initial_dirty = d.initial_dirty;
-        self.log.event(format_args!("{}: restored the state at t = {} s ({})", call.name(), d.time, d.state.name()));
+        self.log.event(format_args!(
+            "{}: restored the state at t = {} s ({})",
+            call.name(),
+            d.time,
+            d.state.name()
+        ));
         Status::Ok
     }
 
@@ -611,7 +726,10 @@ impl Instance {
         }
         match self.states.remove(&addr) {
             Some(_) => Status::Ok,
-            None => self.error(Call::FreeFMUstate, format_args!("FMUstate {addr:#x} is not a live FMU state of this instance (freed twice?)")),
+            None => self.error(
+                Call::FreeFMUstate,
+                format_args!("FMUstate {addr:#x} is not a live FMU state of this instance (freed twice?)"),
+            ),
         }
     }
 
@@ -626,7 +744,14 @@ impl Instance {
             Err(st) => return st,
         };
         if out.len() != s.bytes.len() {
-            return self.error(call, format_args!("size = {} but the state needs {} bytes (ask fmi2SerializedFMUstateSize)", out.len(), s.bytes.len()));
+            return self.error(
+                call,
+                format_args!(
+                    "size = {} but the state needs {} bytes (ask fmi2SerializedFMUstateSize)",
+                    out.len(),
+                    s.bytes.len()
+                ),
+            );
         }
         out.copy_from_slice(&s.bytes);
         Status::Ok

@@ -26,11 +26,31 @@ pub enum Category {
 
 /// (category, name, description) of every category, in `<LogCategories>` order.
 pub const CATEGORIES: [(Category, &str, &str); 6] = [
-    (Category::Events, "logEvents", "Instantiation, initialization, parameter changes, FMU state handling and model events"),
-    (Category::StatusWarning, "logStatusWarning", "Calls that return fmi2Warning"),
-    (Category::StatusDiscard, "logStatusDiscard", "Calls that return fmi2Discard"),
-    (Category::StatusError, "logStatusError", "Calls that return fmi2Error (always logged)"),
-    (Category::StatusFatal, "logStatusFatal", "Calls that return fmi2Fatal (always logged)"),
+    (
+        Category::Events,
+        "logEvents",
+        "Instantiation, initialization, parameter changes, FMU state handling and model events",
+    ),
+    (
+        Category::StatusWarning,
+        "logStatusWarning",
+        "Calls that return fmi2Warning",
+    ),
+    (
+        Category::StatusDiscard,
+        "logStatusDiscard",
+        "Calls that return fmi2Discard",
+    ),
+    (
+        Category::StatusError,
+        "logStatusError",
+        "Calls that return fmi2Error (always logged)",
+    ),
+    (
+        Category::StatusFatal,
+        "logStatusFatal",
+        "Calls that return fmi2Fatal (always logged)",
+    ),
     (Category::All, "logAll", "Every message"),
 ];
 
@@ -53,14 +73,20 @@ impl Category {
     }
 }
 
+/// A Rust closure receiving (status, category, message).
+type RustSink = Box<dyn Fn(Status, Category, &str) + Send>;
+
 /// Where messages go.
 enum Sink {
     /// nowhere (tests, packaging)
     Silent,
     /// the importer's C callback
-    C { callback: LoggerFn, env: fmi2ComponentEnvironment },
+    C {
+        callback: LoggerFn,
+        env: fmi2ComponentEnvironment,
+    },
     /// a Rust closure (unit tests of models)
-    Rust(Box<dyn Fn(Status, Category, &str) + Send>),
+    Rust(RustSink),
 }
 
 /// The logger of one instance.
@@ -78,26 +104,44 @@ unsafe impl Send for Logger {}
 impl Logger {
     /// A logger that drops every message.
     pub fn silent() -> Logger {
-        Logger { sink: Sink::Silent, instance_name: CString::default(), enabled: 0 }
+        Logger {
+            sink: Sink::Silent,
+            instance_name: CString::default(),
+            enabled: 0,
+        }
     }
 
     /// A logger that hands every enabled message to `f` (for unit tests of models).
     pub fn to_closure(f: impl Fn(Status, Category, &str) + Send + 'static, all_enabled: bool) -> Logger {
-        Logger { sink: Sink::Rust(Box::new(f)), instance_name: CString::default(), enabled: if all_enabled { 0xff } else { 0 } }
+        Logger {
+            sink: Sink::Rust(Box::new(f)),
+            instance_name: CString::default(),
+            enabled: if all_enabled { 0xff } else { 0 },
+        }
     }
 
     /// The importer's logger. `callback` None gives a silent logger.
-    pub(crate) fn from_callback(callback: fmi2CallbackLogger, env: fmi2ComponentEnvironment, instance_name: &str, logging_on: bool) -> Logger {
+    pub(crate) fn from_callback(
+        callback: fmi2CallbackLogger,
+        env: fmi2ComponentEnvironment,
+        instance_name: &str,
+        logging_on: bool,
+    ) -> Logger {
         let sink = match callback {
             Some(callback) => Sink::C { callback, env },
             None => Sink::Silent,
         };
-        Logger { sink, instance_name: c_string(instance_name), enabled: if logging_on { 0xff } else { 0 } }
+        Logger {
+            sink,
+            instance_name: c_string(instance_name),
+            enabled: if logging_on { 0xff } else { 0 },
+        }
     }
 
     /// Is `category` enabled (errors always are)?
     pub fn enabled(&self, category: Category) -> bool {
-        matches!(category, Category::StatusError | Category::StatusFatal) || self.enabled & (category.bit() | Category::All.bit()) != 0
+        matches!(category, Category::StatusError | Category::StatusFatal)
+            || self.enabled & (category.bit() | Category::All.bit()) != 0
     }
 
     /// `fmi2SetDebugLogging`: no categories → all set to `on`; else the named ones. Returns the
@@ -136,7 +180,14 @@ impl Logger {
                 // SAFETY: the importer guarantees the callback and its environment stay valid while
                 // the instance lives; every string argument is NUL-terminated and outlives the call.
                 unsafe {
-                    callback(*env, self.instance_name.as_ptr(), status.to_c(), cat.as_ptr(), c"%s".as_ptr(), text.as_ptr());
+                    callback(
+                        *env,
+                        self.instance_name.as_ptr(),
+                        status.to_c(),
+                        cat.as_ptr(),
+                        c"%s".as_ptr(),
+                        text.as_ptr(),
+                    );
                 }
             }
         }

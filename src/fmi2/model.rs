@@ -48,7 +48,11 @@ pub struct Experiment {
 
 impl Default for Experiment {
     fn default() -> Self {
-        Experiment { start_time: 0.0, stop_time: None, tolerance: None }
+        Experiment {
+            start_time: 0.0,
+            stop_time: None,
+            tolerance: None,
+        }
     }
 }
 
@@ -110,7 +114,8 @@ pub trait Model: Send {
 
     /// Validates all parameters (the message names the parameter, its value and the bound) and
     /// initialises the internal state for a run starting at `experiment.start_time`.
-    fn exit_initialization(&mut self, values: &mut Values, experiment: &Experiment, log: &Logger) -> Result<(), String>;
+    fn exit_initialization(&mut self, values: &mut Values, experiment: &Experiment, log: &Logger)
+    -> Result<(), String>;
 
     /// Tunable parameters were set during stepping (their new values are in `values`; update
     /// calculated parameters here). On `Err` the layer restores the whole value store as it was
@@ -137,17 +142,25 @@ pub trait Model: Send {
 pub struct ModelEntry {
     /// value of `model = "..."` in config.toml
     pub kind: &'static str,
-    build: fn(&BuildContext<'_>, &mut VariableBuilder) -> Result<Box<dyn Model>, String>,
+    build: BuildFn,
 }
 
-fn build_boxed<M: Model + 'static>(ctx: &BuildContext<'_>, vars: &mut VariableBuilder) -> Result<Box<dyn Model>, String> {
+type BuildFn = fn(&BuildContext<'_>, &mut VariableBuilder) -> Result<Box<dyn Model>, String>;
+
+fn build_boxed<M: Model + 'static>(
+    ctx: &BuildContext<'_>,
+    vars: &mut VariableBuilder,
+) -> Result<Box<dyn Model>, String> {
     Ok(Box::new(M::build(ctx, vars)?))
 }
 
 impl ModelEntry {
     /// The registry entry of model type `M` under the name `kind`.
     pub const fn of<M: Model + 'static>(kind: &'static str) -> ModelEntry {
-        ModelEntry { kind, build: build_boxed::<M> }
+        ModelEntry {
+            kind,
+            build: build_boxed::<M>,
+        }
     }
 
     pub fn build(&self, ctx: &BuildContext<'_>, vars: &mut VariableBuilder) -> Result<Box<dyn Model>, String> {
@@ -166,22 +179,36 @@ pub struct ConfigHeader {
 
 /// Parses the layer's keys of a configuration text.
 pub fn parse_header(config_text: &str) -> Result<ConfigHeader, String> {
-    let table: toml::Table = config_text.parse().map_err(|e| format!("config.toml is not valid TOML: {e}"))?;
+    let table: toml::Table = config_text
+        .parse()
+        .map_err(|e| format!("config.toml is not valid TOML: {e}"))?;
     let model = match table.get("model") {
         Some(toml::Value::String(s)) => s.clone(),
         Some(v) => return Err(format!("config.toml: 'model' must be a string, found {}", v.type_str())),
-        None => return Err("config.toml has no top-level key 'model' (the model kind, e.g. model = \"GravityPD\")".into()),
+        None => {
+            return Err("config.toml has no top-level key 'model' (the model kind, e.g. model = \"GravityPD\")".into());
+        }
     };
     let identifier = match table.get("identifier") {
         Some(toml::Value::String(s)) => s.clone(),
-        Some(v) => return Err(format!("config.toml: 'identifier' must be a string, found {}", v.type_str())),
+        Some(v) => {
+            return Err(format!(
+                "config.toml: 'identifier' must be a string, found {}",
+                v.type_str()
+            ));
+        }
         None => model.clone(),
     };
-    let ok = identifier.chars().next().is_some_and(|c| c.is_ascii_alphabetic() || c == '_')
+    let ok = identifier
+        .chars()
+        .next()
+        .is_some_and(|c| c.is_ascii_alphabetic() || c == '_')
         && identifier.chars().all(|c| c.is_ascii_alphanumeric() || c == '_')
         && identifier.len() <= 64;
     if !ok {
-        return Err(format!("config.toml: identifier '{identifier}' must be a C identifier of at most 64 characters"));
+        return Err(format!(
+            "config.toml: identifier '{identifier}' must be a C identifier of at most 64 characters"
+        ));
     }
     Ok(ConfigHeader { model, identifier })
 }
@@ -205,13 +232,23 @@ pub struct BuildContext<'a> {
 impl<'a> BuildContext<'a> {
     /// A context reading from the resources folder `dir`.
     pub fn from_dir(config_text: &'a str, dir: &Path) -> Result<BuildContext<'a>, String> {
-        let root = dir.canonicalize().map_err(|e| format!("resources folder '{}': {e}", dir.display()))?;
-        Ok(BuildContext { config_text, source: Source::Dir(root), files: RefCell::new(BTreeMap::new()) })
+        let root = dir
+            .canonicalize()
+            .map_err(|e| format!("resources folder '{}': {e}", dir.display()))?;
+        Ok(BuildContext {
+            config_text,
+            source: Source::Dir(root),
+            files: RefCell::new(BTreeMap::new()),
+        })
     }
 
     /// A context serving only `files` (what an earlier build read).
     pub fn from_cache(config_text: &'a str, files: BTreeMap<String, Vec<u8>>) -> BuildContext<'a> {
-        BuildContext { config_text, source: Source::Cache, files: RefCell::new(files) }
+        BuildContext {
+            config_text,
+            source: Source::Cache,
+            files: RefCell::new(files),
+        }
     }
 
     /// The configuration text (whole config.toml).
@@ -222,11 +259,16 @@ impl<'a> BuildContext<'a> {
     /// Deserializes the model's part of config.toml (the layer's keys `model` and `identifier`
     /// removed, so `#[serde(deny_unknown_fields)]` works).
     pub fn config<T: DeserializeOwned>(&self) -> Result<T, String> {
-        let mut table: toml::Table = self.config_text.parse().map_err(|e| format!("config.toml is not valid TOML: {e}"))?;
+        let mut table: toml::Table = self
+            .config_text
+            .parse()
+            .map_err(|e| format!("config.toml is not valid TOML: {e}"))?;
         for k in HEADER_KEYS {
             table.remove(k);
         }
-        toml::Value::Table(table).try_into().map_err(|e| format!("config.toml: {e}"))
+        toml::Value::Table(table)
+            .try_into()
+            .map_err(|e| format!("config.toml: {e}"))
     }
 
     /// Reads a UTF-8 resource file, `rel` being relative to the resources folder. Absolute
@@ -250,16 +292,25 @@ impl<'a> BuildContext<'a> {
             return Err(format!("more than {MAX_RESOURCE_FILES} resource files requested"));
         }
         let path = root.join(&key);
-        let real = path.canonicalize().map_err(|e| format!("resource '{}': {e}", path.display()))?;
+        let real = path
+            .canonicalize()
+            .map_err(|e| format!("resource '{}': {e}", path.display()))?;
         if !real.starts_with(root) {
-            return Err(format!("resource '{rel}' resolves to '{}', outside the resources folder", real.display()));
+            return Err(format!(
+                "resource '{rel}' resolves to '{}', outside the resources folder",
+                real.display()
+            ));
         }
         let meta = std::fs::metadata(&real).map_err(|e| format!("resource '{}': {e}", real.display()))?;
         if !meta.is_file() {
             return Err(format!("resource '{}' is not a regular file", real.display()));
         }
         if meta.len() > MAX_RESOURCE_BYTES {
-            return Err(format!("resource '{}' is {} bytes, more than the {MAX_RESOURCE_BYTES} allowed", real.display(), meta.len()));
+            return Err(format!(
+                "resource '{}' is {} bytes, more than the {MAX_RESOURCE_BYTES} allowed",
+                real.display(),
+                meta.len()
+            ));
         }
         let bytes = std::fs::read(&real).map_err(|e| format!("resource '{}': {e}", real.display()))?;
         self.files.borrow_mut().insert(key, bytes.clone());
@@ -280,10 +331,17 @@ pub fn normalize_relative(rel: &str) -> Result<String, String> {
     let mut parts = Vec::new();
     for c in Path::new(rel).components() {
         match c {
-            Component::Normal(p) => parts.push(p.to_str().ok_or_else(|| format!("resource path '{rel}' is not UTF-8"))?),
+            Component::Normal(p) => parts.push(
+                p.to_str()
+                    .ok_or_else(|| format!("resource path '{rel}' is not UTF-8"))?,
+            ),
             Component::CurDir => {}
             Component::ParentDir => return Err(format!("resource path '{rel}' leaves the resources folder ('..')")),
-            Component::RootDir | Component::Prefix(_) => return Err(format!("resource path '{rel}' must be relative to the resources folder")),
+            Component::RootDir | Component::Prefix(_) => {
+                return Err(format!(
+                    "resource path '{rel}' must be relative to the resources folder"
+                ));
+            }
         }
     }
     if parts.is_empty() {
@@ -299,10 +357,20 @@ mod tests {
     #[test]
     fn header_keys() {
         let h = parse_header("model = \"A\"\n[x]\ny = 1\n").unwrap();
-        assert_eq!(h, ConfigHeader { model: "A".into(), identifier: "A".into() });
+        assert_eq!(
+            h,
+            ConfigHeader {
+                model: "A".into(),
+                identifier: "A".into()
+            }
+        );
         assert!(parse_header("identifier = \"B\"").unwrap_err().contains("'model'"));
         assert!(parse_header("model = 3").unwrap_err().contains("string"));
-        assert!(parse_header("model = \"A\"\nidentifier = \"a b\"").unwrap_err().contains("C identifier"));
+        assert!(
+            parse_header("model = \"A\"\nidentifier = \"a b\"")
+                .unwrap_err()
+                .contains("C identifier")
+        );
         assert!(parse_header("model = ").unwrap_err().contains("TOML"));
     }
 

@@ -58,7 +58,9 @@ pub struct Probe {
 }
 
 fn lcg(state: &mut u64) -> f64 {
-    *state = state.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+    *state = state
+        .wrapping_mul(6364136223846793005)
+        .wrapping_add(1442695040888963407);
     (*state >> 11) as f64 / (1u64 << 53) as f64 - 0.5
 }
 
@@ -83,14 +85,63 @@ impl Model for Probe {
             None => String::new(),
         };
         let n = cfg.n;
-        let u = vars.real_vec("u", n).input().start(0.0).unit("m").description("input signal").add()?;
-        let mode = vars.integer("mode").input().start(0).description("what the next step does: 0 ok, 1 warning, 2 discard, 3 error, 4 NaN output, 5 panic").add()?;
-        let flag = vars.boolean("flag").input().start(false).description("a Boolean input echoed to flag_out").add()?;
-        let gain = vars.real("gain").parameter().tunable().start(1.0).min(-10.0).max(10.0).unit("1").description("gain (nonzero)").add()?;
-        let offset = vars.real_vec("offset", n).parameter().starts(&(0..n).map(|i| 0.1 * i as f64).collect::<Vec<_>>()).unit("m").description("offset").add()?;
-        let label = vars.string("label").parameter().tunable().start("probe".to_string()).description("a string parameter echoed to 'echo'").add()?;
-        let _note = vars.string("note").parameter().start(note).description("text of the configured note file").add()?;
-        let ts = vars.real("Ts").parameter().start(1e-3).min(1e-9).unit("s").description("control period").add()?;
+        let u = vars
+            .real_vec("u", n)
+            .input()
+            .start(0.0)
+            .unit("m")
+            .description("input signal")
+            .add()?;
+        let mode = vars
+            .integer("mode")
+            .input()
+            .start(0)
+            .description("what the next step does: 0 ok, 1 warning, 2 discard, 3 error, 4 NaN output, 5 panic")
+            .add()?;
+        let flag = vars
+            .boolean("flag")
+            .input()
+            .start(false)
+            .description("a Boolean input echoed to flag_out")
+            .add()?;
+        let gain = vars
+            .real("gain")
+            .parameter()
+            .tunable()
+            .start(1.0)
+            .min(-10.0)
+            .max(10.0)
+            .unit("1")
+            .description("gain (nonzero)")
+            .add()?;
+        let offset = vars
+            .real_vec("offset", n)
+            .parameter()
+            .starts(&(0..n).map(|i| 0.1 * i as f64).collect::<Vec<_>>())
+            .unit("m")
+            .description("offset")
+            .add()?;
+        let label = vars
+            .string("label")
+            .parameter()
+            .tunable()
+            .start("probe".to_string())
+            .description("a string parameter echoed to 'echo'")
+            .add()?;
+        let _note = vars
+            .string("note")
+            .parameter()
+            .start(note)
+            .description("text of the configured note file")
+            .add()?;
+        let ts = vars
+            .real("Ts")
+            .parameter()
+            .start(1e-3)
+            .min(1e-9)
+            .unit("s")
+            .description("control period")
+            .add()?;
         let gain2 = vars
             .real("gain2")
             .calculated_parameter()
@@ -99,7 +150,15 @@ impl Model for Probe {
             .initial_depends_on(vec![gain.vr()])
             .description("2·gain")
             .add()?;
-        let y = vars.real_vec("y", n).output().discrete().initial(Initial::Exact).start(0.0).unit("m").description("gain·(u + offset) + acc").add()?;
+        let y = vars
+            .real_vec("y", n)
+            .output()
+            .discrete()
+            .initial(Initial::Exact)
+            .start(0.0)
+            .unit("m")
+            .description("gain·(u + offset) + acc")
+            .add()?;
         let y0 = vars
             .real("y0")
             .output()
@@ -107,10 +166,36 @@ impl Model for Probe {
             .unit("m")
             .description("gain·offset[1], calculated in initialization mode, then after each step")
             .add()?;
-        let acc_out = vars.real("acc").output().discrete().initial(Initial::Exact).start(0.0).unit("m").description("accumulated sum").add()?;
-        let ticks_out = vars.integer("ticks").output().initial(Initial::Exact).start(0).description("ticks run").add()?;
-        let flag_out = vars.boolean("flag_out").output().initial(Initial::Exact).start(false).description("flag at the last step").add()?;
-        let echo = vars.string("echo").output().initial(Initial::Exact).start(String::new()).description("label at the last step").add()?;
+        let acc_out = vars
+            .real("acc")
+            .output()
+            .discrete()
+            .initial(Initial::Exact)
+            .start(0.0)
+            .unit("m")
+            .description("accumulated sum")
+            .add()?;
+        let ticks_out = vars
+            .integer("ticks")
+            .output()
+            .initial(Initial::Exact)
+            .start(0)
+            .description("ticks run")
+            .add()?;
+        let flag_out = vars
+            .boolean("flag_out")
+            .output()
+            .initial(Initial::Exact)
+            .start(false)
+            .description("flag at the last step")
+            .add()?;
+        let echo = vars
+            .string("echo")
+            .output()
+            .initial(Initial::Exact)
+            .start(String::new())
+            .description("label at the last step")
+            .add()?;
         Ok(Probe {
             u,
             mode,
@@ -137,7 +222,12 @@ impl Model for Probe {
         ModelInfo {
             description: "Test model of the FMI layer".into(),
             equations: "acc += Ts·(gain·Σu + r_k) per tick; y = gain·(u + offset) + acc".into(),
-            default_experiment: DefaultExperiment { start_time: Some(0.0), stop_time: Some(1.0), step_size: Some(1e-3), tolerance: None },
+            default_experiment: DefaultExperiment {
+                start_time: Some(0.0),
+                stop_time: Some(1.0),
+                step_size: Some(1e-3),
+                tolerance: None,
+            },
             can_handle_variable_step: true,
         }
     }
@@ -150,9 +240,15 @@ impl Model for Probe {
         Ok(())
     }
 
-    fn exit_initialization(&mut self, values: &mut Values, experiment: &Experiment, log: &Logger) -> Result<(), String> {
+    fn exit_initialization(
+        &mut self,
+        values: &mut Values,
+        experiment: &Experiment,
+        log: &Logger,
+    ) -> Result<(), String> {
         self.check_gain(values)?;
-        self.clock = SampledClock::new(experiment.start_time, values.get(self.ts)).map_err(|e| format!("parameter 'Ts': {e}"))?;
+        self.clock = SampledClock::new(experiment.start_time, values.get(self.ts))
+            .map_err(|e| format!("parameter 'Ts': {e}"))?;
         self.acc = 0.0;
         self.ticks = 0;
         self.rng = 12345;

@@ -30,7 +30,10 @@ pub fn resource_dir_from_uri(uri: Option<&[u8]>) -> Result<PathBuf, String> {
             let slash = after.iter().position(|&b| b == b'/').unwrap_or(after.len());
             let host = &after[..slash];
             if !(host.is_empty() || host.eq_ignore_ascii_case(b"localhost")) {
-                return Err(format!("fmuResourceLocation '{text}' names the remote host '{}'; only local files are supported", String::from_utf8_lossy(host)));
+                return Err(format!(
+                    "fmuResourceLocation '{text}' names the remote host '{}'; only local files are supported",
+                    String::from_utf8_lossy(host)
+                ));
             }
             &after[slash..]
         } else {
@@ -41,12 +44,19 @@ pub fn resource_dir_from_uri(uri: Option<&[u8]>) -> Result<PathBuf, String> {
     } else {
         let scheme_end = uri.iter().position(|&b| b == b':');
         return match scheme_end {
-            Some(i) if i > 0 => Err(format!("fmuResourceLocation '{text}': URI scheme '{}' is not supported (use file:)", String::from_utf8_lossy(&uri[..i]))),
-            _ => Err(format!("fmuResourceLocation '{text}' is neither a file: URI nor an absolute path")),
+            Some(i) if i > 0 => Err(format!(
+                "fmuResourceLocation '{text}': URI scheme '{}' is not supported (use file:)",
+                String::from_utf8_lossy(&uri[..i])
+            )),
+            _ => Err(format!(
+                "fmuResourceLocation '{text}' is neither a file: URI nor an absolute path"
+            )),
         };
     };
     if path_part.first() != Some(&b'/') {
-        return Err(format!("fmuResourceLocation '{text}' does not contain an absolute path"));
+        return Err(format!(
+            "fmuResourceLocation '{text}' does not contain an absolute path"
+        ));
     }
     let decoded = percent_decode(path_part).map_err(|e| format!("fmuResourceLocation '{text}': {e}"))?;
     use std::os::unix::ffi::OsStringExt;
@@ -59,7 +69,10 @@ fn percent_decode(s: &[u8]) -> Result<Vec<u8>, String> {
     while i < s.len() {
         if s[i] == b'%' {
             let hex = s.get(i + 1..i + 3).ok_or("truncated percent-escape")?;
-            let h = std::str::from_utf8(hex).ok().and_then(|h| u8::from_str_radix(h, 16).ok()).ok_or_else(|| format!("malformed percent-escape '%{}'", String::from_utf8_lossy(hex)))?;
+            let h = std::str::from_utf8(hex)
+                .ok()
+                .and_then(|h| u8::from_str_radix(h, 16).ok())
+                .ok_or_else(|| format!("malformed percent-escape '%{}'", String::from_utf8_lossy(hex)))?;
             if h == 0 {
                 return Err("percent-escape %00 (NUL) in path".into());
             }
@@ -76,12 +89,17 @@ fn percent_decode(s: &[u8]) -> Result<Vec<u8>, String> {
 /// Reads `dir/config.toml` (size-checked first).
 pub fn read_config(dir: &Path) -> Result<String, String> {
     let path = dir.join(CONFIG_FILE);
-    let meta = std::fs::metadata(&path).map_err(|e| format!("cannot read the configuration '{}': {e}", path.display()))?;
+    let meta =
+        std::fs::metadata(&path).map_err(|e| format!("cannot read the configuration '{}': {e}", path.display()))?;
     if !meta.is_file() {
         return Err(format!("'{}' is not a file", path.display()));
     }
     if meta.len() > MAX_CONFIG_BYTES {
-        return Err(format!("'{}' is {} bytes, more than the {MAX_CONFIG_BYTES} allowed", path.display(), meta.len()));
+        return Err(format!(
+            "'{}' is {} bytes, more than the {MAX_CONFIG_BYTES} allowed",
+            path.display(),
+            meta.len()
+        ));
     }
     let bytes = std::fs::read(&path).map_err(|e| format!("cannot read '{}': {e}", path.display()))?;
     String::from_utf8(bytes).map_err(|_| format!("'{}' is not UTF-8", path.display()))
@@ -101,7 +119,11 @@ pub struct Built {
 
 impl Built {
     fn input(&self) -> DescriptionInput<'_> {
-        DescriptionInput { header: &self.header, info: &self.info, table: &self.table }
+        DescriptionInput {
+            header: &self.header,
+            info: &self.info,
+            table: &self.table,
+        }
     }
     /// modelDescription.xml text.
     pub fn description(&self, date: Option<&str>) -> String {
@@ -115,21 +137,39 @@ impl Built {
 
 /// Looks up the model kind of `config_text` in `registry`.
 pub fn find_entry(header: &ConfigHeader, registry: &[ModelEntry]) -> Result<ModelEntry, String> {
-    registry.iter().find(|e| e.kind == header.model).copied().ok_or_else(|| {
-        let kinds: Vec<&str> = registry.iter().map(|e| e.kind).collect();
-        format!("config.toml: model '{}' is not known to this binary (known: {})", header.model, kinds.join(", "))
-    })
+    registry
+        .iter()
+        .find(|e| e.kind == header.model)
+        .copied()
+        .ok_or_else(|| {
+            let kinds: Vec<&str> = registry.iter().map(|e| e.kind).collect();
+            format!(
+                "config.toml: model '{}' is not known to this binary (known: {})",
+                header.model,
+                kinds.join(", ")
+            )
+        })
 }
 
 fn build_with(config_text: &str, ctx: BuildContext<'_>, registry: &[ModelEntry]) -> Result<Built, String> {
     let header = parse_header(config_text)?;
     let entry = find_entry(&header, registry)?;
     let mut vars = VariableBuilder::new();
-    let model = entry.build(&ctx, &mut vars).map_err(|e| format!("model {}: {e}", header.model))?;
+    let model = entry
+        .build(&ctx, &mut vars)
+        .map_err(|e| format!("model {}: {e}", header.model))?;
     let table = vars.finish().map_err(|e| format!("model {}: {e}", header.model))?;
     let info = model.info();
     let files = ctx.into_files();
-    let mut built = Built { header, entry, model, table, info, files, guid: String::new() };
+    let mut built = Built {
+        header,
+        entry,
+        model,
+        table,
+        info,
+        files,
+        guid: String::new(),
+    };
     built.guid = guid(&built.input());
     Ok(built)
 }
@@ -141,7 +181,11 @@ pub fn build_from_dir(config_text: &str, dir: &Path, registry: &[ModelEntry]) ->
 }
 
 /// Builds again from the files an earlier build read (fmi2Reset; no disk access).
-pub fn build_from_cache(config_text: &str, files: BTreeMap<String, Vec<u8>>, registry: &[ModelEntry]) -> Result<Built, String> {
+pub fn build_from_cache(
+    config_text: &str,
+    files: BTreeMap<String, Vec<u8>>,
+    registry: &[ModelEntry],
+) -> Result<Built, String> {
     let ctx = BuildContext::from_cache(config_text, files);
     build_with(config_text, ctx, registry)
 }

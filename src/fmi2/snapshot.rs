@@ -98,7 +98,11 @@ impl<'a> StateReader<'a> {
     }
     fn take(&mut self, n: usize) -> Result<&'a [u8], String> {
         if n > self.remaining() {
-            return Err(format!("FMU state truncated: {n} bytes needed at offset {}, {} left", self.pos, self.remaining()));
+            return Err(format!(
+                "FMU state truncated: {n} bytes needed at offset {}, {} left",
+                self.pos,
+                self.remaining()
+            ));
         }
         let s = &self.buf[self.pos..self.pos + n];
         self.pos += n;
@@ -111,7 +115,10 @@ impl<'a> StateReader<'a> {
         match self.u8()? {
             0 => Ok(false),
             1 => Ok(true),
-            b => Err(format!("FMU state corrupted: boolean byte {b} at offset {}", self.pos - 1)),
+            b => Err(format!(
+                "FMU state corrupted: boolean byte {b} at offset {}",
+                self.pos - 1
+            )),
         }
     }
     pub fn u32(&mut self) -> Result<u32, String> {
@@ -130,7 +137,10 @@ impl<'a> StateReader<'a> {
     pub fn len_prefix(&mut self, elem: usize) -> Result<usize, String> {
         let n = self.u64()?;
         if n > (self.remaining() / elem.max(1)) as u64 {
-            return Err(format!("FMU state corrupted: length {n} at offset {} exceeds the buffer", self.pos - 8));
+            return Err(format!(
+                "FMU state corrupted: length {n} at offset {} exceeds the buffer",
+                self.pos - 8
+            ));
         }
         Ok(n as usize)
     }
@@ -138,7 +148,10 @@ impl<'a> StateReader<'a> {
     pub fn f64s_into(&mut self, out: &mut [f64]) -> Result<(), String> {
         let n = self.len_prefix(8)?;
         if n != out.len() {
-            return Err(format!("FMU state does not fit: {n} values stored, {} expected", out.len()));
+            return Err(format!(
+                "FMU state does not fit: {n} values stored, {} expected",
+                out.len()
+            ));
         }
         for x in out.iter_mut() {
             *x = self.f64()?;
@@ -156,7 +169,10 @@ impl<'a> StateReader<'a> {
     /// Fails unless every byte was read.
     pub fn finish(&self) -> Result<(), String> {
         if self.remaining() != 0 {
-            return Err(format!("FMU state corrupted: {} unread bytes at the end", self.remaining()));
+            return Err(format!(
+                "FMU state corrupted: {} unread bytes at the end",
+                self.remaining()
+            ));
         }
         Ok(())
     }
@@ -178,21 +194,30 @@ pub fn seal(identity: &[u8; 32], payload: &[u8]) -> Vec<u8> {
 /// Checks a framed buffer and returns its payload.
 pub fn open<'a>(identity: &[u8; 32], bytes: &'a [u8]) -> Result<&'a [u8], String> {
     if bytes.len() < HEADER + TRAILER {
-        return Err(format!("FMU state of {} bytes is too short (at least {} expected)", bytes.len(), HEADER + TRAILER));
+        return Err(format!(
+            "FMU state of {} bytes is too short (at least {} expected)",
+            bytes.len(),
+            HEADER + TRAILER
+        ));
     }
     if &bytes[..8] != MAGIC {
         return Err("not an FMU state of this library (wrong magic number)".into());
     }
     let version = u32::from_le_bytes(bytes[8..12].try_into().unwrap());
     if version != FORMAT_VERSION {
-        return Err(format!("FMU state format version {version} is not supported (this FMU writes {FORMAT_VERSION})"));
+        return Err(format!(
+            "FMU state format version {version} is not supported (this FMU writes {FORMAT_VERSION})"
+        ));
     }
     if bytes[12..44] != identity[..] {
         return Err("FMU state belongs to another FMU or configuration (identity mismatch)".into());
     }
     let len = u64::from_le_bytes(bytes[44..52].try_into().unwrap());
     if len > MAX_PAYLOAD || len != (bytes.len() - HEADER - TRAILER) as u64 {
-        return Err(format!("FMU state length mismatch: header says {len} payload bytes, buffer has {}", bytes.len() - HEADER - TRAILER));
+        return Err(format!(
+            "FMU state length mismatch: header says {len} payload bytes, buffer has {}",
+            bytes.len() - HEADER - TRAILER
+        ));
     }
     let body = bytes.len() - TRAILER;
     if sha256(&bytes[..body]) != bytes[body..] {

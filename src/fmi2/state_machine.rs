@@ -135,21 +135,54 @@ const NOT_BUSY: u16 = mask(&[
     S::Error,
 ]);
 /// Getting values (in Error and after a failed step for debugging only).
-const READABLE: u16 = mask(&[S::InitializationMode, S::StepComplete, S::StepFailed, S::StepCanceled, S::Terminated, S::Error]);
+const READABLE: u16 = mask(&[
+    S::InitializationMode,
+    S::StepComplete,
+    S::StepFailed,
+    S::StepCanceled,
+    S::Terminated,
+    S::Error,
+]);
 const SETTABLE: u16 = mask(&[S::Instantiated, S::InitializationMode, S::StepComplete]);
-const STATUS: u16 = mask(&[S::StepComplete, S::StepInProgress, S::StepFailed, S::StepCanceled, S::Terminated]);
+const STATUS: u16 = mask(&[
+    S::StepComplete,
+    S::StepInProgress,
+    S::StepFailed,
+    S::StepCanceled,
+    S::Terminated,
+]);
 
 /// (call, C name, states in which it is legal): the single source of truth.
 pub const TABLE: [(Call, &str, u16); 34] = [
-    (Call::GetTypesPlatform, "fmi2GetTypesPlatform", EVERY_INSTANCE_STATE | S::StartAndEnd.bit()),
-    (Call::GetVersion, "fmi2GetVersion", EVERY_INSTANCE_STATE | S::StartAndEnd.bit()),
+    (
+        Call::GetTypesPlatform,
+        "fmi2GetTypesPlatform",
+        EVERY_INSTANCE_STATE | S::StartAndEnd.bit(),
+    ),
+    (
+        Call::GetVersion,
+        "fmi2GetVersion",
+        EVERY_INSTANCE_STATE | S::StartAndEnd.bit(),
+    ),
     (Call::SetDebugLogging, "fmi2SetDebugLogging", EVERY_INSTANCE_STATE),
     (Call::Instantiate, "fmi2Instantiate", S::StartAndEnd.bit()),
     (Call::FreeInstance, "fmi2FreeInstance", NOT_BUSY),
     (Call::SetupExperiment, "fmi2SetupExperiment", S::Instantiated.bit()),
-    (Call::EnterInitializationMode, "fmi2EnterInitializationMode", S::Instantiated.bit()),
-    (Call::ExitInitializationMode, "fmi2ExitInitializationMode", S::InitializationMode.bit()),
-    (Call::Terminate, "fmi2Terminate", mask(&[S::StepComplete, S::StepFailed, S::StepCanceled])),
+    (
+        Call::EnterInitializationMode,
+        "fmi2EnterInitializationMode",
+        S::Instantiated.bit(),
+    ),
+    (
+        Call::ExitInitializationMode,
+        "fmi2ExitInitializationMode",
+        S::InitializationMode.bit(),
+    ),
+    (
+        Call::Terminate,
+        "fmi2Terminate",
+        mask(&[S::StepComplete, S::StepFailed, S::StepCanceled]),
+    ),
     (Call::Reset, "fmi2Reset", NOT_BUSY),
     (Call::GetReal, "fmi2GetReal", READABLE),
     (Call::GetInteger, "fmi2GetInteger", READABLE),
@@ -167,7 +200,11 @@ pub const TABLE: [(Call, &str, u16); 34] = [
     (Call::DeSerializeFMUstate, "fmi2DeSerializeFMUstate", NOT_BUSY),
     (Call::GetDirectionalDerivative, "fmi2GetDirectionalDerivative", READABLE),
     (Call::SetRealInputDerivatives, "fmi2SetRealInputDerivatives", SETTABLE),
-    (Call::GetRealOutputDerivatives, "fmi2GetRealOutputDerivatives", mask(&[S::StepComplete, S::StepFailed, S::StepCanceled, S::Terminated, S::Error])),
+    (
+        Call::GetRealOutputDerivatives,
+        "fmi2GetRealOutputDerivatives",
+        mask(&[S::StepComplete, S::StepFailed, S::StepCanceled, S::Terminated, S::Error]),
+    ),
     (Call::DoStep, "fmi2DoStep", S::StepComplete.bit()),
     (Call::CancelStep, "fmi2CancelStep", S::StepInProgress.bit()),
     (Call::GetStatus, "fmi2GetStatus", STATUS),

@@ -15,11 +15,19 @@ pub struct UnitDef {
 const DEG: f64 = 180.0 / std::f64::consts::PI;
 
 const fn u(name: &'static str, kg: i8, m: i8, s: i8, rad: i8) -> UnitDef {
-    UnitDef { name, base: [kg, m, s, 0, 0, 0, 0, rad], display: None }
+    UnitDef {
+        name,
+        base: [kg, m, s, 0, 0, 0, 0, rad],
+        display: None,
+    }
 }
 
 const fn d(name: &'static str, kg: i8, m: i8, s: i8, rad: i8, display: &'static str, factor: f64) -> UnitDef {
-    UnitDef { name, base: [kg, m, s, 0, 0, 0, 0, rad], display: Some((display, factor)) }
+    UnitDef {
+        name,
+        base: [kg, m, s, 0, 0, 0, 0, rad],
+        display: Some((display, factor)),
+    }
 }
 
 /// Every unit known to the layer.
@@ -61,7 +69,11 @@ mod tests {
     #[test]
     fn names_are_unique() {
         for (i, a) in UNITS.iter().enumerate() {
-            assert!(UNITS[i + 1..].iter().all(|b| b.name != a.name), "duplicate unit {}", a.name);
+            assert!(
+                UNITS[i + 1..].iter().all(|b| b.name != a.name),
+                "duplicate unit {}",
+                a.name
+            );
         }
         assert_eq!(find("N.m").unwrap().base, [1, 2, -2, 0, 0, 0, 0, 0]);
         assert!(find("furlong").is_none());

@@ -106,6 +106,7 @@ impl Initial {
 
 /// Is (causality, variability, initial) one of the combinations FMI 2.0 allows? `initial = None`
 /// means the attribute is absent (only inputs).
+#[allow(clippy::match_like_matches_macro)] // a table reads better as a match
 pub fn legal_combination(c: Causality, v: Variability, i: Option<Initial>) -> bool {
     use Causality as C;
     use Initial as I;
@@ -355,7 +356,11 @@ impl<T> VarVec<T> {
     /// Element `i` (0-based) as a scalar handle.
     pub fn element(self, i: usize) -> Var<T> {
         assert!(i < self.len as usize, "element {i} of a vector of {}", self.len);
-        Var { vr: self.vr + i as u32, index: self.index + i as u32, _t: PhantomData }
+        Var {
+            vr: self.vr + i as u32,
+            index: self.index + i as u32,
+            _t: PhantomData,
+        }
     }
     /// Was any element among the ones just changed?
     pub fn changed_in(self, changes: &Changes) -> bool {
@@ -421,7 +426,8 @@ impl Variable {
             // Inputs are accepted before initialization too (importers set their start values there).
             SetPhase::Instantiated => {
                 self.variability != Variability::Constant
-                    && (self.causality == Causality::Input || matches!(self.initial, Some(Initial::Exact | Initial::Approx)))
+                    && (self.causality == Causality::Input
+                        || matches!(self.initial, Some(Initial::Exact | Initial::Approx)))
             }
             SetPhase::Initialization => {
                 self.variability != Variability::Constant
@@ -490,7 +496,10 @@ impl VariableTable {
 
     /// Units used by at least one variable, in the order of [`units::UNITS`].
     pub fn used_units(&self) -> Vec<&'static units::UnitDef> {
-        units::UNITS.iter().filter(|u| self.variables.iter().any(|v| v.unit == Some(u.name))).collect()
+        units::UNITS
+            .iter()
+            .filter(|u| self.variables.iter().any(|v| v.unit == Some(u.name)))
+            .collect()
     }
 }
 
@@ -565,7 +574,11 @@ impl VariableBuilder {
                 }
             }
         }
-        Ok(VariableTable { variables: self.variables, groups: self.groups, start_values: self.values })
+        Ok(VariableTable {
+            variables: self.variables,
+            groups: self.groups,
+            start_values: self.values,
+        })
     }
 }
 
@@ -735,7 +748,10 @@ impl<'a, T: Scalar, S> Decl<'a, T, S> {
             0 => Ok(vec![None; n]),
             1 => Ok(vec![Some(xs[0].clone()); n]),
             k if k == n => Ok(xs.iter().cloned().map(Some).collect()),
-            k => Err(format!("variable '{}': {k} {what} values given for {n} elements", self.name)),
+            k => Err(format!(
+                "variable '{}': {k} {what} values given for {n} elements",
+                self.name
+            )),
         }
     }
 
@@ -751,7 +767,9 @@ impl<'a, T: Scalar, S> Decl<'a, T, S> {
             return err(format!("more than {MAX_VARIABLES} scalar variables"));
         }
         check_name(&self.name).map_err(|m| format!("variable '{name}': {m}"))?;
-        let Some(causality) = self.causality else { return err("no causality given (input, output, parameter, ...)".into()) };
+        let Some(causality) = self.causality else {
+            return err("no causality given (input, output, parameter, ...)".into());
+        };
         let ty = T::TYPE;
         let variability = self.variability.unwrap_or(match causality {
             Causality::Parameter | Causality::CalculatedParameter => Variability::Fixed,
@@ -787,7 +805,11 @@ impl<'a, T: Scalar, S> Decl<'a, T, S> {
                 if ty == VarType::Boolean || ty == VarType::String {
                     return err(format!("a {} variable has no unit", ty.name()));
                 }
-                Some(units::find(u).map(|d| d.name).ok_or_else(|| format!("variable '{name}': unknown unit '{u}'"))?)
+                Some(
+                    units::find(u)
+                        .map(|d| d.name)
+                        .ok_or_else(|| format!("variable '{name}': unknown unit '{u}'"))?,
+                )
             }
         };
         if (ty == VarType::Boolean || ty == VarType::String) && (!self.min.is_empty() || !self.max.is_empty()) {
@@ -831,7 +853,11 @@ impl<'a, T: Scalar, S> Decl<'a, T, S> {
                     return Err(format!("variable '{el}': start value is NaN"));
                 }
                 if lo.is_some_and(|lo| x < lo) || hi.is_some_and(|hi| x > hi) {
-                    return Err(format!("variable '{el}': start {x} outside [{}, {}]", lo.unwrap_or(f64::NEG_INFINITY), hi.unwrap_or(f64::INFINITY)));
+                    return Err(format!(
+                        "variable '{el}': start {x} outside [{}, {}]",
+                        lo.unwrap_or(f64::NEG_INFINITY),
+                        hi.unwrap_or(f64::INFINITY)
+                    ));
                 }
             }
             if ty == VarType::Integer {
@@ -874,7 +900,12 @@ impl<'a, T: Scalar, S> Decl<'a, T, S> {
             });
             T::store_mut(&mut self.builder.values).push(value);
         }
-        self.builder.groups.push(Group { name: self.name.clone(), shape: self.shape, first: vr0, len: n as u32 });
+        self.builder.groups.push(Group {
+            name: self.name.clone(),
+            shape: self.shape,
+            first: vr0,
+            len: n as u32,
+        });
         Ok((vr0, index0, n as u32))
     }
 }
@@ -883,7 +914,11 @@ impl<T: Scalar> Decl<'_, T, One> {
     /// Adds the scalar variable.
     pub fn add(self) -> Result<Var<T>, String> {
         let (vr, index, _) = self.push()?;
-        Ok(Var { vr, index, _t: PhantomData })
+        Ok(Var {
+            vr,
+            index,
+            _t: PhantomData,
+        })
     }
 }
 
@@ -891,7 +926,12 @@ impl<T: Scalar> Decl<'_, T, Many> {
     /// Adds the vector or matrix variable.
     pub fn add(self) -> Result<VarVec<T>, String> {
         let (vr, index, len) = self.push()?;
-        Ok(VarVec { vr, index, len, _t: PhantomData })
+        Ok(VarVec {
+            vr,
+            index,
+            len,
+            _t: PhantomData,
+        })
     }
 }
 
@@ -909,11 +949,16 @@ fn check_name(name: &str) -> Result<(), String> {
         let mut chars = ident.chars();
         let ok_first = chars.next().is_some_and(|c| c.is_ascii_alphabetic() || c == '_');
         if !ok_first || !chars.all(|c| c.is_ascii_alphanumeric() || c == '_') {
-            return Err(format!("'{part}' is not an identifier of the structured naming convention"));
+            return Err(format!(
+                "'{part}' is not an identifier of the structured naming convention"
+            ));
         }
         if let Some(idx) = index {
             let inner = idx.strip_prefix('[').and_then(|s| s.strip_suffix(']'));
-            let ok = inner.is_some_and(|s| s.split(',').all(|k| !k.is_empty() && k.bytes().all(|b| b.is_ascii_digit()) && !k.starts_with('0')));
+            let ok = inner.is_some_and(|s| {
+                s.split(',')
+                    .all(|k| !k.is_empty() && k.bytes().all(|b| b.is_ascii_digit()) && !k.starts_with('0'))
+            });
             if !ok {
                 return Err(format!("'{part}' has a malformed array index"));
             }
@@ -929,9 +974,31 @@ mod tests {
     #[test]
     fn declares_vectors_and_scalars() {
         let mut b = VariableBuilder::new();
-        let q = b.real_vec("arm1.q", 3).input().unit("rad").start(0.5).description("angle").add().unwrap();
-        let k = b.real_mat("K", 2, 2).parameter().tunable().starts(&[1.0, 0.0, 0.0, 2.0]).description("gain").add().unwrap();
-        let m = b.integer("mode").parameter().start(2).min(0.0).max(3.0).description("mode").add().unwrap();
+        let q = b
+            .real_vec("arm1.q", 3)
+            .input()
+            .unit("rad")
+            .start(0.5)
+            .description("angle")
+            .add()
+            .unwrap();
+        let k = b
+            .real_mat("K", 2, 2)
+            .parameter()
+            .tunable()
+            .starts(&[1.0, 0.0, 0.0, 2.0])
+            .description("gain")
+            .add()
+            .unwrap();
+        let m = b
+            .integer("mode")
+            .parameter()
+            .start(2)
+            .min(0.0)
+            .max(3.0)
+            .description("mode")
+            .add()
+            .unwrap();
         let t = b.table_done();
         assert_eq!(q.vr(0), 0);
         assert_eq!(k.vr(3), 6);
@@ -954,17 +1021,98 @@ mod tests {
     #[test]
     fn rejects_bad_declarations() {
         let mut b = VariableBuilder::new();
-        assert!(b.real("x").input().description("d").add().unwrap_err().contains("requires a start"));
-        assert!(b.real("x").output().start(1.0).description("d").add().unwrap_err().contains("not allowed"));
-        assert!(b.real("x").input().start(0.0).add().unwrap_err().contains("no description"));
-        assert!(b.real("x").input().start(0.0).unit("furlong").description("d").add().unwrap_err().contains("unknown unit"));
-        assert!(b.integer("x").input().continuous().start(0).description("d").add().unwrap_err().contains("continuous"));
-        assert!(b.real("x").parameter().discrete().start(0.0).description("d").add().unwrap_err().contains("legal"));
-        assert!(b.real("1x").local().description("d").add().unwrap_err().contains("identifier"));
-        assert!(b.real("x").parameter().start(5.0).max(1.0).description("d").add().unwrap_err().contains("outside"));
+        assert!(
+            b.real("x")
+                .input()
+                .description("d")
+                .add()
+                .unwrap_err()
+                .contains("requires a start")
+        );
+        assert!(
+            b.real("x")
+                .output()
+                .start(1.0)
+                .description("d")
+                .add()
+                .unwrap_err()
+                .contains("not allowed")
+        );
+        assert!(
+            b.real("x")
+                .input()
+                .start(0.0)
+                .add()
+                .unwrap_err()
+                .contains("no description")
+        );
+        assert!(
+            b.real("x")
+                .input()
+                .start(0.0)
+                .unit("furlong")
+                .description("d")
+                .add()
+                .unwrap_err()
+                .contains("unknown unit")
+        );
+        assert!(
+            b.integer("x")
+                .input()
+                .continuous()
+                .start(0)
+                .description("d")
+                .add()
+                .unwrap_err()
+                .contains("continuous")
+        );
+        assert!(
+            b.real("x")
+                .parameter()
+                .discrete()
+                .start(0.0)
+                .description("d")
+                .add()
+                .unwrap_err()
+                .contains("legal")
+        );
+        assert!(
+            b.real("1x")
+                .local()
+                .description("d")
+                .add()
+                .unwrap_err()
+                .contains("identifier")
+        );
+        assert!(
+            b.real("x")
+                .parameter()
+                .start(5.0)
+                .max(1.0)
+                .description("d")
+                .add()
+                .unwrap_err()
+                .contains("outside")
+        );
         b.real("x").parameter().start(0.0).description("d").add().unwrap();
-        assert!(b.real("x").parameter().start(0.0).description("d").add().unwrap_err().contains("twice"));
-        assert!(b.real_vec("v", 3).parameter().starts(&[1.0, 2.0]).description("d").add().unwrap_err().contains("2 start"));
+        assert!(
+            b.real("x")
+                .parameter()
+                .start(0.0)
+                .description("d")
+                .add()
+                .unwrap_err()
+                .contains("twice")
+        );
+        assert!(
+            b.real_vec("v", 3)
+                .parameter()
+                .starts(&[1.0, 2.0])
+                .description("d")
+                .add()
+                .unwrap_err()
+                .contains("2 start")
+        );
     }
 
     #[test]

@@ -12,8 +12,8 @@ use serde::Deserialize;
 use crate::dynamics::{Data, JointKind, Model as Robot, gravity, parse_urdf};
 use crate::fmi2::variables::Initial;
 use crate::fmi2::{
-    BuildContext, DefaultExperiment, Experiment, Logger, Model, ModelInfo, SampledClock, StateReader, StateWriter, StepOutcome,
-    Values, Var, VarVec, VariableBuilder,
+    BuildContext, DefaultExperiment, Experiment, Logger, Model, ModelInfo, SampledClock, StateReader, StateWriter,
+    StepOutcome, Values, Var, VarVec, VariableBuilder,
 };
 
 #[derive(Deserialize)]
@@ -92,7 +92,10 @@ pub struct GravityPd {
 
 fn per_joint(name: &str, v: &[f64], n: usize) -> Result<(), String> {
     if v.len() != n {
-        return Err(format!("config '{name}' has {} entries but the robot has {n} joints", v.len()));
+        return Err(format!(
+            "config '{name}' has {} entries but the robot has {n} joints",
+            v.len()
+        ));
     }
     if let Some((i, x)) = v.iter().enumerate().find(|(_, x)| !(x.is_finite() && **x >= 0.0)) {
         return Err(format!("config '{name}[{}]' = {x} must be finite and >= 0", i + 1));
@@ -107,7 +110,10 @@ impl Model for GravityPd {
         let robot = parse_urdf(&text).map_err(|e| format!("{}: {e}", cfg.robot.urdf))?;
         let n = robot.nv;
         if let Some(j) = robot.joints.iter().find(|j| j.kind != JointKind::Revolute) {
-            return Err(format!("{}: joint '{}' is prismatic; GravityPD supports revolute joints only", cfg.robot.urdf, j.name));
+            return Err(format!(
+                "{}: joint '{}' is prismatic; GravityPD supports revolute joints only",
+                cfg.robot.urdf, j.name
+            ));
         }
         let c = &cfg.control;
         if !(c.period.is_finite() && c.period > 0.0) {
@@ -123,18 +129,51 @@ impl Model for GravityPd {
             None => robot.joints.iter().map(|j| j.limits.effort).collect(),
         };
         if let Some((i, x)) = limits.iter().enumerate().find(|(_, x)| !x.is_finite()) {
-            return Err(format!("joint '{}' has no finite effort limit ({x}); give control.torque_limit", robot.joints[i].name));
+            return Err(format!(
+                "joint '{}' has no finite effort limit ({x}); give control.torque_limit",
+                robot.joints[i].name
+            ));
         }
         let g0 = cfg.robot.gravity.unwrap_or([0.0, 0.0, -9.81]);
         if g0.iter().any(|x| !x.is_finite()) {
             return Err(format!("config 'robot.gravity' = {g0:?} must be finite"));
         }
-        let joint = |what: &str| robot.joints.iter().map(|j| format!("{what} of joint {}", j.name)).collect::<Vec<_>>();
+        let joint = |what: &str| {
+            robot
+                .joints
+                .iter()
+                .map(|j| format!("{what} of joint {}", j.name))
+                .collect::<Vec<_>>()
+        };
 
-        let q = vars.real_vec("q", n).input().start(0.0).unit("rad").element_descriptions(joint("measured angle")).add()?;
-        let dq = vars.real_vec("dq", n).input().start(0.0).unit("rad/s").element_descriptions(joint("measured velocity")).add()?;
-        let q_d = vars.real_vec("q_d", n).input().start(0.0).unit("rad").element_descriptions(joint("desired angle")).add()?;
-        let dq_d = vars.real_vec("dq_d", n).input().start(0.0).unit("rad/s").element_descriptions(joint("desired velocity")).add()?;
+        let q = vars
+            .real_vec("q", n)
+            .input()
+            .start(0.0)
+            .unit("rad")
+            .element_descriptions(joint("measured angle"))
+            .add()?;
+        let dq = vars
+            .real_vec("dq", n)
+            .input()
+            .start(0.0)
+            .unit("rad/s")
+            .element_descriptions(joint("measured velocity"))
+            .add()?;
+        let q_d = vars
+            .real_vec("q_d", n)
+            .input()
+            .start(0.0)
+            .unit("rad")
+            .element_descriptions(joint("desired angle"))
+            .add()?;
+        let dq_d = vars
+            .real_vec("dq_d", n)
+            .input()
+            .start(0.0)
+            .unit("rad/s")
+            .element_descriptions(joint("desired velocity"))
+            .add()?;
         let tau = vars
             .real_vec("tau", n)
             .output()
@@ -153,8 +192,22 @@ impl Model for GravityPd {
             .unit("N.m")
             .element_descriptions(joint("gravity torque g(q)"))
             .add()?;
-        let error_norm = vars.real("error_norm").output().discrete().initial(Initial::Exact).start(0.0).unit("rad").description("|q_d - q|").add()?;
-        let saturated = vars.integer("saturated").output().initial(Initial::Exact).start(0).description("number of joints at their torque limit").add()?;
+        let error_norm = vars
+            .real("error_norm")
+            .output()
+            .discrete()
+            .initial(Initial::Exact)
+            .start(0.0)
+            .unit("rad")
+            .description("|q_d - q|")
+            .add()?;
+        let saturated = vars
+            .integer("saturated")
+            .output()
+            .initial(Initial::Exact)
+            .start(0)
+            .description("number of joints at their torque limit")
+            .add()?;
         let input_fault = vars
             .boolean("input_fault")
             .output()
@@ -162,11 +215,48 @@ impl Model for GravityPd {
             .start(false)
             .description("an input is not finite; the last torque is held")
             .add()?;
-        let kp = vars.real_vec("Kp", n).parameter().tunable().starts(&c.kp).min(0.0).unit("N.m/rad").element_descriptions(joint("stiffness")).add()?;
-        let kd = vars.real_vec("Kd", n).parameter().tunable().starts(&c.kd).min(0.0).unit("N.m.s/rad").element_descriptions(joint("damping")).add()?;
-        let tau_max = vars.real_vec("tau_max", n).parameter().starts(&limits).min(0.0).unit("N.m").element_descriptions(joint("torque limit")).add()?;
-        let ts = vars.real("Ts").parameter().start(c.period).min(1e-6).max(1.0).unit("s").description("control period").add()?;
-        let gravity_param = vars.real_vec("gravity", 3).parameter().starts(&g0).unit("m/s2").description("gravity acceleration in the base frame").add()?;
+        let kp = vars
+            .real_vec("Kp", n)
+            .parameter()
+            .tunable()
+            .starts(&c.kp)
+            .min(0.0)
+            .unit("N.m/rad")
+            .element_descriptions(joint("stiffness"))
+            .add()?;
+        let kd = vars
+            .real_vec("Kd", n)
+            .parameter()
+            .tunable()
+            .starts(&c.kd)
+            .min(0.0)
+            .unit("N.m.s/rad")
+            .element_descriptions(joint("damping"))
+            .add()?;
+        let tau_max = vars
+            .real_vec("tau_max", n)
+            .parameter()
+            .starts(&limits)
+            .min(0.0)
+            .unit("N.m")
+            .element_descriptions(joint("torque limit"))
+            .add()?;
+        let ts = vars
+            .real("Ts")
+            .parameter()
+            .start(c.period)
+            .min(1e-6)
+            .max(1.0)
+            .unit("s")
+            .description("control period")
+            .add()?;
+        let gravity_param = vars
+            .real_vec("gravity", 3)
+            .parameter()
+            .starts(&g0)
+            .unit("m/s2")
+            .description("gravity acceleration in the base frame")
+            .add()?;
 
         let data = Data::new(&robot);
         Ok(GravityPd {
@@ -199,7 +289,10 @@ impl Model for GravityPd {
 
     fn info(&self) -> ModelInfo {
         ModelInfo {
-            description: format!("Gravity compensation plus joint PD control of the {}-joint arm '{}'", self.robot.nv, self.robot.name),
+            description: format!(
+                "Gravity compensation plus joint PD control of the {}-joint arm '{}'",
+                self.robot.nv, self.robot.name
+            ),
             equations: "At every control tick t_k = t0 + k·Ts (inputs held since the last communication point):\n  \
                         τ = clamp(g(q) + Kp (q_d − q) + Kd (q̇_d − q̇), −τ_max, τ_max)\n\
                         g(q): gravity torques of the URDF model for the gravity parameter.\n\
@@ -215,16 +308,26 @@ impl Model for GravityPd {
         }
     }
 
-    fn exit_initialization(&mut self, values: &mut Values, experiment: &Experiment, log: &Logger) -> Result<(), String> {
+    fn exit_initialization(
+        &mut self,
+        values: &mut Values,
+        experiment: &Experiment,
+        log: &Logger,
+    ) -> Result<(), String> {
         let g = values.slice(self.gravity_param);
         if let Some((i, x)) = g.iter().enumerate().find(|(_, x)| !x.is_finite()) {
             return Err(format!("parameter 'gravity[{}]' = {x} must be finite", i + 1));
         }
         self.robot.gravity = crate::dynamics::Vec3::new(g[0], g[1], g[2]);
-        self.clock = SampledClock::new(experiment.start_time, values.get(self.ts)).map_err(|e| format!("parameter 'Ts': {e}"))?;
+        self.clock = SampledClock::new(experiment.start_time, values.get(self.ts))
+            .map_err(|e| format!("parameter 'Ts': {e}"))?;
         self.fault = false;
         self.tau_now.fill(0.0);
-        log.event(format_args!("GravityPD: {} joints, Ts = {} s", self.robot.nv, values.get(self.ts)));
+        log.event(format_args!(
+            "GravityPD: {} joints, Ts = {} s",
+            self.robot.nv,
+            values.get(self.ts)
+        ));
         Ok(())
     }
 
@@ -233,7 +336,9 @@ impl Model for GravityPd {
         self.dq_now.as_mut_slice().copy_from_slice(values.slice(self.dq));
         self.q_ref.as_mut_slice().copy_from_slice(values.slice(self.q_d));
         self.dq_ref.as_mut_slice().copy_from_slice(values.slice(self.dq_d));
-        let finite = [&self.q_now, &self.dq_now, &self.q_ref, &self.dq_ref].iter().all(|v| v.iter().all(|x| x.is_finite()));
+        let finite = [&self.q_now, &self.dq_now, &self.q_ref, &self.dq_ref]
+            .iter()
+            .all(|v| v.iter().all(|x| x.is_finite()));
         let mut outcome = StepOutcome::Ok;
         let ticks = self.clock.due(t, h);
         if ticks.is_empty() {
@@ -258,7 +363,9 @@ impl Model for GravityPd {
             let (kp, kd, lim) = (values.slice(self.kp), values.slice(self.kd), values.slice(self.tau_max));
             let mut saturated = 0;
             for i in 0..self.robot.nv {
-                let raw = self.data.gravity_torque[i] + kp[i] * (self.q_ref[i] - self.q_now[i]) + kd[i] * (self.dq_ref[i] - self.dq_now[i]);
+                let raw = self.data.gravity_torque[i]
+                    + kp[i] * (self.q_ref[i] - self.q_now[i])
+                    + kd[i] * (self.dq_ref[i] - self.dq_now[i]);
                 let clamped = raw.clamp(-lim[i], lim[i]);
                 saturated += (clamped != raw) as i32;
                 self.tau_now[i] = clamped;
@@ -266,8 +373,15 @@ impl Model for GravityPd {
             values.set(self.saturated, saturated);
         }
         values.slice_mut(self.tau).copy_from_slice(self.tau_now.as_slice());
-        values.slice_mut(self.tau_g).copy_from_slice(self.data.gravity_torque.as_slice());
-        let err2: f64 = self.q_ref.iter().zip(self.q_now.iter()).map(|(d, q)| (d - q) * (d - q)).sum();
+        values
+            .slice_mut(self.tau_g)
+            .copy_from_slice(self.data.gravity_torque.as_slice());
+        let err2: f64 = self
+            .q_ref
+            .iter()
+            .zip(self.q_now.iter())
+            .map(|(d, q)| (d - q) * (d - q))
+            .sum();
         values.set(self.error_norm, err2.sqrt());
         values.set(self.input_fault, false);
         outcome

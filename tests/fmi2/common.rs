@@ -30,7 +30,10 @@ pub fn repo() -> PathBuf {
 /// target/<profile>, found from the test executable (target/<profile>/deps/fmi2-<hash>).
 pub fn profile_dir() -> PathBuf {
     let exe = std::env::current_exe().unwrap();
-    exe.parent().and_then(Path::parent).expect("test executable in target/<profile>/deps").to_path_buf()
+    exe.parent()
+        .and_then(Path::parent)
+        .expect("test executable in target/<profile>/deps")
+        .to_path_buf()
 }
 
 /// The cdylib built together with this test: `target/<profile>/deps/libtandem.so` (cargo
@@ -42,7 +45,11 @@ pub fn library_path() -> PathBuf {
         return fresh;
     }
     let p = profile_dir().join("libtandem.so");
-    assert!(p.is_file(), "{} is missing: build it with `cargo build --release --lib`", p.display());
+    assert!(
+        p.is_file(),
+        "{} is missing: build it with `cargo build --release --lib`",
+        p.display()
+    );
     p
 }
 
@@ -132,8 +139,17 @@ pub fn c_logger() -> LoggerFn {
             let dir = scratch("logger");
             let so = dir.join("libtestlogger.so");
             let src = repo().join("tests/fmi2/logger.c");
-            let out = std::process::Command::new("cc").args(["-shared", "-fPIC", "-O1", "-Wall", "-Werror", "-o"]).arg(&so).arg(&src).output().expect("cc not found");
-            assert!(out.status.success(), "compiling logger.c failed: {}", String::from_utf8_lossy(&out.stderr));
+            let out = std::process::Command::new("cc")
+                .args(["-shared", "-fPIC", "-O1", "-Wall", "-Werror", "-o"])
+                .arg(&so)
+                .arg(&src)
+                .output()
+                .expect("cc not found");
+            assert!(
+                out.status.success(),
+                "compiling logger.c failed: {}",
+                String::from_utf8_lossy(&out.stderr)
+            );
             // SAFETY: the symbol has the fmi2CallbackLogger signature.
             unsafe {
                 let lib = Library::new(&so).unwrap();
@@ -165,10 +181,27 @@ struct Sink {
     user: *const LogStore,
 }
 
-extern "C" fn push(user: *mut c_void, instance: *const c_char, status: c_int, category: *const c_char, text: *const c_char) {
-    let s = |p: *const c_char| if p.is_null() { "<NULL>".to_string() } else { unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned() };
+extern "C" fn push(
+    user: *mut c_void,
+    instance: *const c_char,
+    status: c_int,
+    category: *const c_char,
+    text: *const c_char,
+) {
+    let s = |p: *const c_char| {
+        if p.is_null() {
+            "<NULL>".to_string()
+        } else {
+            unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned()
+        }
+    };
     let store = unsafe { &*(user as *const LogStore) };
-    store.lines.lock().unwrap().push(LogLine { instance: s(instance), status, category: s(category), text: s(text) });
+    store.lines.lock().unwrap().push(LogLine {
+        instance: s(instance),
+        status,
+        category: s(category),
+        text: s(text),
+    });
 }
 
 /// A callback struct whose environment records into `store` (keep both alive while in use).
@@ -181,7 +214,10 @@ pub struct Callbacks {
 impl Callbacks {
     pub fn new() -> Callbacks {
         let store = Arc::new(LogStore::default());
-        let sink = Box::new(Sink { push, user: Arc::as_ptr(&store) });
+        let sink = Box::new(Sink {
+            push,
+            user: Arc::as_ptr(&store),
+        });
         let functions = fmi2CallbackFunctions {
             logger: Some(c_logger()),
             allocateMemory: None,
@@ -229,12 +265,21 @@ impl Resources {
             std::fs::write(p, bytes).unwrap();
         }
         let built = build_from_dir(config, &dir, REGISTRY).unwrap_or_else(|e| panic!("config does not build: {e}"));
-        Resources { uri: file_uri(&dir), guid: built.guid.clone(), table: built.table, dir }
+        Resources {
+            uri: file_uri(&dir),
+            guid: built.guid.clone(),
+            table: built.table,
+            dir,
+        }
     }
 
     /// The probe model with vectors of length `n`.
     pub fn probe(n: usize) -> Resources {
-        Resources::custom("probe", &format!("model = \"Fmi2Probe\"\nn = {n}\nnote_file = \"notes/note.txt\"\n"), &[("notes/note.txt", b"hello from a resource\n")])
+        Resources::custom(
+            "probe",
+            &format!("model = \"Fmi2Probe\"\nn = {n}\nnote_file = \"notes/note.txt\"\n"),
+            &[("notes/note.txt", b"hello from a resource\n")],
+        )
     }
 
     /// GravityPD as packaged (config from configs/, URDF from models/).
@@ -245,7 +290,10 @@ impl Resources {
     }
 
     pub fn vr(&self, name: &str) -> u32 {
-        self.table.by_name(name).unwrap_or_else(|| panic!("no variable {name}")).vr
+        self.table
+            .by_name(name)
+            .unwrap_or_else(|| panic!("no variable {name}"))
+            .vr
     }
 }
 
@@ -263,17 +311,43 @@ pub fn cstr(s: &str) -> CString {
 
 impl<'a> Fmu<'a> {
     /// Instantiates with explicit arguments; None if the library returned NULL.
-    pub fn try_new(api: &'a Api, name: Option<&str>, fmu_type: i32, guid: Option<&str>, uri: Option<&str>, logging_on: bool) -> (Option<Fmu<'a>>, Vec<LogLine>) {
+    pub fn try_new(
+        api: &'a Api,
+        name: Option<&str>,
+        fmu_type: i32,
+        guid: Option<&str>,
+        uri: Option<&str>,
+        logging_on: bool,
+    ) -> (Option<Fmu<'a>>, Vec<LogLine>) {
         let cb = Callbacks::new();
         let (n, g, u) = (name.map(cstr), guid.map(cstr), uri.map(cstr));
         let p = |s: &Option<CString>| s.as_ref().map_or(std::ptr::null(), |s| s.as_ptr());
         let c = unsafe { (api.instantiate)(p(&n), fmu_type, p(&g), p(&u), &cb.functions, 0, logging_on as i32) };
         let lines = cb.lines();
-        if c.is_null() { (None, lines) } else { (Some(Fmu { api, c, cb, freed: false }), lines) }
+        if c.is_null() {
+            (None, lines)
+        } else {
+            (
+                Some(Fmu {
+                    api,
+                    c,
+                    cb,
+                    freed: false,
+                }),
+                lines,
+            )
+        }
     }
 
     pub fn new(api: &'a Api, res: &Resources) -> Fmu<'a> {
-        let (f, lines) = Fmu::try_new(api, Some("test"), FMI2_CO_SIMULATION, Some(&res.guid), Some(&res.uri), true);
+        let (f, lines) = Fmu::try_new(
+            api,
+            Some("test"),
+            FMI2_CO_SIMULATION,
+            Some(&res.guid),
+            Some(&res.uri),
+            true,
+        );
         f.unwrap_or_else(|| panic!("instantiation failed: {lines:?}"))
     }
 
@@ -285,7 +359,11 @@ impl<'a> Fmu<'a> {
     }
     /// Texts of the messages with status fmi2Error.
     pub fn errors(&self) -> Vec<String> {
-        self.lines().into_iter().filter(|l| l.status == ERROR).map(|l| l.text).collect()
+        self.lines()
+            .into_iter()
+            .filter(|l| l.status == ERROR)
+            .map(|l| l.text)
+            .collect()
     }
     pub fn last_text(&self) -> String {
         self.lines().last().map(|l| l.text.clone()).unwrap_or_default()
@@ -349,7 +427,16 @@ impl<'a> Fmu<'a> {
     pub fn get_strings(&self, vrs: &[u32]) -> (i32, Vec<String>) {
         let mut v = vec![std::ptr::null(); vrs.len()];
         let s = unsafe { (self.api.get_string)(self.c, vrs.as_ptr(), vrs.len(), v.as_mut_ptr()) };
-        let out = v.iter().map(|&p| if p.is_null() { "<NULL>".into() } else { unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned() }).collect();
+        let out = v
+            .iter()
+            .map(|&p| {
+                if p.is_null() {
+                    "<NULL>".into()
+                } else {
+                    unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned()
+                }
+            })
+            .collect();
         (s, out)
     }
     pub fn set_strings(&self, vrs: &[u32], v: &[&str]) -> i32 {
@@ -360,7 +447,12 @@ impl<'a> Fmu<'a> {
 
     pub fn get_state(&self) -> fmi2FMUstate {
         let mut s: fmi2FMUstate = std::ptr::null_mut();
-        assert_eq!(unsafe { (self.api.get_fmu_state)(self.c, &mut s) }, OK, "{:?}", self.errors());
+        assert_eq!(
+            unsafe { (self.api.get_fmu_state)(self.c, &mut s) },
+            OK,
+            "{:?}",
+            self.errors()
+        );
         s
     }
     pub fn set_state(&self, s: fmi2FMUstate) -> i32 {
@@ -373,7 +465,10 @@ impl<'a> Fmu<'a> {
         let mut n = 0usize;
         assert_eq!(unsafe { (self.api.serialized_size)(self.c, s, &mut n) }, OK);
         let mut buf = vec![0u8; n];
-        assert_eq!(unsafe { (self.api.serialize)(self.c, s, buf.as_mut_ptr() as *mut fmi2Byte, n) }, OK);
+        assert_eq!(
+            unsafe { (self.api.serialize)(self.c, s, buf.as_mut_ptr() as *mut fmi2Byte, n) },
+            OK
+        );
         buf
     }
     pub fn deserialize(&self, bytes: &[u8]) -> (i32, fmi2FMUstate) {
@@ -436,7 +531,9 @@ pub fn run_gravity_pd(f: &Fmu, res: &Resources, t0: f64, n: usize, h: f64) -> Ve
     let mut t = t0;
     for _ in 0..n {
         let qs: Vec<f64> = (0..7).map(|i| 0.3 * (t * (i as f64 + 1.0)).sin()).collect();
-        let dqs: Vec<f64> = (0..7).map(|i| 0.3 * (i as f64 + 1.0) * (t * (i as f64 + 1.0)).cos()).collect();
+        let dqs: Vec<f64> = (0..7)
+            .map(|i| 0.3 * (i as f64 + 1.0) * (t * (i as f64 + 1.0)).cos())
+            .collect();
         let qds: Vec<f64> = (0..7).map(|i| 0.2 + 0.05 * i as f64).collect();
         assert_eq!(f.set_reals(&q, &qs), OK);
         assert_eq!(f.set_reals(&dq, &dqs), OK);

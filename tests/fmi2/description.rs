@@ -35,15 +35,29 @@ fn description_lists_the_table_in_value_reference_order() {
         }
     }
     // ModelStructure: one Outputs entry per output, indices = vr + 1
-    let outputs: Vec<u32> = built.table.variables.iter().filter(|v| v.causality == Causality::Output).map(|v| v.vr + 1).collect();
+    let outputs: Vec<u32> = built
+        .table
+        .variables
+        .iter()
+        .filter(|v| v.causality == Causality::Output)
+        .map(|v| v.vr + 1)
+        .collect();
     let section = &xml[xml.find("<Outputs>").unwrap()..xml.find("</Outputs>").unwrap()];
-    let listed: Vec<u32> = section.split("index=\"").skip(1).map(|s| s[..s.find('"').unwrap()].parse().unwrap()).collect();
+    let listed: Vec<u32> = section
+        .split("index=\"")
+        .skip(1)
+        .map(|s| s[..s.find('"').unwrap()].parse().unwrap())
+        .collect();
     assert_eq!(listed, outputs);
     assert!(xml.contains("variableNamingConvention=\"structured\""));
     assert!(xml.contains("generationDateAndTime=\"2024-01-01T00:00:00Z\""));
     assert!(xml.contains("canHandleVariableCommunicationStepSize=\"true\""));
     assert!(xml.contains("canGetAndSetFMUstate=\"true\""));
-    assert!(xml.contains("<DefaultExperiment startTime=\"0.0\" stopTime=\"2.0\" stepSize=\"0.001\"/>"), "{}", &xml[..2000]);
+    assert!(
+        xml.contains("<DefaultExperiment startTime=\"0.0\" stopTime=\"2.0\" stepSize=\"0.001\"/>"),
+        "{}",
+        &xml[..2000]
+    );
 }
 
 #[test]
@@ -51,7 +65,9 @@ fn guid_is_deterministic_and_tracks_the_configuration() {
     let a = Resources::gravity_pd();
     let b = Resources::gravity_pd();
     assert_eq!(a.guid, b.guid, "same configuration, same GUID");
-    let config = std::fs::read_to_string(repo().join("configs/GravityPD.toml")).unwrap().replace("kp = [800.0,", "kp = [801.0,");
+    let config = std::fs::read_to_string(repo().join("configs/GravityPD.toml"))
+        .unwrap()
+        .replace("kp = [800.0,", "kp = [801.0,");
     let urdf = std::fs::read(repo().join("models/iiwa14.urdf")).unwrap();
     let c = Resources::custom("guid", &config, &[("models/iiwa14.urdf", &urdf)]);
     assert_ne!(a.guid, c.guid, "a changed start value changes the GUID");
@@ -65,12 +81,29 @@ fn guid_is_deterministic_and_tracks_the_configuration() {
 #[test]
 fn a_packaged_fmu_instantiates_from_its_own_files() {
     let out = scratch("package");
-    let p = package(&repo().join("configs/GravityPD.toml"), &repo(), &library_path(), &out, Some("2024-01-01T00:00:00Z"), REGISTRY).unwrap();
+    let p = package(
+        &repo().join("configs/GravityPD.toml"),
+        &repo(),
+        &library_path(),
+        &out,
+        Some("2024-01-01T00:00:00Z"),
+        REGISTRY,
+    )
+    .unwrap();
     assert_eq!(p.fmu, out.join("GravityPD.fmu"));
     let mut zip = zip::ZipArchive::new(std::fs::File::open(&p.fmu).unwrap()).unwrap();
     let mut names: Vec<String> = zip.file_names().map(|n| n.unwrap().to_string()).collect();
     names.sort();
-    assert_eq!(names, ["binaries/linux64/GravityPD.so", "documentation/index.html", "modelDescription.xml", "resources/config.toml", "resources/models/iiwa14.urdf"]);
+    assert_eq!(
+        names,
+        [
+            "binaries/linux64/GravityPD.so",
+            "documentation/index.html",
+            "modelDescription.xml",
+            "resources/config.toml",
+            "resources/models/iiwa14.urdf"
+        ]
+    );
     let extract = out.join("extracted");
     for i in 0..zip.len() {
         let mut f = zip.by_index(i).unwrap();
@@ -85,13 +118,28 @@ fn a_packaged_fmu_instantiates_from_its_own_files() {
     assert_eq!(md, p.description);
     assert!(md.contains(&format!("guid=\"{}\"", p.guid)));
     let doc = std::fs::read_to_string(extract.join("documentation/index.html")).unwrap();
-    for needle in ["<h2>Inputs</h2>", "<h2>Outputs</h2>", "<h2>Parameters</h2>", "<h2>Equations</h2>", "N.m/rad", "q[1..7]", "measured angle"] {
+    for needle in [
+        "<h2>Inputs</h2>",
+        "<h2>Outputs</h2>",
+        "<h2>Parameters</h2>",
+        "<h2>Equations</h2>",
+        "N.m/rad",
+        "q[1..7]",
+        "measured angle",
+    ] {
         assert!(doc.contains(needle), "documentation lacks {needle}");
     }
     // the shipped binary, loaded under its FMU name, instantiates with the shipped GUID
     let so = Api::load(&extract.join("binaries/linux64/GravityPD.so"));
     let uri = file_uri(&extract.join("resources"));
-    let (f, lines) = Fmu::try_new(&so, Some("packaged"), FMI2_CO_SIMULATION, Some(&p.guid), Some(&uri), true);
+    let (f, lines) = Fmu::try_new(
+        &so,
+        Some("packaged"),
+        FMI2_CO_SIMULATION,
+        Some(&p.guid),
+        Some(&uri),
+        true,
+    );
     let f = f.unwrap_or_else(|| panic!("{lines:?}"));
     f.init(0.0);
     assert_eq!(f.step(0.0, 1e-3), OK);

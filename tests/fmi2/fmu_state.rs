@@ -67,7 +67,11 @@ fn serialize_deserialize_into_a_fresh_instance() {
     let (st, restored) = g.deserialize(&bytes);
     assert_eq!(st, OK);
     assert_eq!(g.set_state(restored), OK, "{:?}", g.errors());
-    assert_eq!(g.reals(&[res.vr("gain")]), vec![2.5], "parameters are part of the state");
+    assert_eq!(
+        g.reals(&[res.vr("gain")]),
+        vec![2.5],
+        "parameters are part of the state"
+    );
     let got = run_probe(&g, &res, t1, 40, 1e-3);
     assert!(bits_eq(&expected, &got));
     // serializing the restored state gives the same bytes
@@ -101,7 +105,11 @@ fn truncated_corrupted_and_foreign_buffers_are_rejected() {
     let g = Fmu::new(api(), &other);
     let foreign = g.serialize(g.get_state());
     assert_eq!(f.deserialize(&foreign).0, ERROR);
-    assert!(f.last_text().contains("another FMU or configuration"), "{}", f.last_text());
+    assert!(
+        f.last_text().contains("another FMU or configuration"),
+        "{}",
+        f.last_text()
+    );
     // a GravityPD state too
     let gp = Resources::gravity_pd();
     let h = Fmu::new(api(), &gp);
@@ -140,7 +148,10 @@ fn stale_and_foreign_state_pointers_are_rejected() {
     let mut size = 0usize;
     assert_eq!(unsafe { (h.api.serialized_size)(h.c, st, &mut size) }, OK);
     let mut buf = vec![0u8; size - 1];
-    assert_eq!(unsafe { (h.api.serialize)(h.c, st, buf.as_mut_ptr() as *mut _, size - 1) }, ERROR);
+    assert_eq!(
+        unsafe { (h.api.serialize)(h.c, st, buf.as_mut_ptr() as *mut _, size - 1) },
+        ERROR
+    );
     // GetFMUstate with a non-null pointer that is not ours
     let j = Fmu::new(api(), &res);
     let mut bogus = 0x1000 as fmi2FMUstate;

@@ -23,7 +23,12 @@ fn official_headers() -> PathBuf {
     pythons.push(repo().join(".venv/bin/python"));
     pythons.push("python3".into());
     for py in &pythons {
-        let Ok(out) = Command::new(py).args(["-c", "import fmpy, os; print(os.path.dirname(fmpy.__file__))"]).output() else { continue };
+        let Ok(out) = Command::new(py)
+            .args(["-c", "import fmpy, os; print(os.path.dirname(fmpy.__file__))"])
+            .output()
+        else {
+            continue;
+        };
         if out.status.success() {
             let dir = PathBuf::from(String::from_utf8(out.stdout).unwrap().trim()).join("c-code");
             if dir.join("fmi2Functions.h").is_file() {
@@ -31,12 +36,18 @@ fn official_headers() -> PathBuf {
             }
         }
     }
-    panic!("fmpy's c-code/fmi2Functions.h not found (tried FMI2_HEADERS and {pythons:?}); set TANDEM_PYTHON to a Python with fmpy");
+    panic!(
+        "fmpy's c-code/fmi2Functions.h not found (tried FMI2_HEADERS and {pythons:?}); set TANDEM_PYTHON to a Python with fmpy"
+    );
 }
 
 fn header_dir() -> PathBuf {
     let d = profile_dir().join("include");
-    assert!(d.join("tandem_fmi2.h").is_file(), "{} missing: build.rs (cbindgen) did not generate it", d.display());
+    assert!(
+        d.join("tandem_fmi2.h").is_file(),
+        "{} missing: build.rs (cbindgen) did not generate it",
+        d.display()
+    );
     d
 }
 
@@ -46,11 +57,19 @@ fn compile(name: &str, source: &str, include: &Path, link: bool) -> (bool, Strin
     let src = dir.join(format!("{name}.c"));
     std::fs::write(&src, source).unwrap();
     let mut cmd = Command::new("cc");
-    cmd.args(["-std=c11", "-Wall", "-Wextra", "-Werror", "-pedantic"]).arg("-I").arg(official_headers()).arg("-I").arg(include).arg(&src);
+    cmd.args(["-std=c11", "-Wall", "-Wextra", "-Werror", "-pedantic"])
+        .arg("-I")
+        .arg(official_headers())
+        .arg("-I")
+        .arg(include)
+        .arg(&src);
     let exe = dir.join(name);
     if link {
         let lib = library_path();
-        cmd.arg("-o").arg(&exe).arg(&lib).arg(format!("-Wl,-rpath,{}", lib.parent().unwrap().display()));
+        cmd.arg("-o")
+            .arg(&exe)
+            .arg(&lib)
+            .arg(format!("-Wl,-rpath,{}", lib.parent().unwrap().display()));
     } else {
         cmd.args(["-c", "-o"]).arg(dir.join(format!("{name}.o")));
     }
@@ -84,13 +103,20 @@ fn pointer_program() -> String {
     }
     s.push_str("  if (strcmp(p_fmi2GetVersion(), \"2.0\") != 0) return 2;\n");
     s.push_str("  if (strcmp(p_fmi2GetTypesPlatform(), fmi2TypesPlatform) != 0) return 3;\n");
-    s.push_str(&format!("  printf(\"%d symbols\\n\", {} - missing);\n  return missing;\n}}\n", SYMBOLS.len()));
+    s.push_str(&format!(
+        "  printf(\"%d symbols\\n\", {} - missing);\n  return missing;\n}}\n",
+        SYMBOLS.len()
+    ));
     s
 }
 
 #[test]
 fn every_export_has_the_official_function_pointer_type() {
-    assert_eq!(SYMBOLS.len(), 34, "the FMI 2.0 common + co-simulation interface has 34 functions");
+    assert_eq!(
+        SYMBOLS.len(),
+        34,
+        "the FMI 2.0 common + co-simulation interface has 34 functions"
+    );
     let (ok, log) = compile("pointers", &pointer_program(), &header_dir(), true);
     assert!(ok, "{log}");
     assert!(log.contains("34 symbols"), "{log}");
@@ -101,8 +127,14 @@ fn the_check_fails_for_a_wrong_signature() {
     // Negative control: one parameter type changed in a copy of the header must not compile.
     let text = std::fs::read_to_string(header_dir().join("tandem_fmi2.h")).unwrap();
     let needle = "fmi2Status fmi2DoStep(fmi2Component c,\n                      fmi2Real currentCommunicationPoint";
-    assert!(text.contains(needle), "layout of the generated header changed; update this test");
-    let broken = text.replace(needle, "fmi2Status fmi2DoStep(fmi2Component c,\n                      float currentCommunicationPoint");
+    assert!(
+        text.contains(needle),
+        "layout of the generated header changed; update this test"
+    );
+    let broken = text.replace(
+        needle,
+        "fmi2Status fmi2DoStep(fmi2Component c,\n                      float currentCommunicationPoint",
+    );
     let dir = scratch("broken-header");
     std::fs::write(dir.join("tandem_fmi2.h"), broken).unwrap();
     let (ok, log) = compile("broken", &pointer_program(), &dir, false);
@@ -115,10 +147,18 @@ fn the_check_fails_for_a_wrong_signature() {
 
 #[test]
 fn the_library_exports_exactly_the_fmi2_functions() {
-    let out = Command::new("nm").args(["-D", "--defined-only"]).arg(library_path()).output().expect("nm not found");
+    let out = Command::new("nm")
+        .args(["-D", "--defined-only"])
+        .arg(library_path())
+        .output()
+        .expect("nm not found");
     assert!(out.status.success());
     let text = String::from_utf8_lossy(&out.stdout);
-    let mut exported: Vec<&str> = text.lines().filter_map(|l| l.split_whitespace().last()).filter(|s| s.starts_with("fmi2")).collect();
+    let mut exported: Vec<&str> = text
+        .lines()
+        .filter_map(|l| l.split_whitespace().last())
+        .filter(|s| s.starts_with("fmi2"))
+        .collect();
     exported.sort();
     let mut expected: Vec<&str> = SYMBOLS.to_vec();
     expected.sort();

@@ -15,8 +15,15 @@ fn percent_signs_in_messages_are_passed_literally() {
     f.init(0.0);
     assert_eq!(f.set_ints(&[res.vr("mode")], &[MODE_WARNING]), OK);
     assert_eq!(f.step(0.0, 1e-3), WARNING);
-    let w = f.lines().into_iter().find(|l| l.status == WARNING).expect("warning logged");
-    assert_eq!(w.text, "fmi2DoStep at t = 0 s: probe warning with 100% literal %s %d %n");
+    let w = f
+        .lines()
+        .into_iter()
+        .find(|l| l.status == WARNING)
+        .expect("warning logged");
+    assert_eq!(
+        w.text,
+        "fmi2DoStep at t = 0 s: probe warning with 100% literal %s %d %n"
+    );
     assert_eq!(w.category, "logStatusWarning");
     assert_eq!(w.instance, "test");
     // a '%' in a user-supplied string (an unknown log category) as well
@@ -35,16 +42,43 @@ fn null_logger_or_callbacks_give_a_null_instance() {
     let uri = cstr(&res.uri);
     let mut cb = Callbacks::new();
     cb.functions.logger = None;
-    let c = unsafe { (a.instantiate)(name.as_ptr(), FMI2_CO_SIMULATION, guid.as_ptr(), uri.as_ptr(), &cb.functions, 0, 1) };
+    let c = unsafe {
+        (a.instantiate)(
+            name.as_ptr(),
+            FMI2_CO_SIMULATION,
+            guid.as_ptr(),
+            uri.as_ptr(),
+            &cb.functions,
+            0,
+            1,
+        )
+    };
     assert!(c.is_null());
-    let c = unsafe { (a.instantiate)(name.as_ptr(), FMI2_CO_SIMULATION, guid.as_ptr(), uri.as_ptr(), std::ptr::null(), 0, 1) };
+    let c = unsafe {
+        (a.instantiate)(
+            name.as_ptr(),
+            FMI2_CO_SIMULATION,
+            guid.as_ptr(),
+            uri.as_ptr(),
+            std::ptr::null(),
+            0,
+            1,
+        )
+    };
     assert!(c.is_null());
 }
 
 #[test]
 fn categories_follow_set_debug_logging() {
     let res = Resources::probe(1);
-    let (f, lines) = Fmu::try_new(api(), Some("quiet"), FMI2_CO_SIMULATION, Some(&res.guid), Some(&res.uri), false);
+    let (f, lines) = Fmu::try_new(
+        api(),
+        Some("quiet"),
+        FMI2_CO_SIMULATION,
+        Some(&res.guid),
+        Some(&res.uri),
+        false,
+    );
     let f = f.unwrap();
     assert!(lines.is_empty(), "loggingOn = false: no event messages, got {lines:?}");
     f.init(0.0);
@@ -59,7 +93,13 @@ fn categories_follow_set_debug_logging() {
     let cats: [*const c_char; 1] = [ev.as_ptr()];
     assert_eq!(unsafe { (f.api.set_debug_logging)(f.c, 1, 1, cats.as_ptr()) }, OK);
     f.init(0.0);
-    assert!(f.lines().iter().any(|l| l.category == "logEvents" && l.text.contains("initialized")), "{:?}", f.lines());
+    assert!(
+        f.lines()
+            .iter()
+            .any(|l| l.category == "logEvents" && l.text.contains("initialized")),
+        "{:?}",
+        f.lines()
+    );
     // warnings still off
     assert_eq!(f.set_ints(&[res.vr("mode")], &[MODE_WARNING]), OK);
     assert_eq!(f.step(0.0, 1e-3), WARNING);
@@ -79,7 +119,12 @@ fn a_panic_in_the_model_is_an_error_not_an_abort() {
     f.init(0.0);
     assert_eq!(f.set_ints(&[res.vr("mode")], &[MODE_PANIC]), OK);
     assert_eq!(f.step(0.0, 1e-3), ERROR);
-    assert!(f.last_text().contains("internal error (panic: probe asked to panic (100% on purpose))"), "{}", f.last_text());
+    assert!(
+        f.last_text()
+            .contains("internal error (panic: probe asked to panic (100% on purpose))"),
+        "{}",
+        f.last_text()
+    );
     assert_eq!(f.reset(), OK);
     f.init(0.0);
     assert_eq!(f.step(0.0, 1e-3), OK);
@@ -94,6 +139,9 @@ fn a_non_finite_output_is_never_delivered() {
     assert_eq!(f.step(0.0, 1e-3), ERROR);
     assert!(f.last_text().contains("non-finite output 'y[1]'"), "{}", f.last_text());
     let y = f.reals(&[res.vr("y[1]"), res.vr("y[2]")]);
-    assert!(y.iter().all(|x| x.is_finite()), "the outputs keep their previous values: {y:?}");
+    assert!(
+        y.iter().all(|x| x.is_finite()),
+        "the outputs keep their previous values: {y:?}"
+    );
     assert_eq!(y, vec![0.0, 0.0], "the start values, since no step succeeded");
 }

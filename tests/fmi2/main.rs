@@ -8,6 +8,7 @@
 mod common;
 mod description;
 mod fmu_state;
+mod gravity_pd;
 mod header;
 mod instances;
 mod logging;

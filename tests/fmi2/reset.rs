@@ -36,7 +36,10 @@ fn reset_and_rerun_equal_a_fresh_instance() {
         // start values are back
         assert_eq!(f.set_ints(&[res.vr("mode")], &[0]), OK);
         let again = scenario_probe(&f, &res);
-        assert!(bits_eq(&again, &reference), "rerun after Reset from {state_before_reset} differs");
+        assert!(
+            bits_eq(&again, &reference),
+            "rerun after Reset from {state_before_reset} differs"
+        );
     }
 }
 
@@ -55,7 +58,10 @@ fn reset_restores_start_values_and_needs_no_resource_files() {
     assert_eq!(f.enter(), OK);
     assert_eq!(f.reals(&[res.vr("gain")]), vec![1.0]);
     assert_eq!(f.get_strings(&[res.vr("label")]).1, vec!["probe".to_string()]);
-    assert_eq!(f.get_strings(&[res.vr("note")]).1, vec!["hello from a resource".to_string()]);
+    assert_eq!(
+        f.get_strings(&[res.vr("note")]).1,
+        vec!["hello from a resource".to_string()]
+    );
     assert_eq!(f.get_ints(&[res.vr("ticks")]).1, vec![0]);
 }
 

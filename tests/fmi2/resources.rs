@@ -10,7 +10,12 @@ fn try_uri(res: &Resources, uri: Option<&str>) -> (bool, Vec<LogLine>) {
 }
 
 fn error_text(lines: &[LogLine]) -> String {
-    lines.iter().filter(|l| l.status == ERROR).map(|l| l.text.clone()).collect::<Vec<_>>().join(" | ")
+    lines
+        .iter()
+        .filter(|l| l.status == ERROR)
+        .map(|l| l.text.clone())
+        .collect::<Vec<_>>()
+        .join(" | ")
 }
 
 #[test]
@@ -65,7 +70,11 @@ fn resource_uri_forms() {
     let missing = format!("{encoded}/nowhere");
     let (ok, lines) = try_uri(&res0, Some(&missing));
     assert!(!ok);
-    assert!(error_text(&lines).contains("nowhere/config.toml"), "{}", error_text(&lines));
+    assert!(
+        error_text(&lines).contains("nowhere/config.toml"),
+        "{}",
+        error_text(&lines)
+    );
 }
 
 fn instantiate_config(config: &str, files: &[(&str, &[u8])]) -> (bool, String) {
@@ -77,7 +86,14 @@ fn instantiate_config(config: &str, files: &[(&str, &[u8])]) -> (bool, String) {
         std::fs::create_dir_all(p.parent().unwrap()).unwrap();
         std::fs::write(p, b).unwrap();
     }
-    let (f, lines) = Fmu::try_new(api(), Some("r"), FMI2_CO_SIMULATION, Some("{guid}"), Some(&file_uri(&dir)), false);
+    let (f, lines) = Fmu::try_new(
+        api(),
+        Some("r"),
+        FMI2_CO_SIMULATION,
+        Some("{guid}"),
+        Some(&file_uri(&dir)),
+        false,
+    );
     (f.is_some(), error_text(&lines))
 }
 
@@ -85,40 +101,97 @@ fn instantiate_config(config: &str, files: &[(&str, &[u8])]) -> (bool, String) {
 fn bad_configurations_are_named() {
     let urdf = std::fs::read(repo().join("models/iiwa14.urdf")).unwrap();
     let gravity = std::fs::read_to_string(repo().join("configs/GravityPD.toml")).unwrap();
-    let cases: Vec<(String, Vec<(&str, &[u8])>, &str)> = vec![
+    type Case<'a> = (String, Vec<(&'a str, &'a [u8])>, &'a str);
+    let cases: Vec<Case> = vec![
         ("model = ".into(), vec![], "not valid TOML"),
         ("n = 3".into(), vec![], "no top-level key 'model'"),
-        ("model = \"Nope\"".into(), vec![], "model 'Nope' is not known to this binary (known: GravityPD, Fmi2Probe"),
-        ("model = \"Fmi2Probe\"\nn = 2\nextra = 1\n".into(), vec![], "unknown field `extra`"),
-        ("model = \"Fmi2Probe\"\nn = 2\nnote_file = \"../secret.txt\"\n".into(), vec![], "leaves the resources folder"),
-        ("model = \"Fmi2Probe\"\nn = 2\nnote_file = \"/etc/hostname\"\n".into(), vec![], "must be relative"),
-        ("model = \"Fmi2Probe\"\nn = 2\nnote_file = \"missing.txt\"\n".into(), vec![], "missing.txt"),
-        (gravity.replace("models/iiwa14.urdf", "models/none.urdf"), vec![], "models/none.urdf"),
-        (gravity.clone(), vec![("models/iiwa14.urdf", b"<robot name=\"x\"><link name=\"a\"/>")], "models/iiwa14.urdf"),
-        (gravity.replace("kp = [800.0, 800.0,", "kp = [800.0,"), vec![("models/iiwa14.urdf", &urdf)], "'control.kp' has 6 entries but the robot has 7 joints"),
+        (
+            "model = \"Nope\"".into(),
+            vec![],
+            "model 'Nope' is not known to this binary (known: GravityPD, Fmi2Probe",
+        ),
+        (
+            "model = \"Fmi2Probe\"\nn = 2\nextra = 1\n".into(),
+            vec![],
+            "unknown field `extra`",
+        ),
+        (
+            "model = \"Fmi2Probe\"\nn = 2\nnote_file = \"../secret.txt\"\n".into(),
+            vec![],
+            "leaves the resources folder",
+        ),
+        (
+            "model = \"Fmi2Probe\"\nn = 2\nnote_file = \"/etc/hostname\"\n".into(),
+            vec![],
+            "must be relative",
+        ),
+        (
+            "model = \"Fmi2Probe\"\nn = 2\nnote_file = \"missing.txt\"\n".into(),
+            vec![],
+            "missing.txt",
+        ),
+        (
+            gravity.replace("models/iiwa14.urdf", "models/none.urdf"),
+            vec![],
+            "models/none.urdf",
+        ),
+        (
+            gravity.clone(),
+            vec![("models/iiwa14.urdf", b"<robot name=\"x\"><link name=\"a\"/>")],
+            "models/iiwa14.urdf",
+        ),
+        (
+            gravity.replace("kp = [800.0, 800.0,", "kp = [800.0,"),
+            vec![("models/iiwa14.urdf", &urdf)],
+            "'control.kp' has 6 entries but the robot has 7 joints",
+        ),
         (gravity.clone(), vec![("models/iiwa14.urdf", &urdf)], "does not match"),
     ];
     for (config, files, msg) in cases {
         let (ok, text) = instantiate_config(&config, &files);
         assert!(!ok, "accepted: {config}");
         assert!(text.contains(msg), "expected '{msg}' in: {text}");
-        assert!(text.contains("config.toml") || msg == "does not match", "the file is named: {text}");
+        assert!(
+            text.contains("config.toml") || msg == "does not match",
+            "the file is named: {text}"
+        );
     }
 }
 
 #[test]
 fn guid_type_and_name_are_checked() {
     let res = Resources::probe(1);
-    let (f, lines) = Fmu::try_new(api(), Some("r"), FMI2_MODEL_EXCHANGE, Some(&res.guid), Some(&res.uri), false);
+    let (f, lines) = Fmu::try_new(
+        api(),
+        Some("r"),
+        FMI2_MODEL_EXCHANGE,
+        Some(&res.guid),
+        Some(&res.uri),
+        false,
+    );
     assert!(f.is_none());
     assert!(error_text(&lines).contains("co-simulation only"));
-    let (f, lines) = Fmu::try_new(api(), Some("r"), FMI2_CO_SIMULATION, Some("{00000000-0000-0000-0000-000000000000}"), Some(&res.uri), false);
+    let (f, lines) = Fmu::try_new(
+        api(),
+        Some("r"),
+        FMI2_CO_SIMULATION,
+        Some("{00000000-0000-0000-0000-000000000000}"),
+        Some(&res.uri),
+        false,
+    );
     assert!(f.is_none());
     assert!(error_text(&lines).contains("does not match"), "{}", error_text(&lines));
     let (f, lines) = Fmu::try_new(api(), Some("r"), FMI2_CO_SIMULATION, None, Some(&res.uri), false);
     assert!(f.is_none() && error_text(&lines).contains("fmuGUID is NULL"));
     let (f, lines) = Fmu::try_new(api(), None, FMI2_CO_SIMULATION, Some(&res.guid), Some(&res.uri), false);
     assert!(f.is_none() && error_text(&lines).contains("instanceName is NULL"));
-    let (f, _) = Fmu::try_new(api(), Some("r"), FMI2_CO_SIMULATION, Some(&res.guid), Some(&res.uri), false);
+    let (f, _) = Fmu::try_new(
+        api(),
+        Some("r"),
+        FMI2_CO_SIMULATION,
+        Some(&res.guid),
+        Some(&res.uri),
+        false,
+    );
     assert!(f.is_some());
 }

@@ -14,7 +14,14 @@ use tandem::fmi2::state_machine::{Call, State};
 
 use crate::common::*;
 
-const REACHABLE: [State; 6] = [State::Instantiated, State::InitializationMode, State::StepComplete, State::StepFailed, State::Terminated, State::Error];
+const REACHABLE: [State; 6] = [
+    State::Instantiated,
+    State::InitializationMode,
+    State::StepComplete,
+    State::StepFailed,
+    State::Terminated,
+    State::Error,
+];
 
 struct Cell<'a> {
     fmu: Fmu<'a>,
@@ -33,9 +40,15 @@ fn drive<'a>(res: &'a Resources, target: State) -> Cell<'a> {
         assert_eq!(fmu.enter(), OK);
     }
     if target == State::StepFailed {
-        assert_eq!(fmu.set_ints(&[res.vr("mode")], &[tandem::fmi2::probe::MODE_DISCARD]), OK);
+        assert_eq!(
+            fmu.set_ints(&[res.vr("mode")], &[tandem::fmi2::probe::MODE_DISCARD]),
+            OK
+        );
     }
-    if matches!(target, State::StepComplete | State::StepFailed | State::Terminated | State::Error) {
+    if matches!(
+        target,
+        State::StepComplete | State::StepFailed | State::Terminated | State::Error
+    ) {
         assert_eq!(fmu.exit(), OK);
     }
     match target {
@@ -101,7 +114,9 @@ fn invoke(cell: &mut Cell<'_>, call: Call) -> i32 {
                 let (known, mut out) = ([1.0], [0.0]);
                 (a.get_directional_derivative)(c, y1.as_ptr(), 1, u1.as_ptr(), 1, known.as_ptr(), out.as_mut_ptr())
             }
-            Call::SetRealInputDerivatives => (a.set_real_input_derivatives)(c, u1.as_ptr(), 1, [1].as_ptr(), [0.0].as_ptr()),
+            Call::SetRealInputDerivatives => {
+                (a.set_real_input_derivatives)(c, u1.as_ptr(), 1, [1].as_ptr(), [0.0].as_ptr())
+            }
             Call::GetRealOutputDerivatives => {
                 let mut out = [0.0];
                 (a.get_real_output_derivatives)(c, y1.as_ptr(), 1, [1].as_ptr(), out.as_mut_ptr())
@@ -135,7 +150,10 @@ fn invoke(cell: &mut Cell<'_>, call: Call) -> i32 {
 /// The status of a legal call with valid arguments.
 fn legal_result(call: Call) -> i32 {
     match call {
-        Call::GetDirectionalDerivative | Call::SetRealInputDerivatives | Call::GetRealOutputDerivatives | Call::CancelStep => ERROR,
+        Call::GetDirectionalDerivative
+        | Call::SetRealInputDerivatives
+        | Call::GetRealOutputDerivatives
+        | Call::CancelStep => ERROR,
         Call::GetStatus | Call::GetIntegerStatus | Call::GetStringStatus => DISCARD,
         Call::FreeInstance => ERROR, // the follow-up GetReal on the freed handle
         _ => OK,
@@ -208,12 +226,38 @@ fn every_function_in_every_state() {
             let status = invoke(&mut cell, call);
             let legal = call.allowed_in(state);
             let expected = if legal { legal_result(call) } else { ERROR };
-            assert_eq!(status, expected, "{} in {}: status {status}, expected {expected}; log {:?}", call.name(), state.name(), cell.fmu.lines());
+            assert_eq!(
+                status,
+                expected,
+                "{} in {}: status {status}, expected {expected}; log {:?}",
+                call.name(),
+                state.name(),
+                cell.fmu.lines()
+            );
             if call != Call::FreeInstance {
-                let illegal_logged = cell.fmu.lines().iter().any(|l| l.text == format!("{}: Illegal call sequence (the instance is in state {})", call.name(), state.name()));
-                assert_eq!(illegal_logged, !legal, "{} in {}: log {:?}", call.name(), state.name(), cell.fmu.lines());
+                let illegal_logged = cell.fmu.lines().iter().any(|l| {
+                    l.text
+                        == format!(
+                            "{}: Illegal call sequence (the instance is in state {})",
+                            call.name(),
+                            state.name()
+                        )
+                });
+                assert_eq!(
+                    illegal_logged,
+                    !legal,
+                    "{} in {}: log {:?}",
+                    call.name(),
+                    state.name(),
+                    cell.fmu.lines()
+                );
                 if legal && expected == ERROR {
-                    assert!(cell.fmu.last_text().contains("not supported") || call == Call::CancelStep, "{}: {:?}", call.name(), cell.fmu.lines());
+                    assert!(
+                        cell.fmu.last_text().contains("not supported") || call == Call::CancelStep,
+                        "{}: {:?}",
+                        call.name(),
+                        cell.fmu.lines()
+                    );
                 }
             }
             if let Some(&(_, _, want)) = key.iter().find(|(c, s, _)| *c == call && *s == state) {
@@ -231,7 +275,10 @@ fn every_function_in_every_state() {
 fn instance_less_functions() {
     let a = api();
     unsafe {
-        assert_eq!(std::ffi::CStr::from_ptr((a.get_types_platform)()).to_str().unwrap(), "default");
+        assert_eq!(
+            std::ffi::CStr::from_ptr((a.get_types_platform)()).to_str().unwrap(),
+            "default"
+        );
         assert_eq!(std::ffi::CStr::from_ptr((a.get_version)()).to_str().unwrap(), "2.0");
     }
 }
@@ -259,11 +306,23 @@ fn an_error_moves_the_instance_to_the_error_state() {
     assert_eq!(f.step(0.0, 1e-3), OK);
     // an illegal call ...
     assert_eq!(f.setup(0.0, None), ERROR);
-    assert!(f.last_text().contains("fmi2SetupExperiment: Illegal call sequence (the instance is in state StepComplete)"));
+    assert!(
+        f.last_text()
+            .contains("fmi2SetupExperiment: Illegal call sequence (the instance is in state StepComplete)")
+    );
     // ... leaves only the Error-state calls
     assert_eq!(f.step(1e-3, 1e-3), ERROR);
-    assert!(f.last_text().contains("fmi2DoStep: Illegal call sequence (the instance is in state Error)"), "{}", f.last_text());
-    assert_eq!(f.get_reals(&[res.vr("y[1]")]).0, OK, "values stay readable for debugging");
+    assert!(
+        f.last_text()
+            .contains("fmi2DoStep: Illegal call sequence (the instance is in state Error)"),
+        "{}",
+        f.last_text()
+    );
+    assert_eq!(
+        f.get_reals(&[res.vr("y[1]")]).0,
+        OK,
+        "values stay readable for debugging"
+    );
     assert_eq!(f.reset(), OK);
     f.init(0.0);
     assert_eq!(f.step(0.0, 1e-3), OK);
@@ -279,7 +338,11 @@ fn discard_reports_the_last_successful_time() {
     }
     assert_eq!(f.set_ints(&[res.vr("mode")], &[tandem::fmi2::probe::MODE_DISCARD]), OK);
     assert_eq!(f.step(3e-3, 1e-3), DISCARD);
-    let line = f.lines().into_iter().find(|l| l.status == DISCARD).expect("discard logged");
+    let line = f
+        .lines()
+        .into_iter()
+        .find(|l| l.status == DISCARD)
+        .expect("discard logged");
     assert_eq!(line.category, "logStatusDiscard");
     let mut t = f64::NAN;
     let mut terminated = -1;

@@ -16,7 +16,11 @@ fn do_step_checks_the_communication_point_and_the_step_size() {
         f
     };
     let cases: [(f64, f64, &str); 7] = [
-        (2e-3, 1e-3, "currentCommunicationPoint = 0.002 s but the FMU is at t = 0.001 s"),
+        (
+            2e-3,
+            1e-3,
+            "currentCommunicationPoint = 0.002 s but the FMU is at t = 0.001 s",
+        ),
         (0.0, 1e-3, "but the FMU is at t = 0.001 s"),
         (1e-3, 0.0, "communicationStepSize = 0 s must be positive"),
         (1e-3, -1e-3, "communicationStepSize = -0.001 s must be positive"),
@@ -55,7 +59,13 @@ fn run_partition(res: &Resources, steps: &[f64]) -> Vec<(f64, Vec<f64>)> {
         assert_eq!(f.set_reals(&u, &vals), OK);
         assert_eq!(f.step(t, h), OK);
         t += h;
-        rows.push((t, f.reals(&outs[..3]).into_iter().chain([f.get_ints(&[outs[3]]).1[0] as f64]).collect()));
+        rows.push((
+            t,
+            f.reals(&outs[..3])
+                .into_iter()
+                .chain([f.get_ints(&[outs[3]]).1[0] as f64])
+                .collect(),
+        ));
     }
     rows
 }
@@ -69,7 +79,12 @@ fn variable_communication_steps_give_identical_results() {
     let res = Resources::probe(2);
     let fixed = run_partition(&res, &vec![1e-3; 200]);
     // 5 ms blocks split irregularly: 0.3 + 1.2 + 0.5 + 2.0 + 1.0, then 5.0, then 2.5 + 2.5, ...
-    let patterns: [&[f64]; 4] = [&[0.3e-3, 1.2e-3, 0.5e-3, 2.0e-3, 1.0e-3], &[5e-3], &[2.5e-3, 2.5e-3], &[0.7e-3, 0.7e-3, 0.7e-3, 2.9e-3]];
+    let patterns: [&[f64]; 4] = [
+        &[0.3e-3, 1.2e-3, 0.5e-3, 2.0e-3, 1.0e-3],
+        &[5e-3],
+        &[2.5e-3, 2.5e-3],
+        &[0.7e-3, 0.7e-3, 0.7e-3, 2.9e-3],
+    ];
     let mut steps = Vec::new();
     for b in 0..40 {
         steps.extend_from_slice(patterns[b % 4]);
@@ -112,7 +127,9 @@ fn gravity_pd_variable_steps_match_fixed_steps() {
         rows
     };
     let fixed = run(&vec![1e-3; 50]);
-    let var = run(&[0.4e-3, 4.6e-3, 5e-3, 1.5e-3, 3.5e-3, 2.2e-3, 0.3e-3, 2.5e-3, 5e-3, 5e-3, 5e-3, 5e-3, 5e-3, 5e-3]);
+    let var = run(&[
+        0.4e-3, 4.6e-3, 5e-3, 1.5e-3, 3.5e-3, 2.2e-3, 0.3e-3, 2.5e-3, 5e-3, 5e-3, 5e-3, 5e-3, 5e-3, 5e-3,
+    ]);
     for k in 1..=10 {
         let tb = k as f64 * 5e-3;
         let a = &fixed.iter().find(|(t, _)| (t - tb).abs() < 1e-9).unwrap().1;
@@ -140,12 +157,25 @@ fn set_rules_by_state_causality_and_variability() {
     assert_eq!(f.reals(&[res.vr("gain2"), res.vr("y0")]), vec![6.0, 1.5]);
     assert_eq!(f.exit(), OK);
     assert_eq!(f.set_reals(&[res.vr("gain")], &[2.0]), OK, "tunable");
-    assert_eq!(f.reals(&[res.vr("gain2")]), vec![4.0], "calculated parameter updated by tunables_changed");
+    assert_eq!(
+        f.reals(&[res.vr("gain2")]),
+        vec![4.0],
+        "calculated parameter updated by tunables_changed"
+    );
     assert_eq!(f.set_strings(&[res.vr("label")], &["tuned"]), OK);
     assert_eq!(f.step(0.0, 1e-3), OK);
     assert_eq!(f.get_strings(&[res.vr("echo")]).1, vec!["tuned".to_string()]);
-    assert_eq!(f.set_reals(&[res.vr("Ts")], &[5e-3]), ERROR, "fixed parameter after initialization");
-    assert!(f.last_text().contains("cannot set 'Ts' (causality=parameter, variability=fixed) in state StepComplete"), "{}", f.last_text());
+    assert_eq!(
+        f.set_reals(&[res.vr("Ts")], &[5e-3]),
+        ERROR,
+        "fixed parameter after initialization"
+    );
+    assert!(
+        f.last_text()
+            .contains("cannot set 'Ts' (causality=parameter, variability=fixed) in state StepComplete"),
+        "{}",
+        f.last_text()
+    );
 }
 
 #[test]
@@ -158,14 +188,28 @@ fn rejected_tunables_leave_the_accepted_values_in_force() {
     // the model rejects gain = 0 (together with an input in the same call: all or nothing)
     assert_eq!(f.set_reals(&[res.vr("u[1]"), res.vr("gain")], &[9.0, 0.0]), ERROR);
     let e = f.last_text();
-    assert!(e.contains("parameter 'gain' = 0 must be nonzero; the values accepted before stay in force"), "{e}");
-    assert_eq!(f.reals(&[res.vr("gain"), res.vr("gain2"), res.vr("u[1]")]), vec![2.0, 4.0, 0.0]);
+    assert!(
+        e.contains("parameter 'gain' = 0 must be nonzero; the values accepted before stay in force"),
+        "{e}"
+    );
+    assert_eq!(
+        f.reals(&[res.vr("gain"), res.vr("gain2"), res.vr("u[1]")]),
+        vec![2.0, 4.0, 0.0]
+    );
     // the layer rejects values out of the declared bounds and NaN, naming value and bound
-    for (x, msg) in [(11.0, "'gain' = 11 is above its maximum 10"), (-11.0, "'gain' = -11 is below its minimum -10"), (f64::NAN, "'gain' = NaN rejected")] {
+    for (x, msg) in [
+        (11.0, "'gain' = 11 is above its maximum 10"),
+        (-11.0, "'gain' = -11 is below its minimum -10"),
+        (f64::NAN, "'gain' = NaN rejected"),
+    ] {
         let g = Fmu::new(api(), &res);
         assert_eq!(g.set_reals(&[res.vr("gain")], &[x]), ERROR);
         assert!(g.last_text().contains(msg), "{}", g.last_text());
-        assert_eq!(g.setup(0.0, None), ERROR, "an error leaves the instance in the Error state");
+        assert_eq!(
+            g.setup(0.0, None),
+            ERROR,
+            "an error leaves the instance in the Error state"
+        );
     }
     // rejected at initialization
     let g = Fmu::new(api(), &res);
@@ -173,7 +217,12 @@ fn rejected_tunables_leave_the_accepted_values_in_force() {
     assert_eq!(g.setup(0.0, None), OK);
     assert_eq!(g.enter(), OK);
     assert_eq!(g.exit(), ERROR);
-    assert!(g.last_text().contains("fmi2ExitInitializationMode: parameter 'gain' = 0 must be nonzero"), "{}", g.last_text());
+    assert!(
+        g.last_text()
+            .contains("fmi2ExitInitializationMode: parameter 'gain' = 0 must be nonzero"),
+        "{}",
+        g.last_text()
+    );
 }
 
 #[test]
@@ -192,11 +241,20 @@ fn unknown_references_wrong_types_null_pointers_and_empty_calls() {
     let g = Fmu::new(api(), &res);
     g.init(0.0);
     assert_eq!(g.get_reals(&[n + 7]).0, ERROR);
-    assert!(g.last_text().contains(&format!("unknown value reference {}", n + 7)), "{}", g.last_text());
+    assert!(
+        g.last_text().contains(&format!("unknown value reference {}", n + 7)),
+        "{}",
+        g.last_text()
+    );
     let g = Fmu::new(api(), &res);
     g.init(0.0);
     assert_eq!(g.get_reals(&[res.vr("ticks")]).0, ERROR);
-    assert!(g.last_text().contains("is the Integer variable 'ticks', not a Real variable"), "{}", g.last_text());
+    assert!(
+        g.last_text()
+            .contains("is the Integer variable 'ticks', not a Real variable"),
+        "{}",
+        g.last_text()
+    );
     let g = Fmu::new(api(), &res);
     g.init(0.0);
     let mut x = [0.0];
