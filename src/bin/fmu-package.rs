@@ -12,10 +12,11 @@
 //!                          (default: the repository root, so `urdf = "models/iiwa14.urdf"`)
 //!   --lib PATH             the shared library to ship (default: target/release/libtandem.so)
 //!   --no-build             do not run `cargo build --release --lib` first
-//!   --md-dir DIR           also write each description to DIR/<id>.xml
-//!                          (default with --all: <repository>/modelDescription)
+//!   --md-dir DIR           also write each description to DIR/<id>.xml, unless the file there
+//!                          already has the same GUID (default with --all: <repository>/modelDescription)
 //!   --no-md                write no description copy
-//! generationDateAndTime comes from SOURCE_DATE_EPOCH, else the last git commit, else the clock.
+//! generationDateAndTime comes from SOURCE_DATE_EPOCH if set (byte-reproducible FMUs), else the
+//! clock; the GUID does not depend on it.
 
 use std::path::PathBuf;
 use std::process::{Command, ExitCode};
@@ -115,25 +116,23 @@ fn build_library() -> Result<(), String> {
     Ok(())
 }
 
+/// SOURCE_DATE_EPOCH (reproducible builds) if set, else the current time.
 fn generation_date() -> String {
-    let secs = std::env::var("SOURCE_DATE_EPOCH")
-        .ok()
-        .and_then(|s| s.trim().parse::<i64>().ok())
-        .or_else(|| {
-            let out = Command::new("git")
-                .args(["log", "-1", "--format=%ct"])
-                .current_dir(repo_root())
-                .output()
-                .ok()?;
-            String::from_utf8(out.stdout).ok()?.trim().parse().ok()
-        })
-        .unwrap_or_else(|| {
-            std::time::SystemTime::now()
-                .duration_since(std::time::UNIX_EPOCH)
-                .map(|d| d.as_secs() as i64)
-                .unwrap_or(0)
-        });
+    let secs = std::env::var("SOURCE_DATE_EPOCH").ok().and_then(|s| s.trim().parse::<i64>().ok()).unwrap_or_else(|| {
+        std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map(|d| d.as_secs() as i64).unwrap_or(0)
+    });
     iso8601_utc(secs)
+}
+
+/// Writes `dir/<id>.xml` unless it already holds a description with the same GUID (the GUID
+/// covers everything but the generation date, so the tracked copy changes only when the
+/// description's content does).
+fn write_description_copy(dir: &std::path::Path, id: &str, guid: &str, text: &str) -> Result<(), String> {
+    let path = dir.join(format!("{id}.xml"));
+    if std::fs::read_to_string(&path).is_ok_and(|old| old.contains(&format!("guid=\"{guid}\""))) {
+        return Ok(());
+    }
+    std::fs::create_dir_all(dir).and_then(|_| std::fs::write(&path, text)).map_err(|e| format!("{}: {e}", path.display()))
 }
 
 fn run() -> Result<(), String> {
@@ -158,10 +157,7 @@ fn run() -> Result<(), String> {
             Ok(p) => {
                 println!("{} -> {} (GUID {})", config.display(), p.fmu.display(), p.guid);
                 if let Some(dir) = &args.md_dir {
-                    let path = dir.join(format!("{}.xml", p.identifier));
-                    std::fs::create_dir_all(dir)
-                        .and_then(|_| std::fs::write(&path, &p.description))
-                        .map_err(|e| format!("{}: {e}", path.display()))?;
+                    write_description_copy(dir, &p.identifier, &p.guid, &p.description)?;
                 }
             }
             Err(e) => {
