@@ -73,6 +73,7 @@ def test_simulate_fmu_with_an_input_table_matches_pinocchio(gravity_pd, repo_roo
     # both sides evaluate the same formula in double precision; g(q) comes from two different
     # rigid-body algorithms (tandem's subtree-moment gravity vs Pinocchio's RNEA), whose
     # results agree to ~1e-13 N.m for torques of ~100 N.m
+    print(f"max |tau - tau_pinocchio| = {max(errors):.3e} N.m over {len(errors)} steps")
     assert max(errors) < 1e-9, max(errors)
     assert saturated == len(times) - 1, "joint 6 is at its limit in every step"
 
