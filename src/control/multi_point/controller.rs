@@ -1,0 +1,1422 @@
+//! The multi-point impedance controller: an immutable resolved configuration, a workspace
+//! allocated once, and an allocation-free `step`.
+
+use std::path::Path;
+
+use nalgebra::{DMatrix, DVector};
+
+use super::config::{
+    check_symmetric_definite, directions, AccelerationSource, ControlMode, Definiteness, EndEffectorTrajectory, MultiPointConfig,
+    MultiPointError, TaskConfig, VirtualTrajectory,
+};
+use super::linalg::{backward_substitute_transposed, damped_reciprocal, forward_substitute, singular_values, spd_sqrt_and_inverse, spectral_apply, symmetric_eigen};
+use super::task::{paper_circle, polar_map, unwrap_near};
+use crate::dynamics::{
+    compute_all_terms, factor_mass_matrix, gravity, load_urdf_file, point_bias_acceleration, point_jacobian, point_velocity, Data, Model, Vec3, Vec6,
+};
+use crate::linalg::cholesky_solve_columns_in_place;
+
+/// Theorem 1's classification of J_c = [J_v; J] (active virtual rows only).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[repr(i32)]
+pub enum RankClass {
+    /// conventional mode, or no virtual row with a non-zero impedance: J_c = J
+    NoSubTask = 0,
+    /// full row rank, fewer rows than joints: virtual impedance realised exactly
+    Redundant = 1,
+    /// square and full rank: virtual impedance realised exactly, no free null-space motion
+    NonSingular = 2,
+    /// full column rank, more rows than joints: virtual impedance not realised exactly
+    OverConstrained = 3,
+    /// rank-deficient: virtual impedance not realised exactly
+    Singular = 4,
+}
+
+/// Why the step fell back to the safe torque.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[repr(i32)]
+pub enum FaultCode {
+    None = 0,
+    /// NaN or ±∞ in an input the law reads
+    NonFiniteInput = 1,
+    /// a joint angle beyond its URDF limit by more than `limits.joint_position_margin`
+    JointPositionOutOfRange = 2,
+    /// a joint rate above `limits.joint_velocity_factor` × its URDF velocity limit
+    JointVelocityOutOfRange = 3,
+    /// M(q) not positive definite or a non-finite intermediate result
+    NumericalFailure = 4,
+}
+
+/// Which input (or stage) a fault points at.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct FaultInfo {
+    pub code: FaultCode,
+    /// input name: "time", "q", "dq", "ddq", "ee_wrench", "virtual_forces", "x_d", ..., or a stage
+    pub input: &'static str,
+    /// element index inside that input
+    pub index: usize,
+}
+
+/// Something the host should log once (the step reports it, never repeats it).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum ControllerEvent {
+    RankClassChanged { from: RankClass, to: RankClass },
+    /// smallest eigenvalue μ of M_e^½ J M⁻¹ Jᵀ M_e^½ fell below 1/max_inertia_ratio
+    NearSingularEntered { measure: f64 },
+    NearSingularLeft { measure: f64 },
+    FaultRaised(FaultInfo),
+    FaultCleared,
+}
+
+/// Capacity of the per-step event list.
+pub const MAX_EVENTS: usize = 8;
+
+/// The events of one step, in a fixed-capacity list (no allocation).
+#[derive(Clone, Debug)]
+pub struct Events {
+    items: [Option<ControllerEvent>; MAX_EVENTS],
+    len: usize,
+}
+
+impl Default for Events {
+    fn default() -> Self {
+        Self { items: [None; MAX_EVENTS], len: 0 }
+    }
+}
+
+impl Events {
+    pub fn clear(&mut self) {
+        self.items = [None; MAX_EVENTS];
+        self.len = 0;
+    }
+    fn push(&mut self, e: ControllerEvent) {
+        if self.len < MAX_EVENTS {
+            self.items[self.len] = Some(e);
+            self.len += 1;
+        }
+    }
+    pub fn len(&self) -> usize {
+        self.len
+    }
+    pub fn is_empty(&self) -> bool {
+        self.len == 0
+    }
+    pub fn iter(&self) -> impl Iterator<Item = &ControllerEvent> {
+        self.items[..self.len].iter().flatten()
+    }
+}
+
+/// Inputs of one step (sized by `Inputs::new`; fields that the configuration does not use are ignored).
+#[derive(Clone, Debug)]
+pub struct Inputs {
+    /// time, s (built-in trajectory)
+    pub time: f64,
+    /// joint positions q, rad (m)
+    pub q: DVector<f64>,
+    /// joint rates q̇, rad/s (m)
+    pub dq: DVector<f64>,
+    /// joint accelerations q̈, rad/s² (m); read when acceleration_source = input
+    pub ddq: DVector<f64>,
+    /// external wrench [f; μ] on the end-effector point, world frame, N and N.m (6)
+    pub ee_wrench: [f64; 6],
+    /// external force on each virtual point, world frame, N (n_points x 3)
+    pub virtual_forces: Vec<[f64; 3]>,
+    /// desired X_d, Ẋ_d, Ẍ_d in task coordinates (l); read when trajectory.end_effector = input
+    pub x_d: DVector<f64>,
+    pub dx_d: DVector<f64>,
+    pub ddx_d: DVector<f64>,
+    /// desired X_v^d, Ẋ_v^d, Ẍ_v^d of all virtual rows, concatenated (n_rows); read when
+    /// trajectory.virtual_points = input
+    pub xv_d: DVector<f64>,
+    pub dxv_d: DVector<f64>,
+    pub ddxv_d: DVector<f64>,
+}
+
+impl Inputs {
+    pub fn new(c: &MultiPointController) -> Inputs {
+        let (m, l, nr) = (c.nv(), c.task_dimension(), c.virtual_rows());
+        Inputs {
+            time: 0.0,
+            q: DVector::zeros(m),
+            dq: DVector::zeros(m),
+            ddq: DVector::zeros(m),
+            ee_wrench: [0.0; 6],
+            virtual_forces: vec![[0.0; 3]; c.virtual_points().len()],
+            x_d: DVector::zeros(l),
+            dx_d: DVector::zeros(l),
+            ddx_d: DVector::zeros(l),
+            xv_d: DVector::zeros(nr),
+            dxv_d: DVector::zeros(nr),
+            ddxv_d: DVector::zeros(nr),
+        }
+    }
+}
+
+/// Outputs of one step.
+#[derive(Clone, Debug)]
+pub struct Outputs {
+    /// joint torques τ, N.m (m), always finite and within the limits
+    pub tau: DVector<f64>,
+    /// end-effector task coordinates X (φ unwrapped in polar), (l)
+    pub x: DVector<f64>,
+    /// deviation dX = X − X_d, (l)
+    pub dx: DVector<f64>,
+    /// virtual-row coordinates X_v, world, m (n_rows)
+    pub x_v: DVector<f64>,
+    /// deviations dX_v = X_v − X_v^d, m (n_rows)
+    pub dx_v: DVector<f64>,
+    pub rank_class: RankClass,
+    /// numerical rank and row count of J_c
+    pub jc_rank: usize,
+    pub jc_rows: usize,
+    /// Λ is damped in at least one direction
+    pub near_singular: bool,
+    /// smallest eigenvalue of M_e^½ J M⁻¹ Jᵀ M_e^½ (target over apparent inertia; 0 at a singularity)
+    pub singularity_measure: f64,
+    /// some |τᵢ| reached its limit
+    pub saturated: bool,
+    /// active fault (None when the law ran)
+    pub fault: FaultCode,
+    pub events: Events,
+}
+
+impl Outputs {
+    pub fn new(c: &MultiPointController) -> Outputs {
+        let (m, l, nr) = (c.nv(), c.task_dimension(), c.virtual_rows());
+        Outputs {
+            tau: DVector::zeros(m),
+            x: DVector::zeros(l),
+            dx: DVector::zeros(l),
+            x_v: DVector::zeros(nr),
+            dx_v: DVector::zeros(nr),
+            rank_class: RankClass::NoSubTask,
+            jc_rank: 0,
+            jc_rows: 0,
+            near_singular: false,
+            singularity_measure: 0.0,
+            saturated: false,
+            fault: FaultCode::None,
+            events: Events::default(),
+        }
+    }
+}
+
+/// A point fixed on a body: `frame`'s origin moved by `offset` (frame axes).
+#[derive(Clone, Debug)]
+pub(crate) struct PointRef {
+    pub frame: usize,
+    pub body: Option<usize>,
+    /// offset in the frame's axes, m (3)
+    pub offset: Vec3,
+}
+
+/// End-effector task coordinates, resolved.
+#[derive(Clone, Debug)]
+pub(crate) enum Task {
+    /// unit world directions, (l x 3)
+    Cartesian { dirs: Vec<Vec3> },
+    /// centre in the world x-y plane, m (2)
+    Polar { centre: [f64; 2] },
+}
+
+/// One impedance triple (square, same size).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Impedance {
+    pub inertia: DMatrix<f64>,
+    pub damping: DMatrix<f64>,
+    pub stiffness: DMatrix<f64>,
+}
+
+/// A virtual end point, resolved.
+#[derive(Clone, Debug)]
+pub struct VirtualPoint {
+    pub name: String,
+    pub(crate) point: PointRef,
+    /// unit world directions of its rows, (rows x 3)
+    pub(crate) dirs: Vec<Vec3>,
+    /// first row in the concatenated X_v
+    pub row: usize,
+    pub rows: usize,
+}
+
+/// Every intermediate of the law from the last step (read-only diagnostics for tests and logs).
+#[derive(Clone, Debug)]
+pub struct Terms {
+    /// joint-space inertia M(q), (m x m)
+    pub mass_matrix: DMatrix<f64>,
+    /// end-effector task Jacobian J (task coordinates), (l x m)
+    pub jacobian: DMatrix<f64>,
+    /// J̇ q̇ in task coordinates, (l)
+    pub jdot_qdot: DVector<f64>,
+    /// task velocity Ẋ, (l)
+    pub x_dot: DVector<f64>,
+    /// measured external force in task coordinates F_e, (l)
+    pub f_task: DVector<f64>,
+    /// desired X_d, Ẋ_d, Ẍ_d, (l)
+    pub x_d: DVector<f64>,
+    pub dx_d: DVector<f64>,
+    pub ddx_d: DVector<f64>,
+    /// Λ = (J M⁻¹ Jᵀ)⁻¹, damped near singularities, (l x l)
+    pub lambda: DMatrix<f64>,
+    /// J̄ = M⁻¹ Jᵀ Λ, (m x l)
+    pub jbar: DMatrix<f64>,
+    /// N = I − Jᵀ J̄ᵀ, (m x m)
+    pub projector: DMatrix<f64>,
+    /// concatenated virtual Jacobian J_v, (n_rows x m)
+    pub jv: DMatrix<f64>,
+    /// J̇_v q̇, (n_rows)
+    pub jv_dot_qdot: DVector<f64>,
+    /// Ẋ_v, (n_rows)
+    pub xv_dot: DVector<f64>,
+    /// virtual-row external forces F_v (projections on the rows), (n_rows)
+    pub f_v: DVector<f64>,
+    /// desired X_v^d, Ẋ_v^d, Ẍ_v^d, (n_rows)
+    pub xv_d: DVector<f64>,
+    pub dxv_d: DVector<f64>,
+    pub ddxv_d: DVector<f64>,
+    /// the q̈ used in eq. 16 (input, filtered or model), (m)
+    pub acc_used: DVector<f64>,
+    /// τ_effector (eq. 4), τ_comp (eq. 5), τ_add (eq. 16), cancellation −(J̄J)ᵀ J_vᵀ F_v (eq. 13), (m)
+    pub tau_effector: DVector<f64>,
+    pub tau_comp: DVector<f64>,
+    pub tau_add: DVector<f64>,
+    pub tau_cancel: DVector<f64>,
+    /// τ before the torque limits, (m)
+    pub tau_unclamped: DVector<f64>,
+    /// singular values of the row-normalised J_c, decreasing, (min(rows, m))
+    pub jc_singular_values: DVector<f64>,
+    /// eigenvalues of the projected virtual inertia (model source), (m)
+    pub null_inertia_ratios: DVector<f64>,
+}
+
+/// Scratch buffers, sized once.
+#[derive(Clone, Debug)]
+struct Scratch {
+    j6: DMatrix<f64>,
+    minv_jt: DMatrix<f64>,
+    a_ll: DMatrix<f64>,
+    v_ll: DMatrix<f64>,
+    e_l: DVector<f64>,
+    f_l: DVector<f64>,
+    d_ll: DMatrix<f64>,
+    t1_l: DVector<f64>,
+    t2_l: DVector<f64>,
+    a_task: DVector<f64>,
+    w_l: DVector<f64>,
+    g_ext: DVector<f64>,
+    g_sel: DVector<f64>,
+    y_m: DVector<f64>,
+    z_m: DVector<f64>,
+    r_v: DVector<f64>,
+    r0: DVector<f64>,
+    dxv_dot: DVector<f64>,
+    // model acceleration source
+    jt_tilde: DMatrix<f64>,
+    p_tilde: DMatrix<f64>,
+    g_mat: DMatrix<f64>,
+    h_mm: DMatrix<f64>,
+    q_mm: DMatrix<f64>,
+    v_mm: DMatrix<f64>,
+    e_m: DVector<f64>,
+    f_m: DVector<f64>,
+    b_m: DVector<f64>,
+    w_m: DVector<f64>,
+    // rank
+    jc: DMatrix<f64>,
+    jc_work: DMatrix<f64>,
+    sv: DVector<f64>,
+    safe_q: DVector<f64>,
+}
+
+/// Everything that carries over from one step to the next (saved by `save_state`).
+#[derive(Clone, Debug, PartialEq)]
+pub(crate) struct RunState {
+    pub initialized: bool,
+    pub steps: u64,
+    /// end-effector hold target X(t₀), (l)
+    pub ee_hold: DVector<f64>,
+    /// virtual hold target X_v(t₀), (n_rows)
+    pub xv_hold: DVector<f64>,
+    /// last unwrapped φ (polar task)
+    pub phi_prev: f64,
+    pub phi_valid: bool,
+    /// acceleration filter: last q̇ and the filtered q̈, (m)
+    pub dq_prev: DVector<f64>,
+    pub acc_filt: DVector<f64>,
+    pub filter_valid: bool,
+    /// last torque of a valid step and the state it came from, (m)
+    pub last_tau: DVector<f64>,
+    pub last_q: DVector<f64>,
+    pub have_last: bool,
+    pub fault: FaultCode,
+    pub fault_input: &'static str,
+    pub fault_index: usize,
+    pub fault_periods: u32,
+    pub rank_class: RankClass,
+    pub near_singular: bool,
+}
+
+/// The multi-point impedance controller of Tsuji, Jazidie, Kaneko & Nagamachi.
+#[derive(Clone, Debug)]
+pub struct MultiPointController {
+    config: MultiPointConfig,
+    model: Model,
+    data: Data,
+    ee: PointRef,
+    task: Task,
+    l: usize,
+    points: Vec<VirtualPoint>,
+    n_rows: usize,
+    /// end-effector impedance and M_e^½, M_e⁻¹
+    pub(crate) ee_imp: Impedance,
+    me_sqrt: DMatrix<f64>,
+    me_inv: DMatrix<f64>,
+    /// per-point impedances (rows x rows)
+    pub(crate) vp_imp: Vec<Impedance>,
+    /// virtual row has a non-zero impedance row (takes part in J_c), (n_rows)
+    active_rows: Vec<bool>,
+    torque_limit: DVector<f64>,
+    q_lower: DVector<f64>,
+    q_upper: DVector<f64>,
+    v_limit: DVector<f64>,
+    terms: Terms,
+    s: Scratch,
+    pub(crate) st: RunState,
+}
+
+impl MultiPointController {
+    /// Loads the URDF from `resources_dir`, resolves frames and validates every parameter.
+    pub fn new(config: &MultiPointConfig, resources_dir: &Path) -> Result<Self, MultiPointError> {
+        config.validate()?;
+        let model = load_urdf_file(&config.urdf_path(resources_dir)?)?;
+        Self::with_model(config, model)
+    }
+
+    /// As `new`, with a model already loaded (the URDF path is then not read).
+    pub fn with_model(config: &MultiPointConfig, model: Model) -> Result<Self, MultiPointError> {
+        config.validate()?;
+        let m = model.nv;
+        let resolve = |pc_frame: &str, offset: [f64; 3], name: &str| -> Result<PointRef, MultiPointError> {
+            let frame = model.frame_id(pc_frame).map_err(|_| {
+                MultiPointError::param(name, pc_frame, format!("must name a frame of robot '{}'", model.name))
+            })?;
+            Ok(PointRef { frame, body: model.frames[frame].body, offset: Vec3::new(offset[0], offset[1], offset[2]) })
+        };
+        let ee = resolve(&config.end_effector.frame, config.end_effector.offset, "end_effector.frame")?;
+        if ee.body.is_none() {
+            return Err(MultiPointError::param("end_effector.frame", &config.end_effector.frame, "must be on a moving link"));
+        }
+        let task = match &config.task {
+            TaskConfig::Cartesian { directions: d } => {
+                Task::Cartesian { dirs: directions(d, "task.directions")?.iter().map(|v| Vec3::new(v[0], v[1], v[2])).collect() }
+            }
+            TaskConfig::Polar { centre } => Task::Polar { centre: *centre },
+        };
+        let l = config.task_dimension()?;
+        if l > m {
+            return Err(MultiPointError::param("task", l, format!("task dimension must not exceed the {m} joints")));
+        }
+        let ee_imp = impedance_of(&config.end_effector_impedance, l)?;
+        let (me_sqrt, me_inv) = spd_sqrt_and_inverse(&ee_imp.inertia);
+        let mut points = Vec::new();
+        let mut vp_imp = Vec::new();
+        let mut row = 0;
+        for (i, vp) in config.virtual_points.iter().enumerate() {
+            let point = resolve(&vp.frame, vp.offset, &format!("virtual_points[{i}] ({}).frame", vp.name))?;
+            let dirs: Vec<Vec3> = directions(&vp.directions, "")?.iter().map(|v| Vec3::new(v[0], v[1], v[2])).collect();
+            let rows = dirs.len();
+            vp_imp.push(impedance_of(&vp.impedance, rows)?);
+            points.push(VirtualPoint { name: vp.name.clone(), point, dirs, row, rows });
+            row += rows;
+        }
+        let n_rows = row;
+        if let Some(t) = &config.limits.torque {
+            if t.len() != m {
+                return Err(MultiPointError::param("limits.torque", t, format!("needs {m} entries (one per joint)")));
+            }
+        }
+        let torque_limit = match &config.limits.torque {
+            Some(t) => DVector::from_column_slice(t),
+            None => model.effort_limits(),
+        };
+        for (i, &t) in torque_limit.iter().enumerate() {
+            if !(t > 0.0 && t.is_finite()) {
+                return Err(MultiPointError::param(format!("limits.torque[{i}] (URDF effort of {})", model.joints[i].name), t, "must be finite and > 0; set limits.torque"));
+            }
+        }
+        if let Some(q0) = &config.initial_posture {
+            if q0.len() != m {
+                return Err(MultiPointError::param("initial_posture", q0, format!("needs {m} entries")));
+            }
+        }
+        let margin = config.limits.joint_position_margin;
+        let q_lower = DVector::from_iterator(m, model.joints.iter().map(|j| j.limits.lower - margin));
+        let q_upper = DVector::from_iterator(m, model.joints.iter().map(|j| j.limits.upper + margin));
+        let v_limit = DVector::from_iterator(m, model.joints.iter().map(|j| j.limits.velocity * config.limits.joint_velocity_factor));
+        let nc = l + n_rows;
+        let big = nc.max(m);
+        let terms = Terms {
+            mass_matrix: DMatrix::zeros(m, m),
+            jacobian: DMatrix::zeros(l, m),
+            jdot_qdot: DVector::zeros(l),
+            x_dot: DVector::zeros(l),
+            f_task: DVector::zeros(l),
+            x_d: DVector::zeros(l),
+            dx_d: DVector::zeros(l),
+            ddx_d: DVector::zeros(l),
+            lambda: DMatrix::zeros(l, l),
+            jbar: DMatrix::zeros(m, l),
+            projector: DMatrix::identity(m, m),
+            jv: DMatrix::zeros(n_rows, m),
+            jv_dot_qdot: DVector::zeros(n_rows),
+            xv_dot: DVector::zeros(n_rows),
+            f_v: DVector::zeros(n_rows),
+            xv_d: DVector::zeros(n_rows),
+            dxv_d: DVector::zeros(n_rows),
+            ddxv_d: DVector::zeros(n_rows),
+            acc_used: DVector::zeros(m),
+            tau_effector: DVector::zeros(m),
+            tau_comp: DVector::zeros(m),
+            tau_add: DVector::zeros(m),
+            tau_cancel: DVector::zeros(m),
+            tau_unclamped: DVector::zeros(m),
+            jc_singular_values: DVector::zeros(big),
+            null_inertia_ratios: DVector::zeros(m),
+        };
+        let s = Scratch {
+            j6: DMatrix::zeros(6, m),
+            minv_jt: DMatrix::zeros(m, l),
+            a_ll: DMatrix::zeros(l, l),
+            v_ll: DMatrix::zeros(l, l),
+            e_l: DVector::zeros(l),
+            f_l: DVector::zeros(l),
+            d_ll: DMatrix::zeros(l, l),
+            t1_l: DVector::zeros(l),
+            t2_l: DVector::zeros(l),
+            a_task: DVector::zeros(l),
+            w_l: DVector::zeros(l),
+            g_ext: DVector::zeros(m),
+            g_sel: DVector::zeros(m),
+            y_m: DVector::zeros(m),
+            z_m: DVector::zeros(m),
+            r_v: DVector::zeros(n_rows),
+            r0: DVector::zeros(n_rows),
+            dxv_dot: DVector::zeros(n_rows),
+            jt_tilde: DMatrix::zeros(m, l),
+            p_tilde: DMatrix::zeros(m, m),
+            g_mat: DMatrix::zeros(m, n_rows.max(1)),
+            h_mm: DMatrix::zeros(m, m),
+            q_mm: DMatrix::zeros(m, m),
+            v_mm: DMatrix::zeros(m, m),
+            e_m: DVector::zeros(m),
+            f_m: DVector::zeros(m),
+            b_m: DVector::zeros(m),
+            w_m: DVector::zeros(m),
+            jc: DMatrix::zeros(nc, m),
+            jc_work: DMatrix::zeros(big, big),
+            sv: DVector::zeros(big),
+            safe_q: DVector::zeros(m),
+        };
+        let st = RunState {
+            initialized: false,
+            steps: 0,
+            ee_hold: DVector::zeros(l),
+            xv_hold: DVector::zeros(n_rows),
+            phi_prev: 0.0,
+            phi_valid: false,
+            dq_prev: DVector::zeros(m),
+            acc_filt: DVector::zeros(m),
+            filter_valid: false,
+            last_tau: DVector::zeros(m),
+            last_q: DVector::zeros(m),
+            have_last: false,
+            fault: FaultCode::None,
+            fault_input: "",
+            fault_index: 0,
+            fault_periods: 0,
+            rank_class: RankClass::NoSubTask,
+            near_singular: false,
+        };
+        let mut c = MultiPointController {
+            config: config.clone(),
+            data: Data::new(&model),
+            model,
+            ee,
+            task,
+            l,
+            points,
+            n_rows,
+            ee_imp,
+            me_sqrt,
+            me_inv,
+            vp_imp,
+            active_rows: vec![false; n_rows],
+            torque_limit,
+            q_lower,
+            q_upper,
+            v_limit,
+            terms,
+            s,
+            st,
+        };
+        c.update_active_rows();
+        Ok(c)
+    }
+
+    pub fn config(&self) -> &MultiPointConfig {
+        &self.config
+    }
+    pub fn model(&self) -> &Model {
+        &self.model
+    }
+    /// m, the number of joints
+    pub fn nv(&self) -> usize {
+        self.model.nv
+    }
+    /// l, the number of end-effector task coordinates
+    pub fn task_dimension(&self) -> usize {
+        self.l
+    }
+    /// total number of virtual rows Σ rowsᵢ
+    pub fn virtual_rows(&self) -> usize {
+        self.n_rows
+    }
+    pub fn virtual_points(&self) -> &[VirtualPoint] {
+        &self.points
+    }
+    /// intermediates of the last step
+    pub fn terms(&self) -> &Terms {
+        &self.terms
+    }
+    /// torque bounds in force, N.m (m)
+    pub fn torque_limits(&self) -> &DVector<f64> {
+        &self.torque_limit
+    }
+    pub fn end_effector_impedance(&self) -> &Impedance {
+        &self.ee_imp
+    }
+    pub fn virtual_impedance(&self, point: usize) -> Option<&Impedance> {
+        self.vp_imp.get(point)
+    }
+    /// steps taken since construction (or since the loaded state)
+    pub fn steps(&self) -> u64 {
+        self.st.steps
+    }
+    pub fn rank_class(&self) -> RankClass {
+        self.st.rank_class
+    }
+
+    /// Replaces M_e, B_e, K_e after the same checks as at setup; on rejection the old values stay.
+    pub fn set_end_effector_impedance(&mut self, imp: &Impedance) -> Result<(), MultiPointError> {
+        check_impedance(imp, self.l, "end_effector_impedance", Definiteness::Positive)?;
+        let (sq, inv) = spd_sqrt_and_inverse(&imp.inertia);
+        self.ee_imp = imp.clone();
+        self.me_sqrt = sq;
+        self.me_inv = inv;
+        Ok(())
+    }
+
+    /// Replaces M_v, B_v, K_v of one virtual point after validation; on rejection the old values stay.
+    pub fn set_virtual_impedance(&mut self, point: usize, imp: &Impedance) -> Result<(), MultiPointError> {
+        let Some(vp) = self.points.get(point) else {
+            return Err(MultiPointError::param("virtual point index", point, format!("must be below {}", self.points.len())));
+        };
+        check_impedance(imp, vp.rows, &format!("virtual_points[{point}] ({}).impedance", vp.name), Definiteness::SemiPositive)?;
+        self.vp_imp[point] = imp.clone();
+        self.update_active_rows();
+        Ok(())
+    }
+
+    /// A virtual row takes part in J_c when its row of M_v, B_v or K_v is not all zero.
+    fn update_active_rows(&mut self) {
+        for (vp, imp) in self.points.iter().zip(&self.vp_imp) {
+            for r in 0..vp.rows {
+                let nz = (0..vp.rows).any(|c| imp.inertia[(r, c)] != 0.0 || imp.damping[(r, c)] != 0.0 || imp.stiffness[(r, c)] != 0.0);
+                self.active_rows[vp.row + r] = nz;
+            }
+        }
+    }
+
+    /// One control period: τ from eqs. 3-5 (conventional) or eqs. 4, 5, 13, 16 (multi-point),
+    /// guarded by the fault policy. Allocation-free.
+    pub fn step(&mut self, inp: &Inputs, out: &mut Outputs) {
+        out.events.clear();
+        let result = match self.check_inputs(inp) {
+            Some(f) => Err(f),
+            None => self.control_law(inp, out),
+        };
+        match result {
+            Ok(()) => {
+                if self.st.fault != FaultCode::None {
+                    self.st.fault = FaultCode::None;
+                    self.st.fault_periods = 0;
+                    self.st.filter_valid = false;
+                    out.events.push(ControllerEvent::FaultCleared);
+                }
+                let mut sat = false;
+                for i in 0..self.model.nv {
+                    let t = self.terms.tau_unclamped[i];
+                    let lim = self.torque_limit[i];
+                    let c = t.clamp(-lim, lim);
+                    sat |= c != t;
+                    out.tau[i] = c;
+                }
+                out.saturated = sat;
+                out.fault = FaultCode::None;
+                self.st.last_tau.copy_from(&out.tau);
+                self.st.last_q.copy_from(&inp.q);
+                self.st.have_last = true;
+                self.st.initialized = true;
+            }
+            Err(f) => self.fault_step(inp, out, f),
+        }
+        self.st.steps += 1;
+    }
+
+    /// First offending input, if any: non-finite values, q beyond limits + margin, q̇ beyond
+    /// factor × velocity limit.
+    fn check_inputs(&self, inp: &Inputs) -> Option<FaultInfo> {
+        let nf = |input: &'static str, v: &[f64]| {
+            v.iter().position(|x| !x.is_finite()).map(|index| FaultInfo { code: FaultCode::NonFiniteInput, input, index })
+        };
+        if !inp.time.is_finite() {
+            return Some(FaultInfo { code: FaultCode::NonFiniteInput, input: "time", index: 0 });
+        }
+        let r = nf("q", inp.q.as_slice()).or_else(|| nf("dq", inp.dq.as_slice())).or_else(|| nf("ee_wrench", &inp.ee_wrench));
+        if r.is_some() {
+            return r;
+        }
+        if self.config.mode == ControlMode::MultiPoint {
+            for (i, f) in inp.virtual_forces.iter().enumerate() {
+                if let Some(k) = f.iter().position(|x| !x.is_finite()) {
+                    return Some(FaultInfo { code: FaultCode::NonFiniteInput, input: "virtual_forces", index: 3 * i + k });
+                }
+            }
+            if self.config.acceleration_source == AccelerationSource::Input {
+                if let Some(f) = nf("ddq", inp.ddq.as_slice()) {
+                    return Some(f);
+                }
+            }
+            if self.config.trajectory.virtual_points == VirtualTrajectory::Input {
+                let r = nf("xv_d", inp.xv_d.as_slice()).or_else(|| nf("dxv_d", inp.dxv_d.as_slice())).or_else(|| nf("ddxv_d", inp.ddxv_d.as_slice()));
+                if r.is_some() {
+                    return r;
+                }
+            }
+        }
+        if self.config.trajectory.end_effector == EndEffectorTrajectory::Input {
+            let r = nf("x_d", inp.x_d.as_slice()).or_else(|| nf("dx_d", inp.dx_d.as_slice())).or_else(|| nf("ddx_d", inp.ddx_d.as_slice()));
+            if r.is_some() {
+                return r;
+            }
+        }
+        for i in 0..self.model.nv {
+            if inp.q[i] < self.q_lower[i] || inp.q[i] > self.q_upper[i] {
+                return Some(FaultInfo { code: FaultCode::JointPositionOutOfRange, input: "q", index: i });
+            }
+            if inp.dq[i].abs() > self.v_limit[i] {
+                return Some(FaultInfo { code: FaultCode::JointVelocityOutOfRange, input: "dq", index: i });
+            }
+        }
+        None
+    }
+
+    /// Fault policy: hold the last valid torque for `hold_periods`, then ramp linearly over
+    /// `ramp_periods` to τ_safe = g(q) − D q̇ (q: this step's if finite, else the last valid one;
+    /// q̇: this step's if finite, else 0). Always finite, always within the limits.
+    fn fault_step(&mut self, inp: &Inputs, out: &mut Outputs, f: FaultInfo) {
+        let m = self.model.nv;
+        if self.st.fault != f.code || self.st.fault_input != f.input {
+            out.events.push(ControllerEvent::FaultRaised(f));
+        }
+        if self.st.fault == FaultCode::None {
+            self.st.fault_periods = 0;
+        }
+        self.st.fault = f.code;
+        self.st.fault_input = f.input;
+        self.st.fault_index = f.index;
+        self.st.filter_valid = false;
+        let q_ok = inp.q.iter().all(|x| x.is_finite());
+        if q_ok {
+            self.s.safe_q.copy_from(&inp.q);
+        } else if self.st.have_last {
+            self.s.safe_q.copy_from(&self.st.last_q);
+        } else {
+            self.s.safe_q.fill(0.0);
+        }
+        gravity(&self.model, &mut self.data, self.s.safe_q.as_slice());
+        let k = self.st.fault_periods;
+        let fc = &self.config.fault;
+        let alpha = if k < fc.hold_periods {
+            0.0
+        } else if fc.ramp_periods == 0 {
+            1.0
+        } else {
+            (((k - fc.hold_periods) + 1) as f64 / fc.ramp_periods as f64).min(1.0)
+        };
+        let mut sat = false;
+        for i in 0..m {
+            let dq = if inp.dq[i].is_finite() { inp.dq[i] } else { 0.0 };
+            let held = if self.st.have_last { self.st.last_tau[i] } else { 0.0 };
+            let safe = self.data.gravity_torque[i] - fc.joint_damping * dq;
+            let mut t = (1.0 - alpha) * held + alpha * safe;
+            if !t.is_finite() {
+                t = 0.0;
+            }
+            let lim = self.torque_limit[i];
+            let c = t.clamp(-lim, lim);
+            sat |= c != t;
+            out.tau[i] = c;
+        }
+        out.saturated = sat;
+        out.fault = f.code;
+        out.rank_class = self.st.rank_class;
+        out.near_singular = self.st.near_singular;
+        self.st.fault_periods = self.st.fault_periods.saturating_add(1);
+    }
+
+    /// The control law proper; Err on a numerical failure (the caller applies the fault policy).
+    fn control_law(&mut self, inp: &Inputs, out: &mut Outputs) -> Result<(), FaultInfo> {
+        let m = self.model.nv;
+        let l = self.l;
+        let nr = self.n_rows;
+        let numerical = |stage: &'static str| FaultInfo { code: FaultCode::NumericalFailure, input: stage, index: 0 };
+        let multi = self.config.mode == ControlMode::MultiPoint && nr > 0;
+        let phi_reference0 = self.initial_phi_reference(inp);
+        let model = &self.model;
+        let data = &mut self.data;
+        let (s, t, st) = (&mut self.s, &mut self.terms, &mut self.st);
+
+        compute_all_terms(model, data, inp.q.as_slice(), inp.dq.as_slice());
+        factor_mass_matrix(data).map_err(|_| numerical("mass matrix"))?;
+        t.mass_matrix.copy_from(&data.mass_matrix);
+
+        // ---- end-effector task coordinates, Jacobian J, J̇q̇, force F_e (task) and the wrench
+        // part outside the task, which is cancelled like a virtual-point force (eq. 13)
+        let (p, v6, a6) = point_kinematics(model, data, &self.ee, &mut s.j6);
+        let w = &inp.ee_wrench;
+        s.g_ext.fill(0.0);
+        let mut unselected = [0.0, 0.0, 0.0, w[3], w[4], w[5]];
+        match &self.task {
+            Task::Cartesian { dirs } => {
+                let mut f_sel = Vec3::zeros();
+                let f = Vec3::new(w[0], w[1], w[2]);
+                for (r, d) in dirs.iter().enumerate() {
+                    out.x[r] = d.dot(&p);
+                    t.x_dot[r] = d[0] * v6[0] + d[1] * v6[1] + d[2] * v6[2];
+                    t.jdot_qdot[r] = d[0] * a6[0] + d[1] * a6[1] + d[2] * a6[2];
+                    for j in 0..m {
+                        t.jacobian[(r, j)] = d[0] * s.j6[(0, j)] + d[1] * s.j6[(1, j)] + d[2] * s.j6[(2, j)];
+                    }
+                    t.f_task[r] = d.dot(&f);
+                    f_sel += d * t.f_task[r];
+                }
+                unselected[0] = w[0] - f_sel[0];
+                unselected[1] = w[1] - f_sel[1];
+                unselected[2] = w[2] - f_sel[2];
+            }
+            Task::Polar { centre } => {
+                let pm = polar_map(*centre, [p[0], p[1]], [v6[0], v6[1]], self.config.numerics.min_polar_radius);
+                let reference = if st.phi_valid { st.phi_prev } else { phi_reference0 };
+                let phi = unwrap_near(pm.phi_wrapped, reference);
+                st.phi_prev = phi;
+                st.phi_valid = true;
+                out.x[0] = phi;
+                out.x[1] = pm.r;
+                for r in 0..2 {
+                    let jp = pm.jac[r];
+                    t.x_dot[r] = jp[0] * v6[0] + jp[1] * v6[1];
+                    t.jdot_qdot[r] = jp[0] * a6[0] + jp[1] * a6[1] + pm.jdot_xdot[r];
+                    for j in 0..m {
+                        t.jacobian[(r, j)] = jp[0] * s.j6[(0, j)] + jp[1] * s.j6[(1, j)];
+                    }
+                    t.f_task[r] = pm.inv_t[r][0] * w[0] + pm.inv_t[r][1] * w[1];
+                }
+                unselected[2] = w[2];
+            }
+        }
+        if multi {
+            // g_ext += J6ᵀ h_u (wrench outside the task directions)
+            for j in 0..m {
+                let mut acc = 0.0;
+                for k in 0..6 {
+                    acc += s.j6[(k, j)] * unselected[k];
+                }
+                s.g_ext[j] = acc;
+            }
+        }
+
+        // ---- desired end-effector trajectory
+        match &self.config.trajectory.end_effector {
+            EndEffectorTrajectory::Input => {
+                t.x_d.copy_from(&inp.x_d);
+                t.dx_d.copy_from(&inp.dx_d);
+                t.ddx_d.copy_from(&inp.ddx_d);
+            }
+            EndEffectorTrajectory::Hold => {
+                if !st.initialized {
+                    st.ee_hold.copy_from(&out.x);
+                }
+                t.x_d.copy_from(&st.ee_hold);
+                t.dx_d.fill(0.0);
+                t.ddx_d.fill(0.0);
+            }
+            EndEffectorTrajectory::PaperCircle { radius, duration, start_angle, start_time } => {
+                let (x, dx, ddx) = paper_circle(inp.time, *radius, *duration, *start_angle, *start_time);
+                for r in 0..2 {
+                    t.x_d[r] = x[r];
+                    t.dx_d[r] = dx[r];
+                    t.ddx_d[r] = ddx[r];
+                }
+            }
+        }
+        for r in 0..l {
+            out.dx[r] = out.x[r] - t.x_d[r];
+        }
+
+        // ---- Λ = (J M⁻¹ Jᵀ)⁻¹ with smooth damping of the scaled eigenvalues
+        for i in 0..m {
+            for r in 0..l {
+                s.minv_jt[(i, r)] = t.jacobian[(r, i)];
+            }
+        }
+        cholesky_solve_columns_in_place(&data.mass_chol, &mut s.minv_jt);
+        // Ā = M_e^½ (J M⁻¹ Jᵀ) M_e^½
+        for a in 0..l {
+            for b in 0..l {
+                let mut acc = 0.0;
+                for j in 0..m {
+                    acc += t.jacobian[(a, j)] * s.minv_jt[(j, b)];
+                }
+                s.d_ll[(a, b)] = acc;
+            }
+        }
+        sandwich(&self.me_sqrt, &s.d_ll, l, &mut s.a_ll);
+        symmetrize(&mut s.a_ll, l);
+        symmetric_eigen(&mut s.a_ll, l, &mut s.v_ll, &mut s.e_l);
+        let mu0 = 1.0 / self.config.numerics.max_inertia_ratio;
+        let mut mu_min = f64::INFINITY;
+        for r in 0..l {
+            mu_min = mu_min.min(s.e_l[r]);
+            s.f_l[r] = damped_reciprocal(s.e_l[r], mu0);
+        }
+        let mu_min = mu_min.max(0.0);
+        spectral_apply(&s.v_ll, &s.f_l, l, &mut s.d_ll);
+        sandwich(&self.me_sqrt, &s.d_ll, l, &mut t.lambda);
+        symmetrize(&mut t.lambda, l);
+        let near = mu_min < mu0;
+        if near != st.near_singular {
+            out.events.push(if near {
+                ControllerEvent::NearSingularEntered { measure: mu_min }
+            } else {
+                ControllerEvent::NearSingularLeft { measure: mu_min }
+            });
+            st.near_singular = near;
+        }
+        out.near_singular = near;
+        out.singularity_measure = mu_min;
+
+        // ---- J̄ = M⁻¹ Jᵀ Λ (eq. 6) and N = I − Jᵀ J̄ᵀ (eq. 7)
+        for i in 0..m {
+            for r in 0..l {
+                let mut acc = 0.0;
+                for k in 0..l {
+                    acc += s.minv_jt[(i, k)] * t.lambda[(k, r)];
+                }
+                t.jbar[(i, r)] = acc;
+            }
+        }
+        for i in 0..m {
+            for j in 0..m {
+                let mut acc = if i == j { 1.0 } else { 0.0 };
+                for r in 0..l {
+                    acc -= t.jacobian[(r, i)] * t.jbar[(j, r)];
+                }
+                t.projector[(i, j)] = acc;
+            }
+        }
+
+        // ---- eq. 4: τ_e = Jᵀ [Λ(Ẍ_d − M_e⁻¹(B_e dẊ + K_e dX) − J̇q̇) − (I − Λ M_e⁻¹) F_e]
+        //      written as Jᵀ [Λ a − F_e] with a = Ẍ_d − M_e⁻¹(B_e dẊ + K_e dX − F_e) − J̇q̇ = J q̈ (eq. 2)
+        for r in 0..l {
+            let mut acc = -t.f_task[r];
+            for k in 0..l {
+                acc += self.ee_imp.damping[(r, k)] * (t.x_dot[k] - t.dx_d[k]) + self.ee_imp.stiffness[(r, k)] * out.dx[k];
+            }
+            s.t1_l[r] = acc;
+        }
+        for r in 0..l {
+            let mut acc = t.ddx_d[r] - t.jdot_qdot[r];
+            for k in 0..l {
+                acc -= self.me_inv[(r, k)] * s.t1_l[k];
+            }
+            s.a_task[r] = acc;
+        }
+        for r in 0..l {
+            let mut acc = -t.f_task[r];
+            for k in 0..l {
+                acc += t.lambda[(r, k)] * s.a_task[k];
+            }
+            s.w_l[r] = acc;
+        }
+        for j in 0..m {
+            let mut acc = 0.0;
+            for r in 0..l {
+                acc += t.jacobian[(r, j)] * s.w_l[r];
+            }
+            t.tau_effector[j] = acc;
+        }
+        // ---- eq. 5: τ_comp = h̃(q, q̇) = C(q, q̇) q̇ + g(q)
+        t.tau_comp.copy_from(&data.nle);
+        t.tau_add.fill(0.0);
+        t.tau_cancel.fill(0.0);
+        t.acc_used.fill(0.0);
+
+        if nr > 0 {
+            self.virtual_point_terms(inp, out, multi);
+        }
+        let t = &mut self.terms;
+        for j in 0..m {
+            t.tau_unclamped[j] = t.tau_effector[j] + t.tau_comp[j] + t.tau_add[j] + t.tau_cancel[j];
+        }
+        if t.tau_unclamped.iter().any(|x| !x.is_finite()) {
+            return Err(numerical("torque"));
+        }
+        self.classify(out);
+        Ok(())
+    }
+
+    /// φ reference for the first unwrap: the desired angle at this time.
+    fn initial_phi_reference(&self, inp: &Inputs) -> f64 {
+        match &self.config.trajectory.end_effector {
+            EndEffectorTrajectory::Input => inp.x_d[0],
+            EndEffectorTrajectory::Hold => 0.0,
+            EndEffectorTrajectory::PaperCircle { radius, duration, start_angle, start_time } => {
+                paper_circle(inp.time, *radius, *duration, *start_angle, *start_time).0[0]
+            }
+        }
+    }
+
+    /// Virtual arms (eqs. 10-11) and, in multi-point mode, the cancellation term of eq. 13 and
+    /// τ_add of eq. 16 (in conventional mode only X_v and dX_v are reported).
+    fn virtual_point_terms(&mut self, inp: &Inputs, out: &mut Outputs, multi: bool) {
+        let m = self.model.nv;
+        let l = self.l;
+        let nr = self.n_rows;
+        let model = &self.model;
+        let data = &self.data;
+        let (s, t, st) = (&mut self.s, &mut self.terms, &mut self.st);
+
+        // J_v, J̇_v q̇, X_v, Ẋ_v, F_v (eq. 10); g_ext += Σ J_ptᵀ f (the whole force acts on the arm)
+        for (vp, f) in self.points.iter().zip(&inp.virtual_forces) {
+            let (p, v6, a6) = point_kinematics(model, data, &vp.point, &mut s.j6);
+            for j in 0..m {
+                s.g_ext[j] += s.j6[(0, j)] * f[0] + s.j6[(1, j)] * f[1] + s.j6[(2, j)] * f[2];
+            }
+            for (k, d) in vp.dirs.iter().enumerate() {
+                let r = vp.row + k;
+                out.x_v[r] = d.dot(&p);
+                t.xv_dot[r] = d[0] * v6[0] + d[1] * v6[1] + d[2] * v6[2];
+                t.jv_dot_qdot[r] = d[0] * a6[0] + d[1] * a6[1] + d[2] * a6[2];
+                t.f_v[r] = d[0] * f[0] + d[1] * f[1] + d[2] * f[2];
+                for j in 0..m {
+                    t.jv[(r, j)] = d[0] * s.j6[(0, j)] + d[1] * s.j6[(1, j)] + d[2] * s.j6[(2, j)];
+                }
+            }
+        }
+        match self.config.trajectory.virtual_points {
+            VirtualTrajectory::Hold => {
+                if !st.initialized {
+                    st.xv_hold.copy_from(&out.x_v);
+                }
+                t.xv_d.copy_from(&st.xv_hold);
+                t.dxv_d.fill(0.0);
+                t.ddxv_d.fill(0.0);
+            }
+            VirtualTrajectory::Input => {
+                t.xv_d.copy_from(&inp.xv_d);
+                t.dxv_d.copy_from(&inp.dxv_d);
+                t.ddxv_d.copy_from(&inp.ddxv_d);
+            }
+        }
+        for r in 0..nr {
+            out.dx_v[r] = out.x_v[r] - t.xv_d[r];
+            s.dxv_dot[r] = t.xv_dot[r] - t.dxv_d[r];
+        }
+        if !multi {
+            return;
+        }
+
+        // eq. 13 cancellation: −(J̄J)ᵀ g_ext = −Jᵀ (J̄ᵀ g_ext)
+        for r in 0..l {
+            let mut acc = 0.0;
+            for j in 0..m {
+                acc += t.jbar[(j, r)] * s.g_ext[j];
+            }
+            s.t2_l[r] = acc;
+        }
+        for j in 0..m {
+            let mut acc = 0.0;
+            for r in 0..l {
+                acc += t.jacobian[(r, j)] * s.t2_l[r];
+            }
+            t.tau_cancel[j] = -acc;
+        }
+
+        // g_sel = J_vᵀ F_v; the rest of g_ext (forces outside the virtual rows and the ee task) is g_u
+        for j in 0..m {
+            let mut acc = 0.0;
+            for r in 0..nr {
+                acc += t.jv[(r, j)] * t.f_v[r];
+            }
+            s.g_sel[j] = acc;
+        }
+
+        // q̈ estimate
+        let dt = self.config.control_period;
+        match self.config.acceleration_source {
+            AccelerationSource::Input => t.acc_used.copy_from(&inp.ddq),
+            AccelerationSource::Filtered { cutoff_hz } => {
+                // backward-Euler discretisation of s/(T s + 1), T = 1/(2π f_c):
+                // â_k = (T â_{k−1} + (q̇_k − q̇_{k−1})) / (T + Δt)
+                let tc = 1.0 / (2.0 * std::f64::consts::PI * cutoff_hz);
+                if !st.filter_valid {
+                    st.acc_filt.fill(0.0);
+                    st.dq_prev.copy_from(&inp.dq);
+                    st.filter_valid = true;
+                }
+                for j in 0..m {
+                    st.acc_filt[j] = (tc * st.acc_filt[j] + (inp.dq[j] - st.dq_prev[j])) / (tc + dt);
+                }
+                st.dq_prev.copy_from(&inp.dq);
+                t.acc_used.copy_from(&st.acc_filt);
+            }
+            AccelerationSource::Model => {
+                model_acceleration(
+                    &data.mass_chol,
+                    t,
+                    s,
+                    &self.points,
+                    &self.vp_imp,
+                    &out.dx_v,
+                    inp.dq.as_slice(),
+                    self.config.null_space_damping,
+                    self.config.numerics.min_null_inertia_ratio,
+                    m,
+                    l,
+                    nr,
+                );
+            }
+        }
+
+        // eq. 14 left side with the estimate: r_v = M_v dẌ_v + B_v dẊ_v + K_v dX_v,
+        // dẌ_v = J_v q̈ + J̇_v q̇ − Ẍ_v^d
+        for r in 0..nr {
+            let mut acc = t.jv_dot_qdot[r] - t.ddxv_d[r];
+            for j in 0..m {
+                acc += t.jv[(r, j)] * t.acc_used[j];
+            }
+            s.r0[r] = acc; // dẌ_v
+        }
+        for (vp, imp) in self.points.iter().zip(&self.vp_imp) {
+            for a in 0..vp.rows {
+                let mut acc = 0.0;
+                for b in 0..vp.rows {
+                    let rb = vp.row + b;
+                    acc += imp.inertia[(a, b)] * s.r0[rb] + imp.damping[(a, b)] * s.dxv_dot[rb] + imp.stiffness[(a, b)] * out.dx_v[rb];
+                }
+                s.r_v[vp.row + a] = acc;
+            }
+        }
+        // eq. 16: τ_add = (I − JᵀJ̄ᵀ)(−J_vᵀ r_v + M q̈) (+ the optional −D q̇ through the projector)
+        for j in 0..m {
+            let mut acc = -self.config.null_space_damping * inp.dq[j];
+            for r in 0..nr {
+                acc -= t.jv[(r, j)] * s.r_v[r];
+            }
+            for k in 0..m {
+                acc += t.mass_matrix[(j, k)] * t.acc_used[k];
+            }
+            s.y_m[j] = acc;
+        }
+        project(&t.projector, &s.y_m, m, &mut t.tau_add);
+    }
+
+    /// Theorem 1: numerical rank of the row-normalised J_c = [J_v(active rows); J] and its class.
+    fn classify(&mut self, out: &mut Outputs) {
+        let m = self.model.nv;
+        let l = self.l;
+        let multi = self.config.mode == ControlMode::MultiPoint;
+        let (s, t) = (&mut self.s, &mut self.terms);
+        let mut rows = 0;
+        let mut add_row = |src: &DMatrix<f64>, r: usize, jc: &mut DMatrix<f64>| {
+            let mut n2 = 0.0;
+            for j in 0..m {
+                n2 += src[(r, j)] * src[(r, j)];
+            }
+            let inv = if n2 > 0.0 { 1.0 / n2.sqrt() } else { 0.0 };
+            for j in 0..m {
+                jc[(rows, j)] = src[(r, j)] * inv;
+            }
+            rows += 1;
+        };
+        let mut n_active = 0;
+        if multi {
+            for r in 0..self.n_rows {
+                if self.active_rows[r] {
+                    add_row(&t.jv, r, &mut s.jc);
+                    n_active += 1;
+                }
+            }
+        }
+        for r in 0..l {
+            add_row(&t.jacobian, r, &mut s.jc);
+        }
+        let k = singular_values(&s.jc, rows, m, &mut s.jc_work, &mut s.sv);
+        let smax = if k > 0 { s.sv[0] } else { 0.0 };
+        let tol = self.config.numerics.rank_tolerance * smax;
+        let rank = (0..k).filter(|&i| s.sv[i] > tol).count();
+        t.jc_singular_values.fill(0.0);
+        for i in 0..k {
+            t.jc_singular_values[i] = s.sv[i];
+        }
+        let class = if n_active == 0 {
+            RankClass::NoSubTask
+        } else if rank < rows.min(m) {
+            RankClass::Singular
+        } else if rows < m {
+            RankClass::Redundant
+        } else if rows == m {
+            RankClass::NonSingular
+        } else {
+            RankClass::OverConstrained
+        };
+        if class != self.st.rank_class && self.st.initialized {
+            out.events.push(ControllerEvent::RankClassChanged { from: self.st.rank_class, to: class });
+        }
+        self.st.rank_class = class;
+        out.rank_class = class;
+        out.jc_rank = rank;
+        out.jc_rows = rows;
+    }
+}
+
+/// World position, twist [ṗ; ω] and J̇q̇ = [a; α] of a point fixed on a body; its Jacobian into `j6`.
+fn point_kinematics(model: &Model, data: &Data, pt: &PointRef, j6: &mut DMatrix<f64>) -> (Vec3, Vec6, Vec6) {
+    let fp = &data.frame_pose[pt.frame];
+    let p = fp.pos + fp.rot * pt.offset;
+    point_jacobian(model, data, pt.body, &p, j6);
+    (p, point_velocity(data, pt.body, &p), point_bias_acceleration(data, pt.body, &p))
+}
+
+/// out = S A S on the top-left n×n blocks (S symmetric).
+fn sandwich(sm: &DMatrix<f64>, a: &DMatrix<f64>, n: usize, out: &mut DMatrix<f64>) {
+    for i in 0..n {
+        for j in 0..n {
+            let mut acc = 0.0;
+            for p in 0..n {
+                let mut sa = 0.0;
+                for q in 0..n {
+                    sa += a[(p, q)] * sm[(q, j)];
+                }
+                acc += sm[(i, p)] * sa;
+            }
+            out[(i, j)] = acc;
+        }
+    }
+}
+
+/// A ← (A + Aᵀ)/2 on the top-left n×n block.
+fn symmetrize(a: &mut DMatrix<f64>, n: usize) {
+    for i in 0..n {
+        for j in (i + 1)..n {
+            let v = 0.5 * (a[(i, j)] + a[(j, i)]);
+            a[(i, j)] = v;
+            a[(j, i)] = v;
+        }
+    }
+}
+
+/// out = N y.
+fn project(n: &DMatrix<f64>, y: &DVector<f64>, m: usize, out: &mut DVector<f64>) {
+    for i in 0..m {
+        let mut acc = 0.0;
+        for j in 0..m {
+            acc += n[(i, j)] * y[j];
+        }
+        out[i] = acc;
+    }
+}
+
+/// Model acceleration source: the q̈ the closed loop will have. J q̈ = a (eq. 2, exact) and the
+/// null-space part solves eq. 18 in M-orthonormal coordinates (M = L Lᵀ, q̈ = J̄ a + L⁻ᵀ w):
+/// H w = b, H = P̃ Q̃ P̃, P̃ = I − J̃ᵀ Λ J̃, J̃ᵀ = L⁻¹ Jᵀ, Q̃ = G M_v Gᵀ, G = L⁻¹ J_vᵀ,
+/// b = −P̃ L⁻¹ [J_vᵀ r₀ − g_u + D q̇], r₀ = M_v (J_v J̄ a + J̇_v q̇ − Ẍ_v^d) + B_v dẊ_v + K_v dX_v − F_v.
+/// H's eigenvalues are the virtual-to-arm inertia ratios of the null-space directions; w uses
+/// their smoothly damped reciprocals, so directions without virtual inertia keep w = 0.
+#[allow(clippy::too_many_arguments)]
+fn model_acceleration(
+    chol: &DMatrix<f64>,
+    t: &mut Terms,
+    s: &mut Scratch,
+    points: &[VirtualPoint],
+    imps: &[Impedance],
+    dxv: &DVector<f64>,
+    dq: &[f64],
+    null_damping: f64,
+    nu0: f64,
+    m: usize,
+    l: usize,
+    nr: usize,
+) {
+    // z = J̄ a
+    for j in 0..m {
+        let mut acc = 0.0;
+        for r in 0..l {
+            acc += t.jbar[(j, r)] * s.a_task[r];
+        }
+        s.z_m[j] = acc;
+    }
+    // dẌ_v at w = 0 (into r_v), then r₀
+    for r in 0..nr {
+        let mut acc = t.jv_dot_qdot[r] - t.ddxv_d[r];
+        for j in 0..m {
+            acc += t.jv[(r, j)] * s.z_m[j];
+        }
+        s.r_v[r] = acc;
+    }
+    for (vp, imp) in points.iter().zip(imps) {
+        for a in 0..vp.rows {
+            let ra = vp.row + a;
+            let mut acc = -t.f_v[ra];
+            for b in 0..vp.rows {
+                let rb = vp.row + b;
+                acc += imp.inertia[(a, b)] * s.r_v[rb] + imp.damping[(a, b)] * s.dxv_dot[rb] + imp.stiffness[(a, b)] * dxv[rb];
+            }
+            s.r0[ra] = acc;
+        }
+    }
+    // e = L⁻¹ (J_vᵀ r₀ − g_u + D q̇), g_u = g_ext − J_vᵀ F_v
+    for j in 0..m {
+        let mut acc = null_damping * dq[j] - (s.g_ext[j] - s.g_sel[j]);
+        for r in 0..nr {
+            acc += t.jv[(r, j)] * s.r0[r];
+        }
+        s.e_m[j] = acc;
+    }
+    forward_substitute(chol, m, s.e_m.as_mut_slice());
+    // J̃ᵀ = L⁻¹ Jᵀ, P̃ = I − J̃ᵀ Λ J̃
+    for r in 0..l {
+        for j in 0..m {
+            s.jt_tilde[(j, r)] = t.jacobian[(r, j)];
+        }
+        forward_substitute(chol, m, s.jt_tilde.column_mut(r).as_mut_slice());
+    }
+    for i in 0..m {
+        for a in 0..l {
+            let mut acc = 0.0;
+            for b in 0..l {
+                acc += s.jt_tilde[(i, b)] * t.lambda[(b, a)];
+            }
+            s.q_mm[(i, a)] = acc;
+        }
+    }
+    for i in 0..m {
+        for j in 0..m {
+            let mut acc = if i == j { 1.0 } else { 0.0 };
+            for a in 0..l {
+                acc -= s.q_mm[(i, a)] * s.jt_tilde[(j, a)];
+            }
+            s.p_tilde[(i, j)] = acc;
+        }
+    }
+    symmetrize(&mut s.p_tilde, m);
+    // b = −P̃ e
+    for i in 0..m {
+        let mut acc = 0.0;
+        for j in 0..m {
+            acc -= s.p_tilde[(i, j)] * s.e_m[j];
+        }
+        s.b_m[i] = acc;
+    }
+    // G = L⁻¹ J_vᵀ, Q̃ = G M_v Gᵀ
+    for r in 0..nr {
+        for j in 0..m {
+            s.g_mat[(j, r)] = t.jv[(r, j)];
+        }
+        forward_substitute(chol, m, s.g_mat.column_mut(r).as_mut_slice());
+    }
+    for i in 0..m {
+        for j in 0..m {
+            let mut acc = 0.0;
+            for (vp, imp) in points.iter().zip(imps) {
+                for a in 0..vp.rows {
+                    for b in 0..vp.rows {
+                        acc += s.g_mat[(i, vp.row + a)] * imp.inertia[(a, b)] * s.g_mat[(j, vp.row + b)];
+                    }
+                }
+            }
+            s.q_mm[(i, j)] = acc;
+        }
+    }
+    // H = P̃ Q̃ P̃ (temporary Q̃ P̃ in v_mm)
+    for i in 0..m {
+        for j in 0..m {
+            let mut acc = 0.0;
+            for k in 0..m {
+                acc += s.q_mm[(i, k)] * s.p_tilde[(k, j)];
+            }
+            s.v_mm[(i, j)] = acc;
+        }
+    }
+    for i in 0..m {
+        for j in 0..m {
+            let mut acc = 0.0;
+            for k in 0..m {
+                acc += s.p_tilde[(i, k)] * s.v_mm[(k, j)];
+            }
+            s.h_mm[(i, j)] = acc;
+        }
+    }
+    symmetrize(&mut s.h_mm, m);
+    symmetric_eigen(&mut s.h_mm, m, &mut s.v_mm, &mut s.f_m);
+    for k in 0..m {
+        t.null_inertia_ratios[k] = s.f_m[k];
+        s.f_m[k] = damped_reciprocal(s.f_m[k], nu0);
+    }
+    // w = V diag(f) Vᵀ b, then q̈ = J̄ a + L⁻ᵀ w
+    for k in 0..m {
+        let mut acc = 0.0;
+        for i in 0..m {
+            acc += s.v_mm[(i, k)] * s.b_m[i];
+        }
+        s.e_m[k] = acc * s.f_m[k];
+    }
+    for i in 0..m {
+        let mut acc = 0.0;
+        for k in 0..m {
+            acc += s.v_mm[(i, k)] * s.e_m[k];
+        }
+        s.w_m[i] = acc;
+    }
+    backward_substitute_transposed(chol, m, s.w_m.as_mut_slice());
+    for j in 0..m {
+        t.acc_used[j] = s.z_m[j] + s.w_m[j];
+    }
+}
+
+fn impedance_of(c: &super::config::ImpedanceConfig, n: usize) -> Result<Impedance, MultiPointError> {
+    Ok(Impedance { inertia: c.inertia.to_matrix(n, "inertia")?, damping: c.damping.to_matrix(n, "damping")?, stiffness: c.stiffness.to_matrix(n, "stiffness")? })
+}
+
+/// Sizes, symmetry and definiteness of a runtime impedance.
+fn check_impedance(imp: &Impedance, n: usize, name: &str, inertia: Definiteness) -> Result<(), MultiPointError> {
+    for (mat, part) in [(&imp.inertia, "inertia"), (&imp.damping, "damping"), (&imp.stiffness, "stiffness")] {
+        if mat.shape() != (n, n) {
+            return Err(MultiPointError::param(format!("{name}.{part}"), mat.shape(), format!("must be {n} x {n}")));
+        }
+    }
+    check_symmetric_definite(&format!("{name}.inertia"), &imp.inertia, inertia)?;
+    check_symmetric_definite(&format!("{name}.damping"), &imp.damping, Definiteness::SemiPositive)?;
+    check_symmetric_definite(&format!("{name}.stiffness"), &imp.stiffness, Definiteness::SemiPositive)
+}

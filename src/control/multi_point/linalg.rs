@@ -1,0 +1,195 @@
+//! Small dense kernels the multi-point law needs every step, all in place on preallocated
+//! buffers (nalgebra's decompositions allocate). Matrices are used through their top-left
+//! `rows x cols` block so one buffer can serve several sizes.
+
+use nalgebra::{DMatrix, DVector};
+
+/// Largest number of Jacobi sweeps; symmetric matrices of the sizes used here converge in < 10.
+const MAX_SWEEPS: usize = 60;
+
+/// Cyclic Jacobi: A = V diag(λ) Vᵀ for the symmetric top-left n×n block of `a` (destroyed);
+/// eigenvalues into `eig[..n]`, eigenvectors into the columns of `v[..n, ..n]`. Unsorted.
+pub fn symmetric_eigen(a: &mut DMatrix<f64>, n: usize, v: &mut DMatrix<f64>, eig: &mut DVector<f64>) {
+    for i in 0..n {
+        for j in 0..n {
+            v[(i, j)] = if i == j { 1.0 } else { 0.0 };
+        }
+    }
+    let mut scale = 0.0f64;
+    for i in 0..n {
+        for j in 0..n {
+            scale = scale.max(a[(i, j)].abs());
+        }
+    }
+    if scale > 0.0 && scale.is_finite() {
+        for _ in 0..MAX_SWEEPS {
+            let mut off = 0.0;
+            for p in 0..n {
+                for q in (p + 1)..n {
+                    off += a[(p, q)] * a[(p, q)];
+                }
+            }
+            if off.sqrt() <= 1e-300 + f64::EPSILON * 1e-3 * scale {
+                break;
+            }
+            for p in 0..n {
+                for q in (p + 1)..n {
+                    let apq = a[(p, q)];
+                    if apq.abs() <= 1e-300 {
+                        continue;
+                    }
+                    let (app, aqq) = (a[(p, p)], a[(q, q)]);
+                    // rotation angle that zeroes a_pq: t = tan θ, smaller root of t² + 2ζt − 1 = 0
+                    let zeta = (aqq - app) / (2.0 * apq);
+                    let t = zeta.signum() / (zeta.abs() + (1.0 + zeta * zeta).sqrt());
+                    let t = if zeta == 0.0 { 1.0 } else { t };
+                    let c = 1.0 / (1.0 + t * t).sqrt();
+                    let s = t * c;
+                    for k in 0..n {
+                        let (akp, akq) = (a[(k, p)], a[(k, q)]);
+                        a[(k, p)] = c * akp - s * akq;
+                        a[(k, q)] = s * akp + c * akq;
+                    }
+                    for k in 0..n {
+                        let (apk, aqk) = (a[(p, k)], a[(q, k)]);
+                        a[(p, k)] = c * apk - s * aqk;
+                        a[(q, k)] = s * apk + c * aqk;
+                    }
+                    for k in 0..n {
+                        let (vkp, vkq) = (v[(k, p)], v[(k, q)]);
+                        v[(k, p)] = c * vkp - s * vkq;
+                        v[(k, q)] = s * vkp + c * vkq;
+                    }
+                }
+            }
+        }
+    }
+    for i in 0..n {
+        eig[i] = a[(i, i)];
+    }
+}
+
+/// Singular values of the top-left rows×cols block of `a` by one-sided (Hestenes) Jacobi on its
+/// columns, or on its rows when rows < cols (work: `w`, at least max×min); into `sv[..min]`,
+/// sorted decreasing. Returns min(rows, cols).
+pub fn singular_values(a: &DMatrix<f64>, rows: usize, cols: usize, w: &mut DMatrix<f64>, sv: &mut DVector<f64>) -> usize {
+    // W = A if rows ≥ cols, else Aᵀ: tall, k columns to orthogonalise in an r-dimensional space
+    let (r, k) = if rows >= cols { (rows, cols) } else { (cols, rows) };
+    for i in 0..r {
+        for j in 0..k {
+            w[(i, j)] = if rows >= cols { a[(i, j)] } else { a[(j, i)] };
+        }
+    }
+    for _ in 0..MAX_SWEEPS {
+        let mut rotated = false;
+        for p in 0..k {
+            for q in (p + 1)..k {
+                let (mut alpha, mut beta, mut gamma) = (0.0, 0.0, 0.0);
+                for i in 0..r {
+                    alpha += w[(i, p)] * w[(i, p)];
+                    beta += w[(i, q)] * w[(i, q)];
+                    gamma += w[(i, p)] * w[(i, q)];
+                }
+                if gamma.abs() <= 1e-15 * (alpha * beta).sqrt() || gamma == 0.0 {
+                    continue;
+                }
+                rotated = true;
+                let zeta = (beta - alpha) / (2.0 * gamma);
+                let t = if zeta == 0.0 { 1.0 } else { zeta.signum() / (zeta.abs() + (1.0 + zeta * zeta).sqrt()) };
+                let c = 1.0 / (1.0 + t * t).sqrt();
+                let s = c * t;
+                for i in 0..r {
+                    let (wp, wq) = (w[(i, p)], w[(i, q)]);
+                    w[(i, p)] = c * wp - s * wq;
+                    w[(i, q)] = s * wp + c * wq;
+                }
+            }
+        }
+        if !rotated {
+            break;
+        }
+    }
+    for j in 0..k {
+        let mut n2 = 0.0;
+        for i in 0..r {
+            n2 += w[(i, j)] * w[(i, j)];
+        }
+        sv[j] = n2.sqrt();
+    }
+    // insertion sort, decreasing (k is small)
+    for i in 1..k {
+        let x = sv[i];
+        let mut j = i;
+        while j > 0 && sv[j - 1] < x {
+            sv[j] = sv[j - 1];
+            j -= 1;
+        }
+        sv[j] = x;
+    }
+    k
+}
+
+/// Smoothly damped reciprocal of an eigenvalue μ ≥ 0 with threshold μ₀ > 0:
+/// 1/μ for μ ≥ μ₀, μ / (μ² + μ₀²(1 − μ²/μ₀²)²) below (C¹ at μ₀, 0 at μ = 0, at most 1.04/μ₀).
+#[inline]
+pub fn damped_reciprocal(mu: f64, mu0: f64) -> f64 {
+    let mu = mu.max(0.0);
+    if mu >= mu0 {
+        1.0 / mu
+    } else {
+        let x = mu / mu0;
+        let damp = (1.0 - x * x) * (1.0 - x * x);
+        mu / (mu * mu + mu0 * mu0 * damp)
+    }
+}
+
+/// out = V diag(f(λ)) Vᵀ on the top-left n×n blocks.
+pub fn spectral_apply(v: &DMatrix<f64>, fvals: &DVector<f64>, n: usize, out: &mut DMatrix<f64>) {
+    for i in 0..n {
+        for j in 0..n {
+            let mut s = 0.0;
+            for k in 0..n {
+                s += v[(i, k)] * fvals[k] * v[(j, k)];
+            }
+            out[(i, j)] = s;
+        }
+    }
+}
+
+/// Solves L y = b in place (L lower triangular, top-left n×n of `l`).
+pub fn forward_substitute(l: &DMatrix<f64>, n: usize, b: &mut [f64]) {
+    for i in 0..n {
+        let mut s = b[i];
+        for k in 0..i {
+            s -= l[(i, k)] * b[k];
+        }
+        b[i] = s / l[(i, i)];
+    }
+}
+
+/// Solves Lᵀ x = b in place (L lower triangular, top-left n×n of `l`).
+pub fn backward_substitute_transposed(l: &DMatrix<f64>, n: usize, b: &mut [f64]) {
+    for i in (0..n).rev() {
+        let mut s = b[i];
+        for k in (i + 1)..n {
+            s -= l[(k, i)] * b[k];
+        }
+        b[i] = s / l[(i, i)];
+    }
+}
+
+/// Symmetric positive-definite square root and inverse of a small SPD matrix (setup time only).
+pub fn spd_sqrt_and_inverse(m: &DMatrix<f64>) -> (DMatrix<f64>, DMatrix<f64>) {
+    let n = m.nrows();
+    let mut a = m.clone();
+    let mut v = DMatrix::zeros(n, n);
+    let mut e = DVector::zeros(n);
+    symmetric_eigen(&mut a, n, &mut v, &mut e);
+    let mut s = DMatrix::zeros(n, n);
+    let mut inv = DMatrix::zeros(n, n);
+    let sq = e.map(|x| x.max(0.0).sqrt());
+    spectral_apply(&v, &sq, n, &mut s);
+    let r = e.map(|x| 1.0 / x);
+    spectral_apply(&v, &r, n, &mut inv);
+    (s, inv)
+}

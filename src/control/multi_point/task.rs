@@ -1,0 +1,60 @@
+//! Task-coordinate maps and the built-in trajectory: polar coordinates about a centre and the
+//! paper's quintic circle.
+
+use std::f64::consts::PI;
+
+/// Polar coordinates of a planar point about a centre, with their first and second derivatives.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PolarMap {
+    /// φ = atan2(y − c_y, x − c_x) in (−π, π] (not unwrapped), rad
+    pub phi_wrapped: f64,
+    /// r = |X − c|, m
+    pub r: f64,
+    /// J_p = ∂(φ, r)/∂(x, y) = [[−d_y/r², d_x/r²], [d_x/r, d_y/r]], (2 x 2)
+    pub jac: [[f64; 2]; 2],
+    /// J̇_p Ẋ = [−2 (d×Ẋ)(d·Ẋ)/r⁴; (d×Ẋ)²/r³], d × Ẋ = d_x ẏ − d_y ẋ, (2)
+    pub jdot_xdot: [f64; 2],
+    /// J_p⁻ᵀ = [[−d_y, d_x], [d_x/r, d_y/r]]: F_polar = J_p⁻ᵀ F_cart has the same power, (2 x 2)
+    pub inv_t: [[f64; 2]; 2],
+}
+
+/// (φ, r) of point `p` with velocity `v` about `centre`; the radius used in the derivatives is
+/// max(r, r_min) so that the map stays finite at the centre.
+pub fn polar_map(centre: [f64; 2], p: [f64; 2], v: [f64; 2], r_min: f64) -> PolarMap {
+    let (dx, dy) = (p[0] - centre[0], p[1] - centre[1]);
+    let r_true = (dx * dx + dy * dy).sqrt();
+    let r = r_true.max(r_min);
+    let r2 = r * r;
+    let cross = dx * v[1] - dy * v[0];
+    let dot = dx * v[0] + dy * v[1];
+    PolarMap {
+        phi_wrapped: dy.atan2(dx),
+        r: r_true,
+        jac: [[-dy / r2, dx / r2], [dx / r, dy / r]],
+        jdot_xdot: [-2.0 * cross * dot / (r2 * r2), cross * cross / (r2 * r)],
+        // F_polar = J_p⁻ᵀ F_cart = [d × F (moment about the centre); d·F / r (radial force)]
+        inv_t: [[-dy, dx], [dx / r, dy / r]],
+    }
+}
+
+/// Unwraps φ continuously: the representative of `phi_wrapped` + 2πk nearest to `reference`.
+#[inline]
+pub fn unwrap_near(phi_wrapped: f64, reference: f64) -> f64 {
+    let k = ((reference - phi_wrapped) / (2.0 * PI)).round();
+    phi_wrapped + 2.0 * PI * k
+}
+
+/// The paper's end-effector trajectory (Section 5, eq. 19 as intended): φ_d = φ₀ + 2π(10s³ − 15s⁴ + 6s⁵),
+/// s = clamp((t − t₀)/t_f, 0, 1), r_d = radius; returns ((φ_d, r_d), (φ̇_d, ṙ_d), (φ̈_d, r̈_d)).
+pub fn paper_circle(t: f64, radius: f64, duration: f64, start_angle: f64, start_time: f64) -> ([f64; 2], [f64; 2], [f64; 2]) {
+    let s = ((t - start_time) / duration).clamp(0.0, 1.0);
+    let inside = t > start_time && t < start_time + duration;
+    let sweep = 2.0 * PI;
+    let phi = start_angle + sweep * s * s * s * (10.0 - 15.0 * s + 6.0 * s * s);
+    let (dphi, ddphi) = if inside {
+        (sweep * 30.0 * s * s * (1.0 - s) * (1.0 - s) / duration, sweep * 60.0 * s * (1.0 - 3.0 * s + 2.0 * s * s) / (duration * duration))
+    } else {
+        (0.0, 0.0)
+    };
+    ([phi, radius], [dphi, 0.0], [ddphi, 0.0])
+}

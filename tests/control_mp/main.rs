@@ -1,0 +1,14 @@
+//! Integration tests of the multi-point impedance controller (src/control/multi_point).
+
+mod alloc;
+mod common;
+
+mod allocation;
+mod closed_loop;
+mod fig3;
+mod projector;
+mod robustness;
+mod spatial;
+
+#[global_allocator]
+static GLOBAL: alloc::CountingAllocator = alloc::CountingAllocator;
