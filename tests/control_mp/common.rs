@@ -119,6 +119,7 @@ pub struct Record {
     pub eq18_scale: f64,
     pub rank_class: RankClass,
     pub near_singular: bool,
+    pub singularity_measure: f64,
     pub saturated: bool,
     pub fault: FaultCode,
     pub events: Vec<ControllerEvent>,
@@ -243,6 +244,7 @@ impl Sim {
             eq18_scale,
             rank_class: self.out.rank_class,
             near_singular: self.out.near_singular,
+            singularity_measure: self.out.singularity_measure,
             saturated: self.out.saturated,
             fault: self.out.fault,
             events: self.out.events.iter().copied().collect(),
@@ -285,4 +287,52 @@ impl Rng {
         let r = self.0.wrapping_mul(0x2545_F491_4F6C_DD1D);
         lo + (hi - lo) * ((r >> 11) as f64 / (1u64 << 53) as f64)
     }
+}
+
+/// A Cartesian-task configuration for `urdf` with diagonal impedances and the given virtual
+/// points (TOML snippets of `[[virtual_points]]` tables).
+pub fn cartesian_config(urdf: &str, frame: &str, dirs: &str, me: f64, be: f64, ke: f64, points: &[String], extra: &str) -> MultiPointConfig {
+    let n = dirs.split(',').count();
+    let d = |v: f64| format!("{{ diag = [{}] }}", vec![v.to_string(); n].join(", "));
+    let text = format!(
+        r#"urdf = "{urdf}"
+mode = "multi_point"
+control_period = 0.001
+{extra}
+[end_effector]
+frame = "{frame}"
+[task]
+coordinates = "cartesian"
+directions = [{dirs}]
+[end_effector_impedance]
+inertia = {}
+damping = {}
+stiffness = {}
+[acceleration_source]
+kind = "model"
+[trajectory]
+end_effector = {{ kind = "hold" }}
+virtual_points = {{ kind = "hold" }}
+{}
+"#,
+        d(me),
+        d(be),
+        d(ke),
+        points.join("\n")
+    );
+    MultiPointConfig::from_toml_str(&text).unwrap_or_else(|e| panic!("{e}\n{text}"))
+}
+
+/// A `[[virtual_points]]` table with diagonal impedances in the planar directions x, y.
+pub fn planar_point(name: &str, frame: &str, offset: [f64; 3], mv: f64, bv: f64, kv: f64) -> String {
+    format!(
+        r#"[[virtual_points]]
+name = "{name}"
+frame = "{frame}"
+offset = [{}, {}, {}]
+directions = ["x", "y"]
+impedance = {{ inertia = {{ diag = [{mv}, {mv}] }}, damping = {{ diag = [{bv}, {bv}] }}, stiffness = {{ diag = [{kv}, {kv}] }} }}
+"#,
+        offset[0], offset[1], offset[2]
+    )
 }

@@ -298,7 +298,7 @@ pub struct NumericsConfig {
 }
 
 fn default_inertia_ratio() -> f64 {
-    1.0e4
+    1.0e3
 }
 fn default_rank_tol() -> f64 {
     1.0e-6

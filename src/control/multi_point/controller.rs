@@ -281,6 +281,8 @@ pub struct Terms {
     pub tau_comp: DVector<f64>,
     pub tau_add: DVector<f64>,
     pub tau_cancel: DVector<f64>,
+    /// the vector eq. 16 projects, y = −J_vᵀ(M_v dẌ_v + B_v dẊ_v + K_v dX_v) + M q̈ − D q̇ (τ_add = N y), (m)
+    pub subtask_torque: DVector<f64>,
     /// τ before the torque limits, (m)
     pub tau_unclamped: DVector<f64>,
     /// singular values of the row-normalised J_c, decreasing, (min(rows, m))
@@ -479,6 +481,7 @@ impl MultiPointController {
             tau_comp: DVector::zeros(m),
             tau_add: DVector::zeros(m),
             tau_cancel: DVector::zeros(m),
+            subtask_torque: DVector::zeros(m),
             tau_unclamped: DVector::zeros(m),
             jc_singular_values: DVector::zeros(big),
             null_inertia_ratios: DVector::zeros(m),
@@ -970,6 +973,7 @@ impl MultiPointController {
         t.tau_comp.copy_from(&data.nle);
         t.tau_add.fill(0.0);
         t.tau_cancel.fill(0.0);
+        t.subtask_torque.fill(0.0);
         t.acc_used.fill(0.0);
 
         if nr > 0 {
@@ -1137,9 +1141,9 @@ impl MultiPointController {
             for k in 0..m {
                 acc += t.mass_matrix[(j, k)] * t.acc_used[k];
             }
-            s.y_m[j] = acc;
+            t.subtask_torque[j] = acc;
         }
-        project(&t.projector, &s.y_m, m, &mut t.tau_add);
+        project(&t.projector, &t.subtask_torque, m, &mut t.tau_add);
     }
 
     /// Theorem 1: numerical rank of the row-normalised J_c = [J_v(active rows); J] and its class.

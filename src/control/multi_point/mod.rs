@@ -45,7 +45,7 @@
 //! The eigenvalues μᵢ of Ā = M_e^½ (J M⁻¹ Jᵀ) M_e^½ (computed every step by Jacobi) are the
 //! ratios of the target inertia to the arm's apparent inertia along each principal direction;
 //! 1/μᵢ is also the gain the measured force gets in eq. 4 through Λ M_e⁻¹. Λ = M_e^½ Ā⁻¹ M_e^½
-//! is exact while μᵢ ≥ μ₀ = 1/`numerics.max_inertia_ratio` (default 1e4); below, 1/μ is replaced
+//! is exact while μᵢ ≥ μ₀ = 1/`numerics.max_inertia_ratio` (default 1e3); below, 1/μ is replaced
 //! by μ/(μ² + μ₀²(1 − μ²/μ₀²)²) (C¹, zero at μ = 0), `near_singular` is raised and
 //! `singularity_measure` = min μ. In that band J J̄ ≠ I: the end-effector impedance is relaxed
 //! along the near-singular direction only.
