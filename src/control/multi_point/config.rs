@@ -66,7 +66,8 @@ pub struct MultiPointConfig {
     #[serde(default)]
     pub numerics: NumericsConfig,
     /// joint-space viscous damping D added through the projector, −(I − JᵀJ̄ᵀ) D q̇, N.m.s/rad (≥ 0);
-    /// the paper has none (0): it only damps null-space motion that no virtual point covers
+    /// the paper has none (0): it damps null-space motion that no virtual point covers. Held over
+    /// a period it is stable only while D Δt / I < 2 for the lightest joint inertia I
     #[serde(default)]
     pub null_space_damping: f64,
     /// start posture for the plant the controller is meant for, rad (nv); informational
@@ -256,7 +257,7 @@ pub struct FaultConfig {
     pub hold_periods: u32,
     #[serde(default = "default_ramp")]
     pub ramp_periods: u32,
-    /// joint damping D of the safe torque, N.m.s/rad (≥ 0)
+    /// joint damping D of the safe torque, N.m.s/rad (≥ 0; stable while D Δt / I < 2)
     #[serde(default = "default_fault_damping")]
     pub joint_damping: f64,
 }

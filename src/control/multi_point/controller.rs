@@ -323,6 +323,8 @@ struct Scratch {
     f_m: DVector<f64>,
     b_m: DVector<f64>,
     w_m: DVector<f64>,
+    /// null-space damping restricted to the uncovered directions (model source), (m)
+    damp_m: DVector<f64>,
     // rank
     jc: DMatrix<f64>,
     jc_work: DMatrix<f64>,
@@ -515,6 +517,7 @@ impl MultiPointController {
             f_m: DVector::zeros(m),
             b_m: DVector::zeros(m),
             w_m: DVector::zeros(m),
+            damp_m: DVector::zeros(m),
             jc: DMatrix::zeros(nc, m),
             jc_work: DMatrix::zeros(big, big),
             sv: DVector::zeros(big),
@@ -1132,9 +1135,12 @@ impl MultiPointController {
                 s.r_v[vp.row + a] = acc;
             }
         }
-        // eq. 16: τ_add = (I − JᵀJ̄ᵀ)(−J_vᵀ r_v + M q̈) (+ the optional −D q̇ through the projector)
+        // eq. 16: τ_add = (I − JᵀJ̄ᵀ)(−J_vᵀ r_v + M q̈) plus the optional null-space damping:
+        // −N D q̇ (input, filtered), or −L P̃_u L⁻¹ D q̇ on the uncovered directions only (model)
+        let model_source = self.config.acceleration_source == AccelerationSource::Model;
+        let joint_damping = if model_source { 0.0 } else { self.config.null_space_damping };
         for j in 0..m {
-            let mut acc = -self.config.null_space_damping * inp.dq[j];
+            let mut acc = -joint_damping * inp.dq[j];
             for r in 0..nr {
                 acc -= t.jv[(r, j)] * s.r_v[r];
             }
@@ -1144,6 +1150,11 @@ impl MultiPointController {
             t.subtask_torque[j] = acc;
         }
         project(&t.projector, &t.subtask_torque, m, &mut t.tau_add);
+        if model_source {
+            for j in 0..m {
+                t.tau_add[j] += s.damp_m[j];
+            }
+        }
     }
 
     /// Theorem 1: numerical rank of the row-normalised J_c = [J_v(active rows); J] and its class.
@@ -1300,9 +1311,9 @@ fn model_acceleration(
             s.r0[ra] = acc;
         }
     }
-    // e = L⁻¹ (J_vᵀ r₀ − g_u + D q̇), g_u = g_ext − J_vᵀ F_v
+    // e = L⁻¹ (J_vᵀ r₀ − g_u), g_u = g_ext − J_vᵀ F_v
     for j in 0..m {
-        let mut acc = null_damping * dq[j] - (s.g_ext[j] - s.g_sel[j]);
+        let mut acc = -(s.g_ext[j] - s.g_sel[j]);
         for r in 0..nr {
             acc += t.jv[(r, j)] * s.r0[r];
         }
@@ -1406,6 +1417,43 @@ fn model_acceleration(
     backward_substitute_transposed(chol, m, s.w_m.as_mut_slice());
     for j in 0..m {
         t.acc_used[j] = s.z_m[j] + s.w_m[j];
+    }
+    // damping of the uncovered directions only: τ_d = −L P̃_u L⁻¹ D q̇ with
+    // P̃_u = P̃ − Σ_k min(1, ν_k f(ν_k)) v_k v_kᵀ (covered eigenvectors of H removed)
+    s.damp_m.fill(0.0);
+    if null_damping > 0.0 {
+        for j in 0..m {
+            s.e_m[j] = null_damping * dq[j];
+        }
+        forward_substitute(chol, m, s.e_m.as_mut_slice());
+        for i in 0..m {
+            let mut acc = 0.0;
+            for j in 0..m {
+                acc += s.p_tilde[(i, j)] * s.e_m[j];
+            }
+            s.w_m[i] = acc;
+        }
+        for k in 0..m {
+            let g = (t.null_inertia_ratios[k].max(0.0) * s.f_m[k]).min(1.0);
+            if g <= 0.0 {
+                continue;
+            }
+            let mut c = 0.0;
+            for i in 0..m {
+                c += s.v_mm[(i, k)] * s.e_m[i];
+            }
+            for i in 0..m {
+                s.w_m[i] -= g * c * s.v_mm[(i, k)];
+            }
+        }
+        // τ_d = −L w
+        for i in 0..m {
+            let mut acc = 0.0;
+            for k in 0..=i {
+                acc += chol[(i, k)] * s.w_m[k];
+            }
+            s.damp_m[i] = -acc;
+        }
     }
 }
 

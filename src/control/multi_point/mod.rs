@@ -10,8 +10,11 @@
 //! - τ_effector = Jᵀ[Λ(Ẍ_d − M_e⁻¹(B_e dẊ + K_e dX) − J̇q̇) − (I − Λ M_e⁻¹) F_e] (eq. 4),
 //! - τ_comp = C(q, q̇) q̇ + g(q) from the dynamics core (eq. 5),
 //! - J̄ = M⁻¹ Jᵀ Λ, N = I − Jᵀ J̄ᵀ (eqs. 6-9); N Jᵀ = 0 (eq. 17) and J M⁻¹ N = 0,
-//! - τ_add = N(−J_vᵀ(M_v dẌ_v + B_v dẊ_v + K_v dX_v) + M q̈ − D q̇) (eq. 16; D = `null_space_damping`,
-//!   0 in the paper),
+//! - τ_add = N(−J_vᵀ(M_v dẌ_v + B_v dẊ_v + K_v dX_v) + M q̈) (eq. 16) + an optional null-space
+//!   joint damping D = `null_space_damping` (0 in the paper): −N D q̇ with the input and filtered
+//!   sources; with the model source it is restricted to the null-space directions no virtual row
+//!   covers (−L P̃_u L⁻¹ D q̇, P̃_u = P̃ minus the covered eigenvectors of H below), so it never
+//!   perturbs a realised virtual impedance,
 //! - g_ext = Σ J_ptᵀ fᵢ + J6ᵀ h_u: the whole measured force on each virtual point plus the part of
 //!   the end-effector wrench outside the task directions. With only task-direction forces this is
 //!   the paper's J_vᵀ F_v^ext; with more, the end effector is still shielded from all of it.
