@@ -62,6 +62,12 @@ impl Plant {
         (e, v)
     }
 
+    /// World rotation of the end-effector frame at q.
+    pub fn ee_rotation(&mut self, q: &DVector<f64>) -> tandem::dynamics::Mat3 {
+        forward_kinematics(&self.model, &mut self.data, q.as_slice());
+        self.data.frame_pose[self.ee.0].rot
+    }
+
     /// τ of the loads at q: J_eeᵀ h + Σ J_ptᵀ f.
     pub fn load_torque(&mut self, q: &DVector<f64>, loads: &Loads) -> DVector<f64> {
         forward_kinematics(&self.model, &mut self.data, q.as_slice());

@@ -105,7 +105,7 @@ fn rank_class_changes_are_reported() {
     let mut out = Outputs::new(&ctrl);
     inp.q.copy_from_slice(&Q0);
     let mut seen = vec![];
-    let mut step = |ctrl: &mut MultiPointController, inp: &Inputs, out: &mut Outputs, seen: &mut Vec<ControllerEvent>| {
+    let step = |ctrl: &mut MultiPointController, inp: &Inputs, out: &mut Outputs, seen: &mut Vec<ControllerEvent>| {
         ctrl.step(inp, out);
         seen.extend(out.events.iter().copied());
         out.rank_class

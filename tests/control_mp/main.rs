@@ -1,5 +1,7 @@
 //! Integration tests of the multi-point impedance controller (src/control/multi_point).
 
+#![allow(clippy::needless_range_loop, clippy::too_many_arguments, clippy::type_complexity, clippy::useless_format)]
+
 mod alloc;
 mod common;
 

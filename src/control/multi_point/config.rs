@@ -100,6 +100,9 @@ pub enum TaskConfig {
     Cartesian { directions: Vec<DirectionSpec> },
     /// X = (φ, r) of the point's world (x, y) about `centre` (l = 2)
     Polar { centre: [f64; 2] },
+    /// X = (p, R) of the end-effector frame (l = 6): dX = [p − p_d; log(R R_dᵀ)],
+    /// dẊ = [ṗ − ṗ_d; ω − ω_d]; desired orientations are world rotation vectors
+    Pose,
 }
 
 /// A matrix in TOML: nested rows, or `{ diag = [...] }`.
@@ -408,19 +411,19 @@ impl MultiPointConfig {
             }
         }
         non_negative_finite("limits.joint_position_margin", self.limits.joint_position_margin)?;
-        if !(self.limits.joint_velocity_factor >= 1.0) {
+        if self.limits.joint_velocity_factor.is_nan() || self.limits.joint_velocity_factor < 1.0 || self.limits.joint_velocity_factor.is_infinite() {
             return Err(MultiPointError::param("limits.joint_velocity_factor", self.limits.joint_velocity_factor, "must be ≥ 1"));
         }
         non_negative_finite("fault.joint_damping", self.fault.joint_damping)?;
         non_negative_finite("null_space_damping", self.null_space_damping)?;
         let nm = &self.numerics;
-        if !(nm.max_inertia_ratio > 1.0) || !nm.max_inertia_ratio.is_finite() {
+        if nm.max_inertia_ratio.is_nan() || nm.max_inertia_ratio <= 1.0 || !nm.max_inertia_ratio.is_finite() {
             return Err(MultiPointError::param("numerics.max_inertia_ratio", nm.max_inertia_ratio, "must be finite and > 1"));
         }
-        if !(nm.rank_tolerance > 0.0 && nm.rank_tolerance < 1.0) {
+        if nm.rank_tolerance.is_nan() || nm.rank_tolerance <= 0.0 || nm.rank_tolerance >= 1.0 {
             return Err(MultiPointError::param("numerics.rank_tolerance", nm.rank_tolerance, "must be in (0, 1)"));
         }
-        if !(nm.min_null_inertia_ratio > 0.0 && nm.min_null_inertia_ratio < 1.0) {
+        if nm.min_null_inertia_ratio.is_nan() || nm.min_null_inertia_ratio <= 0.0 || nm.min_null_inertia_ratio >= 1.0 {
             return Err(MultiPointError::param("numerics.min_null_inertia_ratio", nm.min_null_inertia_ratio, "must be in (0, 1)"));
         }
         positive_finite("numerics.min_polar_radius", nm.min_polar_radius)?;
@@ -435,6 +438,7 @@ impl MultiPointConfig {
         match &self.task {
             TaskConfig::Cartesian { directions: d } => Ok(directions(d, "task.directions")?.len()),
             TaskConfig::Polar { .. } => Ok(2),
+            TaskConfig::Pose => Ok(6),
         }
     }
 }
@@ -468,7 +472,7 @@ pub fn directions(specs: &[DirectionSpec], name: &str) -> Result<Vec<[f64; 3]>, 
             DirectionSpec::Vector(v) => *v,
         };
         let n = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
-        if !(n > 1e-9) || !n.is_finite() {
+        if n.is_nan() || n <= 1e-9 || !n.is_finite() {
             return Err(MultiPointError::param(format!("{name}[{i}]"), v, "must be a finite non-zero vector"));
         }
         let u = [v[0] / n, v[1] / n, v[2] / n];
@@ -504,7 +508,7 @@ pub fn check_symmetric_definite(name: &str, a: &DMatrix<f64>, want: Definiteness
     }
     let min_eig = if a.nrows() == 0 { 0.0 } else { SymmetricEigen::new(a.clone()).eigenvalues.min() };
     match want {
-        Definiteness::Positive if !(min_eig > 1e-12 * scale) || scale == 0.0 => Err(MultiPointError::param(
+        Definiteness::Positive if min_eig.is_nan() || min_eig <= 1e-12 * scale || scale == 0.0 => Err(MultiPointError::param(
             name,
             rows(),
             format!("must be positive definite (smallest eigenvalue {min_eig} ≤ 0)"),

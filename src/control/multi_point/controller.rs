@@ -1,6 +1,9 @@
 //! The multi-point impedance controller: an immutable resolved configuration, a workspace
 //! allocated once, and an allocation-free `step`.
 
+// dense kernels on small matrices read best as index loops
+#![allow(clippy::needless_range_loop)]
+
 use std::path::Path;
 
 use nalgebra::{DMatrix, DVector};
@@ -10,7 +13,7 @@ use super::config::{
     MultiPointError, TaskConfig, VirtualTrajectory,
 };
 use super::linalg::{backward_substitute_transposed, damped_reciprocal, forward_substitute, singular_values, spd_sqrt_and_inverse, spectral_apply, symmetric_eigen};
-use super::task::{paper_circle, polar_map, unwrap_near};
+use super::task::{paper_circle, polar_map, rotation_exp, rotation_log, unwrap_near};
 use crate::dynamics::{
     compute_all_terms, factor_mass_matrix, gravity, load_urdf_file, point_bias_acceleration, point_jacobian, point_velocity, Data, Model, Vec3, Vec6,
 };
@@ -217,6 +220,8 @@ pub(crate) enum Task {
     Cartesian { dirs: Vec<Vec3> },
     /// centre in the world x-y plane, m (2)
     Polar { centre: [f64; 2] },
+    /// position and orientation of the end-effector frame
+    Pose,
 }
 
 /// One impedance triple (square, same size).
@@ -307,7 +312,6 @@ struct Scratch {
     w_l: DVector<f64>,
     g_ext: DVector<f64>,
     g_sel: DVector<f64>,
-    y_m: DVector<f64>,
     z_m: DVector<f64>,
     r_v: DVector<f64>,
     r0: DVector<f64>,
@@ -415,6 +419,7 @@ impl MultiPointController {
                 Task::Cartesian { dirs: directions(d, "task.directions")?.iter().map(|v| Vec3::new(v[0], v[1], v[2])).collect() }
             }
             TaskConfig::Polar { centre } => Task::Polar { centre: *centre },
+            TaskConfig::Pose => Task::Pose,
         };
         let l = config.task_dimension()?;
         if l > m {
@@ -502,7 +507,6 @@ impl MultiPointController {
             w_l: DVector::zeros(l),
             g_ext: DVector::zeros(m),
             g_sel: DVector::zeros(m),
-            y_m: DVector::zeros(m),
             z_m: DVector::zeros(m),
             r_v: DVector::zeros(n_rows),
             r0: DVector::zeros(n_rows),
@@ -840,6 +844,19 @@ impl MultiPointController {
                 }
                 unselected[2] = w[2];
             }
+            Task::Pose => {
+                let log_r = rotation_log(&data.frame_pose[self.ee.frame].rot);
+                for r in 0..6 {
+                    out.x[r] = if r < 3 { p[r] } else { log_r[r - 3] };
+                    t.x_dot[r] = v6[r];
+                    t.jdot_qdot[r] = a6[r];
+                    for j in 0..m {
+                        t.jacobian[(r, j)] = s.j6[(r, j)];
+                    }
+                    t.f_task[r] = w[r];
+                    unselected[r] = 0.0;
+                }
+            }
         }
         if multi {
             // g_ext += J6ᵀ h_u (wrench outside the task directions)
@@ -878,6 +895,14 @@ impl MultiPointController {
         }
         for r in 0..l {
             out.dx[r] = out.x[r] - t.x_d[r];
+        }
+        if let Task::Pose = self.task {
+            // orientation error e_o = log(R R_dᵀ), world frame
+            let r_d = rotation_exp(&Vec3::new(t.x_d[3], t.x_d[4], t.x_d[5]));
+            let e_o = rotation_log(&(data.frame_pose[self.ee.frame].rot * r_d.transpose()));
+            for k in 0..3 {
+                out.dx[3 + k] = e_o[k];
+            }
         }
 
         // ---- Λ = (J M⁻¹ Jᵀ)⁻¹ with smooth damping of the scaled eigenvalues

@@ -66,7 +66,12 @@
 //! X = (φ, r), φ = atan2(y − c_y, x − c_x) unwrapped by taking, each step, the representative
 //! nearest the previous φ (on the first step: nearest the desired φ); r = |X − c|.
 //! J_task = J_p J, J̇_task q̇ = J_p J̇q̇ + J̇_p Ẋ, F_polar = J_p⁻ᵀ F_cart (same power:
-//! F_cart = J_pᵀ F_polar), i.e. (moment about c, radial force).
+//! F_cart = J_pᵀ F_polar), i.e. (moment about c, radial force). Pose (l = 6): X = (p, R) of the
+//! end-effector frame, J the 6 x m frame Jacobian [linear; angular], dX = [p − p_d; log(R R_dᵀ)]
+//! (world rotation vector), dẊ = [ṗ − ṗ_d; ω − ω_d], F_e the measured wrench [f; μ]; desired
+//! orientations (inputs, hold) are world rotation vectors. The law imposes eq. 2 on these
+//! quantities exactly; as d/dt log(R R_dᵀ) = ω − ω_d only to first order, the orientation part
+//! is a linear second-order system in the small-error limit.
 //!
 //! # Built-in trajectory
 //! Eq. 19 is garbled in print; the intended one, used here, is the quintic φ_d(t) = φ₀ +
@@ -94,4 +99,4 @@ pub use controller::{
     ControllerEvent, Events, FaultCode, FaultInfo, Impedance, Inputs, MultiPointController, Outputs, RankClass, Terms, VirtualPoint,
     MAX_EVENTS,
 };
-pub use task::{paper_circle, polar_map, unwrap_near, PolarMap};
+pub use task::{paper_circle, polar_map, rotation_exp, rotation_log, unwrap_near, PolarMap};

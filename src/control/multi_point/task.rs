@@ -3,6 +3,9 @@
 
 use std::f64::consts::PI;
 
+use crate::dynamics::spatial::{rotation_about_axis, skew};
+use crate::dynamics::{Mat3, Vec3};
+
 /// Polar coordinates of a planar point about a centre, with their first and second derivatives.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct PolarMap {
@@ -57,4 +60,42 @@ pub fn paper_circle(t: f64, radius: f64, duration: f64, start_angle: f64, start_
         (0.0, 0.0)
     };
     ([phi, radius], [dphi, 0.0], [ddphi, 0.0])
+}
+
+/// Rotation vector θ a of R = exp(θ [a]×), θ ∈ [0, π] (log map), world components.
+pub fn rotation_log(r: &Mat3) -> Vec3 {
+    let cos = ((r.trace() - 1.0) * 0.5).clamp(-1.0, 1.0);
+    let theta = cos.acos();
+    // R − Rᵀ = 2 sin θ [a]×
+    let w = Vec3::new(r[(2, 1)] - r[(1, 2)], r[(0, 2)] - r[(2, 0)], r[(1, 0)] - r[(0, 1)]);
+    if theta < 1e-5 {
+        // θ/(2 sin θ) = 1/2 + θ²/12 + …
+        return w * (0.5 + theta * theta / 12.0);
+    }
+    if theta < PI - 1e-3 {
+        return w * (theta / (2.0 * theta.sin()));
+    }
+    // near π: R + Rᵀ = 2(cos θ I + (1 − cos θ) a aᵀ); largest diagonal gives the best-conditioned axis
+    let one_minus = 1.0 - cos;
+    let k = (0..3).max_by(|&i, &j| r[(i, i)].partial_cmp(&r[(j, j)]).unwrap_or(std::cmp::Ordering::Equal)).unwrap_or(0);
+    let mut a = Vec3::zeros();
+    a[k] = ((r[(k, k)] - cos) / one_minus).max(0.0).sqrt();
+    for i in 0..3 {
+        if i != k {
+            a[i] = (r[(i, k)] + r[(k, i)]) / (2.0 * one_minus * a[k]);
+        }
+    }
+    let a = a.normalize();
+    // the sign of the axis follows sin θ a = w/2
+    if a.dot(&w) < 0.0 { -a * theta } else { a * theta }
+}
+
+/// R = exp([v]×) (Rodrigues), v a rotation vector.
+pub fn rotation_exp(v: &Vec3) -> Mat3 {
+    let theta = v.norm();
+    if theta < 1e-12 {
+        Mat3::identity() + skew(v)
+    } else {
+        rotation_about_axis(&(v / theta), theta)
+    }
 }
