@@ -99,6 +99,8 @@ fn acceleration_source_effect_on_section5() {
         ("input (q̈ one period old)", AccelerationSource::Input),
         ("filtered 400 Hz", AccelerationSource::Filtered { cutoff_hz: 400.0 }),
         ("filtered 100 Hz", AccelerationSource::Filtered { cutoff_hz: 100.0 }),
+        ("filtered 200 Hz", AccelerationSource::Filtered { cutoff_hz: 200.0 }),
+        ("filtered 250 Hz", AccelerationSource::Filtered { cutoff_hz: 250.0 }),
     ]
     .into_iter()
     .map(|(n, src)| (n, paper_run(&paper_variant(ControlMode::MultiPoint, src), 3000)))
@@ -106,7 +108,11 @@ fn acceleration_source_effect_on_section5() {
     for (n, r) in &runs {
         eprintln!("{n}: y dev max {:.3e} m, ee err max {:.3e} m, eq.18 rel {:.2e}, eq.2 rel {:.2e}, stable {}", r.vp_y_dev_max, r.ee_err_max, r.eq18_rel_max, r.eq2_rel_max, r.stable);
     }
-    let (model, input, f400, f100) = (&runs[0].1, &runs[1].1, &runs[2].1, &runs[3].1);
+    let (model, input, f400, f100, f200, f250) = (&runs[0].1, &runs[1].1, &runs[2].1, &runs[3].1, &runs[4].1, &runs[5].1);
+    // measured stability limit of the filtered source between 200 and 250 Hz (module docs: the
+    // one-mode continuous-time bound, with this arm's numbers ν = 0.036, b' = 3.6, k' = 90 in unit
+    // null inertia, estimates ≈ 125 Hz; the discrete filter and hold lag more than T_f + Δt/2)
+    assert!(f250.stable && !f200.stable, "filtered source: 250 Hz stable, 200 Hz not");
     assert!(model.stable && input.stable && f400.stable);
     assert!(model.eq18_rel_max < 1e-10);
     assert!(input.eq18_rel_max > 1e-2, "delayed q̈ cannot realise eq. 18 exactly");
@@ -229,3 +235,18 @@ fn compare_axis(recs: &[Record], tgt: &[f64], a: usize) -> (f64, f64) {
     let peak = max_of(tgt.iter().map(|x| x.abs()));
     (err / peak, peak)
 }
+
+/// The remaining end-effector tracking error of Section 5 comes from the zero-order hold of the
+/// torque, not from the law: halving the control period halves it (first order).
+#[test]
+fn tracking_error_is_zero_order_hold() {
+    let mut cfg = config("MultiPointImpedance.toml");
+    let e1 = paper_run(&cfg, 3000);
+    cfg.control_period = 0.0005;
+    let e2 = paper_run(&cfg, 6000);
+    eprintln!("ee error max: Δt = 1 ms {:.3e} m, Δt = 0.5 ms {:.3e} m (ratio {:.2}); y-dev {:.2e} → {:.2e} m",
+        e1.ee_err_max, e2.ee_err_max, e2.ee_err_max / e1.ee_err_max, e1.vp_y_dev_max, e2.vp_y_dev_max);
+    assert!((0.4..0.6).contains(&(e2.ee_err_max / e1.ee_err_max)));
+    assert!((0.4..0.6).contains(&(e2.vp_y_dev_max / e1.vp_y_dev_max)));
+}
+

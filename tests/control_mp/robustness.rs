@@ -184,6 +184,12 @@ fn fault_policy_hold_ramp_recover() {
     ctrl.step(&inp, &mut out);
     assert_eq!(out.fault, FaultCode::NonFiniteInput);
     assert!(out.tau.iter().all(|t| t.is_finite()));
+    // inputs of the wrong size: a fault, not a panic
+    let mut short = inp.clone();
+    short.q = DVector::zeros(3);
+    ctrl.step(&short, &mut out);
+    assert_eq!(out.fault, FaultCode::InputSize);
+    assert!(out.tau.iter().all(|t| t.is_finite()));
     // a fault on the very first step (nothing valid yet): zero held, then the ramp
     let mut fresh = controller(&cfg);
     let mut inp2 = Inputs::new(&fresh);

@@ -48,6 +48,8 @@ pub enum FaultCode {
     JointVelocityOutOfRange = 3,
     /// M(q) not positive definite or a non-finite intermediate result
     NumericalFailure = 4,
+    /// an input vector of the wrong length (inputs not made by `Inputs::new` for this controller)
+    InputSize = 5,
 }
 
 /// Which input (or stage) a fault points at.
@@ -686,6 +688,22 @@ impl MultiPointController {
     /// First offending input, if any: non-finite values, q beyond limits + margin, q̇ beyond
     /// factor × velocity limit.
     fn check_inputs(&self, inp: &Inputs) -> Option<FaultInfo> {
+        let (m, l, nr) = (self.model.nv, self.l, self.n_rows);
+        let sizes: [(&'static str, usize, usize); 10] = [
+            ("q", inp.q.len(), m),
+            ("dq", inp.dq.len(), m),
+            ("ddq", inp.ddq.len(), m),
+            ("virtual_forces", inp.virtual_forces.len(), self.points.len()),
+            ("x_d", inp.x_d.len(), l),
+            ("dx_d", inp.dx_d.len(), l),
+            ("ddx_d", inp.ddx_d.len(), l),
+            ("xv_d", inp.xv_d.len(), nr),
+            ("dxv_d", inp.dxv_d.len(), nr),
+            ("ddxv_d", inp.ddxv_d.len(), nr),
+        ];
+        if let Some(&(input, got, _)) = sizes.iter().find(|(_, got, want)| got != want) {
+            return Some(FaultInfo { code: FaultCode::InputSize, input, index: got });
+        }
         let nf = |input: &'static str, v: &[f64]| {
             v.iter().position(|x| !x.is_finite()).map(|index| FaultInfo { code: FaultCode::NonFiniteInput, input, index })
         };
@@ -746,7 +764,7 @@ impl MultiPointController {
         self.st.fault_input = f.input;
         self.st.fault_index = f.index;
         self.st.filter_valid = false;
-        let q_ok = inp.q.iter().all(|x| x.is_finite());
+        let q_ok = inp.q.len() == m && inp.q.iter().all(|x| x.is_finite());
         if q_ok {
             self.s.safe_q.copy_from(&inp.q);
         } else if self.st.have_last {
@@ -766,7 +784,10 @@ impl MultiPointController {
         };
         let mut sat = false;
         for i in 0..m {
-            let dq = if inp.dq[i].is_finite() { inp.dq[i] } else { 0.0 };
+            let dq = match inp.dq.get(i) {
+                Some(v) if v.is_finite() && inp.dq.len() == m => *v,
+                _ => 0.0,
+            };
             let held = if self.st.have_last { self.st.last_tau[i] } else { 0.0 };
             let safe = self.data.gravity_torque[i] - fc.joint_damping * dq;
             let mut t = (1.0 - alpha) * held + alpha * safe;
@@ -785,7 +806,8 @@ impl MultiPointController {
         self.st.fault_periods = self.st.fault_periods.saturating_add(1);
     }
 
-    /// The control law proper; Err on a numerical failure (the caller applies the fault policy).
+    /// Eq. 3/13: τ = τ_effector (eq. 4) + τ_comp (eq. 5) + τ_add (eq. 16) − (J̄J)ᵀ J_vᵀ F_v; Err on a
+    /// numerical failure (the caller then applies the fault policy).
     fn control_law(&mut self, inp: &Inputs, out: &mut Outputs) -> Result<(), FaultInfo> {
         let m = self.model.nv;
         let l = self.l;
@@ -905,36 +927,8 @@ impl MultiPointController {
             }
         }
 
-        // ---- Λ = (J M⁻¹ Jᵀ)⁻¹ with smooth damping of the scaled eigenvalues
-        for i in 0..m {
-            for r in 0..l {
-                s.minv_jt[(i, r)] = t.jacobian[(r, i)];
-            }
-        }
-        cholesky_solve_columns_in_place(&data.mass_chol, &mut s.minv_jt);
-        // Ā = M_e^½ (J M⁻¹ Jᵀ) M_e^½
-        for a in 0..l {
-            for b in 0..l {
-                let mut acc = 0.0;
-                for j in 0..m {
-                    acc += t.jacobian[(a, j)] * s.minv_jt[(j, b)];
-                }
-                s.d_ll[(a, b)] = acc;
-            }
-        }
-        sandwich(&self.me_sqrt, &s.d_ll, l, &mut s.a_ll);
-        symmetrize(&mut s.a_ll, l);
-        symmetric_eigen(&mut s.a_ll, l, &mut s.v_ll, &mut s.e_l);
         let mu0 = 1.0 / self.config.numerics.max_inertia_ratio;
-        let mut mu_min = f64::INFINITY;
-        for r in 0..l {
-            mu_min = mu_min.min(s.e_l[r]);
-            s.f_l[r] = damped_reciprocal(s.e_l[r], mu0);
-        }
-        let mu_min = mu_min.max(0.0);
-        spectral_apply(&s.v_ll, &s.f_l, l, &mut s.d_ll);
-        sandwich(&self.me_sqrt, &s.d_ll, l, &mut t.lambda);
-        symmetrize(&mut t.lambda, l);
+        let mu_min = lambda_and_projector(&data.mass_chol, &self.me_sqrt, mu0, t, s, m, l);
         let near = mu_min < mu0;
         if near != st.near_singular {
             out.events.push(if near {
@@ -946,57 +940,7 @@ impl MultiPointController {
         }
         out.near_singular = near;
         out.singularity_measure = mu_min;
-
-        // ---- J̄ = M⁻¹ Jᵀ Λ (eq. 6) and N = I − Jᵀ J̄ᵀ (eq. 7)
-        for i in 0..m {
-            for r in 0..l {
-                let mut acc = 0.0;
-                for k in 0..l {
-                    acc += s.minv_jt[(i, k)] * t.lambda[(k, r)];
-                }
-                t.jbar[(i, r)] = acc;
-            }
-        }
-        for i in 0..m {
-            for j in 0..m {
-                let mut acc = if i == j { 1.0 } else { 0.0 };
-                for r in 0..l {
-                    acc -= t.jacobian[(r, i)] * t.jbar[(j, r)];
-                }
-                t.projector[(i, j)] = acc;
-            }
-        }
-
-        // ---- eq. 4: τ_e = Jᵀ [Λ(Ẍ_d − M_e⁻¹(B_e dẊ + K_e dX) − J̇q̇) − (I − Λ M_e⁻¹) F_e]
-        //      written as Jᵀ [Λ a − F_e] with a = Ẍ_d − M_e⁻¹(B_e dẊ + K_e dX − F_e) − J̇q̇ = J q̈ (eq. 2)
-        for r in 0..l {
-            let mut acc = -t.f_task[r];
-            for k in 0..l {
-                acc += self.ee_imp.damping[(r, k)] * (t.x_dot[k] - t.dx_d[k]) + self.ee_imp.stiffness[(r, k)] * out.dx[k];
-            }
-            s.t1_l[r] = acc;
-        }
-        for r in 0..l {
-            let mut acc = t.ddx_d[r] - t.jdot_qdot[r];
-            for k in 0..l {
-                acc -= self.me_inv[(r, k)] * s.t1_l[k];
-            }
-            s.a_task[r] = acc;
-        }
-        for r in 0..l {
-            let mut acc = -t.f_task[r];
-            for k in 0..l {
-                acc += t.lambda[(r, k)] * s.a_task[k];
-            }
-            s.w_l[r] = acc;
-        }
-        for j in 0..m {
-            let mut acc = 0.0;
-            for r in 0..l {
-                acc += t.jacobian[(r, j)] * s.w_l[r];
-            }
-            t.tau_effector[j] = acc;
-        }
+        effector_torque(&self.ee_imp, &self.me_inv, &out.dx, t, s, m, l);
         // ---- eq. 5: τ_comp = h̃(q, q̇) = C(q, q̇) q̇ + g(q)
         t.tau_comp.copy_from(&data.nle);
         t.tau_add.fill(0.0);
@@ -1029,8 +973,8 @@ impl MultiPointController {
         }
     }
 
-    /// Virtual arms (eqs. 10-11) and, in multi-point mode, the cancellation term of eq. 13 and
-    /// τ_add of eq. 16 (in conventional mode only X_v and dX_v are reported).
+    /// Eqs. 10-11 (virtual arms: X_v, J_v, J̇_v q̇, F_v) and, in multi-point mode, eq. 13's
+    /// cancellation and eq. 16's τ_add = N(−J_vᵀ(M_v dẌ_v + B_v dẊ_v + K_v dX_v) + M q̈).
     fn virtual_point_terms(&mut self, inp: &Inputs, out: &mut Outputs, multi: bool) {
         let m = self.model.nv;
         let l = self.l;
@@ -1079,21 +1023,7 @@ impl MultiPointController {
             return;
         }
 
-        // eq. 13 cancellation: −(J̄J)ᵀ g_ext = −Jᵀ (J̄ᵀ g_ext)
-        for r in 0..l {
-            let mut acc = 0.0;
-            for j in 0..m {
-                acc += t.jbar[(j, r)] * s.g_ext[j];
-            }
-            s.t2_l[r] = acc;
-        }
-        for j in 0..m {
-            let mut acc = 0.0;
-            for r in 0..l {
-                acc += t.jacobian[(r, j)] * s.t2_l[r];
-            }
-            t.tau_cancel[j] = -acc;
-        }
+        cancellation_torque(t, s, m, l);
 
         // g_sel = J_vᵀ F_v; the rest of g_ext (forces outside the virtual rows and the ee task) is g_u
         for j in 0..m {
@@ -1238,6 +1168,107 @@ impl MultiPointController {
         out.rank_class = class;
         out.jc_rank = rank;
         out.jc_rows = rows;
+    }
+}
+
+/// Λ = (J M⁻¹ Jᵀ)⁻¹ = M_e^½ Ā⁻¹ M_e^½ with Ā = M_e^½ J M⁻¹ Jᵀ M_e^½ (eigenvalues below μ₀ damped),
+/// J̄ = M⁻¹ Jᵀ Λ (eq. 6), N = I − Jᵀ J̄ᵀ (eqs. 7, 9); returns min eig(Ā). Keeps M⁻¹Jᵀ in `s.minv_jt`.
+fn lambda_and_projector(chol: &DMatrix<f64>, me_sqrt: &DMatrix<f64>, mu0: f64, t: &mut Terms, s: &mut Scratch, m: usize, l: usize) -> f64 {
+    for i in 0..m {
+        for r in 0..l {
+            s.minv_jt[(i, r)] = t.jacobian[(r, i)];
+        }
+    }
+    cholesky_solve_columns_in_place(chol, &mut s.minv_jt);
+    for a in 0..l {
+        for b in 0..l {
+            let mut acc = 0.0;
+            for j in 0..m {
+                acc += t.jacobian[(a, j)] * s.minv_jt[(j, b)];
+            }
+            s.d_ll[(a, b)] = acc;
+        }
+    }
+    sandwich(me_sqrt, &s.d_ll, l, &mut s.a_ll);
+    symmetrize(&mut s.a_ll, l);
+    symmetric_eigen(&mut s.a_ll, l, &mut s.v_ll, &mut s.e_l);
+    let mut mu_min = f64::INFINITY;
+    for r in 0..l {
+        mu_min = mu_min.min(s.e_l[r]);
+        s.f_l[r] = damped_reciprocal(s.e_l[r], mu0);
+    }
+    spectral_apply(&s.v_ll, &s.f_l, l, &mut s.d_ll);
+    sandwich(me_sqrt, &s.d_ll, l, &mut t.lambda);
+    symmetrize(&mut t.lambda, l);
+    for i in 0..m {
+        for r in 0..l {
+            let mut acc = 0.0;
+            for k in 0..l {
+                acc += s.minv_jt[(i, k)] * t.lambda[(k, r)];
+            }
+            t.jbar[(i, r)] = acc;
+        }
+    }
+    for i in 0..m {
+        for j in 0..m {
+            let mut acc = if i == j { 1.0 } else { 0.0 };
+            for r in 0..l {
+                acc -= t.jacobian[(r, i)] * t.jbar[(j, r)];
+            }
+            t.projector[(i, j)] = acc;
+        }
+    }
+    mu_min.max(0.0)
+}
+
+/// Eq. 4: τ_e = Jᵀ[Λ(Ẍ_d − M_e⁻¹(B_e dẊ + K_e dX) − J̇q̇) − (I − Λ M_e⁻¹) F_e], computed as Jᵀ(Λ a − F_e)
+/// with a = Ẍ_d − M_e⁻¹(B_e dẊ + K_e dX − F_e) − J̇q̇, the J q̈ that eq. 2 prescribes (kept in `s.a_task`).
+fn effector_torque(imp: &Impedance, me_inv: &DMatrix<f64>, dx: &DVector<f64>, t: &mut Terms, s: &mut Scratch, m: usize, l: usize) {
+    for r in 0..l {
+        let mut acc = -t.f_task[r];
+        for k in 0..l {
+            acc += imp.damping[(r, k)] * (t.x_dot[k] - t.dx_d[k]) + imp.stiffness[(r, k)] * dx[k];
+        }
+        s.t1_l[r] = acc;
+    }
+    for r in 0..l {
+        let mut acc = t.ddx_d[r] - t.jdot_qdot[r];
+        for k in 0..l {
+            acc -= me_inv[(r, k)] * s.t1_l[k];
+        }
+        s.a_task[r] = acc;
+    }
+    for r in 0..l {
+        let mut acc = -t.f_task[r];
+        for k in 0..l {
+            acc += t.lambda[(r, k)] * s.a_task[k];
+        }
+        s.w_l[r] = acc;
+    }
+    for j in 0..m {
+        let mut acc = 0.0;
+        for r in 0..l {
+            acc += t.jacobian[(r, j)] * s.w_l[r];
+        }
+        t.tau_effector[j] = acc;
+    }
+}
+
+/// Eq. 13's cancellation term −(J̄J)ᵀ g_ext = −Jᵀ(J̄ᵀ g_ext), g_ext = Σ J_ptᵀ fᵢ + J6ᵀ h_u.
+fn cancellation_torque(t: &mut Terms, s: &mut Scratch, m: usize, l: usize) {
+    for r in 0..l {
+        let mut acc = 0.0;
+        for j in 0..m {
+            acc += t.jbar[(j, r)] * s.g_ext[j];
+        }
+        s.t2_l[r] = acc;
+    }
+    for j in 0..m {
+        let mut acc = 0.0;
+        for r in 0..l {
+            acc += t.jacobian[(r, j)] * s.t2_l[r];
+        }
+        t.tau_cancel[j] = -acc;
     }
 }
 

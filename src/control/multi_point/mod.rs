@@ -42,7 +42,11 @@
 //! becomes a high-gain loop around the acceleration estimate: with one null direction of arm
 //! inertia m_n, virtual inertia μ, stiffness k, damping b and an estimate lag T, the
 //! characteristic polynomial is m_n T s³ + (μ + T b) s² + (b + T k) s + k, stable only while
-//! (μ + T b)(b + T k) > m_n T k. The tests measure what this means for the paper's example.
+//! (μ + T b)(b + T k) > m_n T k. For the paper's example (ν = μ/m_n = 0.036) this continuous-time
+//! estimate allows a lag of ≈ 1.8 ms; measured at Δt = 1 ms (tests): the one-period-old plant q̈
+//! is stable (3.0 mm of joint-3 y error against 10 µm with the model source), the filtered source
+//! is stable at 250 Hz and above and unstable at 200 Hz and below (the discrete filter and hold lag
+//! more than the estimate assumes). The default is therefore `model`.
 //!
 //! # Conditioning of Λ
 //! The eigenvalues μᵢ of Ā = M_e^½ (J M⁻¹ Jᵀ) M_e^½ (computed every step by Jacobi) are the

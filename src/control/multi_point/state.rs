@@ -77,6 +77,7 @@ fn fault_from(v: u64) -> Result<FaultCode, MultiPointError> {
         2 => FaultCode::JointPositionOutOfRange,
         3 => FaultCode::JointVelocityOutOfRange,
         4 => FaultCode::NumericalFailure,
+        5 => FaultCode::InputSize,
         _ => return Err(MultiPointError::State(format!("fault code {v} unknown"))),
     })
 }
