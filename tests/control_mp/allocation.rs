@@ -8,7 +8,8 @@ use tandem::control::multi_point::*;
 #[test]
 fn step_is_allocation_free() {
     let mut cases: Vec<(String, MultiPointConfig)> = vec![];
-    for src in [AccelerationSource::Model, AccelerationSource::Input, AccelerationSource::Filtered { cutoff_hz: 50.0 }] {
+    for src in [AccelerationSource::Model, AccelerationSource::Input, AccelerationSource::Filtered { cutoff_hz: 50.0 }]
+    {
         for mode in [ControlMode::MultiPoint, ControlMode::Conventional] {
             let mut c = config("MultiPointImpedance.toml");
             c.acceleration_source = src;
@@ -39,9 +40,9 @@ fn step_is_allocation_free() {
                 }
                 inp.ee_wrench[0] = rng.uniform(-1.0, 1.0);
                 match k {
-                    50..=60 => inp.q[0] = f64::NAN,       // fault path
-                    61..=65 => inp.q[1] = 1.0e3,          // absurd q
-                    100 => inp.q.fill(0.0),               // stretched: near-singular, class change
+                    50..=60 => inp.q[0] = f64::NAN, // fault path
+                    61..=65 => inp.q[1] = 1.0e3,    // absurd q
+                    100 => inp.q.fill(0.0),         // stretched: near-singular, class change
                     _ => {}
                 }
                 ctrl.step(&inp, &mut out);

@@ -51,7 +51,8 @@ pub fn paper_run(cfg: &MultiPointConfig, steps: usize) -> PaperRun {
         vp_y_dev_max: max_of(recs.iter().map(|r| (r.vp_pos[0].y - y0).abs())),
         vp_x_range: xmax - xmin,
         eq2_rel_max: max_of(recs.iter().map(|r| r.eq2_residual)) / max_of(recs.iter().map(|r| r.eq2_scale)).max(1e-300),
-        eq18_rel_max: max_of(recs.iter().map(|r| r.eq18_residual)) / max_of(recs.iter().map(|r| r.eq18_scale)).max(1e-300),
+        eq18_rel_max: max_of(recs.iter().map(|r| r.eq18_residual))
+            / max_of(recs.iter().map(|r| r.eq18_scale)).max(1e-300),
         min_measure: recs.iter().map(|r| r.singularity_measure).fold(f64::INFINITY, f64::min),
         classes,
         max_tau: max_of(recs.iter().flat_map(|r| r.tau.iter().map(|t| t.abs()).collect::<Vec<_>>())),
@@ -85,6 +86,11 @@ fn paper_section5_conventional_vs_multi_point() {
     assert_eq!(conv.classes, vec![RankClass::NoSubTask]);
     assert!(multi.eq18_rel_max < 1e-10, "eq. 18 residual {}", multi.eq18_rel_max);
     assert!(multi.min_measure > 1.0e-3, "away from the damped band: {}", multi.min_measure);
+    eprintln!(
+        "ee error RMS: conventional {:.3e} m, multi-point {:.3e} m; max |τ| {:.1} / {:.1} N m (limit 200)",
+        conv.ee_err_rms, multi.ee_err_rms, conv.max_tau, multi.max_tau
+    );
+    assert!(multi.ee_err_rms < multi.ee_err_max && conv.max_tau < 200.0 && multi.max_tau < 200.0);
 }
 
 /// The acceleration source of eq. 16: the model source realises eq. 18 exactly; the plant's
@@ -106,9 +112,13 @@ fn acceleration_source_effect_on_section5() {
     .map(|(n, src)| (n, paper_run(&paper_variant(ControlMode::MultiPoint, src), 3000)))
     .collect();
     for (n, r) in &runs {
-        eprintln!("{n}: y dev max {:.3e} m, ee err max {:.3e} m, eq.18 rel {:.2e}, eq.2 rel {:.2e}, stable {}", r.vp_y_dev_max, r.ee_err_max, r.eq18_rel_max, r.eq2_rel_max, r.stable);
+        eprintln!(
+            "{n}: y dev max {:.3e} m, ee err max {:.3e} m, eq.18 rel {:.2e}, eq.2 rel {:.2e}, stable {}",
+            r.vp_y_dev_max, r.ee_err_max, r.eq18_rel_max, r.eq2_rel_max, r.stable
+        );
     }
-    let (model, input, f400, f100, f200, f250) = (&runs[0].1, &runs[1].1, &runs[2].1, &runs[3].1, &runs[4].1, &runs[5].1);
+    let (model, input, f400, f100, f200, f250) =
+        (&runs[0].1, &runs[1].1, &runs[2].1, &runs[3].1, &runs[4].1, &runs[5].1);
     // measured stability limit of the filtered source between 200 and 250 Hz (module docs: the
     // one-mode continuous-time bound, with this arm's numbers ν = 0.036, b' = 3.6, k' = 90 in unit
     // null inertia, estimates ≈ 125 Hz; the discrete filter and hold lag more than T_f + Δt/2)
@@ -173,17 +183,34 @@ fn constant_end_effector_force_follows_eq2() {
     let (me, be, ke) = (1.0, 10.0, 100.0);
     let f = [2.0, -1.5];
     for mode in [ControlMode::Conventional, ControlMode::MultiPoint] {
-        let mut cfg = cartesian_config("models/planar3.urdf", "tip", "\"x\", \"y\"", me, be, ke,
-            &[format!("[[virtual_points]]\nname = \"joint3\"\nframe = \"link3\"\ndirections = [\"y\"]\nimpedance = {{ inertia = {{ diag = [0.2] }}, damping = {{ diag = [20.0] }}, stiffness = {{ diag = [500.0] }} }}\n")], "");
+        let mut cfg = cartesian_config(
+            "models/planar3.urdf",
+            "tip",
+            "\"x\", \"y\"",
+            me,
+            be,
+            ke,
+            &[format!(
+                "[[virtual_points]]\nname = \"joint3\"\nframe = \"link3\"\ndirections = [\"y\"]\nimpedance = {{ inertia = {{ diag = [0.2] }}, damping = {{ diag = [20.0] }}, stiffness = {{ diag = [500.0] }} }}\n"
+            )],
+            "",
+        );
         cfg.mode = mode;
         let mut sim = Sim::new(&cfg, &q0);
-        let loads = move |_q: &DVector<f64>| Loads { ee_wrench: [f[0], f[1], 0.0, 0.0, 0.0, 0.0], virtual_forces: vec![[0.0; 3]] };
+        let loads = move |_q: &DVector<f64>| Loads {
+            ee_wrench: [f[0], f[1], 0.0, 0.0, 0.0, 0.0],
+            virtual_forces: vec![[0.0; 3]],
+        };
         let recs = sim.run(steps, &loads, &mut no_inputs());
-        let tgt: Vec<Vec<f64>> = (0..2).map(|a| target_response(me, be, ke, &|_t| f[a], steps as f64 * 1e-3, 1e-3)).collect();
+        let tgt: Vec<Vec<f64>> =
+            (0..2).map(|a| target_response(me, be, ke, &|_t| f[a], steps as f64 * 1e-3, 1e-3)).collect();
         let (rel, peak) = compare(&recs, &tgt);
         let eq2 = max_of(recs.iter().map(|r| r.eq2_residual)) / max_of(recs.iter().map(|r| r.eq2_scale));
         let y3 = max_of(recs.iter().map(|r| (r.vp_pos[0].y - recs[0].vp_pos[0].y).abs()));
-        eprintln!("cartesian {mode:?}: peak deviation {peak:.4} m, max error vs eq. 2 {:.2} % of peak, eq. 2 residual rel {eq2:.1e}, joint-3 y excursion {y3:.2e} m", rel * 100.0);
+        eprintln!(
+            "cartesian {mode:?}: peak deviation {peak:.4} m, max error vs eq. 2 {:.2} % of peak, eq. 2 residual rel {eq2:.1e}, joint-3 y excursion {y3:.2e} m",
+            rel * 100.0
+        );
         assert!(rel < 0.03, "{mode:?}: {rel}");
         assert!(eq2 < 1e-10);
     }
@@ -210,7 +237,16 @@ fn constant_end_effector_force_follows_eq2() {
         let recs = sim.run(steps, &loads, &mut no_inputs());
         let imp = sim.ctrl.end_effector_impedance().clone();
         let tgt: Vec<Vec<f64>> = (0..2)
-            .map(|a| target_response(imp.inertia[(a, a)], imp.damping[(a, a)], imp.stiffness[(a, a)], &|_t| fp[a], steps as f64 * 1e-3, 1e-3))
+            .map(|a| {
+                target_response(
+                    imp.inertia[(a, a)],
+                    imp.damping[(a, a)],
+                    imp.stiffness[(a, a)],
+                    &|_t| fp[a],
+                    steps as f64 * 1e-3,
+                    1e-3,
+                )
+            })
             .collect();
         // compare each axis relative to its own peak
         let mut rels = [0.0; 2];
@@ -219,8 +255,13 @@ fn constant_end_effector_force_follows_eq2() {
             rels[a] = r;
         }
         let eq2 = max_of(recs.iter().map(|r| r.eq2_residual)) / max_of(recs.iter().map(|r| r.eq2_scale));
-        eprintln!("polar {mode:?}: max error vs eq. 2: φ {:.2} %, r {:.2} % of peak (peaks {:.4} rad, {:.4} m); eq. 2 residual rel {eq2:.1e}",
-            rels[0] * 100.0, rels[1] * 100.0, max_of(tgt[0].iter().map(|x| x.abs())), max_of(tgt[1].iter().map(|x| x.abs())));
+        eprintln!(
+            "polar {mode:?}: max error vs eq. 2: φ {:.2} %, r {:.2} % of peak (peaks {:.4} rad, {:.4} m); eq. 2 residual rel {eq2:.1e}",
+            rels[0] * 100.0,
+            rels[1] * 100.0,
+            max_of(tgt[0].iter().map(|x| x.abs())),
+            max_of(tgt[1].iter().map(|x| x.abs()))
+        );
         assert!(rels[0] < 0.03 && rels[1] < 0.03, "{mode:?}: {rels:?}");
         assert!(eq2 < 1e-10);
     }
@@ -244,9 +285,14 @@ fn tracking_error_is_zero_order_hold() {
     let e1 = paper_run(&cfg, 3000);
     cfg.control_period = 0.0005;
     let e2 = paper_run(&cfg, 6000);
-    eprintln!("ee error max: Δt = 1 ms {:.3e} m, Δt = 0.5 ms {:.3e} m (ratio {:.2}); y-dev {:.2e} → {:.2e} m",
-        e1.ee_err_max, e2.ee_err_max, e2.ee_err_max / e1.ee_err_max, e1.vp_y_dev_max, e2.vp_y_dev_max);
+    eprintln!(
+        "ee error max: Δt = 1 ms {:.3e} m, Δt = 0.5 ms {:.3e} m (ratio {:.2}); y-dev {:.2e} → {:.2e} m",
+        e1.ee_err_max,
+        e2.ee_err_max,
+        e2.ee_err_max / e1.ee_err_max,
+        e1.vp_y_dev_max,
+        e2.vp_y_dev_max
+    );
     assert!((0.4..0.6).contains(&(e2.ee_err_max / e1.ee_err_max)));
     assert!((0.4..0.6).contains(&(e2.vp_y_dev_max / e1.vp_y_dev_max)));
 }
-

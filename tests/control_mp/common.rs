@@ -85,13 +85,28 @@ impl Plant {
     }
 
     /// q̈ = M⁻¹(τ + τ_loads − C q̇ − g).
-    pub fn acceleration(&mut self, q: &DVector<f64>, dq: &DVector<f64>, tau: &DVector<f64>, loads: &dyn Fn(&DVector<f64>) -> Loads) -> DVector<f64> {
+    pub fn acceleration(
+        &mut self,
+        q: &DVector<f64>,
+        dq: &DVector<f64>,
+        tau: &DVector<f64>,
+        loads: &dyn Fn(&DVector<f64>) -> Loads,
+    ) -> DVector<f64> {
         let total = tau + self.load_torque(q, &loads(q));
-        forward_dynamics(&self.model, &mut self.data, q.as_slice(), dq.as_slice(), total.as_slice()).expect("M positive definite").clone()
+        forward_dynamics(&self.model, &mut self.data, q.as_slice(), dq.as_slice(), total.as_slice())
+            .expect("M positive definite")
+            .clone()
     }
 
     /// One RK4 step of length dt with τ held.
-    pub fn rk4(&mut self, q: &mut DVector<f64>, dq: &mut DVector<f64>, tau: &DVector<f64>, loads: &dyn Fn(&DVector<f64>) -> Loads, dt: f64) {
+    pub fn rk4(
+        &mut self,
+        q: &mut DVector<f64>,
+        dq: &mut DVector<f64>,
+        tau: &DVector<f64>,
+        loads: &dyn Fn(&DVector<f64>) -> Loads,
+        dt: f64,
+    ) {
         let a1 = self.acceleration(q, dq, tau, loads);
         let (q2, v2) = (&*q + &*dq * (dt / 2.0), &*dq + &a1 * (dt / 2.0));
         let a2 = self.acceleration(&q2, &v2, tau, loads);
@@ -170,7 +185,11 @@ impl Sim {
 
     /// One control period: inputs from the plant (loads measured exactly), controller step,
     /// residuals with the plant's acceleration at this instant, RK4 over the period.
-    pub fn step(&mut self, loads: &dyn Fn(&DVector<f64>) -> Loads, set_inputs: &mut dyn FnMut(f64, &mut Inputs)) -> Record {
+    pub fn step(
+        &mut self,
+        loads: &dyn Fn(&DVector<f64>) -> Loads,
+        set_inputs: &mut dyn FnMut(f64, &mut Inputs),
+    ) -> Record {
         let now = loads(&self.q);
         self.inp.time = self.t;
         self.inp.q.copy_from(&self.q);
@@ -213,7 +232,8 @@ impl Sim {
                 let imp = self.ctrl.virtual_impedance(k).unwrap();
                 let rows = vp.row..vp.row + vp.rows;
                 let sl = |v: &DVector<f64>| DVector::from_iterator(vp.rows, rows.clone().map(|r| v[r]));
-                let (a, b, c) = (&imp.inertia * sl(&dxvdd), &imp.damping * sl(&dxvd), &imp.stiffness * sl(&self.out.dx_v));
+                let (a, b, c) =
+                    (&imp.inertia * sl(&dxvdd), &imp.damping * sl(&dxvd), &imp.stiffness * sl(&self.out.dx_v));
                 let r = &a + &b + &c - sl(&tm.f_v);
                 eq14_scale += a.norm() + b.norm() + c.norm() + sl(&tm.f_v).norm();
                 for (i, row) in rows.enumerate() {
@@ -260,7 +280,12 @@ impl Sim {
     }
 
     /// Runs `steps` periods and returns every record.
-    pub fn run(&mut self, steps: usize, loads: &dyn Fn(&DVector<f64>) -> Loads, set_inputs: &mut dyn FnMut(f64, &mut Inputs)) -> Vec<Record> {
+    pub fn run(
+        &mut self,
+        steps: usize,
+        loads: &dyn Fn(&DVector<f64>) -> Loads,
+        set_inputs: &mut dyn FnMut(f64, &mut Inputs),
+    ) -> Vec<Record> {
         (0..steps).map(|_| self.step(loads, set_inputs)).collect()
     }
 }
@@ -297,7 +322,16 @@ impl Rng {
 
 /// A Cartesian-task configuration for `urdf` with diagonal impedances and the given virtual
 /// points (TOML snippets of `[[virtual_points]]` tables).
-pub fn cartesian_config(urdf: &str, frame: &str, dirs: &str, me: f64, be: f64, ke: f64, points: &[String], extra: &str) -> MultiPointConfig {
+pub fn cartesian_config(
+    urdf: &str,
+    frame: &str,
+    dirs: &str,
+    me: f64,
+    be: f64,
+    ke: f64,
+    points: &[String],
+    extra: &str,
+) -> MultiPointConfig {
     let n = dirs.split(',').count();
     let d = |v: f64| format!("{{ diag = [{}] }}", vec![v.to_string(); n].join(", "));
     let text = format!(

@@ -63,14 +63,24 @@ fn run_case(cfg: &MultiPointConfig, n_points: usize) -> CaseResult {
 fn fig3_four_cases() {
     let cases: [(&str, Vec<(&str, &str, [f64; 3])>, RankClass, bool); 4] = [
         ("(a) redundant: joint 3", vec![("j3", "link3", [0.0; 3])], RankClass::Redundant, true),
-        ("(b) non-singular: joints 3, 5", vec![("j3", "link3", [0.0; 3]), ("j5", "link5", [0.0; 3])], RankClass::NonSingular, true),
+        (
+            "(b) non-singular: joints 3, 5",
+            vec![("j3", "link3", [0.0; 3]), ("j5", "link5", [0.0; 3])],
+            RankClass::NonSingular,
+            true,
+        ),
         (
             "(c) over-constrained: joints 2, 4, 5",
             vec![("j2", "link2", [0.0; 3]), ("j4", "link4", [0.0; 3]), ("j5", "link5", [0.0; 3])],
             RankClass::OverConstrained,
             false,
         ),
-        ("(d) singular: a point on link 6 (the end effector's link)", vec![("p6", "link6", [0.15, 0.0, 0.0])], RankClass::Singular, false),
+        (
+            "(d) singular: a point on link 6 (the end effector's link)",
+            vec![("p6", "link6", [0.15, 0.0, 0.0])],
+            RankClass::Singular,
+            false,
+        ),
     ];
     for (name, points, class, exact) in cases {
         let r = run_case(&case(&points), points.len());
@@ -113,7 +123,8 @@ fn rank_class_changes_are_reported() {
     assert_eq!(step(&mut ctrl, &inp, &mut out, &mut seen), RankClass::NonSingular);
     assert_eq!(step(&mut ctrl, &inp, &mut out, &mut seen), RankClass::NonSingular);
     let old = ctrl.virtual_impedance(1).unwrap().clone();
-    let zero = Impedance { inertia: DMatrix::zeros(2, 2), damping: DMatrix::zeros(2, 2), stiffness: DMatrix::zeros(2, 2) };
+    let zero =
+        Impedance { inertia: DMatrix::zeros(2, 2), damping: DMatrix::zeros(2, 2), stiffness: DMatrix::zeros(2, 2) };
     ctrl.set_virtual_impedance(1, &zero).unwrap();
     assert_eq!(step(&mut ctrl, &inp, &mut out, &mut seen), RankClass::Redundant);
     assert_eq!(step(&mut ctrl, &inp, &mut out, &mut seen), RankClass::Redundant);
@@ -135,10 +146,20 @@ fn rank_class_changes_are_reported() {
     inp.q.copy_from_slice(&[0.4, 0.5, -0.4, 0.0, 0.0, 0.0]);
     ctrl.step(&inp, &mut out);
     let sv = ctrl.terms().jc_singular_values.clone();
-    eprintln!("aligned links 4-6: class {:?}, rank {} of {} rows, σ {:?}", out.rank_class, out.jc_rank, out.jc_rows, &sv.as_slice()[..4]);
+    eprintln!(
+        "aligned links 4-6: class {:?}, rank {} of {} rows, σ {:?}",
+        out.rank_class,
+        out.jc_rank,
+        out.jc_rows,
+        &sv.as_slice()[..4]
+    );
     assert_eq!(out.rank_class, RankClass::Singular);
     inp.q.copy_from_slice(&[0.4, 0.5, -0.4, 0.0, 0.3, 0.0]);
     ctrl.step(&inp, &mut out);
     assert_eq!(out.rank_class, RankClass::Redundant);
-    assert!(out.events.iter().any(|e| *e == ControllerEvent::RankClassChanged { from: RankClass::Singular, to: RankClass::Redundant }));
+    assert!(
+        out.events
+            .iter()
+            .any(|e| *e == ControllerEvent::RankClassChanged { from: RankClass::Singular, to: RankClass::Redundant })
+    );
 }

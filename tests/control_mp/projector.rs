@@ -17,7 +17,10 @@ fn configs() -> Vec<(&'static str, MultiPointConfig)> {
         1.0,
         10.0,
         100.0,
-        &[planar_point("j3", "link3", [0.0; 3], 0.3, 5.0, 50.0), planar_point("l5", "link5", [0.1, 0.0, 0.0], 0.2, 4.0, 30.0)],
+        &[
+            planar_point("j3", "link3", [0.0; 3], 0.3, 5.0, 50.0),
+            planar_point("l5", "link5", [0.1, 0.0, 0.0], 0.2, 4.0, 30.0),
+        ],
         "",
     );
     p6.trajectory.end_effector = EndEffectorTrajectory::Input;
@@ -54,7 +57,9 @@ fn randomise(ctrl: &MultiPointController, rng: &mut Rng, inp: &mut Inputs) {
 fn null_space_torque_does_not_reach_the_end_effector() {
     let mut rng = Rng(0x9e37_79b9_7f4a_7c15);
     for (name, base) in configs() {
-        for src in [AccelerationSource::Model, AccelerationSource::Input, AccelerationSource::Filtered { cutoff_hz: 50.0 }] {
+        for src in
+            [AccelerationSource::Model, AccelerationSource::Input, AccelerationSource::Filtered { cutoff_hz: 50.0 }]
+        {
             let mut cfg = base.clone();
             cfg.acceleration_source = src;
             let mut ctrl = controller(&cfg);
@@ -86,7 +91,9 @@ fn null_space_torque_does_not_reach_the_end_effector() {
                 let rel_c = (&jm * (&t.tau_cancel + &tv)).norm() / (jm.norm() * tv.norm()).max(1e-300) / cond;
                 worst_cancel = worst_cancel.max(rel_c);
             }
-            eprintln!("{name} {src:?}: {used} states, max |J M⁻¹ τ_add| rel/cond(A) {worst_add:.2e}, max |J M⁻¹ (τ_cancel + τ_v)| rel/cond(A) {worst_cancel:.2e}");
+            eprintln!(
+                "{name} {src:?}: {used} states, max |J M⁻¹ τ_add| rel/cond(A) {worst_add:.2e}, max |J M⁻¹ (τ_cancel + τ_v)| rel/cond(A) {worst_cancel:.2e}"
+            );
             assert!(used >= 150, "{name}: only {used} non-singular states");
             assert!(worst_add < 1e-14, "{name}: J M⁻¹ τ_add relative {worst_add}");
             assert!(worst_cancel < 1e-14, "{name}: cancellation relative {worst_cancel}");
@@ -128,7 +135,10 @@ fn lambda_and_generalised_inverse() {
                 *w = w.max(c);
             }
         }
-        eprintln!("{name}: ΛA−I {:.1e}, Λ−A⁻¹ {:.1e}, JJ̄−I {:.1e}, NJᵀ {:.1e}, N²−N {:.1e} (each / cond(A))", worst[0], worst[1], worst[2], worst[3], worst[4]);
+        eprintln!(
+            "{name}: ΛA−I {:.1e}, Λ−A⁻¹ {:.1e}, JJ̄−I {:.1e}, NJᵀ {:.1e}, N²−N {:.1e} (each / cond(A))",
+            worst[0], worst[1], worst[2], worst[3], worst[4]
+        );
         for (k, w) in worst.iter().enumerate() {
             assert!(*w < 1e-13, "{name}: check {k} = {w}");
         }
@@ -169,11 +179,14 @@ fn near_singular_damping_keeps_torque_bounded() {
         exact.push(a.try_inverse().map(|lam| {
             let ee = ctrl.end_effector_impedance();
             let me_inv = ee.inertia.clone().try_inverse().unwrap();
-            let acc = &t.ddx_d - &me_inv * (&ee.damping * (&t.x_dot - &t.dx_d) + &ee.stiffness * &out.dx) - &t.jdot_qdot;
+            let acc =
+                &t.ddx_d - &me_inv * (&ee.damping * (&t.x_dot - &t.dx_d) + &ee.stiffness * &out.dx) - &t.jdot_qdot;
             (t.jacobian.transpose() * (lam * acc)).amax()
         }));
     }
-    eprintln!("measure {measures:?}\nnear_singular {flags:?}\nmax |τ_e| damped {taus:.3?}\nmax |τ_e| exact Λ {exact:?}");
+    eprintln!(
+        "measure {measures:?}\nnear_singular {flags:?}\nmax |τ_e| damped {taus:.3?}\nmax |τ_e| exact Λ {exact:?}"
+    );
     assert!(!flags[0] && flags[6], "flag off far from, on at the singularity");
     assert_eq!(events, 1, "entering the damped band is reported once");
     assert!(taus.iter().all(|t| *t < 250.0), "damped torques stay bounded: {taus:?}");

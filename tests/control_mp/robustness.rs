@@ -66,7 +66,8 @@ fn invalid_parameters_are_rejected_with_name_value_and_bound() {
     c.urdf = "../../etc/passwd".into();
     expect_rejected(&c, "urdf", "inside the resources folder");
     let mut c = base.clone();
-    c.task = TaskConfig::Cartesian { directions: vec![DirectionSpec::Axis("x".into()), DirectionSpec::Axis("y".into())] };
+    c.task =
+        TaskConfig::Cartesian { directions: vec![DirectionSpec::Axis("x".into()), DirectionSpec::Axis("y".into())] };
     expect_rejected(&c, "trajectory.end_effector.kind", "polar");
     // unknown keys and malformed TOML
     assert!(matches!(MultiPointConfig::from_toml_str("urdf = 3"), Err(MultiPointError::Toml(_))));
@@ -147,7 +148,10 @@ fn fault_policy_hold_ramp_recover() {
         assert_eq!(out.fault, FaultCode::NonFiniteInput);
         taus.push(out.tau.clone());
     }
-    assert_eq!(events, vec![ControllerEvent::FaultRaised(FaultInfo { code: FaultCode::NonFiniteInput, input: "q", index: 3 })]);
+    assert_eq!(
+        events,
+        vec![ControllerEvent::FaultRaised(FaultInfo { code: FaultCode::NonFiniteInput, input: "q", index: 3 })]
+    );
     for k in 0..5 {
         assert_eq!(taus[k], held, "hold period {k}");
     }
@@ -172,7 +176,10 @@ fn fault_policy_hold_ramp_recover() {
     inp.q[1] = 3.5;
     ctrl.step(&inp, &mut out);
     assert_eq!(out.fault, FaultCode::JointPositionOutOfRange);
-    assert!(matches!(out.events.iter().next(), Some(ControllerEvent::FaultRaised(FaultInfo { input: "q", index: 1, .. }))));
+    assert!(matches!(
+        out.events.iter().next(),
+        Some(ControllerEvent::FaultRaised(FaultInfo { input: "q", index: 1, .. }))
+    ));
     inp.q.copy_from(&q_valid);
     ctrl.step(&inp, &mut out);
     // NaN in a virtual force and Inf in q̇ are caught too
@@ -203,7 +210,8 @@ fn fault_policy_hold_ramp_recover() {
 /// bit-identically (every source, with the filter and the hold targets in the state).
 #[test]
 fn save_load_continuation_is_bit_identical() {
-    for src in [AccelerationSource::Model, AccelerationSource::Filtered { cutoff_hz: 200.0 }, AccelerationSource::Input] {
+    for src in [AccelerationSource::Model, AccelerationSource::Filtered { cutoff_hz: 200.0 }, AccelerationSource::Input]
+    {
         let mut cfg = config("MultiPointImpedance.toml");
         cfg.acceleration_source = src;
         let q0 = cfg.initial_posture.clone().unwrap();
@@ -219,7 +227,11 @@ fn save_load_continuation_is_bit_identical() {
         for _ in 0..300 {
             sim.step(&loads, &mut no_inputs());
             restored.step(&sim.inp, &mut out_r);
-            assert_eq!(sim.out.tau.as_slice().iter().map(|x| x.to_bits()).collect::<Vec<_>>(), out_r.tau.iter().map(|x| x.to_bits()).collect::<Vec<_>>(), "{src:?}");
+            assert_eq!(
+                sim.out.tau.as_slice().iter().map(|x| x.to_bits()).collect::<Vec<_>>(),
+                out_r.tau.iter().map(|x| x.to_bits()).collect::<Vec<_>>(),
+                "{src:?}"
+            );
         }
     }
     // impedances travel with the state

@@ -11,7 +11,11 @@ fn quintic(t: f64, t_f: f64) -> (f64, f64, f64) {
     if t <= 0.0 || t >= t_f {
         return (s, 0.0, 0.0);
     }
-    (s * s * s * (10.0 - 15.0 * s + 6.0 * s * s), 30.0 * s * s * (1.0 - s) * (1.0 - s) / t_f, 60.0 * s * (1.0 - 3.0 * s + 2.0 * s * s) / (t_f * t_f))
+    (
+        s * s * s * (10.0 - 15.0 * s + 6.0 * s * s),
+        30.0 * s * s * (1.0 - s) * (1.0 - s) / t_f,
+        60.0 * s * (1.0 - 3.0 * s + 2.0 * s * s) / (t_f * t_f),
+    )
 }
 
 struct SpatialRun {
@@ -32,7 +36,9 @@ struct SpatialRun {
 fn iiwa_config(pose: bool) -> MultiPointConfig {
     let mut cfg = config("MultiPointImpedance_iiwa14.toml");
     if !pose {
-        cfg.task = TaskConfig::Cartesian { directions: ["x", "y", "z"].iter().map(|a| DirectionSpec::Axis(a.to_string())).collect() };
+        cfg.task = TaskConfig::Cartesian {
+            directions: ["x", "y", "z"].iter().map(|a| DirectionSpec::Axis(a.to_string())).collect(),
+        };
         cfg.end_effector_impedance = ImpedanceConfig {
             inertia: MatrixSpec::Diagonal { diag: vec![2.0; 3] },
             damping: MatrixSpec::Diagonal { diag: vec![60.0; 3] },
@@ -75,7 +81,8 @@ fn run(mode: ControlMode, pose: bool) -> SpatialRun {
             classes.push(r.rank_class);
         }
     }
-    let rel = |rs: &[Record]| max_of(rs.iter().map(|r| r.eq2_residual)) / max_of(rs.iter().map(|r| r.eq2_scale)).max(1e-300);
+    let rel =
+        |rs: &[Record]| max_of(rs.iter().map(|r| r.eq2_residual)) / max_of(rs.iter().map(|r| r.eq2_scale)).max(1e-300);
     SpatialRun {
         elbow_dev_motion: max_of(motion.iter().map(|r| (r.vp_pos[0].y - elbow_y0).abs())),
         elbow_dev_push: max_of(pushed.iter().map(|r| (r.vp_pos[0].y - elbow_y0).abs())),
@@ -85,7 +92,8 @@ fn run(mode: ControlMode, pose: bool) -> SpatialRun {
         final_speed: sim.dq.amax(),
         classes,
         dx_motion: motion.iter().map(|r| r.dx.clone()).collect(),
-        eq14_motion: max_of(motion.iter().map(|r| r.eq14_residual)) / max_of(motion.iter().map(|r| r.eq14_scale)).max(1e-300),
+        eq14_motion: max_of(motion.iter().map(|r| r.eq14_residual))
+            / max_of(motion.iter().map(|r| r.eq14_scale)).max(1e-300),
         ok: all.iter().all(|r| !r.saturated && r.fault == FaultCode::None),
         finite: all.iter().all(|r| r.tau.iter().all(|t| t.is_finite())),
     }
@@ -101,11 +109,21 @@ fn iiwa14_elbow_held_in_plane() {
             eprintln!(
                 "{task}, {n}: elbow |Δy| during the flange motion {:.3e} m, during the 10 N push {:.3e} m; eq. 2 rel motion {:.1e}, push {:.1e}; \
                  flange |dX| max from the push on {:.3e}; |q̇| at 3.5 s {:.1e} rad/s; classes {:?}; eq. 14 rel (motion) {:.1e}; no fault/saturation {}",
-                r.elbow_dev_motion, r.elbow_dev_push, r.eq2_motion, r.eq2_push, r.ee_dev_push, r.final_speed, r.classes, r.eq14_motion, r.ok
+                r.elbow_dev_motion,
+                r.elbow_dev_push,
+                r.eq2_motion,
+                r.eq2_push,
+                r.ee_dev_push,
+                r.final_speed,
+                r.classes,
+                r.eq14_motion,
+                r.ok
             );
         }
         let dx_diff = max_of(conv.dx_motion.iter().zip(&multi.dx_motion).map(|(a, b)| (a - b).norm()));
-        eprintln!("{task}: flange deviation, conventional vs multi-point, during the motion: max difference {dx_diff:.2e}");
+        eprintln!(
+            "{task}: flange deviation, conventional vs multi-point, during the motion: max difference {dx_diff:.2e}"
+        );
         assert!(multi.ok && conv.finite);
         assert_eq!(multi.classes, vec![class]);
         // the elbow stays in its plane under the multi-point law (eq. 14 exact in both the

@@ -247,7 +247,11 @@ fn default_velocity_factor() -> f64 {
 
 impl Default for LimitsConfig {
     fn default() -> Self {
-        Self { torque: None, joint_position_margin: default_joint_margin(), joint_velocity_factor: default_velocity_factor() }
+        Self {
+            torque: None,
+            joint_position_margin: default_joint_margin(),
+            joint_velocity_factor: default_velocity_factor(),
+        }
     }
 }
 
@@ -329,7 +333,10 @@ impl MultiPointConfig {
     /// Parses TOML text.
     pub fn from_toml_str(text: &str) -> Result<Self, MultiPointError> {
         if text.len() as u64 > MAX_CONFIG_BYTES {
-            return Err(MultiPointError::Toml(format!("{} bytes, more than the {MAX_CONFIG_BYTES} allowed", text.len())));
+            return Err(MultiPointError::Toml(format!(
+                "{} bytes, more than the {MAX_CONFIG_BYTES} allowed",
+                text.len()
+            )));
         }
         toml::from_str(text).map_err(|e| MultiPointError::Toml(e.to_string()))
     }
@@ -339,7 +346,11 @@ impl MultiPointConfig {
         let io = |e: std::io::Error| MultiPointError::Io { path: path.display().to_string(), message: e.to_string() };
         let meta = std::fs::metadata(path).map_err(io)?;
         if meta.len() > MAX_CONFIG_BYTES {
-            return Err(MultiPointError::Toml(format!("{} is {} bytes, more than the {MAX_CONFIG_BYTES} allowed", path.display(), meta.len())));
+            return Err(MultiPointError::Toml(format!(
+                "{} is {} bytes, more than the {MAX_CONFIG_BYTES} allowed",
+                path.display(),
+                meta.len()
+            )));
         }
         Self::from_toml_str(&std::fs::read_to_string(path).map_err(io)?)
     }
@@ -353,7 +364,11 @@ impl MultiPointConfig {
         let rel = Path::new(&self.urdf);
         let escapes = rel.components().any(|c| !matches!(c, Component::Normal(_) | Component::CurDir));
         if self.urdf.is_empty() || escapes {
-            return Err(MultiPointError::param("urdf", &self.urdf, "must be a relative path inside the resources folder (no `..`, not absolute)"));
+            return Err(MultiPointError::param(
+                "urdf",
+                &self.urdf,
+                "must be a relative path inside the resources folder (no `..`, not absolute)",
+            ));
         }
         Ok(resources.join(rel))
     }
@@ -366,7 +381,11 @@ impl MultiPointConfig {
             positive_finite("acceleration_source.cutoff_hz", cutoff_hz)?;
             let nyquist = 0.5 / self.control_period;
             if cutoff_hz >= nyquist {
-                return Err(MultiPointError::param("acceleration_source.cutoff_hz", cutoff_hz, format!("must be below the Nyquist frequency 1/(2 control_period) = {nyquist} Hz")));
+                return Err(MultiPointError::param(
+                    "acceleration_source.cutoff_hz",
+                    cutoff_hz,
+                    format!("must be below the Nyquist frequency 1/(2 control_period) = {nyquist} Hz"),
+                ));
             }
         }
         let l = self.task_dimension()?;
@@ -382,7 +401,11 @@ impl MultiPointConfig {
         let ke = imp.stiffness.to_matrix(l, "end_effector_impedance.stiffness")?;
         check_symmetric_definite("end_effector_impedance.stiffness", &ke, Definiteness::SemiPositive)?;
         if self.virtual_points.len() > MAX_VIRTUAL_POINTS {
-            return Err(MultiPointError::param("virtual_points", self.virtual_points.len(), format!("at most {MAX_VIRTUAL_POINTS} points")));
+            return Err(MultiPointError::param(
+                "virtual_points",
+                self.virtual_points.len(),
+                format!("at most {MAX_VIRTUAL_POINTS} points"),
+            ));
         }
         for (i, vp) in self.virtual_points.iter().enumerate() {
             let p = format!("virtual_points[{i}] ({})", vp.name);
@@ -396,9 +419,15 @@ impl MultiPointConfig {
             let kv = vp.impedance.stiffness.to_matrix(n, &format!("{p}.impedance.stiffness"))?;
             check_symmetric_definite(&format!("{p}.impedance.stiffness"), &kv, Definiteness::SemiPositive)?;
         }
-        if let EndEffectorTrajectory::PaperCircle { radius, duration, start_angle, start_time } = &self.trajectory.end_effector {
+        if let EndEffectorTrajectory::PaperCircle { radius, duration, start_angle, start_time } =
+            &self.trajectory.end_effector
+        {
             if !matches!(self.task, TaskConfig::Polar { .. }) {
-                return Err(MultiPointError::param("trajectory.end_effector.kind", "paper_circle", "needs task.coordinates = \"polar\" (the circle is written in (φ, r))"));
+                return Err(MultiPointError::param(
+                    "trajectory.end_effector.kind",
+                    "paper_circle",
+                    "needs task.coordinates = \"polar\" (the circle is written in (φ, r))",
+                ));
             }
             positive_finite("trajectory.end_effector.radius", *radius)?;
             positive_finite("trajectory.end_effector.duration", *duration)?;
@@ -411,20 +440,35 @@ impl MultiPointConfig {
             }
         }
         non_negative_finite("limits.joint_position_margin", self.limits.joint_position_margin)?;
-        if self.limits.joint_velocity_factor.is_nan() || self.limits.joint_velocity_factor < 1.0 || self.limits.joint_velocity_factor.is_infinite() {
-            return Err(MultiPointError::param("limits.joint_velocity_factor", self.limits.joint_velocity_factor, "must be ≥ 1"));
+        if self.limits.joint_velocity_factor.is_nan()
+            || self.limits.joint_velocity_factor < 1.0
+            || self.limits.joint_velocity_factor.is_infinite()
+        {
+            return Err(MultiPointError::param(
+                "limits.joint_velocity_factor",
+                self.limits.joint_velocity_factor,
+                "must be ≥ 1",
+            ));
         }
         non_negative_finite("fault.joint_damping", self.fault.joint_damping)?;
         non_negative_finite("null_space_damping", self.null_space_damping)?;
         let nm = &self.numerics;
         if nm.max_inertia_ratio.is_nan() || nm.max_inertia_ratio <= 1.0 || !nm.max_inertia_ratio.is_finite() {
-            return Err(MultiPointError::param("numerics.max_inertia_ratio", nm.max_inertia_ratio, "must be finite and > 1"));
+            return Err(MultiPointError::param(
+                "numerics.max_inertia_ratio",
+                nm.max_inertia_ratio,
+                "must be finite and > 1",
+            ));
         }
         if nm.rank_tolerance.is_nan() || nm.rank_tolerance <= 0.0 || nm.rank_tolerance >= 1.0 {
             return Err(MultiPointError::param("numerics.rank_tolerance", nm.rank_tolerance, "must be in (0, 1)"));
         }
         if nm.min_null_inertia_ratio.is_nan() || nm.min_null_inertia_ratio <= 0.0 || nm.min_null_inertia_ratio >= 1.0 {
-            return Err(MultiPointError::param("numerics.min_null_inertia_ratio", nm.min_null_inertia_ratio, "must be in (0, 1)"));
+            return Err(MultiPointError::param(
+                "numerics.min_null_inertia_ratio",
+                nm.min_null_inertia_ratio,
+                "must be in (0, 1)",
+            ));
         }
         positive_finite("numerics.min_polar_radius", nm.min_polar_radius)?;
         if let Some(q) = &self.initial_posture {
@@ -467,7 +511,13 @@ pub fn directions(specs: &[DirectionSpec], name: &str) -> Result<Vec<[f64; 3]>, 
                 "x" => [1.0, 0.0, 0.0],
                 "y" => [0.0, 1.0, 0.0],
                 "z" => [0.0, 0.0, 1.0],
-                _ => return Err(MultiPointError::param(format!("{name}[{i}]"), a, "must be \"x\", \"y\", \"z\" or a 3-vector")),
+                _ => {
+                    return Err(MultiPointError::param(
+                        format!("{name}[{i}]"),
+                        a,
+                        "must be \"x\", \"y\", \"z\" or a 3-vector",
+                    ));
+                }
             },
             DirectionSpec::Vector(v) => *v,
         };
@@ -479,7 +529,11 @@ pub fn directions(specs: &[DirectionSpec], name: &str) -> Result<Vec<[f64; 3]>, 
         for (j, w) in out.iter().enumerate() {
             let c = u[0] * w[0] + u[1] * w[1] + u[2] * w[2];
             if c.abs() > 1e-9 {
-                return Err(MultiPointError::param(format!("{name}[{i}]"), v, format!("must be orthogonal to direction {j} (cosine {c})")));
+                return Err(MultiPointError::param(
+                    format!("{name}[{i}]"),
+                    v,
+                    format!("must be orthogonal to direction {j} (cosine {c})"),
+                ));
             }
         }
         out.push(u);
@@ -508,11 +562,13 @@ pub fn check_symmetric_definite(name: &str, a: &DMatrix<f64>, want: Definiteness
     }
     let min_eig = if a.nrows() == 0 { 0.0 } else { SymmetricEigen::new(a.clone()).eigenvalues.min() };
     match want {
-        Definiteness::Positive if min_eig.is_nan() || min_eig <= 1e-12 * scale || scale == 0.0 => Err(MultiPointError::param(
-            name,
-            rows(),
-            format!("must be positive definite (smallest eigenvalue {min_eig} ≤ 0)"),
-        )),
+        Definiteness::Positive if min_eig.is_nan() || min_eig <= 1e-12 * scale || scale == 0.0 => {
+            Err(MultiPointError::param(
+                name,
+                rows(),
+                format!("must be positive definite (smallest eigenvalue {min_eig} ≤ 0)"),
+            ))
+        }
         Definiteness::SemiPositive if min_eig < -1e-12 * scale => Err(MultiPointError::param(
             name,
             rows(),

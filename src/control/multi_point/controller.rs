@@ -9,13 +9,17 @@ use std::path::Path;
 use nalgebra::{DMatrix, DVector};
 
 use super::config::{
-    check_symmetric_definite, directions, AccelerationSource, ControlMode, Definiteness, EndEffectorTrajectory, MultiPointConfig,
-    MultiPointError, TaskConfig, VirtualTrajectory,
+    AccelerationSource, ControlMode, Definiteness, EndEffectorTrajectory, MultiPointConfig, MultiPointError,
+    TaskConfig, VirtualTrajectory, check_symmetric_definite, directions,
 };
-use super::linalg::{backward_substitute_transposed, damped_reciprocal, forward_substitute, singular_values, spd_sqrt_and_inverse, spectral_apply, symmetric_eigen};
+use super::linalg::{
+    backward_substitute_transposed, damped_reciprocal, forward_substitute, singular_values, spd_sqrt_and_inverse,
+    spectral_apply, symmetric_eigen,
+};
 use super::task::{paper_circle, polar_map, rotation_exp, rotation_log, unwrap_near};
 use crate::dynamics::{
-    compute_all_terms, factor_mass_matrix, gravity, load_urdf_file, point_bias_acceleration, point_jacobian, point_velocity, Data, Model, Vec3, Vec6,
+    Data, Model, Vec3, Vec6, compute_all_terms, factor_mass_matrix, gravity, load_urdf_file, point_bias_acceleration,
+    point_jacobian, point_velocity,
 };
 use crate::linalg::cholesky_solve_columns_in_place;
 
@@ -65,10 +69,17 @@ pub struct FaultInfo {
 /// Something the host should log once (the step reports it, never repeats it).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum ControllerEvent {
-    RankClassChanged { from: RankClass, to: RankClass },
+    RankClassChanged {
+        from: RankClass,
+        to: RankClass,
+    },
     /// smallest eigenvalue μ of M_e^½ J M⁻¹ Jᵀ M_e^½ fell below 1/max_inertia_ratio
-    NearSingularEntered { measure: f64 },
-    NearSingularLeft { measure: f64 },
+    NearSingularEntered {
+        measure: f64,
+    },
+    NearSingularLeft {
+        measure: f64,
+    },
     FaultRaised(FaultInfo),
     FaultCleared,
 }
@@ -126,7 +137,9 @@ pub struct Inputs {
     pub ee_wrench: [f64; 6],
     /// external force on each virtual point, world frame, N (n_points x 3)
     pub virtual_forces: Vec<[f64; 3]>,
-    /// desired X_d, Ẋ_d, Ẍ_d in task coordinates (l); read when trajectory.end_effector = input
+    /// desired X_d, Ẋ_d, Ẍ_d in task coordinates (l): Cartesian rows, (φ, r) polar, or
+    /// [p; rotation vector] with [ṗ; ω], [p̈; ω̇] for the pose task; read when
+    /// trajectory.end_effector = input
     pub x_d: DVector<f64>,
     pub dx_d: DVector<f64>,
     pub ddx_d: DVector<f64>,
@@ -414,12 +427,16 @@ impl MultiPointController {
         };
         let ee = resolve(&config.end_effector.frame, config.end_effector.offset, "end_effector.frame")?;
         if ee.body.is_none() {
-            return Err(MultiPointError::param("end_effector.frame", &config.end_effector.frame, "must be on a moving link"));
+            return Err(MultiPointError::param(
+                "end_effector.frame",
+                &config.end_effector.frame,
+                "must be on a moving link",
+            ));
         }
         let task = match &config.task {
-            TaskConfig::Cartesian { directions: d } => {
-                Task::Cartesian { dirs: directions(d, "task.directions")?.iter().map(|v| Vec3::new(v[0], v[1], v[2])).collect() }
-            }
+            TaskConfig::Cartesian { directions: d } => Task::Cartesian {
+                dirs: directions(d, "task.directions")?.iter().map(|v| Vec3::new(v[0], v[1], v[2])).collect(),
+            },
             TaskConfig::Polar { centre } => Task::Polar { centre: *centre },
             TaskConfig::Pose => Task::Pose,
         };
@@ -452,7 +469,11 @@ impl MultiPointController {
         };
         for (i, &t) in torque_limit.iter().enumerate() {
             if !(t > 0.0 && t.is_finite()) {
-                return Err(MultiPointError::param(format!("limits.torque[{i}] (URDF effort of {})", model.joints[i].name), t, "must be finite and > 0; set limits.torque"));
+                return Err(MultiPointError::param(
+                    format!("limits.torque[{i}] (URDF effort of {})", model.joints[i].name),
+                    t,
+                    "must be finite and > 0; set limits.torque",
+                ));
             }
         }
         if let Some(q0) = &config.initial_posture {
@@ -463,7 +484,10 @@ impl MultiPointController {
         let margin = config.limits.joint_position_margin;
         let q_lower = DVector::from_iterator(m, model.joints.iter().map(|j| j.limits.lower - margin));
         let q_upper = DVector::from_iterator(m, model.joints.iter().map(|j| j.limits.upper + margin));
-        let v_limit = DVector::from_iterator(m, model.joints.iter().map(|j| j.limits.velocity * config.limits.joint_velocity_factor));
+        let v_limit = DVector::from_iterator(
+            m,
+            model.joints.iter().map(|j| j.limits.velocity * config.limits.joint_velocity_factor),
+        );
         let nc = l + n_rows;
         let big = nc.max(m);
         let terms = Terms {
@@ -631,9 +655,18 @@ impl MultiPointController {
     /// Replaces M_v, B_v, K_v of one virtual point after validation; on rejection the old values stay.
     pub fn set_virtual_impedance(&mut self, point: usize, imp: &Impedance) -> Result<(), MultiPointError> {
         let Some(vp) = self.points.get(point) else {
-            return Err(MultiPointError::param("virtual point index", point, format!("must be below {}", self.points.len())));
+            return Err(MultiPointError::param(
+                "virtual point index",
+                point,
+                format!("must be below {}", self.points.len()),
+            ));
         };
-        check_impedance(imp, vp.rows, &format!("virtual_points[{point}] ({}).impedance", vp.name), Definiteness::SemiPositive)?;
+        check_impedance(
+            imp,
+            vp.rows,
+            &format!("virtual_points[{point}] ({}).impedance", vp.name),
+            Definiteness::SemiPositive,
+        )?;
         self.vp_imp[point] = imp.clone();
         self.update_active_rows();
         Ok(())
@@ -643,7 +676,8 @@ impl MultiPointController {
     fn update_active_rows(&mut self) {
         for (vp, imp) in self.points.iter().zip(&self.vp_imp) {
             for r in 0..vp.rows {
-                let nz = (0..vp.rows).any(|c| imp.inertia[(r, c)] != 0.0 || imp.damping[(r, c)] != 0.0 || imp.stiffness[(r, c)] != 0.0);
+                let nz = (0..vp.rows)
+                    .any(|c| imp.inertia[(r, c)] != 0.0 || imp.damping[(r, c)] != 0.0 || imp.stiffness[(r, c)] != 0.0);
                 self.active_rows[vp.row + r] = nz;
             }
         }
@@ -705,19 +739,29 @@ impl MultiPointController {
             return Some(FaultInfo { code: FaultCode::InputSize, input, index: got });
         }
         let nf = |input: &'static str, v: &[f64]| {
-            v.iter().position(|x| !x.is_finite()).map(|index| FaultInfo { code: FaultCode::NonFiniteInput, input, index })
+            v.iter().position(|x| !x.is_finite()).map(|index| FaultInfo {
+                code: FaultCode::NonFiniteInput,
+                input,
+                index,
+            })
         };
         if !inp.time.is_finite() {
             return Some(FaultInfo { code: FaultCode::NonFiniteInput, input: "time", index: 0 });
         }
-        let r = nf("q", inp.q.as_slice()).or_else(|| nf("dq", inp.dq.as_slice())).or_else(|| nf("ee_wrench", &inp.ee_wrench));
+        let r = nf("q", inp.q.as_slice())
+            .or_else(|| nf("dq", inp.dq.as_slice()))
+            .or_else(|| nf("ee_wrench", &inp.ee_wrench));
         if r.is_some() {
             return r;
         }
         if self.config.mode == ControlMode::MultiPoint {
             for (i, f) in inp.virtual_forces.iter().enumerate() {
                 if let Some(k) = f.iter().position(|x| !x.is_finite()) {
-                    return Some(FaultInfo { code: FaultCode::NonFiniteInput, input: "virtual_forces", index: 3 * i + k });
+                    return Some(FaultInfo {
+                        code: FaultCode::NonFiniteInput,
+                        input: "virtual_forces",
+                        index: 3 * i + k,
+                    });
                 }
             }
             if self.config.acceleration_source == AccelerationSource::Input {
@@ -726,14 +770,18 @@ impl MultiPointController {
                 }
             }
             if self.config.trajectory.virtual_points == VirtualTrajectory::Input {
-                let r = nf("xv_d", inp.xv_d.as_slice()).or_else(|| nf("dxv_d", inp.dxv_d.as_slice())).or_else(|| nf("ddxv_d", inp.ddxv_d.as_slice()));
+                let r = nf("xv_d", inp.xv_d.as_slice())
+                    .or_else(|| nf("dxv_d", inp.dxv_d.as_slice()))
+                    .or_else(|| nf("ddxv_d", inp.ddxv_d.as_slice()));
                 if r.is_some() {
                     return r;
                 }
             }
         }
         if self.config.trajectory.end_effector == EndEffectorTrajectory::Input {
-            let r = nf("x_d", inp.x_d.as_slice()).or_else(|| nf("dx_d", inp.dx_d.as_slice())).or_else(|| nf("ddx_d", inp.ddx_d.as_slice()));
+            let r = nf("x_d", inp.x_d.as_slice())
+                .or_else(|| nf("dx_d", inp.dx_d.as_slice()))
+                .or_else(|| nf("ddx_d", inp.ddx_d.as_slice()));
             if r.is_some() {
                 return r;
             }
@@ -1085,7 +1133,9 @@ impl MultiPointController {
                 let mut acc = 0.0;
                 for b in 0..vp.rows {
                     let rb = vp.row + b;
-                    acc += imp.inertia[(a, b)] * s.r0[rb] + imp.damping[(a, b)] * s.dxv_dot[rb] + imp.stiffness[(a, b)] * out.dx_v[rb];
+                    acc += imp.inertia[(a, b)] * s.r0[rb]
+                        + imp.damping[(a, b)] * s.dxv_dot[rb]
+                        + imp.stiffness[(a, b)] * out.dx_v[rb];
                 }
                 s.r_v[vp.row + a] = acc;
             }
@@ -1173,7 +1223,15 @@ impl MultiPointController {
 
 /// Λ = (J M⁻¹ Jᵀ)⁻¹ = M_e^½ Ā⁻¹ M_e^½ with Ā = M_e^½ J M⁻¹ Jᵀ M_e^½ (eigenvalues below μ₀ damped),
 /// J̄ = M⁻¹ Jᵀ Λ (eq. 6), N = I − Jᵀ J̄ᵀ (eqs. 7, 9); returns min eig(Ā). Keeps M⁻¹Jᵀ in `s.minv_jt`.
-fn lambda_and_projector(chol: &DMatrix<f64>, me_sqrt: &DMatrix<f64>, mu0: f64, t: &mut Terms, s: &mut Scratch, m: usize, l: usize) -> f64 {
+fn lambda_and_projector(
+    chol: &DMatrix<f64>,
+    me_sqrt: &DMatrix<f64>,
+    mu0: f64,
+    t: &mut Terms,
+    s: &mut Scratch,
+    m: usize,
+    l: usize,
+) -> f64 {
     for i in 0..m {
         for r in 0..l {
             s.minv_jt[(i, r)] = t.jacobian[(r, i)];
@@ -1223,7 +1281,15 @@ fn lambda_and_projector(chol: &DMatrix<f64>, me_sqrt: &DMatrix<f64>, mu0: f64, t
 
 /// Eq. 4: τ_e = Jᵀ[Λ(Ẍ_d − M_e⁻¹(B_e dẊ + K_e dX) − J̇q̇) − (I − Λ M_e⁻¹) F_e], computed as Jᵀ(Λ a − F_e)
 /// with a = Ẍ_d − M_e⁻¹(B_e dẊ + K_e dX − F_e) − J̇q̇, the J q̈ that eq. 2 prescribes (kept in `s.a_task`).
-fn effector_torque(imp: &Impedance, me_inv: &DMatrix<f64>, dx: &DVector<f64>, t: &mut Terms, s: &mut Scratch, m: usize, l: usize) {
+fn effector_torque(
+    imp: &Impedance,
+    me_inv: &DMatrix<f64>,
+    dx: &DVector<f64>,
+    t: &mut Terms,
+    s: &mut Scratch,
+    m: usize,
+    l: usize,
+) {
     for r in 0..l {
         let mut acc = -t.f_task[r];
         for k in 0..l {
@@ -1362,7 +1428,9 @@ fn model_acceleration(
             let mut acc = -t.f_v[ra];
             for b in 0..vp.rows {
                 let rb = vp.row + b;
-                acc += imp.inertia[(a, b)] * s.r_v[rb] + imp.damping[(a, b)] * s.dxv_dot[rb] + imp.stiffness[(a, b)] * dxv[rb];
+                acc += imp.inertia[(a, b)] * s.r_v[rb]
+                    + imp.damping[(a, b)] * s.dxv_dot[rb]
+                    + imp.stiffness[(a, b)] * dxv[rb];
             }
             s.r0[ra] = acc;
         }
@@ -1514,7 +1582,11 @@ fn model_acceleration(
 }
 
 fn impedance_of(c: &super::config::ImpedanceConfig, n: usize) -> Result<Impedance, MultiPointError> {
-    Ok(Impedance { inertia: c.inertia.to_matrix(n, "inertia")?, damping: c.damping.to_matrix(n, "damping")?, stiffness: c.stiffness.to_matrix(n, "stiffness")? })
+    Ok(Impedance {
+        inertia: c.inertia.to_matrix(n, "inertia")?,
+        damping: c.damping.to_matrix(n, "damping")?,
+        stiffness: c.stiffness.to_matrix(n, "stiffness")?,
+    })
 }
 
 /// Sizes, symmetry and definiteness of a runtime impedance.

@@ -72,7 +72,13 @@ pub fn symmetric_eigen(a: &mut DMatrix<f64>, n: usize, v: &mut DMatrix<f64>, eig
 /// Singular values of the top-left rows×cols block of `a` by one-sided (Hestenes) Jacobi on its
 /// columns, or on its rows when rows < cols (work: `w`, at least max×min); into `sv[..min]`,
 /// sorted decreasing. Returns min(rows, cols).
-pub fn singular_values(a: &DMatrix<f64>, rows: usize, cols: usize, w: &mut DMatrix<f64>, sv: &mut DVector<f64>) -> usize {
+pub fn singular_values(
+    a: &DMatrix<f64>,
+    rows: usize,
+    cols: usize,
+    w: &mut DMatrix<f64>,
+    sv: &mut DVector<f64>,
+) -> usize {
     // W = A if rows ≥ cols, else Aᵀ: tall, k columns to orthogonalise in an r-dimensional space
     let (r, k) = if rows >= cols { (rows, cols) } else { (cols, rows) };
     for i in 0..r {

@@ -87,7 +87,21 @@
 //! `limits.joint_velocity_factor` × the URDF velocity limit, or a numerical failure: the last
 //! valid torque is held for `fault.hold_periods`, then ramped over `fault.ramp_periods` to
 //! g(q) − D q̇; the fault is reported once as an event and as `Outputs::fault` while it lasts;
-//! the law resumes on the first valid step (the acceleration filter restarts).
+//! the law resumes on the first valid step (the acceleration filter restarts). Inputs of the
+//! wrong length are the fault `InputSize`.
+//!
+//! # Use
+//! ```no_run
+//! use tandem::control::multi_point::*;
+//! let cfg = MultiPointConfig::from_file("configs/MultiPointImpedance.toml".as_ref()).unwrap();
+//! let mut ctrl = MultiPointController::new(&cfg, ".".as_ref()).unwrap(); // URDF path relative to "."
+//! let (mut inp, mut out) = (Inputs::new(&ctrl), Outputs::new(&ctrl));
+//! inp.q.copy_from_slice(cfg.initial_posture.as_deref().unwrap());
+//! ctrl.step(&inp, &mut out); // out.tau, out.dx, out.dx_v, out.rank_class, out.events, ...
+//! let mut state = Vec::new();
+//! ctrl.save_state(&mut state);
+//! ctrl.load_state(&state).unwrap();
+//! ```
 
 pub mod config;
 pub mod controller;
@@ -96,11 +110,12 @@ mod state;
 pub mod task;
 
 pub use config::{
-    AccelerationSource, ControlMode, DirectionSpec, EndEffectorTrajectory, FaultConfig, ImpedanceConfig, LimitsConfig, MatrixSpec,
-    MultiPointConfig, MultiPointError, NumericsConfig, PointConfig, TaskConfig, TrajectoryConfig, VirtualPointConfig, VirtualTrajectory,
+    AccelerationSource, ControlMode, DirectionSpec, EndEffectorTrajectory, FaultConfig, ImpedanceConfig, LimitsConfig,
+    MatrixSpec, MultiPointConfig, MultiPointError, NumericsConfig, PointConfig, TaskConfig, TrajectoryConfig,
+    VirtualPointConfig, VirtualTrajectory,
 };
 pub use controller::{
-    ControllerEvent, Events, FaultCode, FaultInfo, Impedance, Inputs, MultiPointController, Outputs, RankClass, Terms, VirtualPoint,
-    MAX_EVENTS,
+    ControllerEvent, Events, FaultCode, FaultInfo, Impedance, Inputs, MAX_EVENTS, MultiPointController, Outputs,
+    RankClass, Terms, VirtualPoint,
 };
-pub use task::{paper_circle, polar_map, rotation_exp, rotation_log, unwrap_near, PolarMap};
+pub use task::{PolarMap, paper_circle, polar_map, rotation_exp, rotation_log, unwrap_near};

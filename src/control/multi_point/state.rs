@@ -9,8 +9,22 @@ use super::controller::{FaultCode, Impedance, MultiPointController, RankClass, R
 const MAGIC: &[u8; 8] = b"TNDMMPI1";
 
 /// Input names a saved fault may refer to (kept as `&'static str` in the running state).
-const FAULT_INPUTS: [&str; 14] =
-    ["", "time", "q", "dq", "ddq", "ee_wrench", "virtual_forces", "x_d", "dx_d", "ddx_d", "xv_d", "dxv_d", "ddxv_d", "mass matrix"];
+const FAULT_INPUTS: [&str; 14] = [
+    "",
+    "time",
+    "q",
+    "dq",
+    "ddq",
+    "ee_wrench",
+    "virtual_forces",
+    "x_d",
+    "dx_d",
+    "ddx_d",
+    "xv_d",
+    "dxv_d",
+    "ddxv_d",
+    "mass matrix",
+];
 const FAULT_STAGES: [&str; 1] = ["torque"];
 
 struct Writer<'a>(&'a mut Vec<u8>);
@@ -38,7 +52,10 @@ struct Reader<'a> {
 impl Reader<'_> {
     fn u64(&mut self) -> Result<u64, MultiPointError> {
         let end = self.pos + 8;
-        let b = self.bytes.get(self.pos..end).ok_or_else(|| MultiPointError::State(format!("truncated at byte {}", self.pos)))?;
+        let b = self
+            .bytes
+            .get(self.pos..end)
+            .ok_or_else(|| MultiPointError::State(format!("truncated at byte {}", self.pos)))?;
         self.pos = end;
         Ok(u64::from_le_bytes(b.try_into().expect("8 bytes")))
     }
@@ -87,7 +104,12 @@ fn name_index(name: &str) -> u64 {
 }
 
 fn name_from(i: u64) -> Result<&'static str, MultiPointError> {
-    FAULT_INPUTS.iter().chain(FAULT_STAGES.iter()).nth(i as usize).copied().ok_or_else(|| MultiPointError::State(format!("fault input {i} unknown")))
+    FAULT_INPUTS
+        .iter()
+        .chain(FAULT_STAGES.iter())
+        .nth(i as usize)
+        .copied()
+        .ok_or_else(|| MultiPointError::State(format!("fault input {i} unknown")))
 }
 
 impl MultiPointController {
@@ -101,7 +123,13 @@ impl MultiPointController {
         w.u64(self.task_dimension() as u64);
         w.u64(self.virtual_rows() as u64);
         w.u64(self.virtual_points().len() as u64);
-        w.u64(st.initialized as u64 | (st.phi_valid as u64) << 1 | (st.filter_valid as u64) << 2 | (st.have_last as u64) << 3 | (st.near_singular as u64) << 4);
+        w.u64(
+            st.initialized as u64
+                | (st.phi_valid as u64) << 1
+                | (st.filter_valid as u64) << 2
+                | (st.have_last as u64) << 3
+                | (st.near_singular as u64) << 4,
+        );
         w.u64(st.steps);
         w.vec(&st.ee_hold);
         w.vec(&st.xv_hold);
@@ -157,7 +185,8 @@ impl MultiPointController {
         st.fault = fault_from(r.u64()?)?;
         st.fault_input = name_from(r.u64()?)?;
         st.fault_index = r.u64()? as usize;
-        st.fault_periods = u32::try_from(r.u64()?).map_err(|_| MultiPointError::State("fault period count too large".into()))?;
+        st.fault_periods =
+            u32::try_from(r.u64()?).map_err(|_| MultiPointError::State("fault period count too large".into()))?;
         st.rank_class = rank_from(r.u64()?)?;
         let mut ee = self.ee_imp.clone();
         r.mat(&mut ee.inertia)?;

@@ -49,13 +49,22 @@ pub fn unwrap_near(phi_wrapped: f64, reference: f64) -> f64 {
 
 /// The paper's end-effector trajectory (Section 5, eq. 19 as intended): φ_d = φ₀ + 2π(10s³ − 15s⁴ + 6s⁵),
 /// s = clamp((t − t₀)/t_f, 0, 1), r_d = radius; returns ((φ_d, r_d), (φ̇_d, ṙ_d), (φ̈_d, r̈_d)).
-pub fn paper_circle(t: f64, radius: f64, duration: f64, start_angle: f64, start_time: f64) -> ([f64; 2], [f64; 2], [f64; 2]) {
+pub fn paper_circle(
+    t: f64,
+    radius: f64,
+    duration: f64,
+    start_angle: f64,
+    start_time: f64,
+) -> ([f64; 2], [f64; 2], [f64; 2]) {
     let s = ((t - start_time) / duration).clamp(0.0, 1.0);
     let inside = t > start_time && t < start_time + duration;
     let sweep = 2.0 * PI;
     let phi = start_angle + sweep * s * s * s * (10.0 - 15.0 * s + 6.0 * s * s);
     let (dphi, ddphi) = if inside {
-        (sweep * 30.0 * s * s * (1.0 - s) * (1.0 - s) / duration, sweep * 60.0 * s * (1.0 - 3.0 * s + 2.0 * s * s) / (duration * duration))
+        (
+            sweep * 30.0 * s * s * (1.0 - s) * (1.0 - s) / duration,
+            sweep * 60.0 * s * (1.0 - 3.0 * s + 2.0 * s * s) / (duration * duration),
+        )
     } else {
         (0.0, 0.0)
     };
@@ -93,9 +102,5 @@ pub fn rotation_log(r: &Mat3) -> Vec3 {
 /// R = exp([v]×) (Rodrigues), v a rotation vector.
 pub fn rotation_exp(v: &Vec3) -> Mat3 {
     let theta = v.norm();
-    if theta < 1e-12 {
-        Mat3::identity() + skew(v)
-    } else {
-        rotation_about_axis(&(v / theta), theta)
-    }
+    if theta < 1e-12 { Mat3::identity() + skew(v) } else { rotation_about_axis(&(v / theta), theta) }
 }
