@@ -3,11 +3,13 @@
 //! add one line to [`REGISTRY`], and add a configuration in `configs/`.
 
 pub mod gravity_pd;
+pub mod multi_arm_plant;
 
 use crate::fmi2::ModelEntry;
 
 /// Every model kind this binary can instantiate (kind name → constructor).
 pub static REGISTRY: &[ModelEntry] = &[
     ModelEntry::of::<gravity_pd::GravityPd>("GravityPD"),
+    ModelEntry::of::<multi_arm_plant::MultiArmPlantFmu>("MultiArmPlant"),
     ModelEntry::of::<crate::fmi2::probe::Probe>("Fmi2Probe"),
 ];

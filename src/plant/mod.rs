@@ -193,22 +193,36 @@ pub struct MultiArmPlant {
 }
 
 impl MultiArmPlant {
-    /// Loads the arm models from `resources` and places the object so that every grasp starts
-    /// unstrained: the grasp frames are the flange poses at q0 expressed in the initial object frame.
+    /// Loads the arm models from URDF files in `resources` (see [`MultiArmPlant::from_models`]).
     pub fn new(config: &PlantConfig, resources: &Path) -> Result<Self, PlantError> {
+        let models = config
+            .arms
+            .iter()
+            .enumerate()
+            .map(|(k, a)| load_urdf_file(&resources.join(&a.urdf)).map_err(|e| PlantError::Model(format!("arm {}: {}: {e}", k + 1, a.urdf))))
+            .collect::<Result<Vec<_>, _>>()?;
+        Self::from_models(config, models)
+    }
+
+    /// Builds the plant from one parsed model per arm and places the object so that every grasp
+    /// starts unstrained: the grasp frames are the flange poses at q0 expressed in the initial
+    /// object frame.
+    pub fn from_models(config: &PlantConfig, models: Vec<Model>) -> Result<Self, PlantError> {
         Self::validate(config)?;
+        if models.len() != config.arms.len() {
+            return Err(param_err("arms", models.len(), &format!("needs one model per arm ({})", config.arms.len())));
+        }
         let obj_rot = rotation_from_rpy(config.object.rpy[0], config.object.rpy[1], config.object.rpy[2]);
         let object_pose = Pose::new(obj_rot, Vec3::from(config.object.xyz));
         let mut arms = Vec::with_capacity(config.arms.len());
-        for (k, a) in config.arms.iter().enumerate() {
-            let mut model = load_urdf_file(&resources.join(&a.urdf)).map_err(|e| PlantError::Model(format!("arm {}: {}: {e}", k + 1, a.urdf)))?;
+        for (k, (a, mut model)) in config.arms.iter().zip(models).enumerate() {
             let base = Pose::from_xyz_rpy(a.base_xyz, a.base_rpy);
             // the dynamics core works in the arm's base frame: gravity in base axes
             model.gravity = base.rot.transpose() * Vec3::from(config.gravity);
             let flange = model.frame_id(&a.flange_frame).map_err(|e| PlantError::Model(format!("arm {}: {e}", k + 1)))?;
             let n = model.nv;
-            if a.q0.len() != n {
-                return Err(param_err(&format!("arms[{k}].q0"), a.q0.len(), &format!("needs {n} entries")));
+            if a.q0.len() != n || a.q0.iter().any(|x| !x.is_finite()) {
+                return Err(param_err(&format!("arms[{k}].q0"), &a.q0, &format!("needs {n} finite entries")));
             }
             if !(a.joint_damping.is_empty() || a.joint_damping.len() == n) || a.joint_damping.iter().any(|d| !(d.is_finite() && *d >= 0.0)) {
                 return Err(param_err(&format!("arms[{k}].joint_damping"), &a.joint_damping, &format!("needs 0 or {n} finite entries >= 0")));
@@ -383,9 +397,15 @@ impl MultiArmPlant {
         }
     }
 
-    /// Advances the plant by `h` seconds with joint torques `tau[k]` held constant (zero-order hold).
-    pub fn step(&mut self, tau: &[&[f64]], h: f64) -> Result<(), PlantError> {
-        assert_eq!(tau.len(), self.arms.len(), "one torque vector per arm");
+    /// Total number of joints over all arms (the length of the torque vector of `step`).
+    pub fn total_joints(&self) -> usize {
+        self.arms.iter().map(|a| a.model.nv).sum()
+    }
+
+    /// Advances the plant by `h` seconds with joint torques held constant (zero-order hold);
+    /// `tau` holds the torques of arm 1, then arm 2, ... (`total_joints` entries).
+    pub fn step(&mut self, tau: &[f64], h: f64) -> Result<(), PlantError> {
+        assert_eq!(tau.len(), self.total_joints(), "one torque per joint of every arm");
         if !(h > 0.0) {
             return Ok(());
         }
@@ -397,7 +417,7 @@ impl MultiArmPlant {
         Ok(())
     }
 
-    fn substep(&mut self, tau: &[&[f64]], dt: f64) -> Result<(), PlantError> {
+    fn substep(&mut self, tau: &[f64], dt: f64) -> Result<(), PlantError> {
         let gravity = Vec3::from(self.config.gravity);
         // object: gravity, grasp reactions (applied at each flange origin), plate contacts
         let obj = self.object;
@@ -442,11 +462,13 @@ impl MultiArmPlant {
         o.pos += o.vel * dt;
         o.rot = rotation_exp(&(o.omega * dt)) * o.rot;
         // arms: M q̈ = τ − C q̇ − g − D q̇ + Jᵀ w_on_flange (terms from `evaluate_grasps`)
+        let mut offset = 0;
         for (k, arm) in self.arms.iter_mut().enumerate() {
             factor_mass_matrix(&mut arm.data).map_err(|_| PlantError::Singular { arm: k })?;
             for i in 0..arm.model.nv {
-                arm.qdd[i] = tau[k][i] - arm.data.nle[i] - arm.damping[i] * arm.v[i] + arm.rhs[i];
+                arm.qdd[i] = tau[offset + i] - arm.data.nle[i] - arm.damping[i] * arm.v[i] + arm.rhs[i];
             }
+            offset += arm.model.nv;
             cholesky_solve_in_place(&arm.data.mass_chol, arm.qdd.as_mut_slice());
             for i in 0..arm.model.nv {
                 arm.v[i] += dt * arm.qdd[i];

@@ -48,10 +48,10 @@ fn undamped_plant_conserves_energy() {
     }
     plant.evaluate_grasps();
     let e0 = plant.energy();
-    let zero = [0.0; 7];
+    let zero = [0.0; 14];
     let mut worst: f64 = 0.0;
     for _ in 0..1000 {
-        plant.step(&[&zero, &zero], 1e-3).unwrap();
+        plant.step(&zero, 1e-3).unwrap();
         worst = worst.max((plant.energy() - e0).abs());
     }
     // the arms fall under gravity from a non-equilibrium posture: tens of joules exchanged
@@ -65,10 +65,10 @@ fn undamped_plant_conserves_energy() {
 #[test]
 fn damped_plant_dissipates_energy() {
     let mut plant = MultiArmPlant::new(&config("", 200.0), models()).unwrap();
-    let zero = [0.0; 7];
+    let zero = [0.0; 14];
     let mut last = plant.energy();
     for _ in 0..500 {
-        plant.step(&[&zero, &zero], 1e-3).unwrap();
+        plant.step(&zero, 1e-3).unwrap();
         let e = plant.energy();
         assert!(e <= last + 1e-6 * last.abs().max(1.0), "energy grew from {last} to {e}");
         last = e;
@@ -98,23 +98,18 @@ fn plate_settles_at_force_over_stiffness() {
     // the box bottom face starts on the plate surface
     cfg.plate.as_mut().unwrap().surface_point = [0.6, 0.0, 0.5 - 0.075];
     let mut plant = MultiArmPlant::new(&cfg, models()).unwrap();
-    let hold: Vec<Vec<f64>> = plant.arms.iter().map(|a| a.q.iter().map(|_| 0.0).collect()).collect();
     for _ in 0..3000 {
         // keep the arms from falling: their own gravity torques (arms are irrelevant to the plate)
-        let taus: Vec<Vec<f64>> = plant
+        let taus: Vec<f64> = plant
             .arms
             .iter()
-            .map(|a| {
-                let mut m = a.model.clone();
-                let mut d = tandem::dynamics::Data::new(&m);
-                m.gravity = a.model.gravity;
-                tandem::dynamics::gravity(&m, &mut d, a.q.as_slice()).iter().copied().collect()
+            .flat_map(|a| {
+                let mut d = tandem::dynamics::Data::new(&a.model);
+                tandem::dynamics::gravity(&a.model, &mut d, a.q.as_slice()).iter().copied().collect::<Vec<_>>()
             })
             .collect();
-        let refs: Vec<&[f64]> = taus.iter().map(|t| t.as_slice()).collect();
-        plant.step(&refs, 1e-3).unwrap();
+        plant.step(&taus, 1e-3).unwrap();
     }
-    let _ = hold;
     let weight = 2.0 * 9.81;
     let expected = weight / 5000.0;
     assert!((plant.plate_x - expected).abs() < 0.01 * expected, "plate x {} vs {}", plant.plate_x, expected);

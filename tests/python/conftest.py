@@ -18,11 +18,12 @@ FMU_DIR = REPO / "build" / "fmus"
 
 
 def configured_identifiers() -> list[str]:
-    """ModelIdentifiers of configs/*.toml (``identifier``, else ``model``)."""
+    """ModelIdentifiers of configs/*.toml with a ``model`` key (``identifier``, else ``model``)."""
     ids = []
     for path in sorted((REPO / "configs").glob("*.toml")):
         cfg = tomllib.loads(path.read_text())
-        ids.append(cfg.get("identifier", cfg["model"]))
+        if "model" in cfg:
+            ids.append(cfg.get("identifier", cfg["model"]))
     return ids
 
 
