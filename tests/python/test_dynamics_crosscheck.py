@@ -1,0 +1,306 @@
+"""Cross-checks of tandem's rigid-body dynamics against MuJoCo and Pinocchio.
+
+Python never re-implements the dynamics: tandem's numbers come from the real crate through
+``target/release/dynamics-probe`` (JSON in, JSON out). For every robot and at ``N_STATES`` seeded
+random states (q within the joint limits, q̇ and q̈ uniform), the test compares
+
+    M(q), C(q, q̇) q̇ + g(q), g(q), RNEA(q, q̇, q̈), the end-effector frame's pose, its 6 x n
+    Jacobian (world axes, linear rows first) and J̇q̇ (classical acceleration at q̈ = 0),
+    and forward dynamics M⁻¹(τ − C q̇ − g)
+
+with MuJoCo (``mj_fullM``, ``qfrc_bias``, ``qfrc_bias`` at q̇ = 0, ``mj_rne``, ``site_xpos``/
+``site_xmat``, ``mj_jacSite``, ``mj_jacDot``, ``qacc`` from ``mj_forward`` with ``qfrc_applied``)
+and with Pinocchio (``crba``, ``nonLinearEffects``, ``computeGeneralizedGravity``, ``rnea``,
+``oMf``, ``getFrameJacobian(LOCAL_WORLD_ALIGNED)``, ``getFrameClassicalAcceleration
+(LOCAL_WORLD_ALIGNED)``, ``aba``) to ``REL_TOL`` = 1e-9 relative: the infinity norm of the
+difference over max(infinity norm of the reference, 1e-3), so that a reference that is zero, e.g.
+the gravity torques of the horizontal planar arm, is met to 1e-12 absolute.
+
+How MuJoCo is made to model the same rigid bodies (checked by assertions below, not assumed):
+
+* it loads the URDF directly through ``mujoco.MjSpec``; ``fusestatic`` is switched off so that
+  links attached by fixed joints stay separate bodies welded to their parent (MuJoCo's default
+  fuses them; either way their mass moves with the parent, as in tandem, which merges them). The
+  end-effector link therefore is its own MuJoCo body, and a site added at its origin (identity
+  placement, via ``MjSpec``) gives the frame that ``mj_jacSite`` differentiates. The frame's
+  placement is thus MuJoCo's own reading of the URDF, not tandem's;
+* the fixed base link's inertia (e.g. ``iiwa_link_0``, 5 kg) is welded to the world in all three
+  engines and enters no joint-space quantity;
+* joint armature, damping and friction loss are zeroed (MuJoCo adds armature to M and damping
+  and friction to the forces; a rigid-body model has none), and constraints (joint limits) are
+  disabled so that ``qacc`` is the unconstrained forward dynamics;
+* ``balanceinertia`` stays off (the URDF inertias are used as written) and visuals are discarded.
+
+Pinocchio builds its fixed-base model from the same URDF (``buildModelFromUrdf``).
+
+Run as a script (``python tests/python/test_dynamics_crosscheck.py``) it prints the worst
+relative error of every quantity for every robot and engine.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import mujoco
+import numpy as np
+import pinocchio as pin
+import pytest
+
+REPO = Path(__file__).resolve().parents[2]
+PROBE = REPO / "target" / "release" / "dynamics-probe"
+N_STATES = 120
+REL_TOL = 1e-9
+ZERO_SCALE = 1e-3
+
+
+# ---------------------------------------------------------------------------------------------
+# Helpers (kept in this file; tests/python/conftest.py belongs to the FMI tests)
+# ---------------------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class Case:
+    """One robot/frame/gravity combination to cross-check."""
+
+    name: str
+    urdf: str
+    frame: str
+    gravity: tuple[float, float, float] = (0.0, 0.0, -9.81)
+    seed: int = 0
+
+
+CASES = [
+    Case("iiwa14", "models/iiwa14.urdf", "iiwa_link_ee", seed=14),
+    # planar3 moves in the horizontal plane: with gravity along -z its gravity torques are zero, so
+    # a second case puts gravity in the plane of motion to give g(q) something to compare.
+    Case("planar3", "models/planar3.urdf", "tip", seed=3),
+    Case("planar3-g-in-plane", "models/planar3.urdf", "tip", gravity=(0.0, -9.81, 0.0), seed=33),
+]
+
+
+def rel_err(ours, ref) -> float:
+    """‖ours − ref‖∞ / max(‖ref‖∞, ZERO_SCALE): relative, absolute for (numerically) zero references."""
+    ours, ref = np.asarray(ours, dtype=float), np.asarray(ref, dtype=float)
+    assert ours.shape == ref.shape, f"shape {ours.shape} vs {ref.shape}"
+    return float(np.max(np.abs(ours - ref))) / max(float(np.max(np.abs(ref))), ZERO_SCALE)
+
+
+def random_states(urdf: Path, seed: int, n: int) -> list[dict]:
+    """Seeded states: q uniform inside the joint limits (±π where unlimited), q̇ in ±2, q̈ in ±5."""
+    model = pin.buildModelFromUrdf(str(urdf))
+    lo = np.where(np.isfinite(model.lowerPositionLimit), model.lowerPositionLimit, -np.pi)
+    hi = np.where(np.isfinite(model.upperPositionLimit), model.upperPositionLimit, np.pi)
+    rng = np.random.default_rng(seed)
+    return [
+        {"q": rng.uniform(lo, hi).tolist(), "v": rng.uniform(-2, 2, model.nv).tolist(),
+         "a": rng.uniform(-5, 5, model.nv).tolist()}
+        for _ in range(n)
+    ]
+
+
+def run_probe(urdf: Path, frame: str, gravity, states: list[dict]) -> list[dict]:
+    """tandem's results for `states`, from the release probe binary (built by scripts/test)."""
+    if not PROBE.exists():
+        pytest.fail(f"{PROBE} is missing: build it with `cargo build --release --bins`")
+    request = {"urdf": str(urdf), "frame": frame, "gravity": list(gravity), "states": states}
+    out = subprocess.run([str(PROBE)], input=json.dumps(request), capture_output=True, text=True, check=False)
+    assert out.returncode == 0, f"dynamics-probe failed: {out.stderr}"
+    results = json.loads(out.stdout)
+    assert len(results) == len(states)
+    return results
+
+
+def mujoco_model(urdf: Path, frame: str, gravity) -> tuple[mujoco.MjModel, int]:
+    """MuJoCo model of the URDF with the frame's link kept as a body carrying a site at its origin."""
+    spec = mujoco.MjSpec.from_file(str(urdf))
+    spec.compiler.fusestatic = False
+    spec.compiler.balanceinertia = False
+    spec.compiler.discardvisual = True
+    body = spec.body(frame)
+    assert body is not None, f"MuJoCo has no body for link '{frame}'"
+    body.add_site(name="tandem_frame", pos=[0, 0, 0], quat=[1, 0, 0, 0])
+    model = spec.compile()
+    model.dof_armature[:] = 0.0
+    model.dof_damping[:] = 0.0
+    model.dof_frictionloss[:] = 0.0
+    model.opt.gravity[:] = gravity
+    model.opt.disableflags |= mujoco.mjtDisableBit.mjDSBL_CONSTRAINT
+    assert model.nv == model.nq, "fixed-base arm expected (nq = nv)"
+    assert np.all(model.jnt_type == mujoco.mjtJoint.mjJNT_HINGE) or np.all(
+        np.isin(model.jnt_type, [mujoco.mjtJoint.mjJNT_HINGE, mujoco.mjtJoint.mjJNT_SLIDE])
+    )
+    return model, mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_SITE, "tandem_frame")
+
+
+def mujoco_eval(model: mujoco.MjModel, site: int, state: dict, tau) -> dict:
+    """MuJoCo's values of every compared quantity at one state."""
+    nv = model.nv
+    q, v, a = (np.array(state[k]) for k in ("q", "v", "a"))
+    d = mujoco.MjData(model)
+    d.qpos[:], d.qvel[:] = q, v
+    mujoco.mj_forward(model, d)
+    M = np.zeros((nv, nv))
+    mujoco.mj_fullM(model, d, M)
+    nle = d.qfrc_bias.copy()
+    jacp, jacr = np.zeros((3, nv)), np.zeros((3, nv))
+    mujoco.mj_jacSite(model, d, jacp, jacr, site)
+    J = np.vstack([jacp, jacr])
+    djp, djr = np.zeros((3, nv)), np.zeros((3, nv))
+    mujoco.mj_jacDot(model, d, djp, djr, d.site_xpos[site], model.site_bodyid[site])
+    dJdq = np.concatenate([djp @ v, djr @ v])
+    pos, rot = d.site_xpos[site].copy(), d.site_xmat[site].reshape(3, 3).copy()
+    d.qacc[:] = a
+    tau_rne = np.zeros(nv)
+    mujoco.mj_rne(model, d, 1, tau_rne)
+    # forward dynamics: the torques tandem's RNEA produced, applied as generalised forces
+    d.qfrc_applied[:] = tau
+    mujoco.mj_forward(model, d)
+    qdd = d.qacc.copy()
+    d0 = mujoco.MjData(model)
+    d0.qpos[:] = q
+    mujoco.mj_forward(model, d0)
+    return {"M": M, "nle": nle, "gravity": d0.qfrc_bias.copy(), "tau": tau_rne, "J": J, "dJdq": dJdq,
+            "position": pos, "rotation": rot, "qdd": qdd}
+
+
+def pinocchio_model(urdf: Path, frame: str, gravity) -> tuple[pin.Model, int]:
+    model = pin.buildModelFromUrdf(str(urdf))
+    model.gravity.linear = np.array(gravity, dtype=float)
+    assert model.existFrame(frame), f"Pinocchio has no frame '{frame}'"
+    return model, model.getFrameId(frame)
+
+
+def pinocchio_eval(model: pin.Model, fid: int, state: dict, tau) -> dict:
+    """Pinocchio's values of every compared quantity at one state."""
+    data = model.createData()
+    q, v, a = (np.array(state[k]) for k in ("q", "v", "a"))
+    M = pin.crba(model, data, q).copy()
+    M = np.triu(M) + np.triu(M, 1).T  # crba fills the upper triangle
+    nle = pin.nonLinearEffects(model, data, q, v).copy()
+    g = pin.computeGeneralizedGravity(model, data, q).copy()
+    tau_rne = pin.rnea(model, data, q, v, a).copy()
+    pin.computeJointJacobians(model, data, q)
+    pin.updateFramePlacements(model, data)
+    J = pin.getFrameJacobian(model, data, fid, pin.ReferenceFrame.LOCAL_WORLD_ALIGNED).copy()
+    pose = data.oMf[fid]
+    pin.forwardKinematics(model, data, q, v, np.zeros(model.nv))
+    dJdq = pin.getFrameClassicalAcceleration(model, data, fid, pin.ReferenceFrame.LOCAL_WORLD_ALIGNED).vector.copy()
+    qdd = pin.aba(model, data, q, v, np.asarray(tau)).copy()
+    return {"M": M, "nle": nle, "gravity": g, "tau": tau_rne, "J": J, "dJdq": dJdq,
+            "position": pose.translation.copy(), "rotation": pose.rotation.copy(), "qdd": qdd}
+
+
+QUANTITIES = ["M", "nle", "gravity", "tau", "J", "dJdq", "position", "rotation", "qdd"]
+
+
+@dataclass
+class Worst:
+    """Worst relative error per quantity over all states, and where it happened."""
+
+    err: dict = field(default_factory=lambda: {k: 0.0 for k in QUANTITIES})
+    at: dict = field(default_factory=lambda: {k: -1 for k in QUANTITIES})
+
+    def update(self, ours: dict, ref: dict, index: int):
+        for k in QUANTITIES:
+            e = rel_err(ours[k], ref[k])
+            if not e <= self.err[k]:  # also catches NaN
+                self.err[k], self.at[k] = e, index
+
+
+def crosscheck(case: Case) -> dict[str, Worst]:
+    """Worst errors of tandem against MuJoCo and Pinocchio for one case."""
+    urdf = REPO / case.urdf
+    states = random_states(urdf, case.seed, N_STATES)
+    ours = run_probe(urdf, case.frame, case.gravity, states)
+    mj_model, site = mujoco_model(urdf, case.frame, case.gravity)
+    pin_model, fid = pinocchio_model(urdf, case.frame, case.gravity)
+    assert mj_model.nv == pin_model.nv == len(ours[0]["tau"])
+    worst = {"mujoco": Worst(), "pinocchio": Worst(), "qdd=a": Worst()}
+    for i, (s, o) in enumerate(zip(states, ours)):
+        worst["mujoco"].update(o, mujoco_eval(mj_model, site, s, o["tau"]), i)
+        worst["pinocchio"].update(o, pinocchio_eval(pin_model, fid, s, o["tau"]), i)
+        e = rel_err(o["qdd"], s["a"])
+        if not e <= worst["qdd=a"].err["qdd"]:
+            worst["qdd=a"].err["qdd"], worst["qdd=a"].at["qdd"] = e, i
+    return worst
+
+
+# ---------------------------------------------------------------------------------------------
+# Tests
+# ---------------------------------------------------------------------------------------------
+
+_cache: dict[str, dict[str, Worst]] = {}
+
+
+def _worst(case: Case) -> dict[str, Worst]:
+    if case.name not in _cache:
+        _cache[case.name] = crosscheck(case)
+    return _cache[case.name]
+
+
+@pytest.mark.parametrize("case", CASES, ids=[c.name for c in CASES])
+@pytest.mark.parametrize("engine", ["mujoco", "pinocchio"])
+def test_dynamics_agree_with_engine(case: Case, engine: str):
+    worst = _worst(case)[engine]
+    bad = {k: (worst.err[k], worst.at[k]) for k in QUANTITIES if not worst.err[k] <= REL_TOL}
+    assert not bad, f"{case.name} vs {engine}: (worst relative error, state index) above {REL_TOL}: {bad}"
+
+
+@pytest.mark.parametrize("case", CASES, ids=[c.name for c in CASES])
+def test_forward_dynamics_inverts_rnea(case: Case):
+    worst = _worst(case)["qdd=a"]
+    assert worst.err["qdd"] <= REL_TOL, f"FD(RNEA(q, v, a)) differs from a by {worst.err['qdd']:.3e}"
+
+
+def test_random_states_cover_the_workspace():
+    """The comparison is meaningful only if the states are not degenerate (e.g. all zeros)."""
+    for case in CASES:
+        states = random_states(REPO / case.urdf, case.seed, N_STATES)
+        q = np.array([s["q"] for s in states])
+        v = np.array([s["v"] for s in states])
+        assert q.std(axis=0).min() > 0.3 and v.std(axis=0).min() > 0.5
+
+
+def test_mujoco_model_is_rigid_and_matches_the_urdf_masses():
+    """MuJoCo's import kept every mass of the URDF and added no armature, damping or friction."""
+    import xml.etree.ElementTree as ET
+
+    for case in CASES:
+        urdf = REPO / case.urdf
+        model, _ = mujoco_model(urdf, case.frame, case.gravity)
+        masses = sum(float(m.get("value")) for m in ET.parse(urdf).getroot().iter("mass"))
+        assert abs(model.body_mass.sum() - masses) < 1e-12
+        assert not model.dof_armature.any() and not model.dof_damping.any() and not model.dof_frictionloss.any()
+
+
+def test_comparison_detects_a_model_difference():
+    """Negative control: 0.01 kg.m2 of MuJoCo armature, or a gravity tandem was not told about, is caught."""
+    case = CASES[0]
+    urdf = REPO / case.urdf
+    states = random_states(urdf, case.seed + 1, 3)
+    ours = run_probe(urdf, case.frame, (0.0, 0.0, -9.80), states)
+    model, site = mujoco_model(urdf, case.frame, case.gravity)
+    ref = mujoco_eval(model, site, states[0], ours[0]["tau"])
+    assert rel_err(ours[0]["gravity"], ref["gravity"]) > 1e-4
+    model.dof_armature[:] = 0.01
+    ref = mujoco_eval(model, site, states[0], ours[0]["tau"])
+    assert rel_err(ours[0]["M"], ref["M"]) > 1e-3
+
+
+def summary() -> str:
+    lines = ["| robot | engine | " + " | ".join(QUANTITIES) + " |", "|---|---|" + "---|" * len(QUANTITIES)]
+    for case in CASES:
+        for engine, worst in _worst(case).items():
+            cells = [f"{worst.err[k]:.1e}" if worst.at[k] >= 0 or engine != "qdd=a" else "" for k in QUANTITIES]
+            lines.append(f"| {case.name} | {engine} | " + " | ".join(cells) + " |")
+    return "\n".join(lines)
+
+
+if __name__ == "__main__":
+    print(f"tandem vs MuJoCo {mujoco.__version__} and Pinocchio {pin.__version__}: worst relative error over "
+          f"{N_STATES} seeded random states per robot (tolerance {REL_TOL:g})\n")
+    print(summary())
