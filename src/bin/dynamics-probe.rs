@@ -1,9 +1,12 @@
 //! Evaluates the dynamics core on states read as JSON from stdin and prints the results as JSON.
 //! Used by the Python cross-checks against MuJoCo and Pinocchio, so that they test the real crate.
 //!
-//! Input:  {"urdf": path, "frame": name, "gravity": [gx, gy, gz]?, "states": [{"q": [..], "v": [..], "a": [..]}]}
+//! Input:  {"urdf": path, "frame": name, "gravity": [gx, gy, gz]?, "states": [{"q": [..], "v": [..], "a": [..]}],
+//!          "describe": false?}
 //! Output: [{"M": [[..]], "nle": [..], "gravity": [..], "tau": [..], "J": [[..] x 6], "dJdq": [6],
-//!           "position": [3], "rotation": [[3] x 3], "qdd": [..]}]
+//!           "position": [3], "rotation": [[3] x 3], "qdd": [..]}], in the model's joint order;
+//!         with "describe": true instead {"nv": n, "joints": [names], "frames": [names]}.
+//! A bad request or model prints the error on stderr and exits with status 2.
 
 use serde::Deserialize;
 use serde_json::json;
@@ -22,36 +25,64 @@ struct Request {
     urdf: String,
     frame: String,
     gravity: Option<[f64; 3]>,
+    #[serde(default)]
     states: Vec<State>,
+    #[serde(default)]
+    describe: bool,
 }
 
 fn rows(m: &nalgebra::DMatrix<f64>) -> Vec<Vec<f64>> {
     (0..m.nrows()).map(|i| m.row(i).iter().copied().collect()).collect()
 }
 
+fn fail(message: String) -> ! {
+    eprintln!("dynamics-probe: {message}");
+    std::process::exit(2)
+}
+
 fn main() {
     let mut input = String::new();
-    std::io::stdin().read_to_string(&mut input).expect("stdin");
-    let req: Request = serde_json::from_str(&input).expect("request JSON");
-    let mut model = load_urdf_file(std::path::Path::new(&req.urdf)).unwrap_or_else(|e| panic!("{e}"));
+    if let Err(e) = std::io::stdin().read_to_string(&mut input) {
+        fail(format!("cannot read stdin: {e}"));
+    }
+    let req: Request = serde_json::from_str(&input).unwrap_or_else(|e| fail(format!("bad request JSON: {e}")));
+    let mut model = load_urdf_file(std::path::Path::new(&req.urdf)).unwrap_or_else(|e| fail(e.to_string()));
+    if req.describe {
+        let names = |it: &mut dyn Iterator<Item = &String>| it.cloned().collect::<Vec<_>>();
+        let out = json!({
+            "nv": model.nv,
+            "joints": names(&mut model.joints.iter().map(|j| &j.name)),
+            "frames": names(&mut model.frames.iter().map(|f| &f.name)),
+        });
+        println!("{out}");
+        return;
+    }
     if let Some(g) = req.gravity {
         model.gravity = Vec3::new(g[0], g[1], g[2]);
     }
-    let frame = model.frame_id(&req.frame).unwrap_or_else(|e| panic!("{e}"));
+    let frame = model.frame_id(&req.frame).unwrap_or_else(|e| fail(e.to_string()));
     let mut data = Data::new(&model);
+    let mut jac = nalgebra::DMatrix::zeros(6, model.nv);
     let mut out = Vec::new();
-    for s in &req.states {
+    for (k, s) in req.states.iter().enumerate() {
+        for (name, x) in [("q", &s.q), ("v", &s.v), ("a", &s.a)] {
+            if x.len() != model.nv {
+                fail(format!("state {k}: '{name}' has {} entries, the model {} joints", x.len(), model.nv));
+            }
+        }
         let tau = rnea(&model, &mut data, &s.q, &s.v, &s.a).as_slice().to_vec();
         let m = rows(crba(&model, &mut data, &s.q));
         let nle = nonlinear_effects(&model, &mut data, &s.q, &s.v).as_slice().to_vec();
         let g = gravity(&model, &mut data, &s.q).as_slice().to_vec();
         forward_kinematics(&model, &mut data, &s.q);
         forward_velocities(&model, &mut data, &s.v);
-        let mut jac = nalgebra::DMatrix::zeros(6, model.nv);
         frame_jacobian(&model, &data, frame, &mut jac);
         let dj = frame_bias_acceleration(&model, &data, frame);
         let pose = data.frame_pose[frame];
-        let qdd = forward_dynamics(&model, &mut data, &s.q, &s.v, &tau).expect("M positive definite").as_slice().to_vec();
+        let qdd = match forward_dynamics(&model, &mut data, &s.q, &s.v, &tau) {
+            Ok(qdd) => qdd.as_slice().to_vec(),
+            Err(e) => fail(format!("state {k}: forward dynamics: {e}")),
+        };
         out.push(json!({
             "M": m, "nle": nle, "gravity": g, "tau": tau, "J": rows(&jac),
             "dJdq": dj.as_slice(), "position": pose.pos.as_slice(),
