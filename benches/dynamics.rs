@@ -1,7 +1,7 @@
 //! Benchmarks of the dynamics kernels on the KUKA iiwa 14 (7 DOF).
 //!
-//! `cargo bench --bench dynamics` runs them under criterion. `cargo bench --bench dynamics -- --table`
-//! instead runs the fixed protocol shared with the C++ Pinocchio peer (`bench/pinocchio_peer.cpp`):
+//! `cargo bench --bench dynamics` runs them under criterion. `cargo bench --bench dynamics -- --table
+//! [kernel...]` instead runs the fixed protocol shared with the C++ Pinocchio peer (`bench/pinocchio_peer.cpp`):
 //! per kernel a 50 ms warm-up, then `SAMPLES` samples of `ITERS` calls each, and prints the median
 //! and minimum time per call (ns) as `kernel median min` lines; `scripts/bench-dynamics` runs both
 //! programs in the same run and prints the comparison.
@@ -147,14 +147,17 @@ fn time_kernel(bench: &mut Bench, kernel: impl Fn(&mut Bench)) -> (f64, f64) {
     (per_call[SAMPLES / 2], per_call[0])
 }
 
-fn table() {
+/// The protocol table; `only` restricts it to the named kernels.
+fn table(only: &[String]) {
     let mut bench = Bench::new();
     println!("# tandem {} samples x {} calls, ns per call: kernel median min", SAMPLES, ITERS);
     println!("check_tau {}", bench.tau.iter().map(|x| format!("{x:.12e}")).collect::<Vec<_>>().join(" "));
     macro_rules! row {
         ($name:literal, $f:ident) => {
-            let (median, min) = time_kernel(&mut bench, $f);
-            println!("{} {median:.2} {min:.2}", $name);
+            if only.is_empty() || only.iter().any(|k| k == $name) {
+                let (median, min) = time_kernel(&mut bench, $f);
+                println!("{} {median:.2} {min:.2}", $name);
+            }
         };
     }
     for_each_kernel!(row);
@@ -173,8 +176,10 @@ fn criterion_benches(c: &mut Criterion) {
 }
 
 fn main() {
-    if std::env::args().any(|a| a == "--table") {
-        table();
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    if let Some(at) = args.iter().position(|a| a == "--table") {
+        let only: Vec<String> = args[at + 1..].iter().filter(|a| !a.starts_with("--")).cloned().collect();
+        table(&only);
         return;
     }
     let mut c = Criterion::default()

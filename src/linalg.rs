@@ -10,52 +10,118 @@ pub struct NotPositiveDefinite {
     pub value: f64,
 }
 
+/// Size up to which the factorisation and the solve keep per-pivot scratch on the stack (small,
+/// because the scratch is zeroed on every call).
+const STACK: usize = 16;
+
 /// A = L Lᵀ in place: the lower triangle of `a` becomes L, the strict upper triangle is zeroed.
+/// Up to 16 x 16 through A = L̃ D L̃ᵀ (unit L̃, row-oriented: Dⱼ = Aⱼⱼ − Σₖ L̃ⱼₖ² Dₖ,
+/// L̃ᵢⱼ = (Aᵢⱼ − Σₖ L̃ᵢₖ L̃ⱼₖ Dₖ) / Dⱼ), then L = L̃ √D, which keeps the square roots out of the
+/// chain of dependent operations; larger matrices by Cholesky-Crout.
 pub fn cholesky_in_place(a: &mut DMatrix<f64>) -> Result<(), NotPositiveDefinite> {
     let n = a.nrows();
-    debug_assert_eq!(n, a.ncols());
+    assert_eq!(n, a.ncols(), "Cholesky needs a square matrix, got {} x {}", n, a.ncols());
+    if n > STACK {
+        return cholesky_crout(a);
+    }
+    let s = a.as_mut_slice(); // column-major: (i, j) at i + j n
+    let mut pivot = [0.0; STACK];
+    let mut row = [0.0; STACK]; // L̃ⱼₖ Dₖ for the current j
     for j in 0..n {
-        let mut d = a[(j, j)];
+        let mut d = s[j + j * n];
         for k in 0..j {
-            d -= a[(j, k)] * a[(j, k)];
+            let l = s[j + k * n];
+            row[k] = l * pivot[k];
+            d -= l * row[k];
         }
         if !(d > 0.0) || !d.is_finite() {
             return Err(NotPositiveDefinite { pivot: j, value: d });
         }
-        let d = d.sqrt();
-        a[(j, j)] = d;
+        pivot[j] = d;
         let inv = 1.0 / d;
         for i in (j + 1)..n {
-            let mut s = a[(i, j)];
+            let mut x = s[i + j * n];
             for k in 0..j {
-                s -= a[(i, k)] * a[(j, k)];
+                x -= s[i + k * n] * row[k];
             }
-            a[(i, j)] = s * inv;
+            s[i + j * n] = x * inv;
         }
-        for i in 0..j {
-            a[(i, j)] = 0.0;
+    }
+    for j in 0..n {
+        let root = pivot[j].sqrt();
+        let col = &mut s[j * n..(j + 1) * n];
+        col[..j].fill(0.0);
+        col[j] = root;
+        for x in &mut col[j + 1..] {
+            *x *= root;
         }
     }
     Ok(())
 }
 
-/// Solves (L Lᵀ) x = b in place, given the factor from `cholesky_in_place`.
+/// Cholesky-Crout: L[i, j] = (A[i, j] − Σₖ<ⱼ L[i, k] L[j, k]) / L[j, j].
+fn cholesky_crout(a: &mut DMatrix<f64>) -> Result<(), NotPositiveDefinite> {
+    let n = a.nrows();
+    let s = a.as_mut_slice();
+    for j in 0..n {
+        let mut d = s[j + j * n];
+        for k in 0..j {
+            let l = s[j + k * n];
+            d -= l * l;
+        }
+        if !(d > 0.0) || !d.is_finite() {
+            return Err(NotPositiveDefinite { pivot: j, value: d });
+        }
+        let d = d.sqrt();
+        s[j + j * n] = d;
+        let inv = 1.0 / d;
+        for i in (j + 1)..n {
+            let mut x = s[i + j * n];
+            for k in 0..j {
+                x -= s[i + k * n] * s[j + k * n];
+            }
+            s[i + j * n] = x * inv;
+        }
+        s[j * n..j * n + j].fill(0.0);
+    }
+    Ok(())
+}
+
+/// Solves (L Lᵀ) x = b in place, given the factor from `cholesky_in_place`: L y = b then Lᵀ x = y,
+/// each unknown as one accumulated sum, yᵢ = (bᵢ − Σₖ<ᵢ Lᵢₖ yₖ) / Lᵢᵢ and
+/// xᵢ = (yᵢ − Σₖ>ᵢ Lₖᵢ xₖ) / Lᵢᵢ, with the reciprocals 1/Lᵢᵢ computed up front so that the
+/// substitutions chain multiplications rather than divisions.
 pub fn cholesky_solve_in_place(l: &DMatrix<f64>, b: &mut [f64]) {
     let n = l.nrows();
-    debug_assert_eq!(n, b.len());
-    for i in 0..n {
-        let mut s = b[i];
-        for k in 0..i {
-            s -= l[(i, k)] * b[k];
+    assert_eq!(n, b.len(), "right-hand side has {} entries, the factor {} rows", b.len(), n);
+    let s = l.as_slice();
+    if n <= STACK {
+        let mut inv = [0.0; STACK];
+        for (k, x) in inv[..n].iter_mut().enumerate() {
+            *x = 1.0 / s[k + k * n];
         }
-        b[i] = s / l[(i, i)];
+        substitute(s, b, n, |k| inv[k]);
+    } else {
+        substitute(s, b, n, |k| 1.0 / s[k + k * n]);
+    }
+}
+
+#[inline(always)]
+fn substitute(s: &[f64], b: &mut [f64], n: usize, inv: impl Fn(usize) -> f64) {
+    for i in 0..n {
+        let mut x = b[i];
+        for k in 0..i {
+            x -= s[i + k * n] * b[k];
+        }
+        b[i] = x * inv(i);
     }
     for i in (0..n).rev() {
-        let mut s = b[i];
+        let col = &s[i * n..(i + 1) * n];
+        let mut x = b[i];
         for k in (i + 1)..n {
-            s -= l[(k, i)] * b[k];
+            x -= col[k] * b[k];
         }
-        b[i] = s / l[(i, i)];
+        b[i] = x * inv(i);
     }
 }
 

@@ -4,7 +4,9 @@
 //! Input:  {"urdf": path, "frame": name, "gravity": [gx, gy, gz]?, "states": [{"q": [..], "v": [..], "a": [..]}],
 //!          "describe": false?}
 //! Output: [{"M": [[..]], "nle": [..], "gravity": [..], "tau": [..], "J": [[..] x 6], "dJdq": [6],
-//!           "position": [3], "rotation": [[3] x 3], "qdd": [..]}], in the model's joint order;
+//!           "position": [3], "rotation": [[3] x 3], "qdd": [..],
+//!           "all_terms": {"M", "nle", "gravity", "J", "dJdq"} from `compute_all_terms`}], in the
+//!         model's joint order;
 //!         with "describe": true instead {"nv": n, "joints": [names], "frames": [names]}.
 //! A bad request or model prints the error on stderr and exits with status 2.
 
@@ -77,17 +79,26 @@ fn main() {
         forward_kinematics(&model, &mut data, &s.q);
         forward_velocities(&model, &mut data, &s.v);
         frame_jacobian(&model, &data, frame, &mut jac);
+        let rows_j = rows(&jac);
         let dj = frame_bias_acceleration(&model, &data, frame);
         let pose = data.frame_pose[frame];
         let qdd = match forward_dynamics(&model, &mut data, &s.q, &s.v, &tau) {
             Ok(qdd) => qdd.as_slice().to_vec(),
             Err(e) => fail(format!("state {k}: forward dynamics: {e}")),
         };
+        // the fused pass of a control step, from a fresh workspace
+        let mut fresh = Data::new(&model);
+        compute_all_terms(&model, &mut fresh, &s.q, &s.v);
+        frame_jacobian(&model, &fresh, frame, &mut jac);
+        let all_terms = json!({
+            "M": rows(&fresh.mass_matrix), "nle": fresh.nle.as_slice(), "gravity": fresh.gravity_torque.as_slice(),
+            "J": rows(&jac), "dJdq": frame_bias_acceleration(&model, &fresh, frame).as_slice(),
+        });
         out.push(json!({
-            "M": m, "nle": nle, "gravity": g, "tau": tau, "J": rows(&jac),
+            "M": m, "nle": nle, "gravity": g, "tau": tau, "J": rows_j,
             "dJdq": dj.as_slice(), "position": pose.pos.as_slice(),
             "rotation": (0..3).map(|i| (0..3).map(|j| pose.rot[(i, j)]).collect::<Vec<_>>()).collect::<Vec<_>>(),
-            "qdd": qdd,
+            "qdd": qdd, "all_terms": all_terms,
         }));
     }
     println!("{}", serde_json::to_string(&out).expect("JSON"));

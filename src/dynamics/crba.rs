@@ -2,7 +2,7 @@
 
 use super::kinematics::{forward_kinematics, forward_velocities};
 use super::model::{CompositeInertia, Data, JointKind, Model};
-use super::rnea::{gravity_from_kinematics, rnea_pass, update_world_inertias, Output};
+use super::rnea::{gravity_from_kinematics, rnea_pass, update_world_inertias, Forward, InertiaAxes, Output};
 use super::spatial::{Mat3, Vec3};
 use crate::linalg::{cholesky_in_place, cholesky_solve_in_place, NotPositiveDefinite};
 use nalgebra::{DMatrix, DVector};
@@ -13,6 +13,15 @@ fn motion_subspace(kind: JointKind, s: &Vec3, p: &Vec3) -> (Vec3, Vec3) {
     match kind {
         JointKind::Revolute => (*s, p.cross(s)),
         JointKind::Prismatic => (Vec3::zeros(), *s),
+    }
+}
+
+/// Angular part of the motion subspace: s revolute, 0 prismatic.
+#[inline]
+fn angular_subspace(kind: JointKind, s: &Vec3) -> Vec3 {
+    match kind {
+        JointKind::Revolute => *s,
+        JointKind::Prismatic => Vec3::zeros(),
     }
 }
 
@@ -38,16 +47,20 @@ pub(crate) fn crba_pass(model: &Model, data: &mut Data) {
             cp.inertia += ci.inertia;
         }
     }
+    for (i, joint) in model.joints.iter().enumerate() {
+        data.subspace_lin[i] = motion_subspace(joint.kind, &data.axis_world[i], &data.body_pose[i].pos).1;
+    }
     let m_out = &mut data.mass_matrix;
     for i in 0..model.nv {
         let ci = &data.composite[i];
-        let (w, v) = motion_subspace(model.joints[i].kind, &data.axis_world[i], &data.body_pose[i].pos);
+        let kind = model.joints[i].kind;
+        let (w, v) = (angular_subspace(kind, &data.axis_world[i]), data.subspace_lin[i]);
         let n = ci.inertia * w + ci.first_moment.cross(&v);
         let f = v * ci.mass - ci.first_moment.cross(&w);
         let mut j = Some(i);
         while let Some(jj) = j {
-            let (wj, vj) = motion_subspace(model.joints[jj].kind, &data.axis_world[jj], &data.body_pose[jj].pos);
-            let mij = wj.dot(&n) + vj.dot(&f);
+            let wj = angular_subspace(model.joints[jj].kind, &data.axis_world[jj]);
+            let mij = wj.dot(&n) + data.subspace_lin[jj].dot(&f);
             m_out[(jj, i)] = mij;
             m_out[(i, jj)] = mij;
             j = model.joints[jj].parent;
@@ -82,24 +95,25 @@ pub fn compute_all_terms(model: &Model, data: &mut Data, q: &[f64], v: &[f64]) {
     forward_velocities(model, data, v);
     update_world_inertias(model, data);
     crba_pass(model, data);
-    rnea_pass(model, data, v, None, true, Output::Nle);
+    rnea_pass(model, data, Forward::FromBias, true, InertiaAxes::World, Output::Nle);
     gravity_from_kinematics(model, data);
 }
 
 /// Cholesky factor of M(q) from `data.mass_matrix` into `data.mass_chol` (M = L Lᵀ).
 pub fn factor_mass_matrix(data: &mut Data) -> Result<(), NotPositiveDefinite> {
-    data.mass_chol.copy_from(&data.mass_matrix);
+    data.mass_chol.as_mut_slice().copy_from_slice(data.mass_matrix.as_slice());
     cholesky_in_place(&mut data.mass_chol)
 }
 
-/// Forward dynamics q̈ = M(q)⁻¹ (τ − C(q, q̇) q̇ − g(q)) by CRBA and Cholesky, into `data.ddq`.
+/// Forward dynamics q̈ = M(q)⁻¹ (τ − C(q, q̇) q̇ − g(q)) by CRBA and Cholesky, into `data.ddq`
+/// (also fills `data.mass_matrix`, `data.mass_chol`, `data.nle` and `data.omega`).
 pub fn forward_dynamics<'a>(model: &Model, data: &'a mut Data, q: &[f64], v: &[f64], tau: &[f64]) -> Result<&'a DVector<f64>, NotPositiveDefinite> {
+    assert_eq!(v.len(), model.nv, "v has {} entries, the model {} joints", v.len(), model.nv);
     assert_eq!(tau.len(), model.nv, "tau has {} entries, the model {} joints", tau.len(), model.nv);
     forward_kinematics(model, data, q);
-    forward_velocities(model, data, v);
     update_world_inertias(model, data);
     crba_pass(model, data);
-    rnea_pass(model, data, v, None, true, Output::Nle);
+    rnea_pass(model, data, Forward::Recurse { v, a: None }, true, InertiaAxes::World, Output::Nle);
     factor_mass_matrix(data)?;
     for i in 0..model.nv {
         data.ddq[i] = tau[i] - data.nle[i];

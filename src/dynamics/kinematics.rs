@@ -1,7 +1,7 @@
 //! Forward kinematics: poses, velocities and velocity-product accelerations of every body.
 
-use super::model::{Data, JointKind, Model};
-use super::spatial::{rotation_about_axis, Pose, Vec3, Vec6};
+use super::model::{Data, Joint, JointKind, Model};
+use super::spatial::{rotation_about_axis, Mat3, Pose, Vec3, Vec6};
 
 /// Joint motion X_J(q): a rotation about the axis (revolute) or a translation along it (prismatic).
 #[inline]
@@ -12,11 +12,52 @@ pub fn joint_motion(kind: JointKind, axis: &Vec3, q: f64) -> Pose {
     }
 }
 
+/// originᵢ · X_J(qᵢ): the joint frame in the parent body frame. Axes along ±x, ±y, ±z (the usual
+/// case) rotate two columns of the origin's rotation instead of multiplying two rotations.
+#[inline]
+pub fn joint_placement(joint: &Joint, q: f64) -> Pose {
+    let o = &joint.origin;
+    let a = &joint.axis;
+    match joint.kind {
+        JointKind::Revolute => {
+            let (s, c) = q.sin_cos();
+            let (r0, r1, r2) = (o.rot.column(0).into_owned(), o.rot.column(1).into_owned(), o.rot.column(2).into_owned());
+            // R_o Rz(θ) = [c r0 + s r1, c r1 − s r0, r2], and cyclically for x and y
+            let rot = match principal_axis(a) {
+                Some((Axis::X, sign)) => Mat3::from_columns(&[r0, r1 * c + r2 * (s * sign), r2 * c - r1 * (s * sign)]),
+                Some((Axis::Y, sign)) => Mat3::from_columns(&[r0 * c - r2 * (s * sign), r1, r2 * c + r0 * (s * sign)]),
+                Some((Axis::Z, sign)) => Mat3::from_columns(&[r0 * c + r1 * (s * sign), r1 * c - r0 * (s * sign), r2]),
+                None => o.rot * rotation_about_axis(a, q),
+            };
+            Pose { rot, pos: o.pos }
+        }
+        JointKind::Prismatic => Pose { rot: o.rot, pos: o.pos + o.rot * (a * q) },
+    }
+}
+
+#[derive(Clone, Copy)]
+enum Axis {
+    X,
+    Y,
+    Z,
+}
+
+/// Some((e_k, ±1)) when the unit axis is ±e_k.
+#[inline]
+fn principal_axis(a: &Vec3) -> Option<(Axis, f64)> {
+    match (a.x == 0.0, a.y == 0.0, a.z == 0.0) {
+        (false, true, true) => Some((Axis::X, a.x.signum())),
+        (true, false, true) => Some((Axis::Y, a.y.signum())),
+        (true, true, false) => Some((Axis::Z, a.z.signum())),
+        _ => None,
+    }
+}
+
 /// oMᵢ = oMλ(i) · originᵢ · X_J(qᵢ) for every body, world joint axes sᵢ = oRᵢ aᵢ, and frame poses.
 pub fn forward_kinematics(model: &Model, data: &mut Data, q: &[f64]) {
     assert_eq!(q.len(), model.nv, "q has {} entries, the model {} joints", q.len(), model.nv);
     for (i, joint) in model.joints.iter().enumerate() {
-        let local = joint.origin.compose(&joint_motion(joint.kind, &joint.axis, q[i]));
+        let local = joint_placement(joint, q[i]);
         let pose = match joint.parent {
             Some(p) => data.body_pose[p].compose(&local),
             None => local,
@@ -31,6 +72,8 @@ pub fn forward_kinematics(model: &Model, data: &mut Data, q: &[f64]) {
 pub fn update_frame_poses(model: &Model, data: &mut Data) {
     for (f, frame) in model.frames.iter().enumerate() {
         data.frame_pose[f] = match frame.body {
+            // every link of a movable joint is a frame at its body origin
+            Some(b) if frame.placement == Pose::IDENTITY => data.body_pose[b],
             Some(b) => data.body_pose[b].compose(&frame.placement),
             None => frame.placement,
         };

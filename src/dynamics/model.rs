@@ -253,6 +253,8 @@ pub struct Data {
     pub(crate) force: Vec<Vec3>,
     /// RNEA moment on each body about its origin, accumulated over its subtree, N.m (nv x 3)
     pub(crate) moment: Vec<Vec3>,
+    /// linear part of each joint's motion subspace about the world origin (p × s, or s), (nv x 3)
+    pub(crate) subspace_lin: Vec<Vec3>,
     /// composite inertias of each subtree, (nv)
     pub(crate) composite: Vec<CompositeInertia>,
     /// joint torques from the last RNEA call, (nv)
@@ -290,6 +292,7 @@ impl Data {
             com_offset: vec![z; n],
             force: vec![z; n],
             moment: vec![z; n],
+            subspace_lin: vec![z; n],
             composite: vec![CompositeInertia::default(); n],
             tau: DVector::zeros(n),
             mass_matrix: DMatrix::zeros(n, n),

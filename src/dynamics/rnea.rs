@@ -1,50 +1,108 @@
 //! Recursive Newton-Euler inverse dynamics in world coordinates, and gravity torques.
 
-use super::kinematics::{forward_kinematics, forward_velocities};
+use super::kinematics::forward_kinematics;
 use super::model::{Data, JointKind, Model};
-use super::spatial::Vec3;
+use super::spatial::{Mat3, Vec3};
 use nalgebra::DVector;
+
+/// Centre-of-mass offsets of every body in world axes (after FK): c_w = R c.
+pub(crate) fn update_com_offsets(model: &Model, data: &mut Data) {
+    for (i, body) in model.inertias.iter().enumerate() {
+        data.com_offset[i] = data.body_pose[i].rot * body.com;
+    }
+}
 
 /// Rotated inertias and centre-of-mass offsets of every body in world axes (after FK):
 /// I_w = R I Rᵀ, c_w = R c.
 pub(crate) fn update_world_inertias(model: &Model, data: &mut Data) {
     for (i, body) in model.inertias.iter().enumerate() {
         let r = data.body_pose[i].rot;
-        data.inertia_world[i] = r * body.inertia * r.transpose();
+        data.inertia_world[i] = rotate_inertia(&r, &body.inertia);
         data.com_offset[i] = r * body.com;
     }
 }
 
-/// Newton-Euler passes on the current kinematics (FK, velocities and world inertias up to date).
-/// Forward: αᵢ = αλ + ωλ × sᵢq̇ᵢ + sᵢq̈ᵢ, aᵢ = aλ + αλ × r + ωλ × (ωλ × r), with a₀ = −g when
-/// `gravity`; body wrench f = m a_c, n = I α + ω × I ω + c × f. Backward: τᵢ = sᵢ · nᵢ (sᵢ · fᵢ if
-/// prismatic), children add f and n + r × f to their parent. Writes into `out`.
-pub(crate) fn rnea_pass(model: &Model, data: &mut Data, v: &[f64], a: Option<&[f64]>, gravity: bool, out: Output) {
+/// R I Rᵀ of a symmetric I: T = I Rᵀ (rows of Rᵀ scaled when I is diagonal, as for most links),
+/// then only the six distinct entries of R T.
+#[inline]
+fn rotate_inertia(r: &Mat3, inertia: &Mat3) -> Mat3 {
+    let i = inertia;
+    let t = if i[(0, 1)] == 0.0 && i[(0, 2)] == 0.0 && i[(1, 2)] == 0.0 {
+        let rt = r.transpose();
+        Mat3::from_rows(&[rt.row(0) * i[(0, 0)], rt.row(1) * i[(1, 1)], rt.row(2) * i[(2, 2)]])
+    } else {
+        i * r.transpose()
+    };
+    let e = |a: usize, b: usize| r[(a, 0)] * t[(0, b)] + r[(a, 1)] * t[(1, b)] + r[(a, 2)] * t[(2, b)];
+    let (xx, xy, xz, yy, yz, zz) = (e(0, 0), e(0, 1), e(0, 2), e(1, 1), e(1, 2), e(2, 2));
+    Mat3::new(xx, xy, xz, xy, yy, yz, xz, yz, zz)
+}
+
+/// Where the forward pass of Newton-Euler gets the body velocities and accelerations from.
+#[derive(Clone, Copy)]
+pub(crate) enum Forward<'a> {
+    /// recurse from the base: ωᵢ = ωλ + sᵢq̇ᵢ, αᵢ = αλ + ωλ × sᵢq̇ᵢ + sᵢq̈ᵢ (q̈ = 0 if `a` is None),
+    /// aᵢ = aλ + αλ × r + ωλ × (ωλ × r) (prismatic: αᵢ = αλ, aᵢ += 2 ωλ × sᵢq̇ᵢ + sᵢq̈ᵢ), r = pᵢ − pλ
+    Recurse { v: &'a [f64], a: Option<&'a [f64]> },
+    /// q̈ = 0 and `forward_velocities` already ran: ωᵢ as stored, αᵢ = α_bias, aᵢ = a_bias + a₀
+    FromBias,
+}
+
+/// Which rotational inertias the Newton-Euler pass uses.
+#[derive(Clone, Copy)]
+pub(crate) enum InertiaAxes {
+    /// `data.inertia_world` (up to date because CRBA needs it too)
+    World,
+    /// the body-frame inertias, rotated on the fly: R (I Rᵀα + Rᵀω × I Rᵀω)
+    Body,
+}
+
+/// Newton-Euler passes on the current kinematics (FK and centre-of-mass offsets up to date), with
+/// a₀ = −g when `gravity`. Body wrench f = m a_c, n = I α + ω × I ω + c × f. Backward: τᵢ = sᵢ · nᵢ
+/// (sᵢ · fᵢ if prismatic), children add f and n + r × f to their parent. Writes into `out`.
+pub(crate) fn rnea_pass(model: &Model, data: &mut Data, forward: Forward, gravity: bool, axes: InertiaAxes, out: Output) {
     let a0 = if gravity { -model.gravity } else { Vec3::zeros() };
     for (i, joint) in model.joints.iter().enumerate() {
-        let (w_p, al_p, a_p, p_p) = match joint.parent {
-            Some(p) => (data.omega[p], data.alpha[p], data.acc[p], data.body_pose[p].pos),
-            None => (Vec3::zeros(), Vec3::zeros(), a0, Vec3::zeros()),
-        };
-        let s = data.axis_world[i];
-        let qdd = a.map_or(0.0, |a| a[i]);
-        let r = data.body_pose[i].pos - p_p;
-        let mut acc = a_p + al_p.cross(&r) + w_p.cross(&w_p.cross(&r));
-        let alpha = match joint.kind {
-            JointKind::Revolute => al_p + w_p.cross(&(s * v[i])) + s * qdd,
-            JointKind::Prismatic => {
-                acc += w_p.cross(&(s * v[i])) * 2.0 + s * qdd;
-                al_p
+        let (w, alpha, acc) = match forward {
+            Forward::FromBias => (data.omega[i], data.alpha_bias[i], data.acc_bias[i] + a0),
+            Forward::Recurse { v, a } => {
+                let (w_p, al_p, a_p, p_p) = match joint.parent {
+                    Some(p) => (data.omega[p], data.alpha[p], data.acc[p], data.body_pose[p].pos),
+                    None => (Vec3::zeros(), Vec3::zeros(), a0, Vec3::zeros()),
+                };
+                let s = data.axis_world[i];
+                let sq = s * v[i];
+                let qdd = a.map_or(0.0, |a| a[i]);
+                let r = data.body_pose[i].pos - p_p;
+                let mut acc = a_p + al_p.cross(&r) + w_p.cross(&w_p.cross(&r));
+                let (w, alpha) = match joint.kind {
+                    JointKind::Revolute => (w_p + sq, al_p + w_p.cross(&sq) + s * qdd),
+                    JointKind::Prismatic => {
+                        acc += w_p.cross(&sq) * 2.0 + s * qdd;
+                        (w_p, al_p)
+                    }
+                };
+                data.omega[i] = w;
+                data.alpha[i] = alpha;
+                data.acc[i] = acc;
+                (w, alpha, acc)
             }
         };
-        data.alpha[i] = alpha;
-        data.acc[i] = acc;
-        let w = data.omega[i];
         let c = data.com_offset[i];
-        let mass = model.inertias[i].mass;
-        let f = (acc + alpha.cross(&c) + w.cross(&w.cross(&c))) * mass;
-        let iw = data.inertia_world[i];
-        data.moment[i] = iw * alpha + w.cross(&(iw * w)) + c.cross(&f);
+        let body = &model.inertias[i];
+        let f = (acc + alpha.cross(&c) + w.cross(&w.cross(&c))) * body.mass;
+        let n_com = match axes {
+            InertiaAxes::World => {
+                let iw = data.inertia_world[i];
+                iw * alpha + w.cross(&(iw * w))
+            }
+            InertiaAxes::Body => {
+                let r = data.body_pose[i].rot;
+                let (alpha_b, w_b) = (r.tr_mul(&alpha), r.tr_mul(&w));
+                r * (body.inertia * alpha_b + w_b.cross(&(body.inertia * w_b)))
+            }
+        };
+        data.moment[i] = n_com + c.cross(&f);
         data.force[i] = f;
     }
     let tau = match out {
@@ -73,22 +131,23 @@ pub(crate) enum Output {
     Nle,
 }
 
-/// τ = M(q) q̈ + C(q, q̇) q̇ + g(q), into `data.tau`.
+/// τ = M(q) q̈ + C(q, q̇) q̇ + g(q), into `data.tau` (also updates the poses and `data.omega`).
 pub fn rnea<'a>(model: &Model, data: &'a mut Data, q: &[f64], v: &[f64], a: &[f64]) -> &'a DVector<f64> {
+    assert_eq!(v.len(), model.nv, "v has {} entries, the model {} joints", v.len(), model.nv);
     assert_eq!(a.len(), model.nv, "a has {} entries, the model {} joints", a.len(), model.nv);
     forward_kinematics(model, data, q);
-    forward_velocities(model, data, v);
-    update_world_inertias(model, data);
-    rnea_pass(model, data, v, Some(a), true, Output::Tau);
+    update_com_offsets(model, data);
+    rnea_pass(model, data, Forward::Recurse { v, a: Some(a) }, true, InertiaAxes::Body, Output::Tau);
     &data.tau
 }
 
-/// Bias forces C(q, q̇) q̇ + g(q) = RNEA(q, q̇, 0), into `data.nle`.
+/// Bias forces C(q, q̇) q̇ + g(q) = RNEA(q, q̇, 0), into `data.nle` (also updates the poses and
+/// `data.omega`).
 pub fn nonlinear_effects<'a>(model: &Model, data: &'a mut Data, q: &[f64], v: &[f64]) -> &'a DVector<f64> {
+    assert_eq!(v.len(), model.nv, "v has {} entries, the model {} joints", v.len(), model.nv);
     forward_kinematics(model, data, q);
-    forward_velocities(model, data, v);
-    update_world_inertias(model, data);
-    rnea_pass(model, data, v, None, true, Output::Nle);
+    update_com_offsets(model, data);
+    rnea_pass(model, data, Forward::Recurse { v, a: None }, true, InertiaAxes::Body, Output::Nle);
     &data.nle
 }
 

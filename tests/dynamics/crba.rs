@@ -119,3 +119,31 @@ fn cholesky_reports_the_failing_pivot() {
     let mut neg = DMatrix::from_diagonal(&DVector::from_vec(vec![1.0, -1.0]));
     assert!(cholesky_in_place(&mut neg).is_err());
 }
+
+#[test]
+fn cholesky_of_larger_matrices_takes_the_general_path() {
+    // n > 16 leaves the stack-scratch fast path of the factorisation and of the solve
+    let mut rng = Rng::new(35);
+    for n in [1, 2, 7, 16, 17, 40] {
+        let b = DMatrix::from_fn(n, n, |_, _| rng.uniform(-1.0, 1.0));
+        let m = &b * b.transpose() + DMatrix::identity(n, n) * 0.5;
+        let mut l = m.clone();
+        cholesky_in_place(&mut l).unwrap();
+        assert_close(flat(&(&l * l.transpose())), flat(&m), 1e-13, &format!("L Lᵀ = M, n = {n}"));
+        let expected = m.clone().cholesky().unwrap().l();
+        assert_close(flat(&l), flat(&expected), 1e-12, &format!("same factor as nalgebra, n = {n}"));
+        let rhs = rng.vec(n, -1.0, 1.0);
+        let mut x = rhs.clone();
+        cholesky_solve_in_place(&l, &mut x);
+        assert_close((&m * dvec(&x)).as_slice(), &rhs, 1e-12, &format!("M x = b, n = {n}"));
+        // only the lower triangle is read
+        let mut lower_only = m.clone();
+        for j in 0..n {
+            for i in 0..j {
+                lower_only[(i, j)] = f64::NAN;
+            }
+        }
+        cholesky_in_place(&mut lower_only).unwrap();
+        assert_eq!(lower_only, l, "n = {n}");
+    }
+}

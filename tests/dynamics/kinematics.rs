@@ -192,3 +192,30 @@ fn point_quantities_agree_with_a_frame_added_at_the_point() {
     assert_eq!(point_velocity(&data, None, &Vec3::new(1.0, 2.0, 3.0)), Vec6::zeros());
     assert_eq!(point_bias_acceleration(&data, None, &Vec3::new(1.0, 2.0, 3.0)), Vec6::zeros());
 }
+
+#[test]
+fn joint_placement_fast_paths_match_the_general_rotation() {
+    // ±x, ±y, ±z axes take a shortcut; it must equal origin ∘ X_J(q) with Rodrigues' formula
+    let origin = Pose::from_xyz_rpy([0.1, -0.2, 0.3], [0.4, -0.5, 0.6]);
+    let mut axes: Vec<Vec3> = Vec::new();
+    for k in 0..3 {
+        for sign in [1.0, -1.0] {
+            let mut a = Vec3::zeros();
+            a[k] = sign;
+            axes.push(a);
+        }
+    }
+    axes.push(Vec3::new(0.3, -0.5, 0.8).normalize());
+    axes.push(Vec3::new(0.0, 0.6, 0.8));
+    for axis in axes {
+        for kind in [JointKind::Revolute, JointKind::Prismatic] {
+            let joint = Joint { name: "j".into(), kind, parent: None, origin, axis, limits: JointLimits::default() };
+            for q in [-2.5, -0.3, 0.0, 0.7, 3.0] {
+                let fast = tandem::dynamics::kinematics::joint_placement(&joint, q);
+                let reference = origin.compose(&tandem::dynamics::kinematics::joint_motion(kind, &axis, q));
+                assert_close(fast.rot.as_slice(), reference.rot.as_slice(), 1e-15, &format!("{kind:?} {axis:?} {q}"));
+                assert_close(fast.pos.as_slice(), reference.pos.as_slice(), 1e-15, &format!("{kind:?} {axis:?} {q}"));
+            }
+        }
+    }
+}

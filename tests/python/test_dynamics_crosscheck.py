@@ -33,6 +33,10 @@ How MuJoCo is made to model the same rigid bodies (checked by assertions below, 
 
 Pinocchio builds its fixed-base model from the same URDF (``buildModelFromUrdf``).
 
+tandem's M, C q̇ + g, g, J and J̇q̇ are checked twice per state: from the separate algorithms
+(``crba``, ``nonlinear_effects``, ``gravity``, ``forward_kinematics`` + ``forward_velocities``) and
+from the fused ``compute_all_terms`` that a control step uses; the reported error is the worse.
+
 Run as a script (``python tests/python/test_dynamics_crosscheck.py``) it prints the worst
 relative error of every quantity for every robot and engine.
 """
@@ -271,9 +275,12 @@ class Worst:
 
     def update(self, ours: dict, ref: dict, index: int):
         for k in QUANTITIES:
-            e = rel_err(ours[k], ref[k])
-            if not e <= self.err[k]:  # also catches NaN
-                self.err[k], self.at[k] = e, index
+            # the separate algorithms and, where it provides the quantity, the fused compute_all_terms
+            candidates = [ours[k]] + ([ours["all_terms"][k]] if k in ours.get("all_terms", {}) else [])
+            for value in candidates:
+                e = rel_err(value, ref[k])
+                if not e <= self.err[k]:  # also catches NaN
+                    self.err[k], self.at[k] = e, index
 
 
 def crosscheck(case: Case) -> dict[str, Worst]:
