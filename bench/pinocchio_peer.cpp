@@ -32,8 +32,8 @@
 
 namespace pin = pinocchio;
 
-static constexpr int SAMPLES = 101;
-static constexpr int ITERS = 2000;
+static constexpr int SAMPLES = 1001;
+static constexpr int ITERS = 100;
 
 // Keeps the compiler from discarding or hoisting work (as Rust's black_box).
 template <class T> inline __attribute__((always_inline)) void keep(T const& value) {

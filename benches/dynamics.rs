@@ -14,8 +14,10 @@ use tandem::dynamics::*;
 use tandem::linalg::cholesky_solve_in_place;
 
 /// Samples per kernel and calls per sample of the shared protocol (same numbers in the C++ peer).
-const SAMPLES: usize = 101;
-const ITERS: usize = 2000;
+/// Samples stay short (≤ 0.3 ms) so that most of them run without being preempted on a shared
+/// machine, which makes the median robust.
+const SAMPLES: usize = 1001;
+const ITERS: usize = 100;
 
 /// The benchmark state (same numbers in the C++ peer).
 const Q: [f64; 7] = [0.3, -0.5, 0.8, -1.2, 0.4, 0.9, -0.6];

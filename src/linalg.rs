@@ -17,18 +17,63 @@ const STACK: usize = 16;
 /// A = L Lᵀ in place: the lower triangle of `a` becomes L, the strict upper triangle is zeroed.
 /// Up to 16 x 16 through A = L̃ D L̃ᵀ (unit L̃, row-oriented: Dⱼ = Aⱼⱼ − Σₖ L̃ⱼₖ² Dₖ,
 /// L̃ᵢⱼ = (Aᵢⱼ − Σₖ L̃ᵢₖ L̃ⱼₖ Dₖ) / Dⱼ), then L = L̃ √D, which keeps the square roots out of the
-/// chain of dependent operations; larger matrices by Cholesky-Crout.
+/// chain of dependent operations; larger matrices by Cholesky-Crout. Only the lower triangle of
+/// `a` is read.
 pub fn cholesky_in_place(a: &mut DMatrix<f64>) -> Result<(), NotPositiveDefinite> {
     let n = a.nrows();
     assert_eq!(n, a.ncols(), "Cholesky needs a square matrix, got {} x {}", n, a.ncols());
     if n > STACK {
         return cholesky_crout(a);
     }
-    let s = a.as_mut_slice(); // column-major: (i, j) at i + j n
+    let s = a.as_mut_slice();
+    with_fixed_size!(n, N => ldl_to_cholesky::<N>(n, s, |l, idx| l[idx]))
+}
+
+/// L with A = L Lᵀ from the lower triangle of `a` into `l` (same algorithm as
+/// `cholesky_in_place`, without first copying A).
+pub fn cholesky_into(a: &DMatrix<f64>, l: &mut DMatrix<f64>) -> Result<(), NotPositiveDefinite> {
+    let n = a.nrows();
+    assert_eq!(n, a.ncols(), "Cholesky needs a square matrix, got {} x {}", n, a.ncols());
+    assert_eq!(l.shape(), (n, n), "the factor buffer must be {n} x {n}");
+    if n > STACK {
+        l.as_mut_slice().copy_from_slice(a.as_slice());
+        return cholesky_crout(l);
+    }
+    let src = a.as_slice();
+    let s = l.as_mut_slice();
+    with_fixed_size!(n, N => ldl_to_cholesky::<N>(n, s, |_, idx| src[idx]))
+}
+
+/// Runs `$body` with the const `$N` equal to `$n` for 1 ≤ n ≤ 8 (loops of known length unroll
+/// and keep their operands in registers), and with `$N = 0` (size taken at run time) otherwise.
+macro_rules! with_fixed_size {
+    ($n:expr, $N:ident => $body:expr) => {
+        match $n {
+            1 => { const $N: usize = 1; $body }
+            2 => { const $N: usize = 2; $body }
+            3 => { const $N: usize = 3; $body }
+            4 => { const $N: usize = 4; $body }
+            5 => { const $N: usize = 5; $body }
+            6 => { const $N: usize = 6; $body }
+            7 => { const $N: usize = 7; $body }
+            8 => { const $N: usize = 8; $body }
+            _ => { const $N: usize = 0; $body }
+        }
+    };
+}
+use with_fixed_size;
+
+/// The small-matrix factorisation into `s` (column-major n x n); `read(s, idx)` gives Aᵢⱼ at
+/// idx = i + j n, read once before that entry of `s` is written.
+/// `FIXED` is n when known at compile time, 0 otherwise.
+#[inline(always)]
+fn ldl_to_cholesky<const FIXED: usize>(n: usize, s: &mut [f64], read: impl Fn(&[f64], usize) -> f64) -> Result<(), NotPositiveDefinite> {
+    let n = if FIXED > 0 { FIXED } else { n };
+    let s = &mut s[..n * n];
     let mut pivot = [0.0; STACK];
     let mut row = [0.0; STACK]; // L̃ⱼₖ Dₖ for the current j
     for j in 0..n {
-        let mut d = s[j + j * n];
+        let mut d = read(s, j + j * n);
         for k in 0..j {
             let l = s[j + k * n];
             row[k] = l * pivot[k];
@@ -40,7 +85,7 @@ pub fn cholesky_in_place(a: &mut DMatrix<f64>) -> Result<(), NotPositiveDefinite
         pivot[j] = d;
         let inv = 1.0 / d;
         for i in (j + 1)..n {
-            let mut x = s[i + j * n];
+            let mut x = read(s, i + j * n);
             for k in 0..j {
                 x -= s[i + k * n] * row[k];
             }
@@ -49,11 +94,13 @@ pub fn cholesky_in_place(a: &mut DMatrix<f64>) -> Result<(), NotPositiveDefinite
     }
     for j in 0..n {
         let root = pivot[j].sqrt();
-        let col = &mut s[j * n..(j + 1) * n];
-        col[..j].fill(0.0);
-        col[j] = root;
-        for x in &mut col[j + 1..] {
-            *x *= root;
+        // one pass per column (a separate fill of the upper part would be a memset call each)
+        for (i, x) in s[j * n..(j + 1) * n].iter_mut().enumerate() {
+            *x = match i.cmp(&j) {
+                std::cmp::Ordering::Less => 0.0,
+                std::cmp::Ordering::Equal => root,
+                std::cmp::Ordering::Greater => *x * root,
+            };
         }
     }
     Ok(())
@@ -100,14 +147,17 @@ pub fn cholesky_solve_in_place(l: &DMatrix<f64>, b: &mut [f64]) {
         for (k, x) in inv[..n].iter_mut().enumerate() {
             *x = 1.0 / s[k + k * n];
         }
-        substitute(s, b, n, |k| inv[k]);
+        with_fixed_size!(n, N => substitute::<N>(s, b, n, |k| inv[k]))
     } else {
-        substitute(s, b, n, |k| 1.0 / s[k + k * n]);
+        substitute::<0>(s, b, n, |k| 1.0 / s[k + k * n]);
     }
 }
 
+/// `FIXED` is n when known at compile time, 0 otherwise.
 #[inline(always)]
-fn substitute(s: &[f64], b: &mut [f64], n: usize, inv: impl Fn(usize) -> f64) {
+fn substitute<const FIXED: usize>(s: &[f64], b: &mut [f64], n: usize, inv: impl Fn(usize) -> f64) {
+    let n = if FIXED > 0 { FIXED } else { n };
+    let (s, b) = (&s[..n * n], &mut b[..n]);
     for i in 0..n {
         let mut x = b[i];
         for k in 0..i {

@@ -4,7 +4,7 @@ use super::kinematics::{forward_kinematics, forward_velocities};
 use super::model::{CompositeInertia, Data, JointKind, Model};
 use super::rnea::{gravity_from_kinematics, rnea_pass, update_world_inertias, Forward, InertiaAxes, Output};
 use super::spatial::{Mat3, Vec3};
-use crate::linalg::{cholesky_in_place, cholesky_solve_in_place, NotPositiveDefinite};
+use crate::linalg::{cholesky_into, cholesky_solve_in_place, NotPositiveDefinite};
 use nalgebra::{DMatrix, DVector};
 
 /// Motion subspace of joint i about the world origin: (ω, v₀) = (s, p × s) revolute, (0, s) prismatic.
@@ -101,8 +101,7 @@ pub fn compute_all_terms(model: &Model, data: &mut Data, q: &[f64], v: &[f64]) {
 
 /// Cholesky factor of M(q) from `data.mass_matrix` into `data.mass_chol` (M = L Lᵀ).
 pub fn factor_mass_matrix(data: &mut Data) -> Result<(), NotPositiveDefinite> {
-    data.mass_chol.as_mut_slice().copy_from_slice(data.mass_matrix.as_slice());
-    cholesky_in_place(&mut data.mass_chol)
+    cholesky_into(&data.mass_matrix, &mut data.mass_chol)
 }
 
 /// Forward dynamics q̈ = M(q)⁻¹ (τ − C(q, q̇) q̇ − g(q)) by CRBA and Cholesky, into `data.ddq`

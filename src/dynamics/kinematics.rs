@@ -56,6 +56,14 @@ fn principal_axis(a: &Vec3) -> Option<(Axis, f64)> {
 /// oMᵢ = oMλ(i) · originᵢ · X_J(qᵢ) for every body, world joint axes sᵢ = oRᵢ aᵢ, and frame poses.
 pub fn forward_kinematics(model: &Model, data: &mut Data, q: &[f64]) {
     assert_eq!(q.len(), model.nv, "q has {} entries, the model {} joints", q.len(), model.nv);
+    assert!(
+        data.body_pose.len() == model.nv && data.frame_pose.len() == model.frames.len(),
+        "Data has {} bodies and {} frames, the model {} and {}: create it with Data::new(&model) after the last add_frame",
+        data.body_pose.len(),
+        data.frame_pose.len(),
+        model.nv,
+        model.frames.len()
+    );
     for (i, joint) in model.joints.iter().enumerate() {
         let local = joint_placement(joint, q[i]);
         let pose = match joint.parent {

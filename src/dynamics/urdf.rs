@@ -46,7 +46,8 @@ fn check_joint_types(text: &str) -> Result<(), ModelError> {
             continue;
         }
         let tag = &rest[..rest.find('>').unwrap_or(rest.len())];
-        let kind = attribute(tag, "type").unwrap_or_default();
+        // <joint name=".."> without a type is a reference (inside <transmission>), not a definition
+        let Some(kind) = attribute(tag, "type") else { continue };
         if !KNOWN.contains(&kind) {
             let name = attribute(tag, "name").unwrap_or("?");
             return Err(ModelError::UnsupportedJointType { joint: name.to_string(), kind: kind.to_string() });

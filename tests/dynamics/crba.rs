@@ -3,7 +3,7 @@
 use crate::support::*;
 use nalgebra::{DMatrix, DVector};
 use tandem::dynamics::*;
-use tandem::linalg::{cholesky_in_place, cholesky_solve_columns_in_place, cholesky_solve_in_place, NotPositiveDefinite};
+use tandem::linalg::{cholesky_in_place, cholesky_into, cholesky_solve_columns_in_place, cholesky_solve_in_place, NotPositiveDefinite};
 
 #[test]
 fn mass_matrix_columns_are_rnea_differences() {
@@ -121,10 +121,10 @@ fn cholesky_reports_the_failing_pivot() {
 }
 
 #[test]
-fn cholesky_of_larger_matrices_takes_the_general_path() {
-    // n > 16 leaves the stack-scratch fast path of the factorisation and of the solve
+fn cholesky_of_every_size_path() {
+    // n ≤ 8: sizes fixed at compile time; n ≤ 16: stack scratch; n > 16: general path
     let mut rng = Rng::new(35);
-    for n in [1, 2, 7, 16, 17, 40] {
+    for n in [1, 2, 3, 5, 7, 8, 9, 16, 17, 40] {
         let b = DMatrix::from_fn(n, n, |_, _| rng.uniform(-1.0, 1.0));
         let m = &b * b.transpose() + DMatrix::identity(n, n) * 0.5;
         let mut l = m.clone();
@@ -132,6 +132,9 @@ fn cholesky_of_larger_matrices_takes_the_general_path() {
         assert_close(flat(&(&l * l.transpose())), flat(&m), 1e-13, &format!("L Lᵀ = M, n = {n}"));
         let expected = m.clone().cholesky().unwrap().l();
         assert_close(flat(&l), flat(&expected), 1e-12, &format!("same factor as nalgebra, n = {n}"));
+        let mut into = DMatrix::from_element(n, n, f64::NAN);
+        cholesky_into(&m, &mut into).unwrap();
+        assert_eq!(into, l, "out-of-place factor, n = {n}");
         let rhs = rng.vec(n, -1.0, 1.0);
         let mut x = rhs.clone();
         cholesky_solve_in_place(&l, &mut x);

@@ -219,3 +219,12 @@ fn joint_placement_fast_paths_match_the_general_rotation() {
         }
     }
 }
+
+#[test]
+#[should_panic(expected = "create it with Data::new(&model) after the last add_frame")]
+fn data_made_before_add_frame_is_refused_with_a_clear_message() {
+    let mut model = load("planar3");
+    let mut data = Data::new(&model);
+    model.add_frame("late", "tip", Pose::IDENTITY).unwrap();
+    forward_kinematics(&model, &mut data, &[0.0; 3]);
+}

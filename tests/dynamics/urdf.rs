@@ -258,6 +258,9 @@ fn rejects_other_malformed_input_by_name() {
     assert!(matches!(error_of("<robot name='r'><link name='a'/><link name='a'/></robot>"), ModelError::DuplicateName(n) if n == "a"));
     assert!(matches!(error_of("<robot name='r'><link name='a'/><link name='b'/></robot>"), ModelError::SeveralRoots(..)));
     assert!(matches!(error_of("<robot name='r'><link name='a'"), ModelError::Parse(_)));
+    // a joint definition without a type
+    let untyped = one_link("revolute", "", GOOD_INERTIAL).replace(r#" type="revolute""#, "");
+    assert!(matches!(error_of(&untyped), ModelError::Parse(_)));
 }
 
 #[test]
@@ -265,4 +268,17 @@ fn rejects_oversized_input() {
     let mut text = one_link("revolute", "", GOOD_INERTIAL);
     text.push_str(&" ".repeat(tandem::dynamics::urdf::MAX_URDF_BYTES));
     assert!(matches!(error_of(&text), ModelError::Unsafe(m) if m.contains("bytes")));
+}
+
+#[test]
+fn accepts_transmission_and_gazebo_blocks() {
+    // ROS URDFs name joints inside <transmission> without a type; they are not joint definitions
+    let extra = r#"<transmission name="t1"><type>transmission_interface/SimpleTransmission</type>
+        <joint name="j1"><hardwareInterface>hardware_interface/EffortJointInterface</hardwareInterface></joint>
+        <actuator name="m1"><mechanicalReduction>1</mechanicalReduction></actuator></transmission>
+        <gazebo reference="l1"><material>Gazebo/Orange</material></gazebo></robot>"#;
+    let urdf = one_link("revolute", "", GOOD_INERTIAL).replace("</robot>", extra);
+    let model = parse_urdf(&urdf).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(model.nv, 1);
+    assert_eq!(model.joints[0].name, "j1");
 }
