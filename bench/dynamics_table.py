@@ -1,7 +1,7 @@
 """Formats the runs of scripts/bench-dynamics as a markdown table (tandem vs Pinocchio C++).
 
-Usage: python bench/dynamics_table.py <out_dir>   (reads tandem.*.txt, peer.*.txt, python.txt
-and, when present, criterion estimates). Per kernel, the median of the per-round medians.
+Usage: python bench/dynamics_table.py <out_dir> [--criterion]   (reads tandem.*.txt, peer.*.txt,
+python.txt and, with --criterion, criterion's estimates of the same run). Per kernel, the median of the per-round medians.
 """
 
 import json
@@ -48,7 +48,7 @@ def pick(results, names):
     return min(found) if found else (math.nan, "")
 
 
-def main(out: Path):
+def main(out: Path, with_criterion: bool):
     ours, our_check = read_runs(sorted(out.glob("tandem.*.txt")))
     peer, peer_check = read_runs(sorted(out.glob("peer.*.txt")))
     python, _ = read_runs([out / "python.txt"]) if (out / "python.txt").exists() else ({}, None)
@@ -59,7 +59,7 @@ def main(out: Path):
     if not err < 1e-9:
         sys.exit(f"tandem and the Pinocchio peer disagree on RNEA at the benchmark state (rel. {err:.1e})")
     crit = {}
-    for k, *_ in ROWS:
+    for k, *_ in ROWS if with_criterion else []:
         est = Path("target/criterion/iiwa14") / k / "new" / "estimates.json"
         if est.exists():
             crit[k] = json.loads(est.read_text())["median"]["point_estimate"]
@@ -87,9 +87,13 @@ def main(out: Path):
         lines.append(f"- {k}: {calls}" + (f" → {chosen}" if len(names) > 1 else ""))
     if "binding_overhead" in python:
         lines += ["", f"Pinocchio's Python figures include the binding overhead of every call (here "
-                  f"{python['binding_overhead']:.0f} ns for `model.existFrame`, a call that does almost no work; several calls per kernel)."]
+                  f"{python['binding_overhead']:.0f} ns to read `model.nv` through the bindings on this machine; several calls per kernel)."]
+    if crit:
+        lines += ["", "The criterion column (`cargo bench --bench dynamics`, median of its samples) uses samples of "
+                  "up to milliseconds, which on a shared machine include preemption; the protocol columns use "
+                  "samples of at most 0.3 ms."]
     print("\n".join(lines))
 
 
 if __name__ == "__main__":
-    main(Path(sys.argv[1]))
+    main(Path(sys.argv[1]), "--criterion" in sys.argv[2:])

@@ -83,12 +83,17 @@ def main(urdf: str):
             per_call.append((time.perf_counter_ns() - t) / ITERS)
         per_call.sort()
         print(f"{name} {per_call[SAMPLES // 2]:.2f} {per_call[0]:.2f}")
-    # the bare cost of one call into the bindings that does no work, for the note under the table
+    # the bare cost of crossing into the bindings (a property read, minus the empty loop), for the
+    # note under the table
+    n = 200000
     t = time.perf_counter_ns()
-    for _ in range(100000):
-        model.existFrame("iiwa_link_ee")
-    print(f"binding_overhead {(time.perf_counter_ns() - t) / 100000:.2f} 0")
-
+    for _ in range(n):
+        pass
+    empty = time.perf_counter_ns() - t
+    t = time.perf_counter_ns()
+    for _ in range(n):
+        model.nv  # noqa: B018
+    print(f"binding_overhead {(time.perf_counter_ns() - t - empty) / n:.2f} 0")
 
 if __name__ == "__main__":
     main(sys.argv[1])

@@ -44,7 +44,6 @@ impl Bench {
         crba(&model, &mut data, &Q);
         Bench { model, data, frame, tau, jac, rhs: vec![0.0; 7] }
     }
-
 }
 
 // One call of each kernel; inputs and outputs pass through black_box. Each is its own function

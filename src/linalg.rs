@@ -79,6 +79,7 @@ fn ldl_to_cholesky<const FIXED: usize>(n: usize, s: &mut [f64], read: impl Fn(&[
             row[k] = l * pivot[k];
             d -= l * row[k];
         }
+        #[allow(clippy::neg_cmp_op_on_partial_ord)] // also rejects NaN
         if !(d > 0.0) || !d.is_finite() {
             return Err(NotPositiveDefinite { pivot: j, value: d });
         }
@@ -116,6 +117,7 @@ fn cholesky_crout(a: &mut DMatrix<f64>) -> Result<(), NotPositiveDefinite> {
             let l = s[j + k * n];
             d -= l * l;
         }
+        #[allow(clippy::neg_cmp_op_on_partial_ord)] // also rejects NaN
         if !(d > 0.0) || !d.is_finite() {
             return Err(NotPositiveDefinite { pivot: j, value: d });
         }

@@ -112,7 +112,16 @@ fn the_counter_sees_allocations_reallocations_and_frees() {
 fn counts_are_per_thread() {
     let spawn_and_allocate = |n: usize| {
         std::thread::scope(|s| {
-            s.spawn(move || count_heap_ops(|| (0..n).map(|i| black_box(vec![i; 10])).count()).1).join().unwrap()
+            s.spawn(move || {
+                count_heap_ops(|| {
+                    for i in 0..n {
+                        black_box(vec![i; 10]);
+                    }
+                })
+                .1
+            })
+            .join()
+            .unwrap()
         })
     };
     spawn_and_allocate(0); // first spawn of the process may cache settings on the heap

@@ -3,7 +3,9 @@
 use crate::support::*;
 use nalgebra::{DMatrix, DVector};
 use tandem::dynamics::*;
-use tandem::linalg::{cholesky_in_place, cholesky_into, cholesky_solve_columns_in_place, cholesky_solve_in_place, NotPositiveDefinite};
+use tandem::linalg::{
+    NotPositiveDefinite, cholesky_in_place, cholesky_into, cholesky_solve_columns_in_place, cholesky_solve_in_place,
+};
 
 #[test]
 fn mass_matrix_columns_are_rnea_differences() {

@@ -61,7 +61,8 @@ fn bias_acceleration_matches_the_derivative_of_the_jacobian_along_the_velocity()
             let (q, v, _) = rng.state(&model);
             forward_kinematics(&model, &mut data, &q);
             forward_velocities(&model, &mut data, &v);
-            let biases: Vec<Vec6> = (0..model.frames.len()).map(|f| frame_bias_acceleration(&model, &data, f)).collect();
+            let biases: Vec<Vec6> =
+                (0..model.frames.len()).map(|f| frame_bias_acceleration(&model, &data, f)).collect();
             for (f, bias) in biases.iter().enumerate() {
                 let plus = jacobian_at(&model, &mut data, f, &step(&q, &v, h));
                 let minus = jacobian_at(&model, &mut data, f, &step(&q, &v, -h));
@@ -112,7 +113,12 @@ fn columns_of_joints_that_do_not_carry_the_frame_are_zero() {
     let jac = jacobian_at(&model, &mut data, model.frame_id("tool").unwrap(), &q);
     let slide = joint("j_slide");
     assert!(jac.fixed_view::<3, 1>(3, slide).iter().all(|&x| x == 0.0));
-    assert_close(jac.fixed_view::<3, 1>(0, slide).as_slice(), data.axis_world[slide].as_slice(), 0.0, "prismatic column");
+    assert_close(
+        jac.fixed_view::<3, 1>(0, slide).as_slice(),
+        data.axis_world[slide].as_slice(),
+        0.0,
+        "prismatic column",
+    );
     // the base frame does not move at all
     let base = jacobian_at(&model, &mut data, model.frame_id("base").unwrap(), &q);
     assert!(base.iter().all(|&x| x == 0.0));

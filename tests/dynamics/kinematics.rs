@@ -64,9 +64,10 @@ fn merged_fixed_links_keep_their_frames() {
     let q = rng.q(&model);
     forward_kinematics(&model, &mut data, &q);
     let id = |n: &str| model.frame_id(n).unwrap();
-    for (child, parent, xyz, rpy) in
-        [("tool", "spinner", [0.1, 0.02, 0.0], [0.3, 0.2, 0.1]), ("sensor", "poker", [0.01, 0.0, 0.1], [0.0, -0.7, 0.2])]
-    {
+    for (child, parent, xyz, rpy) in [
+        ("tool", "spinner", [0.1, 0.02, 0.0], [0.3, 0.2, 0.1]),
+        ("sensor", "poker", [0.01, 0.0, 0.1], [0.0, -0.7, 0.2]),
+    ] {
         let expected = data.frame_pose[id(parent)].compose(&Pose::from_xyz_rpy(xyz, rpy));
         let got = data.frame_pose[id(child)];
         assert_close(got.pos.as_slice(), expected.pos.as_slice(), 1e-15, child);

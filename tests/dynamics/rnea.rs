@@ -62,8 +62,18 @@ fn gravity_and_bias_are_rnea_with_zero_arguments() {
         for _ in 0..STATES {
             let (q, v, _) = rng.state(&model);
             let g = gravity(&model, &mut data, &q).clone();
-            assert_close(g.as_slice(), rnea(&model, &mut data, &q, &zero, &zero).as_slice(), 1e-13, "g = RNEA(q, 0, 0)");
-            assert_close(g.as_slice(), nonlinear_effects(&model, &mut data, &q, &zero).as_slice(), 1e-13, "g = h(q, 0)");
+            assert_close(
+                g.as_slice(),
+                rnea(&model, &mut data, &q, &zero, &zero).as_slice(),
+                1e-13,
+                "g = RNEA(q, 0, 0)",
+            );
+            assert_close(
+                g.as_slice(),
+                nonlinear_effects(&model, &mut data, &q, &zero).as_slice(),
+                1e-13,
+                "g = h(q, 0)",
+            );
             let nle = nonlinear_effects(&model, &mut data, &q, &v).clone();
             assert_close(nle.as_slice(), rnea(&model, &mut data, &q, &v, &zero).as_slice(), 1e-14, "h = RNEA(q, v, 0)");
         }
@@ -84,7 +94,8 @@ fn gravity_is_the_gradient_of_the_potential_energy() {
             let fd: Vec<f64> = (0..model.nv)
                 .map(|i| {
                     let e = unit(model.nv, i);
-                    (potential_energy(&model, &mut data, &step(&q, &e, h)) - potential_energy(&model, &mut data, &step(&q, &e, -h)))
+                    (potential_energy(&model, &mut data, &step(&q, &e, h))
+                        - potential_energy(&model, &mut data, &step(&q, &e, -h)))
                         / (2.0 * h)
                 })
                 .collect();
@@ -105,9 +116,12 @@ fn coriolis_from_christoffel_symbols_matches_the_bias_and_mdot_minus_2c_is_skew(
         for _ in 0..10 {
             let (q, v, _) = rng.state(&model);
             let dm = mass_derivatives(&model, &mut data, &q);
-            let c = DMatrix::<f64>::from_fn(n, n, |i, j| (0..n).map(|k| 0.5 * (dm[k][(i, j)] + dm[j][(i, k)] - dm[i][(j, k)]) * v[k]).sum());
+            let c = DMatrix::<f64>::from_fn(n, n, |i, j| {
+                (0..n).map(|k| 0.5 * (dm[k][(i, j)] + dm[j][(i, k)] - dm[i][(j, k)]) * v[k]).sum()
+            });
             let mdot = (0..n).fold(DMatrix::<f64>::zeros(n, n), |acc, k| acc + &dm[k] * v[k]);
-            let coriolis = nonlinear_effects(&model, &mut data, &q, &v).clone() - gravity(&model, &mut data, &q).clone();
+            let coriolis =
+                nonlinear_effects(&model, &mut data, &q, &v).clone() - gravity(&model, &mut data, &q).clone();
             assert_close((&c * dvec(&v)).as_slice(), coriolis.as_slice(), 1e-8, &format!("{name} C q̇ = h − g"));
             let n_mat = mdot - 2.0 * c;
             let sym = (&n_mat + n_mat.transpose()) * 0.5;
@@ -196,7 +210,12 @@ fn vertical_prismatic_joint_holds_the_weight_it_carries() {
     for z in [0.0, 0.5] {
         assert_close(gravity(&model, &mut data, &[z]).as_slice(), &[4.0 * 9.81], 1e-14, "lift g");
         assert_close(flat(&mass_at(&model, &mut data, &[z])), &[4.0], 1e-14, "lift M");
-        assert_close(nonlinear_effects(&model, &mut data, &[z], &[3.0]).as_slice(), &[4.0 * 9.81], 1e-14, "no Coriolis");
+        assert_close(
+            nonlinear_effects(&model, &mut data, &[z], &[3.0]).as_slice(),
+            &[4.0 * 9.81],
+            1e-14,
+            "no Coriolis",
+        );
     }
 }
 
@@ -245,7 +264,11 @@ fn compute_all_terms_agrees_with_the_separate_algorithms() {
             frame_jacobian(&model, &all, f, &mut ja);
             frame_jacobian(&model, &data, f, &mut jb);
             assert_eq!(ja, jb, "{name}: J");
-            assert_eq!(frame_bias_acceleration(&model, &all, f), frame_bias_acceleration(&model, &data, f), "{name}: J̇q̇");
+            assert_eq!(
+                frame_bias_acceleration(&model, &all, f),
+                frame_bias_acceleration(&model, &data, f),
+                "{name}: J̇q̇"
+            );
         }
     }
 }

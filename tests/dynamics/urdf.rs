@@ -44,7 +44,15 @@ fn inertial_with_rpy_origin_and_off_diagonal_terms_is_rotated_into_the_link_fram
         format!(
             r#"<inertial><origin xyz="0.02 0.01 0.15" rpy="{} {} {}"/><mass value="4"/>
             <inertia ixx="{:.17e}" ixy="{:.17e}" ixz="{:.17e}" iyy="{:.17e}" iyz="{:.17e}" izz="{:.17e}"/></inertial>"#,
-            rpy[0], rpy[1], rpy[2], i[(0, 0)], i[(0, 1)], i[(0, 2)], i[(1, 1)], i[(1, 2)], i[(2, 2)]
+            rpy[0],
+            rpy[1],
+            rpy[2],
+            i[(0, 0)],
+            i[(0, 1)],
+            i[(0, 2)],
+            i[(1, 1)],
+            i[(1, 2)],
+            i[(2, 2)]
         )
     };
     let with_rpy = parse_urdf(&one_link("revolute", "", &inertial([roll, pitch, yaw], &inertia))).unwrap();
@@ -62,7 +70,8 @@ fn fixed_links_merge_into_their_parent_body() {
     // computed here by the parallel-axis theorem
     let (m1, c1) = (2.0, Vec3::new(0.1, 0.0, 0.05));
     let (m2, offset, c2) = (0.5, Vec3::new(0.3, 0.0, 0.0), Vec3::new(0.0, 0.02, 0.0));
-    let (i1, i2) = (Mat3::from_diagonal(&Vec3::new(0.01, 0.02, 0.03)), Mat3::from_diagonal(&Vec3::new(0.004, 0.005, 0.006)));
+    let (i1, i2) =
+        (Mat3::from_diagonal(&Vec3::new(0.01, 0.02, 0.03)), Mat3::from_diagonal(&Vec3::new(0.004, 0.005, 0.006)));
     let urdf = r#"<robot name="r"><link name="base"/>
         <joint name="j1" type="revolute"><parent link="base"/><child link="l1"/>
           <origin xyz="0 0 0" rpy="0 0 0"/><axis xyz="0 1 0"/></joint>
@@ -101,7 +110,10 @@ fn joint_types_axes_and_limits_are_read() {
     assert_close(j("j_elbow").axis.as_slice(), &[0.0, 1.0, 0.0], 0.0, "axis normalised");
     let root = j("j_root");
     assert_close(root.axis.as_slice(), (Vec3::new(0.3, -0.5, 0.8) / 0.98f64.sqrt()).as_slice(), 1e-15, "skewed axis");
-    assert_eq!((root.limits.lower, root.limits.upper, root.limits.velocity, root.limits.effort), (-2.5, 2.5, 3.0, 150.0));
+    assert_eq!(
+        (root.limits.lower, root.limits.upper, root.limits.velocity, root.limits.effort),
+        (-2.5, 2.5, 3.0, 150.0)
+    );
     assert_eq!(model.nv, 5);
     assert_eq!(model.frames.len(), 8, "every link is a frame");
     // parents precede children; branches hang off the trunk
@@ -112,7 +124,11 @@ fn joint_types_axes_and_limits_are_read() {
     assert_eq!(iiwa.joints[0].limits.upper, 2.96705972839);
     assert_eq!(iiwa.joints[6].limits.velocity, 2.356194490192345);
     assert_eq!(iiwa.nv, 7);
-    assert_eq!(iiwa.inertias.iter().map(|i| i.mass).sum::<f64>(), 5.76 + 6.35 + 3.5 * 3.0 + 1.8 + 1.2, "link 0 stays on the base");
+    assert_eq!(
+        iiwa.inertias.iter().map(|i| i.mass).sum::<f64>(),
+        5.76 + 6.35 + 3.5 * 3.0 + 1.8 + 1.2,
+        "link 0 stays on the base"
+    );
 }
 
 #[test]
@@ -223,7 +239,10 @@ fn unknown_frames_are_reported_by_name() {
 
 #[test]
 fn rejects_document_type_declarations_and_entities() {
-    let doctype = format!(r#"<?xml version="1.0"?><!DOCTYPE robot [<!ENTITY m "1">]>{}"#, one_link("revolute", "", GOOD_INERTIAL));
+    let doctype = format!(
+        r#"<?xml version="1.0"?><!DOCTYPE robot [<!ENTITY m "1">]>{}"#,
+        one_link("revolute", "", GOOD_INERTIAL)
+    );
     let err = error_of(&doctype);
     assert!(matches!(err, ModelError::Unsafe(_)), "{err:?}");
     assert_names(&err, &["document type", "entities"]);
@@ -233,7 +252,14 @@ fn rejects_document_type_declarations_and_entities() {
 
 #[test]
 fn rejects_mesh_paths_outside_the_folder() {
-    for file in ["../../etc/passwd.stl", "/etc/passwd", "meshes/../../x.stl", "file:///etc/x.stl", "C:\\x.stl", "http://host/x.stl"] {
+    for file in [
+        "../../etc/passwd.stl",
+        "/etc/passwd",
+        "meshes/../../x.stl",
+        "file:///etc/x.stl",
+        "C:\\x.stl",
+        "http://host/x.stl",
+    ] {
         let body = format!(r#"{GOOD_INERTIAL}<collision><geometry><mesh filename="{file}"/></geometry></collision>"#);
         let err = error_of(&one_link("revolute", "", &body));
         assert!(matches!(err, ModelError::Unsafe(_)), "{file}: {err:?}");
@@ -243,20 +269,32 @@ fn rejects_mesh_paths_outside_the_folder() {
 
 #[test]
 fn rejects_other_malformed_input_by_name() {
-    let err = error_of(&one_link("revolute", "", GOOD_INERTIAL).replace(r#"<axis xyz="0 0 1"/>"#, r#"<axis xyz="0 0 0"/>"#));
+    let err =
+        error_of(&one_link("revolute", "", GOOD_INERTIAL).replace(r#"<axis xyz="0 0 1"/>"#, r#"<axis xyz="0 0 0"/>"#));
     assert_eq!(err, ModelError::ZeroAxis { joint: "j1".into() });
-    let err = error_of(&one_link("revolute", r#"<limit lower="1" upper="-1" effort="1" velocity="1"/>"#, GOOD_INERTIAL));
+    let err =
+        error_of(&one_link("revolute", r#"<limit lower="1" upper="-1" effort="1" velocity="1"/>"#, GOOD_INERTIAL));
     assert_names(&err, &["'j1'", "lower 1", "upper -1"]);
-    let err = error_of(&one_link("revolute", r#"<limit lower="-1" upper="1" effort="-5" velocity="1"/>"#, GOOD_INERTIAL));
+    let err =
+        error_of(&one_link("revolute", r#"<limit lower="-1" upper="1" effort="-5" velocity="1"/>"#, GOOD_INERTIAL));
     assert_names(&err, &["'j1'", "effort -5"]);
-    let err = error_of(&one_link("revolute", "", &GOOD_INERTIAL.replace(r#"<mass value="1"/>"#, r#"<mass value="NaN"/>"#)));
+    let err =
+        error_of(&one_link("revolute", "", &GOOD_INERTIAL.replace(r#"<mass value="1"/>"#, r#"<mass value="NaN"/>"#)));
     assert_names(&err, &["'l1'", "mass"]);
-    let err = error_of(&one_link("revolute", "", GOOD_INERTIAL).replace(r#"xyz="0 0 0.1" rpy="0 0 0""#, r#"xyz="0 inf 0.1" rpy="0 0 0""#));
+    let err = error_of(
+        &one_link("revolute", "", GOOD_INERTIAL)
+            .replace(r#"xyz="0 0 0.1" rpy="0 0 0""#, r#"xyz="0 inf 0.1" rpy="0 0 0""#),
+    );
     assert_names(&err, &["joint 'j1' origin"]);
     let err = error_of(&one_link("fixed", "", GOOD_INERTIAL));
     assert_eq!(err, ModelError::NoJoints);
-    assert!(matches!(error_of("<robot name='r'><link name='a'/><link name='a'/></robot>"), ModelError::DuplicateName(n) if n == "a"));
-    assert!(matches!(error_of("<robot name='r'><link name='a'/><link name='b'/></robot>"), ModelError::SeveralRoots(..)));
+    assert!(
+        matches!(error_of("<robot name='r'><link name='a'/><link name='a'/></robot>"), ModelError::DuplicateName(n) if n == "a")
+    );
+    assert!(matches!(
+        error_of("<robot name='r'><link name='a'/><link name='b'/></robot>"),
+        ModelError::SeveralRoots(..)
+    ));
     assert!(matches!(error_of("<robot name='r'><link name='a'"), ModelError::Parse(_)));
     // a joint definition without a type
     let untyped = one_link("revolute", "", GOOD_INERTIAL).replace(r#" type="revolute""#, "");
