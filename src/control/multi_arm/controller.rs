@@ -1,0 +1,1290 @@
+//! The multi-arm impedance controller: one `step` per control period from joint states, wrist
+//! wrenches and the desired object motion to joint torques, without allocation.
+//!
+//! Data flow of one step (world frame unless noted):
+//! 1. validate the inputs (fault policy in `safety`);
+//! 2. per arm, one `compute_all_terms` pass, Cholesky of M, the control frame Σ_k (pose, twist,
+//!    J, J̇q̇) and the wrist wrench moved to Σ_k's origin;
+//! 3. the object pose as the arms' kinematics see it: each arm gives p_e = p_k + R_k ᵉs_k,
+//!    R_e = R_k; the controller reports the **average over the arms** (positions averaged,
+//!    sign-aligned quaternions summed and normalised, twists averaged);
+//! 4. h_e = W h (eq. 4) and h_I = V V† h (eq. 6) with W evaluated at the measured R_e;
+//! 5. desired object motion (input or built-in quintic trajectory);
+//! 6. object reference: the object impedance (eqs. 20-21) in modes `object_impedance`/`both`,
+//!    else the desired motion (eq. 12);
+//! 7. per arm: Σ_kd = C(object reference) (eqs. 7, 25); in modes `internal_impedance`/`both`
+//!    the internal impedance (eqs. 26-27) displaces it by h_Ik to Σ_kr (eq. 28), else Σ_kr = Σ_kd;
+//! 8. inner loop (eqs. 8-11) in the arm's base frame, then torque and torque-rate limits.
+
+use super::config::{start_pose, vec6, ArmParams, ConfigError, Mode, MultiArmConfig, MultiArmParams};
+use super::ft_sensor::{wrench_at_end_effector, FtSensor, FtSensorParams};
+use super::grasp::Grasp;
+use super::impedance::{Impedance3, ImpedanceState, InternalImpedance, ObjectImpedance, ObjectImpedanceParams};
+use super::inner_loop::{EndEffectorState, InnerLoop, InnerLoopGains, InnerLoopReport, NullSpaceParams, SingularityParams};
+use super::motion::Motion;
+use super::orientation::Quaternion;
+use super::safety::{status, FaultEvent, FaultPhase, FaultState, MessageBuffer, TorqueLimits};
+use super::trajectory::{PiecewiseTrajectory, Waypoint};
+use crate::dynamics::spatial::{rotate6, Pose, Vec3, Vec6};
+use crate::dynamics::{compute_all_terms, factor_mass_matrix, load_urdf_file, Data, Model};
+use nalgebra::DVector;
+use std::fmt::Write as _;
+use std::path::Path;
+
+/// Inputs of one arm for one step.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ArmInputs {
+    /// joint positions, rad or m (n)
+    pub q: Vec<f64>,
+    /// joint velocities, rad/s or m/s (n)
+    pub dq: Vec<f64>,
+    /// raw wrist wrench [f; μ] in the sensor frame, the flange acting on the object, N and N.m (6)
+    pub wrench: Vec6,
+}
+
+/// Inputs of one step (allocate once with `MultiArmController::new_inputs`).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Inputs {
+    /// current time, s (drives the built-in trajectory)
+    pub time: f64,
+    /// per arm (N)
+    pub arms: Vec<ArmInputs>,
+    /// desired object motion Σ_ed (world frame), used when `use_builtin_trajectory` is false;
+    /// the quaternion need not be normalised or sign-continuous
+    pub desired: Motion,
+    /// evaluate the built-in trajectory at `time` instead of `desired`
+    pub use_builtin_trajectory: bool,
+}
+
+/// Outputs and diagnostics of one arm.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ArmOutputs {
+    /// joint torques, N.m or N (n), always finite
+    pub tau: Vec<f64>,
+    /// control frame Σ_k as measured (pose and twist), world frame
+    pub measured: Motion,
+    /// reference Σ_kr tracked by the inner loop, world frame
+    pub reference: Motion,
+    /// h_k: filtered, bias-corrected wrench at the end-effector point, world frame (6)
+    pub wrench: Vec6,
+    /// h_Ik: internal part of h_k (eq. 6), world frame (6)
+    pub internal_wrench: Vec6,
+    /// |f_Ik|, N
+    pub internal_force_norm: f64,
+    /// |μ_Ik|, N.m
+    pub internal_moment_norm: f64,
+    /// p_kr − p_k, world frame, m (3)
+    pub pos_error: Vec3,
+    /// R_k ᵏε_{kr,k} (≈ half the rotation vector), world frame (3)
+    pub ori_error: Vec3,
+    /// √det(J Jᵀ)
+    pub manipulability: f64,
+    /// damped-least-squares λ² in use
+    pub dls_damping: f64,
+    pub near_singular: bool,
+    /// a torque limit clipped the command this step
+    pub saturated: bool,
+    /// the rate limit clipped the command this step
+    pub rate_limited: bool,
+    pub sensor_frozen: bool,
+}
+
+/// Outputs of one step (allocate once with `MultiArmController::new_outputs`). The diagnostics
+/// are updated when the control law runs (phase Normal or Recovering); in a fault they keep the
+/// values of the last control step, while `tau`, `status` and `phase` are always current.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Outputs {
+    pub arms: Vec<ArmOutputs>,
+    /// object pose and twist from the arms' kinematics (average over the arms), world frame
+    pub object_measured: Motion,
+    /// desired object motion Σ_ed in use, world frame
+    pub object_desired: Motion,
+    /// object reference Σ_er after the object impedance, world frame
+    pub object_reference: Motion,
+    /// h_e = W h, the wrench the arms apply to the object about its origin, world frame (6)
+    pub object_wrench: Vec6,
+    /// p_ed − p_e, world frame, m (3)
+    pub object_pos_error: Vec3,
+    /// R_e ᵉε_{ed,e}, world frame (3)
+    pub object_ori_error: Vec3,
+    /// rotation angle between Σ_ed and Σ_e, rad
+    pub object_angle_error: f64,
+    /// status bits (`safety::status`)
+    pub status: u32,
+    pub phase: FaultPhase,
+}
+
+/// Outcome of a step, for the FMI layer (Ok → fmi2OK, Warning → fmi2Warning, Fault →
+/// fmi2Discard or fmi2Warning as the layer decides).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum StepStatus {
+    Ok,
+    Warning,
+    Fault,
+}
+
+/// Runtime of one arm: model, workspace, loops and per-step buffers.
+#[derive(Clone, Debug)]
+struct Arm {
+    model: Model,
+    data: Data,
+    /// base pose in the world
+    base: Pose,
+    base_quat: Quaternion,
+    /// control frame Σ_k (flange frame rotated by the grasp rotation)
+    control_frame: usize,
+    sensor_frame: usize,
+    inner: InnerLoop,
+    sensor: FtSensor,
+    internal: InternalImpedance,
+    limits: TorqueLimits,
+    /// position limits and velocity limits from the URDF (n)
+    lower: Vec<f64>,
+    upper: Vec<f64>,
+    vmax: Vec<f64>,
+    /// null-space posture is taken from the first valid state
+    posture_from_initial: bool,
+    posture_captured: bool,
+    ee: EndEffectorState,
+    ee_world: Motion,
+    wrench_world: Vec6,
+    wrench_base: Vec6,
+    internal_world: Vec6,
+    reference_world: Motion,
+    report: InnerLoopReport,
+    state_valid: bool,
+    /// control torque, safe torque, held torque, blend start, command scratch, last output (n)
+    tau_ctrl: DVector<f64>,
+    tau_safe: DVector<f64>,
+    tau_hold: DVector<f64>,
+    tau_from: DVector<f64>,
+    tau_cmd: DVector<f64>,
+    tau_out: DVector<f64>,
+    has_output: bool,
+    saturated: bool,
+    rate_limited: bool,
+    /// warnings already logged (status bits)
+    warned: u32,
+}
+
+/// Cooperative impedance controller for N ≥ 2 arms rigidly holding one object.
+#[derive(Clone, Debug)]
+pub struct MultiArmController {
+    config: MultiArmConfig,
+    initial_params: MultiArmParams,
+    params: MultiArmParams,
+    dt: f64,
+    mode: Mode,
+    gravity: Vec3,
+    arms: Vec<Arm>,
+    grasp: Grasp,
+    object_imp: ObjectImpedance,
+    trajectory: PiecewiseTrajectory,
+    trajectory_from_measured: bool,
+    trajectory_started: bool,
+    fault: FaultState,
+    control_started: bool,
+    steps: u64,
+    desired_memory: Option<Quaternion>,
+    object_memory: Option<Quaternion>,
+    /// h_k of every arm, world frame (N)
+    wrenches: Vec<Vec6>,
+    /// h_Ik of every arm, world frame (N)
+    internal: Vec<Vec6>,
+    object_measured: Motion,
+    object_desired: Motion,
+    object_reference: Motion,
+    object_wrench: Vec6,
+    messages: MessageBuffer,
+    detail: MessageBuffer,
+}
+
+const MESSAGE_CAPACITY: usize = 2048;
+
+impl MultiArmController {
+    /// Loads the arm models from `resources_dir`, validates every parameter and allocates all
+    /// workspaces.
+    pub fn new(config: &MultiArmConfig, resources_dir: &Path) -> Result<Self, ConfigError> {
+        config.validate()?;
+        let dt = config.control_period;
+        let g_world = Vec3::new(config.gravity[0], config.gravity[1], config.gravity[2]);
+        let gains = InnerLoopGains {
+            kp_pos: config.inner_loop.kp_pos.to_matrix("inner_loop.kp_pos")?,
+            kv_pos: config.inner_loop.kv_pos.to_matrix("inner_loop.kv_pos")?,
+            kp_ori: config.inner_loop.kp_ori.to_matrix("inner_loop.kp_ori")?,
+            kv_ori: config.inner_loop.kv_ori.to_matrix("inner_loop.kv_ori")?,
+        };
+        let singularity = SingularityParams {
+            manipulability_threshold: config.singularity.manipulability_threshold,
+            max_damping: config.singularity.max_damping,
+        };
+        let oi = &config.object_impedance;
+        let object = ObjectImpedanceParams {
+            mass: config.object.mass,
+            inertia: config.object.inertia.to_matrix("object.inertia")?,
+            alpha_p: oi.alpha_p,
+            alpha_eps: oi.alpha_eps,
+            damping_p: oi.damping_p.to_matrix("object_impedance.damping_p")?,
+            stiffness_p: oi.stiffness_p.to_matrix("object_impedance.stiffness_p")?,
+            damping_eps: oi.damping_eps.to_matrix("object_impedance.damping_eps")?,
+            stiffness_eps: oi.stiffness_eps.to_matrix("object_impedance.stiffness_eps")?,
+        };
+        let ii = &config.internal_impedance;
+        let internal_p = Impedance3 {
+            mass: ii.mass_p.to_matrix("internal_impedance.mass_p")?,
+            damping: ii.damping_p.to_matrix("internal_impedance.damping_p")?,
+            stiffness: ii.stiffness_p.to_matrix("internal_impedance.stiffness_p")?,
+        };
+        let internal_eps = Impedance3 {
+            mass: ii.mass_eps.to_matrix("internal_impedance.mass_eps")?,
+            damping: ii.damping_eps.to_matrix("internal_impedance.damping_eps")?,
+            stiffness: ii.stiffness_eps.to_matrix("internal_impedance.stiffness_eps")?,
+        };
+
+        let mut models = Vec::with_capacity(config.arms.len());
+        let mut arm_params = Vec::with_capacity(config.arms.len());
+        for (k, a) in config.arms.iter().enumerate() {
+            let path = resources_dir.join(&a.urdf);
+            let mut model = load_urdf_file(&path).map_err(|e| ConfigError::Model {
+                parameter: format!("arms[{k}].urdf"),
+                value: a.urdf.clone(),
+                message: e.to_string(),
+            })?;
+            let n = model.nv;
+            if n < 6 {
+                return Err(super::config::invalid(format!("arms[{k}].urdf"), format!("{} ({n} joints)", a.urdf), ">= 6 movable joints"));
+            }
+            let base = Pose::from_xyz_rpy(a.base_xyz, a.base_rpy);
+            model.gravity = base.rot.transpose() * g_world;
+            let frame_err = |name: &str, value: &str, e: crate::dynamics::ModelError| ConfigError::Model {
+                parameter: format!("arms[{k}].{name}"),
+                value: value.to_string(),
+                message: e.to_string(),
+            };
+            model.frame_id(&a.ee_frame).map_err(|e| frame_err("ee_frame", &a.ee_frame, e))?;
+            let sensor_name = a.sensor_frame.clone().unwrap_or_else(|| a.ee_frame.clone());
+            model.frame_id(&sensor_name).map_err(|e| frame_err("sensor_frame", &sensor_name, e))?;
+            let grasp_rot = Pose::from_xyz_rpy([0.0; 3], a.grasp_rpy);
+            model
+                .add_frame(&format!("tandem_control_frame_{k}"), &a.ee_frame, grasp_rot)
+                .map_err(|e| frame_err("ee_frame", &a.ee_frame, e))?;
+            let per_joint = |name: &str, v: &Option<Vec<f64>>, default: DVector<f64>| -> Result<DVector<f64>, ConfigError> {
+                match v {
+                    None => Ok(default),
+                    Some(v) if v.len() == n => Ok(DVector::from_column_slice(v)),
+                    Some(v) => Err(super::config::invalid(format!("arms[{k}].{name}"), v, format!("{n} entries (one per joint)"))),
+                }
+            };
+            let torque_limits = per_joint("torque_limits", &a.torque_limits, model.effort_limits())?;
+            let null_stiffness = per_joint("null_stiffness", &a.null_stiffness, DVector::from_element(n, config.null_space.stiffness))?;
+            let null_damping = per_joint("null_damping", &a.null_damping, DVector::from_element(n, config.null_space.damping))?;
+            let posture = per_joint("posture", &a.posture, DVector::zeros(n))?;
+            let sensor = FtSensorParams {
+                bias: vec6(&a.sensor.bias),
+                cutoff_hz: a.sensor.cutoff_hz.unwrap_or(config.sensing.cutoff_hz),
+                negate: a.sensor.negate,
+            };
+            arm_params.push(ArmParams { torque_limits, null_stiffness, null_damping, posture, sensor });
+            models.push(model);
+        }
+        let params = MultiArmParams {
+            gains,
+            singularity,
+            object,
+            internal_p,
+            internal_eps,
+            torque_rate: config.limits.torque_rate,
+            wrench_compensation: config.sensing.wrench_compensation,
+            fault: config.fault.to_policy(),
+            arms: arm_params,
+        };
+        let dofs: Vec<usize> = models.iter().map(|m| m.nv).collect();
+        params.validate(&dofs)?;
+
+        let sticks: Vec<Vec3> = config.arms.iter().map(|a| Vec3::new(a.stick[0], a.stick[1], a.stick[2])).collect();
+        let grasp = Grasp::new(&sticks, config.load_shares.as_deref())
+            .map_err(|m| ConfigError::Invalid { parameter: "arms[*].stick".into(), value: format!("{:?}", config.arms.iter().map(|a| a.stick).collect::<Vec<_>>()), bound: m })?;
+        let object_imp = ObjectImpedance::new(params.object, dt)
+            .ok_or_else(|| super::config::invalid("object_impedance", "(α − 1) m_e, J_e", "an invertible reference mass"))?;
+
+        let mut arms = Vec::with_capacity(models.len());
+        for (k, model) in models.into_iter().enumerate() {
+            let a = &config.arms[k];
+            let p = &params.arms[k];
+            let n = model.nv;
+            let base = Pose::from_xyz_rpy(a.base_xyz, a.base_rpy);
+            let base_quat = Quaternion::from_rotation_matrix(&base.rot);
+            let control_frame = model.frame_id(&format!("tandem_control_frame_{k}")).expect("frame added above");
+            let sensor_frame = model.frame_id(a.sensor_frame.as_deref().unwrap_or(&a.ee_frame)).expect("checked above");
+            let null_space = NullSpaceParams { stiffness: p.null_stiffness.clone(), damping: p.null_damping.clone(), posture: p.posture.clone() };
+            let inner = InnerLoop::new(&model, control_frame, params.gains.rotated(&base.rot), null_space, params.singularity);
+            let internal = InternalImpedance::new(params.internal_p, params.internal_eps, dt)
+                .ok_or_else(|| super::config::invalid("internal_impedance", "M_pI, M_εI", "invertible"))?;
+            let lower = model.joints.iter().map(|j| j.limits.lower).collect();
+            let upper = model.joints.iter().map(|j| j.limits.upper).collect();
+            let vmax = model.joints.iter().map(|j| j.limits.velocity).collect();
+            let data = Data::new(&model);
+            arms.push(Arm {
+                data,
+                base,
+                base_quat,
+                control_frame,
+                sensor_frame,
+                inner,
+                sensor: FtSensor::new(p.sensor, dt),
+                internal,
+                limits: TorqueLimits { limits: p.torque_limits.clone(), rate: params.torque_rate },
+                lower,
+                upper,
+                vmax,
+                posture_from_initial: a.posture.is_none(),
+                posture_captured: false,
+                ee: EndEffectorState::default(),
+                ee_world: Motion::default(),
+                wrench_world: Vec6::zeros(),
+                wrench_base: Vec6::zeros(),
+                internal_world: Vec6::zeros(),
+                reference_world: Motion::default(),
+                report: InnerLoopReport::default(),
+                state_valid: false,
+                tau_ctrl: DVector::zeros(n),
+                tau_safe: DVector::zeros(n),
+                tau_hold: DVector::zeros(n),
+                tau_from: DVector::zeros(n),
+                tau_cmd: DVector::zeros(n),
+                tau_out: DVector::zeros(n),
+                has_output: false,
+                saturated: false,
+                rate_limited: false,
+                warned: 0,
+                model,
+            });
+        }
+        let t = &config.trajectory;
+        let waypoints: Vec<Waypoint> = t
+            .waypoints
+            .iter()
+            .map(|w| Waypoint { pos: Vec3::new(w.xyz[0], w.xyz[1], w.xyz[2]), quat: Quaternion::from_rpy(w.rpy), duration: w.duration })
+            .collect();
+        let (start_p, start_q) = start_pose(&t.start).unwrap_or((Vec3::zeros(), Quaternion::IDENTITY));
+        let trajectory = PiecewiseTrajectory::new(t.start_time, start_p, start_q, &waypoints, t.relative);
+        let n_arms = arms.len();
+        Ok(Self {
+            config: config.clone(),
+            initial_params: params.clone(),
+            params,
+            dt,
+            mode: config.mode,
+            gravity: g_world,
+            arms,
+            grasp,
+            object_imp,
+            trajectory,
+            trajectory_from_measured: start_pose(&t.start).is_none(),
+            trajectory_started: false,
+            fault: FaultState::default(),
+            control_started: false,
+            steps: 0,
+            desired_memory: None,
+            object_memory: None,
+            wrenches: vec![Vec6::zeros(); n_arms],
+            internal: vec![Vec6::zeros(); n_arms],
+            object_measured: Motion::default(),
+            object_desired: Motion::default(),
+            object_reference: Motion::default(),
+            object_wrench: Vec6::zeros(),
+            messages: MessageBuffer::with_capacity(MESSAGE_CAPACITY),
+            detail: MessageBuffer::with_capacity(256),
+        })
+    }
+
+    /// Reads `config_file` (TOML) and builds the controller with models from `resources_dir`.
+    pub fn from_file(config_file: &Path, resources_dir: &Path) -> Result<Self, ConfigError> {
+        Self::new(&MultiArmConfig::from_file(config_file)?, resources_dir)
+    }
+
+    pub fn config(&self) -> &MultiArmConfig {
+        &self.config
+    }
+
+    pub fn num_arms(&self) -> usize {
+        self.arms.len()
+    }
+
+    /// Joint count of arm k.
+    pub fn arm_dofs(&self, k: usize) -> usize {
+        self.arms[k].model.nv
+    }
+
+    /// Model of arm k (with the added control frame, gravity in the arm's base frame).
+    pub fn model(&self, k: usize) -> &Model {
+        &self.arms[k].model
+    }
+
+    /// Index of arm k's control frame Σ_k in its model.
+    pub fn control_frame(&self, k: usize) -> usize {
+        self.arms[k].control_frame
+    }
+
+    pub fn grasp(&self) -> &Grasp {
+        &self.grasp
+    }
+
+    pub fn mode(&self) -> Mode {
+        self.mode
+    }
+
+    pub fn period(&self) -> f64 {
+        self.dt
+    }
+
+    pub fn fault_phase(&self) -> FaultPhase {
+        self.fault.phase
+    }
+
+    /// Number of steps taken since construction or `reset`.
+    pub fn steps(&self) -> u64 {
+        self.steps
+    }
+
+    /// The tunable parameters in force.
+    pub fn params(&self) -> &MultiArmParams {
+        &self.params
+    }
+
+    /// Log lines produced by the last `step` (empty if none); each event is reported once.
+    pub fn log_messages(&self) -> &str {
+        self.messages.as_str()
+    }
+
+    /// Internal impedance state of arm k (displacement of Σ_kr from Σ_kd).
+    pub fn internal_impedance_state(&self, k: usize) -> &ImpedanceState {
+        &self.arms[k].internal.imp.state
+    }
+
+    /// Object impedance state (displacement of Σ_er from Σ_ed).
+    pub fn object_impedance_state(&self) -> &ImpedanceState {
+        &self.object_imp.imp.state
+    }
+
+    /// Inputs sized for this controller (zero joint states, built-in trajectory per the config).
+    pub fn new_inputs(&self) -> Inputs {
+        Inputs {
+            time: 0.0,
+            arms: self.arms.iter().map(|a| ArmInputs { q: vec![0.0; a.model.nv], dq: vec![0.0; a.model.nv], wrench: Vec6::zeros() }).collect(),
+            desired: Motion::default(),
+            use_builtin_trajectory: self.config.trajectory.use_builtin,
+        }
+    }
+
+    /// Outputs sized for this controller.
+    pub fn new_outputs(&self) -> Outputs {
+        Outputs {
+            arms: self
+                .arms
+                .iter()
+                .map(|a| ArmOutputs {
+                    tau: vec![0.0; a.model.nv],
+                    measured: Motion::default(),
+                    reference: Motion::default(),
+                    wrench: Vec6::zeros(),
+                    internal_wrench: Vec6::zeros(),
+                    internal_force_norm: 0.0,
+                    internal_moment_norm: 0.0,
+                    pos_error: Vec3::zeros(),
+                    ori_error: Vec3::zeros(),
+                    manipulability: 0.0,
+                    dls_damping: 0.0,
+                    near_singular: false,
+                    saturated: false,
+                    rate_limited: false,
+                    sensor_frozen: false,
+                })
+                .collect(),
+            object_measured: Motion::default(),
+            object_desired: Motion::default(),
+            object_reference: Motion::default(),
+            object_wrench: Vec6::zeros(),
+            object_pos_error: Vec3::zeros(),
+            object_ori_error: Vec3::zeros(),
+            object_angle_error: 0.0,
+            status: 0,
+            phase: FaultPhase::Normal,
+        }
+    }
+
+    /// Validates `params` and puts them in force; on error the parameters in force are kept.
+    /// Allocates (outside the step).
+    pub fn apply_params(&mut self, params: &MultiArmParams) -> Result<(), ConfigError> {
+        let dofs: Vec<usize> = self.arms.iter().map(|a| a.model.nv).collect();
+        params.validate(&dofs)?;
+        let dt = self.dt;
+        let mut object_imp = self.object_imp.clone();
+        object_imp
+            .set_params(params.object, dt)
+            .ok_or_else(|| super::config::invalid("object_impedance", "(α − 1) m_e, J_e", "an invertible reference mass"))?;
+        let mut internals = Vec::with_capacity(self.arms.len());
+        for a in &self.arms {
+            let mut i = a.internal.clone();
+            i.imp
+                .set_params(params.internal_p, params.internal_eps, dt)
+                .ok_or_else(|| super::config::invalid("internal_impedance", "M_pI, M_εI", "invertible"))?;
+            internals.push(i);
+        }
+        self.object_imp = object_imp;
+        for ((a, p), internal) in self.arms.iter_mut().zip(&params.arms).zip(internals) {
+            a.internal = internal;
+            a.inner.gains = params.gains.rotated(&a.base.rot);
+            a.inner.singularity = params.singularity;
+            a.inner.null_space.stiffness.copy_from(&p.null_stiffness);
+            a.inner.null_space.damping.copy_from(&p.null_damping);
+            a.inner.null_space.posture.copy_from(&p.posture);
+            a.limits.limits.copy_from(&p.torque_limits);
+            a.limits.rate = params.torque_rate;
+            a.sensor.set_params(p.sensor, dt);
+        }
+        self.params = params.clone();
+        Ok(())
+    }
+
+    /// Back to the state right after construction (parameters as configured).
+    pub fn reset(&mut self) {
+        let p = self.initial_params.clone();
+        self.apply_params(&p).expect("the initial parameters were validated");
+        self.object_imp.reset();
+        for a in self.arms.iter_mut() {
+            a.internal.imp.reset();
+            a.sensor = FtSensor::new(a.sensor.params, self.dt);
+            a.inner.memory_valid = false;
+            a.inner.quat_memory = Quaternion::IDENTITY;
+            a.inner.error_memory = Quaternion::IDENTITY;
+            a.posture_captured = false;
+            for v in [&mut a.tau_ctrl, &mut a.tau_safe, &mut a.tau_hold, &mut a.tau_from, &mut a.tau_cmd, &mut a.tau_out] {
+                v.fill(0.0);
+            }
+            a.has_output = false;
+            a.warned = 0;
+            a.ee = EndEffectorState::default();
+            a.ee_world = Motion::default();
+            a.wrench_world = Vec6::zeros();
+            a.wrench_base = Vec6::zeros();
+            a.internal_world = Vec6::zeros();
+            a.reference_world = Motion::default();
+            a.report = InnerLoopReport::default();
+            a.saturated = false;
+            a.rate_limited = false;
+        }
+        let (p0, q0) = start_pose(&self.config.trajectory.start).unwrap_or((Vec3::zeros(), Quaternion::IDENTITY));
+        self.trajectory.restart_from(p0, q0);
+        self.trajectory_started = false;
+        self.fault = FaultState::default();
+        self.control_started = false;
+        self.steps = 0;
+        self.desired_memory = None;
+        self.object_memory = None;
+        self.object_measured = Motion::default();
+        self.object_desired = Motion::default();
+        self.object_reference = Motion::default();
+        self.object_wrench = Vec6::zeros();
+        self.messages.clear();
+    }
+
+    /// One control period: torques and diagnostics into `out` (allocation-free).
+    pub fn step(&mut self, inputs: &Inputs, out: &mut Outputs) -> StepStatus {
+        self.messages.clear();
+        self.detail.clear();
+        let policy = self.params.fault;
+        let dt = self.dt;
+        let mut cause = self.validate_inputs(inputs);
+
+        // kinematics and dynamics of every arm whose state is usable (also for the safe torque)
+        for (k, a) in self.arms.iter_mut().enumerate() {
+            if !a.state_valid {
+                continue;
+            }
+            let (q, dq) = (&inputs.arms[k].q[..], &inputs.arms[k].dq[..]);
+            compute_all_terms(&a.model, &mut a.data, q, dq);
+            if factor_mass_matrix(&mut a.data).is_err() {
+                a.state_valid = false;
+                if cause == 0 {
+                    let _ = write!(self.detail, "arm {k}: the mass matrix is not positive definite");
+                }
+                cause |= status::NUMERICAL;
+                continue;
+            }
+            a.ee = a.inner.read_end_effector(&a.model, &a.data);
+            for i in 0..a.model.nv {
+                a.tau_safe[i] = a.data.gravity_torque[i] - policy.safe_damping * dq[i];
+            }
+            if a.posture_from_initial && !a.posture_captured {
+                a.inner.null_space.posture.copy_from_slice(q);
+                self.params.arms[k].posture.copy_from_slice(q);
+                a.posture_captured = true;
+            }
+        }
+
+        let event = self.fault.update(cause, &policy, dt);
+        match event {
+            FaultEvent::Entered => self.on_fault_entered(cause),
+            FaultEvent::Recovered => {
+                self.messages.new_line();
+                let _ = write!(
+                    self.messages,
+                    "multi-arm controller: inputs valid for {} periods, resuming control (blending over {} s)",
+                    policy.recovery_periods, policy.ramp_time
+                );
+                for a in self.arms.iter_mut() {
+                    a.tau_from.copy_from(&a.tau_out);
+                }
+            }
+            FaultEvent::None => {}
+        }
+
+        let mut warnings = 0u32;
+        if matches!(self.fault.phase, FaultPhase::Normal | FaultPhase::Recovering) {
+            match self.control(inputs) {
+                Ok(w) => warnings |= w,
+                Err(c) => {
+                    self.fault.trip(c, &policy);
+                    self.on_fault_entered(c);
+                }
+            }
+        }
+
+        // output torque by phase, then limits
+        let phase = self.fault.phase;
+        let s = self.fault.blend(&policy, dt);
+        for a in self.arms.iter_mut() {
+            match phase {
+                FaultPhase::Normal => a.tau_cmd.copy_from(&a.tau_ctrl),
+                FaultPhase::Recovering => {
+                    a.tau_cmd.copy_from(&a.tau_from);
+                    a.tau_cmd.axpy(s, &a.tau_ctrl, 1.0 - s);
+                }
+                FaultPhase::Hold => a.tau_cmd.copy_from(&a.tau_hold),
+                FaultPhase::Ramp => {
+                    a.tau_cmd.copy_from(&a.tau_hold);
+                    a.tau_cmd.axpy(s, &a.tau_safe, 1.0 - s);
+                }
+                FaultPhase::Safe => a.tau_cmd.copy_from(&a.tau_safe),
+            }
+            let prev = if a.has_output { Some(&a.tau_out) } else { None };
+            let rep = a.limits.apply(&mut a.tau_cmd, prev, dt);
+            a.tau_out.copy_from(&a.tau_cmd);
+            a.has_output = true;
+            a.saturated = rep.saturated_joint.is_some();
+            a.rate_limited = rep.rate_limited;
+            if a.saturated {
+                warnings |= status::TORQUE_SATURATED;
+            }
+            if a.rate_limited {
+                warnings |= status::RATE_LIMITED;
+            }
+        }
+        for k in 0..self.arms.len() {
+            let a = &self.arms[k];
+            if a.saturated && a.warned & status::TORQUE_SATURATED == 0 {
+                let j = (0..a.model.nv).find(|&i| a.tau_out[i].abs() >= a.limits.limits[i]).unwrap_or(0);
+                self.messages.new_line();
+                let _ = write!(self.messages, "multi-arm controller: arm {k} torque saturated (joint {j} at {} N.m); reported once", a.limits.limits[j]);
+                self.arms[k].warned |= status::TORQUE_SATURATED;
+            }
+        }
+        self.steps += 1;
+        self.fill_outputs(out, cause, warnings)
+    }
+
+    /// Checks every input; sets `state_valid` per arm and returns the fault cause bits (0 = valid),
+    /// with the first offending element described in `self.detail`.
+    fn validate_inputs(&mut self, inputs: &Inputs) -> u32 {
+        let policy = self.params.fault;
+        let mut cause = 0u32;
+        let detail = &mut self.detail;
+        let mut note = |cause: &mut u32, bit: u32, args: std::fmt::Arguments| {
+            if *cause == 0 {
+                let _ = detail.write_fmt(args);
+            }
+            *cause |= bit;
+        };
+        if inputs.arms.len() != self.arms.len() {
+            note(&mut cause, status::BAD_INPUT_SHAPE, format_args!("inputs have {} arms, the controller {}", inputs.arms.len(), self.arms.len()));
+            for a in self.arms.iter_mut() {
+                a.state_valid = false;
+            }
+            return cause;
+        }
+        let wrench_used = self.params.wrench_compensation || self.mode != Mode::Positional;
+        for (k, (a, inp)) in self.arms.iter_mut().zip(&inputs.arms).enumerate() {
+            let n = a.model.nv;
+            a.state_valid = false;
+            if inp.q.len() != n || inp.dq.len() != n {
+                note(&mut cause, status::BAD_INPUT_SHAPE, format_args!("arm {k}: q has {} and dq {} entries, the arm {n} joints", inp.q.len(), inp.dq.len()));
+                continue;
+            }
+            let mut ok = true;
+            for i in 0..n {
+                let (q, v) = (inp.q[i], inp.dq[i]);
+                if !q.is_finite() {
+                    note(&mut cause, status::NONFINITE_STATE, format_args!("arm {k}: q[{i}] = {q} (non-finite joint position)"));
+                    ok = false;
+                } else if q < a.lower[i] - policy.position_margin || q > a.upper[i] + policy.position_margin {
+                    note(
+                        &mut cause,
+                        status::STATE_OUT_OF_RANGE,
+                        format_args!("arm {k}: q[{i}] = {q} is more than {} outside the limits [{}, {}]", policy.position_margin, a.lower[i], a.upper[i]),
+                    );
+                    ok = false;
+                }
+                if !v.is_finite() {
+                    note(&mut cause, status::NONFINITE_STATE, format_args!("arm {k}: dq[{i}] = {v} (non-finite joint velocity)"));
+                    ok = false;
+                } else if v.abs() > policy.velocity_factor * a.vmax[i] {
+                    note(
+                        &mut cause,
+                        status::STATE_OUT_OF_RANGE,
+                        format_args!("arm {k}: dq[{i}] = {v} exceeds {} x the velocity limit {}", policy.velocity_factor, a.vmax[i]),
+                    );
+                    ok = false;
+                }
+            }
+            a.state_valid = ok;
+            a.sensor.observe_raw(&inp.wrench);
+            if wrench_used {
+                let w = &inp.wrench;
+                if w.iter().any(|x| !x.is_finite()) {
+                    note(&mut cause, status::INVALID_WRENCH, format_args!("arm {k}: wrench = {:?} is not finite", w.as_slice()));
+                } else {
+                    let f = (w[0] * w[0] + w[1] * w[1] + w[2] * w[2]).sqrt();
+                    let m = (w[3] * w[3] + w[4] * w[4] + w[5] * w[5]).sqrt();
+                    if f > policy.max_force || m > policy.max_moment {
+                        note(
+                            &mut cause,
+                            status::INVALID_WRENCH,
+                            format_args!("arm {k}: wrench |f| = {f} N, |mu| = {m} N.m exceeds {} N / {} N.m", policy.max_force, policy.max_moment),
+                        );
+                    }
+                }
+            }
+        }
+        if inputs.use_builtin_trajectory {
+            if !inputs.time.is_finite() {
+                note(&mut cause, status::INVALID_TRAJECTORY, format_args!("time = {} is not finite", inputs.time));
+            }
+        } else {
+            let d = &inputs.desired;
+            if !d.is_finite() {
+                note(&mut cause, status::INVALID_TRAJECTORY, format_args!("the desired object trajectory has a non-finite entry"));
+            } else {
+                let nq = d.quat.norm();
+                if !(0.5..=2.0).contains(&nq) {
+                    note(&mut cause, status::INVALID_TRAJECTORY, format_args!("the desired quaternion has norm {nq}, outside [0.5, 2]"));
+                }
+            }
+        }
+        cause
+    }
+
+    fn on_fault_entered(&mut self, cause: u32) {
+        let p = self.params.fault;
+        self.messages.new_line();
+        let _ = write!(
+            self.messages,
+            "multi-arm controller fault (status 0x{cause:x}): {}; holding the last torque for {} periods, then ramping over {} s to gravity compensation with joint damping {} N.m.s/rad",
+            self.detail.as_str(),
+            p.hold_periods,
+            p.ramp_time,
+            p.safe_damping
+        );
+        for a in self.arms.iter_mut() {
+            a.tau_hold.copy_from(&a.tau_out);
+        }
+    }
+
+    /// The control law for valid inputs (steps 2-8 of the module documentation); returns the
+    /// warning bits, or the fault bits of a numerical failure.
+    fn control(&mut self, inputs: &Inputs) -> Result<u32, u32> {
+        let mut warnings = 0u32;
+        let n_arms = self.arms.len();
+        let frozen_periods = self.params.fault.frozen_periods;
+        // measured control frames and wrenches, world frame
+        let mut quat_ref = self.object_memory;
+        let (mut p_sum, mut v_sum, mut w_sum) = (Vec3::zeros(), Vec3::zeros(), Vec3::zeros());
+        let mut q_sum = Quaternion::new(0.0, Vec3::zeros());
+        for k in 0..n_arms {
+            let a = &mut self.arms[k];
+            let (b, bq) = (&a.base, &a.base_quat);
+            let ee = &a.ee;
+            let r_world = b.rot * ee.pose.rot;
+            a.ee_world = Motion {
+                pos: b.transform_point(&ee.pose.pos),
+                quat: bq.mul(&ee.quat),
+                lin_vel: b.rot * Vec3::new(ee.twist[0], ee.twist[1], ee.twist[2]),
+                ang_vel: b.rot * Vec3::new(ee.twist[3], ee.twist[4], ee.twist[5]),
+                ..Default::default()
+            };
+            let w_s = a.sensor.filter(&inputs.arms[k].wrench);
+            let sensor_pose = a.data.frame_pose[a.sensor_frame];
+            a.wrench_base = wrench_at_end_effector(&sensor_pose, &ee.pose.pos, &w_s);
+            a.wrench_world = rotate6(&b.rot, &a.wrench_base);
+            self.wrenches[k] = a.wrench_world;
+            let obj = self.grasp.object_from_arm(k, &a.ee_world, &r_world);
+            let qk = match quat_ref {
+                Some(r) => obj.quat.aligned_with(&r),
+                None => {
+                    quat_ref = Some(obj.quat);
+                    obj.quat
+                }
+            };
+            p_sum += obj.pos;
+            v_sum += obj.lin_vel;
+            w_sum += obj.ang_vel;
+            q_sum = Quaternion::new(q_sum.eta + qk.eta, q_sum.eps + qk.eps);
+            if a.sensor.is_frozen(frozen_periods) {
+                warnings |= status::SENSOR_FROZEN;
+                if a.warned & status::SENSOR_FROZEN == 0 {
+                    a.warned |= status::SENSOR_FROZEN;
+                    self.messages.new_line();
+                    let _ = write!(self.messages, "multi-arm controller: arm {k} wrench sensor frozen (bit-identical for {frozen_periods} periods); reported once");
+                }
+            }
+        }
+        let inv_n = 1.0 / n_arms as f64;
+        let mut q_e = q_sum.normalized();
+        if let Some(m) = self.object_memory {
+            q_e = q_e.aligned_with(&m);
+        }
+        self.object_memory = Some(q_e);
+        let r_e = q_e.to_rotation_matrix();
+        self.object_measured = Motion { pos: p_sum * inv_n, quat: q_e, lin_vel: v_sum * inv_n, ang_vel: w_sum * inv_n, ..Default::default() };
+        self.grasp.update(&r_e);
+        self.object_wrench = self.grasp.internal_wrenches(&self.wrenches, &mut self.internal);
+
+        // desired object motion
+        let mut desired = if inputs.use_builtin_trajectory {
+            if !self.trajectory_started {
+                if self.trajectory_from_measured {
+                    self.trajectory.restart_from(self.object_measured.pos, q_e);
+                }
+                self.trajectory_started = true;
+            }
+            self.trajectory.evaluate(inputs.time)
+        } else {
+            let mut d = inputs.desired;
+            d.quat = d.quat.normalized();
+            d
+        };
+        if let Some(m) = self.desired_memory {
+            desired.quat = desired.quat.aligned_with(&m);
+        } else if desired.quat.dot(&q_e) < 0.0 {
+            desired.quat = desired.quat.negated();
+        }
+        self.desired_memory = Some(desired.quat);
+        self.object_desired = desired;
+
+        // object reference (eqs. 20-21, 24) or the desired motion (eq. 12)
+        let advance = self.control_started;
+        let (obj_ref, r_er) = if self.mode.uses_object_impedance() {
+            self.object_imp.update(&desired, &self.object_wrench, &self.gravity, advance)
+        } else {
+            (desired, desired.quat.to_rotation_matrix())
+        };
+        self.object_reference = obj_ref;
+
+        let wrench_comp = self.params.wrench_compensation;
+        for k in 0..n_arms {
+            let arm_desired = self.grasp.closed_chain(k, &obj_ref, &r_er);
+            let a = &mut self.arms[k];
+            a.internal_world = self.internal[k];
+            let arm_ref = if self.mode.uses_internal_impedance() {
+                a.internal.update(&arm_desired, &self.internal[k], advance).0
+            } else {
+                arm_desired
+            };
+            a.reference_world = arm_ref;
+            let ref_base = arm_ref.expressed_in(&a.base, &a.base_quat);
+            let (acc, mut report) = a.inner.resolved_acceleration(&a.ee, &ref_base);
+            let h = if wrench_comp { a.wrench_base } else { Vec6::zeros() };
+            let (q, dq) = (&inputs.arms[k].q[..], &inputs.arms[k].dq[..]);
+            if a.inner.torque(&a.data, q, dq, &acc, &a.ee.bias, &h, &mut a.tau_ctrl, &mut report).is_err() {
+                let _ = write!(self.detail, "arm {k}: the operational-space inertia could not be factorised");
+                return Err(status::NUMERICAL);
+            }
+            if a.tau_ctrl.iter().any(|x| !x.is_finite()) {
+                let _ = write!(self.detail, "arm {k}: the control law produced a non-finite torque");
+                return Err(status::NUMERICAL);
+            }
+            a.report = report;
+            if report.near_singular {
+                warnings |= status::NEAR_SINGULAR;
+                if a.warned & status::NEAR_SINGULAR == 0 {
+                    a.warned |= status::NEAR_SINGULAR;
+                    self.messages.new_line();
+                    let _ = write!(
+                        self.messages,
+                        "multi-arm controller: arm {k} near a singularity (manipulability {:.4} < {}), damped least squares active; reported once",
+                        report.manipulability, a.inner.singularity.manipulability_threshold
+                    );
+                }
+            }
+        }
+        self.control_started = true;
+        Ok(warnings)
+    }
+
+    fn fill_outputs(&self, out: &mut Outputs, cause: u32, warnings: u32) -> StepStatus {
+        let phase = self.fault.phase;
+        let control_ran = matches!(phase, FaultPhase::Normal | FaultPhase::Recovering);
+        for (a, o) in self.arms.iter().zip(out.arms.iter_mut()) {
+            o.tau.copy_from_slice(a.tau_out.as_slice());
+            o.saturated = a.saturated;
+            o.rate_limited = a.rate_limited;
+            o.sensor_frozen = a.sensor.is_frozen(self.params.fault.frozen_periods);
+            if control_ran {
+                o.measured = a.ee_world;
+                o.reference = a.reference_world;
+                o.wrench = a.wrench_world;
+                o.internal_wrench = a.internal_world;
+                o.internal_force_norm = Vec3::new(a.internal_world[0], a.internal_world[1], a.internal_world[2]).norm();
+                o.internal_moment_norm = Vec3::new(a.internal_world[3], a.internal_world[4], a.internal_world[5]).norm();
+                o.pos_error = a.base.rot * a.report.pos_error;
+                o.ori_error = a.base.rot * a.report.ori_error;
+                o.manipulability = a.report.manipulability;
+                o.dls_damping = a.report.damping;
+                o.near_singular = a.report.near_singular;
+            }
+        }
+        if control_ran {
+            out.object_measured = self.object_measured;
+            out.object_desired = self.object_desired;
+            out.object_reference = self.object_reference;
+            out.object_wrench = self.object_wrench;
+            out.object_pos_error = self.object_desired.pos - self.object_measured.pos;
+            let q_err = self.object_measured.quat.relative_to_self(&self.object_desired.quat);
+            out.object_ori_error = self.object_measured.quat.to_rotation_matrix() * q_err.eps;
+            out.object_angle_error = q_err.angle();
+        }
+        let mut bits = warnings;
+        if phase != FaultPhase::Normal {
+            bits |= status::FAULT_ACTIVE;
+        }
+        if phase == FaultPhase::Recovering {
+            bits |= status::RECOVERING;
+        }
+        bits |= cause;
+        if !matches!(phase, FaultPhase::Normal | FaultPhase::Recovering) {
+            bits |= self.fault.cause;
+        }
+        out.status = bits;
+        out.phase = phase;
+        match phase {
+            FaultPhase::Hold | FaultPhase::Ramp | FaultPhase::Safe => StepStatus::Fault,
+            FaultPhase::Recovering => StepStatus::Warning,
+            FaultPhase::Normal if bits & status::WARNINGS != 0 => StepStatus::Warning,
+            FaultPhase::Normal => StepStatus::Ok,
+        }
+    }
+
+    /// Serialises every piece of dynamic state (integrators, filters, previous torques, fault
+    /// machine, trajectory start, sign memories) and the tunables, so that `load_state` gives a
+    /// bit-identical continuation. Reuses `out`'s capacity.
+    pub fn save_state(&self, out: &mut Vec<u8>) {
+        out.clear();
+        let mut w = StateWriter { out };
+        w.bytes(STATE_MAGIC);
+        w.u32(STATE_VERSION);
+        w.u32(self.arms.len() as u32);
+        for a in &self.arms {
+            w.u32(a.model.nv as u32);
+        }
+        w.u8(self.mode.index());
+        w.u64(self.steps);
+        w.bool(self.control_started);
+        w.bool(self.trajectory_started);
+        let (sp, sq) = self.trajectory.start_pose();
+        w.vec3(&sp);
+        w.quat(&sq);
+        w.u8(self.fault.phase as u8);
+        w.u64(self.fault.periods);
+        w.u64(self.fault.valid_streak);
+        w.u32(self.fault.cause);
+        w.opt_quat(&self.desired_memory);
+        w.opt_quat(&self.object_memory);
+        w.imp(&self.object_imp.imp.state);
+        w.vec3(&self.object_imp.prev_lin_acc);
+        w.vec3(&self.object_imp.prev_ang_acc);
+        w.bool(self.object_imp.has_prev);
+        for m in [&self.object_measured, &self.object_desired, &self.object_reference] {
+            w.motion(m);
+        }
+        w.vec6(&self.object_wrench);
+        for (k, a) in self.arms.iter().enumerate() {
+            w.imp(&a.internal.imp.state);
+            w.vec6(&a.sensor.filtered);
+            w.bool(a.sensor.initialised);
+            for b in a.sensor.last_raw_bits {
+                w.u64(b);
+            }
+            w.u64(a.sensor.identical_count);
+            w.quat(&a.inner.quat_memory);
+            w.quat(&a.inner.error_memory);
+            w.bool(a.inner.memory_valid);
+            w.bool(a.posture_captured);
+            for v in [&a.tau_ctrl, &a.tau_safe, &a.tau_hold, &a.tau_from, &a.tau_out] {
+                for x in v.iter() {
+                    w.f64(*x);
+                }
+            }
+            w.bool(a.has_output);
+            w.bool(a.saturated);
+            w.bool(a.rate_limited);
+            w.u32(a.warned);
+            w.motion(&a.ee_world);
+            w.motion(&a.reference_world);
+            w.vec6(&a.wrench_world);
+            w.vec6(&a.wrench_base);
+            w.vec6(&a.internal_world);
+            w.vec3(&a.report.pos_error);
+            w.vec3(&a.report.ori_error);
+            w.f64(a.report.manipulability);
+            w.f64(a.report.damping);
+            w.bool(a.report.near_singular);
+            w.vec6(&self.wrenches[k]);
+            w.vec6(&self.internal[k]);
+        }
+        let mut flat = Vec::new();
+        self.params.flatten(&mut flat);
+        w.u32(flat.len() as u32);
+        for x in flat {
+            w.f64(x);
+        }
+    }
+
+    /// Restores a state written by `save_state` of a controller with the same configuration.
+    /// Nothing is changed if the bytes are malformed or the parameters in them are invalid.
+    pub fn load_state(&mut self, bytes: &[u8]) -> Result<(), String> {
+        let mut r = StateReader { bytes, pos: 0 };
+        if r.bytes(STATE_MAGIC.len())? != STATE_MAGIC {
+            return Err("not a multi-arm controller state (bad magic)".into());
+        }
+        let version = r.u32()?;
+        if version != STATE_VERSION {
+            return Err(format!("state version {version}, expected {STATE_VERSION}"));
+        }
+        let n_arms = r.u32()? as usize;
+        if n_arms != self.arms.len() {
+            return Err(format!("state has {n_arms} arms, the controller {}", self.arms.len()));
+        }
+        for (k, a) in self.arms.iter().enumerate() {
+            let n = r.u32()? as usize;
+            if n != a.model.nv {
+                return Err(format!("state arm {k} has {n} joints, the controller {}", a.model.nv));
+            }
+        }
+        let mode = r.u8()?;
+        if mode != self.mode.index() {
+            return Err(format!("state mode {mode}, the controller {}", self.mode.index()));
+        }
+        // parse everything into a copy, then commit
+        let mut next = self.clone();
+        next.steps = r.u64()?;
+        next.control_started = r.bool()?;
+        next.trajectory_started = r.bool()?;
+        let sp = r.vec3()?;
+        let sq = r.quat()?;
+        next.trajectory.restart_from(sp, sq);
+        next.fault.phase = FaultPhase::from_u8(r.u8()?).ok_or("invalid fault phase")?;
+        next.fault.periods = r.u64()?;
+        next.fault.valid_streak = r.u64()?;
+        next.fault.cause = r.u32()?;
+        next.desired_memory = r.opt_quat()?;
+        next.object_memory = r.opt_quat()?;
+        next.object_imp.imp.state = r.imp()?;
+        next.object_imp.prev_lin_acc = r.vec3()?;
+        next.object_imp.prev_ang_acc = r.vec3()?;
+        next.object_imp.has_prev = r.bool()?;
+        next.object_measured = r.motion()?;
+        next.object_desired = r.motion()?;
+        next.object_reference = r.motion()?;
+        next.object_wrench = r.vec6()?;
+        for k in 0..n_arms {
+            let a = &mut next.arms[k];
+            a.internal.imp.state = r.imp()?;
+            a.sensor.filtered = r.vec6()?;
+            a.sensor.initialised = r.bool()?;
+            for b in a.sensor.last_raw_bits.iter_mut() {
+                *b = r.u64()?;
+            }
+            a.sensor.identical_count = r.u64()?;
+            a.inner.quat_memory = r.quat()?;
+            a.inner.error_memory = r.quat()?;
+            a.inner.memory_valid = r.bool()?;
+            a.posture_captured = r.bool()?;
+            for v in [&mut a.tau_ctrl, &mut a.tau_safe, &mut a.tau_hold, &mut a.tau_from, &mut a.tau_out] {
+                for x in v.iter_mut() {
+                    *x = r.f64()?;
+                }
+            }
+            a.has_output = r.bool()?;
+            a.saturated = r.bool()?;
+            a.rate_limited = r.bool()?;
+            a.warned = r.u32()?;
+            a.ee_world = r.motion()?;
+            a.reference_world = r.motion()?;
+            a.wrench_world = r.vec6()?;
+            a.wrench_base = r.vec6()?;
+            a.internal_world = r.vec6()?;
+            a.report.pos_error = r.vec3()?;
+            a.report.ori_error = r.vec3()?;
+            a.report.manipulability = r.f64()?;
+            a.report.damping = r.f64()?;
+            a.report.near_singular = r.bool()?;
+            next.wrenches[k] = r.vec6()?;
+            next.internal[k] = r.vec6()?;
+        }
+        let len = r.u32()? as usize;
+        let dofs: Vec<usize> = self.arms.iter().map(|a| a.model.nv).collect();
+        if len != MultiArmParams::flat_len(&dofs) {
+            return Err(format!("state parameter block has {len} values, expected {}", MultiArmParams::flat_len(&dofs)));
+        }
+        let mut flat = Vec::with_capacity(len);
+        for _ in 0..len {
+            flat.push(r.f64()?);
+        }
+        if r.pos != bytes.len() {
+            return Err(format!("state has {} trailing bytes", bytes.len() - r.pos));
+        }
+        let mut params = self.params.clone();
+        params.unflatten(&flat)?;
+        next.apply_params(&params).map_err(|e| format!("state parameters rejected: {e}"))?;
+        // the fault machine and the integrators were read after the parameters were set above
+        next.messages.clear();
+        *self = next;
+        Ok(())
+    }
+}
+
+const STATE_MAGIC: &[u8] = b"TANDEM-MULTIARM\0";
+const STATE_VERSION: u32 = 1;
+
+struct StateWriter<'a> {
+    out: &'a mut Vec<u8>,
+}
+
+impl StateWriter<'_> {
+    fn bytes(&mut self, b: &[u8]) {
+        self.out.extend_from_slice(b);
+    }
+    fn u8(&mut self, x: u8) {
+        self.out.push(x);
+    }
+    fn bool(&mut self, x: bool) {
+        self.out.push(x as u8);
+    }
+    fn u32(&mut self, x: u32) {
+        self.out.extend_from_slice(&x.to_le_bytes());
+    }
+    fn u64(&mut self, x: u64) {
+        self.out.extend_from_slice(&x.to_le_bytes());
+    }
+    fn f64(&mut self, x: f64) {
+        self.out.extend_from_slice(&x.to_bits().to_le_bytes());
+    }
+    fn vec3(&mut self, v: &Vec3) {
+        v.iter().for_each(|x| self.f64(*x));
+    }
+    fn vec6(&mut self, v: &Vec6) {
+        v.iter().for_each(|x| self.f64(*x));
+    }
+    fn quat(&mut self, q: &Quaternion) {
+        self.f64(q.eta);
+        self.vec3(&q.eps);
+    }
+    fn opt_quat(&mut self, q: &Option<Quaternion>) {
+        self.bool(q.is_some());
+        self.quat(&q.unwrap_or_default());
+    }
+    fn motion(&mut self, m: &Motion) {
+        self.vec3(&m.pos);
+        self.quat(&m.quat);
+        for v in [&m.lin_vel, &m.ang_vel, &m.lin_acc, &m.ang_acc] {
+            self.vec3(v);
+        }
+    }
+    fn imp(&mut self, s: &ImpedanceState) {
+        for v in [&s.dp, &s.dp_dot, &s.dp_ddot] {
+            self.vec3(v);
+        }
+        self.quat(&s.q_dr);
+        self.vec3(&s.dw);
+        self.vec3(&s.dw_dot);
+    }
+}
+
+struct StateReader<'a> {
+    bytes: &'a [u8],
+    pos: usize,
+}
+
+impl StateReader<'_> {
+    fn bytes(&mut self, n: usize) -> Result<&[u8], String> {
+        if self.pos + n > self.bytes.len() {
+            return Err(format!("state truncated at byte {} (needs {n} more)", self.pos));
+        }
+        let s = &self.bytes[self.pos..self.pos + n];
+        self.pos += n;
+        Ok(s)
+    }
+    fn u8(&mut self) -> Result<u8, String> {
+        Ok(self.bytes(1)?[0])
+    }
+    fn bool(&mut self) -> Result<bool, String> {
+        match self.u8()? {
+            0 => Ok(false),
+            1 => Ok(true),
+            x => Err(format!("invalid boolean {x} at byte {}", self.pos - 1)),
+        }
+    }
+    fn u32(&mut self) -> Result<u32, String> {
+        Ok(u32::from_le_bytes(self.bytes(4)?.try_into().expect("4 bytes")))
+    }
+    fn u64(&mut self) -> Result<u64, String> {
+        Ok(u64::from_le_bytes(self.bytes(8)?.try_into().expect("8 bytes")))
+    }
+    fn f64(&mut self) -> Result<f64, String> {
+        Ok(f64::from_bits(self.u64()?))
+    }
+    fn vec3(&mut self) -> Result<Vec3, String> {
+        Ok(Vec3::new(self.f64()?, self.f64()?, self.f64()?))
+    }
+    fn vec6(&mut self) -> Result<Vec6, String> {
+        Ok(Vec6::new(self.f64()?, self.f64()?, self.f64()?, self.f64()?, self.f64()?, self.f64()?))
+    }
+    fn quat(&mut self) -> Result<Quaternion, String> {
+        Ok(Quaternion::new(self.f64()?, self.vec3()?))
+    }
+    fn opt_quat(&mut self) -> Result<Option<Quaternion>, String> {
+        let some = self.bool()?;
+        let q = self.quat()?;
+        Ok(if some { Some(q) } else { None })
+    }
+    fn motion(&mut self) -> Result<Motion, String> {
+        Ok(Motion {
+            pos: self.vec3()?,
+            quat: self.quat()?,
+            lin_vel: self.vec3()?,
+            ang_vel: self.vec3()?,
+            lin_acc: self.vec3()?,
+            ang_acc: self.vec3()?,
+        })
+    }
+    fn imp(&mut self) -> Result<ImpedanceState, String> {
+        Ok(ImpedanceState {
+            dp: self.vec3()?,
+            dp_dot: self.vec3()?,
+            dp_ddot: self.vec3()?,
+            q_dr: self.quat()?,
+            dw: self.vec3()?,
+            dw_dot: self.vec3()?,
+        })
+    }
+}

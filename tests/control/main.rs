@@ -1,0 +1,4 @@
+//! Integration tests of `tandem::control`.
+
+mod common;
+mod multi_arm;

@@ -1,0 +1,236 @@
+//! Unit quaternions of the appendix and the rotational stiffness of eqs. (16)-(18).
+
+use super::helpers::Rng;
+use tandem::control::multi_arm::orientation::{
+    e_matrix, elastic_moment, equivalent_stiffness, propagation_rate, stiffness_from_principal, Quaternion,
+};
+use tandem::dynamics::spatial::{rotation_about_axis, skew, Mat3, Vec3};
+
+fn max_abs(m: &Mat3) -> f64 {
+    m.abs().max()
+}
+
+/// Eq. (18): a rotation ϑ about the i-th eigen-axis gives K'ε = γᵢ sin ϑ uᵢ, at large angles too.
+#[test]
+fn eq18_elastic_moment_about_eigen_axes_at_large_angles() {
+    let mut rng = Rng(18);
+    let mut worst = 0.0f64;
+    for _ in 0..20 {
+        let u = rng.rotation();
+        let gammas = [rng.uniform(1.0, 50.0), rng.uniform(50.0, 200.0), rng.uniform(200.0, 1000.0)];
+        let k = stiffness_from_principal(&gammas, &u).unwrap();
+        for i in 0..3 {
+            let axis: Vec3 = u.column(i).into();
+            for &theta in &[1e-3, 0.3, 1.0, 1.5, 2.0, 2.5, 3.0, -1.2, -2.9] {
+                let q_dr = Quaternion::from_axis_angle(&axis, theta);
+                let moment = elastic_moment(&q_dr, &k);
+                let expected = axis * (gammas[i] * f64::sin(theta));
+                let err = (moment - expected).norm() / gammas[i];
+                worst = worst.max(err);
+                assert!(err < 1e-13, "axis {i}, theta {theta}: K'eps = {moment:?}, expected {expected:?}");
+                // the moment is about the same axis (eq. 18's "elastic moment about u_i")
+                assert!(moment.cross(&axis).norm() < 1e-12 * gammas[i]);
+            }
+        }
+    }
+    println!("eq. 18: max |K'eps - gamma sin(theta) u| / gamma = {worst:.2e} over 20 random K, 9 angles up to 3 rad");
+}
+
+/// K' = 2(ηI + S(ε))K (eq. 16) equals twice K at the identity, and K'ε is the gradient
+/// structure of the elastic potential 2 εᵀKε only about eigen-axes (checked above); here the
+/// formula itself is checked against its definition for random K and Q.
+#[test]
+fn eq16_equivalent_stiffness_formula() {
+    let mut rng = Rng(16);
+    for _ in 0..50 {
+        let k = stiffness_from_principal(&[rng.uniform(1.0, 9.0), rng.uniform(1.0, 9.0), rng.uniform(1.0, 9.0)], &rng.rotation()).unwrap();
+        let q = rng.quaternion();
+        let kp = equivalent_stiffness(&q, &k);
+        let direct = (Mat3::identity() * q.eta + skew(&q.eps)) * k * 2.0;
+        assert!(max_abs(&(kp - direct)) < 1e-13);
+        assert!(max_abs(&(equivalent_stiffness(&Quaternion::IDENTITY, &k) - k * 2.0)) < 1e-14);
+    }
+}
+
+#[test]
+fn principal_axes_are_validated() {
+    let ok = stiffness_from_principal(&[1.0, 2.0, 3.0], &Mat3::identity()).unwrap();
+    assert_eq!(ok, Mat3::from_diagonal(&Vec3::new(1.0, 2.0, 3.0)));
+    let skewed = Mat3::new(1.0, 0.1, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0);
+    let e = stiffness_from_principal(&[1.0, 2.0, 3.0], &skewed).unwrap_err();
+    assert!(e.contains("not orthonormal"), "{e}");
+    let e = stiffness_from_principal(&[1.0, 0.0, 3.0], &Mat3::identity()).unwrap_err();
+    assert!(e.contains("principal value 1 = 0"), "{e}");
+    let e = stiffness_from_principal(&[1.0, f64::NAN, 3.0], &Mat3::identity()).unwrap_err();
+    assert!(e.contains("principal value 1"), "{e}");
+}
+
+#[test]
+fn quaternion_product_algebra() {
+    let mut rng = Rng(1);
+    let mut worst_assoc = 0.0f64;
+    for _ in 0..200 {
+        let (a, b, c) = (rng.quaternion(), rng.quaternion(), rng.quaternion());
+        // associativity
+        let l = a.mul(&b).mul(&c);
+        let r = a.mul(&b.mul(&c));
+        let d = (l.eta - r.eta).abs().max((l.eps - r.eps).abs().max());
+        worst_assoc = worst_assoc.max(d);
+        assert!(d < 1e-15 * 8.0);
+        // R(a*b) = R(a) R(b): the product composes rotations
+        assert!(max_abs(&(a.mul(&b).to_rotation_matrix() - a.to_rotation_matrix() * b.to_rotation_matrix())) < 1e-14);
+        // inverse
+        let i = a.mul(&a.inverse());
+        assert!((i.eta - 1.0).abs() < 1e-15 && i.eps.norm() < 1e-15);
+        // eqs. (34)-(35): Q21 = Q1^-1 * Q2, and it describes R1ᵀ R2 (eq. 33)
+        let q21 = a.relative_to_self(&b);
+        let via_product = a.inverse().mul(&b);
+        assert!((q21.eta - via_product.eta).abs() < 1e-15 && (q21.eps - via_product.eps).norm() < 1e-15);
+        assert!(max_abs(&(q21.to_rotation_matrix() - a.to_rotation_matrix().transpose() * b.to_rotation_matrix())) < 1e-14);
+        // ¹ε₂₁ = ²ε₂₁: the vector part is the same in both frames (it is the rotation axis)
+        assert!((q21.to_rotation_matrix() * q21.eps - q21.eps).norm() < 1e-15);
+    }
+    println!("associativity: max deviation {worst_assoc:.1e}");
+}
+
+/// Eq. (30) and its robust inverse, also next to 180° where η → 0.
+#[test]
+fn rotation_matrix_round_trip() {
+    let mut rng = Rng(30);
+    let mut worst = 0.0f64;
+    for i in 0..2000 {
+        let q = if i % 4 == 0 {
+            // near 180°
+            Quaternion::from_axis_angle(&rng.unit_vec3(), std::f64::consts::PI - rng.uniform(0.0, 1e-6))
+        } else {
+            rng.quaternion()
+        };
+        let r = q.to_rotation_matrix();
+        assert!(max_abs(&(r.transpose() * r - Mat3::identity())) < 1e-14);
+        assert!((r.determinant() - 1.0).abs() < 1e-14);
+        let back = Quaternion::from_rotation_matrix(&r);
+        assert!(back.eta >= 0.0);
+        let back = back.aligned_with(&q);
+        let d = (back.eta - q.eta).abs().max((back.eps - q.eps).abs().max());
+        worst = worst.max(d);
+        assert!(d < 1e-14, "{q:?} -> {back:?}");
+        // agrees with Rodrigues' formula of the dynamics module
+        let phi = q.to_rotation_vector();
+        let angle = phi.norm();
+        if angle > 1e-9 {
+            assert!(max_abs(&(rotation_about_axis(&(phi / angle), angle) - r)) < 1e-14);
+        }
+    }
+    println!("R -> Q -> R round trip: max quaternion error {worst:.1e} (2000 rotations, 500 within 1e-6 rad of 180 deg)");
+}
+
+/// Eqs. (31)-(32): the time derivative of Q(t) equals ½ [−εᵀω; E(η, ε) ω] for a base-frame ω.
+#[test]
+fn propagation_rule_matches_the_derivative() {
+    let mut rng = Rng(31);
+    for _ in 0..100 {
+        let q0 = rng.quaternion();
+        let omega = rng.vec3(2.0);
+        // Q(t) = exp(ω t) * Q0 has the constant base-frame angular velocity ω
+        let h = 1e-6;
+        let qp = q0.integrate_world(&omega, h);
+        let qm = q0.integrate_world(&omega, -h);
+        let fd_eta = (qp.eta - qm.eta) / (2.0 * h);
+        let fd_eps = (qp.eps - qm.eps) / (2.0 * h);
+        let rate = propagation_rate(&q0, &omega);
+        assert!((fd_eta - rate.eta).abs() < 1e-9, "{fd_eta} vs {}", rate.eta);
+        assert!((fd_eps - rate.eps).norm() < 1e-9);
+        assert!((e_matrix(&q0) - (Mat3::identity() * q0.eta - skew(&q0.eps))).norm() == 0.0);
+        // and Ṙ = S(ω) R (appendix)
+        let r_dot = (qp.to_rotation_matrix() - qm.to_rotation_matrix()) / (2.0 * h);
+        assert!(max_abs(&(r_dot - skew(&omega) * q0.to_rotation_matrix())) < 1e-8);
+        // body-frame integration is the same motion with ᵇω = Rᵀ ω
+        let wb = q0.to_rotation_matrix().transpose() * omega;
+        let qb = q0.integrate_body(&wb, 0.37);
+        let qw = q0.integrate_world(&omega, 0.37);
+        assert!((qb.eta - qw.eta).abs() < 1e-14 && (qb.eps - qw.eps).norm() < 1e-14);
+    }
+}
+
+/// Eq. (31) integrated step by step with the exponential map follows a rotation matrix
+/// integrated by RK4 from Ṙ = S(ω(t)) R with a time-varying ω(t).
+#[test]
+fn propagation_against_numerically_integrated_rotation() {
+    let omega = |t: f64| Vec3::new(1.5 * (2.0 * t).sin(), 0.8 + 0.5 * t.cos(), -1.2 * (0.7 * t).cos());
+    let q0 = Quaternion::from_rpy([0.3, -0.4, 1.1]);
+    let t_end = 5.0;
+    // reference: RK4 on R with a fine step
+    let mut r = q0.to_rotation_matrix();
+    let hf = 1e-4;
+    let f = |t: f64, r: &Mat3| skew(&omega(t)) * r;
+    let steps = (t_end / hf) as usize;
+    for i in 0..steps {
+        let t = i as f64 * hf;
+        let k1 = f(t, &r);
+        let k2 = f(t + hf / 2.0, &(r + k1 * (hf / 2.0)));
+        let k3 = f(t + hf / 2.0, &(r + k2 * (hf / 2.0)));
+        let k4 = f(t + hf, &(r + k3 * hf));
+        r += (k1 + k2 * 2.0 + k3 * 2.0 + k4) * (hf / 6.0);
+    }
+    // quaternion: exact exponential over each step with the midpoint ω, renormalised
+    let mut errors = Vec::new();
+    for &h in &[1e-2, 1e-3] {
+        let mut q = q0;
+        let n = (t_end / h).round() as usize;
+        for i in 0..n {
+            q = q.integrate_world(&omega((i as f64 + 0.5) * h), h);
+        }
+        let e = max_abs(&(q.to_rotation_matrix() - r));
+        assert!((q.norm() - 1.0).abs() < 1e-14);
+        errors.push(e);
+    }
+    println!("propagation vs RK4 rotation after 5 s: max |R_q - R_rk4| = {:.2e} (h=10 ms), {:.2e} (h=1 ms)", errors[0], errors[1]);
+    assert!(errors[1] < 1e-6, "{errors:?}");
+    // second order: 10x smaller step, ~100x smaller error
+    assert!(errors[0] / errors[1] > 50.0, "{errors:?}");
+}
+
+/// Sign continuity: a rotation sampled from 0 to 300° through rotation matrices (whose inverse
+/// returns η ≥ 0 and so flips at 180°) stays continuous once aligned with the previous sample.
+#[test]
+fn sign_continuity_through_180_degrees() {
+    let axis = Vec3::new(1.0, -2.0, 0.5).normalize();
+    let mut prev = Quaternion::IDENTITY;
+    let mut flips_raw = 0;
+    let mut prev_raw = Quaternion::IDENTITY;
+    let n = 3000;
+    for i in 1..=n {
+        let theta = 300f64.to_radians() * i as f64 / n as f64;
+        let raw = Quaternion::from_rotation_matrix(&rotation_about_axis(&axis, theta));
+        if raw.dot(&prev_raw) < 0.0 {
+            flips_raw += 1;
+        }
+        prev_raw = raw;
+        let q = raw.aligned_with(&prev);
+        assert!(q.dot(&prev) > 0.99, "jump at {theta}");
+        // equals the continuous exp(θ/2 u) exactly (same sign as the start)
+        let exact = Quaternion::from_axis_angle(&axis, theta);
+        assert!((q.eta - exact.eta).abs() < 1e-12 && (q.eps - exact.eps).norm() < 1e-12, "at {theta}");
+        prev = q;
+    }
+    assert_eq!(flips_raw, 1, "the raw extraction flips once, at 180 degrees");
+    assert!(prev.eta < 0.0, "past 180 degrees the continuous quaternion has η < 0");
+}
+
+#[test]
+fn exponential_and_logarithm() {
+    let mut rng = Rng(7);
+    for _ in 0..500 {
+        let phi = rng.unit_vec3() * rng.uniform(0.0, 3.1);
+        let q = Quaternion::from_rotation_vector(&phi);
+        assert!((q.norm() - 1.0).abs() < 1e-15);
+        assert!((q.to_rotation_vector() - phi).norm() < 1e-13);
+    }
+    // tiny angles use the series without loss
+    let phi = Vec3::new(1e-9, -2e-9, 3e-10);
+    assert!((Quaternion::from_rotation_vector(&phi).to_rotation_vector() - phi).norm() < 1e-24);
+    // η < 0 keeps the long way round (no folding), as the impedance integration requires
+    let q = Quaternion::from_axis_angle(&Vec3::z(), 4.0);
+    assert!((q.to_rotation_vector() - Vec3::z() * 4.0).norm() < 1e-13);
+    assert!((q.angle() - (2.0 * std::f64::consts::PI - 4.0)).abs() < 1e-13);
+}
