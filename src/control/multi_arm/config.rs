@@ -241,16 +241,16 @@ impl Default for NullSpaceConfig {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct SingularityConfig {
-    /// manipulability √det(J Jᵀ) below which damping starts
-    pub manipulability_threshold: f64,
-    /// damping λ²_max at zero manipulability, units of J M⁻¹ Jᵀ
+    /// smallest singular value σ₀ of J below which damping starts (m for the linear rows)
+    pub sigma_threshold: f64,
+    /// damping λ²_max at σ_min = 0, units of J M⁻¹ Jᵀ
     pub max_damping: f64,
 }
 
 impl Default for SingularityConfig {
     fn default() -> Self {
         let d = SingularityParams::default();
-        Self { manipulability_threshold: d.manipulability_threshold, max_damping: d.max_damping }
+        Self { sigma_threshold: d.sigma_threshold, max_damping: d.max_damping }
     }
 }
 
@@ -569,7 +569,7 @@ impl MultiArmConfig {
         }
         check_nonnegative("null_space.stiffness", self.null_space.stiffness)?;
         check_nonnegative("null_space.damping", self.null_space.damping)?;
-        check_positive("singularity.manipulability_threshold", self.singularity.manipulability_threshold)?;
+        check_positive("singularity.sigma_threshold", self.singularity.sigma_threshold)?;
         check_positive("singularity.max_damping", self.singularity.max_damping)?;
         let oi = &self.object_impedance;
         if !(oi.alpha_p.is_finite() && oi.alpha_p > 1.0) {
@@ -696,7 +696,7 @@ impl MultiArmParams {
         check_spd("inner_loop.kv_pos", &g.kv_pos)?;
         check_spd("inner_loop.kp_ori", &g.kp_ori)?;
         check_spd("inner_loop.kv_ori", &g.kv_ori)?;
-        check_positive("singularity.manipulability_threshold", self.singularity.manipulability_threshold)?;
+        check_positive("singularity.sigma_threshold", self.singularity.sigma_threshold)?;
         check_positive("singularity.max_damping", self.singularity.max_damping)?;
         let o = &self.object;
         check_positive("object.mass", o.mass)?;
@@ -764,7 +764,7 @@ impl MultiArmParams {
         for x in [&g.kp_pos, &g.kv_pos, &g.kp_ori, &g.kv_ori] {
             m(out, x);
         }
-        out.push(self.singularity.manipulability_threshold);
+        out.push(self.singularity.sigma_threshold);
         out.push(self.singularity.max_damping);
         let o = &self.object;
         out.push(o.mass);
@@ -822,7 +822,7 @@ impl MultiArmParams {
         g.kv_pos = mat(&mut next);
         g.kp_ori = mat(&mut next);
         g.kv_ori = mat(&mut next);
-        self.singularity.manipulability_threshold = next();
+        self.singularity.sigma_threshold = next();
         self.singularity.max_damping = next();
         let o = &mut self.object;
         o.mass = next();

@@ -79,6 +79,8 @@ pub struct ArmOutputs {
     pub ori_error: Vec3,
     /// √det(J Jᵀ)
     pub manipulability: f64,
+    /// smallest singular value of J (estimate)
+    pub sigma_min: f64,
     /// damped-least-squares λ² in use
     pub dls_damping: f64,
     pub near_singular: bool,
@@ -153,6 +155,10 @@ struct Arm {
     reference_world: Motion,
     report: InnerLoopReport,
     state_valid: bool,
+    /// g(q) at the last valid state, N.m (n)
+    gravity_lv: DVector<f64>,
+    /// safe-torque damping per joint at the last valid state, min(d_safe, ½ M_ii / h) (n)
+    damping_lv: DVector<f64>,
     /// control torque, safe torque, held torque, blend start, command scratch, last output (n)
     tau_ctrl: DVector<f64>,
     tau_safe: DVector<f64>,
@@ -184,6 +190,8 @@ pub struct MultiArmController {
     trajectory_started: bool,
     fault: FaultState,
     control_started: bool,
+    /// restart the impedance displacements at the measured poses at the next control step
+    restart_impedances: bool,
     steps: u64,
     desired_memory: Option<Quaternion>,
     object_memory: Option<Quaternion>,
@@ -215,7 +223,7 @@ impl MultiArmController {
             kv_ori: config.inner_loop.kv_ori.to_matrix("inner_loop.kv_ori")?,
         };
         let singularity = SingularityParams {
-            manipulability_threshold: config.singularity.manipulability_threshold,
+            sigma_threshold: config.singularity.sigma_threshold,
             max_damping: config.singularity.max_damping,
         };
         let oi = &config.object_impedance;
@@ -347,6 +355,8 @@ impl MultiArmController {
                 reference_world: Motion::default(),
                 report: InnerLoopReport::default(),
                 state_valid: false,
+                gravity_lv: DVector::zeros(n),
+                damping_lv: DVector::zeros(n),
                 tau_ctrl: DVector::zeros(n),
                 tau_safe: DVector::zeros(n),
                 tau_hold: DVector::zeros(n),
@@ -384,6 +394,7 @@ impl MultiArmController {
             trajectory_started: false,
             fault: FaultState::default(),
             control_started: false,
+            restart_impedances: true,
             steps: 0,
             desired_memory: None,
             object_memory: None,
@@ -494,6 +505,7 @@ impl MultiArmController {
                     pos_error: Vec3::zeros(),
                     ori_error: Vec3::zeros(),
                     manipulability: 0.0,
+                    sigma_min: 0.0,
                     dls_damping: 0.0,
                     near_singular: false,
                     saturated: false,
@@ -558,8 +570,10 @@ impl MultiArmController {
             a.inner.memory_valid = false;
             a.inner.quat_memory = Quaternion::IDENTITY;
             a.inner.error_memory = Quaternion::IDENTITY;
+            a.inner.singular_vector = nalgebra::Vector6::repeat(1.0 / 6f64.sqrt());
+            a.inner.singular_warm = false;
             a.posture_captured = false;
-            for v in [&mut a.tau_ctrl, &mut a.tau_safe, &mut a.tau_hold, &mut a.tau_from, &mut a.tau_cmd, &mut a.tau_out] {
+            for v in [&mut a.gravity_lv, &mut a.damping_lv, &mut a.tau_ctrl, &mut a.tau_safe, &mut a.tau_hold, &mut a.tau_from, &mut a.tau_cmd, &mut a.tau_out] {
                 v.fill(0.0);
             }
             a.has_output = false;
@@ -579,6 +593,7 @@ impl MultiArmController {
         self.trajectory_started = false;
         self.fault = FaultState::default();
         self.control_started = false;
+        self.restart_impedances = true;
         self.steps = 0;
         self.desired_memory = None;
         self.object_memory = None;
@@ -613,13 +628,27 @@ impl MultiArmController {
                 continue;
             }
             a.ee = a.inner.read_end_effector(&a.model, &a.data);
+            // explicit damping on a joint of inertia M_ii is stable at the period h only for
+            // d < 2 M_ii / h; the safe torque keeps d ≤ ½ M_ii / h
             for i in 0..a.model.nv {
-                a.tau_safe[i] = a.data.gravity_torque[i] - policy.safe_damping * dq[i];
+                a.gravity_lv[i] = a.data.gravity_torque[i];
+                a.damping_lv[i] = policy.safe_damping.min(0.5 * a.data.mass_matrix[(i, i)] / dt);
             }
             if a.posture_from_initial && !a.posture_captured {
                 a.inner.null_space.posture.copy_from_slice(q);
                 self.params.arms[k].posture.copy_from_slice(q);
                 a.posture_captured = true;
+            }
+        }
+
+        // safe torque g(q_lv) − d ⊙ q̇, damping only with a usable current velocity (a stale one
+        // would be a constant torque)
+        for (k, a) in self.arms.iter_mut().enumerate() {
+            let dq = inputs.arms.get(k).map(|i| &i.dq[..]).filter(|d| d.len() == a.model.nv);
+            for i in 0..a.model.nv {
+                let v = dq.map_or(0.0, |d| d[i]);
+                let v = if v.is_finite() && v.abs() <= policy.velocity_factor * a.vmax[i] { v } else { 0.0 };
+                a.tau_safe[i] = a.gravity_lv[i] - a.damping_lv[i] * v;
             }
         }
 
@@ -636,6 +665,7 @@ impl MultiArmController {
                 for a in self.arms.iter_mut() {
                     a.tau_from.copy_from(&a.tau_out);
                 }
+                self.restart_impedances = true;
             }
             FaultEvent::None => {}
         }
@@ -881,8 +911,15 @@ impl MultiArmController {
         self.desired_memory = Some(desired.quat);
         self.object_desired = desired;
 
-        // object reference (eqs. 20-21, 24) or the desired motion (eq. 12)
-        let advance = self.control_started;
+        // object reference (eqs. 20-21, 24) or the desired motion (eq. 12); at the first control
+        // step and on recovery the impedances restart from the measured poses (bumpless)
+        let restart = self.restart_impedances;
+        self.restart_impedances = false;
+        if restart && self.mode.uses_object_impedance() {
+            self.object_imp.reset();
+            self.object_imp.imp.start_at(&desired, &self.object_measured);
+        }
+        let advance = self.control_started && !restart;
         let (obj_ref, r_er) = if self.mode.uses_object_impedance() {
             self.object_imp.update(&desired, &self.object_wrench, &self.gravity, advance)
         } else {
@@ -896,6 +933,9 @@ impl MultiArmController {
             let a = &mut self.arms[k];
             a.internal_world = self.internal[k];
             let arm_ref = if self.mode.uses_internal_impedance() {
+                if restart {
+                    a.internal.imp.start_at(&arm_desired, &a.ee_world);
+                }
                 a.internal.update(&arm_desired, &self.internal[k], advance).0
             } else {
                 arm_desired
@@ -921,8 +961,8 @@ impl MultiArmController {
                     self.messages.new_line();
                     let _ = write!(
                         self.messages,
-                        "multi-arm controller: arm {k} near a singularity (manipulability {:.4} < {}), damped least squares active; reported once",
-                        report.manipulability, a.inner.singularity.manipulability_threshold
+                        "multi-arm controller: arm {k} near a singularity (smallest singular value of J {:.4} < {}, manipulability {:.4}), damped least squares active; reported once",
+                        report.sigma_min, a.inner.singularity.sigma_threshold, report.manipulability
                     );
                 }
             }
@@ -933,7 +973,9 @@ impl MultiArmController {
 
     fn fill_outputs(&self, out: &mut Outputs, cause: u32, warnings: u32) -> StepStatus {
         let phase = self.fault.phase;
-        let control_ran = matches!(phase, FaultPhase::Normal | FaultPhase::Recovering);
+        // the diagnostics are the controller's values of its last control step (a pure function
+        // of its state, so a restored controller reproduces them)
+        let control_ran = true;
         for (a, o) in self.arms.iter().zip(out.arms.iter_mut()) {
             o.tau.copy_from_slice(a.tau_out.as_slice());
             o.saturated = a.saturated;
@@ -949,6 +991,7 @@ impl MultiArmController {
                 o.pos_error = a.base.rot * a.report.pos_error;
                 o.ori_error = a.base.rot * a.report.ori_error;
                 o.manipulability = a.report.manipulability;
+                o.sigma_min = a.report.sigma_min;
                 o.dls_damping = a.report.damping;
                 o.near_singular = a.report.near_singular;
             }
@@ -999,6 +1042,7 @@ impl MultiArmController {
         w.u8(self.mode.index());
         w.u64(self.steps);
         w.bool(self.control_started);
+        w.bool(self.restart_impedances);
         w.bool(self.trajectory_started);
         let (sp, sq) = self.trajectory.start_pose();
         w.vec3(&sp);
@@ -1029,7 +1073,7 @@ impl MultiArmController {
             w.quat(&a.inner.error_memory);
             w.bool(a.inner.memory_valid);
             w.bool(a.posture_captured);
-            for v in [&a.tau_ctrl, &a.tau_safe, &a.tau_hold, &a.tau_from, &a.tau_out] {
+            for v in [&a.gravity_lv, &a.damping_lv, &a.tau_ctrl, &a.tau_safe, &a.tau_hold, &a.tau_from, &a.tau_out] {
                 for x in v.iter() {
                     w.f64(*x);
                 }
@@ -1046,6 +1090,9 @@ impl MultiArmController {
             w.vec3(&a.report.pos_error);
             w.vec3(&a.report.ori_error);
             w.f64(a.report.manipulability);
+            w.f64(a.report.sigma_min);
+            w.vec6(&a.inner.singular_vector);
+            w.bool(a.inner.singular_warm);
             w.f64(a.report.damping);
             w.bool(a.report.near_singular);
             w.vec6(&self.wrenches[k]);
@@ -1088,6 +1135,7 @@ impl MultiArmController {
         let mut next = self.clone();
         next.steps = r.u64()?;
         next.control_started = r.bool()?;
+        next.restart_impedances = r.bool()?;
         next.trajectory_started = r.bool()?;
         let sp = r.vec3()?;
         let sq = r.quat()?;
@@ -1119,7 +1167,7 @@ impl MultiArmController {
             a.inner.error_memory = r.quat()?;
             a.inner.memory_valid = r.bool()?;
             a.posture_captured = r.bool()?;
-            for v in [&mut a.tau_ctrl, &mut a.tau_safe, &mut a.tau_hold, &mut a.tau_from, &mut a.tau_out] {
+            for v in [&mut a.gravity_lv, &mut a.damping_lv, &mut a.tau_ctrl, &mut a.tau_safe, &mut a.tau_hold, &mut a.tau_from, &mut a.tau_out] {
                 for x in v.iter_mut() {
                     *x = r.f64()?;
                 }
@@ -1136,6 +1184,9 @@ impl MultiArmController {
             a.report.pos_error = r.vec3()?;
             a.report.ori_error = r.vec3()?;
             a.report.manipulability = r.f64()?;
+            a.report.sigma_min = r.f64()?;
+            a.inner.singular_vector = r.vec6()?;
+            a.inner.singular_warm = r.bool()?;
             a.report.damping = r.f64()?;
             a.report.near_singular = r.bool()?;
             next.wrenches[k] = r.vec6()?;

@@ -14,15 +14,25 @@
 //! a pure object moment is partly carried by a pair of opposite forces at the grasps, which
 //! loads the object internally even when no internal force is commanded (Walker, Freeman &
 //! Marcus; the warning after eq. 6). Here the object wrench is shared in fixed proportions
-//! λ_k > 0 (Σλ_k = 1, default 1/N) and each share is moved to its grasp point:
-//! `W†_k = λ_k T_k` with `T_k = W_k⁻¹ = [I 0; −S(o_k) I]` (Uchiyama's symmetric load
-//! distribution). Then W W† = Σ λ_k W_k T_k = I; every grasp force is parallel to f_e (no
-//! squeezing pair), and a pure moment is carried by moments only. The internal part is
-//! h_I = h − W†W h, i.e. h_Ik = h_k − λ_k T_k h_e: what arm k applies beyond its share.
+//! λ_k > 0 (Σλ_k = 1, default 1/N), as in the symmetric load distribution of Uchiyama & Dauchez:
+//! `W†_k = λ_k T_c` with `T_c = [I 0; −S(c) I]` and c = Σ λ_k o_k the share-weighted centroid
+//! of the grasp points relative to the object origin. Then
+//! W W† = Σ λ_k [I 0; S(o_k) − S(c) I] = I, and:
+//! - every grasp force is λ_k f_e, parallel to f_e: no squeezing pair of forces;
+//! - a pure object moment is carried by the moments λ_k μ_e only, never by a force couple;
+//! - a force through the centroid (e.g. the weight of an object held symmetrically) is carried by
+//!   forces alone. This is the equilibrium compliant grasps settle into when nobody twists the
+//!   object; the alternative of moving each share to its own grasp point (T_k instead of T_c)
+//!   would call that state internally loaded by wrist moments ±λ_k o_k × f_e and the internal
+//!   impedance would then twist the grasps to produce them.
+//!
+//! The internal part is h_I = h − W†W h, i.e. h_Ik = h_k − λ_k T_c h_e: what arm k applies beyond
+//! its share.
 //!
 //! **V and V†.** V has, for k = 2..N, the block column with T_1 in block row 1 and −T_k in block
-//! row k (an internal wrench s_k taken up between arm 1 and arm k), so W V = 0 and rank V = 6N−6.
-//! V† h = [λ_k h_e − W_k h_k]_{k=2..N}, which gives V† V = I and V V† = I − W†W (eq. 5).
+//! row k, T_k = W_k⁻¹ = [I 0; −S(o_k) I] (an internal wrench s_k taken up between arm 1 and arm
+//! k), so W V = 0 and rank V = 6N−6. V† h = [λ_k W_k T_c h_e − W_k h_k]_{k=2..N}, which gives
+//! V† V = I and V V† = I − W†W (eq. 5).
 
 use super::motion::Motion;
 use crate::dynamics::spatial::{join6, skew, split6, Mat3, Vec3, Vec6};
@@ -40,6 +50,8 @@ pub struct Grasp {
     shares: Vec<f64>,
     /// o_k = p_k − p_e = −R_e ᵉs_k at the last `update`, world frame, m (N x 3)
     offsets_world: Vec<Vec3>,
+    /// share-weighted centroid c = Σ λ_k o_k at the last `update`, world frame, m (3)
+    centroid_world: Vec3,
 }
 
 impl Grasp {
@@ -70,7 +82,7 @@ impl Grasp {
                 s.iter().map(|x| x / sum).collect()
             }
         };
-        let mut grasp = Grasp { sticks_object: sticks_object.to_vec(), shares, offsets_world: vec![Vec3::zeros(); n] };
+        let mut grasp = Grasp { sticks_object: sticks_object.to_vec(), shares, offsets_world: vec![Vec3::zeros(); n], centroid_world: Vec3::zeros() };
         grasp.update(&Mat3::identity());
         let ratio = grasp.rank_ratio();
         if !(ratio > GRASP_RANK_TOLERANCE) {
@@ -100,11 +112,20 @@ impl Grasp {
         &self.offsets_world[k]
     }
 
-    /// o_k = −R_e ᵉs_k for the object orientation R_e (the sticks of eq. 4 in the base frame).
+    /// c = Σ λ_k o_k at the last `update`, world frame, m (3).
+    pub fn centroid_world(&self) -> &Vec3 {
+        &self.centroid_world
+    }
+
+    /// o_k = −R_e ᵉs_k for the object orientation R_e (the sticks of eq. 4 in the base frame),
+    /// and the centroid c = Σ λ_k o_k.
     pub fn update(&mut self, r_e: &Mat3) {
-        for (o, s) in self.offsets_world.iter_mut().zip(&self.sticks_object) {
+        let mut c = Vec3::zeros();
+        for ((o, s), l) in self.offsets_world.iter_mut().zip(&self.sticks_object).zip(&self.shares) {
             *o = -(r_e * s);
+            c += *o * *l;
         }
+        self.centroid_world = c;
     }
 
     /// σ_min(W)/σ_max(W) of the current W (allocates; for setup and tests).
@@ -140,35 +161,39 @@ impl Grasp {
         join6(&f, &(self.offsets_world[k].cross(&f) + m))
     }
 
-    /// T_k x = W_k⁻¹ x: an object-origin wrench moved to the grasp point of arm k.
+    /// T_c x = [f; μ − c × f]: an object-origin wrench moved to the grasp centroid.
     #[inline]
-    pub fn object_wrench_at_arm(&self, k: usize, x: &Vec6) -> Vec6 {
+    pub fn object_wrench_at_centroid(&self, x: &Vec6) -> Vec6 {
         let (f, m) = split6(x);
-        join6(&f, &(m - self.offsets_world[k].cross(&f)))
+        join6(&f, &(m - self.centroid_world.cross(&f)))
     }
 
-    /// h_M = W† h_e: arm k carries λ_k h_e moved to its grasp point (eq. 5, first term).
+    /// h_M = W† h_e: arm k carries λ_k T_c h_e (eq. 5, first term).
     pub fn motion_wrenches(&self, h_e: &Vec6, out: &mut [Vec6]) {
+        let t = self.object_wrench_at_centroid(h_e);
         for (k, o) in out.iter_mut().enumerate() {
-            *o = self.object_wrench_at_arm(k, &(h_e * self.shares[k]));
+            *o = t * self.shares[k];
         }
     }
 
-    /// h_I = V V† h = h − W†W h, i.e. h_Ik = h_k − λ_k T_k h_e (eq. 6); returns h_e = W h.
+    /// h_I = V V† h = h − W†W h, i.e. h_Ik = h_k − λ_k T_c h_e (eq. 6); returns h_e = W h.
     pub fn internal_wrenches(&self, h: &[Vec6], out: &mut [Vec6]) -> Vec6 {
         let h_e = self.object_wrench(h);
+        let t = self.object_wrench_at_centroid(&h_e);
         for (k, o) in out.iter_mut().enumerate() {
-            *o = h[k] - self.object_wrench_at_arm(k, &(h_e * self.shares[k]));
+            *o = h[k] - t * self.shares[k];
         }
         h_e
     }
 
-    /// h_s = V† h = [λ_k h_e − W_k h_k]_{k=2..N}, the internal-force coordinates (N−1 six-vectors).
+    /// h_s = V† h = [W_k (λ_k T_c h_e − h_k)]_{k=2..N}, the internal-force coordinates (N−1
+    /// six-vectors).
     pub fn internal_coordinates(&self, h: &[Vec6], out: &mut [Vec6]) {
         let h_e = self.object_wrench(h);
+        let t = self.object_wrench_at_centroid(&h_e);
         for (j, o) in out.iter_mut().enumerate() {
             let k = j + 1;
-            *o = h_e * self.shares[k] - self.arm_wrench_at_object(k, &h[k]);
+            *o = self.arm_wrench_at_object(k, &(t * self.shares[k] - h[k]));
         }
     }
 
@@ -184,15 +209,15 @@ impl Grasp {
         }
     }
 
-    /// W† (6N x 6) = [λ_k T_k].
+    /// W† (6N x 6) = [λ_k T_c].
     pub fn fill_w_pinv(&self, wp: &mut DMatrix<f64>) {
         assert_eq!(wp.shape(), (6 * self.num_arms(), 6));
         wp.fill(0.0);
-        for (k, o) in self.offsets_world.iter().enumerate() {
+        for k in 0..self.num_arms() {
             let r = 6 * k;
             let l = self.shares[k];
             wp.view_mut((r, 0), (3, 3)).copy_from(&(Mat3::identity() * l));
-            wp.view_mut((r + 3, 0), (3, 3)).copy_from(&(-skew(o) * l));
+            wp.view_mut((r + 3, 0), (3, 3)).copy_from(&(-skew(&self.centroid_world) * l));
             wp.view_mut((r + 3, 3), (3, 3)).copy_from(&(Mat3::identity() * l));
         }
     }
@@ -215,18 +240,20 @@ impl Grasp {
         }
     }
 
-    /// V† (6(N−1) x 6N): row block k−1 is λ_k W − (W_k in column block k).
+    /// V† (6(N−1) x 6N): row block k−1 is λ_k W_k T_c W − (W_k in column block k).
     pub fn fill_v_pinv(&self, vp: &mut DMatrix<f64>) {
         let n = self.num_arms();
         assert_eq!(vp.shape(), (6 * (n - 1), 6 * n));
         let mut w = DMatrix::zeros(6, 6 * n);
         self.fill_w(&mut w);
+        let mut t_c = nalgebra::Matrix6::<f64>::identity();
+        t_c.fixed_view_mut::<3, 3>(3, 0).copy_from(&(-skew(&self.centroid_world)));
         vp.fill(0.0);
         for k in 1..n {
             let r = 6 * (k - 1);
-            let mut block = vp.view_mut((r, 0), (6, 6 * n));
-            block.copy_from(&(&w * self.shares[k]));
             let wk = w.view((0, 6 * k), (6, 6)).clone_owned();
+            let mut block = vp.view_mut((r, 0), (6, 6 * n));
+            block.copy_from(&(&wk * t_c * &w * self.shares[k]));
             let mut sub = block.view_mut((0, 6 * k), (6, 6));
             sub -= wk;
         }

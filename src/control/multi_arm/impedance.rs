@@ -185,6 +185,19 @@ impl SixDofImpedance {
         s.dw_dot = self.zoh_r.acceleration_with_spring(&s.dw, &spring, u_eps);
     }
 
+    /// Sets the displacement so that the reference coincides with `actual` (pose and twist) for
+    /// the desired motion `desired` (bumpless start or recovery); the accelerations are set by
+    /// the next `advance`/`refresh_accelerations`.
+    pub fn start_at(&mut self, desired: &Motion, actual: &Motion) {
+        let s = &mut self.state;
+        s.dp = desired.pos - actual.pos;
+        s.dp_dot = desired.lin_vel - actual.lin_vel;
+        s.dp_ddot = Vec3::zeros();
+        s.q_dr = actual.quat.relative_to_self(&desired.quat);
+        s.dw = actual.quat.to_rotation_matrix().transpose() * (desired.ang_vel - actual.ang_vel);
+        s.dw_dot = Vec3::zeros();
+    }
+
     /// Reference orientation Q_r = Q_d * Q_dr⁻¹ for the desired orientation Q_d.
     #[inline]
     pub fn reference_orientation(&self, q_d: &Quaternion) -> Quaternion {

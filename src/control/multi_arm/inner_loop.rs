@@ -9,10 +9,16 @@
 //! Jᵀ Λ = M J⁻¹ and the projector vanishes, which is eq. (8) exactly (d̂ = 0: no friction model).
 //!
 //! **Near singularities** Λ is replaced by the damped form (J M⁻¹ Jᵀ + λ² I)⁻¹ (weighted damped
-//! least squares). The damping follows Yoshikawa's manipulability w = √det(J Jᵀ):
-//! λ² = λ²_max (1 − w/w₀)² for w < w₀ and 0 above, smooth (C¹) at w₀. Below w₀ the arm is
-//! reported "near singular". With λ > 0 the task is tracked only approximately and the null-space
-//! projector leaks λ² Λ J M⁻¹ τ₀ into the task, both bounded.
+//! least squares). The damping follows the smallest singular value σ_min of J:
+//! λ² = λ²_max (1 − (σ_min/σ₀)²)² for σ_min < σ₀ and 0 above, smooth (C¹) at σ₀; below σ₀ the
+//! arm is reported "near singular". σ_min² is the smallest eigenvalue of J Jᵀ, estimated by two
+//! steps of inverse iteration on the Cholesky factor of J Jᵀ, warm-started from the previous
+//! step's eigenvector (exact in the limit, and accurate where it matters: near a singularity the
+//! smallest eigenvalue is well separated). Yoshikawa's manipulability w = √det(J Jᵀ) comes from
+//! the same factor and is reported as well. J mixes units (m/rad in the linear rows, 1 in the
+//! angular rows), so σ₀ is in metres for the translational singularities that matter most for
+//! a stretched or folded arm. With λ > 0 the task is tracked only approximately and the
+//! null-space projector leaks λ² Λ J M⁻¹ τ₀ into the task, both bounded.
 //!
 //! All quantities here are in the arm's own base frame; the controller converts.
 
@@ -57,15 +63,15 @@ pub struct NullSpaceParams {
 /// Damped-least-squares threshold of the operational inertia (see the module documentation).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct SingularityParams {
-    /// manipulability w₀ = √det(J Jᵀ) below which damping starts (> 0)
-    pub manipulability_threshold: f64,
-    /// λ²_max added to J M⁻¹ Jᵀ at w = 0, in the units of J M⁻¹ Jᵀ (> 0)
+    /// σ₀: smallest singular value of J below which damping starts (> 0)
+    pub sigma_threshold: f64,
+    /// λ²_max added to J M⁻¹ Jᵀ at σ_min = 0, in the units of J M⁻¹ Jᵀ (> 0)
     pub max_damping: f64,
 }
 
 impl Default for SingularityParams {
     fn default() -> Self {
-        Self { manipulability_threshold: 0.01, max_damping: 0.05 }
+        Self { sigma_threshold: 0.1, max_damping: 0.1 }
     }
 }
 
@@ -91,9 +97,11 @@ pub struct InnerLoopReport {
     pub ori_error: Vec3,
     /// w = √det(J Jᵀ)
     pub manipulability: f64,
+    /// σ_min(J) (estimate)
+    pub sigma_min: f64,
     /// λ² in use
     pub damping: f64,
-    /// w < w₀
+    /// σ_min < σ₀
     pub near_singular: bool,
 }
 
@@ -119,6 +127,10 @@ pub struct InnerLoop {
     pub error_memory: Quaternion,
     /// the memories hold a value
     pub memory_valid: bool,
+    /// eigenvector estimate of the smallest eigenvalue of J Jᵀ (warm start), (6)
+    pub singular_vector: Vector6<f64>,
+    /// `singular_vector` comes from a previous step (else more iterations are run)
+    pub singular_warm: bool,
 }
 
 impl InnerLoop {
@@ -134,6 +146,8 @@ impl InnerLoop {
             quat_memory: Quaternion::IDENTITY,
             error_memory: Quaternion::IDENTITY,
             memory_valid: false,
+            singular_vector: Vector6::repeat(1.0 / 6f64.sqrt()),
+            singular_warm: false,
         }
     }
 
@@ -215,17 +229,38 @@ impl InnerLoop {
                 jjt[(c, r)] = t;
             }
         }
-        let w = manipulability_from_gram(&jjt);
+        let (w, sigma) = match Cholesky::new(jjt) {
+            Some(c) => {
+                let l = c.l_dirty();
+                let w = (0..6).map(|i| l[(i, i)]).product::<f64>().abs();
+                let mut v = self.singular_vector;
+                let iterations = if self.singular_warm { 2 } else { 12 };
+                self.singular_warm = true;
+                for _ in 0..iterations {
+                    c.solve_mut(&mut v);
+                    let n = v.norm();
+                    if !(n > 0.0 && n.is_finite()) {
+                        v = Vector6::repeat(1.0 / 6f64.sqrt());
+                        break;
+                    }
+                    v /= n;
+                }
+                self.singular_vector = v;
+                (w, v.dot(&(jjt * v)).max(0.0).sqrt())
+            }
+            None => (0.0, 0.0),
+        };
         let sp = &self.singularity;
-        let damping = if w < sp.manipulability_threshold {
-            let u = 1.0 - w / sp.manipulability_threshold;
+        let damping = if sigma < sp.sigma_threshold {
+            let u = 1.0 - (sigma / sp.sigma_threshold).powi(2);
             sp.max_damping * u * u
         } else {
             0.0
         };
         report.manipulability = w;
+        report.sigma_min = sigma;
         report.damping = damping;
-        report.near_singular = w < sp.manipulability_threshold;
+        report.near_singular = sigma < sp.sigma_threshold;
         let chol = match Cholesky::new(lambda_inv + Matrix6::identity() * damping) {
             Some(c) => c,
             None => {
@@ -254,16 +289,5 @@ impl InnerLoop {
             tau[i] += s;
         }
         Ok(())
-    }
-}
-
-/// √det(G) for the Gram matrix G = J Jᵀ (0 if G is not numerically positive definite).
-pub fn manipulability_from_gram(g: &Matrix6<f64>) -> f64 {
-    match Cholesky::new(*g) {
-        Some(c) => {
-            let l = c.l_dirty();
-            (0..6).map(|i| l[(i, i)]).product::<f64>().abs()
-        }
-        None => 0.0,
     }
 }

@@ -7,14 +7,21 @@
 //! [0.5, 2]) puts the controller in fault for *all* arms (they hold one object together):
 //! 1. **Hold**: the last torque output before the fault is held for `hold_periods` periods;
 //! 2. **Ramp**: the torque moves linearly over `ramp_time` to the safe torque;
-//! 3. **Safe**: τ_safe = g(q) − d_safe q̇ (gravity compensation plus joint damping), computed at the
-//!    current state when q, q̇ of that arm are valid, else at the last valid state.
+//! 3. **Safe**: τ_safe = g(q) − d ⊙ q̇: gravity compensation of the arm (not of the object) at the
+//!    current state when q, q̇ of that arm are valid, else at the last valid state; joint damping
+//!    d_i = min(d_safe, ½ M_ii / h) (explicit damping sampled at h is unstable above 2 M_ii / h,
+//!    which a light wrist joint reaches with a few N.m.s/rad at 1 kHz), applied to the current
+//!    q̇_i when it is finite and plausible and omitted otherwise (a stale velocity would make a
+//!    constant torque, not damping). A held object therefore sinks slowly, braked by the damping.
 //!
 //! Recovery: after `recovery_periods` consecutive valid steps the control law runs again and
 //! the output blends linearly from the torque at that moment to the control torque over
 //! `ramp_time` (**Recovering**), then **Normal**. The impedance integrators are frozen while in
-//! fault and resume from where they were. Torque limits and the rate limit apply in every phase,
-//! and a non-finite torque is never output (the last finite safe torque replaces it).
+//! fault; on recovery (and at the first control step) their displacements restart so that the
+//! references coincide with the measured poses, and the impedances then pull them back to the
+//! desired motion with their own dynamics (bumpless transfer; in positional mode only the blend
+//! softens the return). Torque limits and the rate limit apply in every phase, and a non-finite
+//! torque is never output.
 //! Each fault entry and each recovery produces one log message; warnings (near singular,
 //! saturated, sensor frozen) are logged once per arm for the lifetime of the controller.
 

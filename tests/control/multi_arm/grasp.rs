@@ -105,11 +105,24 @@ fn load_distribution_is_non_squeezing_and_moore_penrose_is_not() {
         assert_eq!(h.fixed_rows::<3>(0).norm(), 0.0, "no grasp force from a pure moment");
         assert!((h[5] - 2.0).abs() < 1e-15);
     }
-    let force = Vec6::new(0.0, 0.0, -19.62, 0.0, 0.0, 0.0);
+    let force = Vec6::new(0.0, 0.0, 19.62, 0.0, 0.0, 0.0);
     g.motion_wrenches(&force, &mut h_m);
     for h in &h_m {
         assert!((h.fixed_rows::<3>(0) - force.fixed_rows::<3>(0) * 0.5).norm() < 1e-15);
+        assert_eq!(h.fixed_rows::<3>(3).norm(), 0.0, "a force through the grasp centroid needs no wrist moment");
     }
+    // an asymmetric grasp with unequal shares: forces stay parallel and in the shares, and a
+    // force through the object origin needs the moment −c × f split in the shares
+    let ga = Grasp::new(&[Vec3::new(0.4, 0.1, 0.0), Vec3::new(-0.2, 0.0, 0.1), Vec3::new(0.0, -0.3, 0.0)], Some(&[1.0, 2.0, 1.0])).unwrap();
+    let mut h3 = [Vec6::zeros(); 3];
+    ga.motion_wrenches(&force, &mut h3);
+    let c = ga.centroid_world();
+    for (k, h) in h3.iter().enumerate() {
+        let share = ga.share(k);
+        assert!((h.fixed_rows::<3>(0) - force.fixed_rows::<3>(0) * share).norm() < 1e-14);
+        assert!((h.fixed_rows::<3>(3) - (-c.cross(&force.fixed_rows::<3>(0).into_owned())) * share).norm() < 1e-14);
+    }
+    assert!((ga.object_wrench(&h3) - force).norm() < 1e-13);
     // Moore–Penrose W⁺ = Wᵀ(WWᵀ)⁻¹ for the same pure moment
     let mut w = DMatrix::zeros(6, 12);
     g.fill_w(&mut w);
@@ -124,6 +137,11 @@ fn load_distribution_is_non_squeezing_and_moore_penrose_is_not() {
     let internal = h_i[0].fixed_rows::<3>(0).norm();
     println!("pure 4 N.m moment, sticks ±0.3 m: Moore–Penrose grasp force {:.3} N each (internal), load distribution 0 N", f1.norm());
     assert!(internal > 0.1);
+    // a beam held symmetrically by vertical forces only (the compliant equilibrium under its
+    // weight) is free of internal load
+    let hold = [Vec6::new(0.0, 0.0, 9.81, 0.0, 0.0, 0.0), Vec6::new(0.0, 0.0, 9.81, 0.0, 0.0, 0.0)];
+    g.internal_wrenches(&hold, &mut h_i);
+    assert!(h_i[0].norm() < 1e-15 && h_i[1].norm() < 1e-15);
     // a pure squeeze along the sticks is entirely internal
     let squeeze = [Vec6::new(-10.0, 0.0, 0.0, 0.0, 0.0, 0.0), Vec6::new(10.0, 0.0, 0.0, 0.0, 0.0, 0.0)];
     let h_e = g.internal_wrenches(&squeeze, &mut h_i);

@@ -24,6 +24,11 @@ fn null_space(n: usize, k: f64, d: f64, posture: &[f64]) -> NullSpaceParams {
     NullSpaceParams { stiffness: DVector::from_element(n, k), damping: DVector::from_element(n, d), posture: DVector::from_column_slice(posture) }
 }
 
+/// Damping only within 1e-3 of a singularity (for the exactness checks).
+fn exact() -> SingularityParams {
+    SingularityParams { sigma_threshold: 1e-3, max_damping: 0.1 }
+}
+
 /// Torque for a given task acceleration `a` and wrench `h` at the current state.
 fn torque(model: &Model, data: &mut Data, inner: &mut InnerLoop, q: &[f64], dq: &[f64], a: &Vec6, h: &Vec6) -> (DVector<f64>, InnerLoopReport) {
     compute_all_terms(model, data, q, dq);
@@ -54,8 +59,8 @@ fn task_acceleration_and_null_space_property() {
     for _ in 0..100 {
         let (q, dq) = random_state(&mut rng, &model);
         let posture: Vec<f64> = (0..7).map(|_| rng.uniform(-1.0, 1.0)).collect();
-        let mut with_null = InnerLoop::new(&model, frame, gains(30.0), null_space(7, 50.0, 8.0, &posture), SingularityParams::default());
-        let mut without = InnerLoop::new(&model, frame, gains(30.0), null_space(7, 0.0, 0.0, &posture), SingularityParams::default());
+        let mut with_null = InnerLoop::new(&model, frame, gains(30.0), null_space(7, 50.0, 8.0, &posture), exact());
+        let mut without = InnerLoop::new(&model, frame, gains(30.0), null_space(7, 0.0, 0.0, &posture), exact());
         let a = Vec6::from_iterator(rng.vec3(2.0).iter().chain(rng.vec3(3.0).iter()).copied());
         let h = Vec6::from_iterator(rng.vec3(20.0).iter().chain(rng.vec3(2.0).iter()).copied());
         let (tau, rep) = torque(&model, &mut data, &mut with_null, &q, &dq, &a, &h);
@@ -102,7 +107,7 @@ fn six_joints_reduce_to_eq8() {
     let mut tested = 0;
     for _ in 0..50 {
         let (q, dq) = random_state(&mut rng, &model);
-        let mut inner = InnerLoop::new(&model, frame, gains(30.0), null_space(6, 80.0, 10.0, &[0.3; 6]), SingularityParams::default());
+        let mut inner = InnerLoop::new(&model, frame, gains(30.0), null_space(6, 80.0, 10.0, &[0.3; 6]), exact());
         let a = Vec6::from_iterator(rng.vec3(2.0).iter().chain(rng.vec3(3.0).iter()).copied());
         let h = Vec6::from_iterator(rng.vec3(20.0).iter().chain(rng.vec3(2.0).iter()).copied());
         let (tau, rep) = torque(&model, &mut data, &mut inner, &q, &dq, &a, &h);
@@ -134,27 +139,36 @@ fn damped_least_squares_near_singularity() {
     let mut inner = InnerLoop::new(&model, frame, gains(30.0), null_space(7, 10.0, 2.0, &[0.0; 7]), sp);
     let a = Vec6::new(0.5, 0.2, -0.3, 0.1, 0.0, 0.2);
     let (tau, rep) = torque(&model, &mut data, &mut inner, &[0.0; 7], &[0.0; 7], &a, &Vec6::zeros());
-    assert!(rep.near_singular && rep.manipulability < 1e-12);
+    assert!(rep.near_singular && rep.manipulability < 1e-12 && rep.sigma_min < 1e-6);
     assert!((rep.damping - sp.max_damping).abs() < 1e-12);
     assert!(tau.iter().all(|x| x.is_finite()));
     println!("stretched iiwa14: manipulability {:.1e}, λ² = {}, |τ|max = {:.1} N.m", rep.manipulability, rep.damping, tau.amax());
-    // sweep the elbow from straight to bent: w grows, λ² falls to 0 continuously
+    // sweep the elbow from straight to bent: σ_min grows, λ² falls to 0 continuously; the warm
+    // started σ_min estimate follows the SVD
     let mut prev_damping = f64::INFINITY;
     let mut crossed = false;
+    let mut worst_sigma = 0.0f64;
     for i in 0..=200 {
         let q4 = -1.2 * i as f64 / 200.0;
         let q = [0.0, 0.4, 0.0, q4, 0.0, 0.6, 0.0];
         let (tau, rep) = torque(&model, &mut data, &mut inner, &q, &[0.0; 7], &a, &Vec6::zeros());
         assert!(tau.iter().all(|x| x.is_finite()));
+        let svd = inner.jacobian.clone().singular_values();
+        let smin = svd.iter().copied().fold(f64::INFINITY, f64::min);
+        if i > 0 {
+            worst_sigma = worst_sigma.max((rep.sigma_min - smin).abs() / smin.max(1e-3));
+        }
         assert!(rep.damping <= prev_damping + 1e-12, "damping grows while leaving the singularity");
         assert!(rep.damping <= prev_damping.min(sp.max_damping) + 1e-12);
         if prev_damping > 0.0 && rep.damping == 0.0 {
             crossed = true;
-            assert!(rep.manipulability >= sp.manipulability_threshold);
+            assert!(rep.sigma_min >= sp.sigma_threshold);
         }
         prev_damping = rep.damping;
     }
+    println!("elbow sweep: warm-started σ_min estimate vs SVD, max relative error {worst_sigma:.1e}");
     assert!(crossed, "the sweep leaves the damped region");
+    assert!(worst_sigma < 1e-3);
 }
 
 /// One iiwa14 simulated with forward dynamics (semi-implicit Euler, 0.25 ms) under the inner loop
