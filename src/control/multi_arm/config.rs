@@ -6,9 +6,12 @@
 //! `{ principal = [γ1, γ2, γ3], axes = [u1, u2, u3] }` (eq. 17, K = U Γ Uᵀ with U = [u1 u2 u3]
 //! orthonormal).
 
+// `!(x > 0.0)` is deliberate throughout: it also rejects NaN.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+
 use super::impedance::{Impedance3, ObjectImpedanceParams};
 use super::inner_loop::{InnerLoopGains, SingularityParams};
-use super::orientation::{stiffness_from_principal, Quaternion};
+use super::orientation::{Quaternion, stiffness_from_principal};
 use super::safety::FaultPolicy;
 use crate::dynamics::spatial::{Mat3, Vec3, Vec6};
 use nalgebra::{DVector, SymmetricEigen};
@@ -21,17 +24,33 @@ use std::path::{Component, Path};
 pub enum ConfigError {
     /// `parameter` = `value` violates `bound`
     #[error("parameter `{parameter}` = {value} is invalid: must be {bound}")]
-    Invalid { parameter: String, value: String, bound: String },
+    Invalid {
+        parameter: String,
+        value: String,
+        bound: String,
+    },
     /// the TOML text could not be read
     #[error("configuration could not be read: {0}")]
     Parse(String),
     /// an arm model could not be loaded or lacks a frame
     #[error("parameter `{parameter}` (`{value}`): {message}")]
-    Model { parameter: String, value: String, message: String },
+    Model {
+        parameter: String,
+        value: String,
+        message: String,
+    },
 }
 
-pub(crate) fn invalid(parameter: impl Into<String>, value: impl std::fmt::Debug, bound: impl Into<String>) -> ConfigError {
-    ConfigError::Invalid { parameter: parameter.into(), value: format!("{value:?}"), bound: bound.into() }
+pub(crate) fn invalid(
+    parameter: impl Into<String>,
+    value: impl std::fmt::Debug,
+    bound: impl Into<String>,
+) -> ConfigError {
+    ConfigError::Invalid {
+        parameter: parameter.into(),
+        value: format!("{value:?}"),
+        bound: bound.into(),
+    }
 }
 
 /// Which references the inner loops track (section 4 and 5 of the paper).
@@ -65,7 +84,14 @@ impl Mode {
         }
     }
     pub fn from_index(i: u8) -> Option<Mode> {
-        [Mode::Positional, Mode::ObjectImpedance, Mode::InternalImpedance, Mode::Both].get(i as usize).copied()
+        [
+            Mode::Positional,
+            Mode::ObjectImpedance,
+            Mode::InternalImpedance,
+            Mode::Both,
+        ]
+        .get(i as usize)
+        .copied()
     }
 }
 
@@ -103,9 +129,26 @@ pub const SYMMETRY_TOLERANCE: f64 = 1e-9;
 
 /// Checks that `m` is finite, symmetric and positive definite, naming `name` in the error.
 pub fn check_spd(name: &str, m: &Mat3) -> Result<(), ConfigError> {
-    let show = |m: &Mat3| format!("[[{}, {}, {}], [{}, {}, {}], [{}, {}, {}]]", m[(0, 0)], m[(0, 1)], m[(0, 2)], m[(1, 0)], m[(1, 1)], m[(1, 2)], m[(2, 0)], m[(2, 1)], m[(2, 2)]);
+    let show = |m: &Mat3| {
+        format!(
+            "[[{}, {}, {}], [{}, {}, {}], [{}, {}, {}]]",
+            m[(0, 0)],
+            m[(0, 1)],
+            m[(0, 2)],
+            m[(1, 0)],
+            m[(1, 1)],
+            m[(1, 2)],
+            m[(2, 0)],
+            m[(2, 1)],
+            m[(2, 2)]
+        )
+    };
     if m.iter().any(|x| !x.is_finite()) {
-        return Err(ConfigError::Invalid { parameter: name.into(), value: show(m), bound: "finite".into() });
+        return Err(ConfigError::Invalid {
+            parameter: name.into(),
+            value: show(m),
+            bound: "finite".into(),
+        });
     }
     let asym = (m - m.transpose()).abs().max();
     if asym > SYMMETRY_TOLERANCE * m.abs().max().max(1.0) {
@@ -121,22 +164,37 @@ pub fn check_spd(name: &str, m: &Mat3) -> Result<(), ConfigError> {
         return Err(ConfigError::Invalid {
             parameter: name.into(),
             value: show(m),
-            bound: format!("positive definite (eigenvalues {:.6e}, {:.6e}, {:.6e}; smallest must be > 0)", eig[0], eig[1], eig[2]),
+            bound: format!(
+                "positive definite (eigenvalues {:.6e}, {:.6e}, {:.6e}; smallest must be > 0)",
+                eig[0], eig[1], eig[2]
+            ),
         });
     }
     Ok(())
 }
 
 fn check_positive(name: &str, x: f64) -> Result<(), ConfigError> {
-    if x.is_finite() && x > 0.0 { Ok(()) } else { Err(invalid(name, x, "finite and > 0")) }
+    if x.is_finite() && x > 0.0 {
+        Ok(())
+    } else {
+        Err(invalid(name, x, "finite and > 0"))
+    }
 }
 
 fn check_nonnegative(name: &str, x: f64) -> Result<(), ConfigError> {
-    if x.is_finite() && x >= 0.0 { Ok(()) } else { Err(invalid(name, x, "finite and >= 0")) }
+    if x.is_finite() && x >= 0.0 {
+        Ok(())
+    } else {
+        Err(invalid(name, x, "finite and >= 0"))
+    }
 }
 
 fn check_finite3(name: &str, x: &[f64; 3]) -> Result<(), ConfigError> {
-    if x.iter().all(|v| v.is_finite()) { Ok(()) } else { Err(invalid(name, x, "finite")) }
+    if x.iter().all(|v| v.is_finite()) {
+        Ok(())
+    } else {
+        Err(invalid(name, x, "finite"))
+    }
 }
 
 /// Wrist force/torque sensor of one arm.
@@ -233,7 +291,10 @@ fn default_null_damping() -> f64 {
 
 impl Default for NullSpaceConfig {
     fn default() -> Self {
-        Self { stiffness: default_null_stiffness(), damping: default_null_damping() }
+        Self {
+            stiffness: default_null_stiffness(),
+            damping: default_null_damping(),
+        }
     }
 }
 
@@ -250,7 +311,10 @@ pub struct SingularityConfig {
 impl Default for SingularityConfig {
     fn default() -> Self {
         let d = SingularityParams::default();
-        Self { sigma_threshold: d.sigma_threshold, max_damping: d.max_damping }
+        Self {
+            sigma_threshold: d.sigma_threshold,
+            max_damping: d.max_damping,
+        }
     }
 }
 
@@ -305,7 +369,9 @@ fn default_torque_rate() -> f64 {
 
 impl Default for LimitsConfig {
     fn default() -> Self {
-        Self { torque_rate: default_torque_rate() }
+        Self {
+            torque_rate: default_torque_rate(),
+        }
     }
 }
 
@@ -327,7 +393,10 @@ fn yes() -> bool {
 
 impl Default for SensingConfig {
     fn default() -> Self {
-        Self { cutoff_hz: 0.0, wrench_compensation: true }
+        Self {
+            cutoff_hz: 0.0,
+            wrench_compensation: true,
+        }
     }
 }
 
@@ -463,7 +532,13 @@ fn default_start() -> StartSpec {
 
 impl Default for TrajectoryConfig {
     fn default() -> Self {
-        Self { use_builtin: true, start_time: 0.0, start: default_start(), relative: true, waypoints: Vec::new() }
+        Self {
+            use_builtin: true,
+            start_time: 0.0,
+            start: default_start(),
+            relative: true,
+            waypoints: Vec::new(),
+        }
     }
 }
 
@@ -514,7 +589,10 @@ impl MultiArmConfig {
     /// Parses TOML text (size-bounded).
     pub fn from_toml_str(text: &str) -> Result<Self, ConfigError> {
         if text.len() > MAX_CONFIG_BYTES {
-            return Err(ConfigError::Parse(format!("{} bytes, more than the {MAX_CONFIG_BYTES} allowed", text.len())));
+            return Err(ConfigError::Parse(format!(
+                "{} bytes, more than the {MAX_CONFIG_BYTES} allowed",
+                text.len()
+            )));
         }
         toml::from_str(text).map_err(|e| ConfigError::Parse(e.to_string()))
     }
@@ -523,7 +601,11 @@ impl MultiArmConfig {
     pub fn from_file(path: &Path) -> Result<Self, ConfigError> {
         let meta = std::fs::metadata(path).map_err(|e| ConfigError::Parse(format!("{}: {e}", path.display())))?;
         if meta.len() > MAX_CONFIG_BYTES as u64 {
-            return Err(ConfigError::Parse(format!("{}: {} bytes, more than the {MAX_CONFIG_BYTES} allowed", path.display(), meta.len())));
+            return Err(ConfigError::Parse(format!(
+                "{}: {} bytes, more than the {MAX_CONFIG_BYTES} allowed",
+                path.display(),
+                meta.len()
+            )));
         }
         let text = std::fs::read_to_string(path).map_err(|e| ConfigError::Parse(format!("{}: {e}", path.display())))?;
         Self::from_toml_str(&text)
@@ -549,7 +631,11 @@ impl MultiArmConfig {
             }
             if let Some(c) = a.sensor.cutoff_hz {
                 if c.is_nan() {
-                    return Err(invalid(format!("arms[{k}].sensor.cutoff_hz"), c, "a number (<= 0 or inf = no filter)"));
+                    return Err(invalid(
+                        format!("arms[{k}].sensor.cutoff_hz"),
+                        c,
+                        "a number (<= 0 or inf = no filter)",
+                    ));
                 }
             }
         }
@@ -564,7 +650,12 @@ impl MultiArmConfig {
         check_positive("object.mass", self.object.mass)?;
         check_spd("object.inertia", &self.object.inertia.to_matrix("object.inertia")?)?;
         let il = &self.inner_loop;
-        for (name, m) in [("inner_loop.kp_pos", &il.kp_pos), ("inner_loop.kv_pos", &il.kv_pos), ("inner_loop.kp_ori", &il.kp_ori), ("inner_loop.kv_ori", &il.kv_ori)] {
+        for (name, m) in [
+            ("inner_loop.kp_pos", &il.kp_pos),
+            ("inner_loop.kv_pos", &il.kv_pos),
+            ("inner_loop.kp_ori", &il.kp_ori),
+            ("inner_loop.kv_ori", &il.kv_ori),
+        ] {
             check_spd(name, &m.to_matrix(name)?)?;
         }
         check_nonnegative("null_space.stiffness", self.null_space.stiffness)?;
@@ -598,10 +689,18 @@ impl MultiArmConfig {
             check_spd(name, &m.to_matrix(name)?)?;
         }
         if !(self.limits.torque_rate > 0.0) {
-            return Err(invalid("limits.torque_rate", self.limits.torque_rate, "> 0 (inf = no rate limit)"));
+            return Err(invalid(
+                "limits.torque_rate",
+                self.limits.torque_rate,
+                "> 0 (inf = no rate limit)",
+            ));
         }
         if self.sensing.cutoff_hz.is_nan() {
-            return Err(invalid("sensing.cutoff_hz", self.sensing.cutoff_hz, "a number (<= 0 or inf = no filter)"));
+            return Err(invalid(
+                "sensing.cutoff_hz",
+                self.sensing.cutoff_hz,
+                "a number (<= 0 or inf = no filter)",
+            ));
         }
         validate_policy(&self.fault.to_policy())?;
         let t = &self.trajectory;
@@ -610,14 +709,24 @@ impl MultiArmConfig {
         }
         match &t.start {
             StartSpec::Keyword(k) if k == "measured" => {}
-            StartSpec::Keyword(k) => return Err(invalid("trajectory.start", k, "\"measured\" or { xyz = [..], rpy = [..] }")),
+            StartSpec::Keyword(k) => {
+                return Err(invalid(
+                    "trajectory.start",
+                    k,
+                    "\"measured\" or { xyz = [..], rpy = [..] }",
+                ));
+            }
             StartSpec::Pose { xyz, rpy } => {
                 check_finite3("trajectory.start.xyz", xyz)?;
                 check_finite3("trajectory.start.rpy", rpy)?;
             }
         }
         if t.waypoints.len() > MAX_WAYPOINTS {
-            return Err(invalid("trajectory.waypoints", t.waypoints.len(), format!("at most {MAX_WAYPOINTS} waypoints")));
+            return Err(invalid(
+                "trajectory.waypoints",
+                t.waypoints.len(),
+                format!("at most {MAX_WAYPOINTS} waypoints"),
+            ));
         }
         for (i, w) in t.waypoints.iter().enumerate() {
             check_finite3(&format!("trajectory.waypoints[{i}].xyz"), &w.xyz)?;
@@ -631,9 +740,15 @@ impl MultiArmConfig {
 /// A resource path must be relative and stay inside the resources directory.
 pub fn check_resource_path(name: &str, path: &str) -> Result<(), ConfigError> {
     let p = Path::new(path);
-    let escapes = p.is_absolute() || p.components().any(|c| !matches!(c, Component::Normal(_) | Component::CurDir));
+    let escapes = p.is_absolute()
+        || p.components()
+            .any(|c| !matches!(c, Component::Normal(_) | Component::CurDir));
     if path.is_empty() || escapes {
-        return Err(invalid(name, path, "a relative path inside the resources directory (no `..`, not absolute)"));
+        return Err(invalid(
+            name,
+            path,
+            "a relative path inside the resources directory (no `..`, not absolute)",
+        ));
     }
     Ok(())
 }
@@ -718,7 +833,11 @@ impl MultiArmParams {
         check_spd("internal_impedance.damping_eps", &self.internal_eps.damping)?;
         check_spd("internal_impedance.stiffness_eps", &self.internal_eps.stiffness)?;
         if !(self.torque_rate > 0.0) {
-            return Err(invalid("limits.torque_rate", self.torque_rate, "> 0 (inf = no rate limit)"));
+            return Err(invalid(
+                "limits.torque_rate",
+                self.torque_rate,
+                "> 0 (inf = no rate limit)",
+            ));
         }
         validate_policy(&self.fault)?;
         if self.arms.len() != dofs.len() {
@@ -733,13 +852,21 @@ impl MultiArmParams {
             ];
             for (name, v) in vecs {
                 if v.len() != n {
-                    return Err(invalid(format!("arms[{k}].{name}"), v.len(), format!("{n} entries (one per joint)")));
+                    return Err(invalid(
+                        format!("arms[{k}].{name}"),
+                        v.len(),
+                        format!("{n} entries (one per joint)"),
+                    ));
                 }
             }
             for i in 0..n {
                 let t = a.torque_limits[i];
                 if !(t > 0.0) {
-                    return Err(invalid(format!("arms[{k}].torque_limits[{i}]"), t, "> 0 (inf = no limit)"));
+                    return Err(invalid(
+                        format!("arms[{k}].torque_limits[{i}]"),
+                        t,
+                        "> 0 (inf = no limit)",
+                    ));
                 }
                 check_nonnegative(&format!("arms[{k}].null_stiffness[{i}]"), a.null_stiffness[i])?;
                 check_nonnegative(&format!("arms[{k}].null_damping[{i}]"), a.null_damping[i])?;
@@ -748,10 +875,18 @@ impl MultiArmParams {
                 }
             }
             if a.sensor.bias.iter().any(|x| !x.is_finite()) {
-                return Err(invalid(format!("arms[{k}].sensor.bias"), a.sensor.bias.as_slice(), "finite"));
+                return Err(invalid(
+                    format!("arms[{k}].sensor.bias"),
+                    a.sensor.bias.as_slice(),
+                    "finite",
+                ));
             }
             if a.sensor.cutoff_hz.is_nan() {
-                return Err(invalid(format!("arms[{k}].sensor.cutoff_hz"), a.sensor.cutoff_hz, "a number (<= 0 or inf = no filter)"));
+                return Err(invalid(
+                    format!("arms[{k}].sensor.cutoff_hz"),
+                    a.sensor.cutoff_hz,
+                    "a number (<= 0 or inf = no filter)",
+                ));
             }
         }
         Ok(())
@@ -812,7 +947,11 @@ impl MultiArmParams {
     pub fn unflatten(&mut self, x: &[f64]) -> Result<(), String> {
         let dofs: Vec<usize> = self.arms.iter().map(|a| a.torque_limits.len()).collect();
         if x.len() != Self::flat_len(&dofs) {
-            return Err(format!("parameter block has {} values, expected {}", x.len(), Self::flat_len(&dofs)));
+            return Err(format!(
+                "parameter block has {} values, expected {}",
+                x.len(),
+                Self::flat_len(&dofs)
+            ));
         }
         let mut it = x.iter().copied();
         let mut next = || it.next().unwrap_or(f64::NAN);
@@ -840,7 +979,13 @@ impl MultiArmParams {
         }
         self.torque_rate = next();
         self.wrench_compensation = next() != 0.0;
-        let to_u32 = |x: f64| if x.is_finite() && x >= 0.0 && x <= u32::MAX as f64 { Some(x as u32) } else { None };
+        let to_u32 = |x: f64| {
+            if x.is_finite() && x >= 0.0 && x <= u32::MAX as f64 {
+                Some(x as u32)
+            } else {
+                None
+            }
+        };
         let f = &mut self.fault;
         f.hold_periods = to_u32(next()).ok_or("fault.hold_periods out of range")?;
         f.ramp_time = next();
@@ -852,7 +997,12 @@ impl MultiArmParams {
         f.max_moment = next();
         f.frozen_periods = to_u32(next()).ok_or("fault.frozen_periods out of range")?;
         for a in self.arms.iter_mut() {
-            for v in [&mut a.torque_limits, &mut a.null_stiffness, &mut a.null_damping, &mut a.posture] {
+            for v in [
+                &mut a.torque_limits,
+                &mut a.null_stiffness,
+                &mut a.null_damping,
+                &mut a.posture,
+            ] {
                 for e in v.iter_mut() {
                     *e = next();
                 }

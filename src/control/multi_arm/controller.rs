@@ -16,17 +16,19 @@
 //!    the internal impedance (eqs. 26-27) displaces it by h_Ik to Σ_kr (eq. 28), else Σ_kr = Σ_kd;
 //! 8. inner loop (eqs. 8-11) in the arm's base frame, then torque and torque-rate limits.
 
-use super::config::{start_pose, vec6, ArmParams, ConfigError, Mode, MultiArmConfig, MultiArmParams};
-use super::ft_sensor::{wrench_at_end_effector, FtSensor, FtSensorParams};
+use super::config::{ArmParams, ConfigError, Mode, MultiArmConfig, MultiArmParams, start_pose, vec6};
+use super::ft_sensor::{FtSensor, FtSensorParams, wrench_at_end_effector};
 use super::grasp::Grasp;
 use super::impedance::{Impedance3, ImpedanceState, InternalImpedance, ObjectImpedance, ObjectImpedanceParams};
-use super::inner_loop::{EndEffectorState, InnerLoop, InnerLoopGains, InnerLoopReport, NullSpaceParams, SingularityParams};
+use super::inner_loop::{
+    EndEffectorState, InnerLoop, InnerLoopGains, InnerLoopReport, NullSpaceParams, SingularityParams,
+};
 use super::motion::Motion;
 use super::orientation::Quaternion;
-use super::safety::{status, FaultEvent, FaultPhase, FaultState, MessageBuffer, TorqueLimits};
+use super::safety::{FaultEvent, FaultPhase, FaultState, MessageBuffer, TorqueLimits, status};
 use super::trajectory::{PiecewiseTrajectory, Waypoint};
-use crate::dynamics::spatial::{rotate6, Pose, Vec3, Vec6};
-use crate::dynamics::{compute_all_terms, factor_mass_matrix, load_urdf_file, Data, Model};
+use crate::dynamics::spatial::{Pose, Vec3, Vec6, rotate6};
+use crate::dynamics::{Data, Model, compute_all_terms, factor_mass_matrix, load_urdf_file};
 use nalgebra::DVector;
 use std::fmt::Write as _;
 use std::path::Path;
@@ -260,7 +262,11 @@ impl MultiArmController {
             })?;
             let n = model.nv;
             if n < 6 {
-                return Err(super::config::invalid(format!("arms[{k}].urdf"), format!("{} ({n} joints)", a.urdf), ">= 6 movable joints"));
+                return Err(super::config::invalid(
+                    format!("arms[{k}].urdf"),
+                    format!("{} ({n} joints)", a.urdf),
+                    ">= 6 movable joints",
+                ));
             }
             let base = Pose::from_xyz_rpy(a.base_xyz, a.base_rpy);
             model.gravity = base.rot.transpose() * g_world;
@@ -269,30 +275,53 @@ impl MultiArmController {
                 value: value.to_string(),
                 message: e.to_string(),
             };
-            model.frame_id(&a.ee_frame).map_err(|e| frame_err("ee_frame", &a.ee_frame, e))?;
+            model
+                .frame_id(&a.ee_frame)
+                .map_err(|e| frame_err("ee_frame", &a.ee_frame, e))?;
             let sensor_name = a.sensor_frame.clone().unwrap_or_else(|| a.ee_frame.clone());
-            model.frame_id(&sensor_name).map_err(|e| frame_err("sensor_frame", &sensor_name, e))?;
+            model
+                .frame_id(&sensor_name)
+                .map_err(|e| frame_err("sensor_frame", &sensor_name, e))?;
             let grasp_rot = Pose::from_xyz_rpy([0.0; 3], a.grasp_rpy);
             model
                 .add_frame(&format!("tandem_control_frame_{k}"), &a.ee_frame, grasp_rot)
                 .map_err(|e| frame_err("ee_frame", &a.ee_frame, e))?;
-            let per_joint = |name: &str, v: &Option<Vec<f64>>, default: DVector<f64>| -> Result<DVector<f64>, ConfigError> {
-                match v {
-                    None => Ok(default),
-                    Some(v) if v.len() == n => Ok(DVector::from_column_slice(v)),
-                    Some(v) => Err(super::config::invalid(format!("arms[{k}].{name}"), v, format!("{n} entries (one per joint)"))),
-                }
-            };
+            let per_joint =
+                |name: &str, v: &Option<Vec<f64>>, default: DVector<f64>| -> Result<DVector<f64>, ConfigError> {
+                    match v {
+                        None => Ok(default),
+                        Some(v) if v.len() == n => Ok(DVector::from_column_slice(v)),
+                        Some(v) => Err(super::config::invalid(
+                            format!("arms[{k}].{name}"),
+                            v,
+                            format!("{n} entries (one per joint)"),
+                        )),
+                    }
+                };
             let torque_limits = per_joint("torque_limits", &a.torque_limits, model.effort_limits())?;
-            let null_stiffness = per_joint("null_stiffness", &a.null_stiffness, DVector::from_element(n, config.null_space.stiffness))?;
-            let null_damping = per_joint("null_damping", &a.null_damping, DVector::from_element(n, config.null_space.damping))?;
+            let null_stiffness = per_joint(
+                "null_stiffness",
+                &a.null_stiffness,
+                DVector::from_element(n, config.null_space.stiffness),
+            )?;
+            let null_damping = per_joint(
+                "null_damping",
+                &a.null_damping,
+                DVector::from_element(n, config.null_space.damping),
+            )?;
             let posture = per_joint("posture", &a.posture, DVector::zeros(n))?;
             let sensor = FtSensorParams {
                 bias: vec6(&a.sensor.bias),
                 cutoff_hz: a.sensor.cutoff_hz.unwrap_or(config.sensing.cutoff_hz),
                 negate: a.sensor.negate,
             };
-            arm_params.push(ArmParams { torque_limits, null_stiffness, null_damping, posture, sensor });
+            arm_params.push(ArmParams {
+                torque_limits,
+                null_stiffness,
+                null_damping,
+                posture,
+                sensor,
+            });
             models.push(model);
         }
         let params = MultiArmParams {
@@ -309,11 +338,19 @@ impl MultiArmController {
         let dofs: Vec<usize> = models.iter().map(|m| m.nv).collect();
         params.validate(&dofs)?;
 
-        let sticks: Vec<Vec3> = config.arms.iter().map(|a| Vec3::new(a.stick[0], a.stick[1], a.stick[2])).collect();
-        let grasp = Grasp::new(&sticks, config.load_shares.as_deref())
-            .map_err(|m| ConfigError::Invalid { parameter: "arms[*].stick".into(), value: format!("{:?}", config.arms.iter().map(|a| a.stick).collect::<Vec<_>>()), bound: m })?;
-        let object_imp = ObjectImpedance::new(params.object, dt)
-            .ok_or_else(|| super::config::invalid("object_impedance", "(α − 1) m_e, J_e", "an invertible reference mass"))?;
+        let sticks: Vec<Vec3> = config
+            .arms
+            .iter()
+            .map(|a| Vec3::new(a.stick[0], a.stick[1], a.stick[2]))
+            .collect();
+        let grasp = Grasp::new(&sticks, config.load_shares.as_deref()).map_err(|m| ConfigError::Invalid {
+            parameter: "arms[*].stick".into(),
+            value: format!("{:?}", config.arms.iter().map(|a| a.stick).collect::<Vec<_>>()),
+            bound: m,
+        })?;
+        let object_imp = ObjectImpedance::new(params.object, dt).ok_or_else(|| {
+            super::config::invalid("object_impedance", "(α − 1) m_e, J_e", "an invertible reference mass")
+        })?;
 
         let mut arms = Vec::with_capacity(models.len());
         for (k, model) in models.into_iter().enumerate() {
@@ -322,10 +359,24 @@ impl MultiArmController {
             let n = model.nv;
             let base = Pose::from_xyz_rpy(a.base_xyz, a.base_rpy);
             let base_quat = Quaternion::from_rotation_matrix(&base.rot);
-            let control_frame = model.frame_id(&format!("tandem_control_frame_{k}")).expect("frame added above");
-            let sensor_frame = model.frame_id(a.sensor_frame.as_deref().unwrap_or(&a.ee_frame)).expect("checked above");
-            let null_space = NullSpaceParams { stiffness: p.null_stiffness.clone(), damping: p.null_damping.clone(), posture: p.posture.clone() };
-            let inner = InnerLoop::new(&model, control_frame, params.gains.rotated(&base.rot), null_space, params.singularity);
+            let control_frame = model
+                .frame_id(&format!("tandem_control_frame_{k}"))
+                .expect("frame added above");
+            let sensor_frame = model
+                .frame_id(a.sensor_frame.as_deref().unwrap_or(&a.ee_frame))
+                .expect("checked above");
+            let null_space = NullSpaceParams {
+                stiffness: p.null_stiffness.clone(),
+                damping: p.null_damping.clone(),
+                posture: p.posture.clone(),
+            };
+            let inner = InnerLoop::new(
+                &model,
+                control_frame,
+                params.gains.rotated(&base.rot),
+                null_space,
+                params.singularity,
+            );
             let internal = InternalImpedance::new(params.internal_p, params.internal_eps, dt)
                 .ok_or_else(|| super::config::invalid("internal_impedance", "M_pI, M_εI", "invertible"))?;
             let lower = model.joints.iter().map(|j| j.limits.lower).collect();
@@ -341,7 +392,10 @@ impl MultiArmController {
                 inner,
                 sensor: FtSensor::new(p.sensor, dt),
                 internal,
-                limits: TorqueLimits { limits: p.torque_limits.clone(), rate: params.torque_rate },
+                limits: TorqueLimits {
+                    limits: p.torque_limits.clone(),
+                    rate: params.torque_rate,
+                },
                 lower,
                 upper,
                 vmax,
@@ -374,7 +428,11 @@ impl MultiArmController {
         let waypoints: Vec<Waypoint> = t
             .waypoints
             .iter()
-            .map(|w| Waypoint { pos: Vec3::new(w.xyz[0], w.xyz[1], w.xyz[2]), quat: Quaternion::from_rpy(w.rpy), duration: w.duration })
+            .map(|w| Waypoint {
+                pos: Vec3::new(w.xyz[0], w.xyz[1], w.xyz[2]),
+                quat: Quaternion::from_rpy(w.rpy),
+                duration: w.duration,
+            })
             .collect();
         let (start_p, start_q) = start_pose(&t.start).unwrap_or((Vec3::zeros(), Quaternion::IDENTITY));
         let trajectory = PiecewiseTrajectory::new(t.start_time, start_p, start_q, &waypoints, t.relative);
@@ -482,7 +540,15 @@ impl MultiArmController {
     pub fn new_inputs(&self) -> Inputs {
         Inputs {
             time: 0.0,
-            arms: self.arms.iter().map(|a| ArmInputs { q: vec![0.0; a.model.nv], dq: vec![0.0; a.model.nv], wrench: Vec6::zeros() }).collect(),
+            arms: self
+                .arms
+                .iter()
+                .map(|a| ArmInputs {
+                    q: vec![0.0; a.model.nv],
+                    dq: vec![0.0; a.model.nv],
+                    wrench: Vec6::zeros(),
+                })
+                .collect(),
             desired: Motion::default(),
             use_builtin_trajectory: self.config.trajectory.use_builtin,
         }
@@ -532,9 +598,9 @@ impl MultiArmController {
         params.validate(&dofs)?;
         let dt = self.dt;
         let mut object_imp = self.object_imp.clone();
-        object_imp
-            .set_params(params.object, dt)
-            .ok_or_else(|| super::config::invalid("object_impedance", "(α − 1) m_e, J_e", "an invertible reference mass"))?;
+        object_imp.set_params(params.object, dt).ok_or_else(|| {
+            super::config::invalid("object_impedance", "(α − 1) m_e, J_e", "an invertible reference mass")
+        })?;
         let mut internals = Vec::with_capacity(self.arms.len());
         for a in &self.arms {
             let mut i = a.internal.clone();
@@ -573,7 +639,16 @@ impl MultiArmController {
             a.inner.singular_vector = nalgebra::Vector6::repeat(1.0 / 6f64.sqrt());
             a.inner.singular_warm = false;
             a.posture_captured = false;
-            for v in [&mut a.gravity_lv, &mut a.damping_lv, &mut a.tau_ctrl, &mut a.tau_safe, &mut a.tau_hold, &mut a.tau_from, &mut a.tau_cmd, &mut a.tau_out] {
+            for v in [
+                &mut a.gravity_lv,
+                &mut a.damping_lv,
+                &mut a.tau_ctrl,
+                &mut a.tau_safe,
+                &mut a.tau_hold,
+                &mut a.tau_from,
+                &mut a.tau_cmd,
+                &mut a.tau_out,
+            ] {
                 v.fill(0.0);
             }
             a.has_output = false;
@@ -647,7 +722,11 @@ impl MultiArmController {
             let dq = inputs.arms.get(k).map(|i| &i.dq[..]).filter(|d| d.len() == a.model.nv);
             for i in 0..a.model.nv {
                 let v = dq.map_or(0.0, |d| d[i]);
-                let v = if v.is_finite() && v.abs() <= policy.velocity_factor * a.vmax[i] { v } else { 0.0 };
+                let v = if v.is_finite() && v.abs() <= policy.velocity_factor * a.vmax[i] {
+                    v
+                } else {
+                    0.0
+                };
                 a.tau_safe[i] = a.gravity_lv[i] - a.damping_lv[i] * v;
             }
         }
@@ -714,9 +793,15 @@ impl MultiArmController {
         for k in 0..self.arms.len() {
             let a = &self.arms[k];
             if a.saturated && a.warned & status::TORQUE_SATURATED == 0 {
-                let j = (0..a.model.nv).find(|&i| a.tau_out[i].abs() >= a.limits.limits[i]).unwrap_or(0);
+                let j = (0..a.model.nv)
+                    .find(|&i| a.tau_out[i].abs() >= a.limits.limits[i])
+                    .unwrap_or(0);
                 self.messages.new_line();
-                let _ = write!(self.messages, "multi-arm controller: arm {k} torque saturated (joint {j} at {} N.m); reported once", a.limits.limits[j]);
+                let _ = write!(
+                    self.messages,
+                    "multi-arm controller: arm {k} torque saturated (joint {j} at {} N.m); reported once",
+                    a.limits.limits[j]
+                );
                 self.arms[k].warned |= status::TORQUE_SATURATED;
             }
         }
@@ -737,7 +822,15 @@ impl MultiArmController {
             *cause |= bit;
         };
         if inputs.arms.len() != self.arms.len() {
-            note(&mut cause, status::BAD_INPUT_SHAPE, format_args!("inputs have {} arms, the controller {}", inputs.arms.len(), self.arms.len()));
+            note(
+                &mut cause,
+                status::BAD_INPUT_SHAPE,
+                format_args!(
+                    "inputs have {} arms, the controller {}",
+                    inputs.arms.len(),
+                    self.arms.len()
+                ),
+            );
             for a in self.arms.iter_mut() {
                 a.state_valid = false;
             }
@@ -748,31 +841,53 @@ impl MultiArmController {
             let n = a.model.nv;
             a.state_valid = false;
             if inp.q.len() != n || inp.dq.len() != n {
-                note(&mut cause, status::BAD_INPUT_SHAPE, format_args!("arm {k}: q has {} and dq {} entries, the arm {n} joints", inp.q.len(), inp.dq.len()));
+                note(
+                    &mut cause,
+                    status::BAD_INPUT_SHAPE,
+                    format_args!(
+                        "arm {k}: q has {} and dq {} entries, the arm {n} joints",
+                        inp.q.len(),
+                        inp.dq.len()
+                    ),
+                );
                 continue;
             }
             let mut ok = true;
             for i in 0..n {
                 let (q, v) = (inp.q[i], inp.dq[i]);
                 if !q.is_finite() {
-                    note(&mut cause, status::NONFINITE_STATE, format_args!("arm {k}: q[{i}] = {q} (non-finite joint position)"));
+                    note(
+                        &mut cause,
+                        status::NONFINITE_STATE,
+                        format_args!("arm {k}: q[{i}] = {q} (non-finite joint position)"),
+                    );
                     ok = false;
                 } else if q < a.lower[i] - policy.position_margin || q > a.upper[i] + policy.position_margin {
                     note(
                         &mut cause,
                         status::STATE_OUT_OF_RANGE,
-                        format_args!("arm {k}: q[{i}] = {q} is more than {} outside the limits [{}, {}]", policy.position_margin, a.lower[i], a.upper[i]),
+                        format_args!(
+                            "arm {k}: q[{i}] = {q} is more than {} outside the limits [{}, {}]",
+                            policy.position_margin, a.lower[i], a.upper[i]
+                        ),
                     );
                     ok = false;
                 }
                 if !v.is_finite() {
-                    note(&mut cause, status::NONFINITE_STATE, format_args!("arm {k}: dq[{i}] = {v} (non-finite joint velocity)"));
+                    note(
+                        &mut cause,
+                        status::NONFINITE_STATE,
+                        format_args!("arm {k}: dq[{i}] = {v} (non-finite joint velocity)"),
+                    );
                     ok = false;
                 } else if v.abs() > policy.velocity_factor * a.vmax[i] {
                     note(
                         &mut cause,
                         status::STATE_OUT_OF_RANGE,
-                        format_args!("arm {k}: dq[{i}] = {v} exceeds {} x the velocity limit {}", policy.velocity_factor, a.vmax[i]),
+                        format_args!(
+                            "arm {k}: dq[{i}] = {v} exceeds {} x the velocity limit {}",
+                            policy.velocity_factor, a.vmax[i]
+                        ),
                     );
                     ok = false;
                 }
@@ -782,7 +897,11 @@ impl MultiArmController {
             if wrench_used {
                 let w = &inp.wrench;
                 if w.iter().any(|x| !x.is_finite()) {
-                    note(&mut cause, status::INVALID_WRENCH, format_args!("arm {k}: wrench = {:?} is not finite", w.as_slice()));
+                    note(
+                        &mut cause,
+                        status::INVALID_WRENCH,
+                        format_args!("arm {k}: wrench = {:?} is not finite", w.as_slice()),
+                    );
                 } else {
                     let f = (w[0] * w[0] + w[1] * w[1] + w[2] * w[2]).sqrt();
                     let m = (w[3] * w[3] + w[4] * w[4] + w[5] * w[5]).sqrt();
@@ -790,7 +909,10 @@ impl MultiArmController {
                         note(
                             &mut cause,
                             status::INVALID_WRENCH,
-                            format_args!("arm {k}: wrench |f| = {f} N, |mu| = {m} N.m exceeds {} N / {} N.m", policy.max_force, policy.max_moment),
+                            format_args!(
+                                "arm {k}: wrench |f| = {f} N, |mu| = {m} N.m exceeds {} N / {} N.m",
+                                policy.max_force, policy.max_moment
+                            ),
                         );
                     }
                 }
@@ -798,16 +920,28 @@ impl MultiArmController {
         }
         if inputs.use_builtin_trajectory {
             if !inputs.time.is_finite() {
-                note(&mut cause, status::INVALID_TRAJECTORY, format_args!("time = {} is not finite", inputs.time));
+                note(
+                    &mut cause,
+                    status::INVALID_TRAJECTORY,
+                    format_args!("time = {} is not finite", inputs.time),
+                );
             }
         } else {
             let d = &inputs.desired;
             if !d.is_finite() {
-                note(&mut cause, status::INVALID_TRAJECTORY, format_args!("the desired object trajectory has a non-finite entry"));
+                note(
+                    &mut cause,
+                    status::INVALID_TRAJECTORY,
+                    format_args!("the desired object trajectory has a non-finite entry"),
+                );
             } else {
                 let nq = d.quat.norm();
                 if !(0.5..=2.0).contains(&nq) {
-                    note(&mut cause, status::INVALID_TRAJECTORY, format_args!("the desired quaternion has norm {nq}, outside [0.5, 2]"));
+                    note(
+                        &mut cause,
+                        status::INVALID_TRAJECTORY,
+                        format_args!("the desired quaternion has norm {nq}, outside [0.5, 2]"),
+                    );
                 }
             }
         }
@@ -874,7 +1008,10 @@ impl MultiArmController {
                 if a.warned & status::SENSOR_FROZEN == 0 {
                     a.warned |= status::SENSOR_FROZEN;
                     self.messages.new_line();
-                    let _ = write!(self.messages, "multi-arm controller: arm {k} wrench sensor frozen (bit-identical for {frozen_periods} periods); reported once");
+                    let _ = write!(
+                        self.messages,
+                        "multi-arm controller: arm {k} wrench sensor frozen (bit-identical for {frozen_periods} periods); reported once"
+                    );
                 }
             }
         }
@@ -885,7 +1022,13 @@ impl MultiArmController {
         }
         self.object_memory = Some(q_e);
         let r_e = q_e.to_rotation_matrix();
-        self.object_measured = Motion { pos: p_sum * inv_n, quat: q_e, lin_vel: v_sum * inv_n, ang_vel: w_sum * inv_n, ..Default::default() };
+        self.object_measured = Motion {
+            pos: p_sum * inv_n,
+            quat: q_e,
+            lin_vel: v_sum * inv_n,
+            ang_vel: w_sum * inv_n,
+            ..Default::default()
+        };
         self.grasp.update(&r_e);
         self.object_wrench = self.grasp.internal_wrenches(&self.wrenches, &mut self.internal);
 
@@ -921,7 +1064,8 @@ impl MultiArmController {
         }
         let advance = self.control_started && !restart;
         let (obj_ref, r_er) = if self.mode.uses_object_impedance() {
-            self.object_imp.update(&desired, &self.object_wrench, &self.gravity, advance)
+            self.object_imp
+                .update(&desired, &self.object_wrench, &self.gravity, advance)
         } else {
             (desired, desired.quat.to_rotation_matrix())
         };
@@ -945,8 +1089,14 @@ impl MultiArmController {
             let (acc, mut report) = a.inner.resolved_acceleration(&a.ee, &ref_base);
             let h = if wrench_comp { a.wrench_base } else { Vec6::zeros() };
             let (q, dq) = (&inputs.arms[k].q[..], &inputs.arms[k].dq[..]);
-            if a.inner.torque(&a.data, q, dq, &acc, &a.ee.bias, &h, &mut a.tau_ctrl, &mut report).is_err() {
-                let _ = write!(self.detail, "arm {k}: the operational-space inertia could not be factorised");
+            if a.inner
+                .torque(&a.data, q, dq, &acc, &a.ee.bias, &h, &mut a.tau_ctrl, &mut report)
+                .is_err()
+            {
+                let _ = write!(
+                    self.detail,
+                    "arm {k}: the operational-space inertia could not be factorised"
+                );
                 return Err(status::NUMERICAL);
             }
             if a.tau_ctrl.iter().any(|x| !x.is_finite()) {
@@ -987,7 +1137,8 @@ impl MultiArmController {
                 o.wrench = a.wrench_world;
                 o.internal_wrench = a.internal_world;
                 o.internal_force_norm = Vec3::new(a.internal_world[0], a.internal_world[1], a.internal_world[2]).norm();
-                o.internal_moment_norm = Vec3::new(a.internal_world[3], a.internal_world[4], a.internal_world[5]).norm();
+                o.internal_moment_norm =
+                    Vec3::new(a.internal_world[3], a.internal_world[4], a.internal_world[5]).norm();
                 o.pos_error = a.base.rot * a.report.pos_error;
                 o.ori_error = a.base.rot * a.report.ori_error;
                 o.manipulability = a.report.manipulability;
@@ -1073,7 +1224,15 @@ impl MultiArmController {
             w.quat(&a.inner.error_memory);
             w.bool(a.inner.memory_valid);
             w.bool(a.posture_captured);
-            for v in [&a.gravity_lv, &a.damping_lv, &a.tau_ctrl, &a.tau_safe, &a.tau_hold, &a.tau_from, &a.tau_out] {
+            for v in [
+                &a.gravity_lv,
+                &a.damping_lv,
+                &a.tau_ctrl,
+                &a.tau_safe,
+                &a.tau_hold,
+                &a.tau_from,
+                &a.tau_out,
+            ] {
                 for x in v.iter() {
                     w.f64(*x);
                 }
@@ -1167,7 +1326,15 @@ impl MultiArmController {
             a.inner.error_memory = r.quat()?;
             a.inner.memory_valid = r.bool()?;
             a.posture_captured = r.bool()?;
-            for v in [&mut a.gravity_lv, &mut a.damping_lv, &mut a.tau_ctrl, &mut a.tau_safe, &mut a.tau_hold, &mut a.tau_from, &mut a.tau_out] {
+            for v in [
+                &mut a.gravity_lv,
+                &mut a.damping_lv,
+                &mut a.tau_ctrl,
+                &mut a.tau_safe,
+                &mut a.tau_hold,
+                &mut a.tau_from,
+                &mut a.tau_out,
+            ] {
                 for x in v.iter_mut() {
                     *x = r.f64()?;
                 }
@@ -1195,7 +1362,10 @@ impl MultiArmController {
         let len = r.u32()? as usize;
         let dofs: Vec<usize> = self.arms.iter().map(|a| a.model.nv).collect();
         if len != MultiArmParams::flat_len(&dofs) {
-            return Err(format!("state parameter block has {len} values, expected {}", MultiArmParams::flat_len(&dofs)));
+            return Err(format!(
+                "state parameter block has {len} values, expected {}",
+                MultiArmParams::flat_len(&dofs)
+            ));
         }
         let mut flat = Vec::with_capacity(len);
         for _ in 0..len {
@@ -1206,7 +1376,8 @@ impl MultiArmController {
         }
         let mut params = self.params.clone();
         params.unflatten(&flat)?;
-        next.apply_params(&params).map_err(|e| format!("state parameters rejected: {e}"))?;
+        next.apply_params(&params)
+            .map_err(|e| format!("state parameters rejected: {e}"))?;
         // the fault machine and the integrators were read after the parameters were set above
         next.messages.clear();
         *self = next;
@@ -1308,7 +1479,14 @@ impl StateReader<'_> {
         Ok(Vec3::new(self.f64()?, self.f64()?, self.f64()?))
     }
     fn vec6(&mut self) -> Result<Vec6, String> {
-        Ok(Vec6::new(self.f64()?, self.f64()?, self.f64()?, self.f64()?, self.f64()?, self.f64()?))
+        Ok(Vec6::new(
+            self.f64()?,
+            self.f64()?,
+            self.f64()?,
+            self.f64()?,
+            self.f64()?,
+            self.f64()?,
+        ))
     }
     fn quat(&mut self) -> Result<Quaternion, String> {
         Ok(Quaternion::new(self.f64()?, self.vec3()?))

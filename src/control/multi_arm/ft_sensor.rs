@@ -12,7 +12,7 @@
 //! runs on the bias-corrected wrench in the sensor frame (where the noise is) and starts at the
 //! first sample (no start-up transient).
 
-use crate::dynamics::spatial::{join6, split6, Pose, Vec3, Vec6};
+use crate::dynamics::spatial::{Pose, Vec3, Vec6, join6, split6};
 
 /// Parameters of one wrist sensor.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -27,7 +27,11 @@ pub struct FtSensorParams {
 
 impl Default for FtSensorParams {
     fn default() -> Self {
-        Self { bias: Vec6::zeros(), cutoff_hz: 0.0, negate: false }
+        Self {
+            bias: Vec6::zeros(),
+            cutoff_hz: 0.0,
+            negate: false,
+        }
     }
 }
 

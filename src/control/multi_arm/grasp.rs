@@ -34,8 +34,11 @@
 //! k), so W V = 0 and rank V = 6N−6. V† h = [λ_k W_k T_c h_e − W_k h_k]_{k=2..N}, which gives
 //! V† V = I and V V† = I − W†W (eq. 5).
 
+// `!(x > 0.0)` is deliberate throughout: it also rejects NaN.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+
 use super::motion::Motion;
-use crate::dynamics::spatial::{join6, skew, split6, Mat3, Vec3, Vec6};
+use crate::dynamics::spatial::{Mat3, Vec3, Vec6, join6, skew, split6};
 use nalgebra::DMatrix;
 
 /// Smallest accepted ratio σ_min(W)/σ_max(W) (numerical rank test of W).
@@ -71,7 +74,10 @@ impl Grasp {
             None => vec![1.0 / n as f64; n],
             Some(s) => {
                 if s.len() != n {
-                    return Err(format!("grasp.load_shares has {} entries, must have one per arm ({n})", s.len()));
+                    return Err(format!(
+                        "grasp.load_shares has {} entries, must have one per arm ({n})",
+                        s.len()
+                    ));
                 }
                 for (k, x) in s.iter().enumerate() {
                     if !(x.is_finite() && *x > 0.0) {
@@ -82,7 +88,12 @@ impl Grasp {
                 s.iter().map(|x| x / sum).collect()
             }
         };
-        let mut grasp = Grasp { sticks_object: sticks_object.to_vec(), shares, offsets_world: vec![Vec3::zeros(); n], centroid_world: Vec3::zeros() };
+        let mut grasp = Grasp {
+            sticks_object: sticks_object.to_vec(),
+            shares,
+            offsets_world: vec![Vec3::zeros(); n],
+            centroid_world: Vec3::zeros(),
+        };
         grasp.update(&Mat3::identity());
         let ratio = grasp.rank_ratio();
         if !(ratio > GRASP_RANK_TOLERANCE) {
@@ -217,7 +228,8 @@ impl Grasp {
             let r = 6 * k;
             let l = self.shares[k];
             wp.view_mut((r, 0), (3, 3)).copy_from(&(Mat3::identity() * l));
-            wp.view_mut((r + 3, 0), (3, 3)).copy_from(&(-skew(&self.centroid_world) * l));
+            wp.view_mut((r + 3, 0), (3, 3))
+                .copy_from(&(-skew(&self.centroid_world) * l));
             wp.view_mut((r + 3, 3), (3, 3)).copy_from(&(Mat3::identity() * l));
         }
     }
@@ -247,7 +259,8 @@ impl Grasp {
         let mut w = DMatrix::zeros(6, 6 * n);
         self.fill_w(&mut w);
         let mut t_c = nalgebra::Matrix6::<f64>::identity();
-        t_c.fixed_view_mut::<3, 3>(3, 0).copy_from(&(-skew(&self.centroid_world)));
+        t_c.fixed_view_mut::<3, 3>(3, 0)
+            .copy_from(&(-skew(&self.centroid_world)));
         vp.fill(0.0);
         for k in 1..n {
             let r = 6 * (k - 1);

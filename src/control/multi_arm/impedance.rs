@@ -25,7 +25,7 @@
 //!   mass/damping ratio (errors measured in the tests against a fine reference integration).
 
 use super::motion::Motion;
-use super::orientation::{elastic_moment, Quaternion};
+use super::orientation::{Quaternion, elastic_moment};
 use crate::dynamics::spatial::{Mat3, Vec3, Vec6};
 use nalgebra::{Matrix6, Matrix6x3, SMatrix, Vector6};
 
@@ -57,16 +57,28 @@ impl ZohDiscretisation {
         let m_inv = imp.mass.try_inverse()?;
         let mut aug = SMatrix::<f64, 9, 9>::zeros();
         aug.fixed_view_mut::<3, 3>(0, 3).copy_from(&(Mat3::identity() * dt));
-        aug.fixed_view_mut::<3, 3>(3, 0).copy_from(&(-(m_inv * imp.stiffness) * dt));
-        aug.fixed_view_mut::<3, 3>(3, 3).copy_from(&(-(m_inv * imp.damping) * dt));
+        aug.fixed_view_mut::<3, 3>(3, 0)
+            .copy_from(&(-(m_inv * imp.stiffness) * dt));
+        aug.fixed_view_mut::<3, 3>(3, 3)
+            .copy_from(&(-(m_inv * imp.damping) * dt));
         aug.fixed_view_mut::<3, 3>(3, 6).copy_from(&(m_inv * dt));
-        let e = if dt == 0.0 { SMatrix::<f64, 9, 9>::identity() } else { aug.exp() };
+        let e = if dt == 0.0 {
+            SMatrix::<f64, 9, 9>::identity()
+        } else {
+            aug.exp()
+        };
         let phi = e.fixed_view::<6, 6>(0, 0).clone_owned();
         let gamma = e.fixed_view::<6, 3>(0, 6).clone_owned();
         if phi.iter().chain(gamma.iter()).any(|x| !x.is_finite()) {
             return None;
         }
-        Some(Self { phi, gamma, m_inv, damping: imp.damping, stiffness: imp.stiffness })
+        Some(Self {
+            phi,
+            gamma,
+            m_inv,
+            damping: imp.damping,
+            stiffness: imp.stiffness,
+        })
     }
 
     /// [x; ẋ](t + dt) = Φ [x; ẋ](t) + Γ u.
@@ -110,7 +122,14 @@ pub struct ImpedanceState {
 impl Default for ImpedanceState {
     fn default() -> Self {
         let z = Vec3::zeros();
-        Self { dp: z, dp_dot: z, dp_ddot: z, q_dr: Quaternion::IDENTITY, dw: z, dw_dot: z }
+        Self {
+            dp: z,
+            dp_dot: z,
+            dp_ddot: z,
+            q_dr: Quaternion::IDENTITY,
+            dw: z,
+            dw_dot: z,
+        }
     }
 }
 
@@ -140,7 +159,13 @@ impl SixDofImpedance {
     pub fn set_params(&mut self, translational: Impedance3, rotational: Impedance3, dt: f64) -> Option<()> {
         let zoh_t = ZohDiscretisation::new(&translational, dt)?;
         let zoh_r = ZohDiscretisation::new(&rotational, dt)?;
-        *self = Self { zoh_t, zoh_r, translational, rotational, state: self.state };
+        *self = Self {
+            zoh_t,
+            zoh_r,
+            translational,
+            rotational,
+            state: self.state,
+        };
         Some(())
     }
 
@@ -169,10 +194,14 @@ impl SixDofImpedance {
         let phi = s.q_dr.to_rotation_vector();
         let r0 = elastic_moment(&s.q_dr, k) - k * phi;
         let (phi_pred, _) = self.zoh_r.step(&phi, &s.dw, &(u_eps - r0));
-        let q_pred = Quaternion::from_rotation_vector(&(phi_pred - phi)).mul(&s.q_dr).normalized();
+        let q_pred = Quaternion::from_rotation_vector(&(phi_pred - phi))
+            .mul(&s.q_dr)
+            .normalized();
         let r1 = elastic_moment(&q_pred, k) - k * phi_pred;
         let (phi_new, dw) = self.zoh_r.step(&phi, &s.dw, &(u_eps - (r0 + r1) * 0.5));
-        s.q_dr = Quaternion::from_rotation_vector(&(phi_new - phi)).mul(&s.q_dr).normalized();
+        s.q_dr = Quaternion::from_rotation_vector(&(phi_new - phi))
+            .mul(&s.q_dr)
+            .normalized();
         s.dw = dw;
         self.refresh_accelerations(u_p, u_eps);
     }
@@ -278,13 +307,27 @@ impl ObjectImpedance {
     /// Target impedance masses α_p m_e I and α_ε J_e, discretised for `dt`.
     pub fn new(params: ObjectImpedanceParams, dt: f64) -> Option<Self> {
         let (t, r) = Self::matrices(&params);
-        Some(Self { params, imp: SixDofImpedance::new(t, r, dt)?, prev_lin_acc: Vec3::zeros(), prev_ang_acc: Vec3::zeros(), has_prev: false })
+        Some(Self {
+            params,
+            imp: SixDofImpedance::new(t, r, dt)?,
+            prev_lin_acc: Vec3::zeros(),
+            prev_ang_acc: Vec3::zeros(),
+            has_prev: false,
+        })
     }
 
     fn matrices(p: &ObjectImpedanceParams) -> (Impedance3, Impedance3) {
         (
-            Impedance3 { mass: Mat3::identity() * (p.alpha_p * p.mass), damping: p.damping_p, stiffness: p.stiffness_p },
-            Impedance3 { mass: p.inertia * p.alpha_eps, damping: p.damping_eps, stiffness: p.stiffness_eps },
+            Impedance3 {
+                mass: Mat3::identity() * (p.alpha_p * p.mass),
+                damping: p.damping_p,
+                stiffness: p.stiffness_p,
+            },
+            Impedance3 {
+                mass: p.inertia * p.alpha_eps,
+                damping: p.damping_eps,
+                stiffness: p.stiffness_eps,
+            },
         )
     }
 
@@ -316,14 +359,19 @@ impl ObjectImpedance {
         let p = &self.params;
         let f_e = Vec3::new(h_e[0], h_e[1], h_e[2]);
         let mu_e = Vec3::new(h_e[3], h_e[4], h_e[5]);
-        let (lin_acc, ang_acc) = if self.has_prev { (self.prev_lin_acc, self.prev_ang_acc) } else { (desired.lin_acc, desired.ang_acc) };
+        let (lin_acc, ang_acc) = if self.has_prev {
+            (self.prev_lin_acc, self.prev_ang_acc)
+        } else {
+            (desired.lin_acc, desired.ang_acc)
+        };
         let u_p = f_e + gravity * p.mass - lin_acc * p.mass;
         let r_r = self.imp.reference_orientation(&desired.quat).to_rotation_matrix();
         let rt = r_r.transpose();
         let dw = self.imp.state.dw;
         let omega_r = rt * desired.ang_vel - dw;
         let j = &p.inertia;
-        let u_eps = rt * mu_e - j * (rt * ang_acc) - omega_r.cross(&(j * omega_r)) - j * omega_r.cross(&dw) * p.alpha_eps;
+        let u_eps =
+            rt * mu_e - j * (rt * ang_acc) - omega_r.cross(&(j * omega_r)) - j * omega_r.cross(&dw) * p.alpha_eps;
         (u_p, u_eps)
     }
 
@@ -354,7 +402,9 @@ pub struct InternalImpedance {
 impl InternalImpedance {
     /// M_pI, D_pI, K_pI and M_εI, D_εI, K_εI, discretised for `dt`.
     pub fn new(translational: Impedance3, rotational: Impedance3, dt: f64) -> Option<Self> {
-        Some(Self { imp: SixDofImpedance::new(translational, rotational, dt)? })
+        Some(Self {
+            imp: SixDofImpedance::new(translational, rotational, dt)?,
+        })
     }
 
     /// One period of M_pI Δp̈ + D_pI Δṗ + K_pI Δp = f_Ik and M_εI Δω̇ + D_εI Δω + K'_εI ε = ʳμ_Ik

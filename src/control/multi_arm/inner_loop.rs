@@ -25,7 +25,7 @@
 use super::motion::Motion;
 use super::orientation::Quaternion;
 use crate::dynamics::spatial::{Mat3, Pose, Vec3, Vec6};
-use crate::dynamics::{frame_bias_acceleration, frame_jacobian, frame_velocity, Data, Model};
+use crate::dynamics::{Data, Model, frame_bias_acceleration, frame_jacobian, frame_velocity};
 use nalgebra::{Cholesky, DMatrix, DVector, Matrix6, Vector6};
 
 /// Gains of eqs. (10)-(11), (3x3) each, arm base frame.
@@ -45,7 +45,12 @@ impl InnerLoopGains {
     /// The gains re-expressed in a frame rotated by `r` (K' = Rᵀ K R).
     pub fn rotated(&self, r: &Mat3) -> Self {
         let f = |k: &Mat3| r.transpose() * k * r;
-        Self { kp_pos: f(&self.kp_pos), kv_pos: f(&self.kv_pos), kp_ori: f(&self.kp_ori), kv_ori: f(&self.kv_ori) }
+        Self {
+            kp_pos: f(&self.kp_pos),
+            kv_pos: f(&self.kv_pos),
+            kp_ori: f(&self.kp_ori),
+            kv_ori: f(&self.kv_ori),
+        }
     }
 }
 
@@ -71,7 +76,10 @@ pub struct SingularityParams {
 
 impl Default for SingularityParams {
     fn default() -> Self {
-        Self { sigma_threshold: 0.1, max_damping: 0.1 }
+        Self {
+            sigma_threshold: 0.1,
+            max_damping: 0.1,
+        }
     }
 }
 
@@ -119,8 +127,10 @@ pub struct InnerLoop {
     pub singularity: SingularityParams,
     /// J of Σ_k's origin, (6 x n)
     pub jacobian: DMatrix<f64>,
-    /// M⁻¹ Jᵀ, (n x 6)
-    minv_jt: DMatrix<f64>,
+    /// Y = L⁻¹ Jᵀ with M = L Lᵀ, (n x 6): Λ⁻¹ = YᵀY and J M⁻¹ τ₀ = Yᵀ L⁻¹ τ₀
+    l_inv_jt: DMatrix<f64>,
+    /// L⁻¹ τ₀ scratch, (n)
+    scratch: DVector<f64>,
     /// sign memory of the measured orientation
     pub quat_memory: Quaternion,
     /// sign memory of the error quaternion Q_k⁻¹ * Q_kr
@@ -134,7 +144,13 @@ pub struct InnerLoop {
 }
 
 impl InnerLoop {
-    pub fn new(model: &Model, frame: usize, gains: InnerLoopGains, null_space: NullSpaceParams, singularity: SingularityParams) -> Self {
+    pub fn new(
+        model: &Model,
+        frame: usize,
+        gains: InnerLoopGains,
+        null_space: NullSpaceParams,
+        singularity: SingularityParams,
+    ) -> Self {
         let n = model.nv;
         Self {
             frame,
@@ -142,7 +158,8 @@ impl InnerLoop {
             null_space,
             singularity,
             jacobian: DMatrix::zeros(6, n),
-            minv_jt: DMatrix::zeros(n, 6),
+            l_inv_jt: DMatrix::zeros(n, 6),
+            scratch: DVector::zeros(n),
             quat_memory: Quaternion::IDENTITY,
             error_memory: Quaternion::IDENTITY,
             memory_valid: false,
@@ -172,7 +189,11 @@ impl InnerLoop {
     /// the error quaternion is kept sign-continuous (η ≥ 0 at the first call).
     pub fn resolved_acceleration(&mut self, ee: &EndEffectorState, reference: &Motion) -> (Vec6, InnerLoopReport) {
         let mut q_err = ee.quat.relative_to_self(&reference.quat);
-        q_err = if self.memory_valid { q_err.aligned_with(&self.error_memory) } else { q_err.with_positive_scalar() };
+        q_err = if self.memory_valid {
+            q_err.aligned_with(&self.error_memory)
+        } else {
+            q_err.with_positive_scalar()
+        };
         self.error_memory = q_err;
         self.quat_memory = ee.quat;
         self.memory_valid = true;
@@ -184,12 +205,20 @@ impl InnerLoop {
         let a_p = reference.lin_acc + g.kv_pos * (reference.lin_vel - v) + g.kp_pos * e_p;
         let a_e = reference.ang_acc + g.kv_ori * (reference.ang_vel - w) + g.kp_ori * e_o;
         let a = Vec6::new(a_p.x, a_p.y, a_p.z, a_e.x, a_e.y, a_e.z);
-        (a, InnerLoopReport { pos_error: e_p, ori_error: e_o, ..Default::default() })
+        (
+            a,
+            InnerLoopReport {
+                pos_error: e_p,
+                ori_error: e_o,
+                ..Default::default()
+            },
+        )
     }
 
     /// τ = Jᵀ Λ (a − J̇q̇) + τ₀ − Jᵀ Λ J M⁻¹ τ₀ + C q̇ + g + Jᵀ h (eq. 8 generalised), with Λ damped
     /// near singularities; needs `compute_all_terms` and `factor_mass_matrix` on `data` and a
     /// `read_end_effector` for the Jacobian. `wrench` is h_k at Σ_k's origin, arm base frame.
+    #[allow(clippy::too_many_arguments)]
     pub fn torque(
         &mut self,
         data: &Data,
@@ -202,26 +231,33 @@ impl InnerLoop {
         report: &mut InnerLoopReport,
     ) -> Result<(), InnerLoopFailure> {
         let n = q.len();
-        let jac = &self.jacobian;
-        // M⁻¹ Jᵀ by Cholesky solves on the columns of Jᵀ
-        for i in 0..n {
-            for r in 0..6 {
-                self.minv_jt[(i, r)] = jac[(r, i)];
+        // column-major slices: J[(r, i)] = js[r + 6 i], L[(i, k)] = l[i + n k], Y[(i, r)] = y[i + n r]
+        let js = self.jacobian.as_slice();
+        let l = data.mass_chol.as_slice();
+        let y = self.l_inv_jt.as_mut_slice();
+        // Y = L⁻¹ Jᵀ by forward substitution
+        for r in 0..6 {
+            let col = &mut y[n * r..n * (r + 1)];
+            for i in 0..n {
+                let mut s = js[r + 6 * i];
+                for k in 0..i {
+                    s -= l[i + n * k] * col[k];
+                }
+                col[i] = s / l[i + n * i];
             }
         }
-        crate::linalg::cholesky_solve_columns_in_place(&data.mass_chol, &mut self.minv_jt);
-        if self.minv_jt.iter().any(|x| !x.is_finite()) {
+        if y.iter().any(|x| !x.is_finite()) {
             return Err(InnerLoopFailure);
         }
-        let x = &self.minv_jt;
         let mut lambda_inv = Matrix6::<f64>::zeros();
         let mut jjt = Matrix6::<f64>::zeros();
         for r in 0..6 {
             for c in r..6 {
+                let (yr, yc) = (&y[n * r..n * (r + 1)], &y[n * c..n * (c + 1)]);
                 let (mut s, mut t) = (0.0, 0.0);
                 for i in 0..n {
-                    s += jac[(r, i)] * x[(i, c)];
-                    t += jac[(r, i)] * jac[(c, i)];
+                    s += yr[i] * yc[i];
+                    t += js[r + 6 * i] * js[c + 6 * i];
                 }
                 lambda_inv[(r, c)] = s;
                 lambda_inv[(c, r)] = s;
@@ -268,23 +304,31 @@ impl InnerLoop {
                 Cholesky::new(lambda_inv + Matrix6::identity() * report.damping).ok_or(InnerLoopFailure)?
             }
         };
-        // posture torque τ₀ and its task-space image J M⁻¹ τ₀ = (M⁻¹Jᵀ)ᵀ τ₀
+        // posture torque τ₀ and its task-space image J M⁻¹ τ₀ = Yᵀ (L⁻¹ τ₀)
         let ns = &self.null_space;
-        let mut c = Vector6::<f64>::zeros();
+        let z = self.scratch.as_mut_slice();
         for i in 0..n {
             let t0 = ns.stiffness[i] * (ns.posture[i] - q[i]) - ns.damping[i] * dq[i];
             tau[i] = t0 + data.nle[i];
-            for r in 0..6 {
-                c[r] += x[(i, r)] * t0;
+            let mut s = t0;
+            for k in 0..i {
+                s -= l[i + n * k] * z[k];
             }
+            z[i] = s / l[i + n * i];
         }
-        let y = chol.solve(&(a - bias));
-        let d = chol.solve(&c);
-        let f = y - d + wrench;
+        let y = self.l_inv_jt.as_slice();
+        let mut c = Vector6::<f64>::zeros();
+        for r in 0..6 {
+            let yr = &y[n * r..n * (r + 1)];
+            c[r] = (0..n).map(|i| yr[i] * z[i]).sum();
+        }
+        let task = chol.solve(&(a - bias));
+        let projected = chol.solve(&c);
+        let f = task - projected + wrench;
         for i in 0..n {
             let mut s = 0.0;
             for r in 0..6 {
-                s += jac[(r, i)] * f[r];
+                s += js[r + 6 * i] * f[r];
             }
             tau[i] += s;
         }

@@ -31,4 +31,4 @@ pub use config::{ConfigError, Matrix3Spec, Mode, MultiArmConfig, MultiArmParams}
 pub use controller::{ArmInputs, ArmOutputs, Inputs, MultiArmController, Outputs, StepStatus};
 pub use motion::Motion;
 pub use orientation::Quaternion;
-pub use safety::{status, FaultPhase, FaultPolicy};
+pub use safety::{FaultPhase, FaultPolicy, status};

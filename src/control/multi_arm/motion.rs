@@ -25,7 +25,11 @@ pub struct Motion {
 impl Motion {
     /// A frame at rest at `pos`, `quat`.
     pub fn at_rest(pos: Vec3, quat: Quaternion) -> Self {
-        Self { pos, quat, ..Default::default() }
+        Self {
+            pos,
+            quat,
+            ..Default::default()
+        }
     }
 
     /// The same motion in the coordinates of a frame whose pose in the current coordinates is
@@ -57,6 +61,11 @@ impl Motion {
 
     pub fn is_finite(&self) -> bool {
         let f = |v: &Vec3| v.iter().all(|x| x.is_finite());
-        f(&self.pos) && self.quat.is_finite() && f(&self.lin_vel) && f(&self.ang_vel) && f(&self.lin_acc) && f(&self.ang_acc)
+        f(&self.pos)
+            && self.quat.is_finite()
+            && f(&self.lin_vel)
+            && f(&self.ang_vel)
+            && f(&self.lin_acc)
+            && f(&self.ang_acc)
     }
 }

@@ -10,7 +10,7 @@
 //! in the base frame. This module uses `R = (η² − εᵀε) I + 2 εεᵀ + 2η S(ε)`, the matrix that maps
 //! body coordinates to base coordinates, for which (31)-(32) hold exactly (checked in the tests).
 
-use crate::dynamics::spatial::{skew, Mat3, Vec3};
+use crate::dynamics::spatial::{Mat3, Vec3, skew};
 
 /// A unit quaternion {η, ε}: scalar part η, vector part ε (3).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -28,7 +28,10 @@ impl Default for Quaternion {
 }
 
 impl Quaternion {
-    pub const IDENTITY: Quaternion = Quaternion { eta: 1.0, eps: Vec3::new(0.0, 0.0, 0.0) };
+    pub const IDENTITY: Quaternion = Quaternion {
+        eta: 1.0,
+        eps: Vec3::new(0.0, 0.0, 0.0),
+    };
 
     pub const fn new(eta: f64, eps: Vec3) -> Self {
         Self { eta, eps }
@@ -52,7 +55,10 @@ impl Quaternion {
             let (s, c) = (0.5 * theta).sin_cos();
             (s / theta, c)
         };
-        Self { eta: c, eps: phi * s_over_theta }
+        Self {
+            eta: c,
+            eps: phi * s_over_theta,
+        }
     }
 
     /// Logarithm: the rotation vector ϑ r with ϑ = 2 atan2(|ε|, η), in (−2π, 2π) around the sign
@@ -75,7 +81,10 @@ impl Quaternion {
     /// Q⁻¹ = {η, −ε} (eq. 34's Q₁⁻¹).
     #[inline]
     pub fn inverse(&self) -> Self {
-        Self { eta: self.eta, eps: -self.eps }
+        Self {
+            eta: self.eta,
+            eps: -self.eps,
+        }
     }
 
     /// Quaternion product Q₁ * Q₂ = {η₁η₂ − ε₁ᵀε₂, η₁ε₂ + η₂ε₁ + ε₁ × ε₂}.
@@ -112,7 +121,10 @@ impl Quaternion {
     pub fn normalized(&self) -> Quaternion {
         let n = self.norm();
         if n > 0.0 && n.is_finite() {
-            Quaternion { eta: self.eta / n, eps: self.eps / n }
+            Quaternion {
+                eta: self.eta / n,
+                eps: self.eps / n,
+            }
         } else {
             Quaternion::IDENTITY
         }
@@ -120,13 +132,20 @@ impl Quaternion {
 
     #[inline]
     pub fn negated(&self) -> Quaternion {
-        Quaternion { eta: -self.eta, eps: -self.eps }
+        Quaternion {
+            eta: -self.eta,
+            eps: -self.eps,
+        }
     }
 
     /// Sign continuity: ±Q, whichever is closer to `previous` (Q and −Q are the same orientation).
     #[inline]
     pub fn aligned_with(&self, previous: &Quaternion) -> Quaternion {
-        if self.dot(previous) < 0.0 { self.negated() } else { *self }
+        if self.dot(previous) < 0.0 {
+            self.negated()
+        } else {
+            *self
+        }
     }
 
     /// ±Q with η ≥ 0 (the representation of eq. 29 with ϑ ∈ [−π, π]).
@@ -164,7 +183,11 @@ impl Quaternion {
             let s = 2.0 * (1.0 + tr).max(0.0).sqrt(); // 4η
             Quaternion {
                 eta: 0.25 * s,
-                eps: Vec3::new((r[(2, 1)] - r[(1, 2)]) / s, (r[(0, 2)] - r[(2, 0)]) / s, (r[(1, 0)] - r[(0, 1)]) / s),
+                eps: Vec3::new(
+                    (r[(2, 1)] - r[(1, 2)]) / s,
+                    (r[(0, 2)] - r[(2, 0)]) / s,
+                    (r[(1, 0)] - r[(0, 1)]) / s,
+                ),
             }
         } else if r[(0, 0)] >= r[(1, 1)] && r[(0, 0)] >= r[(2, 2)] {
             let s = 2.0 * (1.0 + 2.0 * r[(0, 0)] - tr).max(0.0).sqrt(); // 4εx
@@ -206,7 +229,8 @@ impl Quaternion {
     /// Q(t + dt) for a constant angular velocity ᵇω in the body frame: Q * exp(ᵇω dt), renormalised.
     #[inline]
     pub fn integrate_body(&self, omega_body: &Vec3, dt: f64) -> Quaternion {
-        self.mul(&Quaternion::from_rotation_vector(&(omega_body * dt))).normalized()
+        self.mul(&Quaternion::from_rotation_vector(&(omega_body * dt)))
+            .normalized()
     }
 }
 
@@ -220,7 +244,10 @@ pub fn e_matrix(q: &Quaternion) -> Mat3 {
 /// mutual orientation with Δ¹ω₂₁ referred to frame 1).
 #[inline]
 pub fn propagation_rate(q: &Quaternion, omega: &Vec3) -> Quaternion {
-    Quaternion { eta: -0.5 * q.eps.dot(omega), eps: e_matrix(q) * omega * 0.5 }
+    Quaternion {
+        eta: -0.5 * q.eps.dot(omega),
+        eps: e_matrix(q) * omega * 0.5,
+    }
 }
 
 /// Equivalent rotational stiffness K' = 2 (η I + S(ε)) K for the mutual orientation Q_dr (eq. 16).

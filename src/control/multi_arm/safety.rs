@@ -150,7 +150,12 @@ pub struct FaultState {
 
 impl Default for FaultState {
     fn default() -> Self {
-        Self { phase: FaultPhase::Normal, periods: 0, valid_streak: 0, cause: 0 }
+        Self {
+            phase: FaultPhase::Normal,
+            periods: 0,
+            valid_streak: 0,
+            cause: 0,
+        }
     }
 }
 
@@ -232,7 +237,11 @@ impl FaultState {
 
 /// Number of periods of a ramp of `time` seconds (at least 1).
 pub fn ramp_periods(time: f64, dt: f64) -> u64 {
-    if time > 0.0 && dt > 0.0 { ((time / dt).round() as u64).max(1) } else { 1 }
+    if time > 0.0 && dt > 0.0 {
+        ((time / dt).round() as u64).max(1)
+    } else {
+        1
+    }
 }
 
 /// Torque limits of one arm: |τᵢ| ≤ limitᵢ and |τᵢ − τᵢ,prev| ≤ rate · dt.
@@ -299,7 +308,10 @@ impl fmt::Debug for MessageBuffer {
 
 impl MessageBuffer {
     pub fn with_capacity(capacity: usize) -> Self {
-        Self { buf: vec![0u8; capacity].into_boxed_slice(), len: 0 }
+        Self {
+            buf: vec![0u8; capacity].into_boxed_slice(),
+            len: 0,
+        }
     }
 
     pub fn clear(&mut self) {

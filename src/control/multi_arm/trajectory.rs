@@ -50,12 +50,21 @@ impl QuinticSegment {
         let angle = phi.norm();
         let axis_start = if angle > 0.0 { phi / angle } else { Vec3::x() };
         let axis_world = start_quat.to_rotation_matrix() * axis_start;
-        Self { start_pos, start_quat, goal_pos, duration, axis_start, axis_world, angle }
+        Self {
+            start_pos,
+            start_quat,
+            goal_pos,
+            duration,
+            axis_start,
+            axis_world,
+            angle,
+        }
     }
 
     /// Goal orientation Q₀ * exp(ϑ u), sign-continuous with the start.
     pub fn goal_quat(&self) -> Quaternion {
-        self.start_quat.mul(&Quaternion::from_axis_angle(&self.axis_start, self.angle))
+        self.start_quat
+            .mul(&Quaternion::from_axis_angle(&self.axis_start, self.angle))
     }
 
     /// Rotation angle ϑ of the segment, rad.
@@ -78,7 +87,9 @@ impl QuinticSegment {
         let dp = self.goal_pos - self.start_pos;
         Motion {
             pos: self.start_pos + dp * s,
-            quat: self.start_quat.mul(&Quaternion::from_axis_angle(&self.axis_start, s * self.angle)),
+            quat: self
+                .start_quat
+                .mul(&Quaternion::from_axis_angle(&self.axis_start, s * self.angle)),
             lin_vel: dp * ds,
             ang_vel: self.axis_world * (ds * self.angle),
             lin_acc: dp * dds,
@@ -117,7 +128,13 @@ pub struct PiecewiseTrajectory {
 
 impl PiecewiseTrajectory {
     /// Segments from (start_pos, start_quat) through the waypoints.
-    pub fn new(start_time: f64, start_pos: Vec3, start_quat: Quaternion, waypoints: &[Waypoint], relative: bool) -> Self {
+    pub fn new(
+        start_time: f64,
+        start_pos: Vec3,
+        start_quat: Quaternion,
+        waypoints: &[Waypoint],
+        relative: bool,
+    ) -> Self {
         let n = waypoints.len();
         let mut t = Self {
             start_time,
@@ -137,8 +154,11 @@ impl PiecewiseTrajectory {
     pub fn restart_from(&mut self, start_pos: Vec3, start_quat: Quaternion) {
         let (mut p, mut q, mut t) = (start_pos, start_quat, 0.0);
         for (i, w) in self.waypoints.iter().enumerate() {
-            let (goal_pos, goal_quat) =
-                if self.relative { (start_pos + w.pos, w.quat.mul(&start_quat)) } else { (w.pos, w.quat) };
+            let (goal_pos, goal_quat) = if self.relative {
+                (start_pos + w.pos, w.quat.mul(&start_quat))
+            } else {
+                (w.pos, w.quat)
+            };
             let seg = QuinticSegment::new(p, q, goal_pos, goal_quat, w.duration);
             self.offsets[i] = t;
             t += w.duration;
@@ -160,7 +180,9 @@ impl PiecewiseTrajectory {
 
     /// Total duration of the segments, s.
     pub fn duration(&self) -> f64 {
-        self.segments.last().map_or(0.0, |s| self.offsets[self.offsets.len() - 1] + s.duration)
+        self.segments
+            .last()
+            .map_or(0.0, |s| self.offsets[self.offsets.len() - 1] + s.duration)
     }
 
     /// Desired motion at absolute time `time`.

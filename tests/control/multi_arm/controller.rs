@@ -1,9 +1,11 @@
 //! The controller end to end: configuration, validation, closed loop on the Rust plant.
 
 use super::helpers::{default_config, models_dir};
-use super::plant::{default_guesses, Plant};
+use super::plant::{Plant, default_guesses};
 use tandem::control::multi_arm::config::WaypointConfig;
-use tandem::control::multi_arm::{status, ConfigError, Matrix3Spec, Mode, MultiArmConfig, MultiArmController, StepStatus};
+use tandem::control::multi_arm::{
+    ConfigError, Matrix3Spec, Mode, MultiArmConfig, MultiArmController, StepStatus, status,
+};
 use tandem::dynamics::spatial::Vec3;
 
 pub const BOX_START: Vec3 = Vec3::new(0.6, 0.0, 0.5);
@@ -72,8 +74,16 @@ pub fn run(cfg: &MultiArmConfig, plant: &mut Plant, seconds: f64, mut each: impl
     r.final_angle_error_deg = plant.box_quat().relative_to_self(&d.quat).angle().to_degrees();
     r.final_measured_pos_error = out.object_pos_error.norm();
     r.final_measured_angle_deg = out.object_angle_error.to_degrees();
-    let f0 = Vec3::new(plant.arms[0].wrench[0], plant.arms[0].wrench[1], plant.arms[0].wrench[2]);
-    let f1 = Vec3::new(plant.arms[1].wrench[0], plant.arms[1].wrench[1], plant.arms[1].wrench[2]);
+    let f0 = Vec3::new(
+        plant.arms[0].wrench[0],
+        plant.arms[0].wrench[1],
+        plant.arms[0].wrench[2],
+    );
+    let f1 = Vec3::new(
+        plant.arms[1].wrench[0],
+        plant.arms[1].wrench[1],
+        plant.arms[1].wrench[2],
+    );
     r.final_squeeze = (f0 - f1).dot(&(plant.rot * Vec3::x())) / 2.0;
     r
 }
@@ -83,7 +93,11 @@ pub fn run(cfg: &MultiArmConfig, plant: &mut Plant, seconds: f64, mut each: impl
 pub fn lift_config(mode: Mode) -> MultiArmConfig {
     let mut cfg = default_config();
     cfg.mode = mode;
-    cfg.trajectory.waypoints = vec![WaypointConfig { xyz: [0.0, 0.0, 0.1], rpy: [0.0, 0.0, 30f64.to_radians()], duration: 2.0 }];
+    cfg.trajectory.waypoints = vec![WaypointConfig {
+        xyz: [0.0, 0.0, 0.1],
+        rpy: [0.0, 0.0, 30f64.to_radians()],
+        duration: 2.0,
+    }];
     cfg
 }
 
@@ -116,7 +130,10 @@ fn default_configuration_loads() {
     assert_eq!(ctrl.num_arms(), 2);
     assert_eq!(ctrl.arm_dofs(0), 7);
     assert_eq!(ctrl.mode(), Mode::Both);
-    assert_eq!(ctrl.params().arms[0].torque_limits.as_slice(), &[320.0, 320.0, 176.0, 176.0, 110.0, 40.0, 40.0]);
+    assert_eq!(
+        ctrl.params().arms[0].torque_limits.as_slice(),
+        &[320.0, 320.0, 176.0, 176.0, 110.0, 40.0, 40.0]
+    );
     // the control frame is aligned with the object at the grasp: flange z along +x for arm 0
     let g = ctrl.grasp();
     assert!((g.stick_object(0) - Vec3::new(0.15, 0.0, 0.0)).norm() == 0.0);
@@ -126,16 +143,32 @@ fn default_configuration_loads() {
 /// off only by the static sag of the grasp springs (m g / 2 / k = 4.9e-5 m).
 #[test]
 fn closed_loop_free_space_all_modes() {
-    for mode in [Mode::Positional, Mode::ObjectImpedance, Mode::InternalImpedance, Mode::Both] {
+    for mode in [
+        Mode::Positional,
+        Mode::ObjectImpedance,
+        Mode::InternalImpedance,
+        Mode::Both,
+    ] {
         let cfg = lift_config(mode);
         let mut plant = Plant::from_config(&cfg, None, BOX_START, &default_guesses());
         let r = run(&cfg, &mut plant, 3.5, |_, _| {});
         println!(
             "free space {mode:?}: true box error {:.2e} m / {:.1e} deg, kinematic error {:.1e} m / {:.1e} deg, peak internal force {:.2} N, peak |tau| {:.1} N.m",
-            r.final_pos_error, r.final_angle_error_deg, r.final_measured_pos_error, r.final_measured_angle_deg, r.peak_internal, r.peak_tau
+            r.final_pos_error,
+            r.final_angle_error_deg,
+            r.final_measured_pos_error,
+            r.final_measured_angle_deg,
+            r.peak_internal,
+            r.peak_tau
         );
-        assert!(r.final_pos_error < 1e-4 && r.final_angle_error_deg < 1e-3, "{mode:?}: {r:?}");
-        assert!(r.final_measured_pos_error < 1e-6 && r.final_measured_angle_deg < 1e-3, "{mode:?}: {r:?}");
+        assert!(
+            r.final_pos_error < 1e-4 && r.final_angle_error_deg < 1e-3,
+            "{mode:?}: {r:?}"
+        );
+        assert!(
+            r.final_measured_pos_error < 1e-6 && r.final_measured_angle_deg < 1e-3,
+            "{mode:?}: {r:?}"
+        );
         assert_eq!(r.statuses, vec![StepStatus::Ok]);
     }
 }
@@ -171,7 +204,10 @@ fn grasp_geometry_error_positional_vs_internal_impedance() {
     for wn in [30, 60] {
         assert!((f(true, false, wn) - 7.39).abs() < 0.1, "{}", f(true, false, wn));
     }
-    assert!(f(true, true, 30) > 400.0 && f(true, true, 60) > 400.0, "grasp-stiffness limited");
+    assert!(
+        f(true, true, 30) > 400.0 && f(true, true, 60) > 400.0,
+        "grasp-stiffness limited"
+    );
     assert!(f(true, true, 30) / f(true, false, 30) > 50.0);
     // without compensation the positional internal force grows with the gains
     assert!(f(false, true, 60) > 3.0 * f(false, true, 30));
@@ -231,7 +267,12 @@ fn external_wrench_follows_the_object_impedance() {
 /// the log messages.
 #[test]
 fn step_allocates_nothing() {
-    for mode in [Mode::Positional, Mode::ObjectImpedance, Mode::InternalImpedance, Mode::Both] {
+    for mode in [
+        Mode::Positional,
+        Mode::ObjectImpedance,
+        Mode::InternalImpedance,
+        Mode::Both,
+    ] {
         let mut cfg = lift_config(mode);
         cfg.fault.ramp_time = 0.02;
         let mut plant = Plant::from_config(&cfg, None, BOX_START, &default_guesses());
@@ -305,7 +346,11 @@ fn save_and_load_state_continue_bit_identically() {
             }
             assert_eq!(o, outputs[n], "step {n}");
         }
-        println!("restored at step {at} ({} bytes): bit-identical for {} steps", bytes.len(), 1400 - at);
+        println!(
+            "restored at step {at} ({} bytes): bit-identical for {} steps",
+            bytes.len(),
+            1400 - at
+        );
     }
     // malformed states
     let (_, good) = &states[0];
@@ -314,7 +359,11 @@ fn save_and_load_state_continue_bit_identically() {
         ctrl.save_state(&mut b);
         b
     };
-    assert!(ctrl.load_state(&good[..good.len() - 3]).unwrap_err().contains("truncated"));
+    assert!(
+        ctrl.load_state(&good[..good.len() - 3])
+            .unwrap_err()
+            .contains("truncated")
+    );
     let mut bad = good.clone();
     bad[0] ^= 1;
     assert!(ctrl.load_state(&bad).unwrap_err().contains("magic"));
@@ -327,7 +376,8 @@ fn save_and_load_state_continue_bit_identically() {
     ctrl.params().flatten(&mut flat);
     let alpha_index = 4 * 9 + 2 + 1 + 9; // position of alpha_p in the flat block
     let block_start = tampered.len() - 8 * flat.len();
-    tampered[block_start + 8 * alpha_index..block_start + 8 * alpha_index + 8].copy_from_slice(&0.5f64.to_bits().to_le_bytes());
+    tampered[block_start + 8 * alpha_index..block_start + 8 * alpha_index + 8]
+        .copy_from_slice(&0.5f64.to_bits().to_le_bytes());
     let e = ctrl.load_state(&tampered).unwrap_err();
     assert!(e.contains("alpha_p") && e.contains("0.5"), "{e}");
     let mut after = Vec::new();
@@ -341,7 +391,10 @@ fn expect_invalid(cfg: &MultiArmConfig, parameter: &str, value: &str, bound: &st
         Ok(_) => panic!("{parameter} accepted"),
     };
     let msg = e.to_string();
-    assert!(msg.contains(parameter) && msg.contains(value) && msg.contains(bound), "{msg}");
+    assert!(
+        msg.contains(parameter) && msg.contains(value) && msg.contains(bound),
+        "{msg}"
+    );
     println!("rejected: {msg}");
 }
 
@@ -361,7 +414,10 @@ fn invalid_parameters_are_rejected_with_a_message() {
     c.internal_impedance.damping_p = Matrix3Spec::Full([[100.0, 5.0, 0.0], [0.0, 100.0, 0.0], [0.0, 0.0, 100.0]]);
     expect_invalid(&c, "internal_impedance.damping_p", "5", "symmetric");
     let mut c = base.clone();
-    c.object_impedance.stiffness_eps = Matrix3Spec::Principal { principal: [30.0, 30.0, 30.0], axes: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.2], [0.0, 0.0, 1.0]] };
+    c.object_impedance.stiffness_eps = Matrix3Spec::Principal {
+        principal: [30.0, 30.0, 30.0],
+        axes: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.2], [0.0, 0.0, 1.0]],
+    };
     expect_invalid(&c, "object_impedance.stiffness_eps", "0.2", "orthonormal");
     let mut c = base.clone();
     c.object.mass = 0.0;
@@ -400,9 +456,17 @@ fn invalid_parameters_are_rejected_with_a_message() {
     c.arms[0].stick = [f64::NAN, 0.0, 0.0];
     expect_invalid(&c, "arms[0].stick", "NaN", "finite");
     // TOML-level problems are reported by the parser with the key
-    let e = MultiArmConfig::from_toml_str("control_period = 0.001\nmode = \"sideways\"").unwrap_err().to_string();
+    let e = MultiArmConfig::from_toml_str("control_period = 0.001\nmode = \"sideways\"")
+        .unwrap_err()
+        .to_string();
     assert!(e.contains("mode") || e.contains("sideways"), "{e}");
-    let e = MultiArmConfig::from_toml_str(&std::fs::read_to_string(super::helpers::repo_dir().join("configs/MultiArmImpedance.toml")).unwrap().replace("alpha_p = 1.5", "alpha_p = 1.5\nalpha_q = 2.0")).unwrap_err().to_string();
+    let e = MultiArmConfig::from_toml_str(
+        &std::fs::read_to_string(super::helpers::repo_dir().join("configs/MultiArmImpedance.toml"))
+            .unwrap()
+            .replace("alpha_p = 1.5", "alpha_p = 1.5\nalpha_q = 2.0"),
+    )
+    .unwrap_err()
+    .to_string();
     assert!(e.contains("alpha_q"), "{e}");
 }
 
@@ -416,19 +480,30 @@ fn apply_params_validates_and_keeps_old_values() {
     let mut p = old.clone();
     p.object.alpha_p = 0.9;
     let e = ctrl.apply_params(&p).unwrap_err();
-    assert!(matches!(&e, ConfigError::Invalid { parameter, .. } if parameter == "object_impedance.alpha_p"), "{e}");
+    assert!(
+        matches!(&e, ConfigError::Invalid { parameter, .. } if parameter == "object_impedance.alpha_p"),
+        "{e}"
+    );
     assert_eq!(ctrl.params(), &old);
     let mut p = old.clone();
     p.internal_p.stiffness[(0, 1)] = 10.0;
     let e = ctrl.apply_params(&p).unwrap_err().to_string();
-    assert!(e.contains("internal_impedance.stiffness_p") && e.contains("symmetric"), "{e}");
+    assert!(
+        e.contains("internal_impedance.stiffness_p") && e.contains("symmetric"),
+        "{e}"
+    );
     let mut p = old.clone();
     p.arms[1].torque_limits[3] = -1.0;
     let e = ctrl.apply_params(&p).unwrap_err().to_string();
     assert!(e.contains("arms[1].torque_limits[3]"), "{e}");
     let mut p = old.clone();
     p.torque_rate = 0.0;
-    assert!(ctrl.apply_params(&p).unwrap_err().to_string().contains("limits.torque_rate"));
+    assert!(
+        ctrl.apply_params(&p)
+            .unwrap_err()
+            .to_string()
+            .contains("limits.torque_rate")
+    );
     assert_eq!(ctrl.params(), &old);
     // a valid change: softer object stiffness, lower torque limit
     let mut p = old.clone();
@@ -486,7 +561,13 @@ fn torque_and_rate_limits_are_enforced() {
         peak = peak.max(tau[1].abs());
         if out.status & status::TORQUE_SATURATED != 0 {
             saturated += 1;
-            assert_eq!(st, StepStatus::Warning, "step {n}: status 0x{:x}, {}", out.status, ctrl.log_messages());
+            assert_eq!(
+                st,
+                StepStatus::Warning,
+                "step {n}: status 0x{:x}, {}",
+                out.status,
+                ctrl.log_messages()
+            );
             assert!(out.arms[0].saturated);
         }
         if ctrl.log_messages().contains("saturated") {

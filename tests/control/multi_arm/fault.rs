@@ -1,18 +1,22 @@
 //! The fault policy (issue 7, items 1 and 7): invalid inputs → hold, ramp, safe torque; one log
 //! message; finite torques; recovery; frozen sensors.
 
-use super::controller::{lift_config, BOX_START};
+use super::controller::{BOX_START, lift_config};
 use super::helpers::models_dir;
-use super::plant::{default_guesses, Plant};
-use tandem::control::multi_arm::{status, FaultPhase, Inputs, Mode, MultiArmConfig, MultiArmController, Outputs, StepStatus};
-use tandem::dynamics::{crba, gravity, Data, Model};
+use super::plant::{Plant, default_guesses};
+use tandem::control::multi_arm::{
+    FaultPhase, Inputs, Mode, MultiArmConfig, MultiArmController, Outputs, StepStatus, status,
+};
+use tandem::dynamics::{Data, Model, crba, gravity};
 
 /// The safe torque the policy documents: g(q) − d ⊙ q̇ with d_i = min(d_safe, ½ M_ii(q) / h).
 fn safe_torque(model: &Model, q: &[f64], dq: &[f64], d_safe: f64, h: f64) -> Vec<f64> {
     let mut data = Data::new(model);
     let m = crba(model, &mut data, q).clone();
     let g = gravity(model, &mut data, q).clone();
-    (0..model.nv).map(|i| g[i] - d_safe.min(0.5 * m[(i, i)] / h) * dq[i]).collect()
+    (0..model.nv)
+        .map(|i| g[i] - d_safe.min(0.5 * m[(i, i)] / h) * dq[i])
+        .collect()
 }
 
 struct Harness {
@@ -29,7 +33,13 @@ impl Harness {
         let ctrl = MultiArmController::new(&cfg, &models_dir()).unwrap();
         let inputs = ctrl.new_inputs();
         let out = ctrl.new_outputs();
-        Self { cfg, plant, ctrl, inputs, out }
+        Self {
+            cfg,
+            plant,
+            ctrl,
+            inputs,
+            out,
+        }
     }
 
     /// One period: plant state → inputs, `corrupt` them, step, apply the torques.
@@ -78,7 +88,13 @@ fn nan_joint_position_hold_ramp_safe_recover() {
         // expected safe torque of arm 0: gravity at its last valid q, damping with the current
         // (valid) velocity
         h.plant.write_inputs(&mut h.inputs);
-        let safe0 = safe_torque(&model, &last_valid.q, &h.inputs.arms[0].dq, policy.safe_damping, h.cfg.control_period);
+        let safe0 = safe_torque(
+            &model,
+            &last_valid.q,
+            &h.inputs.arms[0].dq,
+            policy.safe_damping,
+            h.cfg.control_period,
+        );
         let st = h.step(|i| i.arms[0].q[3] = f64::NAN);
         assert_eq!(st, StepStatus::Fault);
         assert!(h.out.status & status::FAULT_ACTIVE != 0 && h.out.status & status::NONFINITE_STATE != 0);
@@ -96,7 +112,11 @@ fn nan_joint_position_hold_ramp_safe_recover() {
             let s = (k - 4) as f64 / n_ramp as f64;
             for i in 0..7 {
                 let expect = (1.0 - s) * held[0][i] + s * safe0[i];
-                assert!((tau0[i] - expect).abs() < 1e-9, "ramp step {k}, joint {i}: {} vs {expect}", tau0[i]);
+                assert!(
+                    (tau0[i] - expect).abs() < 1e-9,
+                    "ramp step {k}, joint {i}: {} vs {expect}",
+                    tau0[i]
+                );
             }
         } else {
             assert_eq!(h.out.phase, FaultPhase::Safe, "step {k}");
@@ -115,7 +135,11 @@ fn nan_joint_position_hold_ramp_safe_recover() {
     for k in 0..400 {
         let st = h.step(|_| {});
         if !h.ctrl.log_messages().is_empty() {
-            assert!(h.ctrl.log_messages().contains("resuming control"), "{}", h.ctrl.log_messages());
+            assert!(
+                h.ctrl.log_messages().contains("resuming control"),
+                "{}",
+                h.ctrl.log_messages()
+            );
             assert!(recovered_at.is_none(), "recovery logged once");
             recovered_at = Some(k);
         }
@@ -130,7 +154,7 @@ fn nan_joint_position_hold_ramp_safe_recover() {
     assert_eq!(recovered_at, Some(9), "recovers at the 10th valid period");
     assert_eq!(normal_at, Some(9 + n_ramp));
     println!(
-        "after recovery and 0.4 s: object error {:.2e} m / {:.2e} deg (the arms sagged under the stale safe torque while the fault lasted)",
+        "after recovery and 0.4 s: object error {:.2e} m / {:.2e} deg (the box sank under its weight during the fault: the safe torque compensates the arms only)",
         h.out.object_pos_error.norm(),
         h.out.object_angle_error.to_degrees()
     );
@@ -143,12 +167,30 @@ fn nan_joint_position_hold_ramp_safe_recover() {
 fn each_invalid_input_kind_is_reported() {
     type Corrupt = fn(&mut Inputs);
     let cases: [(&str, u32, &str, Corrupt); 6] = [
-        ("inf velocity", status::NONFINITE_STATE, "dq[2] = inf", |i| i.arms[1].dq[2] = f64::INFINITY),
-        ("angle far outside limits", status::STATE_OUT_OF_RANGE, "q[0] = 4", |i| i.arms[0].q[0] = 4.0),
-        ("absurd velocity", status::STATE_OUT_OF_RANGE, "exceeds 5 x the velocity limit", |i| i.arms[0].dq[5] = 50.0),
-        ("NaN wrench", status::INVALID_WRENCH, "wrench", |i| i.arms[1].wrench[1] = f64::NAN),
-        ("absurd force", status::INVALID_WRENCH, "exceeds", |i| i.arms[0].wrench[2] = 1e7),
-        ("NaN time", status::INVALID_TRAJECTORY, "time = NaN", |i| i.time = f64::NAN),
+        ("inf velocity", status::NONFINITE_STATE, "dq[2] = inf", |i| {
+            i.arms[1].dq[2] = f64::INFINITY
+        }),
+        (
+            "angle far outside limits",
+            status::STATE_OUT_OF_RANGE,
+            "q[0] = 4",
+            |i| i.arms[0].q[0] = 4.0,
+        ),
+        (
+            "absurd velocity",
+            status::STATE_OUT_OF_RANGE,
+            "exceeds 5 x the velocity limit",
+            |i| i.arms[0].dq[5] = 50.0,
+        ),
+        ("NaN wrench", status::INVALID_WRENCH, "wrench", |i| {
+            i.arms[1].wrench[1] = f64::NAN
+        }),
+        ("absurd force", status::INVALID_WRENCH, "exceeds", |i| {
+            i.arms[0].wrench[2] = 1e7
+        }),
+        ("NaN time", status::INVALID_TRAJECTORY, "time = NaN", |i| {
+            i.time = f64::NAN
+        }),
     ];
     for (name, bit, text, corrupt) in cases {
         let mut h = Harness::new(fault_config());
@@ -158,7 +200,11 @@ fn each_invalid_input_kind_is_reported() {
         let st = h.step(corrupt);
         assert_eq!(st, StepStatus::Fault, "{name}");
         assert!(h.out.status & bit != 0, "{name}: status 0x{:x}", h.out.status);
-        assert!(h.ctrl.log_messages().contains(text), "{name}: {}", h.ctrl.log_messages());
+        assert!(
+            h.ctrl.log_messages().contains(text),
+            "{name}: {}",
+            h.ctrl.log_messages()
+        );
         for _ in 0..200 {
             h.step(corrupt);
         }
@@ -166,7 +212,13 @@ fn each_invalid_input_kind_is_reported() {
         if bit == status::INVALID_WRENCH || bit == status::INVALID_TRAJECTORY {
             // the state is valid: the safe torque is g(q) − d ⊙ q̇ at the current state
             let model = h.ctrl.model(0).clone();
-            let safe = safe_torque(&model, &h.inputs.arms[0].q, &h.inputs.arms[0].dq, h.ctrl.params().fault.safe_damping, h.cfg.control_period);
+            let safe = safe_torque(
+                &model,
+                &h.inputs.arms[0].q,
+                &h.inputs.arms[0].dq,
+                h.ctrl.params().fault.safe_damping,
+                h.cfg.control_period,
+            );
             for i in 0..7 {
                 assert!((h.out.arms[0].tau[i] - safe[i]).abs() < 1e-9, "{name}");
             }
@@ -207,12 +259,20 @@ fn external_trajectory_faults_and_normalisation() {
     inputs.desired.lin_acc.y = f64::NAN;
     assert_eq!(external.step(&inputs, &mut out), StepStatus::Fault);
     assert!(out.status & status::INVALID_TRAJECTORY != 0);
-    assert!(external.log_messages().contains("desired object trajectory"), "{}", external.log_messages());
+    assert!(
+        external.log_messages().contains("desired object trajectory"),
+        "{}",
+        external.log_messages()
+    );
     let mut external = MultiArmController::new(&ext_cfg, &models_dir()).unwrap();
     inputs.desired = builtin.out.object_desired;
     inputs.desired.quat = tandem::control::multi_arm::Quaternion::new(0.1, tandem::dynamics::spatial::Vec3::zeros());
     assert_eq!(external.step(&inputs, &mut out), StepStatus::Fault);
-    assert!(external.log_messages().contains("norm 0.1"), "{}", external.log_messages());
+    assert!(
+        external.log_messages().contains("norm 0.1"),
+        "{}",
+        external.log_messages()
+    );
 }
 
 /// A frozen wrist sensor (reading bit-identical for 100 periods) is flagged once; the controller
@@ -256,7 +316,6 @@ fn frozen_sensor_is_flagged_and_stays_stable() {
     assert!(h.out.phase == FaultPhase::Normal);
 }
 
-
 /// Issue 7 item 7: the object is carried towards the edge of arm 0's reach, so that arm 0
 /// stretches out: it is flagged near singular (once in the log), damped least squares keeps the
 /// torques finite and bounded, and the internal force stays bounded.
@@ -264,11 +323,20 @@ fn frozen_sensor_is_flagged_and_stays_stable() {
 fn arm_driven_near_a_singularity_stays_stable() {
     let mut cfg = lift_config(Mode::Both);
     cfg.trajectory.waypoints = vec![
-        tandem::control::multi_arm::config::WaypointConfig { xyz: [0.45, 0.0, 0.25], rpy: [0.0; 3], duration: 3.0 },
-        tandem::control::multi_arm::config::WaypointConfig { xyz: [0.0, 0.0, 0.0], rpy: [0.0; 3], duration: 3.0 },
+        tandem::control::multi_arm::config::WaypointConfig {
+            xyz: [0.45, 0.0, 0.25],
+            rpy: [0.0; 3],
+            duration: 3.0,
+        },
+        tandem::control::multi_arm::config::WaypointConfig {
+            xyz: [0.0, 0.0, 0.0],
+            rpy: [0.0; 3],
+            duration: 3.0,
+        },
     ];
     let mut h = Harness::new(cfg);
-    let (mut flagged, mut logs, mut peak_tau, mut peak_internal, mut min_s, mut max_err) = (0, 0, 0.0f64, 0.0f64, f64::INFINITY, 0.0f64);
+    let (mut flagged, mut logs, mut peak_tau, mut peak_internal, mut min_s, mut max_err) =
+        (0, 0, 0.0f64, 0.0f64, f64::INFINITY, 0.0f64);
     for _ in 0..7000 {
         let st = h.step(|_| {});
         assert_ne!(st, StepStatus::Fault, "{}", h.ctrl.log_messages());
@@ -299,4 +367,3 @@ fn arm_driven_near_a_singularity_stays_stable() {
     assert!(peak_internal < 1.2 * 3000.0 * max_err / 2.0);
     assert!(h.out.object_pos_error.norm() < 1e-3);
 }
-

@@ -57,10 +57,21 @@ fn pseudo_inverse_and_null_space_properties() {
             let rank = sv.iter().filter(|s| **s > 1e-9 * sv.max()).count();
             assert_eq!(rank, 6 * (n - 1), "rank V");
             // zero internal wrench from a pure object wrench, dense and in the step's O(N) form
-            let h_e = DMatrix::from_column_slice(6, 1, rng.vec3(50.0).iter().chain(rng.vec3(10.0).iter()).copied().collect::<Vec<_>>().as_slice());
+            let h_e = DMatrix::from_column_slice(
+                6,
+                1,
+                rng.vec3(50.0)
+                    .iter()
+                    .chain(rng.vec3(10.0).iter())
+                    .copied()
+                    .collect::<Vec<_>>()
+                    .as_slice(),
+            );
             let h_m = &wp * &h_e;
             let internal_dense = (&v * &vp * &h_m).abs().max();
-            let h_m_vec: Vec<Vec6> = (0..n).map(|k| Vec6::from_iterator(h_m.rows(6 * k, 6).iter().copied())).collect();
+            let h_m_vec: Vec<Vec6> = (0..n)
+                .map(|k| Vec6::from_iterator(h_m.rows(6 * k, 6).iter().copied()))
+                .collect();
             let mut h_i = vec![Vec6::zeros(); n];
             let back = g.internal_wrenches(&h_m_vec, &mut h_i);
             let internal_fast = h_i.iter().map(|x| x.abs().max()).fold(0.0, f64::max);
@@ -73,10 +84,17 @@ fn pseudo_inverse_and_null_space_properties() {
                 assert!(*x < 1e-12, "N = {n}, check {k}: {x}");
             }
             // the fast forms agree with the dense matrices for a random h
-            let h: Vec<Vec6> = (0..n).map(|_| Vec6::from_iterator(rng.vec3(30.0).iter().chain(rng.vec3(5.0).iter()).copied())).collect();
+            let h: Vec<Vec6> = (0..n)
+                .map(|_| Vec6::from_iterator(rng.vec3(30.0).iter().chain(rng.vec3(5.0).iter()).copied()))
+                .collect();
             let hs = stack(&h);
             let he_dense = &w * &hs;
-            assert!((g.object_wrench(&h) - Vec6::from_column_slice(he_dense.as_slice())).abs().max() < 1e-12);
+            assert!(
+                (g.object_wrench(&h) - Vec6::from_column_slice(he_dense.as_slice()))
+                    .abs()
+                    .max()
+                    < 1e-12
+            );
             g.internal_wrenches(&h, &mut h_i);
             let hi_dense = &v * &vp * &hs;
             assert!((stack(&h_i) - hi_dense).abs().max() < 1e-11);
@@ -109,11 +127,23 @@ fn load_distribution_is_non_squeezing_and_moore_penrose_is_not() {
     g.motion_wrenches(&force, &mut h_m);
     for h in &h_m {
         assert!((h.fixed_rows::<3>(0) - force.fixed_rows::<3>(0) * 0.5).norm() < 1e-15);
-        assert_eq!(h.fixed_rows::<3>(3).norm(), 0.0, "a force through the grasp centroid needs no wrist moment");
+        assert_eq!(
+            h.fixed_rows::<3>(3).norm(),
+            0.0,
+            "a force through the grasp centroid needs no wrist moment"
+        );
     }
     // an asymmetric grasp with unequal shares: forces stay parallel and in the shares, and a
     // force through the object origin needs the moment −c × f split in the shares
-    let ga = Grasp::new(&[Vec3::new(0.4, 0.1, 0.0), Vec3::new(-0.2, 0.0, 0.1), Vec3::new(0.0, -0.3, 0.0)], Some(&[1.0, 2.0, 1.0])).unwrap();
+    let ga = Grasp::new(
+        &[
+            Vec3::new(0.4, 0.1, 0.0),
+            Vec3::new(-0.2, 0.0, 0.1),
+            Vec3::new(0.0, -0.3, 0.0),
+        ],
+        Some(&[1.0, 2.0, 1.0]),
+    )
+    .unwrap();
     let mut h3 = [Vec6::zeros(); 3];
     ga.motion_wrenches(&force, &mut h3);
     let c = ga.centroid_world();
@@ -130,20 +160,35 @@ fn load_distribution_is_non_squeezing_and_moore_penrose_is_not() {
     let h = &mp * DMatrix::from_column_slice(6, 1, moment.as_slice());
     let f1 = Vec3::new(h[0], h[1], h[2]);
     let f2 = Vec3::new(h[6], h[7], h[8]);
-    assert!(f1.norm() > 0.1 && (f1 + f2).norm() < 1e-12, "MP carries the moment partly by a force couple: {f1:?}, {f2:?}");
-    let hv = [Vec6::from_iterator(h.rows(0, 6).iter().copied()), Vec6::from_iterator(h.rows(6, 6).iter().copied())];
+    assert!(
+        f1.norm() > 0.1 && (f1 + f2).norm() < 1e-12,
+        "MP carries the moment partly by a force couple: {f1:?}, {f2:?}"
+    );
+    let hv = [
+        Vec6::from_iterator(h.rows(0, 6).iter().copied()),
+        Vec6::from_iterator(h.rows(6, 6).iter().copied()),
+    ];
     let mut h_i = [Vec6::zeros(); 2];
     g.internal_wrenches(&hv, &mut h_i);
     let internal = h_i[0].fixed_rows::<3>(0).norm();
-    println!("pure 4 N.m moment, sticks ±0.3 m: Moore–Penrose grasp force {:.3} N each (internal), load distribution 0 N", f1.norm());
+    println!(
+        "pure 4 N.m moment, sticks ±0.3 m: Moore–Penrose grasp force {:.3} N each (internal), load distribution 0 N",
+        f1.norm()
+    );
     assert!(internal > 0.1);
     // a beam held symmetrically by vertical forces only (the compliant equilibrium under its
     // weight) is free of internal load
-    let hold = [Vec6::new(0.0, 0.0, 9.81, 0.0, 0.0, 0.0), Vec6::new(0.0, 0.0, 9.81, 0.0, 0.0, 0.0)];
+    let hold = [
+        Vec6::new(0.0, 0.0, 9.81, 0.0, 0.0, 0.0),
+        Vec6::new(0.0, 0.0, 9.81, 0.0, 0.0, 0.0),
+    ];
     g.internal_wrenches(&hold, &mut h_i);
     assert!(h_i[0].norm() < 1e-15 && h_i[1].norm() < 1e-15);
     // a pure squeeze along the sticks is entirely internal
-    let squeeze = [Vec6::new(-10.0, 0.0, 0.0, 0.0, 0.0, 0.0), Vec6::new(10.0, 0.0, 0.0, 0.0, 0.0, 0.0)];
+    let squeeze = [
+        Vec6::new(-10.0, 0.0, 0.0, 0.0, 0.0, 0.0),
+        Vec6::new(10.0, 0.0, 0.0, 0.0, 0.0, 0.0),
+    ];
     let h_e = g.internal_wrenches(&squeeze, &mut h_i);
     assert!(h_e.norm() < 1e-15);
     assert!((h_i[0] - squeeze[0]).norm() < 1e-15 && (h_i[1] - squeeze[1]).norm() < 1e-15);
@@ -195,13 +240,21 @@ fn closed_chain_mapping_against_finite_differences() {
                 Quaternion::from_rotation_matrix(&dr).to_rotation_vector() / (2.0 * h)
             };
             let dw_fd = (mp.ang_vel - mm.ang_vel) / (2.0 * h);
-            let e = [(v_fd - m0.lin_vel).norm(), (a_fd - m0.lin_acc).norm(), (w_fd - m0.ang_vel).norm(), (dw_fd - m0.ang_acc).norm()];
+            let e = [
+                (v_fd - m0.lin_vel).norm(),
+                (a_fd - m0.lin_acc).norm(),
+                (w_fd - m0.ang_vel).norm(),
+                (dw_fd - m0.ang_acc).norm(),
+            ];
             for j in 0..4 {
                 worst[j] = worst[j].max(e[j]);
             }
         }
     }
-    println!("C vs finite differences: |ṗ| {:.1e}, |p̈| {:.1e}, |ω| {:.1e}, |ω̇| {:.1e}", worst[0], worst[1], worst[2], worst[3]);
+    println!(
+        "C vs finite differences: |ṗ| {:.1e}, |p̈| {:.1e}, |ω| {:.1e}, |ω̇| {:.1e}",
+        worst[0], worst[1], worst[2], worst[3]
+    );
     assert!(worst[0] < 1e-8 && worst[2] < 1e-8 && worst[3] < 1e-7);
     assert!(worst[1] < 2e-4, "second difference is roundoff-limited at h = 1e-5");
 }

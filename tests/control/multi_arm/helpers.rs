@@ -3,10 +3,10 @@
 
 use nalgebra::DMatrix;
 use std::path::PathBuf;
-use tandem::control::multi_arm::orientation::Quaternion;
 use tandem::control::multi_arm::MultiArmConfig;
+use tandem::control::multi_arm::orientation::Quaternion;
 use tandem::dynamics::spatial::{Mat3, Pose, Vec3};
-use tandem::dynamics::{compute_all_terms, frame_jacobian, load_urdf_file, Data, Model};
+use tandem::dynamics::{Data, Model, compute_all_terms, frame_jacobian, load_urdf_file};
 
 /// SplitMix64: deterministic, dependency-free.
 pub struct Rng(pub u64);
@@ -24,7 +24,11 @@ impl Rng {
         lo + (hi - lo) * ((self.next_u64() >> 11) as f64 / (1u64 << 53) as f64)
     }
     pub fn vec3(&mut self, scale: f64) -> Vec3 {
-        Vec3::new(self.uniform(-scale, scale), self.uniform(-scale, scale), self.uniform(-scale, scale))
+        Vec3::new(
+            self.uniform(-scale, scale),
+            self.uniform(-scale, scale),
+            self.uniform(-scale, scale),
+        )
     }
     pub fn unit_vec3(&mut self) -> Vec3 {
         loop {
@@ -64,7 +68,10 @@ pub fn load_iiwa() -> Model {
 /// The iiwa14 with joint 3 locked at 0: a spatial six-joint arm.
 pub fn load_iiwa6() -> Model {
     let text = std::fs::read_to_string(models_dir().join("iiwa14.urdf")).unwrap();
-    let text = text.replace(r#"<joint name="iiwa_joint_3" type="revolute">"#, r#"<joint name="iiwa_joint_3" type="fixed">"#);
+    let text = text.replace(
+        r#"<joint name="iiwa_joint_3" type="revolute">"#,
+        r#"<joint name="iiwa_joint_3" type="fixed">"#,
+    );
     let m = tandem::dynamics::parse_urdf(&text).expect("6-joint iiwa parses");
     assert_eq!(m.nv, 6);
     m
@@ -97,7 +104,11 @@ pub fn solve_ik(model: &Model, frame: usize, target: &Pose, q0: &[f64]) -> Vec<f
         }
         frame_jacobian(model, &data, frame, &mut jac);
         let jjt = &jac * jac.transpose() + DMatrix::identity(6, 6) * 1e-6;
-        let step = jac.transpose() * jjt.lu().solve(&DMatrix::from_column_slice(6, 1, err.as_slice())).unwrap();
+        let step = jac.transpose()
+            * jjt
+                .lu()
+                .solve(&DMatrix::from_column_slice(6, 1, err.as_slice()))
+                .unwrap();
         for i in 0..n {
             q[i] += step[i].clamp(-0.2, 0.2);
         }

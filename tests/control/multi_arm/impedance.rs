@@ -4,7 +4,7 @@
 use super::helpers::Rng;
 use tandem::control::multi_arm::impedance::{Impedance3, ObjectImpedance, ObjectImpedanceParams, SixDofImpedance};
 use tandem::control::multi_arm::motion::Motion;
-use tandem::control::multi_arm::orientation::{stiffness_from_principal, Quaternion};
+use tandem::control::multi_arm::orientation::{Quaternion, stiffness_from_principal};
 use tandem::dynamics::spatial::{Mat3, Vec3, Vec6};
 
 /// Step response x(t) of m ẍ + d ẋ + k x = u from rest (any damping ratio).
@@ -34,8 +34,21 @@ fn diag(a: f64, b: f64, c: f64) -> Mat3 {
 fn translational_step_response_is_exact() {
     let (m, d, k) = (diag(2.0, 1.0, 0.5), diag(8.0, 300.0, 20.0), diag(2000.0, 500.0, 200.0));
     let dt = 1e-3;
-    let rot = Impedance3 { mass: Mat3::identity(), damping: Mat3::identity(), stiffness: Mat3::identity() };
-    let mut imp = SixDofImpedance::new(Impedance3 { mass: m, damping: d, stiffness: k }, rot, dt).unwrap();
+    let rot = Impedance3 {
+        mass: Mat3::identity(),
+        damping: Mat3::identity(),
+        stiffness: Mat3::identity(),
+    };
+    let mut imp = SixDofImpedance::new(
+        Impedance3 {
+            mass: m,
+            damping: d,
+            stiffness: k,
+        },
+        rot,
+        dt,
+    )
+    .unwrap();
     let u = Vec3::new(10.0, -4.0, 3.0);
     let mut worst = 0.0f64;
     for n in 1..=2000 {
@@ -47,8 +60,12 @@ fn translational_step_response_is_exact() {
             worst = worst.max(e);
         }
     }
-    let zetas: Vec<f64> = (0..3).map(|i| d[(i, i)] / (2.0 * (k[(i, i)] * m[(i, i)]).sqrt())).collect();
-    println!("translation ZOH vs analytic step response (zeta {zetas:.2?}, 2 s at 1 ms): max relative error {worst:.2e}");
+    let zetas: Vec<f64> = (0..3)
+        .map(|i| d[(i, i)] / (2.0 * (k[(i, i)] * m[(i, i)]).sqrt()))
+        .collect();
+    println!(
+        "translation ZOH vs analytic step response (zeta {zetas:.2?}, 2 s at 1 ms): max relative error {worst:.2e}"
+    );
     assert!(worst < 1e-11, "{worst}");
     // the acceleration output satisfies the ODE at the new state
     let s = &imp.state;
@@ -59,10 +76,33 @@ fn translational_step_response_is_exact() {
 #[test]
 fn translational_coupled_matrices_against_rk4() {
     let mut rng = Rng(26);
-    let spd = |rng: &mut Rng, lo: f64, hi: f64| stiffness_from_principal(&[rng.uniform(lo, hi), rng.uniform(lo, hi), rng.uniform(lo, hi)], &rng.rotation()).unwrap();
-    let (m, d, k) = (spd(&mut rng, 0.5, 2.0), spd(&mut rng, 10.0, 80.0), spd(&mut rng, 300.0, 3000.0));
+    let spd = |rng: &mut Rng, lo: f64, hi: f64| {
+        stiffness_from_principal(
+            &[rng.uniform(lo, hi), rng.uniform(lo, hi), rng.uniform(lo, hi)],
+            &rng.rotation(),
+        )
+        .unwrap()
+    };
+    let (m, d, k) = (
+        spd(&mut rng, 0.5, 2.0),
+        spd(&mut rng, 10.0, 80.0),
+        spd(&mut rng, 300.0, 3000.0),
+    );
     let dt = 1e-3;
-    let mut imp = SixDofImpedance::new(Impedance3 { mass: m, damping: d, stiffness: k }, Impedance3 { mass: m, damping: d, stiffness: k }, dt).unwrap();
+    let mut imp = SixDofImpedance::new(
+        Impedance3 {
+            mass: m,
+            damping: d,
+            stiffness: k,
+        },
+        Impedance3 {
+            mass: m,
+            damping: d,
+            stiffness: k,
+        },
+        dt,
+    )
+    .unwrap();
     let u = Vec3::new(3.0, -1.0, 2.0);
     let minv = m.try_inverse().unwrap();
     let f = |x: &Vec3, v: &Vec3| (*v, minv * (u - d * v - k * x));
@@ -127,13 +167,26 @@ fn rotational_step_response_small_and_large_angles() {
     let m = u_axes * diag(mi[0], mi[1], mi[2]) * u_axes.transpose();
     let d = u_axes * diag(di[0], di[1], di[2]) * u_axes.transpose();
     let dt = 1e-3;
-    let trans = Impedance3 { mass: Mat3::identity(), damping: Mat3::identity(), stiffness: Mat3::identity() };
+    let trans = Impedance3 {
+        mass: Mat3::identity(),
+        damping: Mat3::identity(),
+        stiffness: Mat3::identity(),
+    };
     let mut report = Vec::new();
     for i in 0..3 {
         let axis: Vec3 = u_axes.column(i).into();
         for &(theta_ss, tol) in &[(0.005, 5e-5), (0.9f64.asin(), 1e-3)] {
             let mu = gammas[i] * theta_ss.sin();
-            let mut imp = SixDofImpedance::new(trans, Impedance3 { mass: m, damping: d, stiffness: k }, dt).unwrap();
+            let mut imp = SixDofImpedance::new(
+                trans,
+                Impedance3 {
+                    mass: m,
+                    damping: d,
+                    stiffness: k,
+                },
+                dt,
+            )
+            .unwrap();
             let n = 1500;
             let reference = pendulum(mi[i], di[i], gammas[i], mu, n as f64 * dt, n);
             let mut worst_lin = 0.0f64;
@@ -158,7 +211,10 @@ fn rotational_step_response_small_and_large_angles() {
             assert!(worst_nl < tol, "axis {i}, theta {theta_ss}: {worst_nl}");
         }
     }
-    println!("rotation, relative max error over 1.5 s at 1 ms:\n  {}", report.join("\n  "));
+    println!(
+        "rotation, relative max error over 1.5 s at 1 ms:\n  {}",
+        report.join("\n  ")
+    );
 }
 
 fn object_params() -> ObjectImpedanceParams {
@@ -205,20 +261,37 @@ fn object_impedance_folds_into_eqs_22_23() {
         let t = step as f64 * dt;
         let dp = desired.pos - reference.pos;
         for i in 0..3 {
-            let x = step_response(p.alpha_p * p.mass, p.damping_p[(i, i)], p.stiffness_p[(i, i)], f_env[i], t);
+            let x = step_response(
+                p.alpha_p * p.mass,
+                p.damping_p[(i, i)],
+                p.stiffness_p[(i, i)],
+                f_env[i],
+                t,
+            );
             worst_p = worst_p.max((dp[i] - x).abs() / (f_env[i] / p.stiffness_p[(i, i)]).abs());
         }
         let q_dr = reference.quat.relative_to_self(&desired.quat);
         let th = angle_about(&q_dr, &Vec3::x());
-        let lin = step_response(p.alpha_eps * p.inertia[(0, 0)], p.damping_eps[(0, 0)], p.stiffness_eps[(0, 0)], mu_env_body.x, t);
+        let lin = step_response(
+            p.alpha_eps * p.inertia[(0, 0)],
+            p.damping_eps[(0, 0)],
+            p.stiffness_eps[(0, 0)],
+            mu_env_body.x,
+            t,
+        );
         worst_r = worst_r.max((th - lin).abs() / (mu_env_body.x / p.stiffness_eps[(0, 0)]));
     }
-    println!("eqs. 20-21 folded into the object dynamics vs eqs. 22-23 step responses (1 s, dt 0.1 ms, one-step lag of the measured wrench): translation {worst_p:.2e}, rotation {worst_r:.2e} relative");
+    println!(
+        "eqs. 20-21 folded into the object dynamics vs eqs. 22-23 step responses (1 s, dt 0.1 ms, one-step lag of the measured wrench): translation {worst_p:.2e}, rotation {worst_r:.2e} relative"
+    );
     assert!(worst_p < 1e-2, "{worst_p}");
     assert!(worst_r < 2e-2, "{worst_r}");
     let dp = desired.pos - reference.pos;
     for i in 0..3 {
-        assert!((dp[i] - f_env[i] / p.stiffness_p[(i, i)]).abs() < 1e-4 * (f_env[i] / p.stiffness_p[(i, i)]).abs().max(1e-3));
+        assert!(
+            (dp[i] - f_env[i] / p.stiffness_p[(i, i)]).abs()
+                < 1e-4 * (f_env[i] / p.stiffness_p[(i, i)]).abs().max(1e-3)
+        );
     }
 }
 
@@ -256,11 +329,16 @@ fn object_impedance_tracks_a_free_rotation_without_displacement() {
         let f_e = reference.lin_acc * p.mass - g * p.mass;
         let mu_e = r_r * (p.inertia * dw_b + w_b.cross(&(p.inertia * w_b)));
         let d = desired_at(t);
-        reference = obj.update(&d, &Vec6::new(f_e.x, f_e.y, f_e.z, mu_e.x, mu_e.y, mu_e.z), &g, true).0;
+        reference = obj
+            .update(&d, &Vec6::new(f_e.x, f_e.y, f_e.z, mu_e.x, mu_e.y, mu_e.z), &g, true)
+            .0;
         worst_p = worst_p.max((d.pos - reference.pos).norm());
         worst_r = worst_r.max(reference.quat.relative_to_self(&d.quat).angle());
     }
-    println!("free motion (|ω| up to 3 rad/s, anisotropic J), perfect tracking: max reference displacement {worst_p:.2e} m, {:.2e} deg", worst_r.to_degrees());
+    println!(
+        "free motion (|ω| up to 3 rad/s, anisotropic J), perfect tracking: max reference displacement {worst_p:.2e} m, {:.2e} deg",
+        worst_r.to_degrees()
+    );
     assert!(worst_p < 1e-5 && worst_r < 1e-3, "{worst_p} {worst_r}");
 }
 
@@ -275,12 +353,28 @@ fn rotational_large_skew_rotation_against_rk4() {
     let d = stiffness_from_principal(&[0.8, 1.2, 0.6], &rng.rotation()).unwrap();
     let mu = Vec3::new(20.0, -15.0, 25.0);
     let dt = 1e-3;
-    let trans = Impedance3 { mass: Mat3::identity(), damping: Mat3::identity(), stiffness: Mat3::identity() };
-    let mut imp = SixDofImpedance::new(trans, Impedance3 { mass: m, damping: d, stiffness: k }, dt).unwrap();
+    let trans = Impedance3 {
+        mass: Mat3::identity(),
+        damping: Mat3::identity(),
+        stiffness: Mat3::identity(),
+    };
+    let mut imp = SixDofImpedance::new(
+        trans,
+        Impedance3 {
+            mass: m,
+            damping: d,
+            stiffness: k,
+        },
+        dt,
+    )
+    .unwrap();
     let minv = m.try_inverse().unwrap();
     let rhs = |q: &Quaternion, w: &Vec3| -> (Quaternion, Vec3) {
         let qd = Quaternion::new(0.0, *w).mul(q);
-        (Quaternion::new(0.5 * qd.eta, qd.eps * 0.5), minv * (mu - d * w - tandem::control::multi_arm::orientation::elastic_moment(q, &k)))
+        (
+            Quaternion::new(0.5 * qd.eta, qd.eps * 0.5),
+            minv * (mu - d * w - tandem::control::multi_arm::orientation::elastic_moment(q, &k)),
+        )
     };
     let add = |q: &Quaternion, dq: &Quaternion, h: f64| Quaternion::new(q.eta + dq.eta * h, q.eps + dq.eps * h);
     let (mut q, mut w) = (Quaternion::IDENTITY, Vec3::zeros());
@@ -304,7 +398,11 @@ fn rotational_large_skew_rotation_against_rk4() {
         max_angle = max_angle.max(q.angle());
         worst = worst.max(imp.state.q_dr.relative_to_self(&q).angle());
     }
-    println!("large skew rotation (up to {:.0} deg, anisotropic M, D, K), 1 s at 1 ms vs RK4: max orientation error {:.2e} deg", max_angle.to_degrees(), worst.to_degrees());
+    println!(
+        "large skew rotation (up to {:.0} deg, anisotropic M, D, K), 1 s at 1 ms vs RK4: max orientation error {:.2e} deg",
+        max_angle.to_degrees(),
+        worst.to_degrees()
+    );
     assert!(max_angle.to_degrees() > 40.0);
     assert!(worst.to_degrees() < 0.05, "{worst}");
 }

@@ -2,14 +2,16 @@
 //! reduction to eq. (8) for six joints, damped least squares at a singularity, and a closed loop
 //! on the iiwa14 simulated by forward dynamics.
 
-use super::helpers::{load_iiwa, load_iiwa6, Rng};
+use super::helpers::{Rng, load_iiwa, load_iiwa6};
 use nalgebra::{DMatrix, DVector};
-use tandem::control::multi_arm::inner_loop::{InnerLoop, InnerLoopGains, InnerLoopReport, NullSpaceParams, SingularityParams};
+use tandem::control::multi_arm::inner_loop::{
+    InnerLoop, InnerLoopGains, InnerLoopReport, NullSpaceParams, SingularityParams,
+};
 use tandem::control::multi_arm::motion::Motion;
 use tandem::control::multi_arm::orientation::Quaternion;
 use tandem::control::multi_arm::trajectory::QuinticSegment;
 use tandem::dynamics::spatial::{Mat3, Vec3, Vec6};
-use tandem::dynamics::{compute_all_terms, factor_mass_matrix, forward_dynamics, Data, Model};
+use tandem::dynamics::{Data, Model, compute_all_terms, factor_mass_matrix, forward_dynamics};
 
 fn gains(wn: f64) -> InnerLoopGains {
     InnerLoopGains {
@@ -21,16 +23,31 @@ fn gains(wn: f64) -> InnerLoopGains {
 }
 
 fn null_space(n: usize, k: f64, d: f64, posture: &[f64]) -> NullSpaceParams {
-    NullSpaceParams { stiffness: DVector::from_element(n, k), damping: DVector::from_element(n, d), posture: DVector::from_column_slice(posture) }
+    NullSpaceParams {
+        stiffness: DVector::from_element(n, k),
+        damping: DVector::from_element(n, d),
+        posture: DVector::from_column_slice(posture),
+    }
 }
 
 /// Damping only within 1e-3 of a singularity (for the exactness checks).
 fn exact() -> SingularityParams {
-    SingularityParams { sigma_threshold: 1e-3, max_damping: 0.1 }
+    SingularityParams {
+        sigma_threshold: 1e-3,
+        max_damping: 0.1,
+    }
 }
 
 /// Torque for a given task acceleration `a` and wrench `h` at the current state.
-fn torque(model: &Model, data: &mut Data, inner: &mut InnerLoop, q: &[f64], dq: &[f64], a: &Vec6, h: &Vec6) -> (DVector<f64>, InnerLoopReport) {
+fn torque(
+    model: &Model,
+    data: &mut Data,
+    inner: &mut InnerLoop,
+    q: &[f64],
+    dq: &[f64],
+    a: &Vec6,
+    h: &Vec6,
+) -> (DVector<f64>, InnerLoopReport) {
     compute_all_terms(model, data, q, dq);
     factor_mass_matrix(data).unwrap();
     let ee = inner.read_end_effector(model, data);
@@ -41,7 +58,11 @@ fn torque(model: &Model, data: &mut Data, inner: &mut InnerLoop, q: &[f64], dq: 
 }
 
 fn random_state(rng: &mut Rng, model: &Model) -> (Vec<f64>, Vec<f64>) {
-    let q = model.joints.iter().map(|j| rng.uniform(j.limits.lower * 0.8, j.limits.upper * 0.8)).collect();
+    let q = model
+        .joints
+        .iter()
+        .map(|j| rng.uniform(j.limits.lower * 0.8, j.limits.upper * 0.8))
+        .collect();
     let dq = (0..model.nv).map(|_| rng.uniform(-1.0, 1.0)).collect();
     (q, dq)
 }
@@ -72,7 +93,9 @@ fn task_acceleration_and_null_space_property() {
         // task: q̈ = M⁻¹(τ − Jᵀ h − C q̇ − g)
         let jac = with_null.jacobian.clone();
         let applied = &tau - jac.transpose() * DVector::from_column_slice(h.as_slice());
-        let ddq = forward_dynamics(&model, &mut sim, &q, &dq, applied.as_slice()).unwrap().clone();
+        let ddq = forward_dynamics(&model, &mut sim, &q, &dq, applied.as_slice())
+            .unwrap()
+            .clone();
         compute_all_terms(&model, &mut data, &q, &dq);
         let bias = tandem::dynamics::frame_bias_acceleration(&model, &data, frame);
         let achieved = &jac * &ddq + DVector::from_column_slice(bias.as_slice());
@@ -90,7 +113,9 @@ fn task_acceleration_and_null_space_property() {
         worst_null = worst_null.max(leak / scale);
         assert!(tau_n.amax() > 1e-3, "the posture torque is not trivially zero");
     }
-    println!("{tested} random iiwa14 states: max |J q̈ + J̇q̇ − a|/|a| = {worst_task:.2e}, max |J M⁻¹ τ_n|/|J M⁻¹ τ₀| = {worst_null:.2e}");
+    println!(
+        "{tested} random iiwa14 states: max |J q̈ + J̇q̇ − a|/|a| = {worst_task:.2e}, max |J M⁻¹ τ_n|/|J M⁻¹ τ₀| = {worst_null:.2e}"
+    );
     assert!(tested > 80);
     assert!(worst_task < 1e-9 && worst_null < 1e-10);
 }
@@ -107,7 +132,13 @@ fn six_joints_reduce_to_eq8() {
     let mut tested = 0;
     for _ in 0..50 {
         let (q, dq) = random_state(&mut rng, &model);
-        let mut inner = InnerLoop::new(&model, frame, gains(30.0), null_space(6, 80.0, 10.0, &[0.3; 6]), exact());
+        let mut inner = InnerLoop::new(
+            &model,
+            frame,
+            gains(30.0),
+            null_space(6, 80.0, 10.0, &[0.3; 6]),
+            exact(),
+        );
         let a = Vec6::from_iterator(rng.vec3(2.0).iter().chain(rng.vec3(3.0).iter()).copied());
         let h = Vec6::from_iterator(rng.vec3(20.0).iter().chain(rng.vec3(2.0).iter()).copied());
         let (tau, rep) = torque(&model, &mut data, &mut inner, &q, &dq, &a, &h);
@@ -142,7 +173,12 @@ fn damped_least_squares_near_singularity() {
     assert!(rep.near_singular && rep.manipulability < 1e-12 && rep.sigma_min < 1e-6);
     assert!((rep.damping - sp.max_damping).abs() < 1e-12);
     assert!(tau.iter().all(|x| x.is_finite()));
-    println!("stretched iiwa14: manipulability {:.1e}, λ² = {}, |τ|max = {:.1} N.m", rep.manipulability, rep.damping, tau.amax());
+    println!(
+        "stretched iiwa14: manipulability {:.1e}, λ² = {}, |τ|max = {:.1} N.m",
+        rep.manipulability,
+        rep.damping,
+        tau.amax()
+    );
     // sweep the elbow from straight to bent: σ_min grows, λ² falls to 0 continuously; the warm
     // started σ_min estimate follows the SVD
     let mut prev_damping = f64::INFINITY;
@@ -158,7 +194,10 @@ fn damped_least_squares_near_singularity() {
         if i > 0 {
             worst_sigma = worst_sigma.max((rep.sigma_min - smin).abs() / smin.max(1e-3));
         }
-        assert!(rep.damping <= prev_damping + 1e-12, "damping grows while leaving the singularity");
+        assert!(
+            rep.damping <= prev_damping + 1e-12,
+            "damping grows while leaving the singularity"
+        );
         assert!(rep.damping <= prev_damping.min(sp.max_damping) + 1e-12);
         if prev_damping > 0.0 && rep.damping == 0.0 {
             crossed = true;
@@ -181,13 +220,25 @@ fn closed_loop_single_arm_tracking() {
     let mut sim = Data::new(&model);
     let mut q = vec![0.1, 0.6, -0.1, -1.3, 0.2, 0.9, 0.3];
     let mut dq = vec![0.0; 7];
-    let mut inner = InnerLoop::new(&model, frame, gains(30.0), null_space(7, 20.0, 5.0, &q), SingularityParams::default());
+    let mut inner = InnerLoop::new(
+        &model,
+        frame,
+        gains(30.0),
+        null_space(7, 20.0, 5.0, &q),
+        SingularityParams::default(),
+    );
     compute_all_terms(&model, &mut data, &q, &dq);
     let start = data.frame_pose[frame];
     let q_start = Quaternion::from_rotation_matrix(&start.rot);
     let axis = Vec3::new(0.3, 0.9, -0.3).normalize();
     let goal_q = Quaternion::from_axis_angle(&axis, 60f64.to_radians()).mul(&q_start);
-    let seg = QuinticSegment::new(start.pos, q_start, start.pos + Vec3::new(-0.1, 0.15, 0.0866), goal_q, 2.0);
+    let seg = QuinticSegment::new(
+        start.pos,
+        q_start,
+        start.pos + Vec3::new(-0.1, 0.15, 0.0866),
+        goal_q,
+        2.0,
+    );
     let (dt, sub) = (1e-3, 4);
     let mut tau = DVector::zeros(7);
     let mut rep = InnerLoopReport::default();
@@ -202,7 +253,9 @@ fn closed_loop_single_arm_tracking() {
         let (a, r) = inner.resolved_acceleration(&ee, &reference);
         rep.pos_error = r.pos_error;
         rep.ori_error = r.ori_error;
-        inner.torque(&data, &q, &dq, &a, &ee.bias, &Vec6::zeros(), &mut tau, &mut rep).unwrap();
+        inner
+            .torque(&data, &q, &dq, &a, &ee.bias, &Vec6::zeros(), &mut tau, &mut rep)
+            .unwrap();
         max_ep = max_ep.max(rep.pos_error.norm());
         max_eo = max_eo.max(2.0 * rep.ori_error.norm());
         for _ in 0..sub {
@@ -216,7 +269,9 @@ fn closed_loop_single_arm_tracking() {
     compute_all_terms(&model, &mut data, &q, &dq);
     let end = data.frame_pose[frame];
     let final_ep = (end.pos - seg.evaluate(10.0).pos).norm();
-    let final_eo = Quaternion::from_rotation_matrix(&end.rot).relative_to_self(&goal_q).angle();
+    let final_eo = Quaternion::from_rotation_matrix(&end.rot)
+        .relative_to_self(&goal_q)
+        .angle();
     println!(
         "single iiwa14, 0.2 m + 60 deg in 2 s, inner loop at 1 kHz: max error during motion {:.3} mm / {:.4} deg; after 1 s hold {:.2e} m / {:.2e} deg",
         max_ep * 1e3,

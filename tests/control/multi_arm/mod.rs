@@ -1,7 +1,10 @@
 //! Tests of `tandem::control::multi_arm` (Caccavale & Villani).
 
+#![allow(clippy::needless_range_loop)]
+
 mod controller;
 mod fault;
+mod ft_sensor;
 mod grasp;
 mod helpers;
 mod impedance;

@@ -2,9 +2,9 @@
 
 use super::helpers::Rng;
 use tandem::control::multi_arm::orientation::{
-    e_matrix, elastic_moment, equivalent_stiffness, propagation_rate, stiffness_from_principal, Quaternion,
+    Quaternion, e_matrix, elastic_moment, equivalent_stiffness, propagation_rate, stiffness_from_principal,
 };
-use tandem::dynamics::spatial::{rotation_about_axis, skew, Mat3, Vec3};
+use tandem::dynamics::spatial::{Mat3, Vec3, rotation_about_axis, skew};
 
 fn max_abs(m: &Mat3) -> f64 {
     m.abs().max()
@@ -17,7 +17,11 @@ fn eq18_elastic_moment_about_eigen_axes_at_large_angles() {
     let mut worst = 0.0f64;
     for _ in 0..20 {
         let u = rng.rotation();
-        let gammas = [rng.uniform(1.0, 50.0), rng.uniform(50.0, 200.0), rng.uniform(200.0, 1000.0)];
+        let gammas = [
+            rng.uniform(1.0, 50.0),
+            rng.uniform(50.0, 200.0),
+            rng.uniform(200.0, 1000.0),
+        ];
         let k = stiffness_from_principal(&gammas, &u).unwrap();
         for i in 0..3 {
             let axis: Vec3 = u.column(i).into();
@@ -27,7 +31,10 @@ fn eq18_elastic_moment_about_eigen_axes_at_large_angles() {
                 let expected = axis * (gammas[i] * f64::sin(theta));
                 let err = (moment - expected).norm() / gammas[i];
                 worst = worst.max(err);
-                assert!(err < 1e-13, "axis {i}, theta {theta}: K'eps = {moment:?}, expected {expected:?}");
+                assert!(
+                    err < 1e-13,
+                    "axis {i}, theta {theta}: K'eps = {moment:?}, expected {expected:?}"
+                );
                 // the moment is about the same axis (eq. 18's "elastic moment about u_i")
                 assert!(moment.cross(&axis).norm() < 1e-12 * gammas[i]);
             }
@@ -43,7 +50,11 @@ fn eq18_elastic_moment_about_eigen_axes_at_large_angles() {
 fn eq16_equivalent_stiffness_formula() {
     let mut rng = Rng(16);
     for _ in 0..50 {
-        let k = stiffness_from_principal(&[rng.uniform(1.0, 9.0), rng.uniform(1.0, 9.0), rng.uniform(1.0, 9.0)], &rng.rotation()).unwrap();
+        let k = stiffness_from_principal(
+            &[rng.uniform(1.0, 9.0), rng.uniform(1.0, 9.0), rng.uniform(1.0, 9.0)],
+            &rng.rotation(),
+        )
+        .unwrap();
         let q = rng.quaternion();
         let kp = equivalent_stiffness(&q, &k);
         let direct = (Mat3::identity() * q.eta + skew(&q.eps)) * k * 2.0;
@@ -86,7 +97,9 @@ fn quaternion_product_algebra() {
         let q21 = a.relative_to_self(&b);
         let via_product = a.inverse().mul(&b);
         assert!((q21.eta - via_product.eta).abs() < 1e-15 && (q21.eps - via_product.eps).norm() < 1e-15);
-        assert!(max_abs(&(q21.to_rotation_matrix() - a.to_rotation_matrix().transpose() * b.to_rotation_matrix())) < 1e-14);
+        assert!(
+            max_abs(&(q21.to_rotation_matrix() - a.to_rotation_matrix().transpose() * b.to_rotation_matrix())) < 1e-14
+        );
         // ¹ε₂₁ = ²ε₂₁: the vector part is the same in both frames (it is the rotation axis)
         assert!((q21.to_rotation_matrix() * q21.eps - q21.eps).norm() < 1e-15);
     }
@@ -121,7 +134,9 @@ fn rotation_matrix_round_trip() {
             assert!(max_abs(&(rotation_about_axis(&(phi / angle), angle) - r)) < 1e-14);
         }
     }
-    println!("R -> Q -> R round trip: max quaternion error {worst:.1e} (2000 rotations, 500 within 1e-6 rad of 180 deg)");
+    println!(
+        "R -> Q -> R round trip: max quaternion error {worst:.1e} (2000 rotations, 500 within 1e-6 rad of 180 deg)"
+    );
 }
 
 /// Eqs. (31)-(32): the time derivative of Q(t) equals ½ [−εᵀω; E(η, ε) ω] for a base-frame ω.
@@ -184,7 +199,10 @@ fn propagation_against_numerically_integrated_rotation() {
         assert!((q.norm() - 1.0).abs() < 1e-14);
         errors.push(e);
     }
-    println!("propagation vs RK4 rotation after 5 s: max |R_q - R_rk4| = {:.2e} (h=10 ms), {:.2e} (h=1 ms)", errors[0], errors[1]);
+    println!(
+        "propagation vs RK4 rotation after 5 s: max |R_q - R_rk4| = {:.2e} (h=10 ms), {:.2e} (h=1 ms)",
+        errors[0], errors[1]
+    );
     assert!(errors[1] < 1e-6, "{errors:?}");
     // second order: 10x smaller step, ~100x smaller error
     assert!(errors[0] / errors[1] > 50.0, "{errors:?}");
@@ -210,7 +228,10 @@ fn sign_continuity_through_180_degrees() {
         assert!(q.dot(&prev) > 0.99, "jump at {theta}");
         // equals the continuous exp(θ/2 u) exactly (same sign as the start)
         let exact = Quaternion::from_axis_angle(&axis, theta);
-        assert!((q.eta - exact.eta).abs() < 1e-12 && (q.eps - exact.eps).norm() < 1e-12, "at {theta}");
+        assert!(
+            (q.eta - exact.eta).abs() < 1e-12 && (q.eps - exact.eps).norm() < 1e-12,
+            "at {theta}"
+        );
         prev = q;
     }
     assert_eq!(flips_raw, 1, "the raw extraction flips once, at 180 degrees");

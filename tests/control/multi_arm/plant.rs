@@ -8,7 +8,10 @@ use nalgebra::{DMatrix, DVector};
 use tandem::control::multi_arm::orientation::Quaternion;
 use tandem::control::multi_arm::{Inputs, MultiArmConfig};
 use tandem::dynamics::spatial::{Mat3, Pose, Vec3, Vec6};
-use tandem::dynamics::{forward_dynamics, forward_kinematics, forward_velocities, frame_jacobian, frame_velocity, load_urdf_file, Data, Model};
+use tandem::dynamics::{
+    Data, Model, forward_dynamics, forward_kinematics, forward_velocities, frame_jacobian, frame_velocity,
+    load_urdf_file,
+};
 
 pub struct Arm {
     pub model: Model,
@@ -55,7 +58,12 @@ impl Plant {
     /// Arms and box from a controller configuration; `true_sticks` overrides the sticks the
     /// controller believes (grasp geometry error). Joint angles from IK so the springs start
     /// unstrained, with the box at `box_pos` aligned with the world.
-    pub fn from_config(cfg: &MultiArmConfig, true_sticks: Option<&[Vec3]>, box_pos: Vec3, guesses: &[Vec<f64>]) -> Plant {
+    pub fn from_config(
+        cfg: &MultiArmConfig,
+        true_sticks: Option<&[Vec3]>,
+        box_pos: Vec3,
+        guesses: &[Vec<f64>],
+    ) -> Plant {
         let mut arms = Vec::new();
         for (k, a) in cfg.arms.iter().enumerate() {
             let mut model = load_urdf_file(&models_dir().join(&a.urdf)).unwrap();
@@ -65,8 +73,15 @@ impl Plant {
             let stick = true_sticks.map_or(Vec3::new(a.stick[0], a.stick[1], a.stick[2]), |s| s[k]);
             let grasp = Pose::from_xyz_rpy([0.0; 3], a.grasp_rpy).rot;
             // flange in the box frame: at −stick, rotated by the inverse grasp rotation
-            let attach = Pose { rot: grasp.transpose(), pos: -stick };
-            let target_world = Pose { rot: Mat3::identity(), pos: box_pos }.compose(&attach);
+            let attach = Pose {
+                rot: grasp.transpose(),
+                pos: -stick,
+            };
+            let target_world = Pose {
+                rot: Mat3::identity(),
+                pos: box_pos,
+            }
+            .compose(&attach);
             let target_base = base.inverse().compose(&target_world);
             let q = solve_ik(&model, flange, &target_base, &guesses[k]);
             let n = model.nv;
@@ -103,7 +118,8 @@ impl Plant {
             d_lin: 500.0,
             k_rot: 2e3,
             d_rot: 5.0,
-            dt: 1e-4,
+            // ω·dt ≈ 0.15 for the stiffest coupling mode (semi-implicit Euler is stable below 2)
+            dt: 2.5e-4,
             time: 0.0,
         };
         plant.update_coupling();
@@ -171,7 +187,9 @@ impl Plant {
             let mb = self.rot.transpose() * m_box;
             let dwb = self.inertia.try_inverse().unwrap() * (mb - wb.cross(&(self.inertia * wb)));
             self.omega += self.rot * dwb * self.dt;
-            self.rot = Quaternion::from_rotation_vector(&(self.omega * self.dt)).mul(&Quaternion::from_rotation_matrix(&self.rot)).to_rotation_matrix();
+            self.rot = Quaternion::from_rotation_vector(&(self.omega * self.dt))
+                .mul(&Quaternion::from_rotation_matrix(&self.rot))
+                .to_rotation_matrix();
             self.time += self.dt;
         }
         self.update_coupling();
@@ -194,5 +212,8 @@ impl Plant {
 
 /// IK seeds for the default two-arm geometry (arm frames mirror each other).
 pub fn default_guesses() -> Vec<Vec<f64>> {
-    vec![vec![0.0, 0.7, 0.0, -1.6, 0.0, -0.8, 0.0], vec![0.0, 0.7, 0.0, -1.6, 0.0, -0.8, 0.0]]
+    vec![
+        vec![0.0, 0.7, 0.0, -1.6, 0.0, -0.8, 0.0],
+        vec![0.0, 0.7, 0.0, -1.6, 0.0, -0.8, 0.0],
+    ]
 }

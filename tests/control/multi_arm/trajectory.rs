@@ -2,7 +2,7 @@
 //! sign continuity across segments through 180°.
 
 use tandem::control::multi_arm::orientation::Quaternion;
-use tandem::control::multi_arm::trajectory::{quintic, PiecewiseTrajectory, QuinticSegment, Waypoint};
+use tandem::control::multi_arm::trajectory::{PiecewiseTrajectory, QuinticSegment, Waypoint, quintic};
 use tandem::dynamics::spatial::Vec3;
 
 #[test]
@@ -52,7 +52,11 @@ fn piecewise_trajectory_through_180_degrees_never_flips() {
     let axis = Vec3::new(1.0, 1.0, -0.5).normalize();
     let start = Quaternion::IDENTITY;
     let wps: Vec<Waypoint> = (1..=3)
-        .map(|i| Waypoint { pos: Vec3::new(0.0, 0.0, 0.05 * i as f64), quat: Quaternion::from_axis_angle(&axis, 70f64.to_radians() * i as f64), duration: 1.0 })
+        .map(|i| Waypoint {
+            pos: Vec3::new(0.0, 0.0, 0.05 * i as f64),
+            quat: Quaternion::from_axis_angle(&axis, 70f64.to_radians() * i as f64),
+            duration: 1.0,
+        })
         .collect();
     let traj = PiecewiseTrajectory::new(0.5, Vec3::zeros(), start, &wps, false);
     assert!((traj.duration() - 3.0).abs() < 1e-15);
@@ -64,7 +68,11 @@ fn piecewise_trajectory_through_180_degrees_never_flips() {
         prev = m.quat;
         // angle from the start grows monotonically to 210°
         let angle = 2.0 * m.quat.eps.norm().atan2(m.quat.eta);
-        let expected = if t <= 0.5 { 0.0 } else { 70f64.to_radians() * ((t - 0.5).floor() + quintic((t - 0.5).fract()).0).min(3.0) };
+        let expected = if t <= 0.5 {
+            0.0
+        } else {
+            70f64.to_radians() * ((t - 0.5).floor() + quintic((t - 0.5).fract()).0).min(3.0)
+        };
         if t < 3.5 {
             assert!((angle - expected).abs() < 1e-9, "t = {t}: {angle} vs {expected}");
         }
@@ -72,7 +80,17 @@ fn piecewise_trajectory_through_180_degrees_never_flips() {
     let end = traj.evaluate(10.0);
     assert!(end.quat.eta < 0.0, "210° has η < 0 on the continuous branch");
     // relative waypoints restart from a new pose without allocation-relevant changes
-    let mut rel = PiecewiseTrajectory::new(0.0, Vec3::zeros(), start, &[Waypoint { pos: Vec3::new(0.0, 0.0, 0.1), quat: Quaternion::from_rpy([0.0, 0.0, 0.5]), duration: 1.0 }], true);
+    let mut rel = PiecewiseTrajectory::new(
+        0.0,
+        Vec3::zeros(),
+        start,
+        &[Waypoint {
+            pos: Vec3::new(0.0, 0.0, 0.1),
+            quat: Quaternion::from_rpy([0.0, 0.0, 0.5]),
+            duration: 1.0,
+        }],
+        true,
+    );
     let q0 = Quaternion::from_rpy([0.3, 0.0, 0.0]);
     rel.restart_from(Vec3::new(1.0, 2.0, 3.0), q0);
     let g = rel.evaluate(2.0);
