@@ -16,7 +16,6 @@ use super::safety::FaultPolicy;
 use crate::dynamics::spatial::{Mat3, Vec3, Vec6};
 use nalgebra::{DVector, SymmetricEigen};
 use serde::{Deserialize, Serialize};
-use std::fmt::Write as _;
 use std::path::{Component, Path};
 
 /// A rejected configuration or parameter.
@@ -1028,17 +1027,4 @@ pub fn start_pose(spec: &StartSpec) -> Option<(Vec3, Quaternion)> {
 /// 6-vector from an array.
 pub fn vec6(a: &[f64; 6]) -> Vec6 {
     Vec6::new(a[0], a[1], a[2], a[3], a[4], a[5])
-}
-
-/// Human-readable list of numbers (for messages).
-pub fn show_list(v: &[f64]) -> String {
-    let mut s = String::from("[");
-    for (i, x) in v.iter().enumerate() {
-        if i > 0 {
-            s.push_str(", ");
-        }
-        let _ = write!(s, "{x}");
-    }
-    s.push(']');
-    s
 }

@@ -137,6 +137,19 @@ fn default_configuration_loads() {
     // the control frame is aligned with the object at the grasp: flange z along +x for arm 0
     let g = ctrl.grasp();
     assert!((g.stick_object(0) - Vec3::new(0.15, 0.0, 0.0)).norm() == 0.0);
+    // integers and every matrix spelling are accepted
+    let text = std::fs::read_to_string(super::helpers::repo_dir().join("configs/MultiArmImpedance.toml")).unwrap();
+    let text = text
+        .replace("kp_pos = 900.0 ", "kp_pos = 900 ")
+        .replace("stiffness_p = 1500.0 ", "stiffness_p = [[1500, 0, 0], [0, 1500, 0], [0, 0, 1500]] ")
+        .replace("damping_p = 150.0 ", "damping_p = [150, 150.0, 150] ");
+    let c2 = MultiArmConfig::from_toml_str(&text).unwrap();
+    assert_eq!(c2.inner_loop.kp_pos, Matrix3Spec::Scalar(900.0));
+    assert!(matches!(c2.object_impedance.stiffness_p, Matrix3Spec::Full(_)));
+    assert!(matches!(c2.object_impedance.damping_p, Matrix3Spec::Diagonal(_)));
+    let c2 = MultiArmController::new(&c2, &models_dir()).unwrap();
+    assert_eq!(c2.params().object.stiffness_p, ctrl.params().object.stiffness_p);
+    assert_eq!(c2.params().object.damping_p, ctrl.params().object.damping_p);
 }
 
 /// Free space, every mode: 0.1 m up and 30° about z in 2 s, then 1 s held. The true box pose is
