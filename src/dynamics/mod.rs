@@ -3,6 +3,7 @@
 //! e.g. `rnea(&model, &mut data, q, v, a)`. No algorithm allocates after `Data::new`.
 
 pub mod crba;
+pub mod fixed;
 pub mod jacobian;
 pub mod kinematics;
 pub mod model;

@@ -9,6 +9,7 @@
 //! and merged fixed links; a cart-pole), at seeded random states.
 
 mod crba;
+mod fixed;
 mod jacobian;
 mod kinematics;
 mod rnea;

@@ -28,7 +28,8 @@ use super::orientation::Quaternion;
 use super::safety::{FaultEvent, FaultPhase, FaultState, MessageBuffer, TorqueLimits, status};
 use super::trajectory::{PiecewiseTrajectory, Waypoint};
 use crate::dynamics::spatial::{Pose, Vec3, Vec6, rotate6};
-use crate::dynamics::{Data, Model, compute_all_terms, factor_mass_matrix, load_urdf_file};
+use super::kernel::ArmKernel;
+use crate::dynamics::{Model, load_urdf_file};
 use nalgebra::DVector;
 use std::fmt::Write as _;
 use std::path::Path;
@@ -131,13 +132,13 @@ pub enum StepStatus {
 #[derive(Clone, Debug)]
 struct Arm {
     model: Model,
-    data: Data,
+    /// fixed-size workspace of the dynamics and the inner loop
+    kernel: ArmKernel,
     /// base pose in the world
     base: Pose,
     base_quat: Quaternion,
     /// control frame Σ_k (flange frame rotated by the grasp rotation)
     control_frame: usize,
-    sensor_frame: usize,
     inner: InnerLoop,
     sensor: FtSensor,
     internal: InternalImpedance,
@@ -382,13 +383,14 @@ impl MultiArmController {
             let lower = model.joints.iter().map(|j| j.limits.lower).collect();
             let upper = model.joints.iter().map(|j| j.limits.upper).collect();
             let vmax = model.joints.iter().map(|j| j.limits.velocity).collect();
-            let data = Data::new(&model);
+            let kernel = ArmKernel::new(&model, control_frame, sensor_frame).ok_or_else(|| {
+                super::config::invalid(format!("arms[{k}].ee_frame"), &a.ee_frame, "a frame on a moving link")
+            })?;
             arms.push(Arm {
-                data,
+                kernel,
                 base,
                 base_quat,
                 control_frame,
-                sensor_frame,
                 inner,
                 sensor: FtSensor::new(p.sensor, dt),
                 internal,
@@ -693,21 +695,22 @@ impl MultiArmController {
                 continue;
             }
             let (q, dq) = (&inputs.arms[k].q[..], &inputs.arms[k].dq[..]);
-            compute_all_terms(&a.model, &mut a.data, q, dq);
-            if factor_mass_matrix(&mut a.data).is_err() {
-                a.state_valid = false;
-                if cause == 0 {
-                    let _ = write!(self.detail, "arm {k}: the mass matrix is not positive definite");
+            match a.kernel.evaluate(&a.inner, q, dq) {
+                Ok(ee) => a.ee = ee,
+                Err(_) => {
+                    a.state_valid = false;
+                    if cause == 0 {
+                        let _ = write!(self.detail, "arm {k}: the mass matrix is not positive definite");
+                    }
+                    cause |= status::NUMERICAL;
+                    continue;
                 }
-                cause |= status::NUMERICAL;
-                continue;
             }
-            a.ee = a.inner.read_end_effector(&a.model, &a.data);
             // explicit damping on a joint of inertia M_ii is stable at the period h only for
             // d < 2 M_ii / h; the safe torque keeps d ≤ ½ M_ii / h
+            a.gravity_lv.as_mut_slice().copy_from_slice(a.kernel.gravity_torque());
             for i in 0..a.model.nv {
-                a.gravity_lv[i] = a.data.gravity_torque[i];
-                a.damping_lv[i] = policy.safe_damping.min(0.5 * a.data.mass_matrix[(i, i)] / dt);
+                a.damping_lv[i] = policy.safe_damping.min(0.5 * a.kernel.mass_diagonal(i) / dt);
             }
             if a.posture_from_initial && !a.posture_captured {
                 a.inner.null_space.posture.copy_from_slice(q);
@@ -987,7 +990,7 @@ impl MultiArmController {
                 ..Default::default()
             };
             let w_s = a.sensor.filter(&inputs.arms[k].wrench);
-            let sensor_pose = a.data.frame_pose[a.sensor_frame];
+            let sensor_pose = a.kernel.sensor_pose();
             a.wrench_base = wrench_at_end_effector(&sensor_pose, &ee.pose.pos, &w_s);
             a.wrench_world = rotate6(&b.rot, &a.wrench_base);
             self.wrenches[k] = a.wrench_world;
@@ -1089,8 +1092,8 @@ impl MultiArmController {
             let (acc, mut report) = a.inner.resolved_acceleration(&a.ee, &ref_base);
             let h = if wrench_comp { a.wrench_base } else { Vec6::zeros() };
             let (q, dq) = (&inputs.arms[k].q[..], &inputs.arms[k].dq[..]);
-            if a.inner
-                .torque(&a.data, q, dq, &acc, &a.ee.bias, &h, &mut a.tau_ctrl, &mut report)
+            if a.kernel
+                .torque(&mut a.inner, q, dq, &acc, &a.ee.bias, &h, &mut a.tau_ctrl, &mut report)
                 .is_err()
             {
                 let _ = write!(

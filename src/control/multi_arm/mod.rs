@@ -22,6 +22,7 @@ pub mod ft_sensor;
 pub mod grasp;
 pub mod impedance;
 pub mod inner_loop;
+pub mod kernel;
 pub mod motion;
 pub mod orientation;
 pub mod safety;

@@ -9,6 +9,7 @@ mod grasp;
 mod helpers;
 mod impedance;
 mod inner_loop;
+mod kernel;
 mod orientation;
 mod plant;
 mod trajectory;

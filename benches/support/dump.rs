@@ -1,0 +1,1 @@
+pub fn write(_: &std::path::Path, _: super::scenarios::MultiArmScenario) {}

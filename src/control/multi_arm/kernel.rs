@@ -1,0 +1,357 @@
+//! The per-arm computation of one control step with compile-time sizes: the all-terms pass of
+//! [`FixedArm`], the control frame's pose, twist, J and J̇q̇, and the inner-loop torque of
+//! [`super::inner_loop`] (same law, same σ_min estimate, same damping) on stack arrays.
+//!
+//! The controller keeps one [`ArmKernel`] per arm; the joint count selects an exact size (6, 7 or
+//! 8 joints) or a capacity (≤ 16, ≤ 64) once at construction.
+
+use super::inner_loop::{EndEffectorState, InnerLoop, InnerLoopFailure, InnerLoopReport};
+use super::orientation::Quaternion;
+use crate::dynamics::Model;
+use crate::dynamics::fixed::{EXACT_MAX, FixedArm, NotPositiveDefinite};
+use crate::dynamics::spatial::{Pose, Vec6};
+use nalgebra::{DVector, Vector6};
+
+/// A frame on a body: its body and its placement in the body frame.
+#[derive(Clone, Copy, Debug)]
+struct FrameRef {
+    body: usize,
+    placement: Pose,
+    identity: bool,
+}
+
+impl FrameRef {
+    fn new(model: &Model, frame: usize) -> Option<Self> {
+        let f = &model.frames[frame];
+        let placement = f.placement;
+        Some(FrameRef { body: f.body?, placement, identity: placement == Pose::IDENTITY })
+    }
+
+    #[inline]
+    fn pose<const N: usize>(&self, arm: &FixedArm<N>) -> Pose {
+        let b = arm.body_pose(self.body);
+        if self.identity { b } else { b.compose(&self.placement) }
+    }
+}
+
+/// Workspace of one arm with N joints (exact for N ≤ 8, else a capacity).
+#[derive(Clone, Debug)]
+pub struct Kernel<const N: usize> {
+    pub arm: Box<FixedArm<N>>,
+    control: FrameRef,
+    sensor: FrameRef,
+    /// control frame Σ_k, arm base frame
+    pub control_pose: Pose,
+    /// sensor frame, arm base frame
+    pub sensor_pose: Pose,
+    /// J of Σ_k's origin, rows [linear; angular], (6 x n)
+    jac: [[f64; N]; 6],
+    /// Y = L⁻¹ Jᵀ stored by rows of J: `y[r]` = L⁻¹ (row r of J)ᵀ, (6 x n)
+    y: [[f64; N]; 6],
+    /// posture torque τ₀, then L⁻¹ τ₀ (n)
+    tau0: [f64; N],
+    z: [f64; N],
+}
+
+/// Symmetric 6 x 6 matrix, row-major.
+type Sym6 = [[f64; 6]; 6];
+
+/// 6 x 6 Cholesky A = L Lᵀ: L (lower, row-major; the strict upper part is left as is) and
+/// 1/Lᵢᵢ; `None` if A is not positive definite. Only the lower triangle of `a` is read.
+#[inline(always)]
+fn cholesky6(a: &Sym6) -> Option<(Sym6, [f64; 6])> {
+    let mut l = [[0.0; 6]; 6];
+    let mut inv = [0.0; 6];
+    let mut ok = true;
+    for i in 0..6 {
+        for j in 0..i {
+            let mut s = a[i][j];
+            for k in 0..j {
+                s -= l[i][k] * l[j][k];
+            }
+            l[i][j] = s * inv[j];
+        }
+        let mut d = a[i][i];
+        for k in 0..i {
+            d -= l[i][k] * l[i][k];
+        }
+        // a NaN fails the comparison
+        ok &= d > 0.0 && d < f64::INFINITY;
+        let r = d.sqrt();
+        l[i][i] = r;
+        inv[i] = 1.0 / r;
+    }
+    ok.then_some((l, inv))
+}
+
+/// x ← (L Lᵀ)⁻¹ x for the factor of `cholesky6`.
+#[inline(always)]
+fn solve6(l: &Sym6, inv: &[f64; 6], x: &mut [f64; 6]) {
+    for i in 0..6 {
+        let mut s = x[i];
+        for k in 0..i {
+            s -= l[i][k] * x[k];
+        }
+        x[i] = s * inv[i];
+    }
+    for i in (0..6).rev() {
+        let mut s = x[i];
+        for k in i + 1..6 {
+            s -= l[k][i] * x[k];
+        }
+        x[i] = s * inv[i];
+    }
+}
+
+impl<const N: usize> Kernel<N> {
+    fn new(model: &Model, control_frame: usize, sensor_frame: usize) -> Option<Self> {
+        let arm = FixedArm::<N>::new(model).ok()?;
+        Some(Kernel {
+            arm,
+            control: FrameRef::new(model, control_frame)?,
+            sensor: FrameRef::new(model, sensor_frame)?,
+            control_pose: Pose::IDENTITY,
+            sensor_pose: Pose::IDENTITY,
+            jac: [[0.0; N]; 6],
+            y: [[0.0; N]; 6],
+            tau0: [0.0; N],
+            z: [0.0; N],
+        })
+    }
+
+    #[inline(always)]
+    fn nv(&self) -> usize {
+        self.arm.nv()
+    }
+
+    /// All terms, Cholesky of M, and Σ_k's pose, J, twist and J̇q̇ (arm base frame).
+    fn evaluate(&mut self, q: &[f64], dq: &[f64]) -> Result<(Pose, Vec6, Vec6), NotPositiveDefinite> {
+        self.arm.compute(q, dq);
+        self.arm.factor()?;
+        let pose = self.control.pose(&self.arm);
+        self.control_pose = pose;
+        self.sensor_pose = self.sensor.pose(&self.arm);
+        let b = self.control.body;
+        self.arm.point_jacobian(b, &pose.pos, &mut self.jac);
+        Ok((pose, self.arm.point_velocity(b, &pose.pos), self.arm.point_bias_acceleration(b, &pose.pos)))
+    }
+
+    /// The inner-loop torque (`InnerLoop::torque`, same law and estimates) on the factors of
+    /// `evaluate`: τ = Jᵀ (Λ (a − J̇q̇ − J M⁻¹ τ₀) + h) + τ₀ + C q̇ + g.
+    #[allow(clippy::too_many_arguments)]
+    fn torque(
+        &mut self,
+        inner: &mut InnerLoop,
+        q: &[f64],
+        dq: &[f64],
+        a: &Vec6,
+        bias: &Vec6,
+        wrench: &Vec6,
+        tau: &mut DVector<f64>,
+        report: &mut InnerLoopReport,
+    ) -> Result<(), InnerLoopFailure> {
+        let n = self.nv();
+        let arm = &*self.arm;
+        let (l, inv) = (&arm.chol, &arm.chol_inv_diag);
+        let (jac, y) = (&self.jac, &mut self.y);
+        // Y = L⁻¹ Jᵀ by forward substitution, all six right-hand sides at once
+        for i in 0..n {
+            let li = &l[i][..i];
+            for r in 0..6 {
+                let mut s = jac[r][i];
+                for (lk, yk) in li.iter().zip(&y[r][..i]) {
+                    s -= lk * yk;
+                }
+                y[r][i] = s * inv[i];
+            }
+        }
+        let mut finite = true;
+        for row in y.iter() {
+            finite &= row[..n].iter().all(|x| x.is_finite());
+        }
+        if !finite {
+            return Err(InnerLoopFailure);
+        }
+        // Λ⁻¹ = YᵀY = J M⁻¹ Jᵀ and J Jᵀ
+        // (lower triangles only)
+        let mut lambda_inv = [[0.0; 6]; 6];
+        let mut jjt = [[0.0; 6]; 6];
+        for r in 0..6 {
+            for c in 0..=r {
+                let (mut s, mut t) = (0.0, 0.0);
+                for i in 0..n {
+                    s += y[r][i] * y[c][i];
+                    t += jac[r][i] * jac[c][i];
+                }
+                lambda_inv[r][c] = s;
+                jjt[r][c] = t;
+            }
+        }
+        // manipulability and σ_min: Cholesky of J Jᵀ and warm-started inverse iteration
+        let (w, sigma) = match cholesky6(&jjt) {
+            Some((lj, invj)) => {
+                let w = (0..6).map(|i| lj[i][i]).product::<f64>().abs();
+                let mut v: [f64; 6] = inner.singular_vector.into();
+                let iterations = if inner.singular_warm { 2 } else { 12 };
+                inner.singular_warm = true;
+                for _ in 0..iterations {
+                    solve6(&lj, &invj, &mut v);
+                    let nv = v.iter().map(|x| x * x).sum::<f64>().sqrt();
+                    if !(nv > 0.0 && nv.is_finite()) {
+                        v = [1.0 / 6f64.sqrt(); 6];
+                        break;
+                    }
+                    let inv_nv = 1.0 / nv;
+                    for x in v.iter_mut() {
+                        *x *= inv_nv;
+                    }
+                }
+                inner.singular_vector = Vector6::from(v);
+                // Rayleigh quotient vᵀ (J Jᵀ) v from the lower triangle
+                let mut rq = 0.0;
+                for r in 0..6 {
+                    rq += jjt[r][r] * v[r] * v[r];
+                    for c in 0..r {
+                        rq += 2.0 * jjt[r][c] * v[r] * v[c];
+                    }
+                }
+                (w, rq.max(0.0).sqrt())
+            }
+            None => (0.0, 0.0),
+        };
+        let sp = &inner.singularity;
+        let damping = if sigma < sp.sigma_threshold {
+            let u = 1.0 - (sigma / sp.sigma_threshold).powi(2);
+            sp.max_damping * u * u
+        } else {
+            0.0
+        };
+        report.manipulability = w;
+        report.sigma_min = sigma;
+        report.damping = damping;
+        report.near_singular = sigma < sp.sigma_threshold;
+        let damped = |d: f64| {
+            let mut m = lambda_inv;
+            for (i, row) in m.iter_mut().enumerate() {
+                row[i] += d;
+            }
+            m
+        };
+        let (lc, invc) = match cholesky6(&damped(damping)) {
+            Some(c) => c,
+            None => {
+                report.damping = sp.max_damping.max(damping);
+                cholesky6(&damped(report.damping)).ok_or(InnerLoopFailure)?
+            }
+        };
+        // posture torque τ₀ and its task-space image J M⁻¹ τ₀ = Yᵀ (L⁻¹ τ₀)
+        let ns = &inner.null_space;
+        for i in 0..n {
+            let t0 = ns.stiffness[i] * (ns.posture[i] - q[i]) - ns.damping[i] * dq[i];
+            self.tau0[i] = t0;
+            self.z[i] = t0;
+        }
+        arm.solve_lower(&mut self.z);
+        let mut f = [0.0; 6];
+        for r in 0..6 {
+            let mut c = 0.0;
+            for i in 0..n {
+                c += y[r][i] * self.z[i];
+            }
+            f[r] = a[r] - bias[r] - c;
+        }
+        solve6(&lc, &invc, &mut f);
+        for r in 0..6 {
+            f[r] += wrench[r];
+        }
+        let tau = &mut tau.as_mut_slice()[..n];
+        for i in 0..n {
+            let mut s = self.tau0[i] + arm.nle[i];
+            for r in 0..6 {
+                s += jac[r][i] * f[r];
+            }
+            tau[i] = s;
+        }
+        Ok(())
+    }
+}
+
+/// One arm's kernel with its size chosen at construction.
+#[derive(Clone, Debug)]
+pub enum ArmKernel {
+    J6(Kernel<6>),
+    J7(Kernel<7>),
+    J8(Kernel<8>),
+    Upto16(Kernel<16>),
+    Upto64(Kernel<64>),
+}
+
+macro_rules! dispatch {
+    ($self:expr, $k:ident => $body:expr) => {
+        match $self {
+            ArmKernel::J6($k) => $body,
+            ArmKernel::J7($k) => $body,
+            ArmKernel::J8($k) => $body,
+            ArmKernel::Upto16($k) => $body,
+            ArmKernel::Upto64($k) => $body,
+        }
+    };
+}
+
+const _: () = assert!(EXACT_MAX >= 8);
+
+impl ArmKernel {
+    /// The kernel for `model`; `None` if a frame is on the base or the model has more than 64
+    /// joints (both rejected earlier by the configuration checks).
+    pub fn new(model: &Model, control_frame: usize, sensor_frame: usize) -> Option<Self> {
+        Some(match model.nv {
+            6 => ArmKernel::J6(Kernel::new(model, control_frame, sensor_frame)?),
+            7 => ArmKernel::J7(Kernel::new(model, control_frame, sensor_frame)?),
+            8 => ArmKernel::J8(Kernel::new(model, control_frame, sensor_frame)?),
+            9..=16 => ArmKernel::Upto16(Kernel::new(model, control_frame, sensor_frame)?),
+            _ => ArmKernel::Upto64(Kernel::new(model, control_frame, sensor_frame)?),
+        })
+    }
+
+    /// All terms and the control frame's state (after `InnerLoop::read_end_effector`'s sign
+    /// rule for the quaternion); `Err` if M is not positive definite.
+    pub fn evaluate(&mut self, inner: &InnerLoop, q: &[f64], dq: &[f64]) -> Result<EndEffectorState, NotPositiveDefinite> {
+        let (pose, twist, bias) = dispatch!(self, k => k.evaluate(q, dq))?;
+        let mut quat = Quaternion::from_rotation_matrix(&pose.rot);
+        if inner.memory_valid {
+            quat = quat.aligned_with(&inner.quat_memory);
+        }
+        Ok(EndEffectorState { pose, quat, twist, bias })
+    }
+
+    /// Pose of the sensor frame at the last `evaluate`, arm base frame.
+    pub fn sensor_pose(&self) -> Pose {
+        dispatch!(self, k => k.sensor_pose)
+    }
+
+    /// g(q) at the last `evaluate`, (n).
+    pub fn gravity_torque(&self) -> &[f64] {
+        dispatch!(self, k => &k.arm.gravity_torque[..k.nv()])
+    }
+
+    /// Mᵢᵢ at the last `evaluate`.
+    pub fn mass_diagonal(&self, i: usize) -> f64 {
+        dispatch!(self, k => k.arm.mass[i][i])
+    }
+
+    /// See [`Kernel::torque`].
+    #[allow(clippy::too_many_arguments)]
+    pub fn torque(
+        &mut self,
+        inner: &mut InnerLoop,
+        q: &[f64],
+        dq: &[f64],
+        a: &Vec6,
+        bias: &Vec6,
+        wrench: &Vec6,
+        tau: &mut DVector<f64>,
+        report: &mut InnerLoopReport,
+    ) -> Result<(), InnerLoopFailure> {
+        dispatch!(self, k => k.torque(inner, q, dq, a, bias, wrench, tau, report))
+    }
+}
