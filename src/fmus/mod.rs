@@ -3,6 +3,7 @@
 //! add one line to [`REGISTRY`], and add a configuration in `configs/`.
 
 pub mod gravity_pd;
+pub mod multi_point;
 
 use crate::fmi2::ModelEntry;
 
@@ -10,4 +11,5 @@ use crate::fmi2::ModelEntry;
 pub static REGISTRY: &[ModelEntry] = &[
     ModelEntry::of::<gravity_pd::GravityPd>("GravityPD"),
     ModelEntry::of::<crate::fmi2::probe::Probe>("Fmi2Probe"),
+    ModelEntry::of::<multi_point::MultiPointFmu>("MultiPointImpedance"),
 ];

@@ -12,6 +12,7 @@ mod gravity_pd;
 mod header;
 mod instances;
 mod logging;
+mod multi_point;
 mod reset;
 mod resources;
 mod state_table;

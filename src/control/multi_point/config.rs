@@ -32,6 +32,9 @@ impl MultiPointError {
 
 /// Largest configuration file accepted, bytes.
 pub const MAX_CONFIG_BYTES: u64 = 1 << 20;
+/// Top-level keys of an FMU configuration (`configs/*.toml`) that belong to the FMI layer and
+/// are skipped by [`MultiPointConfig::from_toml_str`].
+pub const FMU_HEADER_KEYS: [&str; 2] = ["model", "identifier"];
 /// Largest number of virtual points accepted.
 pub const MAX_VIRTUAL_POINTS: usize = 32;
 
@@ -338,7 +341,12 @@ impl MultiPointConfig {
                 text.len()
             )));
         }
-        toml::from_str(text).map_err(|e| MultiPointError::Toml(e.to_string()))
+        let mut table: toml::Table = text.parse().map_err(|e: toml::de::Error| MultiPointError::Toml(e.to_string()))?;
+        // the FMU header keys of the shipped configurations (read by the FMI layer, not here)
+        for key in FMU_HEADER_KEYS {
+            table.remove(key);
+        }
+        toml::Value::Table(table).try_into().map_err(|e: toml::de::Error| MultiPointError::Toml(e.to_string()))
     }
 
     /// Reads and parses a TOML file (size-checked before it is read).
@@ -575,5 +583,24 @@ pub fn check_symmetric_definite(name: &str, a: &DMatrix<f64>, want: Definiteness
             format!("must be positive semi-definite (smallest eigenvalue {min_eig} < 0)"),
         )),
         _ => Ok(()),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn fmu_header_keys_are_skipped_and_other_unknown_keys_rejected() {
+        let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/configs/MultiPointImpedance.toml"))
+            .expect("shipped configuration");
+        assert!(text.contains("model = \"MultiPointImpedance\""));
+        let cfg = MultiPointConfig::from_toml_str(&text).expect("the FMU configuration parses");
+        let with_id = format!("identifier = \"Other\"\n{text}");
+        assert_eq!(MultiPointConfig::from_toml_str(&with_id).unwrap(), cfg);
+        let misspelt = format!("modle = \"MultiPointImpedance\"\n{text}");
+        assert!(
+            matches!(MultiPointConfig::from_toml_str(&misspelt), Err(MultiPointError::Toml(m)) if m.contains("modle"))
+        );
     }
 }

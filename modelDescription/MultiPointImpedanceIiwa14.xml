@@ -1,0 +1,742 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription
+  fmiVersion="2.0"
+  modelName="MultiPointImpedanceIiwa14"
+  guid="{0f5e4cc5-ebd3-0248-cf7d-ccdc03362791}"
+  description="Multi-point impedance control (Tsuji et al.) of the 7-joint arm &apos;iiwa14&apos;: end-effector impedance in pose coordinates, 1 virtual point(s)"
+  author="tandem contributors"
+  version="0.1.0"
+  license="Apache-2.0"
+  generationTool="tandem 0.1.0 (Rust FMI 2.0 layer)"
+  generationDateAndTime="2026-12-13T04:48:31Z"
+  variableNamingConvention="structured"
+  numberOfEventIndicators="0">
+  <CoSimulation
+    modelIdentifier="MultiPointImpedanceIiwa14"
+    needsExecutionTool="false"
+    canHandleVariableCommunicationStepSize="true"
+    canInterpolateInputs="false"
+    maxOutputDerivativeOrder="0"
+    canRunAsynchronuously="false"
+    canBeInstantiatedOnlyOncePerProcess="false"
+    canNotUseMemoryManagementFunctions="true"
+    canGetAndSetFMUstate="true"
+    canSerializeFMUstate="true"
+    providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="1">
+      <BaseUnit/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+    <Unit name="Hz">
+      <BaseUnit s="-1"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+      <DisplayUnit name="deg/s" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
+      <DisplayUnit name="deg/s2" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+    </Unit>
+    <Unit name="N.m">
+      <BaseUnit kg="1" m="2" s="-2"/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
+    </Unit>
+    <Unit name="N.s/m">
+      <BaseUnit kg="1" s="-1"/>
+    </Unit>
+    <Unit name="N.m/rad">
+      <BaseUnit kg="1" m="2" s="-2" rad="-1"/>
+    </Unit>
+    <Unit name="N.m.s/rad">
+      <BaseUnit kg="1" m="2" s="-1" rad="-1"/>
+    </Unit>
+  </UnitDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="Instantiation, initialization, parameter changes, FMU state handling and model events"/>
+    <Category name="logStatusWarning" description="Calls that return fmi2Warning"/>
+    <Category name="logStatusDiscard" description="Calls that return fmi2Discard"/>
+    <Category name="logStatusError" description="Calls that return fmi2Error (always logged)"/>
+    <Category name="logStatusFatal" description="Calls that return fmi2Fatal (always logged)"/>
+    <Category name="logAll" description="Every message"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0.0" stopTime="3.0" stepSize="0.001"/>
+  <ModelVariables>
+    <ScalarVariable name="q[1]" valueReference="0" description="measured angle of joint iiwa_joint_1" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="q[2]" valueReference="1" description="measured angle of joint iiwa_joint_2" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="0.6"/>
+    </ScalarVariable>
+    <ScalarVariable name="q[3]" valueReference="2" description="measured angle of joint iiwa_joint_3" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="q[4]" valueReference="3" description="measured angle of joint iiwa_joint_4" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="-1.2"/>
+    </ScalarVariable>
+    <ScalarVariable name="q[5]" valueReference="4" description="measured angle of joint iiwa_joint_5" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="q[6]" valueReference="5" description="measured angle of joint iiwa_joint_6" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="0.8"/>
+    </ScalarVariable>
+    <ScalarVariable name="q[7]" valueReference="6" description="measured angle of joint iiwa_joint_7" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="dq[1]" valueReference="7" description="measured velocity of joint iiwa_joint_1" causality="input" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="dq[2]" valueReference="8" description="measured velocity of joint iiwa_joint_2" causality="input" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="dq[3]" valueReference="9" description="measured velocity of joint iiwa_joint_3" causality="input" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="dq[4]" valueReference="10" description="measured velocity of joint iiwa_joint_4" causality="input" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="dq[5]" valueReference="11" description="measured velocity of joint iiwa_joint_5" causality="input" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="dq[6]" valueReference="12" description="measured velocity of joint iiwa_joint_6" causality="input" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="dq[7]" valueReference="13" description="measured velocity of joint iiwa_joint_7" causality="input" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ddq[1]" valueReference="14" description="measured acceleration (read only when acceleration_source = 1, input; e.g. the plant&apos;s last q̈) of joint iiwa_joint_1" causality="input" variability="continuous">
+      <Real unit="rad/s2" displayUnit="deg/s2" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ddq[2]" valueReference="15" description="measured acceleration (read only when acceleration_source = 1, input; e.g. the plant&apos;s last q̈) of joint iiwa_joint_2" causality="input" variability="continuous">
+      <Real unit="rad/s2" displayUnit="deg/s2" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ddq[3]" valueReference="16" description="measured acceleration (read only when acceleration_source = 1, input; e.g. the plant&apos;s last q̈) of joint iiwa_joint_3" causality="input" variability="continuous">
+      <Real unit="rad/s2" displayUnit="deg/s2" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ddq[4]" valueReference="17" description="measured acceleration (read only when acceleration_source = 1, input; e.g. the plant&apos;s last q̈) of joint iiwa_joint_4" causality="input" variability="continuous">
+      <Real unit="rad/s2" displayUnit="deg/s2" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ddq[5]" valueReference="18" description="measured acceleration (read only when acceleration_source = 1, input; e.g. the plant&apos;s last q̈) of joint iiwa_joint_5" causality="input" variability="continuous">
+      <Real unit="rad/s2" displayUnit="deg/s2" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ddq[6]" valueReference="19" description="measured acceleration (read only when acceleration_source = 1, input; e.g. the plant&apos;s last q̈) of joint iiwa_joint_6" causality="input" variability="continuous">
+      <Real unit="rad/s2" displayUnit="deg/s2" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ddq[7]" valueReference="20" description="measured acceleration (read only when acceleration_source = 1, input; e.g. the plant&apos;s last q̈) of joint iiwa_joint_7" causality="input" variability="continuous">
+      <Real unit="rad/s2" displayUnit="deg/s2" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.force[1]" valueReference="21" description="external force F_e on the end-effector point (eq. 2), world axes [1]" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.force[2]" valueReference="22" description="external force F_e on the end-effector point (eq. 2), world axes [2]" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.force[3]" valueReference="23" description="external force F_e on the end-effector point (eq. 2), world axes [3]" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.moment[1]" valueReference="24" description="external moment on the end-effector frame, world axes (pose task; with other tasks it is cancelled like a virtual-point force) [1]" causality="input" variability="continuous">
+      <Real unit="N.m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.moment[2]" valueReference="25" description="external moment on the end-effector frame, world axes (pose task; with other tasks it is cancelled like a virtual-point force) [2]" causality="input" variability="continuous">
+      <Real unit="N.m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.moment[3]" valueReference="26" description="external moment on the end-effector frame, world axes (pose task; with other tasks it is cancelled like a virtual-point force) [3]" causality="input" variability="continuous">
+      <Real unit="N.m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.x_d[1]" valueReference="27" description="desired end-effector coordinate X_d, position x (read when ee_trajectory = 0, inputs)" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.x_d[2]" valueReference="28" description="desired end-effector coordinate X_d, position y (read when ee_trajectory = 0, inputs)" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.x_d[3]" valueReference="29" description="desired end-effector coordinate X_d, position z (read when ee_trajectory = 0, inputs)" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.x_d[4]" valueReference="30" description="desired end-effector coordinate X_d, rotation vector x (read when ee_trajectory = 0, inputs)" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.x_d[5]" valueReference="31" description="desired end-effector coordinate X_d, rotation vector y (read when ee_trajectory = 0, inputs)" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.x_d[6]" valueReference="32" description="desired end-effector coordinate X_d, rotation vector z (read when ee_trajectory = 0, inputs)" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.dx_d[1]" valueReference="33" description="desired end-effector rate Ẋ_d, position x (read when ee_trajectory = 0, inputs)" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.dx_d[2]" valueReference="34" description="desired end-effector rate Ẋ_d, position y (read when ee_trajectory = 0, inputs)" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.dx_d[3]" valueReference="35" description="desired end-effector rate Ẋ_d, position z (read when ee_trajectory = 0, inputs)" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.dx_d[4]" valueReference="36" description="desired end-effector rate Ẋ_d, rotation vector x (read when ee_trajectory = 0, inputs)" causality="input" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.dx_d[5]" valueReference="37" description="desired end-effector rate Ẋ_d, rotation vector y (read when ee_trajectory = 0, inputs)" causality="input" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.dx_d[6]" valueReference="38" description="desired end-effector rate Ẋ_d, rotation vector z (read when ee_trajectory = 0, inputs)" causality="input" variability="continuous">
+      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.ddx_d[1]" valueReference="39" description="desired end-effector acceleration Ẍ_d, position x (read when ee_trajectory = 0, inputs)" causality="input" variability="continuous">
+      <Real unit="m/s2" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.ddx_d[2]" valueReference="40" description="desired end-effector acceleration Ẍ_d, position y (read when ee_trajectory = 0, inputs)" causality="input" variability="continuous">
+      <Real unit="m/s2" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.ddx_d[3]" valueReference="41" description="desired end-effector acceleration Ẍ_d, position z (read when ee_trajectory = 0, inputs)" causality="input" variability="continuous">
+      <Real unit="m/s2" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.ddx_d[4]" valueReference="42" description="desired end-effector acceleration Ẍ_d, rotation vector x (read when ee_trajectory = 0, inputs)" causality="input" variability="continuous">
+      <Real unit="rad/s2" displayUnit="deg/s2" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.ddx_d[5]" valueReference="43" description="desired end-effector acceleration Ẍ_d, rotation vector y (read when ee_trajectory = 0, inputs)" causality="input" variability="continuous">
+      <Real unit="rad/s2" displayUnit="deg/s2" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.ddx_d[6]" valueReference="44" description="desired end-effector acceleration Ẍ_d, rotation vector z (read when ee_trajectory = 0, inputs)" causality="input" variability="continuous">
+      <Real unit="rad/s2" displayUnit="deg/s2" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="vp.elbow.force[1]" valueReference="45" description="external force on virtual point &apos;elbow&apos; (frame iiwa_link_4, offset [0.0, 0.0, 0.0]), world axes (eqs. 12-13) [1]" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="vp.elbow.force[2]" valueReference="46" description="external force on virtual point &apos;elbow&apos; (frame iiwa_link_4, offset [0.0, 0.0, 0.0]), world axes (eqs. 12-13) [2]" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="vp.elbow.force[3]" valueReference="47" description="external force on virtual point &apos;elbow&apos; (frame iiwa_link_4, offset [0.0, 0.0, 0.0]), world axes (eqs. 12-13) [3]" causality="input" variability="continuous">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="vp.elbow.x_d[1]" valueReference="48" description="desired position X_v^d of virtual point &apos;elbow&apos; (frame iiwa_link_4, offset [0.0, 0.0, 0.0]) (read when vp_trajectory = 1, inputs) along (0.0000, 1.0000, 0.0000)" causality="input" variability="continuous">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="vp.elbow.dx_d[1]" valueReference="49" description="desired velocity of virtual point &apos;elbow&apos; (frame iiwa_link_4, offset [0.0, 0.0, 0.0]) (read when vp_trajectory = 1, inputs) along (0.0000, 1.0000, 0.0000)" causality="input" variability="continuous">
+      <Real unit="m/s" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="vp.elbow.ddx_d[1]" valueReference="50" description="desired acceleration of virtual point &apos;elbow&apos; (frame iiwa_link_4, offset [0.0, 0.0, 0.0]) (read when vp_trajectory = 1, inputs) along (0.0000, 1.0000, 0.0000)" causality="input" variability="continuous">
+      <Real unit="m/s2" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="vp.elbow.x[1]" valueReference="51" description="world coordinate X_v of virtual point &apos;elbow&apos; (frame iiwa_link_4, offset [0.0, 0.0, 0.0]) along (0.0000, 1.0000, 0.0000)" causality="output" variability="discrete" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="vp.elbow.dx[1]" valueReference="52" description="deviation dX_v = X_v − X_v^d of virtual point &apos;elbow&apos; (frame iiwa_link_4, offset [0.0, 0.0, 0.0]) along (0.0000, 1.0000, 0.0000)" causality="output" variability="discrete" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="vp.elbow.inertia[1,1]" valueReference="53" description="target inertia M_v of virtual point &apos;elbow&apos; (eq. 14), row along (0.0000, 1.0000, 0.0000), column along (0.0000, 1.0000, 0.0000) (kg); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real unit="kg" start="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="vp.elbow.damping[1,1]" valueReference="54" description="target damping B_v of virtual point &apos;elbow&apos; (eq. 14), row along (0.0000, 1.0000, 0.0000), column along (0.0000, 1.0000, 0.0000) (N.s/m); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real unit="N.s/m" start="30.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="vp.elbow.stiffness[1,1]" valueReference="55" description="target stiffness K_v of virtual point &apos;elbow&apos; (eq. 14), row along (0.0000, 1.0000, 0.0000), column along (0.0000, 1.0000, 0.0000) (N/m); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real unit="N/m" start="300.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau[1]" valueReference="56" description="commanded torque τ (eq. 13; 0 before the first step) of joint iiwa_joint_1" causality="output" variability="discrete" initial="exact">
+      <Real unit="N.m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau[2]" valueReference="57" description="commanded torque τ (eq. 13; 0 before the first step) of joint iiwa_joint_2" causality="output" variability="discrete" initial="exact">
+      <Real unit="N.m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau[3]" valueReference="58" description="commanded torque τ (eq. 13; 0 before the first step) of joint iiwa_joint_3" causality="output" variability="discrete" initial="exact">
+      <Real unit="N.m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau[4]" valueReference="59" description="commanded torque τ (eq. 13; 0 before the first step) of joint iiwa_joint_4" causality="output" variability="discrete" initial="exact">
+      <Real unit="N.m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau[5]" valueReference="60" description="commanded torque τ (eq. 13; 0 before the first step) of joint iiwa_joint_5" causality="output" variability="discrete" initial="exact">
+      <Real unit="N.m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau[6]" valueReference="61" description="commanded torque τ (eq. 13; 0 before the first step) of joint iiwa_joint_6" causality="output" variability="discrete" initial="exact">
+      <Real unit="N.m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau[7]" valueReference="62" description="commanded torque τ (eq. 13; 0 before the first step) of joint iiwa_joint_7" causality="output" variability="discrete" initial="exact">
+      <Real unit="N.m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.x[1]" valueReference="63" description="end-effector task coordinate X (φ unwrapped), position x" causality="output" variability="discrete" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.x[2]" valueReference="64" description="end-effector task coordinate X (φ unwrapped), position y" causality="output" variability="discrete" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.x[3]" valueReference="65" description="end-effector task coordinate X (φ unwrapped), position z" causality="output" variability="discrete" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.x[4]" valueReference="66" description="end-effector task coordinate X (φ unwrapped), rotation vector x" causality="output" variability="discrete" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.x[5]" valueReference="67" description="end-effector task coordinate X (φ unwrapped), rotation vector y" causality="output" variability="discrete" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.x[6]" valueReference="68" description="end-effector task coordinate X (φ unwrapped), rotation vector z" causality="output" variability="discrete" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.dx[1]" valueReference="69" description="end-effector deviation dX = X − X_d, position x" causality="output" variability="discrete" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.dx[2]" valueReference="70" description="end-effector deviation dX = X − X_d, position y" causality="output" variability="discrete" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.dx[3]" valueReference="71" description="end-effector deviation dX = X − X_d, position z" causality="output" variability="discrete" initial="exact">
+      <Real unit="m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.dx[4]" valueReference="72" description="end-effector deviation dX = X − X_d, rotation vector x" causality="output" variability="discrete" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.dx[5]" valueReference="73" description="end-effector deviation dX = X − X_d, rotation vector y" causality="output" variability="discrete" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.dx[6]" valueReference="74" description="end-effector deviation dX = X − X_d, rotation vector z" causality="output" variability="discrete" initial="exact">
+      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="rank_class" valueReference="75" description="Theorem 1 class of J_c = [J_v; J]: 0 no sub-task, 1 redundant, 2 non-singular, 3 over-constrained, 4 singular" causality="output" variability="discrete" initial="exact">
+      <Integer start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="jc_rank" valueReference="76" description="numerical rank of the row-normalised J_c (active virtual rows and the task rows)" causality="output" variability="discrete" initial="exact">
+      <Integer start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="near_singular" valueReference="77" description="Λ is damped along at least one direction (end-effector impedance relaxed there)" causality="output" variability="discrete" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="singularity_measure" valueReference="78" description="smallest eigenvalue of M_e^½ J M⁻¹ Jᵀ M_e^½ (target over apparent inertia; 0 at a singularity)" causality="output" variability="discrete" initial="exact">
+      <Real unit="1" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fault" valueReference="79" description="active fault: 0 none, 1 non-finite input, 2 joint position out of range, 3 joint velocity out of range, 4 numerical failure, 5 input size" causality="output" variability="discrete" initial="exact">
+      <Integer start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="saturated" valueReference="80" description="some |τ_i| reached tau_max[i]" causality="output" variability="discrete" initial="exact">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.inertia[1,1]" valueReference="81" description="target inertia M_e of the end effector (eq. 2), row position x, column position x (kg); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real unit="kg" start="2.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.inertia[1,2]" valueReference="82" description="target inertia M_e of the end effector (eq. 2), row position x, column position y (kg); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real unit="kg" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.inertia[1,3]" valueReference="83" description="target inertia M_e of the end effector (eq. 2), row position x, column position z (kg); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real unit="kg" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.inertia[1,4]" valueReference="84" description="target inertia M_e of the end effector (eq. 2), row position x, column rotation vector x (N.s2/rad); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.inertia[1,5]" valueReference="85" description="target inertia M_e of the end effector (eq. 2), row position x, column rotation vector y (N.s2/rad); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.inertia[1,6]" valueReference="86" description="target inertia M_e of the end effector (eq. 2), row position x, column rotation vector z (N.s2/rad); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.inertia[2,1]" valueReference="87" description="target inertia M_e of the end effector (eq. 2), row position y, column position x (kg); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real unit="kg" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.inertia[2,2]" valueReference="88" description="target inertia M_e of the end effector (eq. 2), row position y, column position y (kg); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real unit="kg" start="2.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.inertia[2,3]" valueReference="89" description="target inertia M_e of the end effector (eq. 2), row position y, column position z (kg); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real unit="kg" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.inertia[2,4]" valueReference="90" description="target inertia M_e of the end effector (eq. 2), row position y, column rotation vector x (N.s2/rad); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.inertia[2,5]" valueReference="91" description="target inertia M_e of the end effector (eq. 2), row position y, column rotation vector y (N.s2/rad); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.inertia[2,6]" valueReference="92" description="target inertia M_e of the end effector (eq. 2), row position y, column rotation vector z (N.s2/rad); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.inertia[3,1]" valueReference="93" description="target inertia M_e of the end effector (eq. 2), row position z, column position x (kg); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real unit="kg" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.inertia[3,2]" valueReference="94" description="target inertia M_e of the end effector (eq. 2), row position z, column position y (kg); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real unit="kg" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.inertia[3,3]" valueReference="95" description="target inertia M_e of the end effector (eq. 2), row position z, column position z (kg); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real unit="kg" start="2.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.inertia[3,4]" valueReference="96" description="target inertia M_e of the end effector (eq. 2), row position z, column rotation vector x (N.s2/rad); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.inertia[3,5]" valueReference="97" description="target inertia M_e of the end effector (eq. 2), row position z, column rotation vector y (N.s2/rad); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.inertia[3,6]" valueReference="98" description="target inertia M_e of the end effector (eq. 2), row position z, column rotation vector z (N.s2/rad); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.inertia[4,1]" valueReference="99" description="target inertia M_e of the end effector (eq. 2), row rotation vector x, column position x (kg.m); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.inertia[4,2]" valueReference="100" description="target inertia M_e of the end effector (eq. 2), row rotation vector x, column position y (kg.m); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.inertia[4,3]" valueReference="101" description="target inertia M_e of the end effector (eq. 2), row rotation vector x, column position z (kg.m); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.inertia[4,4]" valueReference="102" description="target inertia M_e of the end effector (eq. 2), row rotation vector x, column rotation vector x (kg.m2); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real unit="kg.m2" start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.inertia[4,5]" valueReference="103" description="target inertia M_e of the end effector (eq. 2), row rotation vector x, column rotation vector y (kg.m2); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real unit="kg.m2" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.inertia[4,6]" valueReference="104" description="target inertia M_e of the end effector (eq. 2), row rotation vector x, column rotation vector z (kg.m2); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real unit="kg.m2" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.inertia[5,1]" valueReference="105" description="target inertia M_e of the end effector (eq. 2), row rotation vector y, column position x (kg.m); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.inertia[5,2]" valueReference="106" description="target inertia M_e of the end effector (eq. 2), row rotation vector y, column position y (kg.m); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.inertia[5,3]" valueReference="107" description="target inertia M_e of the end effector (eq. 2), row rotation vector y, column position z (kg.m); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.inertia[5,4]" valueReference="108" description="target inertia M_e of the end effector (eq. 2), row rotation vector y, column rotation vector x (kg.m2); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real unit="kg.m2" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.inertia[5,5]" valueReference="109" description="target inertia M_e of the end effector (eq. 2), row rotation vector y, column rotation vector y (kg.m2); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real unit="kg.m2" start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.inertia[5,6]" valueReference="110" description="target inertia M_e of the end effector (eq. 2), row rotation vector y, column rotation vector z (kg.m2); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real unit="kg.m2" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.inertia[6,1]" valueReference="111" description="target inertia M_e of the end effector (eq. 2), row rotation vector z, column position x (kg.m); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.inertia[6,2]" valueReference="112" description="target inertia M_e of the end effector (eq. 2), row rotation vector z, column position y (kg.m); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.inertia[6,3]" valueReference="113" description="target inertia M_e of the end effector (eq. 2), row rotation vector z, column position z (kg.m); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.inertia[6,4]" valueReference="114" description="target inertia M_e of the end effector (eq. 2), row rotation vector z, column rotation vector x (kg.m2); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real unit="kg.m2" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.inertia[6,5]" valueReference="115" description="target inertia M_e of the end effector (eq. 2), row rotation vector z, column rotation vector y (kg.m2); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real unit="kg.m2" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.inertia[6,6]" valueReference="116" description="target inertia M_e of the end effector (eq. 2), row rotation vector z, column rotation vector z (kg.m2); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real unit="kg.m2" start="0.05"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.damping[1,1]" valueReference="117" description="target damping B_e of the end effector (eq. 2), row position x, column position x (N.s/m); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real unit="N.s/m" start="60.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.damping[1,2]" valueReference="118" description="target damping B_e of the end effector (eq. 2), row position x, column position y (N.s/m); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real unit="N.s/m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.damping[1,3]" valueReference="119" description="target damping B_e of the end effector (eq. 2), row position x, column position z (N.s/m); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real unit="N.s/m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.damping[1,4]" valueReference="120" description="target damping B_e of the end effector (eq. 2), row position x, column rotation vector x (N.s/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.damping[1,5]" valueReference="121" description="target damping B_e of the end effector (eq. 2), row position x, column rotation vector y (N.s/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.damping[1,6]" valueReference="122" description="target damping B_e of the end effector (eq. 2), row position x, column rotation vector z (N.s/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.damping[2,1]" valueReference="123" description="target damping B_e of the end effector (eq. 2), row position y, column position x (N.s/m); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real unit="N.s/m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.damping[2,2]" valueReference="124" description="target damping B_e of the end effector (eq. 2), row position y, column position y (N.s/m); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real unit="N.s/m" start="60.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.damping[2,3]" valueReference="125" description="target damping B_e of the end effector (eq. 2), row position y, column position z (N.s/m); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real unit="N.s/m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.damping[2,4]" valueReference="126" description="target damping B_e of the end effector (eq. 2), row position y, column rotation vector x (N.s/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.damping[2,5]" valueReference="127" description="target damping B_e of the end effector (eq. 2), row position y, column rotation vector y (N.s/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.damping[2,6]" valueReference="128" description="target damping B_e of the end effector (eq. 2), row position y, column rotation vector z (N.s/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.damping[3,1]" valueReference="129" description="target damping B_e of the end effector (eq. 2), row position z, column position x (N.s/m); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real unit="N.s/m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.damping[3,2]" valueReference="130" description="target damping B_e of the end effector (eq. 2), row position z, column position y (N.s/m); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real unit="N.s/m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.damping[3,3]" valueReference="131" description="target damping B_e of the end effector (eq. 2), row position z, column position z (N.s/m); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real unit="N.s/m" start="60.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.damping[3,4]" valueReference="132" description="target damping B_e of the end effector (eq. 2), row position z, column rotation vector x (N.s/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.damping[3,5]" valueReference="133" description="target damping B_e of the end effector (eq. 2), row position z, column rotation vector y (N.s/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.damping[3,6]" valueReference="134" description="target damping B_e of the end effector (eq. 2), row position z, column rotation vector z (N.s/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.damping[4,1]" valueReference="135" description="target damping B_e of the end effector (eq. 2), row rotation vector x, column position x (N.s); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.damping[4,2]" valueReference="136" description="target damping B_e of the end effector (eq. 2), row rotation vector x, column position y (N.s); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.damping[4,3]" valueReference="137" description="target damping B_e of the end effector (eq. 2), row rotation vector x, column position z (N.s); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.damping[4,4]" valueReference="138" description="target damping B_e of the end effector (eq. 2), row rotation vector x, column rotation vector x (N.m.s/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real unit="N.m.s/rad" start="2.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.damping[4,5]" valueReference="139" description="target damping B_e of the end effector (eq. 2), row rotation vector x, column rotation vector y (N.m.s/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real unit="N.m.s/rad" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.damping[4,6]" valueReference="140" description="target damping B_e of the end effector (eq. 2), row rotation vector x, column rotation vector z (N.m.s/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real unit="N.m.s/rad" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.damping[5,1]" valueReference="141" description="target damping B_e of the end effector (eq. 2), row rotation vector y, column position x (N.s); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.damping[5,2]" valueReference="142" description="target damping B_e of the end effector (eq. 2), row rotation vector y, column position y (N.s); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.damping[5,3]" valueReference="143" description="target damping B_e of the end effector (eq. 2), row rotation vector y, column position z (N.s); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.damping[5,4]" valueReference="144" description="target damping B_e of the end effector (eq. 2), row rotation vector y, column rotation vector x (N.m.s/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real unit="N.m.s/rad" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.damping[5,5]" valueReference="145" description="target damping B_e of the end effector (eq. 2), row rotation vector y, column rotation vector y (N.m.s/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real unit="N.m.s/rad" start="2.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.damping[5,6]" valueReference="146" description="target damping B_e of the end effector (eq. 2), row rotation vector y, column rotation vector z (N.m.s/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real unit="N.m.s/rad" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.damping[6,1]" valueReference="147" description="target damping B_e of the end effector (eq. 2), row rotation vector z, column position x (N.s); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.damping[6,2]" valueReference="148" description="target damping B_e of the end effector (eq. 2), row rotation vector z, column position y (N.s); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.damping[6,3]" valueReference="149" description="target damping B_e of the end effector (eq. 2), row rotation vector z, column position z (N.s); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.damping[6,4]" valueReference="150" description="target damping B_e of the end effector (eq. 2), row rotation vector z, column rotation vector x (N.m.s/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real unit="N.m.s/rad" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.damping[6,5]" valueReference="151" description="target damping B_e of the end effector (eq. 2), row rotation vector z, column rotation vector y (N.m.s/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real unit="N.m.s/rad" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.damping[6,6]" valueReference="152" description="target damping B_e of the end effector (eq. 2), row rotation vector z, column rotation vector z (N.m.s/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real unit="N.m.s/rad" start="2.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.stiffness[1,1]" valueReference="153" description="target stiffness K_e of the end effector (eq. 2), row position x, column position x (N/m); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real unit="N/m" start="600.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.stiffness[1,2]" valueReference="154" description="target stiffness K_e of the end effector (eq. 2), row position x, column position y (N/m); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real unit="N/m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.stiffness[1,3]" valueReference="155" description="target stiffness K_e of the end effector (eq. 2), row position x, column position z (N/m); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real unit="N/m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.stiffness[1,4]" valueReference="156" description="target stiffness K_e of the end effector (eq. 2), row position x, column rotation vector x (N/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.stiffness[1,5]" valueReference="157" description="target stiffness K_e of the end effector (eq. 2), row position x, column rotation vector y (N/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.stiffness[1,6]" valueReference="158" description="target stiffness K_e of the end effector (eq. 2), row position x, column rotation vector z (N/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.stiffness[2,1]" valueReference="159" description="target stiffness K_e of the end effector (eq. 2), row position y, column position x (N/m); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real unit="N/m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.stiffness[2,2]" valueReference="160" description="target stiffness K_e of the end effector (eq. 2), row position y, column position y (N/m); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real unit="N/m" start="600.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.stiffness[2,3]" valueReference="161" description="target stiffness K_e of the end effector (eq. 2), row position y, column position z (N/m); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real unit="N/m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.stiffness[2,4]" valueReference="162" description="target stiffness K_e of the end effector (eq. 2), row position y, column rotation vector x (N/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.stiffness[2,5]" valueReference="163" description="target stiffness K_e of the end effector (eq. 2), row position y, column rotation vector y (N/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.stiffness[2,6]" valueReference="164" description="target stiffness K_e of the end effector (eq. 2), row position y, column rotation vector z (N/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.stiffness[3,1]" valueReference="165" description="target stiffness K_e of the end effector (eq. 2), row position z, column position x (N/m); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real unit="N/m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.stiffness[3,2]" valueReference="166" description="target stiffness K_e of the end effector (eq. 2), row position z, column position y (N/m); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real unit="N/m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.stiffness[3,3]" valueReference="167" description="target stiffness K_e of the end effector (eq. 2), row position z, column position z (N/m); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real unit="N/m" start="600.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.stiffness[3,4]" valueReference="168" description="target stiffness K_e of the end effector (eq. 2), row position z, column rotation vector x (N/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.stiffness[3,5]" valueReference="169" description="target stiffness K_e of the end effector (eq. 2), row position z, column rotation vector y (N/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.stiffness[3,6]" valueReference="170" description="target stiffness K_e of the end effector (eq. 2), row position z, column rotation vector z (N/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.stiffness[4,1]" valueReference="171" description="target stiffness K_e of the end effector (eq. 2), row rotation vector x, column position x (N); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.stiffness[4,2]" valueReference="172" description="target stiffness K_e of the end effector (eq. 2), row rotation vector x, column position y (N); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.stiffness[4,3]" valueReference="173" description="target stiffness K_e of the end effector (eq. 2), row rotation vector x, column position z (N); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.stiffness[4,4]" valueReference="174" description="target stiffness K_e of the end effector (eq. 2), row rotation vector x, column rotation vector x (N.m/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real unit="N.m/rad" start="20.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.stiffness[4,5]" valueReference="175" description="target stiffness K_e of the end effector (eq. 2), row rotation vector x, column rotation vector y (N.m/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real unit="N.m/rad" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.stiffness[4,6]" valueReference="176" description="target stiffness K_e of the end effector (eq. 2), row rotation vector x, column rotation vector z (N.m/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real unit="N.m/rad" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.stiffness[5,1]" valueReference="177" description="target stiffness K_e of the end effector (eq. 2), row rotation vector y, column position x (N); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.stiffness[5,2]" valueReference="178" description="target stiffness K_e of the end effector (eq. 2), row rotation vector y, column position y (N); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.stiffness[5,3]" valueReference="179" description="target stiffness K_e of the end effector (eq. 2), row rotation vector y, column position z (N); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.stiffness[5,4]" valueReference="180" description="target stiffness K_e of the end effector (eq. 2), row rotation vector y, column rotation vector x (N.m/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real unit="N.m/rad" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.stiffness[5,5]" valueReference="181" description="target stiffness K_e of the end effector (eq. 2), row rotation vector y, column rotation vector y (N.m/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real unit="N.m/rad" start="20.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.stiffness[5,6]" valueReference="182" description="target stiffness K_e of the end effector (eq. 2), row rotation vector y, column rotation vector z (N.m/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real unit="N.m/rad" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.stiffness[6,1]" valueReference="183" description="target stiffness K_e of the end effector (eq. 2), row rotation vector z, column position x (N); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.stiffness[6,2]" valueReference="184" description="target stiffness K_e of the end effector (eq. 2), row rotation vector z, column position y (N); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.stiffness[6,3]" valueReference="185" description="target stiffness K_e of the end effector (eq. 2), row rotation vector z, column position z (N); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real unit="N" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.stiffness[6,4]" valueReference="186" description="target stiffness K_e of the end effector (eq. 2), row rotation vector z, column rotation vector x (N.m/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real unit="N.m/rad" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.stiffness[6,5]" valueReference="187" description="target stiffness K_e of the end effector (eq. 2), row rotation vector z, column rotation vector y (N.m/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real unit="N.m/rad" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.stiffness[6,6]" valueReference="188" description="target stiffness K_e of the end effector (eq. 2), row rotation vector z, column rotation vector z (N.m/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+      <Real unit="N.m/rad" start="20.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="mode" valueReference="189" description="0 conventional impedance control (τ_add = 0), 1 multi-point impedance control; fixed (to switch the sub-task off at run time, set the virtual impedances to zero: rank_class becomes 0)" causality="parameter" variability="fixed">
+      <Integer min="0" max="1" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee_trajectory" valueReference="190" description="desired end-effector trajectory: 0 the inputs ee.x_d, ee.dx_d, ee.ddx_d, 1 hold X(t0)" causality="parameter" variability="fixed">
+      <Integer min="0" max="1" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="vp_trajectory" valueReference="191" description="desired virtual-point trajectories: 0 hold X_v(t0) (the paper&apos;s choice), 1 the inputs vp.&lt;name&gt;.x_d, dx_d, ddx_d" causality="parameter" variability="fixed">
+      <Integer min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="acceleration_source" valueReference="192" description="q̈ of eq. 16: 0 model (solves the algebraic loop, eq. 18 exact), 1 the ddq input, 2 filtered differentiation of dq (acceleration_cutoff)" causality="parameter" variability="fixed">
+      <Integer min="0" max="2" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="acceleration_cutoff" valueReference="193" description="cutoff of the acceleration filter (acceleration_source = 2), below 1/(2 control_period)" causality="parameter" variability="fixed">
+      <Real unit="Hz" min="0.0" start="250.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="control_period" valueReference="194" description="control period Δt (&gt; 0): the law runs at t0 + k Δt" causality="parameter" variability="fixed">
+      <Real unit="s" min="0.0" max="1.0" start="0.001"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_max[1]" valueReference="195" description="torque limit (&gt; 0) of joint iiwa_joint_1" causality="parameter" variability="fixed">
+      <Real unit="N.m" min="0.0" start="320.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_max[2]" valueReference="196" description="torque limit (&gt; 0) of joint iiwa_joint_2" causality="parameter" variability="fixed">
+      <Real unit="N.m" min="0.0" start="320.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_max[3]" valueReference="197" description="torque limit (&gt; 0) of joint iiwa_joint_3" causality="parameter" variability="fixed">
+      <Real unit="N.m" min="0.0" start="176.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_max[4]" valueReference="198" description="torque limit (&gt; 0) of joint iiwa_joint_4" causality="parameter" variability="fixed">
+      <Real unit="N.m" min="0.0" start="176.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_max[5]" valueReference="199" description="torque limit (&gt; 0) of joint iiwa_joint_5" causality="parameter" variability="fixed">
+      <Real unit="N.m" min="0.0" start="110.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_max[6]" valueReference="200" description="torque limit (&gt; 0) of joint iiwa_joint_6" causality="parameter" variability="fixed">
+      <Real unit="N.m" min="0.0" start="40.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="tau_max[7]" valueReference="201" description="torque limit (&gt; 0) of joint iiwa_joint_7" causality="parameter" variability="fixed">
+      <Real unit="N.m" min="0.0" start="40.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="fault.hold_periods" valueReference="202" description="fault policy: control periods the last valid torque is held" causality="parameter" variability="fixed">
+      <Integer min="0" start="5"/>
+    </ScalarVariable>
+    <ScalarVariable name="fault.ramp_periods" valueReference="203" description="fault policy: control periods of the ramp to the safe torque g(q) − D q̇" causality="parameter" variability="fixed">
+      <Integer min="0" start="100"/>
+    </ScalarVariable>
+    <ScalarVariable name="fault.joint_damping" valueReference="204" description="fault policy: joint damping D of the safe torque (stable while D Δt / I &lt; 2)" causality="parameter" variability="fixed">
+      <Real unit="N.m.s/rad" min="0.0" start="0.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="null_space_damping" valueReference="205" description="joint damping applied through the projector to null-space motion no virtual row covers (0 in the paper)" causality="parameter" variability="fixed">
+      <Real unit="N.m.s/rad" min="0.0" start="0.5"/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="52" dependencies=""/>
+      <Unknown index="53" dependencies=""/>
+      <Unknown index="57" dependencies=""/>
+      <Unknown index="58" dependencies=""/>
+      <Unknown index="59" dependencies=""/>
+      <Unknown index="60" dependencies=""/>
+      <Unknown index="61" dependencies=""/>
+      <Unknown index="62" dependencies=""/>
+      <Unknown index="63" dependencies=""/>
+      <Unknown index="64" dependencies=""/>
+      <Unknown index="65" dependencies=""/>
+      <Unknown index="66" dependencies=""/>
+      <Unknown index="67" dependencies=""/>
+      <Unknown index="68" dependencies=""/>
+      <Unknown index="69" dependencies=""/>
+      <Unknown index="70" dependencies=""/>
+      <Unknown index="71" dependencies=""/>
+      <Unknown index="72" dependencies=""/>
+      <Unknown index="73" dependencies=""/>
+      <Unknown index="74" dependencies=""/>
+      <Unknown index="75" dependencies=""/>
+      <Unknown index="76" dependencies=""/>
+      <Unknown index="77" dependencies=""/>
+      <Unknown index="78" dependencies=""/>
+      <Unknown index="79" dependencies=""/>
+      <Unknown index="80" dependencies=""/>
+      <Unknown index="81" dependencies=""/>
+    </Outputs>
+  </ModelStructure>
+</fmiModelDescription>
