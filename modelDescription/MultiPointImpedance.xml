@@ -2,13 +2,13 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="MultiPointImpedance"
-  guid="{d306790a-9775-4e98-68c0-ed39f7072cb2}"
+  guid="{7d22dcb7-7377-f69a-9537-fc12597c868b}"
   description="Multi-point impedance control (Tsuji et al.) of the 3-joint arm &apos;planar3&apos;: end-effector impedance in polar coordinates, 1 virtual point(s)"
   author="tandem contributors"
   version="0.1.0"
   license="Apache-2.0"
   generationTool="tandem 0.1.0 (Rust FMI 2.0 layer)"
-  generationDateAndTime="2026-12-13T04:48:31Z"
+  generationDateAndTime="2026-12-13T05:19:48Z"
   variableNamingConvention="structured"
   numberOfEventIndicators="0">
   <CoSimulation
@@ -125,13 +125,13 @@
     <ScalarVariable name="ee.force[3]" valueReference="11" description="external force F_e on the end-effector point (eq. 2), world axes [3]" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.moment[1]" valueReference="12" description="external moment on the end-effector frame, world axes (pose task; with other tasks it is cancelled like a virtual-point force) [1]" causality="input" variability="continuous">
+    <ScalarVariable name="ee.moment[1]" valueReference="12" description="external moment on the end-effector frame, world axes (part of F_e in the pose task; with other tasks its effect on the end effector is cancelled in multi-point mode, eq. 13) [1]" causality="input" variability="continuous">
       <Real unit="N.m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.moment[2]" valueReference="13" description="external moment on the end-effector frame, world axes (pose task; with other tasks it is cancelled like a virtual-point force) [2]" causality="input" variability="continuous">
+    <ScalarVariable name="ee.moment[2]" valueReference="13" description="external moment on the end-effector frame, world axes (part of F_e in the pose task; with other tasks its effect on the end effector is cancelled in multi-point mode, eq. 13) [2]" causality="input" variability="continuous">
       <Real unit="N.m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.moment[3]" valueReference="14" description="external moment on the end-effector frame, world axes (pose task; with other tasks it is cancelled like a virtual-point force) [3]" causality="input" variability="continuous">
+    <ScalarVariable name="ee.moment[3]" valueReference="14" description="external moment on the end-effector frame, world axes (part of F_e in the pose task; with other tasks its effect on the end effector is cancelled in multi-point mode, eq. 13) [3]" causality="input" variability="continuous">
       <Real unit="N.m" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.x_d[1]" valueReference="15" description="desired end-effector coordinate X_d, φ (angle about the centre) (read when ee_trajectory = 0, inputs)" causality="input" variability="continuous">
@@ -161,34 +161,34 @@
     <ScalarVariable name="vp.joint3.force[3]" valueReference="23" description="external force on virtual point &apos;joint3&apos; (frame link3, offset [0.0, 0.0, 0.0]), world axes (eqs. 12-13) [3]" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="vp.joint3.x_d[1]" valueReference="24" description="desired position X_v^d of virtual point &apos;joint3&apos; (frame link3, offset [0.0, 0.0, 0.0]) (read when vp_trajectory = 1, inputs) along (1.0000, 0.0000, 0.0000)" causality="input" variability="continuous">
+    <ScalarVariable name="vp.joint3.x_d[1]" valueReference="24" description="desired position X_v^d along (1.0000, 0.0000, 0.0000), virtual point &apos;joint3&apos; (frame link3, offset [0.0, 0.0, 0.0]) (read when vp_trajectory = 1, inputs)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="vp.joint3.x_d[2]" valueReference="25" description="desired position X_v^d of virtual point &apos;joint3&apos; (frame link3, offset [0.0, 0.0, 0.0]) (read when vp_trajectory = 1, inputs) along (0.0000, 1.0000, 0.0000)" causality="input" variability="continuous">
+    <ScalarVariable name="vp.joint3.x_d[2]" valueReference="25" description="desired position X_v^d along (0.0000, 1.0000, 0.0000), virtual point &apos;joint3&apos; (frame link3, offset [0.0, 0.0, 0.0]) (read when vp_trajectory = 1, inputs)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="vp.joint3.dx_d[1]" valueReference="26" description="desired velocity of virtual point &apos;joint3&apos; (frame link3, offset [0.0, 0.0, 0.0]) (read when vp_trajectory = 1, inputs) along (1.0000, 0.0000, 0.0000)" causality="input" variability="continuous">
+    <ScalarVariable name="vp.joint3.dx_d[1]" valueReference="26" description="desired velocity along (1.0000, 0.0000, 0.0000), virtual point &apos;joint3&apos; (frame link3, offset [0.0, 0.0, 0.0]) (read when vp_trajectory = 1, inputs)" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="vp.joint3.dx_d[2]" valueReference="27" description="desired velocity of virtual point &apos;joint3&apos; (frame link3, offset [0.0, 0.0, 0.0]) (read when vp_trajectory = 1, inputs) along (0.0000, 1.0000, 0.0000)" causality="input" variability="continuous">
+    <ScalarVariable name="vp.joint3.dx_d[2]" valueReference="27" description="desired velocity along (0.0000, 1.0000, 0.0000), virtual point &apos;joint3&apos; (frame link3, offset [0.0, 0.0, 0.0]) (read when vp_trajectory = 1, inputs)" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="vp.joint3.ddx_d[1]" valueReference="28" description="desired acceleration of virtual point &apos;joint3&apos; (frame link3, offset [0.0, 0.0, 0.0]) (read when vp_trajectory = 1, inputs) along (1.0000, 0.0000, 0.0000)" causality="input" variability="continuous">
+    <ScalarVariable name="vp.joint3.ddx_d[1]" valueReference="28" description="desired acceleration along (1.0000, 0.0000, 0.0000), virtual point &apos;joint3&apos; (frame link3, offset [0.0, 0.0, 0.0]) (read when vp_trajectory = 1, inputs)" causality="input" variability="continuous">
       <Real unit="m/s2" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="vp.joint3.ddx_d[2]" valueReference="29" description="desired acceleration of virtual point &apos;joint3&apos; (frame link3, offset [0.0, 0.0, 0.0]) (read when vp_trajectory = 1, inputs) along (0.0000, 1.0000, 0.0000)" causality="input" variability="continuous">
+    <ScalarVariable name="vp.joint3.ddx_d[2]" valueReference="29" description="desired acceleration along (0.0000, 1.0000, 0.0000), virtual point &apos;joint3&apos; (frame link3, offset [0.0, 0.0, 0.0]) (read when vp_trajectory = 1, inputs)" causality="input" variability="continuous">
       <Real unit="m/s2" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="vp.joint3.x[1]" valueReference="30" description="world coordinate X_v of virtual point &apos;joint3&apos; (frame link3, offset [0.0, 0.0, 0.0]) along (1.0000, 0.0000, 0.0000)" causality="output" variability="discrete" initial="exact">
+    <ScalarVariable name="vp.joint3.x[1]" valueReference="30" description="world coordinate X_v along (1.0000, 0.0000, 0.0000), virtual point &apos;joint3&apos; (frame link3, offset [0.0, 0.0, 0.0])" causality="output" variability="discrete" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="vp.joint3.x[2]" valueReference="31" description="world coordinate X_v of virtual point &apos;joint3&apos; (frame link3, offset [0.0, 0.0, 0.0]) along (0.0000, 1.0000, 0.0000)" causality="output" variability="discrete" initial="exact">
+    <ScalarVariable name="vp.joint3.x[2]" valueReference="31" description="world coordinate X_v along (0.0000, 1.0000, 0.0000), virtual point &apos;joint3&apos; (frame link3, offset [0.0, 0.0, 0.0])" causality="output" variability="discrete" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="vp.joint3.dx[1]" valueReference="32" description="deviation dX_v = X_v − X_v^d of virtual point &apos;joint3&apos; (frame link3, offset [0.0, 0.0, 0.0]) along (1.0000, 0.0000, 0.0000)" causality="output" variability="discrete" initial="exact">
+    <ScalarVariable name="vp.joint3.dx[1]" valueReference="32" description="deviation dX_v = X_v − X_v^d along (1.0000, 0.0000, 0.0000), virtual point &apos;joint3&apos; (frame link3, offset [0.0, 0.0, 0.0])" causality="output" variability="discrete" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="vp.joint3.dx[2]" valueReference="33" description="deviation dX_v = X_v − X_v^d of virtual point &apos;joint3&apos; (frame link3, offset [0.0, 0.0, 0.0]) along (0.0000, 1.0000, 0.0000)" causality="output" variability="discrete" initial="exact">
+    <ScalarVariable name="vp.joint3.dx[2]" valueReference="33" description="deviation dX_v = X_v − X_v^d along (0.0000, 1.0000, 0.0000), virtual point &apos;joint3&apos; (frame link3, offset [0.0, 0.0, 0.0])" causality="output" variability="discrete" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="vp.joint3.inertia[1,1]" valueReference="34" description="target inertia M_v of virtual point &apos;joint3&apos; (eq. 14), row along (1.0000, 0.0000, 0.0000), column along (1.0000, 0.0000, 0.0000) (kg); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">

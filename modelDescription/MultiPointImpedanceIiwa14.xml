@@ -2,13 +2,13 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="MultiPointImpedanceIiwa14"
-  guid="{0f5e4cc5-ebd3-0248-cf7d-ccdc03362791}"
+  guid="{4f7a94bf-8280-141d-ade0-f822d46543a0}"
   description="Multi-point impedance control (Tsuji et al.) of the 7-joint arm &apos;iiwa14&apos;: end-effector impedance in pose coordinates, 1 virtual point(s)"
   author="tandem contributors"
   version="0.1.0"
   license="Apache-2.0"
   generationTool="tandem 0.1.0 (Rust FMI 2.0 layer)"
-  generationDateAndTime="2026-12-13T04:48:31Z"
+  generationDateAndTime="2026-12-13T05:19:48Z"
   variableNamingConvention="structured"
   numberOfEventIndicators="0">
   <CoSimulation
@@ -161,13 +161,13 @@
     <ScalarVariable name="ee.force[3]" valueReference="23" description="external force F_e on the end-effector point (eq. 2), world axes [3]" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.moment[1]" valueReference="24" description="external moment on the end-effector frame, world axes (pose task; with other tasks it is cancelled like a virtual-point force) [1]" causality="input" variability="continuous">
+    <ScalarVariable name="ee.moment[1]" valueReference="24" description="external moment on the end-effector frame, world axes (part of F_e in the pose task; with other tasks its effect on the end effector is cancelled in multi-point mode, eq. 13) [1]" causality="input" variability="continuous">
       <Real unit="N.m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.moment[2]" valueReference="25" description="external moment on the end-effector frame, world axes (pose task; with other tasks it is cancelled like a virtual-point force) [2]" causality="input" variability="continuous">
+    <ScalarVariable name="ee.moment[2]" valueReference="25" description="external moment on the end-effector frame, world axes (part of F_e in the pose task; with other tasks its effect on the end effector is cancelled in multi-point mode, eq. 13) [2]" causality="input" variability="continuous">
       <Real unit="N.m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.moment[3]" valueReference="26" description="external moment on the end-effector frame, world axes (pose task; with other tasks it is cancelled like a virtual-point force) [3]" causality="input" variability="continuous">
+    <ScalarVariable name="ee.moment[3]" valueReference="26" description="external moment on the end-effector frame, world axes (part of F_e in the pose task; with other tasks its effect on the end effector is cancelled in multi-point mode, eq. 13) [3]" causality="input" variability="continuous">
       <Real unit="N.m" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.x_d[1]" valueReference="27" description="desired end-effector coordinate X_d, position x (read when ee_trajectory = 0, inputs)" causality="input" variability="continuous">
@@ -233,19 +233,19 @@
     <ScalarVariable name="vp.elbow.force[3]" valueReference="47" description="external force on virtual point &apos;elbow&apos; (frame iiwa_link_4, offset [0.0, 0.0, 0.0]), world axes (eqs. 12-13) [3]" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="vp.elbow.x_d[1]" valueReference="48" description="desired position X_v^d of virtual point &apos;elbow&apos; (frame iiwa_link_4, offset [0.0, 0.0, 0.0]) (read when vp_trajectory = 1, inputs) along (0.0000, 1.0000, 0.0000)" causality="input" variability="continuous">
+    <ScalarVariable name="vp.elbow.x_d[1]" valueReference="48" description="desired position X_v^d along (0.0000, 1.0000, 0.0000), virtual point &apos;elbow&apos; (frame iiwa_link_4, offset [0.0, 0.0, 0.0]) (read when vp_trajectory = 1, inputs)" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="vp.elbow.dx_d[1]" valueReference="49" description="desired velocity of virtual point &apos;elbow&apos; (frame iiwa_link_4, offset [0.0, 0.0, 0.0]) (read when vp_trajectory = 1, inputs) along (0.0000, 1.0000, 0.0000)" causality="input" variability="continuous">
+    <ScalarVariable name="vp.elbow.dx_d[1]" valueReference="49" description="desired velocity along (0.0000, 1.0000, 0.0000), virtual point &apos;elbow&apos; (frame iiwa_link_4, offset [0.0, 0.0, 0.0]) (read when vp_trajectory = 1, inputs)" causality="input" variability="continuous">
       <Real unit="m/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="vp.elbow.ddx_d[1]" valueReference="50" description="desired acceleration of virtual point &apos;elbow&apos; (frame iiwa_link_4, offset [0.0, 0.0, 0.0]) (read when vp_trajectory = 1, inputs) along (0.0000, 1.0000, 0.0000)" causality="input" variability="continuous">
+    <ScalarVariable name="vp.elbow.ddx_d[1]" valueReference="50" description="desired acceleration along (0.0000, 1.0000, 0.0000), virtual point &apos;elbow&apos; (frame iiwa_link_4, offset [0.0, 0.0, 0.0]) (read when vp_trajectory = 1, inputs)" causality="input" variability="continuous">
       <Real unit="m/s2" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="vp.elbow.x[1]" valueReference="51" description="world coordinate X_v of virtual point &apos;elbow&apos; (frame iiwa_link_4, offset [0.0, 0.0, 0.0]) along (0.0000, 1.0000, 0.0000)" causality="output" variability="discrete" initial="exact">
+    <ScalarVariable name="vp.elbow.x[1]" valueReference="51" description="world coordinate X_v along (0.0000, 1.0000, 0.0000), virtual point &apos;elbow&apos; (frame iiwa_link_4, offset [0.0, 0.0, 0.0])" causality="output" variability="discrete" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="vp.elbow.dx[1]" valueReference="52" description="deviation dX_v = X_v − X_v^d of virtual point &apos;elbow&apos; (frame iiwa_link_4, offset [0.0, 0.0, 0.0]) along (0.0000, 1.0000, 0.0000)" causality="output" variability="discrete" initial="exact">
+    <ScalarVariable name="vp.elbow.dx[1]" valueReference="52" description="deviation dX_v = X_v − X_v^d along (0.0000, 1.0000, 0.0000), virtual point &apos;elbow&apos; (frame iiwa_link_4, offset [0.0, 0.0, 0.0])" causality="output" variability="discrete" initial="exact">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="vp.elbow.inertia[1,1]" valueReference="53" description="target inertia M_v of virtual point &apos;elbow&apos; (eq. 14), row along (0.0000, 1.0000, 0.0000), column along (0.0000, 1.0000, 0.0000) (kg); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">

@@ -590,8 +590,9 @@ Law (eqs. 3, 13):  τ = τ_effector + τ_comp + τ_add − (J̄ J)ᵀ g_ext, cla
   Λ = (J M⁻¹ Jᵀ)⁻¹, eigenvalues of M_e^½ J M⁻¹ Jᵀ M_e^½ below 1/max_inertia_ratio damped
   (near_singular = true, singularity_measure = the smallest eigenvalue)
   τ_comp = C(q, q̇) q̇ + g(q)                                                   (eq. 5)
-  J̄ = M⁻¹ Jᵀ Λ (eq. 6); N = I − Jᵀ J̄ᵀ (eqs. 7, 9), N Jᵀ = 0 (eq. 17): τ_add never
-  changes the end-effector acceleration (J M⁻¹ N = 0)
+  J̄ = M⁻¹ Jᵀ Λ (eq. 6); N = I − Jᵀ J̄ᵀ (eqs. 7, 9): τ_add = N τ*_add minimises
+  (τ*_add − τ_add)ᵀ M⁻¹ (τ*_add − τ_add) (eq. 8); N Jᵀ = 0 (eq. 17) and J M⁻¹ N = 0: τ_add
+  never changes the end-effector acceleration
   τ_add = N(−J_vᵀ(M_v dẌ_v + B_v dẊ_v + K_v dX_v) + M q̈)                      (eqs. 15-16)
   g_ext = J_vᵀ F_v (+ the end-effector wrench outside the task directions): eq. 13's
   cancellation of the forces on the virtual points (multi-point mode).
@@ -611,16 +612,25 @@ Built-in trajectory (ee_trajectory = 2, polar task): φ_d = φ₀ + 2π(10 s³ �
 s = clamp((t − t₀)/t_f, 0, 1), r_d = circle.radius (eq. 19 of the paper is garbled in print;
 this quintic goes from φ₀ to φ₀ + 2π with zero velocity and acceleration at both ends).
 Polar task: the Jacobian of (φ, r) is J_p = [[−d_y/r², d_x/r²], [d_x/r, d_y/r]], d = X − c; F_e
-in (φ, r) is (moment about the centre, radial force). A centre whose y equals a virtual point
-held in y makes the stacked task singular when the end effector passes through that y with
-link 3 vertical; the paper's example keeps |y_e − y_3| ≤ r < link length.
+in (φ, r) is (moment about the centre, radial force).
+Singularity of the paper's example: with joint 3 held in y, J_c = [J_v; J] loses rank when link 3
+is parallel to y (or links 1 and 2 are aligned). With the circle's centre at the held y of joint
+3 (the shipped configuration), |y_e − y_3| ≤ r = 0.25 m < 0.4 m (link 3), so link 3 stays within
+±38.7° of horizontal and the task never reaches that singularity; a centre with
+|c_y − y_3| ≥ 0.4 m − r lets the circle reach it.
 Faults (fault output, once in the log, fmi2Warning on the step it appears): NaN/Inf inputs,
 q beyond the URDF limits, q̇ far beyond the velocity limits: the last valid torque is held for
 fault.hold_periods, then ramped over fault.ramp_periods to g(q) − fault.joint_damping q̇; the
 torque is always finite and within ±tau_max. Codes: 0 none, 1 non-finite input, 2 joint
 position out of range, 3 joint velocity out of range, 4 numerical failure, 5 input size.
 Timing: the law runs at t_k = t0 + k·control_period with the inputs of the communication point;
-outputs change only in fmi2DoStep (no direct feedthrough).";
+outputs change only in fmi2DoStep (no direct feedthrough).
+Run time: the impedance matrices (ee.*, vp.<name>.*) are tunable; each change is validated
+(symmetric, M_e positive definite, the rest positive semi-definite; set (i,j) and (j,i) in one
+call) and a rejected call returns fmi2Error naming the parameter, its value and the bound, with
+the values accepted before left in force. Zero virtual impedances switch the sub-task off
+(rank_class 0). All other parameters (mode, trajectories, acceleration source, control
+period, limits, fault policy) are fixed after initialization.";
 
 impl Model for MultiPointFmu {
     fn build(ctx: &BuildContext<'_>, vars: &mut VariableBuilder) -> Result<Self, String> {
@@ -683,7 +693,7 @@ impl Model for MultiPointFmu {
             .input()
             .start(0.0)
             .unit("N.m")
-            .description("external moment on the end-effector frame, world axes (pose task; with other tasks it is cancelled like a virtual-point force)")
+            .description("external moment on the end-effector frame, world axes (part of F_e in the pose task; with other tasks its effect on the end effector is cancelled in multi-point mode, eq. 13)")
             .add()?;
         let traj = |k: usize, what: &str, note: &str| -> Vec<Element> {
             coords
@@ -730,7 +740,8 @@ impl Model for MultiPointFmu {
                 .iter()
                 .map(|d| format!("along ({:.4}, {:.4}, {:.4})", d[0], d[1], d[2]))
                 .collect();
-            let per_row = |what: &str| row_text.iter().map(|r| format!("{what} {r}")).collect::<Vec<_>>();
+            let per_row =
+                |what: &str, note: &str| row_text.iter().map(|r| format!("{what} {r}{note}")).collect::<Vec<_>>();
             let on = format!(
                 "virtual point '{}' (frame {}, offset {:?})",
                 vp.name, cfgp.frame, cfgp.offset
@@ -747,9 +758,7 @@ impl Model for MultiPointFmu {
                     .input()
                     .start(0.0)
                     .unit(unit)
-                    .element_descriptions(per_row(&format!(
-                        "{what} of {on} (read when vp_trajectory = 1, inputs)"
-                    )))
+                    .element_descriptions(per_row(what, &format!(", {on} (read when vp_trajectory = 1, inputs)")))
                     .add()
             };
             let x_d = vin("x_d", "m", "desired position X_v^d", vars)?;
@@ -762,7 +771,7 @@ impl Model for MultiPointFmu {
                     .initial(Initial::Exact)
                     .start(0.0)
                     .unit("m")
-                    .element_descriptions(per_row(&format!("{what} of {on}")))
+                    .element_descriptions(per_row(what, &format!(", {on}")))
                     .add()
             };
             let x = vout("x", "world coordinate X_v", vars)?;

@@ -2,6 +2,8 @@
 //! allocation in the step loop, tunable impedances validated and rolled back, non-finite inputs,
 //! parameters rejected at initialization, FMU-state round trips and step-size independence.
 
+#![allow(clippy::type_complexity)] // the case tables read best inline
+
 use tandem::fmi2::exports as abi;
 use tandem::fmi2::ffi::{FMI2_CO_SIMULATION, fmi2Component};
 use tandem::fmi2::variables::{Causality, Start, VarType};

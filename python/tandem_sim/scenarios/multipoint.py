@@ -476,22 +476,25 @@ def integrator_check() -> dict:
 # ---------------------------------------------------------------------------------------------
 # external force at the end effector: eq. 2
 # ---------------------------------------------------------------------------------------------
-def target_response(m, b, k, force, dt, substeps=20):
-    """x(t_k) of M ẍ + B ẋ + K x = F_k (held over each period), RK4, from rest; F (steps x l)."""
+def target_response(m, b, k, force, dt):
+    """x(t_k) of M ẍ + B ẋ + K x = F(t) from rest, F held over each period (F_k, steps x l): the
+    exact solution, stepped with the matrix exponential of the first-order system."""
+    from scipy.linalg import expm
+
+    l = m.shape[0]
     minv = np.linalg.inv(m)
-    x, v = np.zeros(m.shape[0]), np.zeros(m.shape[0])
-    h = dt / substeps
-    out = np.zeros_like(force)
-    acc = lambda x, v, f: minv @ (f - b @ v - k @ x)  # noqa: E731
+    aug = np.zeros((3 * l, 3 * l))
+    aug[:l, l:2 * l] = np.eye(l)
+    aug[l:2 * l, :l] = -minv @ k
+    aug[l:2 * l, l:2 * l] = -minv @ b
+    aug[l:2 * l, 2 * l:] = minv
+    e = expm(aug * dt)
+    ad, bd = e[:2 * l, :2 * l], e[:2 * l, 2 * l:]
+    state = np.zeros(2 * l)
+    out = np.zeros_like(np.asarray(force, float))
     for i, f in enumerate(force):
-        out[i] = x
-        for _ in range(substeps):
-            k1x, k1v = v, acc(x, v, f)
-            k2x, k2v = v + 0.5 * h * k1v, acc(x + 0.5 * h * k1x, v + 0.5 * h * k1v, f)
-            k3x, k3v = v + 0.5 * h * k2v, acc(x + 0.5 * h * k2x, v + 0.5 * h * k2v, f)
-            k4x, k4v = v + h * k3v, acc(x + h * k3x, v + h * k3v, f)
-            x = x + h / 6 * (k1x + 2 * k2x + 2 * k3x + k4x)
-            v = v + h / 6 * (k1v + 2 * k2v + 2 * k3v + k4v)
+        out[i] = state[:l]
+        state = ad @ state + bd @ f
     return out
 
 
@@ -809,7 +812,7 @@ def reproduce() -> dict:
     runs = s5.pop("_runs")
     results["section5"] = s5
     results["section5_rk4_integrator"] = integrator_check()
-    results["null_space_closed_loop"] = null_space_closed_loop(runs)
+    results["null_space"] = {"instantaneous": s5["null_space"], "closed_loop": null_space_closed_loop(runs)}
     results["external_force"] = external_force()
     results["acceleration_sources"] = acceleration_sources()
     results["fig3_planar6"] = fig3()
