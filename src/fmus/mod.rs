@@ -4,6 +4,7 @@
 
 pub mod gravity_pd;
 pub mod multi_arm_plant;
+pub mod multi_point;
 
 use crate::fmi2::ModelEntry;
 
@@ -12,4 +13,5 @@ pub static REGISTRY: &[ModelEntry] = &[
     ModelEntry::of::<gravity_pd::GravityPd>("GravityPD"),
     ModelEntry::of::<multi_arm_plant::MultiArmPlantFmu>("MultiArmPlant"),
     ModelEntry::of::<crate::fmi2::probe::Probe>("Fmi2Probe"),
+    ModelEntry::of::<multi_point::MultiPointFmu>("MultiPointImpedance"),
 ];
