@@ -3,6 +3,7 @@
 //! add one line to [`REGISTRY`], and add a configuration in `configs/`.
 
 pub mod gravity_pd;
+pub mod multi_arm;
 pub mod multi_arm_plant;
 
 use crate::fmi2::ModelEntry;
@@ -11,5 +12,6 @@ use crate::fmi2::ModelEntry;
 pub static REGISTRY: &[ModelEntry] = &[
     ModelEntry::of::<gravity_pd::GravityPd>("GravityPD"),
     ModelEntry::of::<multi_arm_plant::MultiArmPlantFmu>("MultiArmPlant"),
+    ModelEntry::of::<multi_arm::MultiArmImpedanceFmu>("MultiArmImpedance"),
     ModelEntry::of::<crate::fmi2::probe::Probe>("Fmi2Probe"),
 ];

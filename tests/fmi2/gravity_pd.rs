@@ -47,27 +47,32 @@ fn a_non_finite_input_holds_the_last_torque_and_warns_once() {
     );
 }
 
-// A counting allocator: counts allocations made on threads that opted in.
+// A counting allocator: counts allocations made on threads that opted in (in total, and per
+// thread in THREAD_ALLOCATIONS for tests that run in parallel with this one).
 struct Counting;
 static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
 thread_local! {
-    static COUNTING: Cell<bool> = const { Cell::new(false) };
+    pub(crate) static COUNTING: Cell<bool> = const { Cell::new(false) };
+    pub(crate) static THREAD_ALLOCATIONS: Cell<usize> = const { Cell::new(0) };
+}
+
+fn count_allocation() {
+    if COUNTING.with(|c| c.get()) {
+        ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
+        THREAD_ALLOCATIONS.with(|n| n.set(n.get() + 1));
+    }
 }
 
 unsafe impl std::alloc::GlobalAlloc for Counting {
     unsafe fn alloc(&self, l: std::alloc::Layout) -> *mut u8 {
-        if COUNTING.with(|c| c.get()) {
-            ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
-        }
+        count_allocation();
         unsafe { std::alloc::System.alloc(l) }
     }
     unsafe fn dealloc(&self, p: *mut u8, l: std::alloc::Layout) {
         unsafe { std::alloc::System.dealloc(p, l) }
     }
     unsafe fn realloc(&self, p: *mut u8, l: std::alloc::Layout, n: usize) -> *mut u8 {
-        if COUNTING.with(|c| c.get()) {
-            ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
-        }
+        count_allocation();
         unsafe { std::alloc::System.realloc(p, l, n) }
     }
 }

@@ -12,6 +12,7 @@ mod gravity_pd;
 mod header;
 mod instances;
 mod logging;
+mod multi_arm;
 mod reset;
 mod resources;
 mod state_table;

@@ -108,7 +108,7 @@ fn bad_configurations_are_named() {
         (
             "model = \"Nope\"".into(),
             vec![],
-            "model 'Nope' is not known to this binary (known: GravityPD, Fmi2Probe",
+            "model 'Nope' is not known to this binary (known: GravityPD",
         ),
         (
             "model = \"Fmi2Probe\"\nn = 2\nextra = 1\n".into(),

@@ -374,6 +374,56 @@ impl Default for LimitsConfig {
     }
 }
 
+/// Which part of the measured wrench h_k eq. (8) compensates with `wrench_compensation`.
+///
+/// With rigid grasps, compensating the internal part h_Ik as well removes the only thing that
+/// bounds the internal force unless the internal-force impedance is active: the arms then follow
+/// their commanded accelerations whatever the squeeze, and each sampled step adds to it what the
+/// tracking errors of the arms disagree on (measured on MuJoCo: positional or object impedance
+/// alone build hundreds of N within a second). Without the internal impedance the inner loops'
+/// stiffness must bound it, as section 4 of the paper assumes ("the higher the gains, the larger
+/// the internal forces").
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum InternalCompensation {
+    /// + J_kᵀ h_k, the whole measured wrench (eq. 8 as written)
+    #[default]
+    Always,
+    /// + J_kᵀ (h_k − h_Ik): only the motion part h_M = W† W h of eq. (5)
+    Never,
+    /// `always` in the modes with the internal-force impedance, `never` in the others
+    WithInternalImpedance,
+}
+
+impl InternalCompensation {
+    /// Whether the internal part h_Ik is compensated in `mode`.
+    pub fn applies(self, mode: Mode) -> bool {
+        match self {
+            InternalCompensation::Always => true,
+            InternalCompensation::Never => false,
+            InternalCompensation::WithInternalImpedance => mode.uses_internal_impedance(),
+        }
+    }
+
+    pub fn index(self) -> u8 {
+        match self {
+            InternalCompensation::Always => 0,
+            InternalCompensation::Never => 1,
+            InternalCompensation::WithInternalImpedance => 2,
+        }
+    }
+
+    pub fn from_index(i: u8) -> Option<Self> {
+        [
+            InternalCompensation::Always,
+            InternalCompensation::Never,
+            InternalCompensation::WithInternalImpedance,
+        ]
+        .get(i as usize)
+        .copied()
+    }
+}
+
 /// Wrench sensing shared by the arms.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -384,6 +434,9 @@ pub struct SensingConfig {
     /// add Jᵀ h (the measured wrench) in eq. (8)
     #[serde(default = "yes")]
     pub wrench_compensation: bool,
+    /// which part of h eq. (8) compensates (see `InternalCompensation`)
+    #[serde(default)]
+    pub internal_compensation: InternalCompensation,
 }
 
 fn yes() -> bool {
@@ -395,6 +448,7 @@ impl Default for SensingConfig {
         Self {
             cutoff_hz: 0.0,
             wrench_compensation: true,
+            internal_compensation: InternalCompensation::Always,
         }
     }
 }
@@ -585,7 +639,9 @@ pub const MAX_ARMS: usize = 16;
 pub const MAX_WAYPOINTS: usize = 1024;
 
 impl MultiArmConfig {
-    /// Parses TOML text (size-bounded).
+    /// Parses TOML text (size-bounded). The FMU header keys `model` and `identifier` (see
+    /// `crate::fmi2::model::HEADER_KEYS`) are ignored, so an FMU's configuration file is also a
+    /// controller configuration.
     pub fn from_toml_str(text: &str) -> Result<Self, ConfigError> {
         if text.len() > MAX_CONFIG_BYTES {
             return Err(ConfigError::Parse(format!(
@@ -593,7 +649,13 @@ impl MultiArmConfig {
                 text.len()
             )));
         }
-        toml::from_str(text).map_err(|e| ConfigError::Parse(e.to_string()))
+        let mut table: toml::Table = text.parse().map_err(|e: toml::de::Error| ConfigError::Parse(e.to_string()))?;
+        for key in crate::fmi2::model::HEADER_KEYS {
+            table.remove(key);
+        }
+        toml::Value::Table(table)
+            .try_into()
+            .map_err(|e: toml::de::Error| ConfigError::Parse(e.to_string()))
     }
 
     /// Reads and parses a TOML file (size checked before reading).

@@ -216,6 +216,30 @@ impl MultiArmController {
     /// workspaces.
     pub fn new(config: &MultiArmConfig, resources_dir: &Path) -> Result<Self, ConfigError> {
         config.validate()?;
+        let mut models = Vec::with_capacity(config.arms.len());
+        for (k, a) in config.arms.iter().enumerate() {
+            let path = resources_dir.join(&a.urdf);
+            models.push(load_urdf_file(&path).map_err(|e| ConfigError::Model {
+                parameter: format!("arms[{k}].urdf"),
+                value: a.urdf.clone(),
+                message: e.to_string(),
+            })?);
+        }
+        Self::from_models(config, models)
+    }
+
+    /// As [`MultiArmController::new`] with the arm models already parsed (`models[k]` is the URDF
+    /// `config.arms[k].urdf` names, as loaded, e.g. through an FMU's resource reader); the
+    /// `urdf` paths are then only checked, not read.
+    pub fn from_models(config: &MultiArmConfig, models: Vec<Model>) -> Result<Self, ConfigError> {
+        config.validate()?;
+        if models.len() != config.arms.len() {
+            return Err(super::config::invalid(
+                "arms",
+                models.len(),
+                format!("one parsed model per configured arm ({})", config.arms.len()),
+            ));
+        }
         let dt = config.control_period;
         let g_world = Vec3::new(config.gravity[0], config.gravity[1], config.gravity[2]);
         let gains = InnerLoopGains {
@@ -251,15 +275,10 @@ impl MultiArmController {
             stiffness: ii.stiffness_eps.to_matrix("internal_impedance.stiffness_eps")?,
         };
 
+        let mut parsed = models;
         let mut models = Vec::with_capacity(config.arms.len());
         let mut arm_params = Vec::with_capacity(config.arms.len());
-        for (k, a) in config.arms.iter().enumerate() {
-            let path = resources_dir.join(&a.urdf);
-            let mut model = load_urdf_file(&path).map_err(|e| ConfigError::Model {
-                parameter: format!("arms[{k}].urdf"),
-                value: a.urdf.clone(),
-                message: e.to_string(),
-            })?;
+        for (k, (a, mut model)) in config.arms.iter().zip(parsed.drain(..)).enumerate() {
             let n = model.nv;
             if n < 6 {
                 return Err(super::config::invalid(
@@ -1072,6 +1091,7 @@ impl MultiArmController {
         self.object_reference = obj_ref;
 
         let wrench_comp = self.params.wrench_compensation;
+        let comp_internal = self.config.sensing.internal_compensation.applies(self.mode);
         for k in 0..n_arms {
             let arm_desired = self.grasp.closed_chain(k, &obj_ref, &r_er);
             let a = &mut self.arms[k];
@@ -1087,7 +1107,12 @@ impl MultiArmController {
             a.reference_world = arm_ref;
             let ref_base = arm_ref.expressed_in(&a.base, &a.base_quat);
             let (acc, mut report) = a.inner.resolved_acceleration(&a.ee, &ref_base);
-            let h = if wrench_comp { a.wrench_base } else { Vec6::zeros() };
+            // eq. (8): + Jᵀ h_k, or + Jᵀ h_Mk with h_Mk = h_k − h_Ik (InternalCompensation)
+            let h = match (wrench_comp, comp_internal) {
+                (false, _) => Vec6::zeros(),
+                (true, true) => a.wrench_base,
+                (true, false) => a.wrench_base - rotate6(&a.base.rot.transpose(), &self.internal[k]),
+            };
             let (q, dq) = (&inputs.arms[k].q[..], &inputs.arms[k].dq[..]);
             if a.inner
                 .torque(&a.data, q, dq, &acc, &a.ee.bias, &h, &mut a.tau_ctrl, &mut report)

@@ -27,7 +27,7 @@ pub mod orientation;
 pub mod safety;
 pub mod trajectory;
 
-pub use config::{ConfigError, Matrix3Spec, Mode, MultiArmConfig, MultiArmParams};
+pub use config::{ConfigError, InternalCompensation, Matrix3Spec, Mode, MultiArmConfig, MultiArmParams};
 pub use controller::{ArmInputs, ArmOutputs, Inputs, MultiArmController, Outputs, StepStatus};
 pub use motion::Motion;
 pub use orientation::Quaternion;

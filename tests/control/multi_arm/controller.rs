@@ -138,7 +138,7 @@ fn default_configuration_loads() {
     let g = ctrl.grasp();
     assert!((g.stick_object(0) - Vec3::new(0.15, 0.0, 0.0)).norm() == 0.0);
     // integers and every matrix spelling are accepted
-    let text = std::fs::read_to_string(super::helpers::repo_dir().join("configs/MultiArmImpedance.toml")).unwrap();
+    let text = std::fs::read_to_string(super::helpers::repo_dir().join("tests/control/multi_arm/test_plant.toml")).unwrap();
     let text = text
         .replace("kp_pos = 900.0 ", "kp_pos = 900 ")
         .replace("stiffness_p = 1500.0 ", "stiffness_p = [[1500, 0, 0], [0, 1500, 0], [0, 0, 1500]] ")
@@ -474,7 +474,7 @@ fn invalid_parameters_are_rejected_with_a_message() {
         .to_string();
     assert!(e.contains("mode") || e.contains("sideways"), "{e}");
     let e = MultiArmConfig::from_toml_str(
-        &std::fs::read_to_string(super::helpers::repo_dir().join("configs/MultiArmImpedance.toml"))
+        &std::fs::read_to_string(super::helpers::repo_dir().join("tests/control/multi_arm/test_plant.toml"))
             .unwrap()
             .replace("alpha_p = 1.5", "alpha_p = 1.5\nalpha_q = 2.0"),
     )
@@ -600,4 +600,91 @@ fn torque_and_rate_limits_are_enforced() {
     assert_eq!(messages, 1);
     assert!(max_step <= 20.0 + 1e-9);
     assert!(out.object_pos_error.norm() < 1e-5, "still tracks after saturating");
+}
+
+/// `from_models` (models parsed elsewhere, e.g. by the FMU's resource reader) builds the same
+/// controller as `new`; a model count that does not match the arms is rejected.
+#[test]
+fn from_models_matches_new() {
+    let cfg = lift_config(Mode::Both);
+    let text = std::fs::read_to_string(models_dir().join("iiwa14.urdf")).unwrap();
+    let models: Vec<_> = (0..2).map(|_| tandem::dynamics::parse_urdf(&text).unwrap()).collect();
+    let mut a = MultiArmController::new(&cfg, &models_dir()).unwrap();
+    let mut b = MultiArmController::from_models(&cfg, models.clone()).unwrap();
+    let mut plant = Plant::from_config(&cfg, None, BOX_START, &default_guesses());
+    let (mut ia, mut oa) = (a.new_inputs(), a.new_outputs());
+    let (mut ib, mut ob) = (b.new_inputs(), b.new_outputs());
+    for _ in 0..50 {
+        plant.write_inputs(&mut ia);
+        plant.write_inputs(&mut ib);
+        a.step(&ia, &mut oa);
+        b.step(&ib, &mut ob);
+        assert_eq!(oa, ob);
+        let taus: Vec<&[f64]> = oa.arms.iter().map(|x| &x.tau[..]).collect();
+        plant.advance(&taus, cfg.control_period);
+    }
+    let e = MultiArmController::from_models(&cfg, models[..1].to_vec()).unwrap_err().to_string();
+    assert!(e.contains("arms") && e.contains("one parsed model per configured arm (2)"), "{e}");
+}
+
+/// The shipped FMU configuration (with the FMU header keys `model` and `identifier`, URDF paths
+/// relative to the repository root) is a valid controller configuration of the MuJoCo scene.
+#[test]
+fn the_shipped_fmu_configuration_is_a_controller_configuration() {
+    let path = super::helpers::repo_dir().join("configs/MultiArmImpedance.toml");
+    let cfg = MultiArmConfig::from_file(&path).unwrap();
+    let ctrl = MultiArmController::new(&cfg, &super::helpers::repo_dir()).unwrap();
+    assert_eq!(ctrl.num_arms(), 2);
+    assert_eq!(cfg.arms[0].base_xyz, [-0.85, 0.0, 0.0]);
+    assert_eq!(cfg.arms[1].base_xyz, [0.85, 0.0, 0.0]);
+    assert_eq!(cfg.object.mass, 3.0);
+    assert_eq!(
+        cfg.sensing.internal_compensation,
+        tandem::control::multi_arm::InternalCompensation::WithInternalImpedance
+    );
+    // the header keys are the only extra keys tolerated
+    let text = std::fs::read_to_string(&path).unwrap().replace("identifier = ", "identifyer = ");
+    let e = MultiArmConfig::from_toml_str(&text).unwrap_err().to_string();
+    assert!(e.contains("identifyer"), "{e}");
+}
+
+/// Grasp geometry error on the Rust plant, positional mode with wrench compensation: compensating
+/// the internal part too (`always`, eq. 8 as written) lets the internal force grow until the grasp
+/// springs stop it; compensating only h_M (`never`) leaves it to the inner loops' stiffness, so it
+/// is bounded and grows with the gains; `with_internal_impedance` is `never` in positional mode
+/// and `always` with the internal impedance (same figures as the explicit settings).
+#[test]
+fn internal_compensation_bounds_the_positional_internal_force() {
+    use tandem::control::multi_arm::InternalCompensation as Ic;
+    let sticks = [Vec3::new(0.155, 0.0, 0.0), Vec3::new(-0.15, 0.0, 0.0)];
+    let run_case = |mode: Mode, ic: Ic, wn: f64| {
+        let mut cfg = default_config();
+        cfg.mode = mode;
+        cfg.sensing.internal_compensation = ic;
+        cfg.trajectory.waypoints.clear();
+        set_gains(&mut cfg, wn);
+        let mut plant = Plant::from_config(&cfg, Some(&sticks), BOX_START, &default_guesses());
+        run(&cfg, &mut plant, 1.5, |_, _| {})
+    };
+    let always = run_case(Mode::Positional, Ic::Always, 30.0).final_internal;
+    let never30 = run_case(Mode::Positional, Ic::Never, 30.0).final_internal;
+    let never60 = run_case(Mode::Positional, Ic::Never, 60.0).final_internal;
+    let auto30 = run_case(Mode::Positional, Ic::WithInternalImpedance, 30.0).final_internal;
+    let imp_auto = run_case(Mode::InternalImpedance, Ic::WithInternalImpedance, 30.0).final_internal;
+    let imp_always = run_case(Mode::InternalImpedance, Ic::Always, 30.0).final_internal;
+    println!(
+        "positional, 5 mm stick error: internal force {always:.1} N (always), {never30:.2} N / {never60:.2} N (never, wn 30 / 60), {auto30:.2} N (with_internal_impedance); internal impedance {imp_auto:.3} N / {imp_always:.3} N"
+    );
+    assert!(always > 400.0, "{always}");
+    assert!(never30 < always / 10.0 && never60 > 3.0 * never30, "{never30} {never60}");
+    assert_eq!(auto30, never30);
+    assert_eq!(imp_auto, imp_always);
+    let e = MultiArmConfig::from_toml_str(
+        &std::fs::read_to_string(super::helpers::repo_dir().join("tests/control/multi_arm/test_plant.toml"))
+            .unwrap()
+            .replace("wrench_compensation = true", "wrench_compensation = true\ninternal_compensation = \"sometimes\""),
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(e.contains("sometimes"), "{e}");
 }

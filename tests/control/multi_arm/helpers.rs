@@ -79,7 +79,7 @@ pub fn load_iiwa6() -> Model {
 
 /// The project's default configuration file.
 pub fn default_config() -> MultiArmConfig {
-    MultiArmConfig::from_file(&repo_dir().join("configs/MultiArmImpedance.toml")).expect("default configuration parses")
+    MultiArmConfig::from_file(&repo_dir().join("tests/control/multi_arm/test_plant.toml")).expect("default configuration parses")
 }
 
 /// Joint angles that put `frame` at `target` (world = model base), by damped least squares from
