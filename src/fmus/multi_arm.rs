@@ -25,7 +25,8 @@
 use crate::control::multi_arm::config::{StartSpec, WaypointConfig};
 use crate::control::multi_arm::orientation::stiffness_from_principal;
 use crate::control::multi_arm::{
-    Inputs, InternalCompensation, Matrix3Spec, Mode, MultiArmConfig, MultiArmController, MultiArmParams, Outputs, Quaternion, StepStatus,
+    Inputs, InternalCompensation, Matrix3Spec, Mode, MultiArmConfig, MultiArmController, MultiArmParams, Outputs,
+    Quaternion, StepStatus,
 };
 use crate::dynamics::spatial::{Mat3, Vec3};
 use crate::dynamics::{Model as Robot, parse_urdf};
@@ -253,10 +254,17 @@ pub fn fmi_names(message: &str) -> String {
                 // a following element index `.x[i]` is 0-based in the controller, 1-based in FMI
                 let field_len = rest
                     .strip_prefix('.')
-                    .map(|r| r.bytes().take_while(|b| b.is_ascii_alphanumeric() || *b == b'_').count() + 1)
+                    .map(|r| {
+                        r.bytes()
+                            .take_while(|b| b.is_ascii_alphanumeric() || *b == b'_')
+                            .count()
+                            + 1
+                    })
                     .unwrap_or(0);
                 let after_field = &rest[field_len..];
-                let d2 = after_field.strip_prefix('[').map(|r| r.bytes().take_while(u8::is_ascii_digit).count());
+                let d2 = after_field
+                    .strip_prefix('[')
+                    .map(|r| r.bytes().take_while(u8::is_ascii_digit).count());
                 if let Some(d2) = d2.filter(|&d| d > 0 && after_field[1 + d..].starts_with(']')) {
                     let i: usize = after_field[1..1 + d2].parse().unwrap_or(0);
                     out.push_str(&rest[..field_len]);
@@ -427,8 +435,14 @@ impl MultiArmImpedanceFmu {
             a.torque_limits.copy_from_slice(v.slice(av.torque_limits));
             a.null_stiffness.copy_from_slice(v.slice(av.null_stiffness));
             a.null_damping.copy_from_slice(v.slice(av.null_damping));
-            a.sensor.bias.fixed_rows_mut::<3>(0).copy_from_slice(v.slice(av.sensor_bias_force));
-            a.sensor.bias.fixed_rows_mut::<3>(3).copy_from_slice(v.slice(av.sensor_bias_torque));
+            a.sensor
+                .bias
+                .fixed_rows_mut::<3>(0)
+                .copy_from_slice(v.slice(av.sensor_bias_force));
+            a.sensor
+                .bias
+                .fixed_rows_mut::<3>(3)
+                .copy_from_slice(v.slice(av.sensor_bias_torque));
             a.sensor.cutoff_hz = v.get(av.sensor_cutoff);
         }
         Ok(p)
@@ -472,8 +486,10 @@ impl MultiArmImpedanceFmu {
             putq(v, av.ref_quaternion, &a.reference.quat);
             v.slice_mut(av.wrench_force).copy_from_slice(&a.wrench.as_slice()[..3]);
             v.slice_mut(av.wrench_torque).copy_from_slice(&a.wrench.as_slice()[3..]);
-            v.slice_mut(av.internal_force).copy_from_slice(&a.internal_wrench.as_slice()[..3]);
-            v.slice_mut(av.internal_torque).copy_from_slice(&a.internal_wrench.as_slice()[3..]);
+            v.slice_mut(av.internal_force)
+                .copy_from_slice(&a.internal_wrench.as_slice()[..3]);
+            v.slice_mut(av.internal_torque)
+                .copy_from_slice(&a.internal_wrench.as_slice()[3..]);
             v.set(av.internal_force_norm, a.internal_force_norm);
             v.set(av.internal_torque_norm, a.internal_moment_norm);
             put3(v, av.position_error, &a.pos_error);
@@ -494,8 +510,10 @@ impl MultiArmImpedanceFmu {
         putq(v, g.o_des_quaternion, &o.object_desired.quat);
         put3(v, g.o_ref_position, &o.object_reference.pos);
         putq(v, g.o_ref_quaternion, &o.object_reference.quat);
-        v.slice_mut(g.o_wrench_force).copy_from_slice(&o.object_wrench.as_slice()[..3]);
-        v.slice_mut(g.o_wrench_torque).copy_from_slice(&o.object_wrench.as_slice()[3..]);
+        v.slice_mut(g.o_wrench_force)
+            .copy_from_slice(&o.object_wrench.as_slice()[..3]);
+        v.slice_mut(g.o_wrench_torque)
+            .copy_from_slice(&o.object_wrench.as_slice()[3..]);
         put3(v, g.o_position_error, &o.object_pos_error);
         put3(v, g.o_orientation_error, &o.object_ori_error);
         v.set(g.o_angle_error, o.object_angle_error);
@@ -512,7 +530,12 @@ impl Model for MultiArmImpedanceFmu {
             None => None,
             Some(toml::Value::Float(x)) => Some(x),
             Some(toml::Value::Integer(x)) => Some(x as f64),
-            Some(v) => return Err(format!("config.toml: `stop_time` must be a number, found {}", v.type_str())),
+            Some(v) => {
+                return Err(format!(
+                    "config.toml: `stop_time` must be a number, found {}",
+                    v.type_str()
+                ));
+            }
         };
         let config: MultiArmConfig = toml::Value::Table(table)
             .try_into()
@@ -535,83 +558,314 @@ impl Model for MultiArmImpedanceFmu {
             let n = model.nv;
             let pre = format!("arm{}", k + 1);
             let joints: Vec<String> = model.joints.iter().map(|j| j.name.clone()).collect();
-            let per_joint = |what: &str| joints.iter().map(|j| format!("{what} of joint {j}")).collect::<Vec<_>>();
+            let per_joint = |what: &str| {
+                joints
+                    .iter()
+                    .map(|j| format!("{what} of joint {j}"))
+                    .collect::<Vec<_>>()
+            };
             let name = |s: &str| format!("{pre}.{s}");
             let out3 = |vars: &mut VariableBuilder, s: &str, unit: &str, d: &str| {
-                vars.real_vec(&name(s), 3).output().discrete().initial(Initial::Exact).start(0.0).unit(unit).description(d).add()
+                vars.real_vec(&name(s), 3)
+                    .output()
+                    .discrete()
+                    .initial(Initial::Exact)
+                    .start(0.0)
+                    .unit(unit)
+                    .description(d)
+                    .add()
             };
             let outq = |vars: &mut VariableBuilder, s: &str, d: &str| {
-                vars.real_vec(&name(s), 4).output().discrete().initial(Initial::Exact).starts(&[1.0, 0.0, 0.0, 0.0]).unit("1").description(d).add()
+                vars.real_vec(&name(s), 4)
+                    .output()
+                    .discrete()
+                    .initial(Initial::Exact)
+                    .starts(&[1.0, 0.0, 0.0, 0.0])
+                    .unit("1")
+                    .description(d)
+                    .add()
             };
             let out1 = |vars: &mut VariableBuilder, s: &str, unit: &str, d: &str| {
-                vars.real(&name(s)).output().discrete().initial(Initial::Exact).start(0.0).unit(unit).description(d).add()
+                vars.real(&name(s))
+                    .output()
+                    .discrete()
+                    .initial(Initial::Exact)
+                    .start(0.0)
+                    .unit(unit)
+                    .description(d)
+                    .add()
             };
             let outb = |vars: &mut VariableBuilder, s: &str, d: &str| {
-                vars.boolean(&name(s)).output().discrete().initial(Initial::Exact).start(false).description(d).add()
+                vars.boolean(&name(s))
+                    .output()
+                    .discrete()
+                    .initial(Initial::Exact)
+                    .start(false)
+                    .description(d)
+                    .add()
             };
-            let q = vars.real_vec(&name("q"), n).input().start(0.0).unit("rad").element_descriptions(per_joint("measured angle")).add()?;
-            let dq = vars.real_vec(&name("dq"), n).input().start(0.0).unit("rad/s").element_descriptions(per_joint("measured velocity")).add()?;
+            let q = vars
+                .real_vec(&name("q"), n)
+                .input()
+                .start(0.0)
+                .unit("rad")
+                .element_descriptions(per_joint("measured angle"))
+                .add()?;
+            let dq = vars
+                .real_vec(&name("dq"), n)
+                .input()
+                .start(0.0)
+                .unit("rad/s")
+                .element_descriptions(per_joint("measured velocity"))
+                .add()?;
             let force = vars.real_vec(&name("ft.force"), 3).input().start(0.0).unit("N")
                 .description("wrist sensor force: the force the flange applies to the object, sensor frame (MultiArmPlant's and MuJoCo's convention)").add()?;
             let torque = vars.real_vec(&name("ft.torque"), 3).input().start(0.0).unit("N.m")
                 .description("wrist sensor moment: the moment the flange applies to the object about the sensor origin, sensor frame").add()?;
-            let tau = vars.real_vec(&name("tau"), n).output().discrete().initial(Initial::Exact).start(0.0).unit("N.m")
-                .element_descriptions(per_joint("commanded torque (eq. 8, limited; 0 before the first step; always finite)")).add()?;
-            let position = out3(vars, "position", "m", "control frame origin (flange) as measured, world")?;
-            let quaternion = outq(vars, "quaternion", "control frame orientation as measured (w, x, y, z), world")?;
-            let ref_position = out3(vars, "reference.position", "m", "reference position p_kr tracked by the inner loop (eq. 25 or 28), world")?;
-            let ref_quaternion = outq(vars, "reference.quaternion", "reference orientation Q_kr tracked by the inner loop (w, x, y, z), world")?;
-            let wrench_force = out3(vars, "wrench.force", "N", "h_k: filtered, bias-corrected force at the end-effector point, world")?;
-            let wrench_torque = out3(vars, "wrench.torque", "N.m", "h_k: moment about the end-effector point, world")?;
+            let tau = vars
+                .real_vec(&name("tau"), n)
+                .output()
+                .discrete()
+                .initial(Initial::Exact)
+                .start(0.0)
+                .unit("N.m")
+                .element_descriptions(per_joint(
+                    "commanded torque (eq. 8, limited; 0 before the first step; always finite)",
+                ))
+                .add()?;
+            let position = out3(
+                vars,
+                "position",
+                "m",
+                "control frame origin (flange) as measured, world",
+            )?;
+            let quaternion = outq(
+                vars,
+                "quaternion",
+                "control frame orientation as measured (w, x, y, z), world",
+            )?;
+            let ref_position = out3(
+                vars,
+                "reference.position",
+                "m",
+                "reference position p_kr tracked by the inner loop (eq. 25 or 28), world",
+            )?;
+            let ref_quaternion = outq(
+                vars,
+                "reference.quaternion",
+                "reference orientation Q_kr tracked by the inner loop (w, x, y, z), world",
+            )?;
+            let wrench_force = out3(
+                vars,
+                "wrench.force",
+                "N",
+                "h_k: filtered, bias-corrected force at the end-effector point, world",
+            )?;
+            let wrench_torque = out3(
+                vars,
+                "wrench.torque",
+                "N.m",
+                "h_k: moment about the end-effector point, world",
+            )?;
             let internal_force = out3(vars, "internal.force", "N", "f_Ik: internal part of h_k (eq. 6), world")?;
-            let internal_torque = out3(vars, "internal.torque", "N.m", "mu_Ik: internal part of h_k (eq. 6), world")?;
+            let internal_torque = out3(
+                vars,
+                "internal.torque",
+                "N.m",
+                "mu_Ik: internal part of h_k (eq. 6), world",
+            )?;
             let internal_force_norm = out1(vars, "internal.force_norm", "N", "|f_Ik|")?;
             let internal_torque_norm = out1(vars, "internal.torque_norm", "N.m", "|mu_Ik|")?;
             let position_error = out3(vars, "position_error", "m", "p_kr - p_k, world")?;
-            let orientation_error = out3(vars, "orientation_error", "1", "R_k eps_{kr,k} (about half the rotation vector from Sigma_k to Sigma_kr), world")?;
-            let manipulability = out1(vars, "manipulability", "1", "sqrt(det(J J^T)) of the control frame Jacobian")?;
-            let sigma_min = out1(vars, "sigma_min", "1", "smallest singular value of the control frame Jacobian (estimate)")?;
-            let near_singular = outb(vars, "near_singular", "sigma_min below singularity.sigma_threshold: damped least squares active")?;
+            let orientation_error = out3(
+                vars,
+                "orientation_error",
+                "1",
+                "R_k eps_{kr,k} (about half the rotation vector from Sigma_k to Sigma_kr), world",
+            )?;
+            let manipulability = out1(
+                vars,
+                "manipulability",
+                "1",
+                "sqrt(det(J J^T)) of the control frame Jacobian",
+            )?;
+            let sigma_min = out1(
+                vars,
+                "sigma_min",
+                "1",
+                "smallest singular value of the control frame Jacobian (estimate)",
+            )?;
+            let near_singular = outb(
+                vars,
+                "near_singular",
+                "sigma_min below singularity.sigma_threshold: damped least squares active",
+            )?;
             let saturated = outb(vars, "saturated", "a torque limit clipped the command at the last tick")?;
-            let rate_limited = outb(vars, "rate_limited", "the torque-rate limit clipped the command at the last tick")?;
-            let sensor_frozen = outb(vars, "sensor_frozen", "the wrist wrench has been bit-identical for fault.frozen_periods ticks")?;
+            let rate_limited = outb(
+                vars,
+                "rate_limited",
+                "the torque-rate limit clipped the command at the last tick",
+            )?;
+            let sensor_frozen = outb(
+                vars,
+                "sensor_frozen",
+                "the wrist wrench has been bit-identical for fault.frozen_periods ticks",
+            )?;
 
             // ------------------------------------------------------------ per-arm parameters
             let fixed3 = |vars: &mut VariableBuilder, s: &str, x: &[f64; 3], unit: &str, d: &str| {
-                vars.real_vec(&name(s), 3).parameter().fixed().starts(x).unit(unit).description(d).add()
+                vars.real_vec(&name(s), 3)
+                    .parameter()
+                    .fixed()
+                    .starts(x)
+                    .unit(unit)
+                    .description(d)
+                    .add()
             };
             let base_xyz = fixed3(vars, "base_xyz", &a.base_xyz, "m", "base position in the world")?;
-            let base_rpy = fixed3(vars, "base_rpy", &a.base_rpy, "rad", "base orientation in the world, roll-pitch-yaw (URDF convention)")?;
-            let grasp_rpy = fixed3(vars, "grasp_rpy", &a.grasp_rpy, "rad", "object frame relative to the flange frame at the grasp, roll-pitch-yaw")?;
-            let stick = fixed3(vars, "stick", &a.stick, "m", "virtual stick: from the end-effector point to the object origin, object frame (eqs. 4, 7)")?;
+            let base_rpy = fixed3(
+                vars,
+                "base_rpy",
+                &a.base_rpy,
+                "rad",
+                "base orientation in the world, roll-pitch-yaw (URDF convention)",
+            )?;
+            let grasp_rpy = fixed3(
+                vars,
+                "grasp_rpy",
+                &a.grasp_rpy,
+                "rad",
+                "object frame relative to the flange frame at the grasp, roll-pitch-yaw",
+            )?;
+            let stick = fixed3(
+                vars,
+                "stick",
+                &a.stick,
+                "m",
+                "virtual stick: from the end-effector point to the object origin, object frame (eqs. 4, 7)",
+            )?;
             let share = config.load_shares.as_ref().map_or(1.0 / n_arms as f64, |s| s[k]);
             let load_share = vars.real(&name("load_share")).parameter().fixed().start(share).min(0.0).unit("1")
                 .description("share lambda_k of the object wrench this arm carries in W-dagger (eq. 5; shares are normalised, > 0)").add()?;
-            let posture_from_initial = vars.boolean(&name("posture_from_initial")).parameter().fixed().start(a.posture.is_none())
-                .description("null-space rest posture = the joint angles at the first valid step (else the posture parameter)").add()?;
-            let posture = vars.real_vec(&name("posture"), n).parameter().fixed().starts(p.arms[k].posture.as_slice()).unit("rad")
-                .element_descriptions(per_joint("null-space rest angle (used unless posture_from_initial)")).add()?;
-            let sensor_negate = vars.boolean(&name("sensor.negate")).parameter().fixed().start(a.sensor.negate)
-                .description("the wrist sensor reports the wrench the object applies to the flange (flip the sign)").add()?;
-            let torque_limits = vars.real_vec(&name("torque_limits"), n).parameter().tunable().starts(p.arms[k].torque_limits.as_slice()).unit("N.m")
-                .element_descriptions(per_joint(&format!("torque limit (> 0; default the URDF effort) - {TUNABLE}"))).add()?;
-            let null_stiffness = vars.real_vec(&name("null_stiffness"), n).parameter().tunable().starts(p.arms[k].null_stiffness.as_slice()).unit("N.m/rad")
-                .element_descriptions(per_joint(&format!("null-space posture stiffness (>= 0) - {TUNABLE}"))).add()?;
-            let null_damping = vars.real_vec(&name("null_damping"), n).parameter().tunable().starts(p.arms[k].null_damping.as_slice()).unit("N.m.s/rad")
-                .element_descriptions(per_joint(&format!("null-space joint damping (>= 0) - {TUNABLE}"))).add()?;
+            let posture_from_initial = vars
+                .boolean(&name("posture_from_initial"))
+                .parameter()
+                .fixed()
+                .start(a.posture.is_none())
+                .description(
+                    "null-space rest posture = the joint angles at the first valid step (else the posture parameter)",
+                )
+                .add()?;
+            let posture = vars
+                .real_vec(&name("posture"), n)
+                .parameter()
+                .fixed()
+                .starts(p.arms[k].posture.as_slice())
+                .unit("rad")
+                .element_descriptions(per_joint("null-space rest angle (used unless posture_from_initial)"))
+                .add()?;
+            let sensor_negate = vars
+                .boolean(&name("sensor.negate"))
+                .parameter()
+                .fixed()
+                .start(a.sensor.negate)
+                .description("the wrist sensor reports the wrench the object applies to the flange (flip the sign)")
+                .add()?;
+            let torque_limits = vars
+                .real_vec(&name("torque_limits"), n)
+                .parameter()
+                .tunable()
+                .starts(p.arms[k].torque_limits.as_slice())
+                .unit("N.m")
+                .element_descriptions(per_joint(&format!(
+                    "torque limit (> 0; default the URDF effort) - {TUNABLE}"
+                )))
+                .add()?;
+            let null_stiffness = vars
+                .real_vec(&name("null_stiffness"), n)
+                .parameter()
+                .tunable()
+                .starts(p.arms[k].null_stiffness.as_slice())
+                .unit("N.m/rad")
+                .element_descriptions(per_joint(&format!("null-space posture stiffness (>= 0) - {TUNABLE}")))
+                .add()?;
+            let null_damping = vars
+                .real_vec(&name("null_damping"), n)
+                .parameter()
+                .tunable()
+                .starts(p.arms[k].null_damping.as_slice())
+                .unit("N.m.s/rad")
+                .element_descriptions(per_joint(&format!("null-space joint damping (>= 0) - {TUNABLE}")))
+                .add()?;
             let bias = p.arms[k].sensor.bias;
-            let sensor_bias_force = vars.real_vec(&name("sensor.bias_force"), 3).parameter().tunable().starts(&[bias[0], bias[1], bias[2]]).unit("N")
-                .description(&format!("wrist sensor force tare subtracted from the raw reading, sensor frame - {TUNABLE}")).add()?;
-            let sensor_bias_torque = vars.real_vec(&name("sensor.bias_torque"), 3).parameter().tunable().starts(&[bias[3], bias[4], bias[5]]).unit("N.m")
-                .description(&format!("wrist sensor moment tare subtracted from the raw reading, sensor frame - {TUNABLE}")).add()?;
-            let sensor_cutoff = vars.real(&name("sensor.cutoff_hz")).parameter().tunable().start(p.arms[k].sensor.cutoff_hz).unit("Hz")
-                .description(&format!("first-order low-pass cutoff of the wrist wrench (<= 0: no filter) - {TUNABLE}")).add()?;
+            let sensor_bias_force = vars
+                .real_vec(&name("sensor.bias_force"), 3)
+                .parameter()
+                .tunable()
+                .starts(&[bias[0], bias[1], bias[2]])
+                .unit("N")
+                .description(&format!(
+                    "wrist sensor force tare subtracted from the raw reading, sensor frame - {TUNABLE}"
+                ))
+                .add()?;
+            let sensor_bias_torque = vars
+                .real_vec(&name("sensor.bias_torque"), 3)
+                .parameter()
+                .tunable()
+                .starts(&[bias[3], bias[4], bias[5]])
+                .unit("N.m")
+                .description(&format!(
+                    "wrist sensor moment tare subtracted from the raw reading, sensor frame - {TUNABLE}"
+                ))
+                .add()?;
+            let sensor_cutoff = vars
+                .real(&name("sensor.cutoff_hz"))
+                .parameter()
+                .tunable()
+                .start(p.arms[k].sensor.cutoff_hz)
+                .unit("Hz")
+                .description(&format!(
+                    "first-order low-pass cutoff of the wrist wrench (<= 0: no filter) - {TUNABLE}"
+                ))
+                .add()?;
             arms.push(ArmVars {
-                q, dq, force, torque, tau, position, quaternion, ref_position, ref_quaternion, wrench_force, wrench_torque,
-                internal_force, internal_torque, internal_force_norm, internal_torque_norm, position_error, orientation_error,
-                manipulability, sigma_min, near_singular, saturated, rate_limited, sensor_frozen, base_xyz, base_rpy, grasp_rpy,
-                stick, load_share, posture_from_initial, posture, sensor_negate, torque_limits, null_stiffness, null_damping,
-                sensor_bias_force, sensor_bias_torque, sensor_cutoff,
+                q,
+                dq,
+                force,
+                torque,
+                tau,
+                position,
+                quaternion,
+                ref_position,
+                ref_quaternion,
+                wrench_force,
+                wrench_torque,
+                internal_force,
+                internal_torque,
+                internal_force_norm,
+                internal_torque_norm,
+                position_error,
+                orientation_error,
+                manipulability,
+                sigma_min,
+                near_singular,
+                saturated,
+                rate_limited,
+                sensor_frozen,
+                base_xyz,
+                base_rpy,
+                grasp_rpy,
+                stick,
+                load_share,
+                posture_from_initial,
+                posture,
+                sensor_negate,
+                torque_limits,
+                null_stiffness,
+                null_damping,
+                sensor_bias_force,
+                sensor_bias_torque,
+                sensor_cutoff,
             });
         }
 
@@ -619,35 +873,123 @@ impl Model for MultiArmImpedanceFmu {
         let in3 = |vars: &mut VariableBuilder, s: &str, unit: &str, d: &str| {
             vars.real_vec(s, 3).input().start(0.0).unit(unit).description(d).add()
         };
-        let d_position = in3(vars, "desired.position", "m", "desired object position p_ed, world (used unless trajectory.use_builtin)")?;
+        let d_position = in3(
+            vars,
+            "desired.position",
+            "m",
+            "desired object position p_ed, world (used unless trajectory.use_builtin)",
+        )?;
         let d_quaternion = vars.real_vec("desired.quaternion", 4).input().starts(&[1.0, 0.0, 0.0, 0.0]).unit("1")
             .description("desired object orientation Q_ed (w, x, y, z), world; normalised by the controller, either sign (norm must be in [0.5, 2])").add()?;
         let d_velocity = in3(vars, "desired.velocity", "m/s", "desired object linear velocity, world")?;
         let d_omega = in3(vars, "desired.omega", "rad/s", "desired object angular velocity, world")?;
-        let d_acceleration = in3(vars, "desired.acceleration", "m/s2", "desired object linear acceleration, world")?;
-        let d_angular_acceleration = in3(vars, "desired.angular_acceleration", "rad/s2", "desired object angular acceleration, world")?;
+        let d_acceleration = in3(
+            vars,
+            "desired.acceleration",
+            "m/s2",
+            "desired object linear acceleration, world",
+        )?;
+        let d_angular_acceleration = in3(
+            vars,
+            "desired.angular_acceleration",
+            "rad/s2",
+            "desired object angular acceleration, world",
+        )?;
 
         // ------------------------------------------------------------ object outputs
         let out3 = |vars: &mut VariableBuilder, s: &str, unit: &str, d: &str| {
-            vars.real_vec(s, 3).output().discrete().initial(Initial::Exact).start(0.0).unit(unit).description(d).add()
+            vars.real_vec(s, 3)
+                .output()
+                .discrete()
+                .initial(Initial::Exact)
+                .start(0.0)
+                .unit(unit)
+                .description(d)
+                .add()
         };
         let outq = |vars: &mut VariableBuilder, s: &str, d: &str| {
-            vars.real_vec(s, 4).output().discrete().initial(Initial::Exact).starts(&[1.0, 0.0, 0.0, 0.0]).unit("1").description(d).add()
+            vars.real_vec(s, 4)
+                .output()
+                .discrete()
+                .initial(Initial::Exact)
+                .starts(&[1.0, 0.0, 0.0, 0.0])
+                .unit("1")
+                .description(d)
+                .add()
         };
-        let o_position = out3(vars, "object.position", "m", "object origin from the arms' kinematics (average over the arms of p_k + R_k s_k), world")?;
-        let o_quaternion = outq(vars, "object.quaternion", "object orientation from the arms' kinematics (w, x, y, z), world, sign-continuous")?;
-        let o_velocity = out3(vars, "object.velocity", "m/s", "object linear velocity from the arms' kinematics, world")?;
-        let o_omega = out3(vars, "object.omega", "rad/s", "object angular velocity from the arms' kinematics, world")?;
-        let o_des_position = out3(vars, "object.desired.position", "m", "desired object position in use (input or built-in trajectory), world")?;
-        let o_des_quaternion = outq(vars, "object.desired.quaternion", "desired object orientation in use (w, x, y, z), world, sign-continuous")?;
-        let o_ref_position = out3(vars, "object.reference.position", "m", "object reference p_er after the object impedance (eq. 24; = desired without it), world")?;
-        let o_ref_quaternion = outq(vars, "object.reference.quaternion", "object reference Q_er after the object impedance (w, x, y, z), world")?;
-        let o_wrench_force = out3(vars, "object.wrench.force", "N", "h_e = W h: force the arms apply to the object (eq. 4), world")?;
-        let o_wrench_torque = out3(vars, "object.wrench.torque", "N.m", "h_e = W h: moment the arms apply to the object about its origin, world")?;
-        let o_position_error = out3(vars, "object.position_error", "m", "p_ed - p_e (desired minus measured), world")?;
+        let o_position = out3(
+            vars,
+            "object.position",
+            "m",
+            "object origin from the arms' kinematics (average over the arms of p_k + R_k s_k), world",
+        )?;
+        let o_quaternion = outq(
+            vars,
+            "object.quaternion",
+            "object orientation from the arms' kinematics (w, x, y, z), world, sign-continuous",
+        )?;
+        let o_velocity = out3(
+            vars,
+            "object.velocity",
+            "m/s",
+            "object linear velocity from the arms' kinematics, world",
+        )?;
+        let o_omega = out3(
+            vars,
+            "object.omega",
+            "rad/s",
+            "object angular velocity from the arms' kinematics, world",
+        )?;
+        let o_des_position = out3(
+            vars,
+            "object.desired.position",
+            "m",
+            "desired object position in use (input or built-in trajectory), world",
+        )?;
+        let o_des_quaternion = outq(
+            vars,
+            "object.desired.quaternion",
+            "desired object orientation in use (w, x, y, z), world, sign-continuous",
+        )?;
+        let o_ref_position = out3(
+            vars,
+            "object.reference.position",
+            "m",
+            "object reference p_er after the object impedance (eq. 24; = desired without it), world",
+        )?;
+        let o_ref_quaternion = outq(
+            vars,
+            "object.reference.quaternion",
+            "object reference Q_er after the object impedance (w, x, y, z), world",
+        )?;
+        let o_wrench_force = out3(
+            vars,
+            "object.wrench.force",
+            "N",
+            "h_e = W h: force the arms apply to the object (eq. 4), world",
+        )?;
+        let o_wrench_torque = out3(
+            vars,
+            "object.wrench.torque",
+            "N.m",
+            "h_e = W h: moment the arms apply to the object about its origin, world",
+        )?;
+        let o_position_error = out3(
+            vars,
+            "object.position_error",
+            "m",
+            "p_ed - p_e (desired minus measured), world",
+        )?;
         let o_orientation_error = out3(vars, "object.orientation_error", "1", "R_e eps_{ed,e}, world")?;
-        let o_angle_error = vars.real("object.angle_error").output().discrete().initial(Initial::Exact).start(0.0).unit("rad")
-            .description("rotation angle between the desired and the measured object frames").add()?;
+        let o_angle_error = vars
+            .real("object.angle_error")
+            .output()
+            .discrete()
+            .initial(Initial::Exact)
+            .start(0.0)
+            .unit("rad")
+            .description("rotation angle between the desired and the measured object frames")
+            .add()?;
         let status = vars.integer("status").output().discrete().initial(Initial::Exact).start(0)
             .description("status bits: 1 fault active, 2 non-finite joint state, 4 joint state out of range, 8 invalid wrench, 16 invalid trajectory, 32 near singular, 64 torque saturated, 128 rate limited, 256 sensor frozen, 512 numerical failure, 1024 recovering, 2048 bad input shape").add()?;
         let fault_phase = vars.integer("fault_phase").output().discrete().initial(Initial::Exact).start(0)
@@ -656,109 +998,457 @@ impl Model for MultiArmImpedanceFmu {
         // ------------------------------------------------------------ structural parameters
         let mode = vars.integer("mode").parameter().fixed().start(config.mode.index() as i32).min(0.0).max(3.0)
             .description("0 positional (eq. 12), 1 object impedance (eqs. 20-25), 2 internal-force impedance (eqs. 26-28), 3 both").add()?;
-        let control_period = vars.real("control_period").parameter().fixed().start(config.control_period).min(1e-6).max(1.0).unit("s")
-            .description("control period h: the control law runs at t0 + k h").add()?;
-        let gravity = vars.real_vec("gravity", 3).parameter().fixed().starts(&config.gravity).unit("m/s2")
-            .description("gravity acceleration in the world").add()?;
+        let control_period = vars
+            .real("control_period")
+            .parameter()
+            .fixed()
+            .start(config.control_period)
+            .min(1e-6)
+            .max(1.0)
+            .unit("s")
+            .description("control period h: the control law runs at t0 + k h")
+            .add()?;
+        let gravity = vars
+            .real_vec("gravity", 3)
+            .parameter()
+            .fixed()
+            .starts(&config.gravity)
+            .unit("m/s2")
+            .description("gravity acceleration in the world")
+            .add()?;
         let t = &config.trajectory;
-        let use_builtin = vars.boolean("trajectory.use_builtin").parameter().tunable().start(t.use_builtin)
-            .description("follow the built-in quintic waypoint trajectory instead of the desired.* inputs (tunable)").add()?;
-        let traj_start_time = vars.real("trajectory.start_time").parameter().fixed().start(t.start_time).unit("s")
-            .description("time at which the first waypoint segment starts").add()?;
+        let use_builtin = vars
+            .boolean("trajectory.use_builtin")
+            .parameter()
+            .tunable()
+            .start(t.use_builtin)
+            .description("follow the built-in quintic waypoint trajectory instead of the desired.* inputs (tunable)")
+            .add()?;
+        let traj_start_time = vars
+            .real("trajectory.start_time")
+            .parameter()
+            .fixed()
+            .start(t.start_time)
+            .unit("s")
+            .description("time at which the first waypoint segment starts")
+            .add()?;
         let (start_measured, sxyz, srpy) = match &t.start {
             StartSpec::Pose { xyz, rpy } => (false, *xyz, *rpy),
             StartSpec::Keyword(_) => (true, [0.0; 3], [0.0; 3]),
         };
         let traj_start_measured = vars.boolean("trajectory.start_measured").parameter().fixed().start(start_measured)
             .description("start at the object pose the arms' kinematics give at the first control step (else trajectory.start.xyz/rpy)").add()?;
-        let traj_start_xyz = vars.real_vec("trajectory.start.xyz", 3).parameter().fixed().starts(&sxyz).unit("m")
-            .description("start position of the trajectory, world (unless start_measured)").add()?;
-        let traj_start_rpy = vars.real_vec("trajectory.start.rpy", 3).parameter().fixed().starts(&srpy).unit("rad")
-            .description("start orientation of the trajectory, roll-pitch-yaw, world (unless start_measured)").add()?;
-        let traj_relative = vars.boolean("trajectory.relative").parameter().fixed().start(t.relative)
-            .description("waypoints are offsets from the start pose (position added, rotation applied in the world frame)").add()?;
+        let traj_start_xyz = vars
+            .real_vec("trajectory.start.xyz", 3)
+            .parameter()
+            .fixed()
+            .starts(&sxyz)
+            .unit("m")
+            .description("start position of the trajectory, world (unless start_measured)")
+            .add()?;
+        let traj_start_rpy = vars
+            .real_vec("trajectory.start.rpy", 3)
+            .parameter()
+            .fixed()
+            .starts(&srpy)
+            .unit("rad")
+            .description("start orientation of the trajectory, roll-pitch-yaw, world (unless start_measured)")
+            .add()?;
+        let traj_relative = vars
+            .boolean("trajectory.relative")
+            .parameter()
+            .fixed()
+            .start(t.relative)
+            .description(
+                "waypoints are offsets from the start pose (position added, rotation applied in the world frame)",
+            )
+            .add()?;
         let mut waypoints = Vec::with_capacity(t.waypoints.len());
         for (i, w) in t.waypoints.iter().enumerate() {
             let base = format!("trajectory.waypoint{}", i + 1);
-            let xyz = vars.real_vec(&format!("{base}.xyz"), 3).parameter().fixed().starts(&w.xyz).unit("m")
-                .description(&format!("goal position of segment {} (offset from the start if relative), world", i + 1)).add()?;
-            let rpy = vars.real_vec(&format!("{base}.rpy"), 3).parameter().fixed().starts(&w.rpy).unit("rad")
-                .description(&format!("goal orientation of segment {} (rotation of the start if relative), roll-pitch-yaw", i + 1)).add()?;
-            let duration = vars.real(&format!("{base}.duration")).parameter().fixed().start(w.duration).unit("s")
-                .description(&format!("duration of quintic segment {} (> 0)", i + 1)).add()?;
+            let xyz = vars
+                .real_vec(&format!("{base}.xyz"), 3)
+                .parameter()
+                .fixed()
+                .starts(&w.xyz)
+                .unit("m")
+                .description(&format!(
+                    "goal position of segment {} (offset from the start if relative), world",
+                    i + 1
+                ))
+                .add()?;
+            let rpy = vars
+                .real_vec(&format!("{base}.rpy"), 3)
+                .parameter()
+                .fixed()
+                .starts(&w.rpy)
+                .unit("rad")
+                .description(&format!(
+                    "goal orientation of segment {} (rotation of the start if relative), roll-pitch-yaw",
+                    i + 1
+                ))
+                .add()?;
+            let duration = vars
+                .real(&format!("{base}.duration"))
+                .parameter()
+                .fixed()
+                .start(w.duration)
+                .unit("s")
+                .description(&format!("duration of quintic segment {} (> 0)", i + 1))
+                .add()?;
             waypoints.push(WaypointVars { xyz, rpy, duration });
         }
         let f = &config.fault;
         let fint = |vars: &mut VariableBuilder, s: &str, x: u32, d: &str| {
-            vars.integer(s).parameter().fixed().start(x.min(i32::MAX as u32) as i32).min(0.0).description(d).add()
+            vars.integer(s)
+                .parameter()
+                .fixed()
+                .start(x.min(i32::MAX as u32) as i32)
+                .min(0.0)
+                .description(d)
+                .add()
         };
         let freal = |vars: &mut VariableBuilder, s: &str, x: f64, unit: &str, d: &str| {
-            vars.real(s).parameter().fixed().start(x).unit(unit).description(d).add()
+            vars.real(s)
+                .parameter()
+                .fixed()
+                .start(x)
+                .unit(unit)
+                .description(d)
+                .add()
         };
-        let fault_hold = fint(vars, "fault.hold_periods", f.hold_periods, "invalid inputs: periods the last torque is held")?;
-        let fault_ramp = freal(vars, "fault.ramp_time", f.ramp_time, "s", "duration of the ramp to the safe torque and of the blend back on recovery (>= 0)")?;
-        let fault_recovery = fint(vars, "fault.recovery_periods", f.recovery_periods, "consecutive valid periods before control resumes (>= 1)")?;
-        let fault_safe_damping = freal(vars, "fault.safe_damping", f.safe_damping, "N.m.s/rad", "joint damping of the safe torque (>= 0)")?;
-        let fault_margin = freal(vars, "fault.position_margin", f.position_margin, "rad", "a joint angle this far outside its limits is absurd (> 0)")?;
-        let fault_vfactor = freal(vars, "fault.velocity_factor", f.velocity_factor, "1", "a joint speed above this multiple of the URDF limit is absurd (> 0)")?;
-        let fault_max_force = freal(vars, "fault.max_force", f.max_force, "N", "a measured force above this norm is absurd (> 0)")?;
-        let fault_max_moment = freal(vars, "fault.max_moment", f.max_moment, "N.m", "a measured moment above this norm is absurd (> 0)")?;
-        let fault_frozen = fint(vars, "fault.frozen_periods", f.frozen_periods, "bit-identical wrench readings before a sensor counts as frozen (0: off)")?;
+        let fault_hold = fint(
+            vars,
+            "fault.hold_periods",
+            f.hold_periods,
+            "invalid inputs: periods the last torque is held",
+        )?;
+        let fault_ramp = freal(
+            vars,
+            "fault.ramp_time",
+            f.ramp_time,
+            "s",
+            "duration of the ramp to the safe torque and of the blend back on recovery (>= 0)",
+        )?;
+        let fault_recovery = fint(
+            vars,
+            "fault.recovery_periods",
+            f.recovery_periods,
+            "consecutive valid periods before control resumes (>= 1)",
+        )?;
+        let fault_safe_damping = freal(
+            vars,
+            "fault.safe_damping",
+            f.safe_damping,
+            "N.m.s/rad",
+            "joint damping of the safe torque (>= 0)",
+        )?;
+        let fault_margin = freal(
+            vars,
+            "fault.position_margin",
+            f.position_margin,
+            "rad",
+            "a joint angle this far outside its limits is absurd (> 0)",
+        )?;
+        let fault_vfactor = freal(
+            vars,
+            "fault.velocity_factor",
+            f.velocity_factor,
+            "1",
+            "a joint speed above this multiple of the URDF limit is absurd (> 0)",
+        )?;
+        let fault_max_force = freal(
+            vars,
+            "fault.max_force",
+            f.max_force,
+            "N",
+            "a measured force above this norm is absurd (> 0)",
+        )?;
+        let fault_max_moment = freal(
+            vars,
+            "fault.max_moment",
+            f.max_moment,
+            "N.m",
+            "a measured moment above this norm is absurd (> 0)",
+        )?;
+        let fault_frozen = fint(
+            vars,
+            "fault.frozen_periods",
+            f.frozen_periods,
+            "bit-identical wrench readings before a sensor counts as frozen (0: off)",
+        )?;
 
         // ------------------------------------------------------------ tunable gains and impedances
         let mat = |vars: &mut VariableBuilder, s: &str, m: &Mat3, unit: &str, d: &str| {
-            vars.real_mat(s, 3, 3).parameter().tunable().starts(&row_major(m)).unit(unit).description(&format!("{d} (3x3, symmetric positive definite) - {TUNABLE}")).add()
+            vars.real_mat(s, 3, 3)
+                .parameter()
+                .tunable()
+                .starts(&row_major(m))
+                .unit(unit)
+                .description(&format!("{d} (3x3, symmetric positive definite) - {TUNABLE}"))
+                .add()
         };
         let scalar = |vars: &mut VariableBuilder, s: &str, x: f64, unit: &str, d: &str| {
-            vars.real(s).parameter().tunable().start(x).unit(unit).description(&format!("{d} - {TUNABLE}")).add()
+            vars.real(s)
+                .parameter()
+                .tunable()
+                .start(x)
+                .unit(unit)
+                .description(&format!("{d} - {TUNABLE}"))
+                .add()
         };
-        let principal = |vars: &mut VariableBuilder, s: &str, spec: &Matrix3Spec, k: &Mat3, unit: &str, d: &str| -> Result<Principal, String> {
+        let principal = |vars: &mut VariableBuilder,
+                         s: &str,
+                         spec: &Matrix3Spec,
+                         k: &Mat3,
+                         unit: &str,
+                         d: &str|
+         -> Result<Principal, String> {
             let (g, ax) = principal_of(spec, k);
-            let values = vars.real_vec(&format!("{s}.principal"), 3).parameter().tunable().starts(&g).unit(unit)
-                .description(&format!("{d}: principal stiffnesses gamma_1..3 (> 0, eq. 17) - {TUNABLE}")).add()?;
-            let axes = vars.real_mat(&format!("{s}.axes"), 3, 3).parameter().tunable().starts(&ax).unit("1")
-                .description(&format!("{d}: principal axes, row i = unit axis u_i (orthonormal, world frame) - {TUNABLE}")).add()?;
+            let values = vars
+                .real_vec(&format!("{s}.principal"), 3)
+                .parameter()
+                .tunable()
+                .starts(&g)
+                .unit(unit)
+                .description(&format!(
+                    "{d}: principal stiffnesses gamma_1..3 (> 0, eq. 17) - {TUNABLE}"
+                ))
+                .add()?;
+            let axes = vars
+                .real_mat(&format!("{s}.axes"), 3, 3)
+                .parameter()
+                .tunable()
+                .starts(&ax)
+                .unit("1")
+                .description(&format!(
+                    "{d}: principal axes, row i = unit axis u_i (orthonormal, world frame) - {TUNABLE}"
+                ))
+                .add()?;
             Ok(Principal { values, axes })
         };
         let object_mass = scalar(vars, "object.mass", p.object.mass, "kg", "object mass m_e (> 0)")?;
-        let object_inertia = mat(vars, "object.inertia", &p.object.inertia, "kg.m2", "object inertia J_e about its origin (centre of mass), object frame")?;
-        let kp_pos = mat(vars, "inner_loop.kp_pos", &p.gains.kp_pos, "1/s2", "inner-loop position gain k_Pp (eq. 10), world")?;
-        let kv_pos = mat(vars, "inner_loop.kv_pos", &p.gains.kv_pos, "1/s", "inner-loop velocity gain k_Vp (eq. 10), world")?;
-        let kp_ori = mat(vars, "inner_loop.kp_ori", &p.gains.kp_ori, "1/s2", "inner-loop orientation gain k_Peps on eps = sin(theta/2) r (eq. 11), world")?;
-        let kv_ori = mat(vars, "inner_loop.kv_ori", &p.gains.kv_ori, "1/s", "inner-loop angular velocity gain k_Veps (eq. 11), world")?;
-        let sigma_threshold = scalar(vars, "singularity.sigma_threshold", p.singularity.sigma_threshold, "1", "smallest singular value of J below which damped least squares starts (> 0)")?;
-        let max_damping = scalar(vars, "singularity.max_damping", p.singularity.max_damping, "1", "damped-least-squares lambda^2 at sigma_min = 0, units of J M^-1 J^T (> 0)")?;
-        let alpha_p = scalar(vars, "object_impedance.alpha_p", p.object.alpha_p, "1", "impedance mass alpha_p m_e (eq. 22); alpha_p > 1")?;
-        let alpha_eps = scalar(vars, "object_impedance.alpha_eps", p.object.alpha_eps, "1", "impedance inertia alpha_eps J_e (eq. 23); alpha_eps > 1")?;
+        let object_inertia = mat(
+            vars,
+            "object.inertia",
+            &p.object.inertia,
+            "kg.m2",
+            "object inertia J_e about its origin (centre of mass), object frame",
+        )?;
+        let kp_pos = mat(
+            vars,
+            "inner_loop.kp_pos",
+            &p.gains.kp_pos,
+            "1/s2",
+            "inner-loop position gain k_Pp (eq. 10), world",
+        )?;
+        let kv_pos = mat(
+            vars,
+            "inner_loop.kv_pos",
+            &p.gains.kv_pos,
+            "1/s",
+            "inner-loop velocity gain k_Vp (eq. 10), world",
+        )?;
+        let kp_ori = mat(
+            vars,
+            "inner_loop.kp_ori",
+            &p.gains.kp_ori,
+            "1/s2",
+            "inner-loop orientation gain k_Peps on eps = sin(theta/2) r (eq. 11), world",
+        )?;
+        let kv_ori = mat(
+            vars,
+            "inner_loop.kv_ori",
+            &p.gains.kv_ori,
+            "1/s",
+            "inner-loop angular velocity gain k_Veps (eq. 11), world",
+        )?;
+        let sigma_threshold = scalar(
+            vars,
+            "singularity.sigma_threshold",
+            p.singularity.sigma_threshold,
+            "1",
+            "smallest singular value of J below which damped least squares starts (> 0)",
+        )?;
+        let max_damping = scalar(
+            vars,
+            "singularity.max_damping",
+            p.singularity.max_damping,
+            "1",
+            "damped-least-squares lambda^2 at sigma_min = 0, units of J M^-1 J^T (> 0)",
+        )?;
+        let alpha_p = scalar(
+            vars,
+            "object_impedance.alpha_p",
+            p.object.alpha_p,
+            "1",
+            "impedance mass alpha_p m_e (eq. 22); alpha_p > 1",
+        )?;
+        let alpha_eps = scalar(
+            vars,
+            "object_impedance.alpha_eps",
+            p.object.alpha_eps,
+            "1",
+            "impedance inertia alpha_eps J_e (eq. 23); alpha_eps > 1",
+        )?;
         let oi = &config.object_impedance;
-        let oi_damping_p = mat(vars, "object_impedance.damping_p", &p.object.damping_p, "N.s/m", "object impedance damping D_pe (eq. 22), world")?;
-        let oi_stiffness_p = principal(vars, "object_impedance.stiffness_p", &oi.stiffness_p, &p.object.stiffness_p, "N/m", "object impedance stiffness K_pe (eq. 22)")?;
-        let oi_damping_eps = mat(vars, "object_impedance.damping_eps", &p.object.damping_eps, "N.m.s/rad", "object impedance rotational damping D_epse (eq. 23), reference frame")?;
-        let oi_stiffness_eps = principal(vars, "object_impedance.stiffness_eps", &oi.stiffness_eps, &p.object.stiffness_eps, "N.m/rad", "object impedance rotational stiffness K_epse (eqs. 16-18, 23)")?;
+        let oi_damping_p = mat(
+            vars,
+            "object_impedance.damping_p",
+            &p.object.damping_p,
+            "N.s/m",
+            "object impedance damping D_pe (eq. 22), world",
+        )?;
+        let oi_stiffness_p = principal(
+            vars,
+            "object_impedance.stiffness_p",
+            &oi.stiffness_p,
+            &p.object.stiffness_p,
+            "N/m",
+            "object impedance stiffness K_pe (eq. 22)",
+        )?;
+        let oi_damping_eps = mat(
+            vars,
+            "object_impedance.damping_eps",
+            &p.object.damping_eps,
+            "N.m.s/rad",
+            "object impedance rotational damping D_epse (eq. 23), reference frame",
+        )?;
+        let oi_stiffness_eps = principal(
+            vars,
+            "object_impedance.stiffness_eps",
+            &oi.stiffness_eps,
+            &p.object.stiffness_eps,
+            "N.m/rad",
+            "object impedance rotational stiffness K_epse (eqs. 16-18, 23)",
+        )?;
         let ii = &config.internal_impedance;
-        let ii_mass_p = mat(vars, "internal_impedance.mass_p", &p.internal_p.mass, "kg", "internal impedance mass M_pI (eq. 26)")?;
-        let ii_damping_p = mat(vars, "internal_impedance.damping_p", &p.internal_p.damping, "N.s/m", "internal impedance damping D_pI (eq. 26)")?;
-        let ii_stiffness_p = principal(vars, "internal_impedance.stiffness_p", &ii.stiffness_p, &p.internal_p.stiffness, "N/m", "internal impedance stiffness K_pI (eq. 26)")?;
-        let ii_mass_eps = mat(vars, "internal_impedance.mass_eps", &p.internal_eps.mass, "kg.m2", "internal impedance inertia M_epsI (eq. 27)")?;
-        let ii_damping_eps = mat(vars, "internal_impedance.damping_eps", &p.internal_eps.damping, "N.m.s/rad", "internal impedance rotational damping D_epsI (eq. 27)")?;
-        let ii_stiffness_eps = principal(vars, "internal_impedance.stiffness_eps", &ii.stiffness_eps, &p.internal_eps.stiffness, "N.m/rad", "internal impedance rotational stiffness K_epsI (eq. 27)")?;
-        let torque_rate = scalar(vars, "limits.torque_rate", p.torque_rate, "N.m/s", "torque-rate limit per joint (> 0; inf = off)")?;
-        let wrench_compensation = vars.boolean("sensing.wrench_compensation").parameter().tunable().start(p.wrench_compensation)
-            .description(&format!("add J^T h (the measured wrench) in eq. 8 - {TUNABLE}")).add()?;
+        let ii_mass_p = mat(
+            vars,
+            "internal_impedance.mass_p",
+            &p.internal_p.mass,
+            "kg",
+            "internal impedance mass M_pI (eq. 26)",
+        )?;
+        let ii_damping_p = mat(
+            vars,
+            "internal_impedance.damping_p",
+            &p.internal_p.damping,
+            "N.s/m",
+            "internal impedance damping D_pI (eq. 26)",
+        )?;
+        let ii_stiffness_p = principal(
+            vars,
+            "internal_impedance.stiffness_p",
+            &ii.stiffness_p,
+            &p.internal_p.stiffness,
+            "N/m",
+            "internal impedance stiffness K_pI (eq. 26)",
+        )?;
+        let ii_mass_eps = mat(
+            vars,
+            "internal_impedance.mass_eps",
+            &p.internal_eps.mass,
+            "kg.m2",
+            "internal impedance inertia M_epsI (eq. 27)",
+        )?;
+        let ii_damping_eps = mat(
+            vars,
+            "internal_impedance.damping_eps",
+            &p.internal_eps.damping,
+            "N.m.s/rad",
+            "internal impedance rotational damping D_epsI (eq. 27)",
+        )?;
+        let ii_stiffness_eps = principal(
+            vars,
+            "internal_impedance.stiffness_eps",
+            &ii.stiffness_eps,
+            &p.internal_eps.stiffness,
+            "N.m/rad",
+            "internal impedance rotational stiffness K_epsI (eq. 27)",
+        )?;
+        let torque_rate = scalar(
+            vars,
+            "limits.torque_rate",
+            p.torque_rate,
+            "N.m/s",
+            "torque-rate limit per joint (> 0; inf = off)",
+        )?;
+        let wrench_compensation = vars
+            .boolean("sensing.wrench_compensation")
+            .parameter()
+            .tunable()
+            .start(p.wrench_compensation)
+            .description(&format!("add J^T h (the measured wrench) in eq. 8 - {TUNABLE}"))
+            .add()?;
         let internal_compensation = vars.integer("sensing.internal_compensation").parameter().fixed()
             .start(config.sensing.internal_compensation.index() as i32).min(0.0).max(2.0)
             .description("part of h_k compensated in eq. 8: 0 always the whole wrench, 1 never the internal part h_Ik (only h_Mk = h_k - h_Ik), 2 the whole wrench only with the internal-force impedance (modes 2, 3); compensating h_Ik without the internal impedance leaves the internal force unbounded").add()?;
 
         let g = GlobalVars {
-            d_position, d_quaternion, d_velocity, d_omega, d_acceleration, d_angular_acceleration, o_position, o_quaternion,
-            o_velocity, o_omega, o_des_position, o_des_quaternion, o_ref_position, o_ref_quaternion, o_wrench_force,
-            o_wrench_torque, o_position_error, o_orientation_error, o_angle_error, status, fault_phase, mode, control_period,
-            gravity, traj_start_time, traj_start_measured, traj_start_xyz, traj_start_rpy, traj_relative, waypoints,
-            fault_hold, fault_ramp, fault_recovery, fault_safe_damping, fault_margin, fault_vfactor, fault_max_force,
-            fault_max_moment, fault_frozen, use_builtin, object_mass, object_inertia, kp_pos, kv_pos, kp_ori, kv_ori,
-            sigma_threshold, max_damping, alpha_p, alpha_eps, oi_damping_p, oi_stiffness_p, oi_damping_eps,
-            oi_stiffness_eps, ii_mass_p, ii_damping_p, ii_stiffness_p, ii_mass_eps, ii_damping_eps, ii_stiffness_eps,
-            torque_rate, wrench_compensation, internal_compensation,
+            d_position,
+            d_quaternion,
+            d_velocity,
+            d_omega,
+            d_acceleration,
+            d_angular_acceleration,
+            o_position,
+            o_quaternion,
+            o_velocity,
+            o_omega,
+            o_des_position,
+            o_des_quaternion,
+            o_ref_position,
+            o_ref_quaternion,
+            o_wrench_force,
+            o_wrench_torque,
+            o_position_error,
+            o_orientation_error,
+            o_angle_error,
+            status,
+            fault_phase,
+            mode,
+            control_period,
+            gravity,
+            traj_start_time,
+            traj_start_measured,
+            traj_start_xyz,
+            traj_start_rpy,
+            traj_relative,
+            waypoints,
+            fault_hold,
+            fault_ramp,
+            fault_recovery,
+            fault_safe_damping,
+            fault_margin,
+            fault_vfactor,
+            fault_max_force,
+            fault_max_moment,
+            fault_frozen,
+            use_builtin,
+            object_mass,
+            object_inertia,
+            kp_pos,
+            kv_pos,
+            kp_ori,
+            kv_ori,
+            sigma_threshold,
+            max_damping,
+            alpha_p,
+            alpha_eps,
+            oi_damping_p,
+            oi_stiffness_p,
+            oi_damping_eps,
+            oi_stiffness_eps,
+            ii_mass_p,
+            ii_damping_p,
+            ii_stiffness_p,
+            ii_mass_eps,
+            ii_damping_eps,
+            ii_stiffness_eps,
+            torque_rate,
+            wrench_compensation,
+            internal_compensation,
         };
         let stop_time = stop_time.unwrap_or_else(|| {
             let d: f64 = config.trajectory.waypoints.iter().map(|w| w.duration).sum();
@@ -808,18 +1498,25 @@ impl Model for MultiArmImpedanceFmu {
         }
     }
 
-    fn exit_initialization(&mut self, values: &mut Values, experiment: &Experiment, log: &Logger) -> Result<(), String> {
+    fn exit_initialization(
+        &mut self,
+        values: &mut Values,
+        experiment: &Experiment,
+        log: &Logger,
+    ) -> Result<(), String> {
         let ctrl = self.rebuild(values)?;
         self.clock = SampledClock::new(experiment.start_time, ctrl.period())
             .map_err(|e| format!("parameter `control_period`: {e}"))?;
         self.inputs = ctrl.new_inputs();
         self.outputs = ctrl.new_outputs();
         self.ctrl = ctrl;
-        // the posture may be captured at the first step; reflect what is in force
         log.event(format_args!(
             "MultiArmImpedance: {} arms ({} joints), mode {:?}, control period {} s, built-in trajectory {}",
             self.ctrl.num_arms(),
-            (0..self.ctrl.num_arms()).map(|k| self.ctrl.arm_dofs(k).to_string()).collect::<Vec<_>>().join(" + "),
+            (0..self.ctrl.num_arms())
+                .map(|k| self.ctrl.arm_dofs(k).to_string())
+                .collect::<Vec<_>>()
+                .join(" + "),
             self.ctrl.mode(),
             self.ctrl.period(),
             if values.get(self.g.use_builtin) { "on" } else { "off" }
@@ -857,7 +1554,9 @@ impl Model for MultiArmImpedanceFmu {
                 StepStatus::Ok => log.event(format_args!("t = {at} s: {text}")),
                 StepStatus::Warning | StepStatus::Fault => {
                     outcome = match outcome {
-                        StepOutcome::Warning(prev) => StepOutcome::Warning(format!("{prev}\ntick at t = {at} s: {text}")),
+                        StepOutcome::Warning(prev) => {
+                            StepOutcome::Warning(format!("{prev}\ntick at t = {at} s: {text}"))
+                        }
                         _ => StepOutcome::Warning(format!("tick at t = {at} s: {text}")),
                     }
                 }
@@ -904,7 +1603,10 @@ mod tests {
             "`trajectory.waypoint3.duration` = 0"
         );
         assert_eq!(fmi_names("`load_shares[1]` = 0"), "`arm2.load_share` = 0");
-        assert_eq!(fmi_names("`arms[*].stick` and arms[x] stay"), "`arms[*].stick` and arms[x] stay");
+        assert_eq!(
+            fmi_names("`arms[*].stick` and arms[x] stay"),
+            "`arms[*].stick` and arms[x] stay"
+        );
         assert_eq!(fmi_names("über arms[3]"), "über arm4");
     }
 }

@@ -185,7 +185,9 @@ fn the_dual_iiwa14_step_loop_allocates_nothing() {
     let mut tau = vec![0.0; w.ctrl_tau.len()];
     let mut status = [0i32];
     let pos: Vec<u32> = (1..=3).map(|i| p.vr(&format!("object.position[{i}]"))).collect();
-    let desired: Vec<u32> = (1..=3).map(|i| c.vr(&format!("object.desired.position[{i}]"))).collect();
+    let desired: Vec<u32> = (1..=3)
+        .map(|i| c.vr(&format!("object.desired.position[{i}]")))
+        .collect();
     let mut box_pos = [0.0; 3];
     let mut box_des = [0.0; 3];
     let mut travelled = 0.0f64;
@@ -193,7 +195,10 @@ fn the_dual_iiwa14_step_loop_allocates_nothing() {
     let mut allocations = 0usize;
     let mut t = 0.0;
     for _ in 0..1000 {
-        assert_eq!(plant.get::<f64, f64>(Call::GetReal, &w.plant_out, &mut y, |x| *x), Status::Ok);
+        assert_eq!(
+            plant.get::<f64, f64>(Call::GetReal, &w.plant_out, &mut y, |x| *x),
+            Status::Ok
+        );
         THREAD_ALLOCATIONS.with(|n| n.set(0));
         COUNTING.with(|c| c.set(true));
         let s1 = ctrl.set::<f64>(Call::SetReal, &w.ctrl_in, |i| y[i]);
@@ -204,11 +209,17 @@ fn the_dual_iiwa14_step_loop_allocates_nothing() {
         let s6 = ctrl.get::<f64, f64>(Call::GetReal, &desired, &mut box_des, |x| *x);
         COUNTING.with(|c| c.set(false));
         allocations += THREAD_ALLOCATIONS.with(|n| n.get());
-        assert!([s1, s2, s3, s4, s5, s6].iter().all(|s| *s == Status::Ok), "{s1:?} {s2:?} {s3:?} {s4:?} {s5:?} {s6:?}");
+        assert!(
+            [s1, s2, s3, s4, s5, s6].iter().all(|s| *s == Status::Ok),
+            "{s1:?} {s2:?} {s3:?} {s4:?} {s5:?} {s6:?}"
+        );
         assert_eq!(status[0], 0);
         assert_eq!(plant.set::<f64>(Call::SetReal, &w.plant_tau, |i| tau[i]), Status::Ok);
         assert_eq!(plant.do_step(t, H), Status::Ok);
-        assert_eq!(plant.get::<f64, f64>(Call::GetReal, &pos, &mut box_pos, |x| *x), Status::Ok);
+        assert_eq!(
+            plant.get::<f64, f64>(Call::GetReal, &pos, &mut box_pos, |x| *x),
+            Status::Ok
+        );
         // the box (plant) against the desired position the controller used at this step
         let e: f64 = (0..3).map(|i| (box_pos[i] - box_des[i]).powi(2)).sum::<f64>().sqrt();
         worst_drift = worst_drift.max(e);
@@ -219,8 +230,14 @@ fn the_dual_iiwa14_step_loop_allocates_nothing() {
         "MultiArmImpedance: {allocations} allocations in 1000 closed-loop steps; box moved {travelled:.4} m, within {worst_drift:.2e} m of the desired position"
     );
     assert_eq!(allocations, 0, "allocations in 1000 control steps");
-    assert!(travelled > 0.01, "the built-in trajectory moved the box ({travelled} m)");
-    assert!(worst_drift < 1e-3, "the controller carries the box on the plant FMU: {worst_drift} m");
+    assert!(
+        travelled > 0.01,
+        "the built-in trajectory moved the box ({travelled} m)"
+    );
+    assert!(
+        worst_drift < 1e-3,
+        "the controller carries the box on the plant FMU: {worst_drift} m"
+    );
     assert!(tau.iter().any(|x| *x != 0.0));
     // positive control: the counter sees a tunable change (it clones the value store)
     THREAD_ALLOCATIONS.with(|n| n.set(0));
@@ -250,11 +267,17 @@ fn a_nan_input_gives_a_finite_torque_a_status_and_one_log_line() {
         assert!(tau.iter().all(|x| x.is_finite()), "non-finite torque {tau:?}");
         statuses.push(st);
         let bits = l.ctrl.get_ints(&status).1[0];
-        assert!(bits & FAULT_ACTIVE != 0 && bits & NONFINITE_STATE != 0, "status {bits:#x}");
+        assert!(
+            bits & FAULT_ACTIVE != 0 && bits & NONFINITE_STATE != 0,
+            "status {bits:#x}"
+        );
         assert_ne!(l.ctrl.get_ints(&phase).1[0], 0);
     }
     assert_eq!(statuses[0], WARNING);
-    assert!(statuses[1..].iter().all(|&s| s == OK), "warned once, not at every step: {statuses:?}");
+    assert!(
+        statuses[1..].iter().all(|&s| s == OK),
+        "warned once, not at every step: {statuses:?}"
+    );
     let lines = l.ctrl.lines();
     let faults: Vec<&LogLine> = lines.iter().filter(|l| l.text.contains("fault")).collect();
     assert_eq!(faults.len(), 1, "{lines:?}");
@@ -266,7 +289,11 @@ fn a_nan_input_gives_a_finite_torque_a_status_and_one_log_line() {
         assert!(tau.iter().all(|x| x.is_finite()));
     }
     let lines = l.ctrl.lines();
-    assert_eq!(lines.iter().filter(|l| l.text.contains("resuming control")).count(), 1, "{lines:?}");
+    assert_eq!(
+        lines.iter().filter(|l| l.text.contains("resuming control")).count(),
+        1,
+        "{lines:?}"
+    );
     assert_eq!(l.ctrl.get_ints(&status).1[0] & FAULT_ACTIVE, 0);
     assert_eq!(l.ctrl.get_ints(&phase).1[0], 0);
 }
@@ -293,10 +320,26 @@ fn an_invalid_tunable_is_rejected_and_the_old_values_stay_in_force() {
         .map(|v| v.vr)
         .collect();
     let cases: [(&str, f64, &[&str]); 6] = [
-        ("object_impedance.alpha_p", 0.9, &["object_impedance.alpha_p", "0.9", "> 1"]),
-        ("object_impedance.damping_p[1,2]", 10.0, &["object_impedance.damping_p", "symmetric"]),
-        ("internal_impedance.damping_p[2,2]", -5.0, &["internal_impedance.damping_p", "positive definite"]),
-        ("object_impedance.stiffness_eps.axes[1,2]", 0.3, &["object_impedance.stiffness_eps", "orthonormal"]),
+        (
+            "object_impedance.alpha_p",
+            0.9,
+            &["object_impedance.alpha_p", "0.9", "> 1"],
+        ),
+        (
+            "object_impedance.damping_p[1,2]",
+            10.0,
+            &["object_impedance.damping_p", "symmetric"],
+        ),
+        (
+            "internal_impedance.damping_p[2,2]",
+            -5.0,
+            &["internal_impedance.damping_p", "positive definite"],
+        ),
+        (
+            "object_impedance.stiffness_eps.axes[1,2]",
+            0.3,
+            &["object_impedance.stiffness_eps", "orthonormal"],
+        ),
         ("arm2.torque_limits[4]", 0.0, &["arm2.torque_limits[4]", "0", "> 0"]),
         ("object.mass", 0.0, &["object.mass", "0", "> 0"]),
     ];
@@ -325,14 +368,19 @@ fn an_invalid_tunable_is_rejected_and_the_old_values_stay_in_force() {
         }
     }
     // a NaN is refused by the layer; a valid value is taken and changes the torques
-    let mut c2 = Loop::new(&c, &p, &[]);
+    let c2 = Loop::new(&c, &p, &[]);
     assert_eq!(c2.ctrl.set_reals(&vr("object_impedance.alpha_p"), &[f64::NAN]), ERROR);
     let (mut d, mut e) = (Loop::new(&c, &p, &[]), Loop::new(&c, &p, &[]));
     for _ in 0..100 {
         d.step(|_| {});
         e.step(|_| {});
     }
-    assert_eq!(d.ctrl.set_reals(&vr("inner_loop.kp_pos[3,3]"), &[1600.0]), OK, "{:?}", d.ctrl.errors());
+    assert_eq!(
+        d.ctrl.set_reals(&vr("inner_loop.kp_pos[3,3]"), &[1600.0]),
+        OK,
+        "{:?}",
+        d.ctrl.errors()
+    );
     assert_eq!(d.ctrl.reals(&vr("inner_loop.kp_pos[3,3]")), vec![1600.0]);
     let (_, td) = d.step(|_| {});
     let (_, te) = e.step(|_| {});
@@ -347,7 +395,11 @@ fn an_invalid_tunable_is_rejected_and_the_old_values_stay_in_force() {
 fn invalid_fixed_parameters_are_rejected_at_exit_initialization() {
     let c = controller_resources();
     let cases: [(&str, f64, &[&str]); 4] = [
-        ("trajectory.waypoint2.duration", 0.0, &["trajectory.waypoint2.duration", "0", "> 0"]),
+        (
+            "trajectory.waypoint2.duration",
+            0.0,
+            &["trajectory.waypoint2.duration", "0", "> 0"],
+        ),
         ("arm1.load_share", 0.0, &["arm1.load_share", "0", "> 0"]),
         ("fault.ramp_time", -1.0, &["fault.ramp_time", "-1", ">= 0"]),
         ("arm2.stick[1]", f64::INFINITY, &["arm2.stick", "inf", "finite"]),
@@ -446,5 +498,8 @@ fn fmu_state_round_trip_is_bit_identical() {
     assert_eq!(m.plant.set_state(prest), OK);
     m.t = t1;
     let third = run(&mut m, 300, Some(50));
-    assert!(bits_eq(&first, &third), "a fresh instance restored from the bytes differs");
+    assert!(
+        bits_eq(&first, &third),
+        "a fresh instance restored from the bytes differs"
+    );
 }

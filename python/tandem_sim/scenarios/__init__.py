@@ -1,4 +1,4 @@
 """Scenarios that drive tandem's FMUs on the MuJoCo plants and write reports under build/reports/.
 
-- `multiarm`: the cooperative impedance FMU MultiArmImpedance (Caccavale & Villani), issue 4.
+- `multipoint`: the multi-point impedance FMUs (Tsuji et al., Section 5 and more).
 """

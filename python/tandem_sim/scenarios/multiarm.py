@@ -220,7 +220,6 @@ def closed_loop(plant: DualArmPlant, fmu: Fmu, duration: float, *, desired: Call
         if stop_on_fault and out["status"] & STATUS_FAULT_ACTIVE:
             rec = {n: a[:k + 1] for n, a in rec.items()}
             break
-    rec["tau_applied_max"] = np.abs(rec["tau"]).max(axis=(0, 1)) if len(rec["tau"]) else np.zeros(7)
     rec["messages"] = list(fmu.messages)
     return rec
 
@@ -410,7 +409,8 @@ def grasp_error(wns: Sequence[float] = (30.0, 60.0), duration: float = 2.0, lite
         figures[name] = {
             "mode": mode, "wn": wn, "internal_compensation": comp, "duration_s": dur,
             "predicted_internal_impedance_force_N": k_pi * STICK_ERROR / 2.0,
-            "peak_internal_force_N": float(fi.max()), "steady_internal_force_N": float(fi[tail].mean()),
+            "peak_internal_force_N": float(fi.max()), "peak_internal_force_time_s": float(rec["t"][int(np.argmax(fi))]),
+            "steady_internal_force_N": float(fi[tail].mean()),
             "peak_squeeze_N": float(np.abs(rec["squeeze"]).max()), "steady_squeeze_N": float(rec["squeeze"][tail].mean()),
             "kinematic_position_error_mm": float(np.linalg.norm(rec["object.position"][-1] - rec["object.desired.position"][-1]) * 1e3),
             "true_position_error_mm": true_object_error(rec)[0] * 1e3,
@@ -652,7 +652,8 @@ def large_rotation(angle_deg: float = 170.0, axis=ROTATION_AXIS, mode: str = "bo
         for j in range(7):
             axes[2].plot(t, rec["tau"][:, 0, j] / lim[j], lw=0.8)
         axes[2].set_ylabel("arm 1 τ / limit")
-        axes[0].set_title(f"(e) {angle_deg:g}° about {tuple(np.round(np.asarray(axis) / np.linalg.norm(axis), 3))}, input sign flipped every {flip_every} s")
+        u = np.asarray(axis, float) / np.linalg.norm(axis)
+        axes[0].set_title(f"(e) {angle_deg:g}° about ({u[0]:.3f}, {u[1]:.3f}, {u[2]:.3f}), input sign flipped every {flip_every} s")
         for ax in axes:
             ax.grid(alpha=0.3)
         axes[0].legend(fontsize=7)
@@ -667,12 +668,16 @@ def large_rotation(angle_deg: float = 170.0, axis=ROTATION_AXIS, mode: str = "bo
 # ---------------------------------------------------------------------------------------------
 def model_mismatch(cases=(("mass +10%", {"object_mass_scale": 1.1}), ("mass -10%", {"object_mass_scale": 0.9}),
                           ("joint damping 0.1 N.m.s/rad", {"joint_damping": 0.1}),
-                          ("joint damping 0.5 N.m.s/rad", {"joint_damping": 0.5})),
+                          ("joint damping 0.5 N.m.s/rad", {"joint_damping": 0.5}),
+                          ("joint damping 0.5 N.m.s/rad on joints 1-6", {"joint_damping": (0.5,) * 6 + (0.0,)})),
                    mode: str = "both", start: float = 0.2, settle: float = 1.0, motion=FREE_MOTION,
                    plot: bool = True) -> dict:
     """(f) The free-space motion of (a) with a plant the controller does not model exactly: box
-    mass (and inertia) off by ±10 %, or viscous damping on every arm joint. Reports the tracking
-    and final errors; the object impedance's static offset is predicted as Δm g / K_pe."""
+    mass (and inertia) off by ±10 %, or viscous damping on the arm joints. Reports the tracking
+    and final errors; the object impedance's static offset is predicted as Δm g / K_pe. The
+    damping on joint 7 dominates: the flange's rotational inertia about its axis is 0.001 kg m²
+    (the URDF has no rotor inertia), so the inner loop resists a torque there with only
+    Λ k_Pε / 2 ≈ 0.9 N.m/rad; with the same damping on joints 1-6 only the errors stay tiny."""
     figures, series = {}, {}
     duration = start + motion[2] + settle
     for name, options in (("nominal", {}),) + tuple(cases):
