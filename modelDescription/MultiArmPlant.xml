@@ -2,13 +2,13 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="MultiArmPlant"
-  guid="{c214d033-5a5e-0854-767e-605148ed1f42}"
+  guid="{14289995-e982-6cea-1976-1e83476eefb6}"
   description="2 arms grasping one rigid object through stiff spring-dampers, with a compliant plate"
   author="tandem contributors"
   version="0.1.0"
   license="Apache-2.0"
   generationTool="tandem 0.1.0 (Rust FMI 2.0 layer)"
-  generationDateAndTime="2026-12-13T04:41:43Z"
+  generationDateAndTime="2026-12-13T05:41:13Z"
   variableNamingConvention="structured"
   numberOfEventIndicators="0">
   <CoSimulation
@@ -35,6 +35,9 @@
     </Unit>
     <Unit name="m/s">
       <BaseUnit m="1" s="-1"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
     </Unit>
     <Unit name="rad">
       <BaseUnit rad="1"/>
@@ -316,49 +319,58 @@
     <ScalarVariable name="max_substep" valueReference="79" description="largest integration substep (semi-implicit Euler)" causality="parameter" variability="fixed">
       <Real unit="s" min="1e-7" max="0.01" start="0.0001"/>
     </ScalarVariable>
-    <ScalarVariable name="object.position[1]" valueReference="80" description="object centre of mass, world [1]" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="gravity[1]" valueReference="80" description="gravity acceleration in the world [1]" causality="parameter" variability="fixed">
+      <Real unit="m/s2" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="gravity[2]" valueReference="81" description="gravity acceleration in the world [2]" causality="parameter" variability="fixed">
+      <Real unit="m/s2" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="gravity[3]" valueReference="82" description="gravity acceleration in the world [3]" causality="parameter" variability="fixed">
+      <Real unit="m/s2" start="-9.81"/>
+    </ScalarVariable>
+    <ScalarVariable name="object.position[1]" valueReference="83" description="object centre of mass, world [1]" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="object.position[2]" valueReference="81" description="object centre of mass, world [2]" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="object.position[2]" valueReference="84" description="object centre of mass, world [2]" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="object.position[3]" valueReference="82" description="object centre of mass, world [3]" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="object.position[3]" valueReference="85" description="object centre of mass, world [3]" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="object.quaternion[1]" valueReference="83" description="object orientation, unit quaternion (w, x, y, z), w &gt;= 0 [1]" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="object.quaternion[1]" valueReference="86" description="object orientation, unit quaternion (w, x, y, z), w &gt;= 0 [1]" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="object.quaternion[2]" valueReference="84" description="object orientation, unit quaternion (w, x, y, z), w &gt;= 0 [2]" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="object.quaternion[2]" valueReference="87" description="object orientation, unit quaternion (w, x, y, z), w &gt;= 0 [2]" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="object.quaternion[3]" valueReference="85" description="object orientation, unit quaternion (w, x, y, z), w &gt;= 0 [3]" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="object.quaternion[3]" valueReference="88" description="object orientation, unit quaternion (w, x, y, z), w &gt;= 0 [3]" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="object.quaternion[4]" valueReference="86" description="object orientation, unit quaternion (w, x, y, z), w &gt;= 0 [4]" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="object.quaternion[4]" valueReference="89" description="object orientation, unit quaternion (w, x, y, z), w &gt;= 0 [4]" causality="output" variability="continuous" initial="calculated">
       <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="object.velocity[1]" valueReference="87" description="object centre-of-mass velocity, world [1]" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="object.velocity[1]" valueReference="90" description="object centre-of-mass velocity, world [1]" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="object.velocity[2]" valueReference="88" description="object centre-of-mass velocity, world [2]" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="object.velocity[2]" valueReference="91" description="object centre-of-mass velocity, world [2]" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="object.velocity[3]" valueReference="89" description="object centre-of-mass velocity, world [3]" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="object.velocity[3]" valueReference="92" description="object centre-of-mass velocity, world [3]" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="object.omega[1]" valueReference="90" description="object angular velocity, world [1]" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="object.omega[1]" valueReference="93" description="object angular velocity, world [1]" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="object.omega[2]" valueReference="91" description="object angular velocity, world [2]" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="object.omega[2]" valueReference="94" description="object angular velocity, world [2]" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="object.omega[3]" valueReference="92" description="object angular velocity, world [3]" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="object.omega[3]" valueReference="95" description="object angular velocity, world [3]" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="plate.x" valueReference="93" description="plate slide displacement along its direction (0 without a plate)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="plate.x" valueReference="96" description="plate slide displacement along its direction (0 without a plate)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="plate.contact_force" valueReference="94" description="total normal force of the object on the plate" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="plate.contact_force" valueReference="97" description="total normal force of the object on the plate" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
   </ModelVariables>
@@ -404,9 +416,6 @@
       <Unknown index="59" dependencies=""/>
       <Unknown index="60" dependencies=""/>
       <Unknown index="61" dependencies=""/>
-      <Unknown index="81" dependencies=""/>
-      <Unknown index="82" dependencies=""/>
-      <Unknown index="83" dependencies=""/>
       <Unknown index="84" dependencies=""/>
       <Unknown index="85" dependencies=""/>
       <Unknown index="86" dependencies=""/>
@@ -419,6 +428,9 @@
       <Unknown index="93" dependencies=""/>
       <Unknown index="94" dependencies=""/>
       <Unknown index="95" dependencies=""/>
+      <Unknown index="96" dependencies=""/>
+      <Unknown index="97" dependencies=""/>
+      <Unknown index="98" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="8"/>
@@ -461,9 +473,6 @@
       <Unknown index="59"/>
       <Unknown index="60"/>
       <Unknown index="61"/>
-      <Unknown index="81"/>
-      <Unknown index="82"/>
-      <Unknown index="83"/>
       <Unknown index="84"/>
       <Unknown index="85"/>
       <Unknown index="86"/>
@@ -476,6 +485,9 @@
       <Unknown index="93"/>
       <Unknown index="94"/>
       <Unknown index="95"/>
+      <Unknown index="96"/>
+      <Unknown index="97"/>
+      <Unknown index="98"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>
