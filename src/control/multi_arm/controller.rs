@@ -3,7 +3,7 @@
 //!
 //! Data flow of one step (world frame unless noted):
 //! 1. validate the inputs (fault policy in `safety`);
-//! 2. per arm, one `compute_all_terms` pass, Cholesky of M, the control frame Σ_k (pose, twist,
+//! 2. per arm, one fixed-size all-terms pass (`kernel::ArmKernel`), Cholesky of M, the control frame Σ_k (pose, twist,
 //!    J, J̇q̇) and the wrist wrench moved to Σ_k's origin;
 //! 3. the object pose as the arms' kinematics see it: each arm gives p_e = p_k + R_k ᵉs_k,
 //!    R_e = R_k; the controller reports the **average over the arms** (positions averaged,
