@@ -121,6 +121,7 @@ fn case_names() -> Vec<String> {
     let mut v: Vec<String> = MODES.iter().map(|m| format!("dual_iiwa14/{}", mode_name(*m))).collect();
     v.push("multi_point/planar3".into());
     v.push("multi_point/iiwa14".into());
+    v.push("inner_loop/dual_iiwa14".into());
     for f in fmu::available() {
         v.push(format!("fmi2DoStep/{f}"));
     }
@@ -146,6 +147,7 @@ fn make_case(name: &str) -> Box<dyn Case> {
     match name {
         "multi_point/planar3" => Box::new(MultiPointCase::new(planar_multi_point())),
         "multi_point/iiwa14" => Box::new(MultiPointCase::new(iiwa_multi_point())),
+        "inner_loop/dual_iiwa14" => Box::new(dump::InnerLoopCase::new(&dual_iiwa(Mode::Both))),
         _ => match name.strip_prefix("fmi2DoStep/") {
             Some(f) => Box::new(fmu::DoStepCase::new(f)),
             None => panic!("unknown case {name}"),
@@ -302,11 +304,9 @@ fn main() {
         Some("--dump") => {
             let dir = std::path::PathBuf::from(args.get(1).expect("--dump DIR"));
             std::fs::create_dir_all(&dir).unwrap();
-            for m in MODES {
-                let path = dir.join(format!("dual_iiwa14_{}.txt", mode_name(m)));
-                dump::write(&path, dual_iiwa(m));
-                eprintln!("wrote {}", path.display());
-            }
+            let path = dir.join("dual_iiwa14_inner_loop.txt");
+            dump::write(&path, dual_iiwa(Mode::Both));
+            eprintln!("wrote {}", path.display());
         }
         _ => {
             let mut crit = Criterion::default()
