@@ -24,10 +24,10 @@ use std::time::{Duration, Instant};
 use tandem::control::multi_arm::{self as ma, Mode};
 use tandem::control::multi_point as mp;
 
-#[path = "support/scenarios.rs"]
-mod scenarios;
 #[path = "support/fmu.rs"]
 mod fmu;
+#[path = "support/scenarios.rs"]
+mod scenarios;
 
 use scenarios::*;
 
@@ -52,7 +52,11 @@ struct MultiArmCase {
 
 impl MultiArmCase {
     fn new(s: MultiArmScenario) -> Self {
-        let mut c = MultiArmCase { out: s.controller.new_outputs(), s, i: 0 };
+        let mut c = MultiArmCase {
+            out: s.controller.new_outputs(),
+            s,
+            i: 0,
+        };
         // one period first: the impedances and filters are in their steady regime
         for _ in 0..c.len() {
             c.step();
@@ -130,7 +134,10 @@ fn case_names() -> Vec<String> {
 
 fn make_case(name: &str) -> Box<dyn Case> {
     if let Some(m) = name.strip_prefix("dual_iiwa14/") {
-        let mode = *MODES.iter().find(|x| mode_name(**x) == m).unwrap_or_else(|| panic!("unknown mode {m}"));
+        let mode = *MODES
+            .iter()
+            .find(|x| mode_name(**x) == m)
+            .unwrap_or_else(|| panic!("unknown mode {m}"));
         return Box::new(MultiArmCase::new(dual_iiwa(mode)));
     }
     if let Some(k) = name.strip_prefix("scaling/") {
@@ -261,8 +268,14 @@ fn main() {
             }
         }
         Some("--scaling") => {
-            println!("# tandem scaling (mode both), {SAMPLES} samples x {ITERS} steps, ns per step: case median p99 min");
-            let list = if args.len() > 1 { args[1..].to_vec() } else { scaling_cases() };
+            println!(
+                "# tandem scaling (mode both), {SAMPLES} samples x {ITERS} steps, ns per step: case median p99 min"
+            );
+            let list = if args.len() > 1 {
+                args[1..].to_vec()
+            } else {
+                scaling_cases()
+            };
             for name in list {
                 let mut c = make_case(&name);
                 let (med, p99, min) = table_run(c.as_mut());
@@ -293,7 +306,10 @@ fn main() {
         }
         Some("--run") => {
             // STEPS untimed steps of each case after its setup (for perf stat / callgrind)
-            let steps: usize = args.get(1).and_then(|s| s.parse::<f64>().ok()).expect("--run STEPS [case...]") as usize;
+            let steps: usize = args
+                .get(1)
+                .and_then(|s| s.parse::<f64>().ok())
+                .expect("--run STEPS [case...]") as usize;
             for name in selected(&args[2..]) {
                 let mut c = make_case(&name);
                 for _ in 0..steps {

@@ -10,7 +10,9 @@
 use super::scenarios::MultiArmScenario;
 use nalgebra::DVector;
 use std::fmt::Write as _;
-use tandem::control::multi_arm::inner_loop::{InnerLoop, InnerLoopGains, InnerLoopReport, NullSpaceParams, SingularityParams};
+use tandem::control::multi_arm::inner_loop::{
+    InnerLoop, InnerLoopGains, InnerLoopReport, NullSpaceParams, SingularityParams,
+};
 use tandem::control::multi_arm::kernel::ArmKernel;
 use tandem::dynamics::spatial::{Mat3, Pose, Vec3, Vec6};
 use tandem::dynamics::{Model, load_urdf_file};
@@ -54,9 +56,16 @@ impl InnerLoopCase {
                 model.gravity = base.rot.transpose() * g;
                 let placement = Pose::from_xyz_rpy([0.0; 3], a.grasp_rpy);
                 let control = model.add_frame("control", &a.ee_frame, placement).unwrap();
-                let sensor = model.frame_id(a.sensor_frame.as_deref().unwrap_or(&a.ee_frame)).unwrap();
+                let sensor = model
+                    .frame_id(a.sensor_frame.as_deref().unwrap_or(&a.ee_frame))
+                    .unwrap();
                 let n = model.nv;
-                let gains = InnerLoopGains { kp_pos: Mat3::zeros(), kv_pos: Mat3::zeros(), kp_ori: Mat3::zeros(), kv_ori: Mat3::zeros() };
+                let gains = InnerLoopGains {
+                    kp_pos: Mat3::zeros(),
+                    kv_pos: Mat3::zeros(),
+                    kp_ori: Mat3::zeros(),
+                    kv_ori: Mat3::zeros(),
+                };
                 let ns = NullSpaceParams {
                     stiffness: DVector::from_element(n, cfg.null_space.stiffness),
                     damping: DVector::from_element(n, cfg.null_space.damping),
@@ -68,7 +77,13 @@ impl InnerLoopCase {
                 };
                 let inner = InnerLoop::new(&model, control, gains, ns, sp);
                 let kernel = ArmKernel::new(&model, control, sensor).expect("kernel");
-                InnerArm { tau: DVector::zeros(n), model, control_rel_flange: placement, inner, kernel }
+                InnerArm {
+                    tau: DVector::zeros(n),
+                    model,
+                    control_rel_flange: placement,
+                    inner,
+                    kernel,
+                }
             })
             .collect();
         let inputs = s
@@ -143,7 +158,11 @@ pub fn write(path: &std::path::Path, s: MultiArmScenario) {
         line(&mut out, "stiffness", ns.stiffness.as_slice());
         line(&mut out, "damping", ns.damping.as_slice());
         line(&mut out, "posture", ns.posture.as_slice());
-        line(&mut out, "singularity", &[arm.inner.singularity.sigma_threshold, arm.inner.singularity.max_damping]);
+        line(
+            &mut out,
+            "singularity",
+            &[arm.inner.singularity.sigma_threshold, arm.inner.singularity.max_damping],
+        );
     }
     for i in 0..c.inputs.len() {
         c.run();

@@ -15,7 +15,10 @@ use tandem::fmi2::ffi::FMI2_CO_SIMULATION;
 
 /// The FMU cases: dual-iiwa14 impedance controller, planar multi-point, iiwa14 multi-point.
 pub fn available() -> Vec<String> {
-    ["multi_arm", "multi_point_planar3", "multi_point_iiwa14"].iter().map(|s| s.to_string()).collect()
+    ["multi_arm", "multi_point_planar3", "multi_point_iiwa14"]
+        .iter()
+        .map(|s| s.to_string())
+        .collect()
 }
 
 pub struct DoStepCase {
@@ -44,7 +47,12 @@ fn resources(name: &str, config: &str, urdf: &str) -> Resources {
 /// Value references of `base[1]`, `base[2]`, ... in order.
 fn vector(res: &Resources, base: &str) -> Vec<u32> {
     let pre = format!("{base}[");
-    res.table.variables.iter().filter(|v| v.name.starts_with(&pre)).map(|v| v.vr).collect()
+    res.table
+        .variables
+        .iter()
+        .filter(|v| v.name.starts_with(&pre))
+        .map(|v| v.vr)
+        .collect()
 }
 
 impl DoStepCase {
@@ -67,7 +75,14 @@ impl DoStepCase {
                     }
                     outs.extend(vector(&res, &format!("arm{k}.tau")));
                 }
-                for b in ["position", "quaternion", "velocity", "omega", "acceleration", "angular_acceleration"] {
+                for b in [
+                    "position",
+                    "quaternion",
+                    "velocity",
+                    "omega",
+                    "acceleration",
+                    "angular_acceleration",
+                ] {
                     vrs.extend(vector(&res, &format!("desired.{b}")));
                 }
                 let values = s
@@ -95,24 +110,49 @@ impl DoStepCase {
                 let (cfg, urdf, s) = if name.ends_with("planar3") {
                     ("MultiPointImpedance.toml", "models/planar3.urdf", planar_multi_point())
                 } else {
-                    ("MultiPointImpedance_iiwa14.toml", "models/iiwa14.urdf", iiwa_multi_point())
+                    (
+                        "MultiPointImpedance_iiwa14.toml",
+                        "models/iiwa14.urdf",
+                        iiwa_multi_point(),
+                    )
                 };
                 let res = resources(&format!("bench-{name}"), cfg, urdf);
                 let mut vrs = vector(&res, "q");
                 vrs.extend(vector(&res, "dq"));
-                let values = s.inputs.iter().map(|inp| inp.q.iter().chain(inp.dq.iter()).copied().collect()).collect();
+                let values = s
+                    .inputs
+                    .iter()
+                    .map(|inp| inp.q.iter().chain(inp.dq.iter()).copied().collect())
+                    .collect();
                 let outs = vector(&res, "tau");
                 (res, vrs, values, outs)
             }
             _ => panic!("unknown FMU case {name}"),
         };
         assert!(!outputs.is_empty(), "{name}: no tau outputs");
-        let (fmu, lines) = Fmu::try_new(api(), Some("bench"), FMI2_CO_SIMULATION, Some(&res.guid), Some(&res.uri), std::env::var_os("TANDEM_BENCH_FMU_LOG").is_some());
+        let (fmu, lines) = Fmu::try_new(
+            api(),
+            Some("bench"),
+            FMI2_CO_SIMULATION,
+            Some(&res.guid),
+            Some(&res.uri),
+            std::env::var_os("TANDEM_BENCH_FMU_LOG").is_some(),
+        );
         let fmu = fmu.unwrap_or_else(|| panic!("{name}: instantiation failed: {lines:?}"));
         fmu.init(0.0);
         let out = vec![0.0; outputs.len()];
         let h = 1e-3;
-        DoStepCase { fmu, inputs, values, outputs, out, i: 0, status: OK, t: 0.0, h }
+        DoStepCase {
+            fmu,
+            inputs,
+            values,
+            outputs,
+            out,
+            i: 0,
+            status: OK,
+            t: 0.0,
+            h,
+        }
     }
 }
 
@@ -135,7 +175,12 @@ impl super::Case for DoStepCase {
     }
     fn wrap(&mut self) {
         // checked outside the step (a failing FMU would time an early return)
-        assert_eq!(self.status, OK, "an FMU call returned a non-OK status: {:?}", self.fmu.lines());
+        assert_eq!(
+            self.status,
+            OK,
+            "an FMU call returned a non-OK status: {:?}",
+            self.fmu.lines()
+        );
         self.i = 0;
     }
     fn position(&self) -> usize {

@@ -45,7 +45,12 @@ pub fn mode_name(m: Mode) -> &'static str {
     }
 }
 
-pub const MODES: [Mode; 4] = [Mode::Positional, Mode::ObjectImpedance, Mode::InternalImpedance, Mode::Both];
+pub const MODES: [Mode; 4] = [
+    Mode::Positional,
+    Mode::ObjectImpedance,
+    Mode::InternalImpedance,
+    Mode::Both,
+];
 
 /// The arm used by the scaling runs and its IK seed.
 #[derive(Clone, Debug)]
@@ -111,7 +116,11 @@ pub fn multi_arm_config(mode: Mode, n_arms: usize, kind: &ArmKind) -> MultiArmCo
             // object frame (= world) relative to the flange: (Rz(yaw) F0)ᵀ
             let grasp = (rz * flange0).transpose();
             let mut a = template.clone();
-            a.urdf = Path::new(&kind.urdf).file_name().unwrap().to_string_lossy().into_owned();
+            a.urdf = Path::new(&kind.urdf)
+                .file_name()
+                .unwrap()
+                .to_string_lossy()
+                .into_owned();
             a.ee_frame = kind.ee_frame.clone();
             a.sensor_frame = Some(kind.ee_frame.clone());
             a.base_xyz = [BOX_CENTRE[0] + BASE_RADIUS * c, BOX_CENTRE[1] + BASE_RADIUS * s, 0.0];
@@ -135,7 +144,9 @@ pub fn solve_ik(model: &Model, frame: usize, target: &Pose, seed: &[f64]) -> Vec
     for _ in 0..2000 {
         compute_all_terms(model, &mut data, &q, &dq);
         let pose = data.frame_pose[frame];
-        let q_err = Quaternion::from_rotation_matrix(&pose.rot).relative_to_self(&target_q).with_positive_scalar();
+        let q_err = Quaternion::from_rotation_matrix(&pose.rot)
+            .relative_to_self(&target_q)
+            .with_positive_scalar();
         let e_p = target.pos - pose.pos;
         let e_o = pose.rot * q_err.to_rotation_vector();
         let err = Vector6::new(e_p.x, e_p.y, e_p.z, e_o.x, e_o.y, e_o.z);
@@ -144,7 +155,11 @@ pub fn solve_ik(model: &Model, frame: usize, target: &Pose, seed: &[f64]) -> Vec
         }
         frame_jacobian(model, &data, frame, &mut jac);
         let jjt = &jac * jac.transpose() + DMatrix::identity(6, 6) * 1e-6;
-        let step = jac.transpose() * jjt.lu().solve(&DMatrix::from_column_slice(6, 1, err.as_slice())).unwrap();
+        let step = jac.transpose()
+            * jjt
+                .lu()
+                .solve(&DMatrix::from_column_slice(6, 1, err.as_slice()))
+                .unwrap();
         for i in 0..n {
             q[i] += step[i].clamp(-0.2, 0.2);
         }
@@ -182,7 +197,10 @@ pub fn multi_arm(mode: Mode, n_arms: usize, kind: &ArmKind) -> MultiArmScenario 
         let base = Pose::from_xyz_rpy(a.base_xyz, a.base_rpy);
         let grasp = Pose::from_xyz_rpy([0.0; 3], a.grasp_rpy).rot;
         let stick = Vec3::new(a.stick[0], a.stick[1], a.stick[2]);
-        let target_world = Pose { rot: grasp.transpose(), pos: box_centre - stick };
+        let target_world = Pose {
+            rot: grasp.transpose(),
+            pos: box_centre - stick,
+        };
         let target_base = base.inverse().compose(&target_world);
         q_grasp.push(solve_ik(&model, flange, &target_base, &kind.seed));
     }
@@ -227,7 +245,12 @@ pub fn multi_arm(mode: Mode, n_arms: usize, kind: &ArmKind) -> MultiArmScenario 
         };
         inputs.push(inp);
     }
-    MultiArmScenario { config: cfg, controller, inputs, q_grasp }
+    MultiArmScenario {
+        config: cfg,
+        controller,
+        inputs,
+        q_grasp,
+    }
 }
 
 /// The dual-iiwa14 scenario of `configs/MultiArmImpedance.toml` in `mode`.
@@ -267,7 +290,9 @@ pub fn multi_point(config_name: &str, disturbance: f64) -> MultiPointScenario {
         for j in 0..n {
             tau[j] += disturbance * scale[j] * (w * t + j as f64).sin();
         }
-        forward_dynamics(&model, data, q.as_slice(), v.as_slice(), tau.as_slice()).unwrap().clone()
+        forward_dynamics(&model, data, q.as_slice(), v.as_slice(), tau.as_slice())
+            .unwrap()
+            .clone()
     };
     for i in 0..PERIOD_STEPS {
         let t = i as f64 * dt;
@@ -277,7 +302,12 @@ pub fn multi_point(config_name: &str, disturbance: f64) -> MultiPointScenario {
         inp.ddq.copy_from(&ddq);
         inputs.push(inp.clone());
         ctrl.step(&inp, &mut out);
-        assert_eq!(out.fault, mp::FaultCode::None, "closed loop of {config_name} faulted at step {i}: {:?}", ctrl.terms().tau_unclamped);
+        assert_eq!(
+            out.fault,
+            mp::FaultCode::None,
+            "closed loop of {config_name} faulted at step {i}: {:?}",
+            ctrl.terms().tau_unclamped
+        );
         let tau = out.tau.clone();
         // RK4 over one period
         let (k1q, k1v) = (dq.clone(), accel(&q, &dq, &tau, t, &mut data));
@@ -293,7 +323,11 @@ pub fn multi_point(config_name: &str, disturbance: f64) -> MultiPointScenario {
         dq += dv;
     }
     let controller = mp::MultiPointController::new(&cfg, &repo()).expect("controller builds");
-    MultiPointScenario { config: cfg, controller, inputs }
+    MultiPointScenario {
+        config: cfg,
+        controller,
+        inputs,
+    }
 }
 
 /// The paper's planar three-joint arm (configs/MultiPointImpedance.toml, circle of 2 s; one

@@ -162,7 +162,11 @@ impl<const N: usize> FixedArm<N> {
                 diagonal: m[(0, 1)] == 0.0 && m[(0, 2)] == 0.0 && m[(1, 2)] == 0.0,
             };
         }
-        let chain = model.joints.iter().enumerate().all(|(i, j)| j.parent == i.checked_sub(1));
+        let chain = model
+            .joints
+            .iter()
+            .enumerate()
+            .all(|(i, j)| j.parent == i.checked_sub(1));
         let z = Vec3::zeros();
         Ok(Box::new(FixedArm {
             n,
@@ -217,7 +221,10 @@ impl<const N: usize> FixedArm<N> {
     /// World pose of body i.
     #[inline]
     pub fn body_pose(&self, i: usize) -> Pose {
-        Pose { rot: self.rot[i], pos: self.pos[i] }
+        Pose {
+            rot: self.rot[i],
+            pos: self.pos[i],
+        }
     }
 
     /// FK, velocities, bias accelerations, M (lower), C q̇ + g and g in one forward and one
@@ -233,7 +240,14 @@ impl<const N: usize> FixedArm<N> {
                 (Mat3::identity(), z, z, z, z, z)
             } else {
                 let p = b.parent;
-                (self.rot[p], self.pos[p], self.omega[p], self.vel[p], self.alpha_bias[p], self.acc_bias[p])
+                (
+                    self.rot[p],
+                    self.pos[p],
+                    self.omega[p],
+                    self.vel[p],
+                    self.alpha_bias[p],
+                    self.acc_bias[p],
+                )
             };
             // oRᵢ = oRλ R_o R_J(qᵢ), oPᵢ = oPλ + oRλ p_o (+ oRᵢ a qᵢ if prismatic)
             let r_o = r_p * b.origin.rot;
@@ -244,12 +258,25 @@ impl<const N: usize> FixedArm<N> {
                 (r_o, s)
             } else {
                 let (sn, cs) = q[i].sin_cos();
-                let (c0, c1, c2) = (r_o.column(0).into_owned(), r_o.column(1).into_owned(), r_o.column(2).into_owned());
+                let (c0, c1, c2) = (
+                    r_o.column(0).into_owned(),
+                    r_o.column(1).into_owned(),
+                    r_o.column(2).into_owned(),
+                );
                 let ss = sn * b.sign;
                 match b.axis_kind {
-                    AxisKind::Z => (Mat3::from_columns(&[c0 * cs + c1 * ss, c1 * cs - c0 * ss, c2]), c2 * b.sign),
-                    AxisKind::Y => (Mat3::from_columns(&[c0 * cs - c2 * ss, c1, c2 * cs + c0 * ss]), c1 * b.sign),
-                    AxisKind::X => (Mat3::from_columns(&[c0, c1 * cs + c2 * ss, c2 * cs - c1 * ss]), c0 * b.sign),
+                    AxisKind::Z => (
+                        Mat3::from_columns(&[c0 * cs + c1 * ss, c1 * cs - c0 * ss, c2]),
+                        c2 * b.sign,
+                    ),
+                    AxisKind::Y => (
+                        Mat3::from_columns(&[c0 * cs - c2 * ss, c1, c2 * cs + c0 * ss]),
+                        c1 * b.sign,
+                    ),
+                    AxisKind::X => (
+                        Mat3::from_columns(&[c0, c1 * cs + c2 * ss, c2 * cs - c1 * ss]),
+                        c0 * b.sign,
+                    ),
                     AxisKind::General => {
                         let r = r_o * super::spatial::rotation_about_axis(&b.axis, q[i]);
                         (r, r_o * b.axis)
@@ -332,7 +359,11 @@ impl<const N: usize> FixedArm<N> {
             loop {
                 let bj = &self.bodies[j];
                 let vj = self.subspace_lin[j];
-                let m = if bj.prismatic { vj.dot(&ff) } else { self.axis[j].dot(&nn) + vj.dot(&ff) };
+                let m = if bj.prismatic {
+                    vj.dot(&ff)
+                } else {
+                    self.axis[j].dot(&nn) + vj.dot(&ff)
+                };
                 self.mass[i][j] = m;
                 if bj.parent == BASE {
                     break;

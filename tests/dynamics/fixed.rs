@@ -34,7 +34,9 @@ fn compare<const N: usize>(model: &Model, frame: usize, seed: u64) -> (f64, f64)
             e(arm.vel[i].as_slice(), data.vel[i].as_slice());
             e(arm.alpha_bias[i].as_slice(), data.alpha_bias[i].as_slice());
             e(arm.acc_bias[i].as_slice(), data.acc_bias[i].as_slice());
-            let row: Vec<f64> = (0..n).map(|j| if j <= i { arm.mass[i][j] } else { arm.mass[j][i] }).collect();
+            let row: Vec<f64> = (0..n)
+                .map(|j| if j <= i { arm.mass[i][j] } else { arm.mass[j][i] })
+                .collect();
             let row_ref: Vec<f64> = (0..n).map(|j| data.mass_matrix[(i, j)]).collect();
             e(&row, &row_ref);
         }
@@ -48,7 +50,10 @@ fn compare<const N: usize>(model: &Model, frame: usize, seed: u64) -> (f64, f64)
             let row_ref: Vec<f64> = (0..n).map(|j| jac_ref[(r, j)]).collect();
             e(&jac[r][..n], &row_ref);
         }
-        e(arm.point_velocity(body, &point).as_slice(), frame_velocity(model, &data, frame).as_slice());
+        e(
+            arm.point_velocity(body, &point).as_slice(),
+            frame_velocity(model, &data, frame).as_slice(),
+        );
         e(
             arm.point_bias_acceleration(body, &point).as_slice(),
             frame_bias_acceleration(model, &data, frame).as_slice(),
@@ -64,7 +69,9 @@ fn compare<const N: usize>(model: &Model, frame: usize, seed: u64) -> (f64, f64)
         let m: Vec<f64> = (0..n * n).map(|k| data.mass_matrix[(k / n, k % n)]).collect();
         e(&llt, &m);
         let x: Vec<f64> = (0..n).map(|i| (i as f64 * 0.7).sin() + 0.3).collect();
-        let mut b: Vec<f64> = (0..n).map(|i| (0..n).map(|j| data.mass_matrix[(i, j)] * x[j]).sum()).collect();
+        let mut b: Vec<f64> = (0..n)
+            .map(|i| (0..n).map(|j| data.mass_matrix[(i, j)] * x[j]).sum())
+            .collect();
         arm.solve(&mut b);
         worst_solve = worst_solve.max(err(&b, &x));
     }
@@ -92,9 +99,15 @@ fn fixed_pass_matches_compute_all_terms() {
              solve M⁻¹(M x) exact {:.1e}, capacity {:.1e}",
             exact.0, capacity.0, exact.1, capacity.1
         );
-        assert!(exact.0 < 1e-13 && capacity.0 < 1e-13, "{name}: {exact:?} / {capacity:?}");
+        assert!(
+            exact.0 < 1e-13 && capacity.0 < 1e-13,
+            "{name}: {exact:?} / {capacity:?}"
+        );
         // the solve error grows with cond(M): about 1e-12 on the iiwa at these states
-        assert!(exact.1 < 1e-10 && capacity.1 < 1e-10, "{name}: solve {exact:?} / {capacity:?}");
+        assert!(
+            exact.1 < 1e-10 && capacity.1 < 1e-10,
+            "{name}: solve {exact:?} / {capacity:?}"
+        );
     }
 }
 

@@ -24,7 +24,11 @@ impl FrameRef {
     fn new(model: &Model, frame: usize) -> Option<Self> {
         let f = &model.frames[frame];
         let placement = f.placement;
-        Some(FrameRef { body: f.body?, placement, identity: placement == Pose::IDENTITY })
+        Some(FrameRef {
+            body: f.body?,
+            placement,
+            identity: placement == Pose::IDENTITY,
+        })
     }
 
     #[inline]
@@ -133,7 +137,11 @@ impl<const N: usize> Kernel<N> {
         self.sensor_pose = self.sensor.pose(&self.arm);
         let b = self.control.body;
         self.arm.point_jacobian(b, &pose.pos, &mut self.jac);
-        Ok((pose, self.arm.point_velocity(b, &pose.pos), self.arm.point_bias_acceleration(b, &pose.pos)))
+        Ok((
+            pose,
+            self.arm.point_velocity(b, &pose.pos),
+            self.arm.point_bias_acceleration(b, &pose.pos),
+        ))
     }
 
     /// The inner-loop torque (`InnerLoop::torque`, same law and estimates) on the factors of
@@ -315,13 +323,23 @@ impl ArmKernel {
 
     /// All terms and the control frame's state (after `InnerLoop::read_end_effector`'s sign
     /// rule for the quaternion); `Err` if M is not positive definite.
-    pub fn evaluate(&mut self, inner: &InnerLoop, q: &[f64], dq: &[f64]) -> Result<EndEffectorState, NotPositiveDefinite> {
+    pub fn evaluate(
+        &mut self,
+        inner: &InnerLoop,
+        q: &[f64],
+        dq: &[f64],
+    ) -> Result<EndEffectorState, NotPositiveDefinite> {
         let (pose, twist, bias) = dispatch!(self, k => k.evaluate(q, dq))?;
         let mut quat = Quaternion::from_rotation_matrix(&pose.rot);
         if inner.memory_valid {
             quat = quat.aligned_with(&inner.quat_memory);
         }
-        Ok(EndEffectorState { pose, quat, twist, bias })
+        Ok(EndEffectorState {
+            pose,
+            quat,
+            twist,
+            bias,
+        })
     }
 
     /// Pose of the sensor frame at the last `evaluate`, arm base frame.

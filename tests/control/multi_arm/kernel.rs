@@ -33,7 +33,16 @@ fn inner_loop(model: &Model, frame: usize, rng: &mut Rng, threshold: f64) -> Inn
         damping: DVector::from_fn(n, |_, _| rng.uniform(1.0, 4.0)),
         posture: DVector::from_fn(n, |_, _| rng.uniform(-1.0, 1.0)),
     };
-    InnerLoop::new(model, frame, gains, null_space, SingularityParams { sigma_threshold: threshold, max_damping: 0.05 })
+    InnerLoop::new(
+        model,
+        frame,
+        gains,
+        null_space,
+        SingularityParams {
+            sigma_threshold: threshold,
+            max_damping: 0.05,
+        },
+    )
 }
 
 /// Runs `steps` steps of both paths on a smooth random joint motion; returns the worst relative
@@ -93,15 +102,26 @@ fn compare(mut model: Model, flange: &str, seed: u64, threshold: f64) -> f64 {
             .torque(&data, &q, &dq, &a, &ee_ref.bias, &h, &mut tau_ref, &mut rep_ref)
             .expect("reference torque");
         kernel
-            .torque(&mut inner_fix, &q, &dq, &a, &ee_fix.bias, &h, &mut tau_fix, &mut rep_fix)
+            .torque(
+                &mut inner_fix,
+                &q,
+                &dq,
+                &a,
+                &ee_fix.bias,
+                &h,
+                &mut tau_fix,
+                &mut rep_fix,
+            )
             .expect("kernel torque");
         e(tau_fix.as_slice(), tau_ref.as_slice());
-        e(&[rep_fix.sigma_min, rep_fix.manipulability, rep_fix.damping], &[
-            rep_ref.sigma_min,
-            rep_ref.manipulability,
-            rep_ref.damping,
-        ]);
-        e(inner_fix.singular_vector.as_slice(), inner_ref.singular_vector.as_slice());
+        e(
+            &[rep_fix.sigma_min, rep_fix.manipulability, rep_fix.damping],
+            &[rep_ref.sigma_min, rep_ref.manipulability, rep_ref.damping],
+        );
+        e(
+            inner_fix.singular_vector.as_slice(),
+            inner_ref.singular_vector.as_slice(),
+        );
         assert_eq!(rep_fix.near_singular, rep_ref.near_singular);
         max_tau = max_tau.max(tau_ref.amax());
     }
@@ -113,8 +133,11 @@ fn compare(mut model: Model, flange: &str, seed: u64, threshold: f64) -> f64 {
 fn kernel_matches_the_dynamic_path() {
     let chain12 = load_urdf_file(&repo_dir().join("bench/models/chain12.urdf")).expect("chain12 loads");
     assert_eq!(chain12.nv, 12);
-    let cases: [(&str, Model, &str); 3] =
-        [("iiwa14", load_iiwa(), "iiwa_link_ee"), ("iiwa14 6 joints", load_iiwa6(), "iiwa_link_ee"), ("chain12", chain12, "tool")];
+    let cases: [(&str, Model, &str); 3] = [
+        ("iiwa14", load_iiwa(), "iiwa_link_ee"),
+        ("iiwa14 6 joints", load_iiwa6(), "iiwa_link_ee"),
+        ("chain12", chain12, "tool"),
+    ];
     for (name, model, flange) in cases {
         // without and with the singularity damping active (threshold above every σ_min seen)
         for threshold in [1e-3, 10.0] {
