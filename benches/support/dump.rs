@@ -25,10 +25,13 @@ pub struct InnerArm {
     pub tau: DVector<f64>,
 }
 
+/// (q, q̇, a, h) of one arm at one step
+pub type ArmStepInput = (Vec<f64>, Vec<f64>, Vec6, Vec6);
+
 pub struct InnerLoopCase {
     pub arms: Vec<InnerArm>,
     /// per step, per arm: (q, q̇, a, h)
-    pub inputs: Vec<Vec<(Vec<f64>, Vec<f64>, Vec6, Vec6)>>,
+    pub inputs: Vec<Vec<ArmStepInput>>,
     pub i: usize,
 }
 

@@ -212,6 +212,7 @@ pub fn multi_arm(mode: Mode, n_arms: usize, kind: &ArmKind) -> MultiArmScenario 
         inp.time = t;
         inp.use_builtin_trajectory = false;
         for (k, (ai, qg)) in inp.arms.iter_mut().zip(&q_grasp).enumerate() {
+            #[allow(clippy::needless_range_loop)] // q, q̇ and q_grasp share the index
             for j in 0..qg.len() {
                 let ph = 0.7 * j as f64 + 1.3 * k as f64;
                 let amp = 0.02;

@@ -63,6 +63,7 @@ type Sym6 = [[f64; 6]; 6];
 /// 6 x 6 Cholesky A = L Lᵀ: L (lower, row-major; the strict upper part is left as is) and
 /// 1/Lᵢᵢ; `None` if A is not positive definite. Only the lower triangle of `a` is read.
 #[inline(always)]
+#[allow(clippy::needless_range_loop)] // index form mirrors the formulas
 fn cholesky6(a: &Sym6) -> Option<(Sym6, [f64; 6])> {
     let mut l = [[0.0; 6]; 6];
     let mut inv = [0.0; 6];
@@ -90,6 +91,7 @@ fn cholesky6(a: &Sym6) -> Option<(Sym6, [f64; 6])> {
 
 /// x ← (L Lᵀ)⁻¹ x for the factor of `cholesky6`.
 #[inline(always)]
+#[allow(clippy::needless_range_loop)]
 fn solve6(l: &Sym6, inv: &[f64; 6], x: &mut [f64; 6]) {
     for i in 0..6 {
         let mut s = x[i];
@@ -146,7 +148,7 @@ impl<const N: usize> Kernel<N> {
 
     /// The inner-loop torque (`InnerLoop::torque`, same law and estimates) on the factors of
     /// `evaluate`: τ = Jᵀ (Λ (a − J̇q̇ − J M⁻¹ τ₀) + h) + τ₀ + C q̇ + g.
-    #[allow(clippy::too_many_arguments)]
+    #[allow(clippy::too_many_arguments, clippy::needless_range_loop)]
     fn torque(
         &mut self,
         inner: &mut InnerLoop,
@@ -290,8 +292,9 @@ pub enum ArmKernel {
     J6(Kernel<6>),
     J7(Kernel<7>),
     J8(Kernel<8>),
-    Upto16(Kernel<16>),
-    Upto64(Kernel<64>),
+    /// boxed: the capacity workspaces are large
+    Upto16(Box<Kernel<16>>),
+    Upto64(Box<Kernel<64>>),
 }
 
 macro_rules! dispatch {
@@ -316,8 +319,8 @@ impl ArmKernel {
             6 => ArmKernel::J6(Kernel::new(model, control_frame, sensor_frame)?),
             7 => ArmKernel::J7(Kernel::new(model, control_frame, sensor_frame)?),
             8 => ArmKernel::J8(Kernel::new(model, control_frame, sensor_frame)?),
-            9..=16 => ArmKernel::Upto16(Kernel::new(model, control_frame, sensor_frame)?),
-            _ => ArmKernel::Upto64(Kernel::new(model, control_frame, sensor_frame)?),
+            9..=16 => ArmKernel::Upto16(Box::new(Kernel::new(model, control_frame, sensor_frame)?)),
+            _ => ArmKernel::Upto64(Box::new(Kernel::new(model, control_frame, sensor_frame)?)),
         })
     }
 
