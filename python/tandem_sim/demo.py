@@ -182,7 +182,8 @@ def key_figures(result: dict, tl: Timeline) -> dict:
         "simulated_s": float(t[-1] + ma.DT), "steps": int(len(t)),
         "final_position_error_mm": float(err_p[-1] * 1e3), "final_angle_error_deg": float(err_a[-1]),
         "carry_position_error_mm": float(err_p[k_carry] * 1e3), "carry_angle_error_deg": float(err_a[k_carry]),
-        "max_position_error_free_space_mm": float(err_p[t < tl.end_of("carry")].max() * 1e3),
+        "max_position_error_carry_mm": float(err_p[(t >= tl.start) & (t < tl.end_of("carry"))].max() * 1e3),
+        "max_position_error_startup_mm": float(err_p[t < tl.start].max() * 1e3),
         "peak_internal_force_N": [float(rec["arm1.internal.force_norm"].max()), float(rec["arm2.internal.force_norm"].max())],
         # after the initial hold: without the start-up transient of the controller (filter and references settling)
         "peak_internal_force_task_N": [float(rec[f"arm{k}.internal.force_norm"][t >= tl.start].max()) for k in (1, 2)],
@@ -197,7 +198,7 @@ def key_figures(result: dict, tl: Timeline) -> dict:
         "plate_deflection_mm": float(rec["plate_x"][win].mean() * 1e3),
         "peak_torque_ratio": float(ratio.max()),
         "peak_torque_ratio_per_arm": [float(ratio[:, k].max()) for k in range(2)],
-        "peak_torque_joint": [int(np.unravel_index(np.argmax(ratio[:, k]), ratio[:, k].shape)[0]) + 1 for k in range(2)],
+        "peak_torque_joint": [int(np.unravel_index(np.argmax(ratio[:, k]), ratio[:, k].shape)[1]) + 1 for k in range(2)],
         "status_bits_seen": bits,
         "status_seen": [name for b, name in STATUS_NAMES.items() if bits & b],
         "fault": bool(bits & FAULT_BITS),
@@ -367,7 +368,8 @@ def write_html(out: Path, fig: dict, plot_files: dict, anim: dict, short: bool) 
     rows = [
         ("final object pose error (after the retreat)", f"{fig['final_position_error_mm']:.4f} mm, {fig['final_angle_error_deg']:.5f}°"),
         ("object pose error at the end of the carry", f"{fig['carry_position_error_mm']:.4f} mm, {fig['carry_angle_error_deg']:.5f}°"),
-        ("largest position error during the carry", f"{fig['max_position_error_free_space_mm']:.3f} mm"),
+        ("largest position error during the carry; during the initial hold", f"{fig['max_position_error_carry_mm']:.3f} mm; "
+                                                                             f"{fig['max_position_error_startup_mm']:.3f} mm"),
         ("peak internal force, arm 1 / arm 2 (controller)", f"{fig['peak_internal_force_N'][0]:.2f} N / {fig['peak_internal_force_N'][1]:.2f} N"),
         ("peak internal force after the initial hold, arm 1 / arm 2", f"{fig['peak_internal_force_task_N'][0]:.2f} N / {fig['peak_internal_force_task_N'][1]:.2f} N"),
         ("peak internal moment, arm 1 / arm 2 (controller)", f"{fig['peak_internal_torque_Nm'][0]:.3f} N m / {fig['peak_internal_torque_Nm'][1]:.3f} N m"),
