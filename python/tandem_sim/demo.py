@@ -20,7 +20,6 @@ from __future__ import annotations
 import argparse
 import html
 import json
-import math
 import sys
 import time
 from dataclasses import asdict, dataclass
@@ -360,31 +359,38 @@ def animation(result: dict, out: Path, width: int, height: int, fps: float) -> d
 # ---------------------------------------------------------------------------------------------
 # the page
 # ---------------------------------------------------------------------------------------------
-def _fmt(x, digits=3):
-    return f"{x:.{digits}g}" if isinstance(x, float) else html.escape(str(x))
+def _pair(values, fmt: str, unit: str) -> str:
+    """'a unit / b unit' of two per-arm values."""
+    return " / ".join(f"{v:{fmt}} {unit}" for v in values)
 
 
 def write_html(out: Path, fig: dict, plot_files: dict, anim: dict, short: bool) -> Path:
+    f = fig
+    pose = "{:.4f} mm, {:.5f}°".format
+    joints = " / ".join(f"{r:.3f} (joint {j})" for r, j in zip(f["peak_torque_ratio_per_arm"], f["peak_torque_joint"]))
+    contact = (f"{f['contact_force_N']:.3f} N / {f['contact_force_predicted_N']:.3f} N "
+               f"({100 * f['contact_force_relative_error']:+.2f} %)")
+    walls = f"{f['sim_wall_s']:.1f} s / {anim['render_wall_s']:.1f} s / {f['wall_s']:.1f} s"
+    renderer = anim["backend"] + (f" (MuJoCo not used: {anim['error']})" if anim["backend"] == "matplotlib" else "")
     rows = [
-        ("final object pose error (after the retreat)", f"{fig['final_position_error_mm']:.4f} mm, {fig['final_angle_error_deg']:.5f}°"),
-        ("object pose error at the end of the carry", f"{fig['carry_position_error_mm']:.4f} mm, {fig['carry_angle_error_deg']:.5f}°"),
-        ("largest position error during the carry; during the initial hold", f"{fig['max_position_error_carry_mm']:.3f} mm; "
-                                                                             f"{fig['max_position_error_startup_mm']:.3f} mm"),
-        ("peak internal force, arm 1 / arm 2 (controller)", f"{fig['peak_internal_force_N'][0]:.2f} N / {fig['peak_internal_force_N'][1]:.2f} N"),
-        ("peak internal force after the initial hold, arm 1 / arm 2", f"{fig['peak_internal_force_task_N'][0]:.2f} N / {fig['peak_internal_force_task_N'][1]:.2f} N"),
-        ("peak internal moment, arm 1 / arm 2 (controller)", f"{fig['peak_internal_torque_Nm'][0]:.3f} N m / {fig['peak_internal_torque_Nm'][1]:.3f} N m"),
-        ("peak squeeze between the flanges (MuJoCo sensors)", f"{fig['peak_squeeze_mujoco_N']:.2f} N"),
-        ("steady contact force: measured / predicted", f"{fig['contact_force_N']:.3f} N / {fig['contact_force_predicted_N']:.3f} N "
-                                                       f"({100 * fig['contact_force_relative_error']:+.2f} %)"),
-        ("contact force ripple (peak to peak, steady window)", f"{fig['contact_force_ripple_N']:.3f} N"),
-        ("commanded penetration; plate deflection", f"{fig['commanded_penetration_mm']:.1f} mm; {fig['plate_deflection_mm']:.2f} mm"),
-        ("peak |τ| / limit, arm 1 / arm 2", f"{fig['peak_torque_ratio_per_arm'][0]:.3f} (joint {fig['peak_torque_joint'][0]}) / "
-                                            f"{fig['peak_torque_ratio_per_arm'][1]:.3f} (joint {fig['peak_torque_joint'][1]})"),
-        ("controller status bits seen", ", ".join(fig["status_seen"]) or "none"),
-        ("fault", "yes" if fig["fault"] else "no"),
-        ("simulated time; steps", f"{fig['simulated_s']:.2f} s; {fig['steps']} × 1 ms"),
-        ("wall time: co-simulation / rendering / whole demo", f"{fig['sim_wall_s']:.1f} s / {anim['render_wall_s']:.1f} s / {fig['wall_s']:.1f} s"),
-        ("renderer", anim["backend"] + (f" (MuJoCo not used: {anim['error']})" if anim["backend"] == "matplotlib" else "")),
+        ("final object pose error (after the retreat)", pose(f["final_position_error_mm"], f["final_angle_error_deg"])),
+        ("object pose error at the end of the carry", pose(f["carry_position_error_mm"], f["carry_angle_error_deg"])),
+        ("largest position error during the carry; during the initial hold",
+         f"{f['max_position_error_carry_mm']:.3f} mm; {f['max_position_error_startup_mm']:.3f} mm"),
+        ("peak internal force, arm 1 / arm 2 (controller)", _pair(f["peak_internal_force_N"], ".2f", "N")),
+        ("peak internal force after the initial hold, arm 1 / arm 2", _pair(f["peak_internal_force_task_N"], ".2f", "N")),
+        ("peak internal moment, arm 1 / arm 2 (controller)", _pair(f["peak_internal_torque_Nm"], ".3f", "N m")),
+        ("peak squeeze between the flanges (MuJoCo sensors)", f"{f['peak_squeeze_mujoco_N']:.2f} N"),
+        ("steady contact force: measured / predicted", contact),
+        ("contact force ripple (peak to peak, steady window)", f"{f['contact_force_ripple_N']:.3f} N"),
+        ("commanded penetration; plate deflection",
+         f"{f['commanded_penetration_mm']:.1f} mm; {f['plate_deflection_mm']:.2f} mm"),
+        ("peak |τ| / limit, arm 1 / arm 2", joints),
+        ("controller status bits seen", ", ".join(f["status_seen"]) or "none"),
+        ("fault", "yes" if f["fault"] else "no"),
+        ("simulated time; steps", f"{f['simulated_s']:.2f} s; {f['steps']} × 1 ms"),
+        ("wall time: co-simulation / rendering / whole demo", walls),
+        ("renderer", renderer),
     ]
     table = "\n".join(f"<tr><th>{html.escape(a)}</th><td>{html.escape(b)}</td></tr>" for a, b in rows)
     k_e, k_p = fig["object_stiffness_N_per_m"], fig["plate_stiffness_N_per_m"]
@@ -428,7 +434,9 @@ stiffness along y), K_plate = {k_p:g} N/m, so F = {k_e * k_p / (k_e + k_p):.1f} 
 K x + D ẋ of MuJoCo's plate slide (frictionless contact, so this is the whole contact force at rest),
 averaged over the second half of the hold. The pose errors are MuJoCo's box against the desired pose; the
 internal wrench is the controller's estimate, the squeeze (the force pair along the box's x axis) comes
-from MuJoCo's wrist sensors.</p>
+from MuJoCo's wrist sensors. The internal-force peak in the first ~20 ms is a start-up transient: the plant
+starts with zero torques, so the first wrist readings (which initialise the sensor filter) are those of
+arms falling with the box, not of a static hold; it has decayed before the carry starts.</p>
 <h2>Scene</h2>
 <p><img src="{html.escape(anim['gif'])}" alt="animation"><br>{anim['frames']} frames
 ({html.escape(anim['backend'])}); single frames in <code>{html.escape(anim['frame_dir'])}/</code>.</p>
