@@ -409,7 +409,10 @@ impl MultiArmPlant {
         if !(h > 0.0) {
             return Ok(());
         }
-        let n_sub = (h / self.config.max_substep).ceil().max(1.0) as usize;
+        // n = ⌈h / max_substep⌉ with a relative tolerance: masters that pass h = t_{k+1} − t_k
+        // (libcosim, from integer nanoseconds) deliver steps a few ulps off h, which must not add a
+        // substep (an extra substep changes the state by the integration error, ~1e-8 here)
+        let n_sub = (h / self.config.max_substep * (1.0 - 1e-9)).ceil().max(1.0) as usize;
         let dt = h / n_sub as f64;
         for _ in 0..n_sub {
             self.substep(tau, dt)?;

@@ -115,3 +115,35 @@ fn plate_settles_at_force_over_stiffness() {
     assert!((plant.plate_x - expected).abs() < 0.01 * expected, "plate x {} vs {}", plant.plate_x, expected);
     assert!((plant.contact_force - weight).abs() < 0.01 * weight, "contact {} vs {}", plant.contact_force, weight);
 }
+
+/// A step a few ulps longer or shorter than 1 ms (libcosim passes h = t_{k+1} − t_k from integer
+/// nanoseconds) takes the same number of substeps, so the states stay within rounding of each
+/// other; one more substep per step (11 instead of 10) moves them by far more than that.
+#[test]
+fn step_count_is_robust_to_rounding_of_the_step_size() {
+    let new = |max_substep: f64| {
+        let mut c = config("", 200.0);
+        c.max_substep = max_substep;
+        MultiArmPlant::new(&c, models()).unwrap()
+    };
+    let (mut a, mut b, mut c, mut eleven) = (new(1e-4), new(1e-4), new(1e-4), new(0.95e-4));
+    let start = a.arms[0].q.clone();
+    let zero = [0.0; 14];
+    let (h, up, down) = (1e-3, 1e-3 * (1.0 + 4.0 * f64::EPSILON), 1e-3 * (1.0 - 4.0 * f64::EPSILON));
+    assert!(up > h && down < h);
+    for _ in 0..100 {
+        a.step(&zero, h).unwrap();
+        b.step(&zero, up).unwrap();
+        c.step(&zero, down).unwrap();
+        eleven.step(&zero, h).unwrap();
+    }
+    let diff = |x: &MultiArmPlant, y: &MultiArmPlant| {
+        x.arms.iter().zip(&y.arms).map(|(p, q)| (&p.q - &q.q).abs().max()).fold(0.0, f64::max)
+    };
+    let travel = (&a.arms[0].q - &start).abs().max();
+    let (d_up, d_down, d_sub) = (diff(&a, &b), diff(&a, &c), diff(&a, &eleven));
+    eprintln!("travel {travel:.3e} rad; steps 4 ulp long/short: {d_up:.1e}, {d_down:.1e} rad; 11 substeps: {d_sub:.1e} rad");
+    assert!(travel > 1e-3, "the arms must move (they fall under gravity)");
+    assert!(d_sub > 1e-9, "an extra substep must be visible at this tolerance");
+    assert!(d_up < 1e-12 && d_down < 1e-12);
+}
