@@ -224,6 +224,25 @@ def controller_parameters(plant: FmuInterface, controller: FmuInterface) -> dict
     return params
 
 
+# A carry that stays clear of the plate: from the start pose, 8 cm up, 5 cm back (-y) and 0.3 rad
+# about the world z axis in 1.5 s (quintic), then held. Offsets relative to the start pose.
+CARRY = ((0.0, -0.05, 0.08), (0.0, 0.0, 0.3), 1.5)
+CARRY_START_TIME = 0.5  # s
+
+
+def carry_parameters(goal=CARRY, start_time: float = CARRY_START_TIME, slots: int = 4) -> dict[str, object]:
+    """Controller start values of a point-to-point built-in trajectory: `goal` = (xyz offset,
+    rpy offset, duration) from the start pose (relative waypoints), the remaining waypoint slots
+    holding the goal."""
+    xyz, rpy, duration = goal
+    params: dict[str, object] = {"trajectory.relative": True, "trajectory.start_time": float(start_time)}
+    for i in range(1, slots + 1):
+        params[f"trajectory.waypoint{i}.xyz"] = [float(v) for v in xyz]
+        params[f"trajectory.waypoint{i}.rpy"] = [float(v) for v in rpy]
+        params[f"trajectory.waypoint{i}.duration"] = float(duration if i == 1 else 0.5)
+    return params
+
+
 def multiarm_system(fmu_dir: Path = FMU_DIR, controller: str = "MultiArmImpedance",
                     stop_time: float | None = None, controller_params: Mapping[str, object] | None = None,
                     plant_params: Mapping[str, object] | None = None) -> System:
@@ -455,22 +474,53 @@ def _bindings(path: Path) -> dict[str, dict[str, object]]:
     return out
 
 
-def run_fmpy(path: Path = SSP_PATH, stop_time: float = 2.0, step: float = STEP) -> Run:
+def run_fmpy(path: Path = SSP_PATH, stop_time: float = 2.0, step: float = STEP, initial_outputs: bool = True) -> Run:
     """fmpy's `fmpy.ssp.simulate_ssp`, with the SSD's parameter bindings passed as its
-    `parameter_set` (simulate_ssp does not read them itself)."""
-    from fmpy.ssp.simulation import simulate_ssp
-    from fmpy.ssp.ssd import Parameter, ParameterSet
+    `parameter_set` (simulate_ssp does not read them itself).
+
+    simulate_ssp (fmpy 0.3.32) starts every connector at 0.0 and moves values along the connections
+    only after each step, so at the first step every input is 0.0 whatever the FMUs' initial
+    outputs; the controller then latches its impedance states at the arms-straight-up pose that
+    q = 0 describes and the system never recovers. With `initial_outputs` (the default) the run
+    keeps simulate_ssp's loop but does what libcosim and Ecos do at initialisation: once every
+    FMU has left initialisation mode, each output connector takes the FMU's output and each
+    connected input the value of its source (a hook around fmpy's `instantiate_fmu`, which
+    simulate_ssp calls for each component). `initial_outputs=False` is simulate_ssp verbatim."""
+    from fmpy.ssp import simulation as fmpy_sim
+    from fmpy.ssp.ssd import Parameter, ParameterSet, find_components, get_connections
 
     n = _steps(stop_time, step)
     pset = ParameterSet(name=PARAMETER_SET)
     for comp, vals in _bindings(path).items():
         for var, value in vals.items():
             pset.parameters.append(Parameter(name=f"{comp}.{var}", value=value))
+    original = fmpy_sim.instantiate_fmu
+    propagated = []
+
+    def instantiate_and_propagate(component, *args, **kwargs):
+        original(component, *args, **kwargs)
+        for connector in component.connectors:
+            if connector.kind == "output":
+                connector.value = fmpy_sim.get_value(component, connector.name)
+        system = component.parent
+        if all(getattr(c, "fmu", None) is not None for c in find_components(system)):
+            for start, end in get_connections(system):
+                end.value = start.value
+            propagated.append(len(get_connections(system)))
+
     t0 = _time.perf_counter()
-    # fmpy accumulates time += step and stops at time >= stop_time: half a step short of the end
-    # gives exactly n steps whatever the rounding
-    result = simulate_ssp(str(path), start_time=0.0, stop_time=(n - 0.5) * step, step_size=step, parameter_set=pset)
+    if initial_outputs:
+        fmpy_sim.instantiate_fmu = instantiate_and_propagate
+    try:
+        # fmpy accumulates time += step and stops at time >= stop_time: half a step short of the end
+        # gives exactly n steps whatever the rounding
+        result = fmpy_sim.simulate_ssp(str(path), start_time=0.0, stop_time=(n - 0.5) * step, step_size=step,
+                                       parameter_set=pset)
+    finally:
+        fmpy_sim.instantiate_fmu = original
     wall = _time.perf_counter() - t0
+    if initial_outputs and not propagated:
+        raise RuntimeError("fmpy: the initial outputs were not propagated (simulate_ssp changed?)")
     if len(result) != n:
         raise RuntimeError(f"fmpy made {len(result)} steps, expected {n}")
     system = read_system(path)
@@ -479,7 +529,7 @@ def run_fmpy(path: Path = SSP_PATH, stop_time: float = 2.0, step: float = STEP) 
         for name, _ in spec["connectors"]:
             col = f"{system['name']}.{comp}.{name}" if f"{system['name']}.{comp}.{name}" in result.dtype.names else f"{comp}.{name}"
             values[(comp, name)] = np.asarray(result[col], dtype=float)
-    return Run("fmpy", np.arange(1, n + 1) * step, values, wall)
+    return Run("fmpy" if initial_outputs else "fmpy-verbatim", np.arange(1, n + 1) * step, values, wall)
 
 
 def run_libcosim(path: Path = SSP_PATH, stop_time: float = 2.0, step_ns: int = 1_000_000) -> Run:
