@@ -2,9 +2,15 @@
 connected by name, and runners for three co-simulation masters.
 
     from tandem_sim import ssp
-    system = ssp.multiarm_system()                       # MultiArmImpedance + MultiArmPlant
+    path = ssp.build()                                   # build/ssp/MultiArm.ssp, the carry task
+    runs = {m: ssp.RUNNERS[m](path, stop_time=3.0) for m in ssp.RUNNERS}   # fmpy, libcosim, ecos
+    runs["ecos"].vector("plant", "object.position")      # (3000 x 3), at t_1 .. t_n
+
+    # or by hand: any start values, any stop time
+    system = ssp.multiarm_system(stop_time=3.0, controller_params=ssp.carry_parameters())
     path = ssp.write_ssp(system, "build/ssp/MultiArm.ssp")
-    runs = {m: ssp.RUNNERS[m](path, stop_time=2.0) for m in ssp.RUNNERS}   # fmpy, libcosim, ecos
+
+From the shell: `PYTHONPATH=python .venv/bin/python -m tandem_sim.ssp --run fmpy --run libcosim --run ecos`.
 
 `build/ssp/MultiArm.ssp` is a zip holding `SystemStructure.ssd` and the two FMUs under
 `resources/`. Every controller output `armK.tau[i]` drives the plant input of the same name and
@@ -36,10 +42,23 @@ One file for three masters (what each one accepts, found by reading their source
   Ecos and fmpy take it as an argument.
 - Stepping: all three are Jacobi masters (every FMU steps from the values of the last communication
   point, then values are exchanged), so with the same FMUs and the same step they compute the same
-  numbers, with one difference at the start: libcosim and Ecos propagate the plant's initial
-  outputs to the controller in initialization mode, fmpy's `simulate_ssp` sets every connector to
-  0.0 before the first step, so the controller's first tick sees q = 0 (the arms straight up).
-  `run_ecos(first_inputs_zero=True)` reproduces that start in Ecos (the test compares fmpy with it).
+  numbers: fmpy and Ecos bit for bit, libcosim within ~1e-9 N.m of torque (it keeps time in integer
+  nanoseconds and passes t_{k+1} - t_k in seconds, a few ulps off 1 ms). One difference at the
+  start: libcosim and Ecos propagate the plant's initial outputs to the controller in
+  initialization mode, fmpy's `simulate_ssp` sets every connector to 0.0 before the first step, so
+  the controller's first tick sees q = 0 (the arms straight up) and starts its references from
+  that pose: with the shipped trajectory the box ended 0.39 m low after 2 s. `run_fmpy` therefore propagates the initial outputs through a hook
+  around fmpy's `instantiate_fmu` (the stepping stays simulate_ssp's); `run_fmpy(initial_outputs=
+  False)` is simulate_ssp verbatim, and `run_ecos(first_inputs_zero=True)` reproduces its start.
+- Recording: libcosim's observer reports an input at t_k as the value used during the step that
+  ends at t_k, fmpy and Ecos as the value passed on for the next step (one step apart by
+  construction); outputs are reported alike by all three.
+- Contact: the default task (`build(trajectory="carry")`) stays clear of the plate. The controller's
+  shipped waypoints (`trajectory="config"`) push the box 2 cm into it; there MultiArmPlant's
+  corner-penalty contact chatters under the controller (contact force 0 to ~300 N around a mean of
+  22 N, the value eq. 22 predicts; MuJoCo's soft contact gives 10 to 26 N for the same push), the
+  masters agree to 1e-13 until the first contact and then drift apart (q by 0.1 rad within 1 s):
+  the closed loop in contact is too sensitive to compare runs point by point.
 """
 
 from __future__ import annotations
@@ -631,32 +650,51 @@ def _resource(path: Path, component: str, source: str) -> Path:
 RUNNERS: dict[str, Callable[..., Run]] = {"fmpy": run_fmpy, "libcosim": run_libcosim, "ecos": run_ecos}
 
 
+TRAJECTORIES = ("carry", "config")
+
+
 def build(fmu_dir: Path = FMU_DIR, out: Path = SSP_PATH, controller: str = "MultiArmImpedance",
-          stop_time: float | None = None) -> Path:
-    """Writes build/ssp/MultiArm.ssp (or `out`) from the FMUs in `fmu_dir`."""
-    return write_ssp(multiarm_system(fmu_dir, controller=controller, stop_time=stop_time), out)
+          stop_time: float | None = None, trajectory: str = "carry") -> Path:
+    """Writes build/ssp/MultiArm.ssp (or `out`) from the FMUs in `fmu_dir`. `trajectory`: "carry"
+    (CARRY, clear of the plate; stopTime 3 s unless given) or "config" (the controller's shipped
+    waypoints, which push the box into the plate; stopTime from the FMU's default experiment)."""
+    if trajectory not in TRAJECTORIES:
+        raise ValueError(f"trajectory {trajectory!r}: expected one of {TRAJECTORIES}")
+    params = carry_parameters() if trajectory == "carry" and controller != "GravityPD" else None
+    if params is not None and stop_time is None:
+        stop_time = 3.0
+    return write_ssp(multiarm_system(fmu_dir, controller=controller, stop_time=stop_time, controller_params=params), out)
 
 
 def main(argv: Sequence[str] | None = None) -> int:
     import argparse
 
-    ap = argparse.ArgumentParser(prog="build-ssp", description="Write the SSP system of the controller and MultiArmPlant")
+    ap = argparse.ArgumentParser(prog="python -m tandem_sim.ssp",
+                                 description="Write the SSP system of the controller and MultiArmPlant, optionally run it")
     ap.add_argument("--fmus", type=Path, default=FMU_DIR, help="folder with the FMUs (default build/fmus)")
     ap.add_argument("--out", type=Path, default=SSP_PATH, help="SSP file to write (default build/ssp/MultiArm.ssp)")
     ap.add_argument("--controller", default="MultiArmImpedance", choices=["MultiArmImpedance", "GravityPD"],
                     help="controller FMU (GravityPD: the one-per-arm stand-in)")
+    ap.add_argument("--trajectory", default="carry", choices=TRAJECTORIES,
+                    help="carry: point-to-point move clear of the plate (default); config: the shipped waypoints")
     ap.add_argument("--stop-time", type=float, default=None, help="DefaultExperiment stopTime (s)")
     ap.add_argument("--run", action="append", choices=sorted(RUNNERS), default=[],
-                    help="also run the system under this master and print the final object position")
+                    help="also run the system under this master and print the final object pose")
     args = ap.parse_args(argv)
-    path = build(args.fmus, args.out, args.controller, args.stop_time)
+    path = build(args.fmus, args.out, args.controller, args.stop_time, args.trajectory)
     system = read_system(path)
     print(f"wrote {path}: {len(system['components'])} components, {len(system['connections'])} connections")
-    stop = multiarm_system(args.fmus, args.controller, args.stop_time).stop_time
+    import xml.etree.ElementTree as ET
+
+    with zipfile.ZipFile(path) as z:
+        root = ET.fromstring(z.read("SystemStructure.ssd"))
+    stop = float(root.find(f"{{{NS['ssd']}}}DefaultExperiment").get("stopTime"))
     for master in args.run:
         run = RUNNERS[master](path, stop_time=stop)
         pos = run.vector("plant", "object.position")[-1]
-        print(f"{master}: {len(run.time)} steps in {run.wall_time:.1f} s, object at {np.round(pos, 4).tolist()} m")
+        quat = run.vector("plant", "object.quaternion")[-1]
+        print(f"{master}: {len(run.time)} steps in {run.wall_time:.1f} s, object at {np.round(pos, 5).tolist()} m, "
+              f"quaternion {np.round(quat, 5).tolist()}")
     return 0
 
 
