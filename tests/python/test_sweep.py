@@ -96,3 +96,23 @@ def test_tracking_and_limits(table):
         assert r["final_angle_error_deg"] < 0.5
         assert r["peak_torque_ratio"] < 1.0
         assert r["peak_internal_force_N"] >= abs(r["steady_internal_force_N"])
+
+
+def test_point_generation_and_validation():
+    g = sweep.grid({"object_stiffness": [1.0, 2.0], "internal_damping": [3.0, 4.0, 5.0]})
+    assert len(g) == 6 and g[0] == {"object_stiffness": 1.0, "internal_damping": 3.0}
+    assert g[-1] == {"object_stiffness": 2.0, "internal_damping": 5.0}
+    r1 = sweep.random_sample({"object_stiffness": (100.0, 10000.0)}, 50, seed=7)
+    assert r1 == sweep.random_sample({"object_stiffness": (100.0, 10000.0)}, 50, seed=7)
+    ks = [p["object_stiffness"] for p in r1]
+    assert min(ks) >= 100.0 and max(ks) <= 10000.0
+    assert min(ks) < 1000.0 < max(ks)  # log-uniform: both decades are visited
+    p = sweep.fmu_parameters({"object_stiffness": 800.0, "internal_damping": 400.0})
+    assert p["object_impedance.stiffness_p.principal"] == [800.0] * 3
+    assert p["internal_impedance.damping_p"] == [400.0, 0, 0, 0, 400.0, 0, 0, 0, 400.0]
+    with pytest.raises(ValueError, match="unknown sweep parameter 'stiffness'"):
+        sweep.fmu_parameters({"stiffness": 1.0})
+    with pytest.raises(ValueError, match="internal_stiffness = -1.0 must be finite and > 0"):
+        sweep.fmu_parameters({"internal_stiffness": -1.0})
+    with pytest.raises(ValueError, match=r"range of object_damping: need 0 < lo <= hi, got \[5.0, 1.0\]"):
+        sweep.random_sample({"object_damping": (5.0, 1.0)}, 3)
