@@ -58,7 +58,9 @@ One file for three masters (what each one accepts, found by reading their source
   corner-penalty contact chatters under the controller (contact force 0 to ~300 N around a mean of
   22 N, the value eq. 22 predicts; MuJoCo's soft contact gives 10 to 26 N for the same push), the
   masters agree to 1e-13 until the first contact and then drift apart (q by 0.1 rad within 1 s):
-  the closed loop in contact is too sensitive to compare runs point by point.
+  the closed loop in contact is too sensitive to compare runs point by point, but the means over
+  the hold agree (the plate's spring force 22.9 N under libcosim, 23.45 N under fmpy and Ecos,
+  eq. 22 in series with the plate 23.1 N).
 """
 
 from __future__ import annotations

@@ -151,3 +151,49 @@ def test_fmpy_verbatim_starts_from_zero_inputs(system):
     jump = float(np.abs(a["tau"][0] - c["tau"][0]).max())
     print(f"first-step torque, zero start vs propagated start: max difference {jump:.1f} N.m")
     assert jump > 1.0
+
+
+def test_shipped_trajectory_into_the_plate(fmu_dir, tmp_path):
+    """The controller's shipped waypoints: carry, then push the box 2 cm (desired) into the plate
+    and hold (4.0 s to 5.0 s). The masters agree to round-off until the first contact; in contact
+    MultiArmPlant's corner-penalty contact chatters and the runs drift apart (see ssp's docstring),
+    so there the test compares means over the hold: the box's position and the plate's spring
+    force K_p x against eq. 22 in series with the plate, F = K_pe K_p / (K_pe + K_p) d."""
+    import tomllib
+
+    stop = 5.0
+    path = ssp.build(fmu_dir, tmp_path / "MultiArmConfig.ssp", stop_time=stop, trajectory="config")
+    runs = {name: runner(path, stop_time=stop) for name, runner in ssp.RUNNERS.items()}
+    cfg = tomllib.loads((REPO / "configs" / "MultiArmPlant.toml").read_text())
+    k_plate = float(cfg["plate"]["stiffness"])
+    assert cfg["plate"]["direction"] == [0.0, 1.0, 0.0]
+    surface_y, half_y = float(cfg["plate"]["surface_point"][1]), float(cfg["object"]["size"][1]) / 2
+    ctrl = ssp.FmuInterface(fmu_dir / "MultiArmImpedance.fmu")
+    assert np.allclose(ctrl.start("object_impedance.stiffness_p.axes"), np.eye(3).ravel())
+    k_obj = float(ctrl.start("object_impedance.stiffness_p.principal")[1])
+    hold = slice(int(round(4.0 / ssp.STEP)), int(round(5.0 / ssp.STEP)))
+    outs = {name: _outputs(r) for name, r in runs.items()}
+    first = {name: int(np.argmax(r.vector("plant", "plate.contact_force") > 0.0)) for name, r in runs.items()}
+    print()
+    assert len(set(first.values())) == 1 and list(first.values())[0] > 0, first
+    k0 = list(first.values())[0]
+    names = list(runs)
+    for i, a in enumerate(names):
+        for b in names[i + 1:]:
+            for key, tol in AGREE.items():
+                assert float(np.abs(outs[a][key][:k0] - outs[b][key][:k0]).max()) <= tol, (a, b, key)
+    means = {}
+    for name, r in runs.items():
+        desired_y = float(r.vector("controller", "object.desired.position")[hold, 1].mean())
+        depth = desired_y + half_y - surface_y
+        predicted = k_obj * k_plate / (k_obj + k_plate) * depth
+        spring = k_plate * float(r.vector("plant", "plate.x")[hold].mean())
+        box_y = float(r.vector("plant", "object.position")[hold, 1].mean())
+        cf = r.vector("plant", "plate.contact_force")[hold]
+        means[name] = box_y
+        print(f"{name:9s} first contact at {r.time[k0]:.3f} s; hold: plate force K_p x = {spring:.2f} N vs eq. 22 "
+              f"{predicted:.2f} N ({spring / predicted - 1:+.1%}); contact force {cf.min():.0f}..{cf.max():.0f} N, "
+              f"mean {cf.mean():.2f} N; box y {box_y * 1e3:.2f} mm")
+        assert depth == pytest.approx(0.02, abs=1e-3)
+        assert spring == pytest.approx(predicted, rel=0.10)
+    assert max(means.values()) - min(means.values()) < 0.5e-3
