@@ -67,7 +67,6 @@ from __future__ import annotations
 
 import math
 import re
-import shutil
 import time as _time
 import zipfile
 from dataclasses import dataclass, field

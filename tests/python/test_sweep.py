@@ -26,7 +26,7 @@ INTERNAL_K = (250.0, 1000.0)   # N/m, K_pI
 
 @pytest.fixture(scope="module")
 def table(fmu_dir, tmp_path_factory):
-    from distributed import Client, LocalCluster
+    from distributed import LocalCluster
 
     points = sweep.grid({"object_stiffness": OBJECT_K, "internal_stiffness": INTERNAL_K})
     task = sweep.Task()
