@@ -2,13 +2,13 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="MultiArmImpedance"
-  guid="{721ebdbf-02c0-a0f0-b40f-2068fc3ec69c}"
+  guid="{c4504d02-f98f-638a-26ce-09eb51695d0f}"
   description="Cooperative impedance control of 2 arms rigidly holding one object (Caccavale &amp; Villani): object impedance, internal-force impedance and an inverse-dynamics inner loop per arm"
   author="tandem contributors"
   version="0.1.0"
   license="Apache-2.0"
   generationTool="tandem 0.1.0 (Rust FMI 2.0 layer)"
-  generationDateAndTime="2026-12-13T06:06:27Z"
+  generationDateAndTime="2026-12-13T07:19:37Z"
   variableNamingConvention="structured"
   numberOfEventIndicators="0">
   <CoSimulation
@@ -158,146 +158,146 @@
     <ScalarVariable name="arm1.ft.torque[3]" valueReference="19" description="wrist sensor moment: the moment the flange applies to the object about the sensor origin, sensor frame [3]" causality="input" variability="continuous">
       <Real unit="N.m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="arm1.tau[1]" valueReference="20" description="commanded torque (eq. 8, limited; 0 before the first step; always finite) of joint iiwa_joint_1" causality="output" variability="discrete" initial="exact">
-      <Real unit="N.m" start="0.0"/>
+    <ScalarVariable name="arm1.tau[1]" valueReference="20" description="commanded torque (eq. 8, limited; always finite); at initialization the torque of the tick at t0 on the initial inputs of joint iiwa_joint_1" causality="output" variability="discrete" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="arm1.tau[2]" valueReference="21" description="commanded torque (eq. 8, limited; 0 before the first step; always finite) of joint iiwa_joint_2" causality="output" variability="discrete" initial="exact">
-      <Real unit="N.m" start="0.0"/>
+    <ScalarVariable name="arm1.tau[2]" valueReference="21" description="commanded torque (eq. 8, limited; always finite); at initialization the torque of the tick at t0 on the initial inputs of joint iiwa_joint_2" causality="output" variability="discrete" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="arm1.tau[3]" valueReference="22" description="commanded torque (eq. 8, limited; 0 before the first step; always finite) of joint iiwa_joint_3" causality="output" variability="discrete" initial="exact">
-      <Real unit="N.m" start="0.0"/>
+    <ScalarVariable name="arm1.tau[3]" valueReference="22" description="commanded torque (eq. 8, limited; always finite); at initialization the torque of the tick at t0 on the initial inputs of joint iiwa_joint_3" causality="output" variability="discrete" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="arm1.tau[4]" valueReference="23" description="commanded torque (eq. 8, limited; 0 before the first step; always finite) of joint iiwa_joint_4" causality="output" variability="discrete" initial="exact">
-      <Real unit="N.m" start="0.0"/>
+    <ScalarVariable name="arm1.tau[4]" valueReference="23" description="commanded torque (eq. 8, limited; always finite); at initialization the torque of the tick at t0 on the initial inputs of joint iiwa_joint_4" causality="output" variability="discrete" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="arm1.tau[5]" valueReference="24" description="commanded torque (eq. 8, limited; 0 before the first step; always finite) of joint iiwa_joint_5" causality="output" variability="discrete" initial="exact">
-      <Real unit="N.m" start="0.0"/>
+    <ScalarVariable name="arm1.tau[5]" valueReference="24" description="commanded torque (eq. 8, limited; always finite); at initialization the torque of the tick at t0 on the initial inputs of joint iiwa_joint_5" causality="output" variability="discrete" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="arm1.tau[6]" valueReference="25" description="commanded torque (eq. 8, limited; 0 before the first step; always finite) of joint iiwa_joint_6" causality="output" variability="discrete" initial="exact">
-      <Real unit="N.m" start="0.0"/>
+    <ScalarVariable name="arm1.tau[6]" valueReference="25" description="commanded torque (eq. 8, limited; always finite); at initialization the torque of the tick at t0 on the initial inputs of joint iiwa_joint_6" causality="output" variability="discrete" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="arm1.tau[7]" valueReference="26" description="commanded torque (eq. 8, limited; 0 before the first step; always finite) of joint iiwa_joint_7" causality="output" variability="discrete" initial="exact">
-      <Real unit="N.m" start="0.0"/>
+    <ScalarVariable name="arm1.tau[7]" valueReference="26" description="commanded torque (eq. 8, limited; always finite); at initialization the torque of the tick at t0 on the initial inputs of joint iiwa_joint_7" causality="output" variability="discrete" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="arm1.position[1]" valueReference="27" description="control frame origin (flange) as measured, world [1]" causality="output" variability="discrete" initial="exact">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="arm1.position[1]" valueReference="27" description="control frame origin (flange) as measured, world [1]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="arm1.position[2]" valueReference="28" description="control frame origin (flange) as measured, world [2]" causality="output" variability="discrete" initial="exact">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="arm1.position[2]" valueReference="28" description="control frame origin (flange) as measured, world [2]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="arm1.position[3]" valueReference="29" description="control frame origin (flange) as measured, world [3]" causality="output" variability="discrete" initial="exact">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="arm1.position[3]" valueReference="29" description="control frame origin (flange) as measured, world [3]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="arm1.quaternion[1]" valueReference="30" description="control frame orientation as measured (w, x, y, z), world [1]" causality="output" variability="discrete" initial="exact">
-      <Real unit="1" start="1.0"/>
+    <ScalarVariable name="arm1.quaternion[1]" valueReference="30" description="control frame orientation as measured (w, x, y, z), world [1]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="arm1.quaternion[2]" valueReference="31" description="control frame orientation as measured (w, x, y, z), world [2]" causality="output" variability="discrete" initial="exact">
-      <Real unit="1" start="0.0"/>
+    <ScalarVariable name="arm1.quaternion[2]" valueReference="31" description="control frame orientation as measured (w, x, y, z), world [2]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="arm1.quaternion[3]" valueReference="32" description="control frame orientation as measured (w, x, y, z), world [3]" causality="output" variability="discrete" initial="exact">
-      <Real unit="1" start="0.0"/>
+    <ScalarVariable name="arm1.quaternion[3]" valueReference="32" description="control frame orientation as measured (w, x, y, z), world [3]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="arm1.quaternion[4]" valueReference="33" description="control frame orientation as measured (w, x, y, z), world [4]" causality="output" variability="discrete" initial="exact">
-      <Real unit="1" start="0.0"/>
+    <ScalarVariable name="arm1.quaternion[4]" valueReference="33" description="control frame orientation as measured (w, x, y, z), world [4]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="arm1.reference.position[1]" valueReference="34" description="reference position p_kr tracked by the inner loop (eq. 25 or 28), world [1]" causality="output" variability="discrete" initial="exact">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="arm1.reference.position[1]" valueReference="34" description="reference position p_kr tracked by the inner loop (eq. 25 or 28), world [1]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="arm1.reference.position[2]" valueReference="35" description="reference position p_kr tracked by the inner loop (eq. 25 or 28), world [2]" causality="output" variability="discrete" initial="exact">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="arm1.reference.position[2]" valueReference="35" description="reference position p_kr tracked by the inner loop (eq. 25 or 28), world [2]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="arm1.reference.position[3]" valueReference="36" description="reference position p_kr tracked by the inner loop (eq. 25 or 28), world [3]" causality="output" variability="discrete" initial="exact">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="arm1.reference.position[3]" valueReference="36" description="reference position p_kr tracked by the inner loop (eq. 25 or 28), world [3]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="arm1.reference.quaternion[1]" valueReference="37" description="reference orientation Q_kr tracked by the inner loop (w, x, y, z), world [1]" causality="output" variability="discrete" initial="exact">
-      <Real unit="1" start="1.0"/>
+    <ScalarVariable name="arm1.reference.quaternion[1]" valueReference="37" description="reference orientation Q_kr tracked by the inner loop (w, x, y, z), world [1]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="arm1.reference.quaternion[2]" valueReference="38" description="reference orientation Q_kr tracked by the inner loop (w, x, y, z), world [2]" causality="output" variability="discrete" initial="exact">
-      <Real unit="1" start="0.0"/>
+    <ScalarVariable name="arm1.reference.quaternion[2]" valueReference="38" description="reference orientation Q_kr tracked by the inner loop (w, x, y, z), world [2]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="arm1.reference.quaternion[3]" valueReference="39" description="reference orientation Q_kr tracked by the inner loop (w, x, y, z), world [3]" causality="output" variability="discrete" initial="exact">
-      <Real unit="1" start="0.0"/>
+    <ScalarVariable name="arm1.reference.quaternion[3]" valueReference="39" description="reference orientation Q_kr tracked by the inner loop (w, x, y, z), world [3]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="arm1.reference.quaternion[4]" valueReference="40" description="reference orientation Q_kr tracked by the inner loop (w, x, y, z), world [4]" causality="output" variability="discrete" initial="exact">
-      <Real unit="1" start="0.0"/>
+    <ScalarVariable name="arm1.reference.quaternion[4]" valueReference="40" description="reference orientation Q_kr tracked by the inner loop (w, x, y, z), world [4]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="arm1.wrench.force[1]" valueReference="41" description="h_k: filtered, bias-corrected force at the end-effector point, world [1]" causality="output" variability="discrete" initial="exact">
-      <Real unit="N" start="0.0"/>
+    <ScalarVariable name="arm1.wrench.force[1]" valueReference="41" description="h_k: filtered, bias-corrected force at the end-effector point, world [1]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="arm1.wrench.force[2]" valueReference="42" description="h_k: filtered, bias-corrected force at the end-effector point, world [2]" causality="output" variability="discrete" initial="exact">
-      <Real unit="N" start="0.0"/>
+    <ScalarVariable name="arm1.wrench.force[2]" valueReference="42" description="h_k: filtered, bias-corrected force at the end-effector point, world [2]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="arm1.wrench.force[3]" valueReference="43" description="h_k: filtered, bias-corrected force at the end-effector point, world [3]" causality="output" variability="discrete" initial="exact">
-      <Real unit="N" start="0.0"/>
+    <ScalarVariable name="arm1.wrench.force[3]" valueReference="43" description="h_k: filtered, bias-corrected force at the end-effector point, world [3]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="arm1.wrench.torque[1]" valueReference="44" description="h_k: moment about the end-effector point, world [1]" causality="output" variability="discrete" initial="exact">
-      <Real unit="N.m" start="0.0"/>
+    <ScalarVariable name="arm1.wrench.torque[1]" valueReference="44" description="h_k: moment about the end-effector point, world [1]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="arm1.wrench.torque[2]" valueReference="45" description="h_k: moment about the end-effector point, world [2]" causality="output" variability="discrete" initial="exact">
-      <Real unit="N.m" start="0.0"/>
+    <ScalarVariable name="arm1.wrench.torque[2]" valueReference="45" description="h_k: moment about the end-effector point, world [2]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="arm1.wrench.torque[3]" valueReference="46" description="h_k: moment about the end-effector point, world [3]" causality="output" variability="discrete" initial="exact">
-      <Real unit="N.m" start="0.0"/>
+    <ScalarVariable name="arm1.wrench.torque[3]" valueReference="46" description="h_k: moment about the end-effector point, world [3]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="arm1.internal.force[1]" valueReference="47" description="f_Ik: internal part of h_k (eq. 6), world [1]" causality="output" variability="discrete" initial="exact">
-      <Real unit="N" start="0.0"/>
+    <ScalarVariable name="arm1.internal.force[1]" valueReference="47" description="f_Ik: internal part of h_k (eq. 6), world [1]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="arm1.internal.force[2]" valueReference="48" description="f_Ik: internal part of h_k (eq. 6), world [2]" causality="output" variability="discrete" initial="exact">
-      <Real unit="N" start="0.0"/>
+    <ScalarVariable name="arm1.internal.force[2]" valueReference="48" description="f_Ik: internal part of h_k (eq. 6), world [2]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="arm1.internal.force[3]" valueReference="49" description="f_Ik: internal part of h_k (eq. 6), world [3]" causality="output" variability="discrete" initial="exact">
-      <Real unit="N" start="0.0"/>
+    <ScalarVariable name="arm1.internal.force[3]" valueReference="49" description="f_Ik: internal part of h_k (eq. 6), world [3]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="arm1.internal.torque[1]" valueReference="50" description="mu_Ik: internal part of h_k (eq. 6), world [1]" causality="output" variability="discrete" initial="exact">
-      <Real unit="N.m" start="0.0"/>
+    <ScalarVariable name="arm1.internal.torque[1]" valueReference="50" description="mu_Ik: internal part of h_k (eq. 6), world [1]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="arm1.internal.torque[2]" valueReference="51" description="mu_Ik: internal part of h_k (eq. 6), world [2]" causality="output" variability="discrete" initial="exact">
-      <Real unit="N.m" start="0.0"/>
+    <ScalarVariable name="arm1.internal.torque[2]" valueReference="51" description="mu_Ik: internal part of h_k (eq. 6), world [2]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="arm1.internal.torque[3]" valueReference="52" description="mu_Ik: internal part of h_k (eq. 6), world [3]" causality="output" variability="discrete" initial="exact">
-      <Real unit="N.m" start="0.0"/>
+    <ScalarVariable name="arm1.internal.torque[3]" valueReference="52" description="mu_Ik: internal part of h_k (eq. 6), world [3]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="arm1.internal.force_norm" valueReference="53" description="|f_Ik|" causality="output" variability="discrete" initial="exact">
-      <Real unit="N" start="0.0"/>
+    <ScalarVariable name="arm1.internal.force_norm" valueReference="53" description="|f_Ik|" causality="output" variability="discrete" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="arm1.internal.torque_norm" valueReference="54" description="|mu_Ik|" causality="output" variability="discrete" initial="exact">
-      <Real unit="N.m" start="0.0"/>
+    <ScalarVariable name="arm1.internal.torque_norm" valueReference="54" description="|mu_Ik|" causality="output" variability="discrete" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="arm1.position_error[1]" valueReference="55" description="p_kr - p_k, world [1]" causality="output" variability="discrete" initial="exact">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="arm1.position_error[1]" valueReference="55" description="p_kr - p_k, world [1]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="arm1.position_error[2]" valueReference="56" description="p_kr - p_k, world [2]" causality="output" variability="discrete" initial="exact">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="arm1.position_error[2]" valueReference="56" description="p_kr - p_k, world [2]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="arm1.position_error[3]" valueReference="57" description="p_kr - p_k, world [3]" causality="output" variability="discrete" initial="exact">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="arm1.position_error[3]" valueReference="57" description="p_kr - p_k, world [3]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="arm1.orientation_error[1]" valueReference="58" description="R_k eps_{kr,k} (about half the rotation vector from Sigma_k to Sigma_kr), world [1]" causality="output" variability="discrete" initial="exact">
-      <Real unit="1" start="0.0"/>
+    <ScalarVariable name="arm1.orientation_error[1]" valueReference="58" description="R_k eps_{kr,k} (about half the rotation vector from Sigma_k to Sigma_kr), world [1]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="arm1.orientation_error[2]" valueReference="59" description="R_k eps_{kr,k} (about half the rotation vector from Sigma_k to Sigma_kr), world [2]" causality="output" variability="discrete" initial="exact">
-      <Real unit="1" start="0.0"/>
+    <ScalarVariable name="arm1.orientation_error[2]" valueReference="59" description="R_k eps_{kr,k} (about half the rotation vector from Sigma_k to Sigma_kr), world [2]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="arm1.orientation_error[3]" valueReference="60" description="R_k eps_{kr,k} (about half the rotation vector from Sigma_k to Sigma_kr), world [3]" causality="output" variability="discrete" initial="exact">
-      <Real unit="1" start="0.0"/>
+    <ScalarVariable name="arm1.orientation_error[3]" valueReference="60" description="R_k eps_{kr,k} (about half the rotation vector from Sigma_k to Sigma_kr), world [3]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="arm1.manipulability" valueReference="61" description="sqrt(det(J J^T)) of the control frame Jacobian" causality="output" variability="discrete" initial="exact">
-      <Real unit="1" start="0.0"/>
+    <ScalarVariable name="arm1.manipulability" valueReference="61" description="sqrt(det(J J^T)) of the control frame Jacobian" causality="output" variability="discrete" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="arm1.sigma_min" valueReference="62" description="smallest singular value of the control frame Jacobian (estimate)" causality="output" variability="discrete" initial="exact">
-      <Real unit="1" start="0.0"/>
+    <ScalarVariable name="arm1.sigma_min" valueReference="62" description="smallest singular value of the control frame Jacobian (estimate)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="arm1.near_singular" valueReference="63" description="sigma_min below singularity.sigma_threshold: damped least squares active" causality="output" variability="discrete" initial="exact">
-      <Boolean start="false"/>
+    <ScalarVariable name="arm1.near_singular" valueReference="63" description="sigma_min below singularity.sigma_threshold: damped least squares active" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="arm1.saturated" valueReference="64" description="a torque limit clipped the command at the last tick" causality="output" variability="discrete" initial="exact">
-      <Boolean start="false"/>
+    <ScalarVariable name="arm1.saturated" valueReference="64" description="a torque limit clipped the command at the last tick" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="arm1.rate_limited" valueReference="65" description="the torque-rate limit clipped the command at the last tick" causality="output" variability="discrete" initial="exact">
-      <Boolean start="false"/>
+    <ScalarVariable name="arm1.rate_limited" valueReference="65" description="the torque-rate limit clipped the command at the last tick" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="arm1.sensor_frozen" valueReference="66" description="the wrist wrench has been bit-identical for fault.frozen_periods ticks" causality="output" variability="discrete" initial="exact">
-      <Boolean start="false"/>
+    <ScalarVariable name="arm1.sensor_frozen" valueReference="66" description="the wrist wrench has been bit-identical for fault.frozen_periods ticks" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
     </ScalarVariable>
     <ScalarVariable name="arm1.base_xyz[1]" valueReference="67" description="base position in the world [1]" causality="parameter" variability="fixed">
       <Real unit="m" start="-0.85"/>
@@ -509,146 +509,146 @@
     <ScalarVariable name="arm2.ft.torque[3]" valueReference="136" description="wrist sensor moment: the moment the flange applies to the object about the sensor origin, sensor frame [3]" causality="input" variability="continuous">
       <Real unit="N.m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="arm2.tau[1]" valueReference="137" description="commanded torque (eq. 8, limited; 0 before the first step; always finite) of joint iiwa_joint_1" causality="output" variability="discrete" initial="exact">
-      <Real unit="N.m" start="0.0"/>
+    <ScalarVariable name="arm2.tau[1]" valueReference="137" description="commanded torque (eq. 8, limited; always finite); at initialization the torque of the tick at t0 on the initial inputs of joint iiwa_joint_1" causality="output" variability="discrete" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="arm2.tau[2]" valueReference="138" description="commanded torque (eq. 8, limited; 0 before the first step; always finite) of joint iiwa_joint_2" causality="output" variability="discrete" initial="exact">
-      <Real unit="N.m" start="0.0"/>
+    <ScalarVariable name="arm2.tau[2]" valueReference="138" description="commanded torque (eq. 8, limited; always finite); at initialization the torque of the tick at t0 on the initial inputs of joint iiwa_joint_2" causality="output" variability="discrete" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="arm2.tau[3]" valueReference="139" description="commanded torque (eq. 8, limited; 0 before the first step; always finite) of joint iiwa_joint_3" causality="output" variability="discrete" initial="exact">
-      <Real unit="N.m" start="0.0"/>
+    <ScalarVariable name="arm2.tau[3]" valueReference="139" description="commanded torque (eq. 8, limited; always finite); at initialization the torque of the tick at t0 on the initial inputs of joint iiwa_joint_3" causality="output" variability="discrete" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="arm2.tau[4]" valueReference="140" description="commanded torque (eq. 8, limited; 0 before the first step; always finite) of joint iiwa_joint_4" causality="output" variability="discrete" initial="exact">
-      <Real unit="N.m" start="0.0"/>
+    <ScalarVariable name="arm2.tau[4]" valueReference="140" description="commanded torque (eq. 8, limited; always finite); at initialization the torque of the tick at t0 on the initial inputs of joint iiwa_joint_4" causality="output" variability="discrete" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="arm2.tau[5]" valueReference="141" description="commanded torque (eq. 8, limited; 0 before the first step; always finite) of joint iiwa_joint_5" causality="output" variability="discrete" initial="exact">
-      <Real unit="N.m" start="0.0"/>
+    <ScalarVariable name="arm2.tau[5]" valueReference="141" description="commanded torque (eq. 8, limited; always finite); at initialization the torque of the tick at t0 on the initial inputs of joint iiwa_joint_5" causality="output" variability="discrete" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="arm2.tau[6]" valueReference="142" description="commanded torque (eq. 8, limited; 0 before the first step; always finite) of joint iiwa_joint_6" causality="output" variability="discrete" initial="exact">
-      <Real unit="N.m" start="0.0"/>
+    <ScalarVariable name="arm2.tau[6]" valueReference="142" description="commanded torque (eq. 8, limited; always finite); at initialization the torque of the tick at t0 on the initial inputs of joint iiwa_joint_6" causality="output" variability="discrete" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="arm2.tau[7]" valueReference="143" description="commanded torque (eq. 8, limited; 0 before the first step; always finite) of joint iiwa_joint_7" causality="output" variability="discrete" initial="exact">
-      <Real unit="N.m" start="0.0"/>
+    <ScalarVariable name="arm2.tau[7]" valueReference="143" description="commanded torque (eq. 8, limited; always finite); at initialization the torque of the tick at t0 on the initial inputs of joint iiwa_joint_7" causality="output" variability="discrete" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="arm2.position[1]" valueReference="144" description="control frame origin (flange) as measured, world [1]" causality="output" variability="discrete" initial="exact">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="arm2.position[1]" valueReference="144" description="control frame origin (flange) as measured, world [1]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="arm2.position[2]" valueReference="145" description="control frame origin (flange) as measured, world [2]" causality="output" variability="discrete" initial="exact">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="arm2.position[2]" valueReference="145" description="control frame origin (flange) as measured, world [2]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="arm2.position[3]" valueReference="146" description="control frame origin (flange) as measured, world [3]" causality="output" variability="discrete" initial="exact">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="arm2.position[3]" valueReference="146" description="control frame origin (flange) as measured, world [3]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="arm2.quaternion[1]" valueReference="147" description="control frame orientation as measured (w, x, y, z), world [1]" causality="output" variability="discrete" initial="exact">
-      <Real unit="1" start="1.0"/>
+    <ScalarVariable name="arm2.quaternion[1]" valueReference="147" description="control frame orientation as measured (w, x, y, z), world [1]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="arm2.quaternion[2]" valueReference="148" description="control frame orientation as measured (w, x, y, z), world [2]" causality="output" variability="discrete" initial="exact">
-      <Real unit="1" start="0.0"/>
+    <ScalarVariable name="arm2.quaternion[2]" valueReference="148" description="control frame orientation as measured (w, x, y, z), world [2]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="arm2.quaternion[3]" valueReference="149" description="control frame orientation as measured (w, x, y, z), world [3]" causality="output" variability="discrete" initial="exact">
-      <Real unit="1" start="0.0"/>
+    <ScalarVariable name="arm2.quaternion[3]" valueReference="149" description="control frame orientation as measured (w, x, y, z), world [3]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="arm2.quaternion[4]" valueReference="150" description="control frame orientation as measured (w, x, y, z), world [4]" causality="output" variability="discrete" initial="exact">
-      <Real unit="1" start="0.0"/>
+    <ScalarVariable name="arm2.quaternion[4]" valueReference="150" description="control frame orientation as measured (w, x, y, z), world [4]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="arm2.reference.position[1]" valueReference="151" description="reference position p_kr tracked by the inner loop (eq. 25 or 28), world [1]" causality="output" variability="discrete" initial="exact">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="arm2.reference.position[1]" valueReference="151" description="reference position p_kr tracked by the inner loop (eq. 25 or 28), world [1]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="arm2.reference.position[2]" valueReference="152" description="reference position p_kr tracked by the inner loop (eq. 25 or 28), world [2]" causality="output" variability="discrete" initial="exact">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="arm2.reference.position[2]" valueReference="152" description="reference position p_kr tracked by the inner loop (eq. 25 or 28), world [2]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="arm2.reference.position[3]" valueReference="153" description="reference position p_kr tracked by the inner loop (eq. 25 or 28), world [3]" causality="output" variability="discrete" initial="exact">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="arm2.reference.position[3]" valueReference="153" description="reference position p_kr tracked by the inner loop (eq. 25 or 28), world [3]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="arm2.reference.quaternion[1]" valueReference="154" description="reference orientation Q_kr tracked by the inner loop (w, x, y, z), world [1]" causality="output" variability="discrete" initial="exact">
-      <Real unit="1" start="1.0"/>
+    <ScalarVariable name="arm2.reference.quaternion[1]" valueReference="154" description="reference orientation Q_kr tracked by the inner loop (w, x, y, z), world [1]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="arm2.reference.quaternion[2]" valueReference="155" description="reference orientation Q_kr tracked by the inner loop (w, x, y, z), world [2]" causality="output" variability="discrete" initial="exact">
-      <Real unit="1" start="0.0"/>
+    <ScalarVariable name="arm2.reference.quaternion[2]" valueReference="155" description="reference orientation Q_kr tracked by the inner loop (w, x, y, z), world [2]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="arm2.reference.quaternion[3]" valueReference="156" description="reference orientation Q_kr tracked by the inner loop (w, x, y, z), world [3]" causality="output" variability="discrete" initial="exact">
-      <Real unit="1" start="0.0"/>
+    <ScalarVariable name="arm2.reference.quaternion[3]" valueReference="156" description="reference orientation Q_kr tracked by the inner loop (w, x, y, z), world [3]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="arm2.reference.quaternion[4]" valueReference="157" description="reference orientation Q_kr tracked by the inner loop (w, x, y, z), world [4]" causality="output" variability="discrete" initial="exact">
-      <Real unit="1" start="0.0"/>
+    <ScalarVariable name="arm2.reference.quaternion[4]" valueReference="157" description="reference orientation Q_kr tracked by the inner loop (w, x, y, z), world [4]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="arm2.wrench.force[1]" valueReference="158" description="h_k: filtered, bias-corrected force at the end-effector point, world [1]" causality="output" variability="discrete" initial="exact">
-      <Real unit="N" start="0.0"/>
+    <ScalarVariable name="arm2.wrench.force[1]" valueReference="158" description="h_k: filtered, bias-corrected force at the end-effector point, world [1]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="arm2.wrench.force[2]" valueReference="159" description="h_k: filtered, bias-corrected force at the end-effector point, world [2]" causality="output" variability="discrete" initial="exact">
-      <Real unit="N" start="0.0"/>
+    <ScalarVariable name="arm2.wrench.force[2]" valueReference="159" description="h_k: filtered, bias-corrected force at the end-effector point, world [2]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="arm2.wrench.force[3]" valueReference="160" description="h_k: filtered, bias-corrected force at the end-effector point, world [3]" causality="output" variability="discrete" initial="exact">
-      <Real unit="N" start="0.0"/>
+    <ScalarVariable name="arm2.wrench.force[3]" valueReference="160" description="h_k: filtered, bias-corrected force at the end-effector point, world [3]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="arm2.wrench.torque[1]" valueReference="161" description="h_k: moment about the end-effector point, world [1]" causality="output" variability="discrete" initial="exact">
-      <Real unit="N.m" start="0.0"/>
+    <ScalarVariable name="arm2.wrench.torque[1]" valueReference="161" description="h_k: moment about the end-effector point, world [1]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="arm2.wrench.torque[2]" valueReference="162" description="h_k: moment about the end-effector point, world [2]" causality="output" variability="discrete" initial="exact">
-      <Real unit="N.m" start="0.0"/>
+    <ScalarVariable name="arm2.wrench.torque[2]" valueReference="162" description="h_k: moment about the end-effector point, world [2]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="arm2.wrench.torque[3]" valueReference="163" description="h_k: moment about the end-effector point, world [3]" causality="output" variability="discrete" initial="exact">
-      <Real unit="N.m" start="0.0"/>
+    <ScalarVariable name="arm2.wrench.torque[3]" valueReference="163" description="h_k: moment about the end-effector point, world [3]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="arm2.internal.force[1]" valueReference="164" description="f_Ik: internal part of h_k (eq. 6), world [1]" causality="output" variability="discrete" initial="exact">
-      <Real unit="N" start="0.0"/>
+    <ScalarVariable name="arm2.internal.force[1]" valueReference="164" description="f_Ik: internal part of h_k (eq. 6), world [1]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="arm2.internal.force[2]" valueReference="165" description="f_Ik: internal part of h_k (eq. 6), world [2]" causality="output" variability="discrete" initial="exact">
-      <Real unit="N" start="0.0"/>
+    <ScalarVariable name="arm2.internal.force[2]" valueReference="165" description="f_Ik: internal part of h_k (eq. 6), world [2]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="arm2.internal.force[3]" valueReference="166" description="f_Ik: internal part of h_k (eq. 6), world [3]" causality="output" variability="discrete" initial="exact">
-      <Real unit="N" start="0.0"/>
+    <ScalarVariable name="arm2.internal.force[3]" valueReference="166" description="f_Ik: internal part of h_k (eq. 6), world [3]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="arm2.internal.torque[1]" valueReference="167" description="mu_Ik: internal part of h_k (eq. 6), world [1]" causality="output" variability="discrete" initial="exact">
-      <Real unit="N.m" start="0.0"/>
+    <ScalarVariable name="arm2.internal.torque[1]" valueReference="167" description="mu_Ik: internal part of h_k (eq. 6), world [1]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="arm2.internal.torque[2]" valueReference="168" description="mu_Ik: internal part of h_k (eq. 6), world [2]" causality="output" variability="discrete" initial="exact">
-      <Real unit="N.m" start="0.0"/>
+    <ScalarVariable name="arm2.internal.torque[2]" valueReference="168" description="mu_Ik: internal part of h_k (eq. 6), world [2]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="arm2.internal.torque[3]" valueReference="169" description="mu_Ik: internal part of h_k (eq. 6), world [3]" causality="output" variability="discrete" initial="exact">
-      <Real unit="N.m" start="0.0"/>
+    <ScalarVariable name="arm2.internal.torque[3]" valueReference="169" description="mu_Ik: internal part of h_k (eq. 6), world [3]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="arm2.internal.force_norm" valueReference="170" description="|f_Ik|" causality="output" variability="discrete" initial="exact">
-      <Real unit="N" start="0.0"/>
+    <ScalarVariable name="arm2.internal.force_norm" valueReference="170" description="|f_Ik|" causality="output" variability="discrete" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="arm2.internal.torque_norm" valueReference="171" description="|mu_Ik|" causality="output" variability="discrete" initial="exact">
-      <Real unit="N.m" start="0.0"/>
+    <ScalarVariable name="arm2.internal.torque_norm" valueReference="171" description="|mu_Ik|" causality="output" variability="discrete" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="arm2.position_error[1]" valueReference="172" description="p_kr - p_k, world [1]" causality="output" variability="discrete" initial="exact">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="arm2.position_error[1]" valueReference="172" description="p_kr - p_k, world [1]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="arm2.position_error[2]" valueReference="173" description="p_kr - p_k, world [2]" causality="output" variability="discrete" initial="exact">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="arm2.position_error[2]" valueReference="173" description="p_kr - p_k, world [2]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="arm2.position_error[3]" valueReference="174" description="p_kr - p_k, world [3]" causality="output" variability="discrete" initial="exact">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="arm2.position_error[3]" valueReference="174" description="p_kr - p_k, world [3]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="arm2.orientation_error[1]" valueReference="175" description="R_k eps_{kr,k} (about half the rotation vector from Sigma_k to Sigma_kr), world [1]" causality="output" variability="discrete" initial="exact">
-      <Real unit="1" start="0.0"/>
+    <ScalarVariable name="arm2.orientation_error[1]" valueReference="175" description="R_k eps_{kr,k} (about half the rotation vector from Sigma_k to Sigma_kr), world [1]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="arm2.orientation_error[2]" valueReference="176" description="R_k eps_{kr,k} (about half the rotation vector from Sigma_k to Sigma_kr), world [2]" causality="output" variability="discrete" initial="exact">
-      <Real unit="1" start="0.0"/>
+    <ScalarVariable name="arm2.orientation_error[2]" valueReference="176" description="R_k eps_{kr,k} (about half the rotation vector from Sigma_k to Sigma_kr), world [2]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="arm2.orientation_error[3]" valueReference="177" description="R_k eps_{kr,k} (about half the rotation vector from Sigma_k to Sigma_kr), world [3]" causality="output" variability="discrete" initial="exact">
-      <Real unit="1" start="0.0"/>
+    <ScalarVariable name="arm2.orientation_error[3]" valueReference="177" description="R_k eps_{kr,k} (about half the rotation vector from Sigma_k to Sigma_kr), world [3]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="arm2.manipulability" valueReference="178" description="sqrt(det(J J^T)) of the control frame Jacobian" causality="output" variability="discrete" initial="exact">
-      <Real unit="1" start="0.0"/>
+    <ScalarVariable name="arm2.manipulability" valueReference="178" description="sqrt(det(J J^T)) of the control frame Jacobian" causality="output" variability="discrete" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="arm2.sigma_min" valueReference="179" description="smallest singular value of the control frame Jacobian (estimate)" causality="output" variability="discrete" initial="exact">
-      <Real unit="1" start="0.0"/>
+    <ScalarVariable name="arm2.sigma_min" valueReference="179" description="smallest singular value of the control frame Jacobian (estimate)" causality="output" variability="discrete" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="arm2.near_singular" valueReference="180" description="sigma_min below singularity.sigma_threshold: damped least squares active" causality="output" variability="discrete" initial="exact">
-      <Boolean start="false"/>
+    <ScalarVariable name="arm2.near_singular" valueReference="180" description="sigma_min below singularity.sigma_threshold: damped least squares active" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="arm2.saturated" valueReference="181" description="a torque limit clipped the command at the last tick" causality="output" variability="discrete" initial="exact">
-      <Boolean start="false"/>
+    <ScalarVariable name="arm2.saturated" valueReference="181" description="a torque limit clipped the command at the last tick" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="arm2.rate_limited" valueReference="182" description="the torque-rate limit clipped the command at the last tick" causality="output" variability="discrete" initial="exact">
-      <Boolean start="false"/>
+    <ScalarVariable name="arm2.rate_limited" valueReference="182" description="the torque-rate limit clipped the command at the last tick" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
     </ScalarVariable>
-    <ScalarVariable name="arm2.sensor_frozen" valueReference="183" description="the wrist wrench has been bit-identical for fault.frozen_periods ticks" causality="output" variability="discrete" initial="exact">
-      <Boolean start="false"/>
+    <ScalarVariable name="arm2.sensor_frozen" valueReference="183" description="the wrist wrench has been bit-identical for fault.frozen_periods ticks" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
     </ScalarVariable>
     <ScalarVariable name="arm2.base_xyz[1]" valueReference="184" description="base position in the world [1]" causality="parameter" variability="fixed">
       <Real unit="m" start="0.85"/>
@@ -857,131 +857,131 @@
     <ScalarVariable name="desired.angular_acceleration[3]" valueReference="252" description="desired object angular acceleration, world [3]" causality="input" variability="continuous">
       <Real unit="rad/s2" displayUnit="deg/s2" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="object.position[1]" valueReference="253" description="object origin from the arms&apos; kinematics (average over the arms of p_k + R_k s_k), world [1]" causality="output" variability="discrete" initial="exact">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="object.position[1]" valueReference="253" description="object origin from the arms&apos; kinematics (average over the arms of p_k + R_k s_k), world [1]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="object.position[2]" valueReference="254" description="object origin from the arms&apos; kinematics (average over the arms of p_k + R_k s_k), world [2]" causality="output" variability="discrete" initial="exact">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="object.position[2]" valueReference="254" description="object origin from the arms&apos; kinematics (average over the arms of p_k + R_k s_k), world [2]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="object.position[3]" valueReference="255" description="object origin from the arms&apos; kinematics (average over the arms of p_k + R_k s_k), world [3]" causality="output" variability="discrete" initial="exact">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="object.position[3]" valueReference="255" description="object origin from the arms&apos; kinematics (average over the arms of p_k + R_k s_k), world [3]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="object.quaternion[1]" valueReference="256" description="object orientation from the arms&apos; kinematics (w, x, y, z), world, sign-continuous [1]" causality="output" variability="discrete" initial="exact">
-      <Real unit="1" start="1.0"/>
+    <ScalarVariable name="object.quaternion[1]" valueReference="256" description="object orientation from the arms&apos; kinematics (w, x, y, z), world, sign-continuous [1]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="object.quaternion[2]" valueReference="257" description="object orientation from the arms&apos; kinematics (w, x, y, z), world, sign-continuous [2]" causality="output" variability="discrete" initial="exact">
-      <Real unit="1" start="0.0"/>
+    <ScalarVariable name="object.quaternion[2]" valueReference="257" description="object orientation from the arms&apos; kinematics (w, x, y, z), world, sign-continuous [2]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="object.quaternion[3]" valueReference="258" description="object orientation from the arms&apos; kinematics (w, x, y, z), world, sign-continuous [3]" causality="output" variability="discrete" initial="exact">
-      <Real unit="1" start="0.0"/>
+    <ScalarVariable name="object.quaternion[3]" valueReference="258" description="object orientation from the arms&apos; kinematics (w, x, y, z), world, sign-continuous [3]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="object.quaternion[4]" valueReference="259" description="object orientation from the arms&apos; kinematics (w, x, y, z), world, sign-continuous [4]" causality="output" variability="discrete" initial="exact">
-      <Real unit="1" start="0.0"/>
+    <ScalarVariable name="object.quaternion[4]" valueReference="259" description="object orientation from the arms&apos; kinematics (w, x, y, z), world, sign-continuous [4]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="object.velocity[1]" valueReference="260" description="object linear velocity from the arms&apos; kinematics, world [1]" causality="output" variability="discrete" initial="exact">
-      <Real unit="m/s" start="0.0"/>
+    <ScalarVariable name="object.velocity[1]" valueReference="260" description="object linear velocity from the arms&apos; kinematics, world [1]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="object.velocity[2]" valueReference="261" description="object linear velocity from the arms&apos; kinematics, world [2]" causality="output" variability="discrete" initial="exact">
-      <Real unit="m/s" start="0.0"/>
+    <ScalarVariable name="object.velocity[2]" valueReference="261" description="object linear velocity from the arms&apos; kinematics, world [2]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="object.velocity[3]" valueReference="262" description="object linear velocity from the arms&apos; kinematics, world [3]" causality="output" variability="discrete" initial="exact">
-      <Real unit="m/s" start="0.0"/>
+    <ScalarVariable name="object.velocity[3]" valueReference="262" description="object linear velocity from the arms&apos; kinematics, world [3]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m/s"/>
     </ScalarVariable>
-    <ScalarVariable name="object.omega[1]" valueReference="263" description="object angular velocity from the arms&apos; kinematics, world [1]" causality="output" variability="discrete" initial="exact">
-      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
+    <ScalarVariable name="object.omega[1]" valueReference="263" description="object angular velocity from the arms&apos; kinematics, world [1]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="object.omega[2]" valueReference="264" description="object angular velocity from the arms&apos; kinematics, world [2]" causality="output" variability="discrete" initial="exact">
-      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
+    <ScalarVariable name="object.omega[2]" valueReference="264" description="object angular velocity from the arms&apos; kinematics, world [2]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="object.omega[3]" valueReference="265" description="object angular velocity from the arms&apos; kinematics, world [3]" causality="output" variability="discrete" initial="exact">
-      <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
+    <ScalarVariable name="object.omega[3]" valueReference="265" description="object angular velocity from the arms&apos; kinematics, world [3]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="object.desired.position[1]" valueReference="266" description="desired object position in use (input or built-in trajectory), world [1]" causality="output" variability="discrete" initial="exact">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="object.desired.position[1]" valueReference="266" description="desired object position in use (input or built-in trajectory), world [1]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="object.desired.position[2]" valueReference="267" description="desired object position in use (input or built-in trajectory), world [2]" causality="output" variability="discrete" initial="exact">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="object.desired.position[2]" valueReference="267" description="desired object position in use (input or built-in trajectory), world [2]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="object.desired.position[3]" valueReference="268" description="desired object position in use (input or built-in trajectory), world [3]" causality="output" variability="discrete" initial="exact">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="object.desired.position[3]" valueReference="268" description="desired object position in use (input or built-in trajectory), world [3]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="object.desired.quaternion[1]" valueReference="269" description="desired object orientation in use (w, x, y, z), world, sign-continuous [1]" causality="output" variability="discrete" initial="exact">
-      <Real unit="1" start="1.0"/>
+    <ScalarVariable name="object.desired.quaternion[1]" valueReference="269" description="desired object orientation in use (w, x, y, z), world, sign-continuous [1]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="object.desired.quaternion[2]" valueReference="270" description="desired object orientation in use (w, x, y, z), world, sign-continuous [2]" causality="output" variability="discrete" initial="exact">
-      <Real unit="1" start="0.0"/>
+    <ScalarVariable name="object.desired.quaternion[2]" valueReference="270" description="desired object orientation in use (w, x, y, z), world, sign-continuous [2]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="object.desired.quaternion[3]" valueReference="271" description="desired object orientation in use (w, x, y, z), world, sign-continuous [3]" causality="output" variability="discrete" initial="exact">
-      <Real unit="1" start="0.0"/>
+    <ScalarVariable name="object.desired.quaternion[3]" valueReference="271" description="desired object orientation in use (w, x, y, z), world, sign-continuous [3]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="object.desired.quaternion[4]" valueReference="272" description="desired object orientation in use (w, x, y, z), world, sign-continuous [4]" causality="output" variability="discrete" initial="exact">
-      <Real unit="1" start="0.0"/>
+    <ScalarVariable name="object.desired.quaternion[4]" valueReference="272" description="desired object orientation in use (w, x, y, z), world, sign-continuous [4]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="object.reference.position[1]" valueReference="273" description="object reference p_er after the object impedance (eq. 24; = desired without it), world [1]" causality="output" variability="discrete" initial="exact">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="object.reference.position[1]" valueReference="273" description="object reference p_er after the object impedance (eq. 24; = desired without it), world [1]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="object.reference.position[2]" valueReference="274" description="object reference p_er after the object impedance (eq. 24; = desired without it), world [2]" causality="output" variability="discrete" initial="exact">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="object.reference.position[2]" valueReference="274" description="object reference p_er after the object impedance (eq. 24; = desired without it), world [2]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="object.reference.position[3]" valueReference="275" description="object reference p_er after the object impedance (eq. 24; = desired without it), world [3]" causality="output" variability="discrete" initial="exact">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="object.reference.position[3]" valueReference="275" description="object reference p_er after the object impedance (eq. 24; = desired without it), world [3]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="object.reference.quaternion[1]" valueReference="276" description="object reference Q_er after the object impedance (w, x, y, z), world [1]" causality="output" variability="discrete" initial="exact">
-      <Real unit="1" start="1.0"/>
+    <ScalarVariable name="object.reference.quaternion[1]" valueReference="276" description="object reference Q_er after the object impedance (w, x, y, z), world [1]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="object.reference.quaternion[2]" valueReference="277" description="object reference Q_er after the object impedance (w, x, y, z), world [2]" causality="output" variability="discrete" initial="exact">
-      <Real unit="1" start="0.0"/>
+    <ScalarVariable name="object.reference.quaternion[2]" valueReference="277" description="object reference Q_er after the object impedance (w, x, y, z), world [2]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="object.reference.quaternion[3]" valueReference="278" description="object reference Q_er after the object impedance (w, x, y, z), world [3]" causality="output" variability="discrete" initial="exact">
-      <Real unit="1" start="0.0"/>
+    <ScalarVariable name="object.reference.quaternion[3]" valueReference="278" description="object reference Q_er after the object impedance (w, x, y, z), world [3]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="object.reference.quaternion[4]" valueReference="279" description="object reference Q_er after the object impedance (w, x, y, z), world [4]" causality="output" variability="discrete" initial="exact">
-      <Real unit="1" start="0.0"/>
+    <ScalarVariable name="object.reference.quaternion[4]" valueReference="279" description="object reference Q_er after the object impedance (w, x, y, z), world [4]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="object.wrench.force[1]" valueReference="280" description="h_e = W h: force the arms apply to the object (eq. 4), world [1]" causality="output" variability="discrete" initial="exact">
-      <Real unit="N" start="0.0"/>
+    <ScalarVariable name="object.wrench.force[1]" valueReference="280" description="h_e = W h: force the arms apply to the object (eq. 4), world [1]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="object.wrench.force[2]" valueReference="281" description="h_e = W h: force the arms apply to the object (eq. 4), world [2]" causality="output" variability="discrete" initial="exact">
-      <Real unit="N" start="0.0"/>
+    <ScalarVariable name="object.wrench.force[2]" valueReference="281" description="h_e = W h: force the arms apply to the object (eq. 4), world [2]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="object.wrench.force[3]" valueReference="282" description="h_e = W h: force the arms apply to the object (eq. 4), world [3]" causality="output" variability="discrete" initial="exact">
-      <Real unit="N" start="0.0"/>
+    <ScalarVariable name="object.wrench.force[3]" valueReference="282" description="h_e = W h: force the arms apply to the object (eq. 4), world [3]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="object.wrench.torque[1]" valueReference="283" description="h_e = W h: moment the arms apply to the object about its origin, world [1]" causality="output" variability="discrete" initial="exact">
-      <Real unit="N.m" start="0.0"/>
+    <ScalarVariable name="object.wrench.torque[1]" valueReference="283" description="h_e = W h: moment the arms apply to the object about its origin, world [1]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="object.wrench.torque[2]" valueReference="284" description="h_e = W h: moment the arms apply to the object about its origin, world [2]" causality="output" variability="discrete" initial="exact">
-      <Real unit="N.m" start="0.0"/>
+    <ScalarVariable name="object.wrench.torque[2]" valueReference="284" description="h_e = W h: moment the arms apply to the object about its origin, world [2]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="object.wrench.torque[3]" valueReference="285" description="h_e = W h: moment the arms apply to the object about its origin, world [3]" causality="output" variability="discrete" initial="exact">
-      <Real unit="N.m" start="0.0"/>
+    <ScalarVariable name="object.wrench.torque[3]" valueReference="285" description="h_e = W h: moment the arms apply to the object about its origin, world [3]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="object.position_error[1]" valueReference="286" description="p_ed - p_e (desired minus measured), world [1]" causality="output" variability="discrete" initial="exact">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="object.position_error[1]" valueReference="286" description="p_ed - p_e (desired minus measured), world [1]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="object.position_error[2]" valueReference="287" description="p_ed - p_e (desired minus measured), world [2]" causality="output" variability="discrete" initial="exact">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="object.position_error[2]" valueReference="287" description="p_ed - p_e (desired minus measured), world [2]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="object.position_error[3]" valueReference="288" description="p_ed - p_e (desired minus measured), world [3]" causality="output" variability="discrete" initial="exact">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="object.position_error[3]" valueReference="288" description="p_ed - p_e (desired minus measured), world [3]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="m"/>
     </ScalarVariable>
-    <ScalarVariable name="object.orientation_error[1]" valueReference="289" description="R_e eps_{ed,e}, world [1]" causality="output" variability="discrete" initial="exact">
-      <Real unit="1" start="0.0"/>
+    <ScalarVariable name="object.orientation_error[1]" valueReference="289" description="R_e eps_{ed,e}, world [1]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="object.orientation_error[2]" valueReference="290" description="R_e eps_{ed,e}, world [2]" causality="output" variability="discrete" initial="exact">
-      <Real unit="1" start="0.0"/>
+    <ScalarVariable name="object.orientation_error[2]" valueReference="290" description="R_e eps_{ed,e}, world [2]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="object.orientation_error[3]" valueReference="291" description="R_e eps_{ed,e}, world [3]" causality="output" variability="discrete" initial="exact">
-      <Real unit="1" start="0.0"/>
+    <ScalarVariable name="object.orientation_error[3]" valueReference="291" description="R_e eps_{ed,e}, world [3]" causality="output" variability="discrete" initial="calculated">
+      <Real unit="1"/>
     </ScalarVariable>
-    <ScalarVariable name="object.angle_error" valueReference="292" description="rotation angle between the desired and the measured object frames" causality="output" variability="discrete" initial="exact">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    <ScalarVariable name="object.angle_error" valueReference="292" description="rotation angle between the desired and the measured object frames" causality="output" variability="discrete" initial="calculated">
+      <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="status" valueReference="293" description="status bits: 1 fault active, 2 non-finite joint state, 4 joint state out of range, 8 invalid wrench, 16 invalid trajectory, 32 near singular, 64 torque saturated, 128 rate limited, 256 sensor frozen, 512 numerical failure, 1024 recovering, 2048 bad input shape" causality="output" variability="discrete" initial="exact">
-      <Integer start="0"/>
+    <ScalarVariable name="status" valueReference="293" description="status bits: 1 fault active, 2 non-finite joint state, 4 joint state out of range, 8 invalid wrench, 16 invalid trajectory, 32 near singular, 64 torque saturated, 128 rate limited, 256 sensor frozen, 512 numerical failure, 1024 recovering, 2048 bad input shape" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
     </ScalarVariable>
-    <ScalarVariable name="fault_phase" valueReference="294" description="fault policy phase: 0 normal, 1 hold the last torque, 2 ramp to the safe torque, 3 safe torque (gravity compensation and damping), 4 recovering" causality="output" variability="discrete" initial="exact">
-      <Integer start="0"/>
+    <ScalarVariable name="fault_phase" valueReference="294" description="fault policy phase: 0 normal, 1 hold the last torque, 2 ramp to the safe torque, 3 safe torque (gravity compensation and damping), 4 recovering" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
     </ScalarVariable>
     <ScalarVariable name="mode" valueReference="295" description="0 positional (eq. 12), 1 object impedance (eqs. 20-25), 2 internal-force impedance (eqs. 26-28), 3 both" causality="parameter" variability="fixed">
       <Integer min="0" max="3" start="3"/>
@@ -1744,5 +1744,143 @@
       <Unknown index="294" dependencies=""/>
       <Unknown index="295" dependencies=""/>
     </Outputs>
+    <InitialUnknowns>
+      <Unknown index="21"/>
+      <Unknown index="22"/>
+      <Unknown index="23"/>
+      <Unknown index="24"/>
+      <Unknown index="25"/>
+      <Unknown index="26"/>
+      <Unknown index="27"/>
+      <Unknown index="28"/>
+      <Unknown index="29"/>
+      <Unknown index="30"/>
+      <Unknown index="31"/>
+      <Unknown index="32"/>
+      <Unknown index="33"/>
+      <Unknown index="34"/>
+      <Unknown index="35"/>
+      <Unknown index="36"/>
+      <Unknown index="37"/>
+      <Unknown index="38"/>
+      <Unknown index="39"/>
+      <Unknown index="40"/>
+      <Unknown index="41"/>
+      <Unknown index="42"/>
+      <Unknown index="43"/>
+      <Unknown index="44"/>
+      <Unknown index="45"/>
+      <Unknown index="46"/>
+      <Unknown index="47"/>
+      <Unknown index="48"/>
+      <Unknown index="49"/>
+      <Unknown index="50"/>
+      <Unknown index="51"/>
+      <Unknown index="52"/>
+      <Unknown index="53"/>
+      <Unknown index="54"/>
+      <Unknown index="55"/>
+      <Unknown index="56"/>
+      <Unknown index="57"/>
+      <Unknown index="58"/>
+      <Unknown index="59"/>
+      <Unknown index="60"/>
+      <Unknown index="61"/>
+      <Unknown index="62"/>
+      <Unknown index="63"/>
+      <Unknown index="64"/>
+      <Unknown index="65"/>
+      <Unknown index="66"/>
+      <Unknown index="67"/>
+      <Unknown index="138"/>
+      <Unknown index="139"/>
+      <Unknown index="140"/>
+      <Unknown index="141"/>
+      <Unknown index="142"/>
+      <Unknown index="143"/>
+      <Unknown index="144"/>
+      <Unknown index="145"/>
+      <Unknown index="146"/>
+      <Unknown index="147"/>
+      <Unknown index="148"/>
+      <Unknown index="149"/>
+      <Unknown index="150"/>
+      <Unknown index="151"/>
+      <Unknown index="152"/>
+      <Unknown index="153"/>
+      <Unknown index="154"/>
+      <Unknown index="155"/>
+      <Unknown index="156"/>
+      <Unknown index="157"/>
+      <Unknown index="158"/>
+      <Unknown index="159"/>
+      <Unknown index="160"/>
+      <Unknown index="161"/>
+      <Unknown index="162"/>
+      <Unknown index="163"/>
+      <Unknown index="164"/>
+      <Unknown index="165"/>
+      <Unknown index="166"/>
+      <Unknown index="167"/>
+      <Unknown index="168"/>
+      <Unknown index="169"/>
+      <Unknown index="170"/>
+      <Unknown index="171"/>
+      <Unknown index="172"/>
+      <Unknown index="173"/>
+      <Unknown index="174"/>
+      <Unknown index="175"/>
+      <Unknown index="176"/>
+      <Unknown index="177"/>
+      <Unknown index="178"/>
+      <Unknown index="179"/>
+      <Unknown index="180"/>
+      <Unknown index="181"/>
+      <Unknown index="182"/>
+      <Unknown index="183"/>
+      <Unknown index="184"/>
+      <Unknown index="254"/>
+      <Unknown index="255"/>
+      <Unknown index="256"/>
+      <Unknown index="257"/>
+      <Unknown index="258"/>
+      <Unknown index="259"/>
+      <Unknown index="260"/>
+      <Unknown index="261"/>
+      <Unknown index="262"/>
+      <Unknown index="263"/>
+      <Unknown index="264"/>
+      <Unknown index="265"/>
+      <Unknown index="266"/>
+      <Unknown index="267"/>
+      <Unknown index="268"/>
+      <Unknown index="269"/>
+      <Unknown index="270"/>
+      <Unknown index="271"/>
+      <Unknown index="272"/>
+      <Unknown index="273"/>
+      <Unknown index="274"/>
+      <Unknown index="275"/>
+      <Unknown index="276"/>
+      <Unknown index="277"/>
+      <Unknown index="278"/>
+      <Unknown index="279"/>
+      <Unknown index="280"/>
+      <Unknown index="281"/>
+      <Unknown index="282"/>
+      <Unknown index="283"/>
+      <Unknown index="284"/>
+      <Unknown index="285"/>
+      <Unknown index="286"/>
+      <Unknown index="287"/>
+      <Unknown index="288"/>
+      <Unknown index="289"/>
+      <Unknown index="290"/>
+      <Unknown index="291"/>
+      <Unknown index="292"/>
+      <Unknown index="293"/>
+      <Unknown index="294"/>
+      <Unknown index="295"/>
+    </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

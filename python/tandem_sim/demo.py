@@ -103,7 +103,7 @@ def run(tl: Timeline, frame_every: int, cutoff_hz: float = SENSOR_CUTOFF_HZ, pro
     """Closed loop of the whole task; returns the recorded series, the scene qpos at every
     `frame_every`-th step, and the figures of the plant and controller the analysis needs."""
     plant = ma.plant(plate=True)
-    fmu = ma.controller(controller_parameters(tl, cutoff_hz), name="demo")
+    fmu = ma.controller(controller_parameters(tl, cutoff_hz), name="demo", plant=plant)
     k_object = _stiffness(fmu, "object_impedance.stiffness_p")
     plate = plant.geometry()["plate"]
     info = {

@@ -371,6 +371,15 @@ class DualArmPlant(Plant):
     def step(self, torques, substeps: int = 1):
         super().step(self.torques_to_ctrl(torques), substeps)
 
+    def hold_torques(self, torques):
+        """Sets the motor torques (2 x 7) without stepping and recomputes the readings: the wrist
+        sensors then report the constraint forces under those torques, as after a step that held them."""
+        tau = np.asarray(torques, dtype=float)
+        if not np.all(np.isfinite(tau)):
+            raise ValueError("hold_torques: torques are not finite")
+        self.data.ctrl[:] = self.torques_to_ctrl(tau)
+        mujoco.mj_forward(self.model, self.data)
+
     def wrenches(self) -> np.ndarray:
         """Wrench [f; mu] each flange applies to the object, its sensor (flange) frame, moment about
         the flange origin (2 x 6)."""

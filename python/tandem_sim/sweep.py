@@ -157,7 +157,7 @@ def run_point(point: Mapping[str, float], task: Task = Task(), fmu: bytes | str 
                   "trajectory.start_time": task.start, **ma.segments(([0.0, task.push, 0.0], [0.0, 0.0, 0.0], task.move)),
                   **fmu_parameters(point)}
         plant = ma.plant(plate=True)
-        ctrl = ma.controller(params, name="sweep", fmu_path=_fmu_file(fmu))
+        ctrl = ma.controller(params, name="sweep", fmu_path=_fmu_file(fmu), plant=plant)
         k_pe = (lambda ax, g: ax.T @ np.diag(g) @ ax)(ctrl.get("object_impedance.stiffness_p.axes").reshape(3, 3),
                                                       ctrl.get("object_impedance.stiffness_p.principal"))
         k_pi = (lambda ax, g: ax.T @ np.diag(g) @ ax)(ctrl.get("internal_impedance.stiffness_p.axes").reshape(3, 3),

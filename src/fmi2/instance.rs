@@ -225,6 +225,8 @@ impl Instance {
         self.state = State::InitializationMode;
         self.time = self.experiment.start_time;
         self.initial_dirty = true;
+        let experiment = self.experiment;
+        model(&mut self.built).experiment_set(&experiment);
         Status::Ok
     }
 

@@ -7,6 +7,7 @@
 //! | FMI call                        | hook                                                        |
 //! |---------------------------------|-------------------------------------------------------------|
 //! | `fmi2Instantiate`, `fmi2Reset`  | [`Model::build`] (Reset rebuilds from the cached resources) |
+//! | `fmi2EnterInitializationMode`   | [`Model::experiment_set`]                                   |
 //! | Get in initialization mode      | [`Model::calculate_initial_values`] (if a value was set)     |
 //! | `fmi2ExitInitializationMode`    | `calculate_initial_values`, then [`Model::exit_initialization`] |
 //! | `fmi2SetXxx` of tunables in step mode | [`Model::tunables_changed`]                            |
@@ -104,6 +105,12 @@ pub trait Model: Send {
 
     /// Description text, equations, default experiment, capability flags.
     fn info(&self) -> ModelInfo;
+
+    /// The experiment of the coming run (fmi2EnterInitializationMode, after fmi2SetupExperiment),
+    /// for models whose calculated initial values depend on the start time.
+    fn experiment_set(&mut self, experiment: &Experiment) {
+        let _ = experiment;
+    }
 
     /// Computes calculated outputs and calculated parameters from the current parameters and
     /// inputs during initialization mode (only needed if the model declares any).

@@ -6,7 +6,14 @@
 //! The desired object motion comes from the `desired.*` inputs or, with the parameter
 //! `trajectory.use_builtin`, from the built-in quintic waypoint trajectory. The control law runs at
 //! the ticks t0 + k·control_period of a [`SampledClock`] with the inputs held since the last
-//! communication point; outputs change only in fmi2DoStep (no direct feedthrough).
+//! communication point; outputs change only in fmi2DoStep (no direct feedthrough during stepping).
+//! Every output is `initial="calculated"`: in initialization mode (fmi2GetXxx after a set, and at
+//! fmi2ExitInitializationMode) the control law is evaluated once, on a throw-away controller built
+//! from the current parameters, with the inputs as they are then and the tick time t0, so the
+//! outputs at t0 are the torques for t0 and an importer that applies them over the first step
+//! does not start the plant with zero torque. The real controller is untouched by that evaluation:
+//! fmi2DoStep(t0, h) runs the tick at t0 again on the inputs set at t0 (the same values unless the
+//! importer changed them), so saved states, Reset and step-size independence are as before.
 //!
 //! Parameters: the structural ones (control period, mode, gravity, base poses, grasp rotations,
 //! virtual sticks, load shares, trajectory, fault policy) are fixed and take effect at
@@ -185,6 +192,8 @@ pub struct MultiArmImpedanceFmu {
     arms: Vec<ArmVars>,
     g: GlobalVars,
     stop_time: f64,
+    /// start time of the experiment set up for the coming run, s (time of the tick evaluated at initialization)
+    start_time: f64,
 }
 
 // Row-major 3x3 of a matrix (9).
@@ -569,8 +578,7 @@ impl Model for MultiArmImpedanceFmu {
                 vars.real_vec(&name(s), 3)
                     .output()
                     .discrete()
-                    .initial(Initial::Exact)
-                    .start(0.0)
+                    .initial(Initial::Calculated)
                     .unit(unit)
                     .description(d)
                     .add()
@@ -579,8 +587,7 @@ impl Model for MultiArmImpedanceFmu {
                 vars.real_vec(&name(s), 4)
                     .output()
                     .discrete()
-                    .initial(Initial::Exact)
-                    .starts(&[1.0, 0.0, 0.0, 0.0])
+                    .initial(Initial::Calculated)
                     .unit("1")
                     .description(d)
                     .add()
@@ -589,8 +596,7 @@ impl Model for MultiArmImpedanceFmu {
                 vars.real(&name(s))
                     .output()
                     .discrete()
-                    .initial(Initial::Exact)
-                    .start(0.0)
+                    .initial(Initial::Calculated)
                     .unit(unit)
                     .description(d)
                     .add()
@@ -599,8 +605,7 @@ impl Model for MultiArmImpedanceFmu {
                 vars.boolean(&name(s))
                     .output()
                     .discrete()
-                    .initial(Initial::Exact)
-                    .start(false)
+                    .initial(Initial::Calculated)
                     .description(d)
                     .add()
             };
@@ -626,11 +631,10 @@ impl Model for MultiArmImpedanceFmu {
                 .real_vec(&name("tau"), n)
                 .output()
                 .discrete()
-                .initial(Initial::Exact)
-                .start(0.0)
+                .initial(Initial::Calculated)
                 .unit("N.m")
                 .element_descriptions(per_joint(
-                    "commanded torque (eq. 8, limited; 0 before the first step; always finite)",
+                    "commanded torque (eq. 8, limited; always finite); at initialization the torque of the tick at t0 on the initial inputs",
                 ))
                 .add()?;
             let position = out3(
@@ -901,8 +905,7 @@ impl Model for MultiArmImpedanceFmu {
             vars.real_vec(s, 3)
                 .output()
                 .discrete()
-                .initial(Initial::Exact)
-                .start(0.0)
+                .initial(Initial::Calculated)
                 .unit(unit)
                 .description(d)
                 .add()
@@ -911,8 +914,7 @@ impl Model for MultiArmImpedanceFmu {
             vars.real_vec(s, 4)
                 .output()
                 .discrete()
-                .initial(Initial::Exact)
-                .starts(&[1.0, 0.0, 0.0, 0.0])
+                .initial(Initial::Calculated)
                 .unit("1")
                 .description(d)
                 .add()
@@ -985,14 +987,13 @@ impl Model for MultiArmImpedanceFmu {
             .real("object.angle_error")
             .output()
             .discrete()
-            .initial(Initial::Exact)
-            .start(0.0)
+            .initial(Initial::Calculated)
             .unit("rad")
             .description("rotation angle between the desired and the measured object frames")
             .add()?;
-        let status = vars.integer("status").output().discrete().initial(Initial::Exact).start(0)
+        let status = vars.integer("status").output().discrete().initial(Initial::Calculated)
             .description("status bits: 1 fault active, 2 non-finite joint state, 4 joint state out of range, 8 invalid wrench, 16 invalid trajectory, 32 near singular, 64 torque saturated, 128 rate limited, 256 sensor frozen, 512 numerical failure, 1024 recovering, 2048 bad input shape").add()?;
-        let fault_phase = vars.integer("fault_phase").output().discrete().initial(Initial::Exact).start(0)
+        let fault_phase = vars.integer("fault_phase").output().discrete().initial(Initial::Calculated)
             .description("fault policy phase: 0 normal, 1 hold the last torque, 2 ramp to the safe torque, 3 safe torque (gravity compensation and damping), 4 recovering").add()?;
 
         // ------------------------------------------------------------ structural parameters
@@ -1464,6 +1465,7 @@ impl Model for MultiArmImpedanceFmu {
             arms,
             g,
             stop_time,
+            start_time: 0.0,
         })
     }
 
@@ -1496,6 +1498,21 @@ impl Model for MultiArmImpedanceFmu {
             },
             can_handle_variable_step: false,
         }
+    }
+
+    fn experiment_set(&mut self, experiment: &Experiment) {
+        self.start_time = experiment.start_time;
+    }
+
+    // Outputs at t0 = the tick at t0 on the current inputs, evaluated on a fresh controller
+    // (allocates: initialization mode only), so the run's controller state stays as constructed.
+    fn calculate_initial_values(&mut self, values: &mut Values) -> Result<(), String> {
+        let mut preview = self.rebuild(values)?;
+        self.read_inputs(values);
+        self.inputs.time = self.start_time;
+        let _ = preview.step(&self.inputs, &mut self.outputs);
+        self.write_outputs(values);
+        Ok(())
     }
 
     fn exit_initialization(

@@ -128,11 +128,24 @@ def segments(*goals, count: int = 4) -> dict:
     return params
 
 
+def measurements(plant: DualArmPlant) -> dict:
+    """The FMU inputs fed from the plant: joint states and wrist wrenches (sensor frame)."""
+    q, dq, w = plant.q(), plant.dq(), plant.wrenches()
+    return {"arm1.q": q[0], "arm1.dq": dq[0], "arm1.ft.force": w[0, :3], "arm1.ft.torque": w[0, 3:],
+            "arm2.q": q[1], "arm2.dq": dq[1], "arm2.ft.force": w[1, :3], "arm2.ft.torque": w[1, 3:]}
+
+
 def controller(parameters: dict | None = None, name: str = "multiarm", fmu_path: Path = FMU_PATH,
-               start_time: float = 0.0) -> Fmu:
-    """The FMU instantiated, its parameters set and initialised (inputs/outputs bound for `closed_loop`)."""
+               start_time: float = 0.0, plant: DualArmPlant | None = None) -> Fmu:
+    """The FMU instantiated, its parameters set and initialised (inputs/outputs bound for `closed_loop`).
+    With `plant`, the plant's measurements are its inputs in initialization mode too, so its outputs
+    at t0 (initial="calculated") are the torques for the plant's initial state."""
     fmu = Fmu(fmu_path, name=name)
-    fmu.initialize(start_time=start_time, parameters=parameters or {})
+    values = dict(parameters or {})
+    if plant is not None:
+        values.update({k: list(map(float, v)) for k, v in measurements(plant).items()})
+    fmu.initialize(start_time=start_time, parameters=values)
+    fmu.initial_inputs_from_plant = plant is not None
     return fmu
 
 
@@ -178,6 +191,12 @@ def closed_loop(plant: DualArmPlant, fmu: Fmu, duration: float, *, desired: Call
     inputs), DoStep(t_k, dt), the torques are applied over [t_k, t_k + dt]; `on_step(k, t_k, plant)`
     runs before the plant steps (disturbances). Row k of every series is at t_k: the FMU outputs of
     that step, and the plant's truth at t_k (box pose and twist, plate force, torques applied).
+
+    Start: after a step the plant's readings are those under the torque it held, so at t0 the
+    wrist sensors would report the constraint forces at zero torque (arms and box falling
+    together). If the FMU has not stepped yet and was initialised on this plant's measurements
+    (`controller(..., plant=plant)`), the plant first holds the FMU's outputs at t0 (the torques
+    for t0, computed in initialization mode), so the first reading is the one under those torques.
     """
     inputs = list(PLANT_INPUTS) + (DESIRED_INPUTS if desired is not None else [])
     fmu.bind(inputs, list(outputs))
@@ -192,11 +211,13 @@ def closed_loop(plant: DualArmPlant, fmu: Fmu, duration: float, *, desired: Call
             arr = rec[name] = np.full((steps,) + value.shape, np.nan)
         arr[k] = value
 
+    if getattr(fmu, "initial_inputs_from_plant", False) and not getattr(fmu, "stepped", False):
+        plant.hold_torques(np.vstack([fmu.get("arm1.tau"), fmu.get("arm2.tau")]))
+    fmu.stepped = True
     for k in range(steps):
         t = t0 + k * DT
-        q, dq, w = plant.q(), plant.dq(), plant.wrenches()
-        inp = {"arm1.q": q[0], "arm1.dq": dq[0], "arm1.ft.force": w[0, :3], "arm1.ft.torque": w[0, 3:],
-               "arm2.q": q[1], "arm2.dq": dq[1], "arm2.ft.force": w[1, :3], "arm2.ft.torque": w[1, 3:]}
+        q = plant.q()
+        inp = measurements(plant)
         if desired is not None:
             inp.update(desired(t))
         out = fmu.step(t, DT, inp)
@@ -327,7 +348,7 @@ def free_space(modes: Iterable[str] = tuple(MODES), settle: float = 1.0, start: 
     duration = start + motion[2] + settle
     for mode in modes:
         p = plant()
-        fmu = controller({"mode": MODES[mode], "trajectory.start_time": start, **segments(motion)})
+        fmu = controller({"mode": MODES[mode], "trajectory.start_time": start, **segments(motion)}, plant=p)
         rec = closed_loop(p, fmu, duration)
         fmu.free()
         dp, da = true_object_error(rec)
@@ -389,7 +410,7 @@ def grasp_error(wns: Sequence[float] = (30.0, 60.0), duration: float = 2.0, lite
         p = plant()
         params = {"mode": mode, "arm1.stick": [0.15 + STICK_ERROR, 0.0, 0.0], "sensing.internal_compensation": comp,
                   **gains(wn), **segments(([0, 0, 0], [0, 0, 0], 1.0))}
-        fmu = controller(params)
+        fmu = controller(params, plant=p)
         axes_i = fmu.get("internal_impedance.stiffness_p.axes").reshape(3, 3)
         # K_pI along the sticks (world x at the start): each arm's reference yields half the error
         fmu_stiffness_x = float((axes_i.T @ np.diag(fmu.get("internal_impedance.stiffness_p.principal")) @ axes_i)[0, 0])
@@ -447,7 +468,7 @@ def contact(push: float = 0.08, modes: Sequence[str] = ("object_impedance", "pos
     for mode in modes:
         p = plant(plate=True)
         geo = p.geometry()["plate"]
-        fmu = controller({"mode": MODES[mode], "trajectory.start_time": start, **segments(([0, push, 0], [0, 0, 0], move))})
+        fmu = controller({"mode": MODES[mode], "trajectory.start_time": start, **segments(([0, push, 0], [0, 0, 0], move))}, plant=p)
         k_pe = fmu.get("object_impedance.stiffness_p.principal")
         axes = fmu.get("object_impedance.stiffness_p.axes").reshape(3, 3)
         k_matrix = axes.T @ np.diag(k_pe) @ axes
@@ -506,7 +527,7 @@ def external_wrench(force: float = 15.0, moment: float = 1.0, mode: str = "objec
     displacement against the analytic response of the target impedance (eqs. 22-23): mass α_p m_e,
     damping D_pe, stiffness K_pe along y; inertia α_ε J_zz, D_εe, K_εe about z (principal axes)."""
     p = plant()
-    fmu = controller({"mode": MODES[mode], **segments(([0, 0, 0], [0, 0, 0], 1.0))})
+    fmu = controller({"mode": MODES[mode], **segments(([0, 0, 0], [0, 0, 0], 1.0))}, plant=p)
     m_e = float(fmu.get("object.mass"))
     alpha_p, alpha_e = float(fmu.get("object_impedance.alpha_p")), float(fmu.get("object_impedance.alpha_eps"))
     d_p = fmu.get("object_impedance.damping_p").reshape(3, 3)
@@ -601,7 +622,7 @@ def large_rotation(angle_deg: float = 170.0, axis=ROTATION_AXIS, mode: str = "bo
         p = plant()
         pos, quat = p.object_pose()
         des = quintic_rotation(pos, quat, axis, math.radians(angle_deg), start, move, flip_every=flips)
-        fmu = controller({"mode": MODES[mode], "trajectory.use_builtin": False})
+        fmu = controller({"mode": MODES[mode], "trajectory.use_builtin": False, **des(0.0)}, plant=p)
         rec = closed_loop(p, fmu, duration, desired=des, outputs=RECORDED_OUTPUTS + ["arm1.sigma_min", "arm2.sigma_min"])
         fmu.free()
         rec["q0"] = quat
@@ -682,7 +703,7 @@ def model_mismatch(cases=(("mass +10%", {"object_mass_scale": 1.1}), ("mass -10%
     duration = start + motion[2] + settle
     for name, options in (("nominal", {}),) + tuple(cases):
         p = plant(**options)
-        fmu = controller({"mode": MODES[mode], "trajectory.start_time": start, **segments(motion)})
+        fmu = controller({"mode": MODES[mode], "trajectory.start_time": start, **segments(motion)}, plant=p)
         k_z = float((fmu.get("object_impedance.stiffness_p.axes").reshape(3, 3).T
                      @ np.diag(fmu.get("object_impedance.stiffness_p.principal"))
                      @ fmu.get("object_impedance.stiffness_p.axes").reshape(3, 3))[2, 2])

@@ -17,7 +17,7 @@
 //! 8. inner loop (eqs. 8-11) in the arm's base frame, then torque and torque-rate limits.
 
 use super::config::{ArmParams, ConfigError, Mode, MultiArmConfig, MultiArmParams, start_pose, vec6};
-use super::ft_sensor::{FtSensor, FtSensorParams, wrench_at_end_effector};
+use super::ft_sensor::{FtSensor, FtSensorParams, wrench_at_end_effector, wrench_at_sensor};
 use super::grasp::Grasp;
 use super::impedance::{Impedance3, ImpedanceState, InternalImpedance, ObjectImpedance, ObjectImpedanceParams};
 use super::inner_loop::{
@@ -993,6 +993,9 @@ impl MultiArmController {
         let mut quat_ref = self.object_memory;
         let (mut p_sum, mut v_sum, mut w_sum) = (Vec3::zeros(), Vec3::zeros(), Vec3::zeros());
         let mut q_sum = Quaternion::new(0.0, Vec3::zeros());
+        if self.arms.iter().any(|a| !a.sensor.initialised) {
+            self.seed_wrench_filters();
+        }
         for k in 0..n_arms {
             let a = &mut self.arms[k];
             let (b, bq) = (&a.base, &a.base_quat);
@@ -1144,6 +1147,30 @@ impl MultiArmController {
         }
         self.control_started = true;
         Ok(warnings)
+    }
+
+    /// Seeds each unstarted wrench filter with h_k = W† [−m_e g; 0], the wrench arm k applies to
+    /// hold the object at rest (eq. 5, no internal part), moved to its sensor frame. Why not the
+    /// first reading: in a co-simulation it is taken before the plant has received any torque
+    /// from this controller (a Jacobi master's initial outputs, MuJoCo's constraint force at
+    /// ctrl = 0), so it describes arms and object falling together, not the held load; with it
+    /// the first torques would drop the object. A real sensor on a held object reads the seed up
+    /// to the model's error (e.g. 10 % of the weight for a 10 % mass error), which the filter
+    /// removes within its time constant. Object orientation from arm 0's kinematics.
+    fn seed_wrench_filters(&mut self) {
+        let a0 = &self.arms[0];
+        // R_e = R_0 (the control frames are aligned with the object frame, eq. 7)
+        self.grasp.update(&(a0.base.rot * a0.ee.pose.rot));
+        let weight = -self.params.object.mass * self.gravity;
+        let h_e = Vec6::new(weight.x, weight.y, weight.z, 0.0, 0.0, 0.0);
+        self.grasp.motion_wrenches(&h_e, &mut self.wrenches);
+        for (a, h_world) in self.arms.iter_mut().zip(&self.wrenches) {
+            if !a.sensor.initialised {
+                let h_base = rotate6(&a.base.rot.transpose(), h_world);
+                let sensor_pose = a.data.frame_pose[a.sensor_frame];
+                a.sensor.seed(&wrench_at_sensor(&sensor_pose, &a.ee.pose.pos, &h_base));
+            }
+        }
     }
 
     fn fill_outputs(&self, out: &mut Outputs, cause: u32, warnings: u32) -> StepStatus {

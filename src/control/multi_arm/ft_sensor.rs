@@ -9,8 +9,10 @@
 //!
 //! **Filter.** ẏ = ω_c (u − y) with ω_c = 2π f_c, discretised exactly for a held sample:
 //! y⁺ = y + (1 − e^{−ω_c dt}) (u − y). A cutoff ≤ 0 or infinite disables the filter. The filter
-//! runs on the bias-corrected wrench in the sensor frame (where the noise is) and starts at the
-//! first sample (no start-up transient).
+//! runs on the bias-corrected wrench in the sensor frame (where the noise is). Its state before the
+//! first sample is `seed` if the owner gives one (the multi-arm controller seeds it with the
+//! wrench its model expects while the object is held at rest, see `MultiArmController`), and the
+//! first sample otherwise.
 
 use crate::dynamics::spatial::{Pose, Vec3, Vec6, join6, split6};
 
@@ -89,6 +91,13 @@ impl FtSensor {
         periods > 0 && self.identical_count >= periods as u64
     }
 
+    /// Sets the filter state before the first sample to `w` (bias-corrected, sign-corrected,
+    /// sensor frame); the first sample then enters with the filter gain like every later one.
+    pub fn seed(&mut self, w: &Vec6) {
+        self.filtered = *w;
+        self.initialised = true;
+    }
+
     /// y ← y + g (s (u − b) − y): bias removal, sign, exact first-order low-pass; returns y.
     pub fn filter(&mut self, raw: &Vec6) -> Vec6 {
         let mut u = raw - self.params.bias;
@@ -112,6 +121,14 @@ pub fn filter_gain(cutoff_hz: f64, dt: f64) -> f64 {
     } else {
         1.0
     }
+}
+
+/// Inverse of [`wrench_at_end_effector`]: ˢf = R_sᵀ f, ˢμ = R_sᵀ (μ − (p_s − p_ee) × f).
+#[inline]
+pub fn wrench_at_sensor(sensor: &Pose, ee_pos: &Vec3, w_ee: &Vec6) -> Vec6 {
+    let (f, m) = split6(w_ee);
+    let rt = sensor.rot.transpose();
+    join6(&(rt * f), &(rt * (m - (sensor.pos - ee_pos).cross(&f))))
 }
 
 /// Sensor-frame wrench → wrench at the end-effector point in the arm's base frame:
