@@ -2,13 +2,13 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="MultiArmImpedance"
-  guid="{c4504d02-f98f-638a-26ce-09eb51695d0f}"
+  guid="{f3657005-d244-59d3-2425-1257cd2f8cdc}"
   description="Cooperative impedance control of 2 arms rigidly holding one object (Caccavale &amp; Villani): object impedance, internal-force impedance and an inverse-dynamics inner loop per arm"
   author="tandem contributors"
   version="0.1.0"
   license="Apache-2.0"
   generationTool="tandem 0.1.0 (Rust FMI 2.0 layer)"
-  generationDateAndTime="2026-12-13T07:19:37Z"
+  generationDateAndTime="2026-12-13T07:32:11Z"
   variableNamingConvention="structured"
   numberOfEventIndicators="0">
   <CoSimulation
@@ -1287,7 +1287,7 @@
       <Real unit="1" start="1.5"/>
     </ScalarVariable>
     <ScalarVariable name="object_impedance.alpha_eps" valueReference="396" description="impedance inertia alpha_eps J_e (eq. 23); alpha_eps &gt; 1 - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error)" causality="parameter" variability="tunable">
-      <Real unit="1" start="1.5"/>
+      <Real unit="1" start="30.0"/>
     </ScalarVariable>
     <ScalarVariable name="object_impedance.damping_p[1,1]" valueReference="397" description="object impedance damping D_pe (eq. 22), world (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [1,1]" causality="parameter" variability="tunable">
       <Real unit="N.s/m" start="150.0"/>
@@ -1353,7 +1353,7 @@
       <Real unit="1" start="1.0"/>
     </ScalarVariable>
     <ScalarVariable name="object_impedance.damping_eps[1,1]" valueReference="418" description="object impedance rotational damping D_epse (eq. 23), reference frame (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [1,1]" causality="parameter" variability="tunable">
-      <Real unit="N.m.s/rad" start="1.5"/>
+      <Real unit="N.m.s/rad" start="7.0"/>
     </ScalarVariable>
     <ScalarVariable name="object_impedance.damping_eps[1,2]" valueReference="419" description="object impedance rotational damping D_epse (eq. 23), reference frame (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [1,2]" causality="parameter" variability="tunable">
       <Real unit="N.m.s/rad" start="0.0"/>
@@ -1365,7 +1365,7 @@
       <Real unit="N.m.s/rad" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="object_impedance.damping_eps[2,2]" valueReference="422" description="object impedance rotational damping D_epse (eq. 23), reference frame (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [2,2]" causality="parameter" variability="tunable">
-      <Real unit="N.m.s/rad" start="1.5"/>
+      <Real unit="N.m.s/rad" start="7.0"/>
     </ScalarVariable>
     <ScalarVariable name="object_impedance.damping_eps[2,3]" valueReference="423" description="object impedance rotational damping D_epse (eq. 23), reference frame (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [2,3]" causality="parameter" variability="tunable">
       <Real unit="N.m.s/rad" start="0.0"/>
@@ -1377,7 +1377,7 @@
       <Real unit="N.m.s/rad" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="object_impedance.damping_eps[3,3]" valueReference="426" description="object impedance rotational damping D_epse (eq. 23), reference frame (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [3,3]" causality="parameter" variability="tunable">
-      <Real unit="N.m.s/rad" start="1.5"/>
+      <Real unit="N.m.s/rad" start="7.0"/>
     </ScalarVariable>
     <ScalarVariable name="object_impedance.stiffness_eps.principal[1]" valueReference="427" description="object impedance rotational stiffness K_epse (eqs. 16-18, 23): principal stiffnesses gamma_1..3 (&gt; 0, eq. 17) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [1]" causality="parameter" variability="tunable">
       <Real unit="N.m/rad" start="30.0"/>

@@ -42,10 +42,10 @@ FAULT_BITS = 1 | 2 | 4 | 8 | 16 | 256 | 512 | 2048
 STATUS_NAMES = {1: "fault active", 2: "non-finite joint state", 4: "joint state out of range", 8: "invalid wrench",
                 16: "invalid trajectory", 32: "near singular", 64: "torque saturated", 128: "torque rate limited",
                 256: "sensor frozen", 512: "numerical failure", 1024: "recovering", 2048: "bad input shape"}
-# wrist-sensor low-pass cutoff of the demo (Hz). The config's 50 Hz lets the box chatter against
-# the plate at ~125 Hz with the default gains (mean force still right, ~8 N peak to peak); 20 Hz
-# gives a steady contact.
-SENSOR_CUTOFF_HZ = 20.0
+# wrist-sensor low-pass cutoff of the demo (Hz): the configuration's (configs/MultiArmImpedance.toml).
+# Before alpha_eps was raised to 30 the box chattered against the plate at ~125 Hz with 50 Hz and
+# the demo ran at 20 Hz; now 50 Hz gives a steadier contact than 20 Hz (less filter lag).
+SENSOR_CUTOFF_HZ = 50.0
 # relative waypoints of the task (object centre offsets from the start, m), as in the config
 CARRY = (0.0, -0.05, 0.05)
 PUSH = (0.0, 0.07, 0.05)

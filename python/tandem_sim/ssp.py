@@ -505,7 +505,11 @@ def run_fmpy(path: Path = SSP_PATH, stop_time: float = 2.0, step: float = STEP, 
     keeps simulate_ssp's loop but does what libcosim and Ecos do at initialisation: once every
     FMU has left initialisation mode, each output connector takes the FMU's output and each
     connected input the value of its source (a hook around fmpy's `instantiate_fmu`, which
-    simulate_ssp calls for each component). `initial_outputs=False` is simulate_ssp verbatim."""
+    simulate_ssp calls for each component). Since MultiArmImpedance calculates its outputs at
+    initialization, the hook also sets, before each FMU enters initialization mode, the inputs
+    whose source FMU is already initialised (fmpy initialises them in SSD order, the plant first),
+    so the controller's torques at t0 are those for the plant's initial state rather than for
+    q = 0. `initial_outputs=False` is simulate_ssp verbatim."""
     from fmpy.ssp import simulation as fmpy_sim
     from fmpy.ssp.ssd import Parameter, ParameterSet, find_components, get_connections
 
@@ -528,9 +532,21 @@ def run_fmpy(path: Path = SSP_PATH, stop_time: float = 2.0, step: float = STEP, 
                 end.value = start.value
             propagated.append(len(get_connections(system)))
 
+    original_set = fmpy_sim.set_parameters
+
+    def set_parameters_and_inputs(component, parameter_set):
+        # before fmi2EnterInitializationMode: connected inputs whose source FMU is initialised
+        # already take its outputs (the plant comes first in the SSD), so outputs calculated at
+        # initialization (the controller's torques at t0) are computed from the right inputs
+        original_set(component, parameter_set)
+        for start, end in get_connections(component.parent):
+            if end.parent is component and getattr(start.parent, "fmu", None) is not None:
+                fmpy_sim.set_value(component, end.name, fmpy_sim.get_value(start.parent, start.name))
+
     t0 = _time.perf_counter()
     if initial_outputs:
         fmpy_sim.instantiate_fmu = instantiate_and_propagate
+        fmpy_sim.set_parameters = set_parameters_and_inputs
     try:
         # fmpy accumulates time += step and stops at time >= stop_time: half a step short of the end
         # gives exactly n steps whatever the rounding
@@ -538,6 +554,7 @@ def run_fmpy(path: Path = SSP_PATH, stop_time: float = 2.0, step: float = STEP, 
                                        parameter_set=pset)
     finally:
         fmpy_sim.instantiate_fmu = original
+        fmpy_sim.set_parameters = original_set
     wall = _time.perf_counter() - t0
     if initial_outputs and not propagated:
         raise RuntimeError("fmpy: the initial outputs were not propagated (simulate_ssp changed?)")

@@ -46,12 +46,9 @@ def measure(window: float = 0.05, fmu_path: Path = ma.FMU_PATH) -> dict:
         out[f"free_space/{mode}"] = first_window(
             ma.plant(), {"mode": ma.MODES[mode], "trajectory.start_time": 0.2, **ma.segments(ma.FREE_MOTION)},
             window, fmu_path)
-    for cutoff in (demo.SENSOR_CUTOFF_HZ, None):
-        params = demo.controller_parameters(demo.FULL, cutoff if cutoff else 1.0)
-        if cutoff is None:  # the configuration's cutoff
-            params = {k: v for k, v in params.items() if not k.endswith("cutoff_hz")}
-        out[f"demo/cutoff={'config' if cutoff is None else cutoff}"] = first_window(ma.plant(plate=True), params,
-                                                                                   window, fmu_path)
+    for cutoff in sorted({demo.SENSOR_CUTOFF_HZ, 20.0, 50.0}):
+        out[f"demo/cutoff={cutoff:g}"] = first_window(ma.plant(plate=True), demo.controller_parameters(demo.FULL, cutoff),
+                                                      window, fmu_path)
     return out
 
 

@@ -503,3 +503,66 @@ fn fmu_state_round_trip_is_bit_identical() {
         "a fresh instance restored from the bytes differs"
     );
 }
+
+/// The outputs are initial="calculated": in initialization mode and after
+/// fmi2ExitInitializationMode they are the tick at t0 evaluated on the inputs set then (not 0),
+/// fmi2DoStep(t0) with the same inputs gives the same torques bit for bit, and Reset plus the
+/// same initialization gives them again. The wrist filters start from the load the model
+/// expects at rest (each arm carries half the 3 kg box: 14.715 N up, world): with zero wrench
+/// inputs the first filtered force is that load times 1 − g, g = 1 − e^{−2π 50 Hz · 1 ms}.
+#[test]
+fn outputs_at_initialization_are_the_torques_of_the_first_tick() {
+    let (c, p) = (controller_resources(), plant_resources());
+    let w = wiring(&c, &p);
+    let plant = Fmu::new(api(), &p);
+    plant.init(0.0);
+    let mut y = plant.reals(&w.plant_out);
+    let ft_vrs: Vec<u32> = ["arm1.ft.force", "arm1.ft.torque", "arm2.ft.force", "arm2.ft.torque"]
+        .iter()
+        .flat_map(|b| element_names(&c, b))
+        .map(|n| c.vr(&n))
+        .collect();
+    let ft: Vec<usize> = (0..w.ctrl_in.len()).filter(|&i| ft_vrs.contains(&w.ctrl_in[i])).collect();
+    assert_eq!(ft.len(), 12);
+    for &i in &ft {
+        y[i] = 0.0;
+    }
+    let wrench: Vec<u32> = (1..=3).map(|i| c.vr(&format!("arm1.wrench.force[{i}]"))).collect();
+    let ctrl = Fmu::new(api(), &c);
+    let init = |ctrl: &Fmu| {
+        assert_eq!(ctrl.setup(0.0, None), OK);
+        assert_eq!(ctrl.enter(), OK);
+        assert_eq!(ctrl.set_reals(&w.ctrl_in, &y), OK);
+        let (st, in_init) = ctrl.get_reals(&w.ctrl_tau);
+        assert_eq!(st, OK, "{:?}", ctrl.errors());
+        assert_eq!(ctrl.exit(), OK, "{:?}", ctrl.errors());
+        let after = ctrl.reals(&w.ctrl_tau);
+        assert!(bits_eq(&in_init, &after), "outputs changed at fmi2ExitInitializationMode");
+        (after, ctrl.reals(&wrench))
+    };
+    let (tau0, h0) = init(&ctrl);
+    assert!(tau0.iter().all(|x| x.is_finite()));
+    let norm = tau0.iter().map(|x| x * x).sum::<f64>().sqrt();
+    assert!(norm > 10.0, "|tau(t0)| = {norm} N.m: the arms' gravity torques are missing");
+    let g = -(-2.0 * std::f64::consts::PI * 50.0 * 1e-3f64).exp_m1();
+    let expected = 3.0 * 9.81 / 2.0 * (1.0 - g);
+    assert!(h0[0].abs() < 1e-9 && h0[1].abs() < 1e-9, "{h0:?}");
+    assert!((h0[2] - expected).abs() < 1e-9, "filtered force z {} N, expected {expected} N", h0[2]);
+    // the same inputs at t0: DoStep(t0) recomputes the same tick on the run's controller
+    assert_eq!(ctrl.set_reals(&w.ctrl_in, &y), OK);
+    assert_eq!(ctrl.step(0.0, H), OK, "{:?}", ctrl.errors());
+    let stepped = ctrl.reals(&w.ctrl_tau);
+    assert!(bits_eq(&tau0, &stepped), "DoStep(t0) differs from the initial outputs");
+    // Reset, then the same initialization
+    assert_eq!(ctrl.reset(), OK);
+    let (again, _) = init(&ctrl);
+    assert!(bits_eq(&tau0, &again), "outputs after Reset differ");
+    // other initial inputs give other initial outputs (they are computed, not stored)
+    let other = Fmu::new(api(), &c);
+    assert_eq!(other.setup(0.0, None), OK);
+    assert_eq!(other.enter(), OK);
+    assert_eq!(other.exit(), OK, "{:?}", other.errors());
+    let at_zero = other.reals(&w.ctrl_tau);
+    assert!(at_zero.iter().all(|x| x.is_finite()));
+    assert!(!bits_eq(&tau0, &at_zero));
+}

@@ -521,11 +521,13 @@ def contact(push: float = 0.08, modes: Sequence[str] = ("object_impedance", "pos
 # (d) external wrench on the object
 # ---------------------------------------------------------------------------------------------
 def external_wrench(force: float = 15.0, moment: float = 1.0, mode: str = "object_impedance",
-                    on: float = 0.5, length: float = 1.0, gap: float = 0.5, plot: bool = True) -> dict:
+                    on: float = 0.5, length: float = 2.0, gap: float = 0.5, plot: bool = True) -> dict:
     """(d) MuJoCo xfrc_applied on the box: a force step `force` N along +y during [on, on + length],
     then a moment step `moment` N.m about z during [on + length + gap, ... + length]; the box's
     displacement against the analytic response of the target impedance (eqs. 22-23): mass α_p m_e,
-    damping D_pe, stiffness K_pe along y; inertia α_ε J_zz, D_εe, K_εe about z (principal axes)."""
+    damping D_pe, stiffness K_pe along y; inertia α_ε J_zz, D_εe, K_εe about z (principal axes).
+    Each step lasts 2 s: the rotational target (0.84 kg m², 30 N m/rad, ζ = 0.70) settles to 1 %
+    in about 1.1 s."""
     p = plant()
     fmu = controller({"mode": MODES[mode], **segments(([0, 0, 0], [0, 0, 0], 1.0))}, plant=p)
     m_e = float(fmu.get("object.mass"))
