@@ -54,13 +54,11 @@ One file for three masters (what each one accepts, found by reading their source
   ends at t_k, fmpy and Ecos as the value passed on for the next step (one step apart by
   construction); outputs are reported alike by all three.
 - Contact: the default task (`build(trajectory="carry")`) stays clear of the plate. The controller's
-  shipped waypoints (`trajectory="config"`) push the box 2 cm into it; there MultiArmPlant's
-  corner-penalty contact chatters under the controller (contact force 0 to ~300 N around a mean of
-  22 N, the value eq. 22 predicts; MuJoCo's soft contact gives 10 to 26 N for the same push), the
-  masters agree to 1e-13 until the first contact and then drift apart (q by 0.1 rad within 1 s):
-  the closed loop in contact is too sensitive to compare runs point by point, but the means over
-  the hold agree (the plate's spring force 22.9 N under libcosim, 23.45 N under fmpy and Ecos,
-  eq. 22 in series with the plate 23.1 N).
+  shipped waypoints (`trajectory="config"`) push the box 2 cm into it. Until the configuration's
+  alpha_eps was raised from 1.5 to 30 (docs/contact_stability.md) MultiArmPlant's penalty contact
+  chattered there (contact force 0 to ~300 N around 22 N) and the masters drifted apart in
+  contact; now the contact force is steady (23.06 N over the hold under all three masters, eq. 22
+  in series with the plate 23.08 N).
 """
 
 from __future__ import annotations

@@ -155,9 +155,9 @@ def test_fmpy_verbatim_starts_from_zero_inputs(system):
 
 def test_shipped_trajectory_into_the_plate(fmu_dir, tmp_path):
     """The controller's shipped waypoints: carry, then push the box 2 cm (desired) into the plate
-    and hold (4.0 s to 5.0 s). The masters agree to round-off until the first contact; in contact
-    MultiArmPlant's corner-penalty contact chatters and the runs drift apart (see ssp's docstring),
-    so there the test compares means over the hold: the box's position and the plate's spring
+    and hold (4.0 s to 5.0 s). The masters agree to round-off until the first contact; the contact
+    force must be steady over the last half of the hold (it chattered with alpha_eps = 1.5, see
+    docs/contact_stability.md); the test compares means over the hold: the box's position and the plate's spring
     force K_p x against eq. 22 in series with the plate, F = K_pe K_p / (K_pe + K_p) d."""
     import tomllib
 
@@ -196,4 +196,7 @@ def test_shipped_trajectory_into_the_plate(fmu_dir, tmp_path):
               f"mean {cf.mean():.2f} N; box y {box_y * 1e3:.2f} mm")
         assert depth == pytest.approx(0.02, abs=1e-3)
         assert spring == pytest.approx(predicted, rel=0.10)
+        # steady contact (alpha_eps = 30, docs/contact_stability.md; 1.5 chattered: 1 to 198 N)
+        tail = cf[len(cf) // 2:]
+        assert tail.max() - tail.min() < 0.05 * tail.mean(), (name, tail.min(), tail.max())
     assert max(means.values()) - min(means.values()) < 0.5e-3
