@@ -201,12 +201,16 @@ class Fmu:
 
     # ---------------------------------------------------------------- life cycle
     def initialize(self, start_time: float = 0.0, stop_time: float | None = None,
-                   parameters: Mapping[str, object] | None = None, tolerance: float | None = None):
-        """SetupExperiment, EnterInitializationMode, set `parameters`, ExitInitializationMode."""
+                   parameters: Mapping[str, object] | None = None, tolerance: float | None = None,
+                   in_initialization=None):
+        """SetupExperiment, EnterInitializationMode, set `parameters`, `in_initialization(self)` if
+        given (it may get calculated outputs and set inputs), ExitInitializationMode."""
         self.slave.setupExperiment(tolerance=tolerance, startTime=start_time, stopTime=stop_time)
         self.slave.enterInitializationMode()
         if parameters:
             self.set(parameters)
+        if in_initialization is not None:
+            in_initialization(self)
         try:
             self.slave.exitInitializationMode()
         except FMICallException as e:

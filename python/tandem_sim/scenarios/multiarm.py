@@ -143,10 +143,28 @@ def controller(parameters: dict | None = None, name: str = "multiarm", fmu_path:
     fmu = Fmu(fmu_path, name=name)
     values = dict(parameters or {})
     if plant is not None:
-        values.update({k: list(map(float, v)) for k, v in measurements(plant).items()})
-    fmu.initialize(start_time=start_time, parameters=values)
+        values.update(_plain_inputs(measurements(plant)))
+
+    def settle_start(f: Fmu):
+        # the wrist readings depend on the torques the plant holds and the torques on the readings
+        # (J^T h): a few fixed-point passes in initialization mode, so that the plant's readings at
+        # t0 are those under the FMU's torques at t0 (the passes contract: a change of the
+        # compensated wrench moves the readings by a fraction of it; 3 passes leave ~0.01 N)
+        for _ in range(INITIAL_PASSES):
+            plant.hold_torques(np.vstack([f.get("arm1.tau"), f.get("arm2.tau")]))
+            f.set(_plain_inputs(measurements(plant)))
+
+    fmu.initialize(start_time=start_time, parameters=values, in_initialization=settle_start if plant is not None else None)
     fmu.initial_inputs_from_plant = plant is not None
     return fmu
+
+
+# fixed-point passes of the start-up readings in `controller(..., plant=...)`
+INITIAL_PASSES = 3
+
+
+def _plain_inputs(values: dict) -> dict:
+    return {k: list(map(float, v)) for k, v in values.items()}
 
 
 def quintic(t: float, duration: float) -> tuple[float, float, float]:
