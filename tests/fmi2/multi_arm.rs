@@ -522,7 +522,9 @@ fn outputs_at_initialization_are_the_torques_of_the_first_tick() {
         .flat_map(|b| element_names(&c, b))
         .map(|n| c.vr(&n))
         .collect();
-    let ft: Vec<usize> = (0..w.ctrl_in.len()).filter(|&i| ft_vrs.contains(&w.ctrl_in[i])).collect();
+    let ft: Vec<usize> = (0..w.ctrl_in.len())
+        .filter(|&i| ft_vrs.contains(&w.ctrl_in[i]))
+        .collect();
     assert_eq!(ft.len(), 12);
     for &i in &ft {
         y[i] = 0.0;
@@ -537,17 +539,27 @@ fn outputs_at_initialization_are_the_torques_of_the_first_tick() {
         assert_eq!(st, OK, "{:?}", ctrl.errors());
         assert_eq!(ctrl.exit(), OK, "{:?}", ctrl.errors());
         let after = ctrl.reals(&w.ctrl_tau);
-        assert!(bits_eq(&in_init, &after), "outputs changed at fmi2ExitInitializationMode");
+        assert!(
+            bits_eq(&in_init, &after),
+            "outputs changed at fmi2ExitInitializationMode"
+        );
         (after, ctrl.reals(&wrench))
     };
     let (tau0, h0) = init(&ctrl);
     assert!(tau0.iter().all(|x| x.is_finite()));
     let norm = tau0.iter().map(|x| x * x).sum::<f64>().sqrt();
-    assert!(norm > 10.0, "|tau(t0)| = {norm} N.m: the arms' gravity torques are missing");
+    assert!(
+        norm > 10.0,
+        "|tau(t0)| = {norm} N.m: the arms' gravity torques are missing"
+    );
     let g = -(-2.0 * std::f64::consts::PI * 50.0 * 1e-3f64).exp_m1();
     let expected = 3.0 * 9.81 / 2.0 * (1.0 - g);
     assert!(h0[0].abs() < 1e-9 && h0[1].abs() < 1e-9, "{h0:?}");
-    assert!((h0[2] - expected).abs() < 1e-9, "filtered force z {} N, expected {expected} N", h0[2]);
+    assert!(
+        (h0[2] - expected).abs() < 1e-9,
+        "filtered force z {} N, expected {expected} N",
+        h0[2]
+    );
     // the same inputs at t0: DoStep(t0) recomputes the same tick on the run's controller
     assert_eq!(ctrl.set_reals(&w.ctrl_in, &y), OK);
     assert_eq!(ctrl.step(0.0, H), OK, "{:?}", ctrl.errors());
