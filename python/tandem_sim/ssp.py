@@ -54,13 +54,11 @@ One file for three masters (what each one accepts, found by reading their source
   ends at t_k, fmpy and Ecos as the value passed on for the next step (one step apart by
   construction); outputs are reported alike by all three.
 - Contact: the default task (`build(trajectory="carry")`) stays clear of the plate. The controller's
-  shipped waypoints (`trajectory="config"`) push the box 2 cm into it; there MultiArmPlant's
-  corner-penalty contact chatters under the controller (contact force 0 to ~300 N around a mean of
-  22 N, the value eq. 22 predicts; MuJoCo's soft contact gives 10 to 26 N for the same push), the
-  masters agree to 1e-13 until the first contact and then drift apart (q by 0.1 rad within 1 s):
-  the closed loop in contact is too sensitive to compare runs point by point, but the means over
-  the hold agree (the plate's spring force 22.9 N under libcosim, 23.45 N under fmpy and Ecos,
-  eq. 22 in series with the plate 23.1 N).
+  shipped waypoints (`trajectory="config"`) push the box 2 cm into it. Until the configuration's
+  alpha_eps was raised from 1.5 to 30 (docs/contact_stability.md) MultiArmPlant's penalty contact
+  chattered there (contact force 0 to ~300 N around 22 N) and the masters drifted apart in
+  contact; now the contact force is steady (23.06 N over the hold under all three masters, eq. 22
+  in series with the plate 23.08 N).
 """
 
 from __future__ import annotations
@@ -505,7 +503,11 @@ def run_fmpy(path: Path = SSP_PATH, stop_time: float = 2.0, step: float = STEP, 
     keeps simulate_ssp's loop but does what libcosim and Ecos do at initialisation: once every
     FMU has left initialisation mode, each output connector takes the FMU's output and each
     connected input the value of its source (a hook around fmpy's `instantiate_fmu`, which
-    simulate_ssp calls for each component). `initial_outputs=False` is simulate_ssp verbatim."""
+    simulate_ssp calls for each component). Since MultiArmImpedance calculates its outputs at
+    initialization, the hook also sets, before each FMU enters initialization mode, the inputs
+    whose source FMU is already initialised (fmpy initialises them in SSD order, the plant first),
+    so the controller's torques at t0 are those for the plant's initial state rather than for
+    q = 0. `initial_outputs=False` is simulate_ssp verbatim."""
     from fmpy.ssp import simulation as fmpy_sim
     from fmpy.ssp.ssd import Parameter, ParameterSet, find_components, get_connections
 
@@ -528,9 +530,21 @@ def run_fmpy(path: Path = SSP_PATH, stop_time: float = 2.0, step: float = STEP, 
                 end.value = start.value
             propagated.append(len(get_connections(system)))
 
+    original_set = fmpy_sim.set_parameters
+
+    def set_parameters_and_inputs(component, parameter_set):
+        # before fmi2EnterInitializationMode: connected inputs whose source FMU is initialised
+        # already take its outputs (the plant comes first in the SSD), so outputs calculated at
+        # initialization (the controller's torques at t0) are computed from the right inputs
+        original_set(component, parameter_set)
+        for start, end in get_connections(component.parent):
+            if end.parent is component and getattr(start.parent, "fmu", None) is not None:
+                fmpy_sim.set_value(component, end.name, fmpy_sim.get_value(start.parent, start.name))
+
     t0 = _time.perf_counter()
     if initial_outputs:
         fmpy_sim.instantiate_fmu = instantiate_and_propagate
+        fmpy_sim.set_parameters = set_parameters_and_inputs
     try:
         # fmpy accumulates time += step and stops at time >= stop_time: half a step short of the end
         # gives exactly n steps whatever the rounding
@@ -538,6 +552,7 @@ def run_fmpy(path: Path = SSP_PATH, stop_time: float = 2.0, step: float = STEP, 
                                        parameter_set=pset)
     finally:
         fmpy_sim.instantiate_fmu = original
+        fmpy_sim.set_parameters = original_set
     wall = _time.perf_counter() - t0
     if initial_outputs and not propagated:
         raise RuntimeError("fmpy: the initial outputs were not propagated (simulate_ssp changed?)")
