@@ -1170,7 +1170,7 @@ impl MultiArmController {
         for (a, h_world) in self.arms.iter_mut().zip(&self.wrenches) {
             if !a.sensor.initialised {
                 let h_base = rotate6(&a.base.rot.transpose(), h_world);
-                let sensor_pose = a.data.frame_pose[a.sensor_frame];
+                let sensor_pose = a.kernel.sensor_pose();
                 a.sensor.seed(&wrench_at_sensor(&sensor_pose, &a.ee.pose.pos, &h_base));
             }
         }
