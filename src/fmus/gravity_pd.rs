@@ -3,8 +3,10 @@
 //!
 //! At each control tick t_k = t0 + k·Ts, with the inputs held since the last communication point:
 //!   τ = clamp(g(q) + Kp (q_d − q) + Kd (q̇_d − q̇), −τ_max, τ_max)
-//! If an input is not finite, the last torque is held, `input_fault` is set, and the step
-//! returns fmi2Warning once (when the fault appears).
+//! If an input is not finite, or a measured joint angle is more than [`POSITION_MARGIN`] outside
+//! its URDF limits (a sensor or wiring fault), the last torque is held, `input_fault` is set, and
+//! the step returns fmi2Warning once (when the fault appears); valid inputs clear the fault at the
+//! next control tick (logged once).
 
 use nalgebra::DVector;
 use serde::Deserialize;
@@ -12,7 +14,7 @@ use serde::Deserialize;
 use crate::dynamics::{Data, JointKind, Model as Robot, gravity, parse_urdf};
 use crate::fmi2::variables::Initial;
 use crate::fmi2::{
-    BuildContext, DefaultExperiment, Experiment, Logger, Model, ModelInfo, SampledClock, StateReader, StateWriter,
+    BuildContext, Changes, DefaultExperiment, Experiment, Logger, Model, ModelInfo, SampledClock, StateReader, StateWriter,
     StepOutcome, Values, Var, VarVec, VariableBuilder,
 };
 
@@ -53,6 +55,9 @@ struct ExperimentConfig {
     stop_time: Option<f64>,
     step_size: Option<f64>,
 }
+
+/// A measured joint angle further than this outside its URDF limits is absurd, rad.
+pub const POSITION_MARGIN: f64 = 0.5;
 
 /// The GravityPD model: handles into the value store plus the preallocated workspace.
 pub struct GravityPd {
@@ -101,6 +106,19 @@ fn per_joint(name: &str, v: &[f64], n: usize) -> Result<(), String> {
         return Err(format!("config '{name}[{}]' = {x} must be finite and >= 0", i + 1));
     }
     Ok(())
+}
+
+impl GravityPd {
+    /// Gains and limits must be finite (the declared minimum 0 is checked by the layer; an
+    /// infinite gain would turn a zero error into a NaN torque).
+    fn check_finite(&self, values: &Values, params: &[(&str, VarVec<f64>)]) -> Result<(), String> {
+        for (name, v) in params {
+            if let Some((i, x)) = values.slice(*v).iter().enumerate().find(|(_, x)| !x.is_finite()) {
+                return Err(format!("parameter '{name}[{}]' = {x} must be finite", i + 1));
+            }
+        }
+        Ok(())
+    }
 }
 
 impl Model for GravityPd {
@@ -213,7 +231,7 @@ impl Model for GravityPd {
             .output()
             .initial(Initial::Exact)
             .start(false)
-            .description("an input is not finite; the last torque is held")
+            .description("an input is not finite or a joint angle is absurd; the last torque is held")
             .add()?;
         let kp = vars
             .real_vec("Kp", n)
@@ -296,7 +314,8 @@ impl Model for GravityPd {
             equations: "At every control tick t_k = t0 + k·Ts (inputs held since the last communication point):\n  \
                         τ = clamp(g(q) + Kp (q_d − q) + Kd (q̇_d − q̇), −τ_max, τ_max)\n\
                         g(q): gravity torques of the URDF model for the gravity parameter.\n\
-                        Non-finite input: the last torque is held and input_fault = true."
+                        Non-finite input, or q more than 0.5 rad outside its limits: the last torque is held\n  \
+                        and input_fault = true."
                 .into(),
             default_experiment: DefaultExperiment {
                 start_time: Some(0.0),
@@ -314,6 +333,7 @@ impl Model for GravityPd {
         experiment: &Experiment,
         log: &Logger,
     ) -> Result<(), String> {
+        self.check_finite(values, &[("Kp", self.kp), ("Kd", self.kd), ("tau_max", self.tau_max)])?;
         let g = values.slice(self.gravity_param);
         if let Some((i, x)) = g.iter().enumerate().find(|(_, x)| !x.is_finite()) {
             return Err(format!("parameter 'gravity[{}]' = {x} must be finite", i + 1));
@@ -331,6 +351,10 @@ impl Model for GravityPd {
         Ok(())
     }
 
+    fn tunables_changed(&mut self, values: &mut Values, _changed: &Changes) -> Result<(), String> {
+        self.check_finite(values, &[("Kp", self.kp), ("Kd", self.kd)])
+    }
+
     fn do_step(&mut self, values: &mut Values, t: f64, h: f64, log: &Logger) -> StepOutcome {
         self.q_now.as_mut_slice().copy_from_slice(values.slice(self.q));
         self.dq_now.as_mut_slice().copy_from_slice(values.slice(self.dq));
@@ -344,17 +368,31 @@ impl Model for GravityPd {
         if ticks.is_empty() {
             return outcome;
         }
-        if !finite {
+        let absurd = (0..self.robot.nv).find(|&i| {
+            let l = &self.robot.joints[i].limits;
+            self.q_now[i] < l.lower - POSITION_MARGIN || self.q_now[i] > l.upper + POSITION_MARGIN
+        });
+        if !finite || absurd.is_some() {
             if !self.fault {
                 self.fault = true;
-                outcome = StepOutcome::Warning("a joint-state input is not finite; holding the last torque".into());
+                outcome = StepOutcome::Warning(match absurd.filter(|_| finite) {
+                    None => "a joint-state input is not finite; holding the last torque".into(),
+                    Some(i) => format!(
+                        "q[{}] = {} rad is more than {POSITION_MARGIN} rad outside the limits [{}, {}] of joint '{}'; holding the last torque",
+                        i + 1,
+                        self.q_now[i],
+                        self.robot.joints[i].limits.lower,
+                        self.robot.joints[i].limits.upper,
+                        self.robot.joints[i].name
+                    ),
+                });
             }
             values.set(self.input_fault, true);
             return outcome;
         }
         if self.fault {
             self.fault = false;
-            log.event(format_args!("GravityPD at t = {t} s: inputs finite again"));
+            log.event(format_args!("GravityPD at t = {t} s: inputs valid again"));
         }
         // The law is memoryless and the inputs are held over the step, so every tick of this step
         // gives the same torque; the last tick's torque is the output.
@@ -397,6 +435,7 @@ impl Model for GravityPd {
         self.clock.load(input)?;
         self.fault = input.bool()?;
         input.f64s_into(self.tau_now.as_mut_slice())?;
+        self.check_finite(values, &[("Kp", self.kp), ("Kd", self.kd), ("tau_max", self.tau_max), ("gravity", self.gravity_param)])?;
         let g = values.slice(self.gravity_param);
         self.robot.gravity = crate::dynamics::Vec3::new(g[0], g[1], g[2]);
         Ok(())

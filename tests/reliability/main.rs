@@ -1,0 +1,20 @@
+//! Reliability and security of the FMUs (issue 7), through the C ABI of the built cdylib
+//! (`target/<profile>/deps/libtandem.so`, loaded with libloading as an importer would):
+//! non-finite and absurd inputs, invalid parameters, API misuse, hostile resources (in child
+//! processes under an address-space limit, a timeout and strace), the fuzz targets' regression
+//! inputs, parallel instances and a 1e6-step endurance run.
+//!
+//! Run: `cargo test --release --test reliability` (needs `cc`; `strace` is installed with
+//! apt-get when missing and the test runs as root).
+
+#[path = "../fmi2/common.rs"]
+mod common;
+
+mod child;
+mod endurance;
+mod fuzz_regressions;
+mod hostile;
+mod misuse;
+mod nonfinite;
+mod params;
+mod support;
