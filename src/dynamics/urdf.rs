@@ -32,9 +32,81 @@ pub fn parse_urdf(text: &str) -> Result<Model, ModelError> {
     if text.contains("<!DOCTYPE") || text.contains("<!ENTITY") {
         return Err(ModelError::Unsafe("document type declarations and entities are not accepted".into()));
     }
+    check_structure(text)?;
     check_joint_types(text)?;
     let robot = urdf_rs::read_from_string(text).map_err(|e| ModelError::Parse(e.to_string()))?;
     build_model(&robot)
+}
+
+/// Deepest element nesting accepted (a URDF needs about 6 levels; the XML deserializer recurses
+/// once per level, so a deeper document could overflow the host's stack).
+pub const MAX_DEPTH: usize = 64;
+
+/// One pass over the text before the XML parser sees it: refuses nesting deeper than
+/// [`MAX_DEPTH`], more than [`MAX_LINKS`] `<link>` and more than twice as many `<joint>`
+/// elements (so neither a deep document nor a huge number of links costs more than this scan). Comments, CDATA, processing instructions
+/// and quoted attribute values are skipped.
+fn check_structure(text: &str) -> Result<(), ModelError> {
+    let b = text.as_bytes();
+    let (mut depth, mut links, mut joints, mut i) = (0usize, 0usize, 0usize, 0usize);
+    let skip_to = |from: usize, end: &str| text[from..].find(end).map_or(b.len(), |e| from + e + end.len());
+    while let Some(off) = text[i..].find('<') {
+        let start = i + off;
+        let rest = &text[start..];
+        if rest.starts_with("<!--") {
+            i = skip_to(start + 4, "-->");
+            continue;
+        }
+        if rest.starts_with("<![CDATA[") {
+            i = skip_to(start + 9, "]]>");
+            continue;
+        }
+        if rest.starts_with("<?") || rest.starts_with("<!") {
+            i = skip_to(start + 2, ">");
+            continue;
+        }
+        // find the end of the tag, skipping quoted attribute values
+        let mut j = start + 1;
+        let mut quote = None;
+        while j < b.len() {
+            match (quote, b[j]) {
+                (None, b'"' | b'\'') => quote = Some(b[j]),
+                (Some(q), c) if c == q => quote = None,
+                (None, b'>') => break,
+                _ => {}
+            }
+            j += 1;
+        }
+        let closing = rest.starts_with("</");
+        let self_closing = j > start + 1 && b[j - 1] == b'/';
+        if closing {
+            depth = depth.saturating_sub(1);
+        } else if !self_closing {
+            depth += 1;
+            if depth > MAX_DEPTH {
+                return Err(ModelError::Unsafe(format!("elements nested deeper than {MAX_DEPTH} levels")));
+            }
+        }
+        let named = |name: &str| {
+            rest[1..].starts_with(name)
+                && rest[1 + name.len()..].starts_with(|c: char| c.is_whitespace() || c == '/' || c == '>')
+        };
+        if !closing && named("link") {
+            links += 1;
+            if links > MAX_LINKS {
+                return Err(ModelError::Unsafe(format!("more than {MAX_LINKS} links")));
+            }
+        }
+        // a tree has one joint per link; <transmission> elements refer to joints once more
+        if !closing && named("joint") {
+            joints += 1;
+            if joints > 2 * MAX_LINKS {
+                return Err(ModelError::Unsafe(format!("more than {} joint elements", 2 * MAX_LINKS)));
+            }
+        }
+        i = (j + 1).min(b.len());
+    }
+    Ok(())
 }
 
 /// Names the joint whose `type` is unknown (urdf-rs would only say "unknown variant").

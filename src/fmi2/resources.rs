@@ -86,9 +86,22 @@ fn percent_decode(s: &[u8]) -> Result<Vec<u8>, String> {
     Ok(out)
 }
 
-/// Reads `dir/config.toml` (size-checked first).
+/// Reads `dir/config.toml` (size-checked first; a symbolic link that leaves the folder is refused,
+/// as for every other resource file).
 pub fn read_config(dir: &Path) -> Result<String, String> {
     let path = dir.join(CONFIG_FILE);
+    let real = path
+        .canonicalize()
+        .map_err(|e| format!("cannot read the configuration '{}': {e}", path.display()))?;
+    let root = dir.canonicalize().map_err(|e| format!("resources folder '{}': {e}", dir.display()))?;
+    if !real.starts_with(&root) {
+        return Err(format!(
+            "'{}' resolves to '{}', outside the resources folder",
+            path.display(),
+            real.display()
+        ));
+    }
+    let path = real;
     let meta =
         std::fs::metadata(&path).map_err(|e| format!("cannot read the configuration '{}': {e}", path.display()))?;
     if !meta.is_file() {

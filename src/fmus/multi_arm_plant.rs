@@ -120,6 +120,8 @@ impl Model for MultiArmPlantFmu {
             stop_time: Option<f64>,
         }
         let cfg: Config = ctx.config()?;
+        // checked before the URDFs are parsed (one parse per arm)
+        MultiArmPlant::validate(&cfg.plant).map_err(|e| e.to_string())?;
         let mut robots = Vec::new();
         for a in &cfg.plant.arms {
             let text = ctx.read_text(&a.urdf)?;

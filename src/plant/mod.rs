@@ -174,6 +174,10 @@ pub struct ObjectState {
     pub omega: Vec3,
 }
 
+/// Largest number of arms a plant accepts (a configuration that lists thousands would cost
+/// seconds and hundreds of MB before anything else is checked).
+pub const MAX_ARMS: usize = 16;
+
 /// The plant: arms, object, plate.
 #[derive(Clone, Debug)]
 pub struct MultiArmPlant {
@@ -269,8 +273,8 @@ impl MultiArmPlant {
 
     /// Checks every physical parameter (positive masses, inertias, stiffnesses; finite values).
     pub fn validate(c: &PlantConfig) -> Result<(), PlantError> {
-        if c.arms.is_empty() {
-            return Err(param_err("arms", 0, "at least one arm"));
+        if c.arms.is_empty() || c.arms.len() > MAX_ARMS {
+            return Err(param_err("arms", c.arms.len(), &format!("between 1 and {MAX_ARMS} arms")));
         }
         let o = &c.object;
         if !(o.mass.is_finite() && o.mass > 0.0) {

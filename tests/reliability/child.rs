@@ -118,7 +118,7 @@ pub fn run_child(env: &[(&str, String)], limits: Limits) -> ChildRun {
     let stderr = String::from_utf8_lossy(&out.stderr).into_owned();
     let result = stdout
         .lines()
-        .find_map(|l| l.strip_prefix("CHILD-RESULT "))
+        .find_map(|l| l.find("CHILD-RESULT ").map(|i| &l[i + 13..]))
         .and_then(|j| serde_json::from_str(j).ok());
     use std::os::unix::process::ExitStatusExt;
     ChildRun {

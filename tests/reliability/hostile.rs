@@ -143,7 +143,7 @@ fn cases() -> Vec<Case> {
         }
         s.push_str("</robot>\n");
         folder(d, &gravity_config(), Some(&s))
-    }), &["models/iiwa14.urdf", "links, more than the 512 allowed"]);
+    }), &["models/iiwa14.urdf", "more than 512 links"]);
     add("URDF of 500 revolute joints", with_urdf(chain_urdf(500, "revolute")), &["models/iiwa14.urdf", "more than the supported 64"]);
     add("billion laughs", with_urdf(format!(
         "<?xml version=\"1.0\"?>\n<!DOCTYPE lolz [\n<!ENTITY lol \"lol\">\n{}]>\n<robot name=\"&lol9;\"/>",
@@ -181,7 +181,17 @@ fn cases() -> Vec<Case> {
         "<robot name=\"deep\"><link name=\"a\">{}{}</link></robot>",
         "<x>".repeat(100_000),
         "</x>".repeat(100_000)
-    )), &["models/iiwa14.urdf"]);
+    )), &["models/iiwa14.urdf", "elements nested deeper than 64 levels"]);
+    add("URDF of 4 MB joints (100k joints)", Box::new(|d: &Path| {
+        let mut s = String::from("<robot name=\"many\"><link name=\"a\"/>\n");
+        let mut i = 0;
+        while s.len() < (4 << 20) - 128 {
+            s.push_str(&format!("<joint name=\"j{i}\" type=\"fixed\"><parent link=\"a\"/><child link=\"b\"/></joint>\n"));
+            i += 1;
+        }
+        s.push_str("</robot>\n");
+        folder(d, &gravity_config(), Some(&s))
+    }), &["models/iiwa14.urdf", "more than 1024 joint elements"]);
     add("mesh path with ..", with_urdf(iiwa_with(
         "<link name=\"evil\"><visual><geometry><mesh filename=\"../../outside-secret.txt\"/></geometry></visual></link>"
     )), &["mesh '../../outside-secret.txt' outside the resources folder"]);
@@ -280,7 +290,15 @@ fn cases() -> Vec<Case> {
         let rest_start = rest.find("[object]").unwrap();
         let config = format!("{}{}{}", &text[..i], arm.repeat(5000), &rest[rest_start..]);
         folder(d, &config, Some(&iiwa()))
-    }), &["arms"]);
+    }), &["config.toml", "more than the 1048576 allowed"]);
+    add("plant with 4000 arms (under the size bound)", Box::new(|d: &Path| {
+        let text = std::fs::read_to_string(repo().join("configs/MultiArmPlant.toml")).unwrap();
+        let i = text.find("[[arms]]").unwrap();
+        let j = text[i + 1..].find("[[arms]]").unwrap() + i + 1;
+        let rest = &text[j..];
+        let config = format!("{}{}{}", &text[..i], text[i..j].repeat(4000), &rest[rest.find("[object]").unwrap()..]);
+        folder(d, &config, Some(&iiwa()))
+    }), &["arms", "4000", "between 1 and 16 arms"]);
     add("XInclude of a file outside (inert)", Box::new(|d: &Path| {
         let secret = outside_secret(d);
         let urdf = iiwa_with(&format!(
@@ -369,7 +387,10 @@ fn hostile_resources_give_a_null_instance_in_bounded_time_and_memory_and_read_no
             }
             if OPENING.contains(&name.as_str()) {
                 opened.push(path.clone());
-                if !inside(path) && !is_system(path) {
+                // the file the kernel opened: the path with its symlinks resolved (the folder is
+                // still there); a link inside the folder that points out of it counts as outside
+                let real = std::fs::canonicalize(path).map(|p| p.to_string_lossy().into_owned()).unwrap_or(path.clone());
+                if (!inside(path) || !inside(&real)) && !is_system(path) {
                     failures.push(format!("{}: {name}(\"{path}\") = {result}: opened outside the resources folder", case.name));
                 }
             } else if !inside(path) && !canon.starts_with(path) && !res_dir.starts_with(path) {

@@ -10,6 +10,16 @@
 #[path = "../fmi2/common.rs"]
 mod common;
 
+// the fuzz targets' logic, run on their seeds and regression inputs by fuzz_regressions
+#[path = "../../fuzz/logic/config_loader.rs"]
+mod config_loader;
+#[path = "../../fuzz/logic/fmi_calls.rs"]
+mod fmi_calls;
+#[path = "../../fuzz/logic/fmu_state.rs"]
+mod fmu_state;
+#[path = "../../fuzz/logic/harness.rs"]
+mod harness;
+
 mod child;
 mod endurance;
 mod fuzz_regressions;
