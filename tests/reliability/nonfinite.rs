@@ -8,7 +8,7 @@
 //! torque goes to the documented safe torque; valid inputs again clear the flag as documented.
 //! Plant: a non-finite torque gives fmi2Discard and leaves the state unchanged.
 
-use tandem::dynamics::{Data, gravity, parse_urdf};
+use tandem::dynamics::{Data, compute_all_terms, gravity, parse_urdf};
 use tandem::fmi2::ffi::FMI2_LAST_SUCCESSFUL_TIME;
 use tandem::fmi2::variables::{Causality, VarType};
 
@@ -18,12 +18,12 @@ use crate::support::*;
 /// How one controller FMU reports and handles a fault.
 struct Spec {
     config: &'static str,
-    /// vector base names of one arm's joint inputs
-    q: &'static str,
-    dq: &'static str,
+    /// vector base names of the joint inputs, one per arm (the cases corrupt the first arm's)
+    q: &'static [&'static str],
+    dq: &'static [&'static str],
     /// a wrench input (first element used), if the FMU has one
     wrench: Option<&'static str>,
-    /// a desired-trajectory input and the Integer parameters that make the FMU read it
+    /// a desired-trajectory input and the Integer or Boolean parameters that make the FMU read it
     trajectory: Option<(&'static str, &'static [(&'static str, i32)])>,
     /// torque outputs (vector base names)
     tau: &'static [&'static str],
@@ -34,7 +34,8 @@ struct Spec {
     recover_log: &'static str,
     /// periods the last torque is held (None: held until the inputs are valid again)
     hold_periods: Option<usize>,
-    /// the safe torque the policy ends at, from the inputs (q_valid: last valid q; q, dq: now)
+    /// the safe torque the policy ends at, from the inputs (q_valid: last valid q; q, dq: now;
+    /// all arms' joints one after the other)
     safe: Option<fn(&Resources, &[f64], &[f64], &[f64]) -> Vec<f64>>,
     /// periods the policy needs to reach the safe torque
     settle_periods: usize,
@@ -72,11 +73,51 @@ fn multi_point_safe(res: &Resources, q_valid: &[f64], q: &[f64], dq: &[f64]) -> 
         .collect()
 }
 
+fn multi_arm_flag(f: &Fmu, res: &Resources) -> bool {
+    f.get_ints(&[res.vr("status")]).1[0] & 1 != 0
+}
+
+/// τ_safe = g(q) − d ⊙ q̇ per arm of the multi-arm fault policy (src/control/multi_arm/safety.rs):
+/// q this step's when the arm's whole state is valid (finite, within the limits ± margin,
+/// |q̇| ≤ factor × velocity limit), else the last valid one; d_i = min(d_safe, ½ M_ii(q) / h);
+/// q̇_i this step's when finite and plausible, else 0; clamped to the torque limits. Both arms
+/// have their bases turned about the world z axis only, so gravity is the same in their frames.
+fn multi_arm_safe(res: &Resources, q_valid: &[f64], q: &[f64], dq: &[f64]) -> Vec<f64> {
+    let model = parse_urdf(&std::fs::read_to_string(res.dir.join("models/iiwa14.urdf")).unwrap()).unwrap();
+    let mut data = Data::new(&model);
+    let n = model.nv;
+    let (d_safe, margin, vfactor, h) = (
+        start_real(res, "fault.safe_damping"),
+        start_real(res, "fault.position_margin"),
+        start_real(res, "fault.velocity_factor"),
+        start_real(res, "control_period"),
+    );
+    let mut out = Vec::new();
+    for arm in 0..2 {
+        let r = arm * n..(arm + 1) * n;
+        let (qn, dqn) = (&q[r.clone()], &dq[r.clone()]);
+        let plausible = |i: usize| dqn[i].is_finite() && dqn[i].abs() <= vfactor * model.joints[i].limits.velocity;
+        let valid = (0..n).all(|i| {
+            let l = &model.joints[i].limits;
+            qn[i].is_finite() && qn[i] >= l.lower - margin && qn[i] <= l.upper + margin && plausible(i)
+        });
+        let q_at = if valid { qn } else { &q_valid[r] };
+        compute_all_terms(&model, &mut data, q_at, &vec![0.0; n]);
+        for i in 0..n {
+            let d = d_safe.min(0.5 * data.mass_matrix[(i, i)] / h);
+            let v = if plausible(i) { dqn[i] } else { 0.0 };
+            let lim = start_real(res, &format!("arm{}.torque_limits[{}]", arm + 1, i + 1));
+            out.push((data.gravity_torque[i] - d * v).clamp(-lim, lim));
+        }
+    }
+    out
+}
+
 fn specs() -> Vec<Spec> {
     let mp = |config| Spec {
         config,
-        q: "q",
-        dq: "dq",
+        q: &["q"],
+        dq: &["dq"],
         wrench: Some("ee.force"),
         trajectory: Some(("ee.x_d", &[("ee_trajectory", 0)])),
         tau: &["tau"],
@@ -91,8 +132,8 @@ fn specs() -> Vec<Spec> {
     vec![
         Spec {
             config: "GravityPD.toml",
-            q: "q",
-            dq: "dq",
+            q: &["q"],
+            dq: &["dq"],
             wrench: None,
             trajectory: Some(("q_d", &[])),
             tau: &["tau"],
@@ -106,6 +147,23 @@ fn specs() -> Vec<Spec> {
         },
         mp("MultiPointImpedance.toml"),
         mp("MultiPointImpedance_iiwa14.toml"),
+        Spec {
+            config: "MultiArmImpedance.toml",
+            q: &["arm1.q", "arm2.q"],
+            dq: &["arm1.dq", "arm2.dq"],
+            wrench: Some("arm1.ft.force"),
+            trajectory: Some(("desired.position", &[("trajectory.use_builtin", 0)])),
+            tau: &["arm1.tau", "arm2.tau"],
+            flagged: multi_arm_flag,
+            fault_log: "multi-arm controller fault",
+            recover_log: "resuming control",
+            hold_periods: Some(5),
+            safe: Some(multi_arm_safe),
+            // hold 5 periods, then a ramp of fault.ramp_time = 0.5 s
+            settle_periods: 5 + 500,
+            // 10 valid periods, then the 0.5 s blend back (the flag covers it)
+            recovery_periods: 10 + 500,
+        },
     ]
 }
 
@@ -129,11 +187,18 @@ fn run_case(spec: &Spec, what: &str, input: &str, bad: f64, ints: &[(&str, i32)]
     assert_eq!(f.setup(0.0, None), OK);
     assert_eq!(f.enter(), OK);
     for (n, x) in ints {
-        assert_eq!(f.set_ints(&[res.vr(n)], &[*x]), OK, "{n}");
+        let vr = res.vr(n);
+        let s = if res.table.by_vr(vr).unwrap().ty == VarType::Boolean {
+            f.set_bools(&[vr], &[*x])
+        } else {
+            f.set_ints(&[vr], &[*x])
+        };
+        assert_eq!(s, OK, "{n}");
     }
     assert_eq!(f.exit(), OK, "{:?}", f.errors());
     let tau = tau_vrs(spec, &res);
-    let (qv, dqv) = (vec_vrs(&res, spec.q), vec_vrs(&res, spec.dq));
+    let all = |bases: &[&str]| -> Vec<u32> { bases.iter().flat_map(|b| vec_vrs(&res, b)).collect() };
+    let (qv, dqv) = (all(spec.q), all(spec.dq));
     let bad_vr = res.vr(input);
     let mut d = Driver::new(&res);
     let mut k = 0;
@@ -209,11 +274,11 @@ fn run_case(spec: &Spec, what: &str, input: &str, bad: f64, ints: &[(&str, i32)]
 
 fn cases(spec: &Spec) -> Vec<(String, String, f64, Vec<(&'static str, i32)>)> {
     let mut c = vec![
-        ("NaN joint angle".to_string(), format!("{}[1]", spec.q), f64::NAN, vec![]),
-        ("+Inf joint angle".to_string(), format!("{}[2]", spec.q), f64::INFINITY, vec![]),
-        ("NaN joint velocity".to_string(), format!("{}[3]", spec.dq), f64::NAN, vec![]),
-        ("-Inf joint velocity".to_string(), format!("{}[1]", spec.dq), f64::NEG_INFINITY, vec![]),
-        ("joint angle far outside its limits".to_string(), format!("{}[1]", spec.q), 100.0, vec![]),
+        ("NaN joint angle".to_string(), format!("{}[1]", spec.q[0]), f64::NAN, vec![]),
+        ("+Inf joint angle".to_string(), format!("{}[2]", spec.q[0]), f64::INFINITY, vec![]),
+        ("NaN joint velocity".to_string(), format!("{}[3]", spec.dq[0]), f64::NAN, vec![]),
+        ("-Inf joint velocity".to_string(), format!("{}[1]", spec.dq[0]), f64::NEG_INFINITY, vec![]),
+        ("joint angle far outside its limits".to_string(), format!("{}[1]", spec.q[0]), 100.0, vec![]),
     ];
     if let Some(w) = spec.wrench {
         c.push(("NaN wrench".into(), format!("{w}[1]"), f64::NAN, vec![]));
@@ -246,6 +311,11 @@ fn multi_point_planar3_non_finite_and_absurd_inputs() {
 #[test]
 fn multi_point_iiwa14_non_finite_and_absurd_inputs() {
     run_all("MultiPointImpedance_iiwa14.toml");
+}
+
+#[test]
+fn multi_arm_non_finite_and_absurd_inputs() {
+    run_all("MultiArmImpedance.toml");
 }
 
 /// The plant FMU: a non-finite torque input gives fmi2Discard (the step did not happen), the

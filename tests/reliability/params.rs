@@ -156,3 +156,38 @@ fn plant_invalid_parameters() {
     rejected_at_init(c, &[("gravity[2]", f64::INFINITY)], &[], &["gravity", "must be finite"]);
     rejected_at_init(c, &[("grasp.stiffness", f64::INFINITY)], &[], &["grasp.stiffness", "inf"]);
 }
+
+/// The cooperative controller. Its grasp matrix W = [W_1 W_2], W_k = [[I, 0], [S(r_k), I]], has
+/// rank 6 for any sticks r_k (each block is invertible), so no stick makes it rank-deficient:
+/// the sticks are only required to be finite (checked below).
+#[test]
+fn multi_arm_invalid_parameters() {
+    let c = "MultiArmImpedance.toml";
+    // alpha <= 1 (eq. 22: the impedance mass alpha m_e must exceed the object's)
+    tunable_rejected(c, &[("object_impedance.alpha_p", 1.0)], &["object_impedance.alpha_p", "1", "> 1"]);
+    tunable_rejected(c, &[("object_impedance.alpha_eps", 0.5)], &["object_impedance.alpha_eps", "0.5", "> 1"]);
+    // stiffness: a principal stiffness <= 0 (not positive definite), axes not orthonormal
+    tunable_rejected(
+        c,
+        &[("object_impedance.stiffness_p.principal[2]", -5.0)],
+        &["object_impedance.stiffness_p", "-5"],
+    );
+    tunable_rejected(
+        c,
+        &[("internal_impedance.stiffness_eps.axes[2,1]", 0.4)],
+        &["internal_impedance.stiffness_eps", "orthonormal"],
+    );
+    // damping: not symmetric, not positive definite
+    tunable_rejected(c, &[("object_impedance.damping_eps[1,3]", 7.0)], &["object_impedance.damping_eps", "symmetric"]);
+    tunable_rejected(c, &[("internal_impedance.damping_p[3,3]", -1.0)], &["internal_impedance.damping_p", "positive definite"]);
+    // mass and inertia: zero or negative
+    tunable_rejected(c, &[("object.mass", -2.0)], &["object.mass", "-2", "> 0"]);
+    tunable_rejected(c, &[("object.inertia[2,2]", 0.0)], &["object.inertia", "positive definite"]);
+    tunable_rejected(c, &[("internal_impedance.mass_p[1,1]", -10.0)], &["internal_impedance.mass_p", "positive definite"]);
+    // control period: zero or negative (declared minimum 1e-6 s)
+    rejected_when_set(c, "control_period", 0.0, false, &["parameter 'control_period' = 0 is below its minimum 0.000001"]);
+    rejected_when_set(c, "control_period", -1e-3, false, &["parameter 'control_period' = -0.001 is below its minimum"]);
+    // sticks: non-finite (fixed parameters: checked at fmi2ExitInitializationMode)
+    rejected_when_set(c, "arm1.stick[2]", f64::NAN, false, &["parameter 'arm1.stick[2]' = NaN rejected"]);
+    rejected_at_init(c, &[("arm2.stick[3]", f64::INFINITY)], &[], &["arm2.stick", "inf", "finite"]);
+}
