@@ -2,13 +2,13 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="GravityPD"
-  guid="{d894ce7f-16c1-d258-b705-9fc0a1b8fbec}"
+  guid="{a5794c9d-abfa-4b46-f44a-093d6d59e1a8}"
   description="Gravity compensation plus joint PD control of the 7-joint arm &apos;iiwa14&apos;"
   author="tandem contributors"
   version="0.1.0"
   license="Apache-2.0"
   generationTool="tandem 0.1.0 (Rust FMI 2.0 layer)"
-  generationDateAndTime="2026-12-13T03:57:41Z"
+  generationDateAndTime="2026-12-13T07:02:10Z"
   variableNamingConvention="structured"
   numberOfEventIndicators="0">
   <CoSimulation
@@ -190,7 +190,7 @@
     <ScalarVariable name="saturated" valueReference="43" description="number of joints at their torque limit" causality="output" variability="discrete" initial="exact">
       <Integer start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="input_fault" valueReference="44" description="an input is not finite; the last torque is held" causality="output" variability="discrete" initial="exact">
+    <ScalarVariable name="input_fault" valueReference="44" description="an input is not finite or a joint angle is absurd; the last torque is held" causality="output" variability="discrete" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
     <ScalarVariable name="Kp[1]" valueReference="45" description="stiffness of joint iiwa_joint_1" causality="parameter" variability="tunable">
