@@ -377,9 +377,9 @@ pub fn run(data: &[u8]) {
                 },
                 _ => {
                     // FreeInstance (twice sometimes), then calls on the freed handle
-                    fmi2FreeInstance(c);
+                    crate::harness::free_instance(c);
                     if b.bool() {
-                        fmi2FreeInstance(c);
+                        crate::harness::free_instance(c);
                     }
                     let mut y = 0.0;
                     assert_eq!(fmi2GetReal(c, [0u32].as_ptr(), 1, &mut y), ERROR, "a freed handle answers fmi2Error");
@@ -391,6 +391,6 @@ pub fn run(data: &[u8]) {
         }
     }
     if !freed {
-        unsafe { fmi2FreeInstance(c) };
+        crate::harness::free_instance(c);
     }
 }

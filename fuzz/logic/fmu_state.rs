@@ -104,6 +104,6 @@ pub fn run(data: &[u8]) {
                 }
             }
         }
-        fmi2FreeInstance(c);
+        crate::harness::free_instance(c);
     }
 }

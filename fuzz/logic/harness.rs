@@ -91,6 +91,20 @@ extern "C" fn sink(_env: *mut c_void, name: *const c_char, status: c_int, cat: *
     LOGGED.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
 }
 
+/// Component pointers after fmi2FreeInstance, kept as an importer keeps a stale pointer: the
+/// layer never deallocates the 16-byte handle behind a component (so a stale pointer is detected,
+/// src/fmi2/exports.rs); holding the pointer here tells LeakSanitizer that this retention is
+/// deliberate. The instance the handle owned is dropped by FreeInstance and is not reachable
+/// from here, so a leak of it would still be reported.
+static RETAINED: std::sync::Mutex<Vec<usize>> = std::sync::Mutex::new(Vec::new());
+
+/// fmi2FreeInstance, then the pointer is retained (see [`RETAINED`]).
+pub fn free_instance(c: tandem::fmi2::ffi::fmi2Component) {
+    // SAFETY: `c` came from fmi2Instantiate; a second free is detected by the layer
+    unsafe { tandem::fmi2::exports::fmi2FreeInstance(c) };
+    RETAINED.lock().unwrap_or_else(|e| e.into_inner()).push(c as usize);
+}
+
 pub fn callbacks() -> fmi2CallbackFunctions {
     // SAFETY: see `sink` (same registers on x86-64 System V; the fuzz targets build only there)
     let logger: LoggerFn = unsafe { std::mem::transmute(sink as extern "C" fn(_, _, _, _, _, _)) };
