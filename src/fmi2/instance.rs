@@ -695,6 +695,12 @@ impl Instance {
             Ok(d) => d,
             Err(e) => return self.error(call, format_args!("{e}")),
         };
+        // a state (from a file, or forged with a valid checksum) must not smuggle in parameter
+        // values that fmi2SetReal/fmi2SetInteger would refuse (found by fuzzing: a negative
+        // torque limit made a clamp panic in the next step)
+        if let Err(e) = parameters_within_bounds(&self.built.table, &d.values) {
+            return self.error(call, format_args!("the saved state is refused: {e}"));
+        }
         self.values = d.values;
         let mut r = StateReader::new(d.model);
         let loaded = self
@@ -792,4 +798,27 @@ struct DecodedState<'b> {
     initial_dirty: bool,
     values: Values,
     model: &'b [u8],
+}
+
+/// Every Real or Integer parameter of `values` passes the checks of fmi2SetReal/fmi2SetInteger:
+/// not NaN, within the declared `min`/`max`.
+fn parameters_within_bounds(table: &VariableTable, values: &Values) -> Result<(), String> {
+    for v in table.variables.iter().filter(|v| v.causality == Causality::Parameter) {
+        let x = match v.ty {
+            VarType::Real => values.real.get(v.index as usize).copied(),
+            VarType::Integer => values.integer.get(v.index as usize).map(|&i| i as f64),
+            _ => continue,
+        };
+        let Some(x) = x else { return Err(format!("parameter '{}' is missing", v.name)) };
+        if x.is_nan() {
+            return Err(format!("parameter '{}' = NaN", v.name));
+        }
+        if let Some(lo) = v.min.filter(|&lo| x < lo) {
+            return Err(format!("parameter '{}' = {x} is below its minimum {lo}", v.name));
+        }
+        if let Some(hi) = v.max.filter(|&hi| x > hi) {
+            return Err(format!("parameter '{}' = {x} is above its maximum {hi}", v.name));
+        }
+    }
+    Ok(())
 }

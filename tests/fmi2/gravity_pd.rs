@@ -106,7 +106,8 @@ fn the_step_loop_does_not_allocate() {
     COUNTING.with(|c| c.set(true));
     for k in 0..1000 {
         for (i, x) in qs.iter_mut().enumerate() {
-            *x = 0.001 * (k * (i + 1)) as f64;
+            // within the joint limits (GravityPD flags angles more than 0.5 rad outside them)
+            *x = 0.001 * ((k * (i + 1)) % 1000) as f64;
         }
         let s1 = inst.set::<f64>(Call::SetReal, &q, |i| qs[i]);
         let s2 = inst.do_step(t, 1e-3);

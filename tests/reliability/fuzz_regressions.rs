@@ -40,16 +40,40 @@ fn pseudo_random(n: usize, max_len: usize, seed: u64) -> Vec<Vec<u8>> {
         .collect()
 }
 
+thread_local! {
+    /// panics raised on this thread, also those the FMI layer catches and turns into fmi2Error
+    /// (libFuzzer aborts on any panic; this makes the replay as strict)
+    static PANICS: std::cell::Cell<usize> = const { std::cell::Cell::new(0) };
+}
+
+fn count_panics() {
+    static HOOK: std::sync::Once = std::sync::Once::new();
+    HOOK.call_once(|| {
+        let previous = std::panic::take_hook();
+        std::panic::set_hook(Box::new(move |info| {
+            PANICS.with(|p| p.set(p.get() + 1));
+            previous(info);
+        }));
+    });
+}
+
+fn run_one(target: &str, what: &str, f: fn(&[u8]), bytes: &[u8]) {
+    let before = PANICS.with(|p| p.get());
+    f(bytes);
+    let after = PANICS.with(|p| p.get());
+    assert_eq!(after, before, "{target}: {what} panicked inside the FMU (caught by the layer, a crash under libFuzzer)");
+}
+
 fn run_all(target: &str, f: fn(&[u8]), random: usize, max_len: usize, min_files: usize) {
+    count_panics();
     let files = inputs(target);
     assert!(files.len() >= min_files, "{target}: {} seed/regression files, expected at least {min_files}", files.len());
     for (path, bytes) in &files {
         eprintln!("{target}: {}", path.display());
-        f(bytes);
+        run_one(target, &path.display().to_string(), f, bytes);
     }
     for (i, bytes) in pseudo_random(random, max_len, 0x9e37_79b9_7f4a_7c15 ^ target.len() as u64).iter().enumerate() {
-        let _ = i;
-        f(bytes);
+        run_one(target, &format!("pseudo-random input {i}"), f, bytes);
     }
     eprintln!("{target}: {} files and {random} pseudo-random inputs ran without a failure", files.len());
 }
