@@ -28,6 +28,10 @@ use tandem::control::multi_point as mp;
 mod fmu;
 #[path = "support/scenarios.rs"]
 mod scenarios;
+// damped-least-squares IK and model loading shared with the controller tests
+#[allow(dead_code)]
+#[path = "../tests/control/multi_arm/helpers.rs"]
+mod helpers;
 
 use scenarios::*;
 

@@ -14,13 +14,13 @@
 
 #![allow(dead_code)]
 
-use nalgebra::{DMatrix, DVector, Vector6};
+use nalgebra::DVector;
 use std::path::{Path, PathBuf};
 use tandem::control::multi_arm::config::ArmConfig;
 use tandem::control::multi_arm::{Inputs, Mode, Motion, MultiArmConfig, MultiArmController, Quaternion};
 use tandem::control::multi_point as mp;
 use tandem::dynamics::spatial::{Mat3, Pose, Vec3, Vec6};
-use tandem::dynamics::{Data, Model, compute_all_terms, forward_dynamics, frame_jacobian, load_urdf_file};
+use tandem::dynamics::{Data, compute_all_terms, forward_dynamics, load_urdf_file};
 
 pub fn repo() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
@@ -133,40 +133,6 @@ pub fn multi_arm_config(mode: Mode, n_arms: usize, kind: &ArmKind) -> MultiArmCo
     cfg
 }
 
-/// Joint angles that put `frame` at `target` (model base frame) by damped least squares.
-pub fn solve_ik(model: &Model, frame: usize, target: &Pose, seed: &[f64]) -> Vec<f64> {
-    let n = model.nv;
-    let mut data = Data::new(model);
-    let mut q = seed.to_vec();
-    let dq = vec![0.0; n];
-    let mut jac = DMatrix::zeros(6, n);
-    let target_q = Quaternion::from_rotation_matrix(&target.rot);
-    for _ in 0..2000 {
-        compute_all_terms(model, &mut data, &q, &dq);
-        let pose = data.frame_pose[frame];
-        let q_err = Quaternion::from_rotation_matrix(&pose.rot)
-            .relative_to_self(&target_q)
-            .with_positive_scalar();
-        let e_p = target.pos - pose.pos;
-        let e_o = pose.rot * q_err.to_rotation_vector();
-        let err = Vector6::new(e_p.x, e_p.y, e_p.z, e_o.x, e_o.y, e_o.z);
-        if err.norm() < 1e-12 {
-            return q;
-        }
-        frame_jacobian(model, &data, frame, &mut jac);
-        let jjt = &jac * jac.transpose() + DMatrix::identity(6, 6) * 1e-6;
-        let step = jac.transpose()
-            * jjt
-                .lu()
-                .solve(&DMatrix::from_column_slice(6, 1, err.as_slice()))
-                .unwrap();
-        for i in 0..n {
-            q[i] += step[i].clamp(-0.2, 0.2);
-        }
-    }
-    panic!("IK did not converge for {}", model.name);
-}
-
 /// A multi-arm controller and one period of inputs.
 pub struct MultiArmScenario {
     pub config: MultiArmConfig,
@@ -202,7 +168,7 @@ pub fn multi_arm(mode: Mode, n_arms: usize, kind: &ArmKind) -> MultiArmScenario 
             pos: box_centre - stick,
         };
         let target_base = base.inverse().compose(&target_world);
-        q_grasp.push(solve_ik(&model, flange, &target_base, &kind.seed));
+        q_grasp.push(super::helpers::solve_ik(&model, flange, &target_base, &kind.seed));
     }
     let template = controller.new_inputs();
     let mut inputs = Vec::with_capacity(PERIOD_STEPS);

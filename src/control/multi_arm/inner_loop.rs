@@ -74,6 +74,24 @@ pub struct SingularityParams {
     pub max_damping: f64,
 }
 
+impl SingularityParams {
+    /// Fills the singularity part of `report` from w = √det(J Jᵀ) and σ_min: λ² = λ²_max (1 − (σ/σ₀)²)²
+    /// below σ₀, 0 above (C¹ at σ₀). Returns λ².
+    pub fn assess(&self, manipulability: f64, sigma: f64, report: &mut InnerLoopReport) -> f64 {
+        let damping = if sigma < self.sigma_threshold {
+            let u = 1.0 - (sigma / self.sigma_threshold).powi(2);
+            self.max_damping * u * u
+        } else {
+            0.0
+        };
+        report.manipulability = manipulability;
+        report.sigma_min = sigma;
+        report.damping = damping;
+        report.near_singular = sigma < self.sigma_threshold;
+        damping
+    }
+}
+
 impl Default for SingularityParams {
     fn default() -> Self {
         Self {
@@ -286,21 +304,11 @@ impl InnerLoop {
             }
             None => (0.0, 0.0),
         };
-        let sp = &self.singularity;
-        let damping = if sigma < sp.sigma_threshold {
-            let u = 1.0 - (sigma / sp.sigma_threshold).powi(2);
-            sp.max_damping * u * u
-        } else {
-            0.0
-        };
-        report.manipulability = w;
-        report.sigma_min = sigma;
-        report.damping = damping;
-        report.near_singular = sigma < sp.sigma_threshold;
+        let damping = self.singularity.assess(w, sigma, report);
         let chol = match Cholesky::new(lambda_inv + Matrix6::identity() * damping) {
             Some(c) => c,
             None => {
-                report.damping = sp.max_damping.max(damping);
+                report.damping = self.singularity.max_damping.max(damping);
                 Cholesky::new(lambda_inv + Matrix6::identity() * report.damping).ok_or(InnerLoopFailure)?
             }
         };

@@ -229,17 +229,7 @@ impl<const N: usize> Kernel<N> {
             }
             None => (0.0, 0.0),
         };
-        let sp = &inner.singularity;
-        let damping = if sigma < sp.sigma_threshold {
-            let u = 1.0 - (sigma / sp.sigma_threshold).powi(2);
-            sp.max_damping * u * u
-        } else {
-            0.0
-        };
-        report.manipulability = w;
-        report.sigma_min = sigma;
-        report.damping = damping;
-        report.near_singular = sigma < sp.sigma_threshold;
+        let damping = inner.singularity.assess(w, sigma, report);
         let damped = |d: f64| {
             let mut m = lambda_inv;
             for (i, row) in m.iter_mut().enumerate() {
@@ -250,7 +240,7 @@ impl<const N: usize> Kernel<N> {
         let (lc, invc) = match cholesky6(&damped(damping)) {
             Some(c) => c,
             None => {
-                report.damping = sp.max_damping.max(damping);
+                report.damping = inner.singularity.max_damping.max(damping);
                 cholesky6(&damped(report.damping)).ok_or(InnerLoopFailure)?
             }
         };

@@ -91,7 +91,7 @@ pub fn solve_ik(model: &Model, frame: usize, target: &Pose, q0: &[f64]) -> Vec<f
     let dq = vec![0.0; n];
     let mut jac = DMatrix::zeros(6, n);
     let target_q = Quaternion::from_rotation_matrix(&target.rot);
-    for _ in 0..500 {
+    for _ in 0..2000 {
         compute_all_terms(model, &mut data, &q, &dq);
         let pose = data.frame_pose[frame];
         let cur_q = Quaternion::from_rotation_matrix(&pose.rot);
