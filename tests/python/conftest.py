@@ -49,7 +49,8 @@ def repo_root() -> Path:
 def fmu_dir() -> Path:
     """build/fmus/, with every configured FMU present (built if one is missing)."""
     if any(not (FMU_DIR / f"{i}.fmu").is_file() for i in configured_identifiers()):
-        run_packager("--all", "--out", str(FMU_DIR))
+        # the committed copies in modelDescription/ are left alone (test_model_description_copies)
+        run_packager("--all", "--out", str(FMU_DIR), "--md-dir", str(REPO / "build" / "modelDescription"))
     return FMU_DIR
 
 
