@@ -147,7 +147,8 @@ fn variables_connect_one_to_one_with_the_plant_fmu() {
 
 /// SetReal of the inputs, fmi2DoStep and GetReal of the outputs allocate nothing over 1000
 /// control steps of the dual-iiwa14 controller (mode both, built-in trajectory), in closed loop
-/// with the plant FMU (whose calls are not counted). Counted on the Rust side of the C shells
+/// with the plant FMU, whose SetReal/DoStep/GetReal are counted separately and allocate nothing
+/// either. Counted on the Rust side of the C shells
 /// (the code the cdylib runs), on this thread only.
 #[test]
 fn the_dual_iiwa14_step_loop_allocates_nothing() {
@@ -193,6 +194,7 @@ fn the_dual_iiwa14_step_loop_allocates_nothing() {
     let mut travelled = 0.0f64;
     let mut worst_drift = 0.0f64;
     let mut allocations = 0usize;
+    let mut plant_allocations = 0usize;
     let mut t = 0.0;
     for _ in 0..1000 {
         assert_eq!(
@@ -214,12 +216,15 @@ fn the_dual_iiwa14_step_loop_allocates_nothing() {
             "{s1:?} {s2:?} {s3:?} {s4:?} {s5:?} {s6:?}"
         );
         assert_eq!(status[0], 0);
-        assert_eq!(plant.set::<f64>(Call::SetReal, &w.plant_tau, |i| tau[i]), Status::Ok);
-        assert_eq!(plant.do_step(t, H), Status::Ok);
-        assert_eq!(
-            plant.get::<f64, f64>(Call::GetReal, &pos, &mut box_pos, |x| *x),
-            Status::Ok
-        );
+        THREAD_ALLOCATIONS.with(|n| n.set(0));
+        COUNTING.with(|c| c.set(true));
+        let p1 = plant.set::<f64>(Call::SetReal, &w.plant_tau, |i| tau[i]);
+        let p2 = plant.do_step(t, H);
+        let p3 = plant.get::<f64, f64>(Call::GetReal, &pos, &mut box_pos, |x| *x);
+        let p4 = plant.get::<f64, f64>(Call::GetReal, &w.plant_out, &mut y, |x| *x);
+        COUNTING.with(|c| c.set(false));
+        plant_allocations += THREAD_ALLOCATIONS.with(|n| n.get());
+        assert!([p1, p2, p3, p4].iter().all(|s| *s == Status::Ok), "{p1:?} {p2:?} {p3:?} {p4:?}");
         // the box (plant) against the desired position the controller used at this step
         let e: f64 = (0..3).map(|i| (box_pos[i] - box_des[i]).powi(2)).sum::<f64>().sqrt();
         worst_drift = worst_drift.max(e);
@@ -229,7 +234,9 @@ fn the_dual_iiwa14_step_loop_allocates_nothing() {
     eprintln!(
         "MultiArmImpedance: {allocations} allocations in 1000 closed-loop steps; box moved {travelled:.4} m, within {worst_drift:.2e} m of the desired position"
     );
+    eprintln!("MultiArmPlant: {plant_allocations} allocations in 1000 steps (SetReal, DoStep, GetReal)");
     assert_eq!(allocations, 0, "allocations in 1000 control steps");
+    assert_eq!(plant_allocations, 0, "allocations in 1000 plant steps");
     assert!(
         travelled > 0.01,
         "the built-in trajectory moved the box ({travelled} m)"
