@@ -9,8 +9,10 @@
 //!   peers (`bench/control_peer.cpp`, `bench/control_peer.py`): 50 ms warm-up, `SAMPLES` samples of
 //!   `ITERS` consecutive steps over the replayed input sequence; prints `case median p99 min` of
 //!   the per-sample mean time per step, ns.
-//! - `cargo bench --bench control -- --dump DIR`: writes the dual-arm scenario (configuration,
-//!   inputs, torques of the first period) for the peers' cross-check.
+//! - `cargo bench --bench control -- --dump DIR`: writes the dual-arm scenario for the peers'
+//!   cross-check: `DIR/dual_iiwa14_inner_loop.txt` (the inner-loop step, `support/dump.rs`) and
+//!   `DIR/dual_iiwa14_full_step.txt` (the full `dual_iiwa14/both` step from the configured
+//!   parameters, `support/dump_full.rs`), inputs and torques of the first period.
 //! - `cargo bench --bench control -- --run STEPS [case...]`: STEPS untimed steps (for `perf stat`,
 //!   `valgrind --tool=callgrind`).
 //! - `cargo bench --bench control -- --scaling`: the table protocol for 2-4 arms and 6-12 joints.
@@ -327,6 +329,10 @@ fn main() {
             let path = dir.join("dual_iiwa14_inner_loop.txt");
             dump::write(&path, dual_iiwa(Mode::Both));
             eprintln!("wrote {}", path.display());
+            let path = dir.join("dual_iiwa14_full_step.txt");
+            let resources = std::path::PathBuf::from(ArmKind::iiwa14().urdf);
+            dump_full::write(&path, dual_iiwa(Mode::Both), resources.parent().unwrap());
+            eprintln!("wrote {}", path.display());
         }
         _ => {
             let mut crit = Criterion::default()
@@ -344,3 +350,5 @@ fn main() {
 
 #[path = "support/dump.rs"]
 mod dump;
+#[path = "support/dump_full.rs"]
+mod dump_full;
