@@ -6,6 +6,9 @@ import statistics
 import sys
 
 CASE = "inner_loop/dual_iiwa14"
+# the full controller step: tandem's case and the peers' row
+FULL_CASE = "dual_iiwa14/both"
+FULL_PEER = "full_step/dual_iiwa14"
 
 
 def rows(path):
@@ -56,6 +59,9 @@ def main():
           f"{py[CASE][0] / t_last:.0f}x (vs the last round) | {py_check['max_abs_tau_diff']:.1e} |")
     print()
     print(f"({header(peer_files[0])}; {header(os.path.join(d, 'control.python.txt'))})\n")
+    full_files = sorted(glob.glob(os.path.join(d, "control.peer_full.*.txt")))
+    if full_files:
+        full(d, ours, full_files)
 
     print("## Control steps and fmi2DoStep\n")
     print("Table protocol (median and p99 of per-sample means, median over rounds) and a latency run")
@@ -70,6 +76,31 @@ def main():
         print(f"| {case} | {us(med)} | {us(p99)} | {lat_cols} |")
     if len(sys.argv) > 3 and sys.argv[2] == "--scaling":
         scaling(sys.argv[3], d)
+
+
+def full(d, ours, full_files):
+    peers = [rows(p) for p in full_files]
+    py, py_check = rows(os.path.join(d, "control.python_full.txt"))
+    print(f"### Full controller step (same run, {len(ours)} alternating rounds)\n")
+    print("Dual iiwa14, `MultiArmController::step` in mode both: input checks, both arms' kinematics and dynamics,")
+    print("wrench filters, object pose from the arms, W and W† (h_e, h_I), object impedance, closed chain, internal")
+    print("impedances, both inner loops, torque and rate limits, the state carried across steps. The peers build the")
+    print("controller from the configured parameters (ZOH by their own matrix exponential) and replay the same period;")
+    print("max |τ − τ_tandem| over a cold run of it. µs per step; ratio = peer / tandem, per round, same round.\n")
+    print("| implementation | median µs (rounds) | p99 µs | ratio to tandem | max \\|τ − τ_tandem\\| N.m |")
+    print("|---|---|---|---|---|")
+    t_med = [o[FULL_CASE][0] for o in ours]
+    c_med = [p[0][FULL_PEER][0] for p in peers]
+    ratios = [c / t for c, t in zip(c_med, t_med)]
+    print(f"| tandem (Rust, `dual_iiwa14/both`) | {', '.join(us(x) for x in t_med)} | "
+          f"{us(statistics.median(o[FULL_CASE][1] for o in ours))} | 1 | — |")
+    print(f"| Pinocchio C++ (Eigen, -O3) | {', '.join(us(x) for x in c_med)} | "
+          f"{us(statistics.median(p[0][FULL_PEER][1] for p in peers))} | "
+          f"{', '.join(f'{r:.2f}x' for r in ratios)} | {max(p[1]['max_abs_tau_diff'] for p in peers):.1e} |")
+    print(f"| Pinocchio Python + numpy + scipy | {us(py[FULL_PEER][0])} | {us(py[FULL_PEER][1])} | "
+          f"{py[FULL_PEER][0] / t_med[-1]:.0f}x (vs the last round) | {py_check['max_abs_tau_diff']:.1e} |")
+    print()
+    print(f"({header(full_files[0])}; {header(os.path.join(d, 'control.python_full.txt'))})\n")
 
 
 def scaling(path, d):

@@ -6,7 +6,8 @@
 //! - `cargo bench --bench control -- --latency [STEPS] [case...]`: a latency run of STEPS (default
 //!   1e5) steps per case, each step timed on its own; prints `case median p99 p999 max min` in ns.
 //! - `cargo bench --bench control -- --table [case...]`: the protocol shared with the Pinocchio
-//!   peers (`bench/control_peer.cpp`, `bench/control_peer.py`): 50 ms warm-up, `SAMPLES` samples of
+//!   peers (`bench/control_peer.cpp`, `bench/control_peer.py` for `inner_loop/dual_iiwa14`;
+//!   `bench/control_peer_full.cpp`, `bench/control_peer_full.py` for `dual_iiwa14/both`): 50 ms warm-up, `SAMPLES` samples of
 //!   `ITERS` consecutive steps over the replayed input sequence; prints `case median p99 min` of
 //!   the per-sample mean time per step, ns.
 //! - `cargo bench --bench control -- --dump DIR`: writes the dual-arm scenario for the peers'

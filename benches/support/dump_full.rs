@@ -58,7 +58,10 @@ pub fn write(path: &std::path::Path, mut s: MultiArmScenario, resources: &std::p
     );
     assert!(cfg.control_period > 0.0);
     assert!(cfg.load_shares.is_none(), "the peers use equal load shares");
-    assert!(s.inputs.iter().all(|i| !i.use_builtin_trajectory), "the peers take the desired motion as input");
+    assert!(
+        s.inputs.iter().all(|i| !i.use_builtin_trajectory),
+        "the peers take the desired motion as input"
+    );
     let n_arms = ctrl.num_arms();
     let mut out = String::new();
     let _ = writeln!(out, "arms {n_arms}\nsteps {}", s.inputs.len());
@@ -70,7 +73,11 @@ pub fn write(path: &std::path::Path, mut s: MultiArmScenario, resources: &std::p
         gains.extend(mat(m));
     }
     line(&mut out, "gains", &gains);
-    line(&mut out, "singularity", &[p.singularity.sigma_threshold, p.singularity.max_damping]);
+    line(
+        &mut out,
+        "singularity",
+        &[p.singularity.sigma_threshold, p.singularity.max_damping],
+    );
     let o = &p.object;
     line(&mut out, "object_mass", &[o.mass]);
     line(&mut out, "object_inertia", &mat(&o.inertia));
@@ -121,7 +128,11 @@ pub fn write(path: &std::path::Path, mut s: MultiArmScenario, resources: &std::p
     let (mut n_saturated, mut n_rate_limited) = (0usize, 0usize);
     for (i, inp) in s.inputs.iter().enumerate() {
         ctrl.step(inp, &mut res);
-        assert_eq!(res.phase, FaultPhase::Normal, "step {i}: the peers do not replicate the fault path");
+        assert_eq!(
+            res.phase,
+            FaultPhase::Normal,
+            "step {i}: the peers do not replicate the fault path"
+        );
         assert_eq!(
             res.status & (status::FAULT_CAUSES | status::FAULT_ACTIVE),
             0,
@@ -130,7 +141,15 @@ pub fn write(path: &std::path::Path, mut s: MultiArmScenario, resources: &std::p
         );
         line(&mut out, "time", &[inp.time]);
         let d = &inp.desired;
-        let mut dv = vec![d.pos.x, d.pos.y, d.pos.z, d.quat.eta, d.quat.eps.x, d.quat.eps.y, d.quat.eps.z];
+        let mut dv = vec![
+            d.pos.x,
+            d.pos.y,
+            d.pos.z,
+            d.quat.eta,
+            d.quat.eps.x,
+            d.quat.eps.y,
+            d.quat.eps.z,
+        ];
         for v in [&d.lin_vel, &d.ang_vel, &d.lin_acc, &d.ang_acc] {
             dv.extend(v.iter());
         }
@@ -139,7 +158,15 @@ pub fn write(path: &std::path::Path, mut s: MultiArmScenario, resources: &std::p
         line(
             &mut out,
             "diag_object",
-            &[r.pos.x, r.pos.y, r.pos.z, r.quat.eta, r.quat.eps.x, r.quat.eps.y, r.quat.eps.z],
+            &[
+                r.pos.x,
+                r.pos.y,
+                r.pos.z,
+                r.quat.eta,
+                r.quat.eps.x,
+                r.quat.eps.y,
+                r.quat.eps.z,
+            ],
         );
         for (k, (ai, ao)) in inp.arms.iter().zip(&res.arms).enumerate() {
             n_saturated += ao.saturated as usize;
@@ -155,7 +182,15 @@ pub fn write(path: &std::path::Path, mut s: MultiArmScenario, resources: &std::p
             line(&mut out, "wrench", ai.wrench.as_slice());
             line(&mut out, "tau", &ao.tau);
             let rf = &ao.reference;
-            let mut diag = vec![rf.pos.x, rf.pos.y, rf.pos.z, rf.quat.eta, rf.quat.eps.x, rf.quat.eps.y, rf.quat.eps.z];
+            let mut diag = vec![
+                rf.pos.x,
+                rf.pos.y,
+                rf.pos.z,
+                rf.quat.eta,
+                rf.quat.eps.x,
+                rf.quat.eps.y,
+                rf.quat.eps.z,
+            ];
             diag.extend(ao.wrench.iter());
             line(&mut out, "diag_arm", &diag);
         }
