@@ -38,7 +38,8 @@ keeps ready for the fault path, the frozen-sensor counter, the diagnostics (mani
 errors, status bits, messages), other modes, the built-in trajectory.
 
 Usage: python bench/control_peer_full.py build/bench/dual_iiwa14_full_step.txt [repo root]
-Prints the worst |τ_peer − τ_tandem| over a cold run of the dumped period (exit 1 above 1e-9 N.m),
+Prints the worst |τ_peer − τ_tandem| over a cold run of the dumped period (exit 1 above 1e-9 N.m)
+and of the intermediate results tandem reports (object and arm reference poses, filtered wrenches),
 then `case median p99 min` in ns per step (SAMPLES samples of ITERS consecutive steps after a
 warm-up, the state carried on over the replayed period).
 """
@@ -312,15 +313,17 @@ class Arm:
         a_o = ref.ang_acc + self.kvo @ (ref.ang_vel - self.twist[3:]) + self.kpo @ (self.rot @ q_err[1:])
         a = np.concatenate((a_p, a_o))
         J, L = self.J, self.L
-        Y = scipy.linalg.solve_triangular(L, J.T, lower=True)
+        # numpy.linalg.solve for every solve (Cholesky only as the positive-definiteness check): at
+        # these sizes scipy's triangular and Cholesky solvers cost more in call overhead than they save
+        Y = np.linalg.solve(L, J.T)
         lambda_inv = Y.T @ Y
         jjt = J @ J.T
         sigma = 0.0
         try:
-            lj = np.linalg.cholesky(jjt)
+            np.linalg.cholesky(jjt)
             v = self.v
             for _ in range(2 if self.warm else 12):
-                v = scipy.linalg.cho_solve((lj, True), v)
+                v = np.linalg.solve(jjt, v)
                 nv = np.linalg.norm(v)
                 if not (nv > 0 and np.isfinite(nv)):
                     v = np.full(6, 1 / np.sqrt(6))
@@ -335,12 +338,12 @@ class Arm:
             u = 1 - (sigma / self.sigma_threshold) ** 2
             lam2 = self.max_damping * u * u
         try:
-            lc = np.linalg.cholesky(lambda_inv + lam2 * np.eye(6))
+            np.linalg.cholesky(lambda_inv + lam2 * np.eye(6))
         except np.linalg.LinAlgError:
-            lc = np.linalg.cholesky(lambda_inv + max(lam2, self.max_damping) * np.eye(6))
+            lam2 = max(lam2, self.max_damping)
         tau0 = self.k0 * (self.posture - q) - self.d0 * dq
-        z = scipy.linalg.solve_triangular(L, tau0, lower=True)
-        f = scipy.linalg.cho_solve((lc, True), a - self.bias_acc - Y.T @ z) + h
+        z = np.linalg.solve(L, tau0)
+        f = np.linalg.solve(lambda_inv + lam2 * np.eye(6), a - self.bias_acc - Y.T @ z) + h
         return J.T @ f + tau0 + self.nle
 
 
@@ -416,6 +419,7 @@ class FullStep:
             a.filtered = a.filtered + (u - a.filtered) * a.gain
             a.h_base = wrench_at_point(a.sensor_rot, a.sensor_pos, a.pos, a.filtered)
             h[6 * k:6 * k + 3], h[6 * k + 3:6 * k + 6] = rb @ a.h_base[:3], rb @ a.h_base[3:]
+            a.h_world = h[6 * k:6 * k + 6]
             o = -(r_world @ a.stick)
             qk = a.world.quat
             if quat_ref is None:
@@ -461,6 +465,7 @@ class FullStep:
         else:
             obj.refresh(u_p, u_eps)
         obj_ref, r_er = obj.reference(d)
+        self.obj_ref = obj_ref
         self.prev_acc = (obj_ref.lin_acc, obj_ref.ang_acc)
         taus = []
         for k, (a, x) in enumerate(zip(arms, inputs)):
@@ -479,6 +484,7 @@ class FullStep:
             else:
                 imp.refresh(hi[:3], mu_r)
             kr, _ = imp.reference(kd)
+            a.kr = kr
             # Σ_kr in the base frame, inner loop, limits
             rbt = a.base_rot.T
             ref = Motion(rbt @ (kr.pos - a.base_pos), qmul(qinv(a.base_quat), kr.quat), rbt @ kr.lin_vel,
@@ -501,15 +507,21 @@ def main():
     root = sys.argv[2] if len(sys.argv) > 2 else os.path.join(os.path.dirname(os.path.abspath(__file__)), "..")
     head, specs, steps = load(path)
     ctrl = FullStep(head, specs, root)
-    worst = scale = 0.0
+    worst = scale = worst_ref = worst_h = 0.0
     for s in steps:
         taus = ctrl.step(s["desired"], s["arms"])
-        for tau, x in zip(taus, s["arms"]):
+        r = ctrl.obj_ref
+        worst_ref = max(worst_ref, np.abs(np.concatenate((r.pos, r.quat)) - s["diag_object"]).max())
+        for tau, x, a in zip(taus, s["arms"], ctrl.arms):
             worst = max(worst, np.abs(tau - x["tau"]).max())
             scale = max(scale, np.abs(x["tau"]).max())
+            # intermediate results tandem reports: Σ_kr (pose) and h_k (world)
+            worst_ref = max(worst_ref, np.abs(np.concatenate((a.kr.pos, a.kr.quat)) - x["diag_arm"][:7]).max())
+            worst_h = max(worst_h, np.abs(a.h_world - x["diag_arm"][7:]).max())
     print(f"# pinocchio {pin.__version__} Python + numpy {np.__version__} + scipy {scipy.__version__}, "
           f"{SAMPLES} samples x {ITERS} steps, ns per step: case median p99 min")
-    print(f"check max_abs_tau_diff {worst:.3e} max_abs_tau {scale:.3e} steps {len(steps)}")
+    print(f"check max_abs_tau_diff {worst:.3e} max_abs_tau {scale:.3e} steps {len(steps)} "
+          f"max_abs_reference_diff {worst_ref:.3e} max_abs_wrench_diff {worst_h:.3e}")
     if not worst <= TOLERANCE:
         print(f"FAIL: |tau_peer - tau_tandem| = {worst:.3e} > {TOLERANCE:.0e} N.m", file=sys.stderr)
         sys.exit(1)
