@@ -26,7 +26,8 @@
 // Usage: control_peer_full <iiwa14.pin.txt> <dual_iiwa14_full_step.txt>: the model Pinocchio's
 // URDF parser built from the arms' URDF (pin.Model.saveToText; every arm of the dump must name the
 // same URDF) and the dump of `cargo bench --bench control -- --dump DIR`. Runs the period once
-// from a cold start, prints the worst |τ_peer − τ_tandem| (exit 1 above 1e-9 N.m), then times the
+// from a cold start, prints the worst |τ_peer − τ_tandem| (exit 1 above 1e-9 N.m) and of the
+// intermediate results tandem reports (object and arm reference poses, filtered wrenches), then times the
 // step with the protocol of `--table` (50 ms warm-up, SAMPLES samples of ITERS consecutive steps,
 // the state carried on over the replayed period; ns per step: median, p99, min). Compiled by
 // scripts/bench-control with -O3, no -march=native (as the Rust crate). Compiled with
@@ -236,7 +237,7 @@ struct Arm {
   Mat3 rot, sensor_rot;
   Quat quat;
   Vec6 twist, bias_acc, h_base;
-  Motion world;
+  Motion world, kr;
 };
 
 struct StepInput {
@@ -244,6 +245,9 @@ struct StepInput {
   Eigen::Matrix<double, 19, 1> desired;
   std::vector<Eigen::VectorXd> q, dq, tau_ref;
   std::vector<Vec6> wrench;
+  // tandem's intermediate results: object reference (pos, quat), per arm Σ_kr (pos, quat) and h_k (world)
+  Eigen::Matrix<double, 7, 1> diag_object;
+  std::vector<Eigen::Matrix<double, 13, 1>> diag_arm;
 };
 
 struct FullStep {
@@ -258,6 +262,7 @@ struct FullStep {
   Eigen::Matrix<double, 6, Eigen::Dynamic> w_mat;
   Eigen::Matrix<double, Eigen::Dynamic, 6> w_pinv;
   Eigen::VectorXd h, h_int;
+  Motion obj_ref;
 
   // W (6 x 6N, eq. 4) with o_k = −R_e ᵉs_k and the load-sharing W† = [λ_k T_c] (6N x 6)
   void grasp_matrices(const Mat3& r_e) {
@@ -461,7 +466,7 @@ struct FullStep {
     if (advance) object.advance(u_p, u_eps);
     else object.refresh(u_p, u_eps);
     Mat3 r_er;
-    const Motion obj_ref = object.reference(d, r_er);
+    obj_ref = object.reference(d, r_er);
     prev_lin_acc = obj_ref.lin_acc;
     prev_ang_acc = obj_ref.ang_acc;
     has_prev = true;
@@ -481,7 +486,7 @@ struct FullStep {
       if (advance) imp.advance(f_i, mu_r);
       else imp.refresh(f_i, mu_r);
       Mat3 r_kr;
-      const Motion kr = imp.reference(kd, r_kr);
+      const Motion& kr = a.kr = imp.reference(kd, r_kr);
       // Σ_kr in the base frame, inner loop, limits
       const Mat3 rbt = a.base_rot.transpose();
       Motion ref;
@@ -551,10 +556,16 @@ int main(int argc, char** argv) {
       else if (key == "dq") s.dq.push_back(vecx(v));
       else if (key == "wrench") s.wrench.push_back(Eigen::Map<Vec6>(v.data()));
       else if (key == "tau") s.tau_ref.push_back(vecx(v));
+      else if (key == "diag_object") s.diag_object = Eigen::Map<Eigen::Matrix<double, 7, 1>>(v.data());
+      else if (key == "diag_arm") s.diag_arm.push_back(Eigen::Map<Eigen::Matrix<double, 13, 1>>(v.data()));
     } else if (!arm_params.empty()) arm_params.back()[key] = numbers(in);
     else head[key] = numbers(in);
   }
-  if ((int)steps.size() != n_steps || (int)arm_params.size() != n_arms || n_arms < 2) {
+  bool complete = true;
+  for (const auto& s : steps)
+    complete = complete && (int)s.q.size() == n_arms && (int)s.dq.size() == n_arms && (int)s.wrench.size() == n_arms &&
+               (int)s.tau_ref.size() == n_arms && (int)s.diag_arm.size() == n_arms;
+  if ((int)steps.size() != n_steps || (int)arm_params.size() != n_arms || n_arms < 2 || !complete) {
     std::fprintf(stderr, "bad scenario file: %zu steps, %zu arms\n", steps.size(), arm_params.size());
     return 1;
   }
@@ -637,17 +648,27 @@ int main(int argc, char** argv) {
   c.h = Eigen::VectorXd::Zero(6 * n_arms);
   c.h_int = Eigen::VectorXd::Zero(6 * n_arms);
   // cold run over the period: the torques against tandem's
-  double worst = 0, scale = 0;
+  double worst = 0, scale = 0, worst_ref = 0, worst_h = 0;
+  auto pose = [](const Motion& m) {
+    Eigen::Matrix<double, 7, 1> x;
+    x << m.pos, m.quat.w(), m.quat.vec();
+    return x;
+  };
   for (auto& s : steps) {
     c.step(s);
+    worst_ref = std::max(worst_ref, (pose(c.obj_ref) - s.diag_object).cwiseAbs().maxCoeff());
     for (int k = 0; k < n_arms; ++k) {
-      worst = std::max(worst, (c.arms[k].tau_out - s.tau_ref[k]).cwiseAbs().maxCoeff());
+      const Arm& a = c.arms[k];
+      worst = std::max(worst, (a.tau_out - s.tau_ref[k]).cwiseAbs().maxCoeff());
       scale = std::max(scale, s.tau_ref[k].cwiseAbs().maxCoeff());
+      worst_ref = std::max(worst_ref, (pose(a.kr) - s.diag_arm[k].head<7>()).cwiseAbs().maxCoeff());
+      worst_h = std::max(worst_h, (c.h.segment<6>(6 * k) - s.diag_arm[k].tail<6>()).cwiseAbs().maxCoeff());
     }
   }
   std::printf("# pinocchio %s C++, %d samples x %d steps, ns per step: case median p99 min\n", PINOCCHIO_VERSION,
               SAMPLES, ITERS);
-  std::printf("check max_abs_tau_diff %.3e max_abs_tau %.3e steps %zu\n", worst, scale, steps.size());
+  std::printf("check max_abs_tau_diff %.3e max_abs_tau %.3e steps %zu max_abs_reference_diff %.3e max_abs_wrench_diff %.3e\n",
+              worst, scale, steps.size(), worst_ref, worst_h);
   if (!(worst <= TOLERANCE)) {
     std::fprintf(stderr, "FAIL: |tau_peer - tau_tandem| = %.3e > %.0e N.m\n", worst, TOLERANCE);
     return 1;

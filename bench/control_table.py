@@ -100,6 +100,11 @@ def full(d, ours, full_files):
     print(f"| Pinocchio Python + numpy + scipy | {us(py[FULL_PEER][0])} | {us(py[FULL_PEER][1])} | "
           f"{py[FULL_PEER][0] / t_med[-1]:.0f}x (vs the last round) | {py_check['max_abs_tau_diff']:.1e} |")
     print()
+    checks = [p[1] for p in peers] + [py_check]
+    if all("max_abs_reference_diff" in c for c in checks):
+        print("Intermediate results tandem reports, over the same cold run: object and arm reference poses (m and")
+        print(f"quaternion components) to {max(c['max_abs_reference_diff'] for c in checks):.1e}, filtered wrist wrenches "
+              f"h_k to {max(c['max_abs_wrench_diff'] for c in checks):.1e} N or N.m.\n")
     print(f"({header(full_files[0])}; {header(os.path.join(d, 'control.python_full.txt'))})\n")
 
 
