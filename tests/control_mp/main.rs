@@ -7,6 +7,7 @@ mod common;
 
 mod allocation;
 mod closed_loop;
+mod fast_paths;
 mod fig3;
 mod projector;
 mod robustness;

@@ -13,15 +13,15 @@ use super::config::{
     TaskConfig, VirtualTrajectory, check_symmetric_definite, directions,
 };
 use super::linalg::{
-    backward_substitute_transposed, damped_reciprocal, forward_substitute, singular_values, spd_sqrt_and_inverse,
-    spectral_apply, symmetric_eigen,
+    backward_substitute_transposed, damped_reciprocal, damped_reciprocal_over, forward_substitute, psd_sqrt,
+    singular_values, spd_sqrt_and_inverse, spectral_apply, symmetric_eigen, symmetric_eigenvalues,
 };
 use super::task::{paper_circle, polar_map, rotation_exp, rotation_log, unwrap_near};
 use crate::dynamics::{
     Data, Model, Vec3, Vec6, compute_all_terms, factor_mass_matrix, gravity, load_urdf_file, point_bias_acceleration,
     point_jacobian, point_velocity,
 };
-use crate::linalg::cholesky_solve_columns_in_place;
+use crate::linalg::{cholesky_in_place, cholesky_solve_columns_in_place};
 
 /// Theorem 1's classification of J_c = [J_v; J] (active virtual rows only).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -307,7 +307,8 @@ pub struct Terms {
     pub tau_unclamped: DVector<f64>,
     /// singular values of the row-normalised J_c, decreasing, (min(rows, m))
     pub jc_singular_values: DVector<f64>,
-    /// eigenvalues of the projected virtual inertia (model source), (m)
+    /// eigenvalues of the projected virtual inertia H (model source), decreasing, (m); with the
+    /// reference kernels in Jacobi's order
     pub null_inertia_ratios: DVector<f64>,
 }
 
@@ -344,6 +345,17 @@ struct Scratch {
     w_m: DVector<f64>,
     /// null-space damping restricted to the uncovered directions (model source), (m)
     damp_m: DVector<f64>,
+    /// low-rank H = C Cᵀ: K = P̃ G and C = K M_v^½, (m x n_rows); Cᵀ C = U diag(ν) Uᵀ, (n_rows x n_rows)
+    k_mr: DMatrix<f64>,
+    c_mr: DMatrix<f64>,
+    s_rr: DMatrix<f64>,
+    u_rr: DMatrix<f64>,
+    nu_r: DVector<f64>,
+    y_r: DVector<f64>,
+    z_r: DVector<f64>,
+    /// copy of Ā for its eigenvalues and the QL sub-diagonal, (l x l), (l)
+    a2_ll: DMatrix<f64>,
+    off_l: DVector<f64>,
     // rank
     jc: DMatrix<f64>,
     jc_work: DMatrix<f64>,
@@ -396,6 +408,11 @@ pub struct MultiPointController {
     me_inv: DMatrix<f64>,
     /// per-point impedances (rows x rows)
     pub(crate) vp_imp: Vec<Impedance>,
+    /// per-point M_v^½ (rows x rows)
+    mv_sqrt: Vec<DMatrix<f64>>,
+    /// run the general decompositions every step (m x m Jacobi of H, Jacobi of Ā) instead of the
+    /// fast paths; for tests that compare the two
+    reference_kernels: bool,
     /// virtual row has a non-zero impedance row (takes part in J_c), (n_rows)
     active_rows: Vec<bool>,
     torque_limit: DVector<f64>,
@@ -548,6 +565,15 @@ impl MultiPointController {
             b_m: DVector::zeros(m),
             w_m: DVector::zeros(m),
             damp_m: DVector::zeros(m),
+            k_mr: DMatrix::zeros(m, n_rows.max(1)),
+            c_mr: DMatrix::zeros(m, n_rows.max(1)),
+            s_rr: DMatrix::zeros(n_rows.max(1), n_rows.max(1)),
+            u_rr: DMatrix::zeros(n_rows.max(1), n_rows.max(1)),
+            nu_r: DVector::zeros(n_rows.max(1)),
+            y_r: DVector::zeros(n_rows.max(1)),
+            z_r: DVector::zeros(n_rows.max(1)),
+            a2_ll: DMatrix::zeros(l, l),
+            off_l: DVector::zeros(l),
             jc: DMatrix::zeros(nc, m),
             jc_work: DMatrix::zeros(big, big),
             sv: DVector::zeros(big),
@@ -585,7 +611,9 @@ impl MultiPointController {
             ee_imp,
             me_sqrt,
             me_inv,
+            mv_sqrt: vp_imp.iter().map(|imp| psd_sqrt(&imp.inertia)).collect(),
             vp_imp,
+            reference_kernels: false,
             active_rows: vec![false; n_rows],
             torque_limit,
             q_lower,
@@ -642,6 +670,13 @@ impl MultiPointController {
         self.st.rank_class
     }
 
+    /// Switches to the general decompositions the fast paths replace (Jacobi of Ā and of the
+    /// m x m H every step); the results agree to round-off. For tests that compare the two.
+    #[doc(hidden)]
+    pub fn use_reference_kernels(&mut self, on: bool) {
+        self.reference_kernels = on;
+    }
+
     /// Replaces M_e, B_e, K_e after the same checks as at setup; on rejection the old values stay.
     pub fn set_end_effector_impedance(&mut self, imp: &Impedance) -> Result<(), MultiPointError> {
         check_impedance(imp, self.l, "end_effector_impedance", Definiteness::Positive)?;
@@ -668,6 +703,7 @@ impl MultiPointController {
             Definiteness::SemiPositive,
         )?;
         self.vp_imp[point] = imp.clone();
+        self.mv_sqrt[point] = psd_sqrt(&imp.inertia);
         self.update_active_rows();
         Ok(())
     }
@@ -976,7 +1012,7 @@ impl MultiPointController {
         }
 
         let mu0 = 1.0 / self.config.numerics.max_inertia_ratio;
-        let mu_min = lambda_and_projector(&data.mass_chol, &self.me_sqrt, mu0, t, s, m, l);
+        let mu_min = lambda_and_projector(&data.mass_chol, &self.me_sqrt, mu0, self.reference_kernels, t, s, m, l);
         let near = mu_min < mu0;
         if near != st.near_singular {
             out.events.push(if near {
@@ -1108,6 +1144,8 @@ impl MultiPointController {
                     s,
                     &self.points,
                     &self.vp_imp,
+                    &self.mv_sqrt,
+                    self.reference_kernels,
                     &out.dx_v,
                     inp.dq.as_slice(),
                     self.config.null_space_damping,
@@ -1223,10 +1261,14 @@ impl MultiPointController {
 
 /// Λ = (J M⁻¹ Jᵀ)⁻¹ = M_e^½ Ā⁻¹ M_e^½ with Ā = M_e^½ J M⁻¹ Jᵀ M_e^½ (eigenvalues below μ₀ damped),
 /// J̄ = M⁻¹ Jᵀ Λ (eq. 6), N = I − Jᵀ J̄ᵀ (eqs. 7, 9); returns min eig(Ā). Keeps M⁻¹Jᵀ in `s.minv_jt`.
+/// Fast path: when every eigenvalue of Ā (eigenvalues only) is ≥ μ₀ no damping applies and
+/// Λ = (J M⁻¹ Jᵀ)⁻¹ by Cholesky; otherwise (or with `reference`) the spectral form by Jacobi.
+#[allow(clippy::too_many_arguments)]
 fn lambda_and_projector(
     chol: &DMatrix<f64>,
     me_sqrt: &DMatrix<f64>,
     mu0: f64,
+    reference: bool,
     t: &mut Terms,
     s: &mut Scratch,
     m: usize,
@@ -1249,15 +1291,39 @@ fn lambda_and_projector(
     }
     sandwich(me_sqrt, &s.d_ll, l, &mut s.a_ll);
     symmetrize(&mut s.a_ll, l);
-    symmetric_eigen(&mut s.a_ll, l, &mut s.v_ll, &mut s.e_l);
     let mut mu_min = f64::INFINITY;
-    for r in 0..l {
-        mu_min = mu_min.min(s.e_l[r]);
-        s.f_l[r] = damped_reciprocal(s.e_l[r], mu0);
+    let mut undamped = false;
+    if !reference {
+        s.a2_ll.copy_from(&s.a_ll);
+        if symmetric_eigenvalues(&mut s.a2_ll, l, &mut s.e_l, &mut s.off_l) {
+            for r in 0..l {
+                mu_min = mu_min.min(s.e_l[r]);
+            }
+            if mu_min >= mu0 {
+                // Λ = D⁻¹, D = J M⁻¹ Jᵀ = L_D L_Dᵀ
+                symmetrize(&mut s.d_ll, l);
+                t.lambda.copy_from(&s.d_ll);
+                if cholesky_in_place(&mut t.lambda).is_ok() {
+                    s.v_ll.fill_with_identity();
+                    cholesky_solve_columns_in_place(&t.lambda, &mut s.v_ll);
+                    t.lambda.copy_from(&s.v_ll);
+                    symmetrize(&mut t.lambda, l);
+                    undamped = true;
+                }
+            }
+        }
     }
-    spectral_apply(&s.v_ll, &s.f_l, l, &mut s.d_ll);
-    sandwich(me_sqrt, &s.d_ll, l, &mut t.lambda);
-    symmetrize(&mut t.lambda, l);
+    if !undamped {
+        mu_min = f64::INFINITY;
+        symmetric_eigen(&mut s.a_ll, l, &mut s.v_ll, &mut s.e_l);
+        for r in 0..l {
+            mu_min = mu_min.min(s.e_l[r]);
+            s.f_l[r] = damped_reciprocal(s.e_l[r], mu0);
+        }
+        spectral_apply(&s.v_ll, &s.f_l, l, &mut s.d_ll);
+        sandwich(me_sqrt, &s.d_ll, l, &mut t.lambda);
+        symmetrize(&mut t.lambda, l);
+    }
     for i in 0..m {
         for r in 0..l {
             let mut acc = 0.0;
@@ -1398,6 +1464,8 @@ fn model_acceleration(
     s: &mut Scratch,
     points: &[VirtualPoint],
     imps: &[Impedance],
+    mv_sqrt: &[DMatrix<f64>],
+    reference: bool,
     dxv: &DVector<f64>,
     dq: &[f64],
     null_damping: f64,
@@ -1484,6 +1552,10 @@ fn model_acceleration(
             s.g_mat[(j, r)] = t.jv[(r, j)];
         }
         forward_substitute(chol, m, s.g_mat.column_mut(r).as_mut_slice());
+    }
+    if !reference {
+        null_space_low_rank(chol, t, s, points, mv_sqrt, dq, null_damping, nu0, m, nr);
+        return;
     }
     for i in 0..m {
         for j in 0..m {
@@ -1578,6 +1650,156 @@ fn model_acceleration(
             }
             s.damp_m[i] = -acc;
         }
+    }
+}
+
+/// The null-space part of `model_acceleration` through the low rank of H: with C = P̃ G M_v^½
+/// (m x n_rows), H = C Cᵀ, and Cᵀ C = U diag(ν) Uᵀ (n_rows x n_rows) has H's non-zero eigenvalues;
+/// H's unit eigenvectors are C u_k / √ν_k. So w = Σ f(ν_k) v_k v_kᵀ b = C U diag(f(ν)/ν) Uᵀ Cᵀ b and
+/// the covered part of the damping Σ min(1, ν f(ν)) v_k v_kᵀ e = C U diag(f(ν)) Uᵀ Cᵀ e (the two
+/// coefficients are finite at ν = 0). Same result as the m x m decomposition of H, to round-off.
+#[allow(clippy::too_many_arguments)]
+fn null_space_low_rank(
+    chol: &DMatrix<f64>,
+    t: &mut Terms,
+    s: &mut Scratch,
+    points: &[VirtualPoint],
+    mv_sqrt: &[DMatrix<f64>],
+    dq: &[f64],
+    null_damping: f64,
+    nu0: f64,
+    m: usize,
+    nr: usize,
+) {
+    // K = P̃ G, C = K M_v^½ (block diagonal per point)
+    for r in 0..nr {
+        for i in 0..m {
+            let mut acc = 0.0;
+            for j in 0..m {
+                acc += s.p_tilde[(i, j)] * s.g_mat[(j, r)];
+            }
+            s.k_mr[(i, r)] = acc;
+        }
+    }
+    for (vp, sq) in points.iter().zip(mv_sqrt) {
+        for a in 0..vp.rows {
+            for i in 0..m {
+                let mut acc = 0.0;
+                for b in 0..vp.rows {
+                    acc += s.k_mr[(i, vp.row + b)] * sq[(b, a)];
+                }
+                s.c_mr[(i, vp.row + a)] = acc;
+            }
+        }
+    }
+    // Cᵀ C = U diag(ν) Uᵀ
+    for a in 0..nr {
+        for b in 0..=a {
+            let mut acc = 0.0;
+            for i in 0..m {
+                acc += s.c_mr[(i, a)] * s.c_mr[(i, b)];
+            }
+            s.s_rr[(a, b)] = acc;
+            s.s_rr[(b, a)] = acc;
+        }
+    }
+    if nr == 1 {
+        s.nu_r[0] = s.s_rr[(0, 0)];
+        s.u_rr[(0, 0)] = 1.0;
+    } else {
+        symmetric_eigen(&mut s.s_rr, nr, &mut s.u_rr, &mut s.nu_r);
+    }
+    // H's eigenvalues, decreasing: the ν (the largest m of them) and zeros
+    t.null_inertia_ratios.fill(f64::NEG_INFINITY);
+    for k in 0..nr {
+        let nu = s.nu_r[k];
+        if nu <= t.null_inertia_ratios[m - 1] {
+            continue;
+        }
+        let mut i = m - 1;
+        while i > 0 && t.null_inertia_ratios[i - 1] < nu {
+            t.null_inertia_ratios[i] = t.null_inertia_ratios[i - 1];
+            i -= 1;
+        }
+        t.null_inertia_ratios[i] = nu;
+    }
+    for x in t.null_inertia_ratios.iter_mut() {
+        if *x == f64::NEG_INFINITY {
+            *x = 0.0;
+        }
+    }
+    // w = C U diag(f(ν)/ν) Uᵀ Cᵀ b, then q̈ = J̄ a + L⁻ᵀ w
+    low_rank_apply(s, m, nr, |nu| damped_reciprocal_over(nu, nu0), Operand::B);
+    backward_substitute_transposed(chol, m, s.w_m.as_mut_slice());
+    for j in 0..m {
+        t.acc_used[j] = s.z_m[j] + s.w_m[j];
+    }
+    // damping of the uncovered directions only: τ_d = −L (P̃ e − C U diag(f(ν)) Uᵀ Cᵀ e), e = L⁻¹ D q̇
+    s.damp_m.fill(0.0);
+    if null_damping > 0.0 {
+        for j in 0..m {
+            s.e_m[j] = null_damping * dq[j];
+        }
+        forward_substitute(chol, m, s.e_m.as_mut_slice());
+        low_rank_apply(s, m, nr, |nu| damped_reciprocal(nu, nu0), Operand::E);
+        for i in 0..m {
+            let mut acc = -s.w_m[i];
+            for j in 0..m {
+                acc += s.p_tilde[(i, j)] * s.e_m[j];
+            }
+            s.b_m[i] = acc;
+        }
+        // τ_d = −L (P̃_u e)
+        for i in 0..m {
+            let mut acc = 0.0;
+            for k in 0..=i {
+                acc += chol[(i, k)] * s.b_m[k];
+            }
+            s.damp_m[i] = -acc;
+        }
+    }
+}
+
+/// Which m-vector `low_rank_apply` multiplies.
+#[derive(Clone, Copy)]
+enum Operand {
+    B,
+    E,
+}
+
+/// w_m = C U diag(g(ν)) Uᵀ Cᵀ x with x = b_m or e_m.
+fn low_rank_apply(s: &mut Scratch, m: usize, nr: usize, g: impl Fn(f64) -> f64, x: Operand) {
+    let xv = match x {
+        Operand::B => &s.b_m,
+        Operand::E => &s.e_m,
+    };
+    for r in 0..nr {
+        let mut acc = 0.0;
+        for i in 0..m {
+            acc += s.c_mr[(i, r)] * xv[i];
+        }
+        s.y_r[r] = acc;
+    }
+    for k in 0..nr {
+        let mut acc = 0.0;
+        for r in 0..nr {
+            acc += s.u_rr[(r, k)] * s.y_r[r];
+        }
+        s.z_r[k] = acc * g(s.nu_r[k]);
+    }
+    for r in 0..nr {
+        let mut acc = 0.0;
+        for k in 0..nr {
+            acc += s.u_rr[(r, k)] * s.z_r[k];
+        }
+        s.y_r[r] = acc;
+    }
+    for i in 0..m {
+        let mut acc = 0.0;
+        for r in 0..nr {
+            acc += s.c_mr[(i, r)] * s.y_r[r];
+        }
+        s.w_m[i] = acc;
     }
 }
 

@@ -199,3 +199,169 @@ pub fn spd_sqrt_and_inverse(m: &DMatrix<f64>) -> (DMatrix<f64>, DMatrix<f64>) {
     spectral_apply(&v, &r, n, &mut inv);
     (s, inv)
 }
+
+/// Eigenvalues only of the symmetric top-left n×n block of `a` (destroyed) into `eig[..n]`, any
+/// order; `off` (≥ n) is work. n ≤ 2 in closed form (one Jacobi rotation), larger n by Householder
+/// tridiagonalisation and implicit QL. About a fifth of the cost of `symmetric_eigen`; false if QL
+/// did not converge (the caller then falls back to Jacobi).
+pub fn symmetric_eigenvalues(a: &mut DMatrix<f64>, n: usize, eig: &mut DVector<f64>, off: &mut DVector<f64>) -> bool {
+    match n {
+        0 => return true,
+        1 => {
+            eig[0] = a[(0, 0)];
+            return eig[0].is_finite();
+        }
+        2 => {
+            let (app, apq, aqq) = (a[(0, 0)], 0.5 * (a[(0, 1)] + a[(1, 0)]), a[(1, 1)]);
+            if apq == 0.0 {
+                eig[0] = app;
+                eig[1] = aqq;
+            } else {
+                // the rotation of `symmetric_eigen`: t = tan θ, smaller root of t² + 2ζt − 1 = 0
+                let zeta = (aqq - app) / (2.0 * apq);
+                let t = if zeta == 0.0 { 1.0 } else { zeta.signum() / (zeta.abs() + (1.0 + zeta * zeta).sqrt()) };
+                eig[0] = app - t * apq;
+                eig[1] = aqq + t * apq;
+            }
+            return eig[0].is_finite() && eig[1].is_finite();
+        }
+        _ => {}
+    }
+    // Householder reduction to tridiagonal form T (diagonal d = eig, sub-diagonal e = off), on the
+    // lower triangle; no transformation accumulated
+    for i in (1..n).rev() {
+        let l = i - 1;
+        let mut h = 0.0;
+        if l > 0 {
+            let mut scale = 0.0;
+            for k in 0..=l {
+                scale += a[(i, k)].abs();
+            }
+            if scale == 0.0 {
+                off[i] = a[(i, l)];
+            } else {
+                for k in 0..=l {
+                    a[(i, k)] /= scale;
+                    h += a[(i, k)] * a[(i, k)];
+                }
+                let f = a[(i, l)];
+                let g = if f >= 0.0 { -h.sqrt() } else { h.sqrt() };
+                off[i] = scale * g;
+                h -= f * g;
+                a[(i, l)] = f - g;
+                let mut f = 0.0;
+                for j in 0..=l {
+                    let mut g = 0.0;
+                    for k in 0..=j {
+                        g += a[(j, k)] * a[(i, k)];
+                    }
+                    for k in (j + 1)..=l {
+                        g += a[(k, j)] * a[(i, k)];
+                    }
+                    off[j] = g / h;
+                    f += off[j] * a[(i, j)];
+                }
+                let hh = f / (h + h);
+                for j in 0..=l {
+                    let f = a[(i, j)];
+                    let g = off[j] - hh * f;
+                    off[j] = g;
+                    for k in 0..=j {
+                        a[(j, k)] -= f * off[k] + g * a[(i, k)];
+                    }
+                }
+            }
+        } else {
+            off[i] = a[(i, l)];
+        }
+    }
+    for i in 0..n {
+        eig[i] = a[(i, i)];
+    }
+    // implicit QL with Wilkinson shifts on T
+    for i in 1..n {
+        off[i - 1] = off[i];
+    }
+    off[n - 1] = 0.0;
+    for l in 0..n {
+        let mut iter = 0;
+        loop {
+            let mut m = l;
+            while m + 1 < n {
+                let dd = eig[m].abs() + eig[m + 1].abs();
+                if off[m].abs() <= f64::EPSILON * dd {
+                    break;
+                }
+                m += 1;
+            }
+            if m == l {
+                break;
+            }
+            iter += 1;
+            if iter > 60 {
+                return false;
+            }
+            let mut g = (eig[l + 1] - eig[l]) / (2.0 * off[l]);
+            let mut r = g.hypot(1.0);
+            g = eig[m] - eig[l] + off[l] / (g + if g >= 0.0 { r.abs() } else { -r.abs() });
+            let (mut s, mut c, mut p) = (1.0, 1.0, 0.0);
+            let mut i = m;
+            let mut deflated = false;
+            while i > l {
+                i -= 1;
+                let f = s * off[i];
+                let b = c * off[i];
+                r = f.hypot(g);
+                off[i + 1] = r;
+                if r == 0.0 {
+                    eig[i + 1] -= p;
+                    off[m] = 0.0;
+                    deflated = true;
+                    break;
+                }
+                s = f / r;
+                c = g / r;
+                g = eig[i + 1] - p;
+                r = (eig[i] - g) * s + 2.0 * c * b;
+                p = s * r;
+                eig[i + 1] = g + p;
+                g = c * r - b;
+            }
+            if deflated {
+                continue;
+            }
+            eig[l] -= p;
+            off[l] = g;
+            off[m] = 0.0;
+        }
+    }
+    (0..n).all(|i| eig[i].is_finite())
+}
+
+/// f(μ)/μ for the damped reciprocal f of `damped_reciprocal`: 1/μ² for μ ≥ μ₀, else
+/// 1/(μ² + μ₀²(1 − μ²/μ₀²)²); finite (1/μ₀²) at μ = 0. Lets a low-rank form skip the 1/√μ of the
+/// eigenvectors of C Cᵀ built from those of Cᵀ C.
+#[inline]
+pub fn damped_reciprocal_over(mu: f64, mu0: f64) -> f64 {
+    let mu = mu.max(0.0);
+    if mu >= mu0 {
+        1.0 / (mu * mu)
+    } else {
+        let x = mu / mu0;
+        let damp = (1.0 - x * x) * (1.0 - x * x);
+        1.0 / (mu * mu + mu0 * mu0 * damp)
+    }
+}
+
+/// Symmetric positive-semidefinite square root of a small matrix (setup time only; negative
+/// round-off eigenvalues count as 0).
+pub fn psd_sqrt(m: &DMatrix<f64>) -> DMatrix<f64> {
+    let n = m.nrows();
+    let mut a = m.clone();
+    let mut v = DMatrix::zeros(n, n);
+    let mut e = DVector::zeros(n);
+    symmetric_eigen(&mut a, n, &mut v, &mut e);
+    let mut s = DMatrix::zeros(n, n);
+    spectral_apply(&v, &e.map(|x| x.max(0.0).sqrt()), n, &mut s);
+    s
+}
