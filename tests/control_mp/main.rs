@@ -8,6 +8,7 @@ mod common;
 mod allocation;
 mod closed_loop;
 mod fast_paths;
+mod kernels;
 mod fig3;
 mod projector;
 mod robustness;

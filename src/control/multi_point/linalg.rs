@@ -71,7 +71,9 @@ pub fn symmetric_eigen(a: &mut DMatrix<f64>, n: usize, v: &mut DMatrix<f64>, eig
 
 /// Singular values of the top-left rows×cols block of `a` by one-sided (Hestenes) Jacobi on its
 /// columns, or on its rows when rows < cols (work: `w`, at least max×min); into `sv[..min]`,
-/// sorted decreasing. Returns min(rows, cols).
+/// sorted decreasing. Returns min(rows, cols). Works on contiguous columns of `w`; the squared
+/// column norms are taken fresh at each sweep and updated in closed form after each rotation
+/// (α' = α − tγ, β' = β + tγ), so a pair costs one dot product instead of three.
 pub fn singular_values(
     a: &DMatrix<f64>,
     rows: usize,
@@ -81,21 +83,31 @@ pub fn singular_values(
 ) -> usize {
     // W = A if rows ≥ cols, else Aᵀ: tall, k columns to orthogonalise in an r-dimensional space
     let (r, k) = if rows >= cols { (rows, cols) } else { (cols, rows) };
-    for i in 0..r {
+    let ld = w.nrows();
+    assert!(ld >= r && w.ncols() >= k && sv.len() >= k, "singular_values: work too small");
+    {
+        let ws = w.as_mut_slice();
         for j in 0..k {
-            w[(i, j)] = if rows >= cols { a[(i, j)] } else { a[(j, i)] };
+            for i in 0..r {
+                ws[j * ld + i] = if rows >= cols { a[(i, j)] } else { a[(j, i)] };
+            }
         }
     }
+    let ws = &mut w.as_mut_slice()[..k * ld];
+    let norms = sv.as_mut_slice();
     for _ in 0..MAX_SWEEPS {
+        for j in 0..k {
+            let c = &ws[j * ld..j * ld + r];
+            norms[j] = c.iter().map(|x| x * x).sum();
+        }
         let mut rotated = false;
         for p in 0..k {
             for q in (p + 1)..k {
-                let (mut alpha, mut beta, mut gamma) = (0.0, 0.0, 0.0);
-                for i in 0..r {
-                    alpha += w[(i, p)] * w[(i, p)];
-                    beta += w[(i, q)] * w[(i, q)];
-                    gamma += w[(i, p)] * w[(i, q)];
-                }
+                let (head, tail) = ws.split_at_mut(q * ld);
+                let wp = &mut head[p * ld..p * ld + r];
+                let wq = &mut tail[..r];
+                let gamma: f64 = wp.iter().zip(wq.iter()).map(|(x, y)| x * y).sum();
+                let (alpha, beta) = (norms[p], norms[q]);
                 if gamma.abs() <= 1e-15 * (alpha * beta).sqrt() || gamma == 0.0 {
                     continue;
                 }
@@ -104,11 +116,13 @@ pub fn singular_values(
                 let t = if zeta == 0.0 { 1.0 } else { zeta.signum() / (zeta.abs() + (1.0 + zeta * zeta).sqrt()) };
                 let c = 1.0 / (1.0 + t * t).sqrt();
                 let s = c * t;
-                for i in 0..r {
-                    let (wp, wq) = (w[(i, p)], w[(i, q)]);
-                    w[(i, p)] = c * wp - s * wq;
-                    w[(i, q)] = s * wp + c * wq;
+                for (x, y) in wp.iter_mut().zip(wq.iter_mut()) {
+                    let (xp, xq) = (*x, *y);
+                    *x = c * xp - s * xq;
+                    *y = s * xp + c * xq;
                 }
+                norms[p] = (alpha - t * gamma).max(0.0);
+                norms[q] = (beta + t * gamma).max(0.0);
             }
         }
         if !rotated {
@@ -116,21 +130,18 @@ pub fn singular_values(
         }
     }
     for j in 0..k {
-        let mut n2 = 0.0;
-        for i in 0..r {
-            n2 += w[(i, j)] * w[(i, j)];
-        }
-        sv[j] = n2.sqrt();
+        let c = &ws[j * ld..j * ld + r];
+        norms[j] = c.iter().map(|x| x * x).sum::<f64>().sqrt();
     }
     // insertion sort, decreasing (k is small)
     for i in 1..k {
-        let x = sv[i];
+        let x = norms[i];
         let mut j = i;
-        while j > 0 && sv[j - 1] < x {
-            sv[j] = sv[j - 1];
+        while j > 0 && norms[j - 1] < x {
+            norms[j] = norms[j - 1];
             j -= 1;
         }
-        sv[j] = x;
+        norms[j] = x;
     }
     k
 }
