@@ -1,6 +1,7 @@
 //! The step's fast paths (eigenvalues-only test and Cholesky Λ while Ā is undamped; the low-rank
-//! solve of H = C Cᵀ in the model acceleration source) against the general decompositions they
-//! replace (`use_reference_kernels`: Jacobi of Ā and of the m x m H every step), over trajectories
+//! solve of H = C Cᵀ in the model acceleration source; warm-started singular values of J_c) against the general decompositions they
+//! replace (`use_reference_kernels`: Jacobi of Ā and of the m x m H, cold one-sided Jacobi of J_c,
+//! every step), over trajectories
 //! through rank changes of J_c, singular J and the damped band of Λ.
 
 use super::common::*;
@@ -49,6 +50,10 @@ fn compare_step(fast: &mut MultiPointController, reference: &mut MultiPointContr
     let acc = rel(&tf.acc_used, &tr.acc_used);
     assert!(acc < 1e-9, "step {k}: q̈ {} vs {}", tf.acc_used, tr.acc_used);
     assert!(rel(&tf.tau_add, &tr.tau_add) < 1e-9, "step {k}: τ_add");
+    // singular values of J_c (warm-started sweeps against cold ones)
+    let smax = tr.jc_singular_values.amax();
+    let dsv = (&tf.jc_singular_values - &tr.jc_singular_values).amax();
+    assert!(dsv <= 1e-13 * smax, "step {k}: σ(J_c) {} vs {}", tf.jc_singular_values, tr.jc_singular_values);
     // H's eigenvalues: the fast path lists them decreasing, Jacobi in its own order
     let mut nu_ref: Vec<f64> = tr.null_inertia_ratios.iter().copied().collect();
     nu_ref.sort_by(|a, b| b.total_cmp(a));

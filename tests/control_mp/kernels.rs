@@ -115,6 +115,55 @@ fn singular_values_match_nalgebra() {
     }
 }
 
+/// The warm-started sweeps from an arbitrary orthogonal start, from the identity, from a start that
+/// is not orthogonal (replaced by the identity) and chained along a slowly moving matrix.
+#[test]
+fn warm_singular_values_match_nalgebra() {
+    let mut rng = Rng(5);
+    for (rows, cols) in [(3, 3), (7, 7), (4, 7), (7, 4), (9, 6), (2, 6), (1, 3)] {
+        let k = rows.min(cols);
+        let big = rows.max(cols);
+        let a0 = DMatrix::from_fn(rows, cols, |_, _| rng.uniform(-1.0, 1.0));
+        let da = DMatrix::from_fn(rows, cols, |_, _| rng.uniform(-1e-3, 1e-3));
+        let starts = [
+            DMatrix::identity(big, big),
+            {
+                let q = DMatrix::from_fn(k, k, |_, _| rng.uniform(-1.0, 1.0)).qr().q();
+                let mut v = DMatrix::identity(big, big);
+                v.view_mut((0, 0), (k, k)).copy_from(&q);
+                v
+            },
+            DMatrix::from_element(big, big, 0.0),
+            DMatrix::from_element(big, big, f64::NAN),
+        ];
+        for v0 in starts {
+            let mut v = v0.clone();
+            let (mut w, mut sv) = (DMatrix::zeros(big, big), DVector::zeros(big));
+            for step in 0..20 {
+                let mut a = &a0 + &da * step as f64;
+                if step == 10 && rows > 1 {
+                    // one rank-deficient instant
+                    let r0 = a.row(0).into_owned();
+                    a.row_mut(1).copy_from(&r0);
+                }
+                assert_eq!(singular_values_warm(&a, rows, cols, &mut w, &mut v, &mut sv), k);
+                let reference = sorted(a.clone().svd(false, false).singular_values.iter().copied());
+                for i in 0..k {
+                    assert!(
+                        (sv[i] - reference[i]).abs() <= 1e-13 * reference[0],
+                        "{rows}x{cols} step {step}: σ{i} {} vs {}",
+                        sv[i],
+                        reference[i]
+                    );
+                }
+                let vk = v.view((0, 0), (k, k)).into_owned();
+                let orth = (vk.transpose() * &vk - DMatrix::identity(k, k)).amax();
+                assert!(orth < 1e-13, "V stays orthogonal: {orth:.1e}");
+            }
+        }
+    }
+}
+
 #[test]
 fn damped_reciprocal_over_is_f_over_mu() {
     let mu0 = 1e-3;

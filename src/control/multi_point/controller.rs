@@ -14,7 +14,7 @@ use super::config::{
 };
 use super::linalg::{
     backward_substitute_transposed, damped_reciprocal, damped_reciprocal_over, forward_substitute, psd_sqrt,
-    singular_values, spd_sqrt_and_inverse, spectral_apply, symmetric_eigen, symmetric_eigenvalues,
+    singular_values, singular_values_warm, spd_sqrt_and_inverse, spectral_apply, symmetric_eigen, symmetric_eigenvalues,
 };
 use super::task::{paper_circle, polar_map, rotation_exp, rotation_log, unwrap_near};
 use crate::dynamics::{
@@ -389,6 +389,10 @@ pub(crate) struct RunState {
     pub fault_periods: u32,
     pub rank_class: RankClass,
     pub near_singular: bool,
+    /// right rotation of the last singular-value sweeps of J_c (warm start), (big x big), and the
+    /// row count of J_c it belongs to
+    pub jc_rotation: DMatrix<f64>,
+    pub jc_rotation_rows: usize,
 }
 
 /// The multi-point impedance controller of Tsuji, Jazidie, Kaneko & Nagamachi.
@@ -598,6 +602,8 @@ impl MultiPointController {
             fault_periods: 0,
             rank_class: RankClass::NoSubTask,
             near_singular: false,
+            jc_rotation: DMatrix::identity(big, big),
+            jc_rotation_rows: 0,
         };
         let mut c = MultiPointController {
             config: config.clone(),
@@ -1230,7 +1236,16 @@ impl MultiPointController {
         for r in 0..l {
             add_row(&t.jacobian, r, &mut s.jc);
         }
-        let k = singular_values(&s.jc, rows, m, &mut s.jc_work, &mut s.sv);
+        let k = if self.reference_kernels {
+            singular_values(&s.jc, rows, m, &mut s.jc_work, &mut s.sv)
+        } else {
+            // warm start from the last step's right rotation while J_c keeps its shape
+            if self.st.jc_rotation_rows != rows {
+                self.st.jc_rotation.fill_with_identity();
+                self.st.jc_rotation_rows = rows;
+            }
+            singular_values_warm(&s.jc, rows, m, &mut s.jc_work, &mut self.st.jc_rotation, &mut s.sv)
+        };
         let smax = if k > 0 { s.sv[0] } else { 0.0 };
         let tol = self.config.numerics.rank_tolerance * smax;
         let rank = (0..k).filter(|&i| s.sv[i] > tol).count();
@@ -1412,17 +1427,39 @@ fn point_kinematics(model: &Model, data: &Data, pt: &PointRef, j6: &mut DMatrix<
     (p, point_velocity(data, pt.body, &p), point_bias_acceleration(data, pt.body, &p))
 }
 
-/// out = S A S on the top-left n×n blocks (S symmetric).
+/// out = S A S on the top-left n×n blocks (S symmetric), as S (A S): 2n³ instead of n⁴.
 fn sandwich(sm: &DMatrix<f64>, a: &DMatrix<f64>, n: usize, out: &mut DMatrix<f64>) {
-    for i in 0..n {
-        for j in 0..n {
+    // (A S) column j, one at a time, on the stack (n ≤ 6 for the task; larger n falls back)
+    const MAX: usize = 8;
+    if n > MAX {
+        for i in 0..n {
+            for j in 0..n {
+                let mut acc = 0.0;
+                for p in 0..n {
+                    let mut sa = 0.0;
+                    for q in 0..n {
+                        sa += a[(p, q)] * sm[(q, j)];
+                    }
+                    acc += sm[(i, p)] * sa;
+                }
+                out[(i, j)] = acc;
+            }
+        }
+        return;
+    }
+    let mut col = [0.0; MAX];
+    for j in 0..n {
+        for p in 0..n {
+            let mut sa = 0.0;
+            for q in 0..n {
+                sa += a[(p, q)] * sm[(q, j)];
+            }
+            col[p] = sa;
+        }
+        for i in 0..n {
             let mut acc = 0.0;
             for p in 0..n {
-                let mut sa = 0.0;
-                for q in 0..n {
-                    sa += a[(p, q)] * sm[(q, j)];
-                }
-                acc += sm[(i, p)] * sa;
+                acc += sm[(i, p)] * col[p];
             }
             out[(i, j)] = acc;
         }

@@ -108,7 +108,8 @@ pub fn singular_values(
                 let wq = &mut tail[..r];
                 let gamma: f64 = wp.iter().zip(wq.iter()).map(|(x, y)| x * y).sum();
                 let (alpha, beta) = (norms[p], norms[q]);
-                if gamma.abs() <= 1e-15 * (alpha * beta).sqrt() || gamma == 0.0 {
+                // |γ| ≤ 1e-15 √(αβ), without the square root
+                if gamma * gamma <= 1e-30 * (alpha * beta) || gamma == 0.0 {
                     continue;
                 }
                 rotated = true;
@@ -313,7 +314,7 @@ pub fn symmetric_eigenvalues(a: &mut DMatrix<f64>, n: usize, eig: &mut DVector<f
                 return false;
             }
             let mut g = (eig[l + 1] - eig[l]) / (2.0 * off[l]);
-            let mut r = g.hypot(1.0);
+            let mut r = (g * g + 1.0).sqrt();
             g = eig[m] - eig[l] + off[l] / (g + if g >= 0.0 { r.abs() } else { -r.abs() });
             let (mut s, mut c, mut p) = (1.0, 1.0, 0.0);
             let mut i = m;
@@ -322,7 +323,8 @@ pub fn symmetric_eigenvalues(a: &mut DMatrix<f64>, n: usize, eig: &mut DVector<f
                 i -= 1;
                 let f = s * off[i];
                 let b = c * off[i];
-                r = f.hypot(g);
+                // √(f² + g²) without hypot's scaling (the entries here are far from overflow)
+                r = (f * f + g * g).sqrt();
                 off[i + 1] = r;
                 if r == 0.0 {
                     eig[i + 1] -= p;
@@ -375,4 +377,122 @@ pub fn psd_sqrt(m: &DMatrix<f64>) -> DMatrix<f64> {
     let mut s = DMatrix::zeros(n, n);
     spectral_apply(&v, &e.map(|x| x.max(0.0).sqrt()), n, &mut s);
     s
+}
+
+/// As `singular_values`, preconditioned by the k×k right rotation `v` (top-left block, k =
+/// min(rows, cols)) of the previous call: W = A V (or Aᵀ V), then the same sweeps, the rotations
+/// also applied to `v`, which returns the new right rotation. A slowly moving A then needs one or two
+/// sweeps instead of four or five. `v` is first re-orthonormalised (modified Gram-Schmidt) so that
+/// round-off cannot accumulate over steps; a `v` that is not close to orthogonal (or not finite) is
+/// replaced by the identity. The singular values do not depend on `v` beyond round-off.
+pub fn singular_values_warm(
+    a: &DMatrix<f64>,
+    rows: usize,
+    cols: usize,
+    w: &mut DMatrix<f64>,
+    v: &mut DMatrix<f64>,
+    sv: &mut DVector<f64>,
+) -> usize {
+    let (r, k) = if rows >= cols { (rows, cols) } else { (cols, rows) };
+    let (ld, ldv) = (w.nrows(), v.nrows());
+    assert!(ld >= r && w.ncols() >= k && ldv >= k && v.ncols() >= k && sv.len() >= k, "work too small");
+    {
+        let vs = v.as_mut_slice();
+        let mut ok = true;
+        'mgs: for j in 0..k {
+            for i in 0..j {
+                let d: f64 = (0..k).map(|x| vs[i * ldv + x] * vs[j * ldv + x]).sum();
+                for x in 0..k {
+                    vs[j * ldv + x] -= d * vs[i * ldv + x];
+                }
+            }
+            let n2: f64 = (0..k).map(|x| vs[j * ldv + x] * vs[j * ldv + x]).sum();
+            // a column of an orthogonal matrix keeps a norm near 1 after the projections
+            if !(n2 > 0.25 && n2 < 4.0) {
+                ok = false;
+                break 'mgs;
+            }
+            let inv = 1.0 / n2.sqrt();
+            for x in 0..k {
+                vs[j * ldv + x] *= inv;
+            }
+        }
+        if !ok {
+            for j in 0..k {
+                for x in 0..k {
+                    vs[j * ldv + x] = if x == j { 1.0 } else { 0.0 };
+                }
+            }
+        }
+    }
+    {
+        let (ws, vs) = (w.as_mut_slice(), v.as_slice());
+        for j in 0..k {
+            for i in 0..r {
+                let mut acc = 0.0;
+                for x in 0..k {
+                    let at = if rows >= cols { a[(i, x)] } else { a[(x, i)] };
+                    acc += at * vs[j * ldv + x];
+                }
+                ws[j * ld + i] = acc;
+            }
+        }
+    }
+    let ws = &mut w.as_mut_slice()[..k * ld];
+    let vs = &mut v.as_mut_slice()[..k * ldv];
+    let norms = sv.as_mut_slice();
+    for _ in 0..MAX_SWEEPS {
+        for j in 0..k {
+            let c = &ws[j * ld..j * ld + r];
+            norms[j] = c.iter().map(|x| x * x).sum();
+        }
+        let mut rotated = false;
+        for p in 0..k {
+            for q in (p + 1)..k {
+                let (head, tail) = ws.split_at_mut(q * ld);
+                let wp = &mut head[p * ld..p * ld + r];
+                let wq = &mut tail[..r];
+                let gamma: f64 = wp.iter().zip(wq.iter()).map(|(x, y)| x * y).sum();
+                let (alpha, beta) = (norms[p], norms[q]);
+                if gamma * gamma <= 1e-30 * (alpha * beta) || gamma == 0.0 {
+                    continue;
+                }
+                rotated = true;
+                let zeta = (beta - alpha) / (2.0 * gamma);
+                let t = if zeta == 0.0 { 1.0 } else { zeta.signum() / (zeta.abs() + (1.0 + zeta * zeta).sqrt()) };
+                let c = 1.0 / (1.0 + t * t).sqrt();
+                let s = c * t;
+                for (x, y) in wp.iter_mut().zip(wq.iter_mut()) {
+                    let (xp, xq) = (*x, *y);
+                    *x = c * xp - s * xq;
+                    *y = s * xp + c * xq;
+                }
+                let (vh, vt) = vs.split_at_mut(q * ldv);
+                for (x, y) in vh[p * ldv..p * ldv + k].iter_mut().zip(vt[..k].iter_mut()) {
+                    let (xp, xq) = (*x, *y);
+                    *x = c * xp - s * xq;
+                    *y = s * xp + c * xq;
+                }
+                norms[p] = (alpha - t * gamma).max(0.0);
+                norms[q] = (beta + t * gamma).max(0.0);
+            }
+        }
+        if !rotated {
+            break;
+        }
+    }
+    for j in 0..k {
+        let c = &ws[j * ld..j * ld + r];
+        norms[j] = c.iter().map(|x| x * x).sum::<f64>().sqrt();
+    }
+    for i in 1..k {
+        let x = norms[i];
+        let mut j = i;
+        while j > 0 && norms[j - 1] < x {
+            norms[j] = norms[j - 1];
+            j -= 1;
+        }
+        norms[j] = x;
+    }
+    k
 }

@@ -6,7 +6,7 @@ use nalgebra::{DMatrix, DVector};
 use super::config::MultiPointError;
 use super::controller::{FaultCode, Impedance, MultiPointController, RankClass, RunState};
 
-const MAGIC: &[u8; 8] = b"TNDMMPI1";
+const MAGIC: &[u8; 8] = b"TNDMMPI2";
 
 /// Input names a saved fault may refer to (kept as `&'static str` in the running state).
 const FAULT_INPUTS: [&str; 14] = [
@@ -143,6 +143,8 @@ impl MultiPointController {
         w.u64(st.fault_index as u64);
         w.u64(st.fault_periods as u64);
         w.u64(st.rank_class as i32 as u64);
+        w.u64(st.jc_rotation_rows as u64);
+        w.mat(&st.jc_rotation);
         for imp in std::iter::once(&self.ee_imp).chain(self.vp_imp.iter()) {
             w.mat(&imp.inertia);
             w.mat(&imp.damping);
@@ -188,6 +190,8 @@ impl MultiPointController {
         st.fault_periods =
             u32::try_from(r.u64()?).map_err(|_| MultiPointError::State("fault period count too large".into()))?;
         st.rank_class = rank_from(r.u64()?)?;
+        st.jc_rotation_rows = r.u64()? as usize;
+        r.mat(&mut st.jc_rotation)?;
         let mut ee = self.ee_imp.clone();
         r.mat(&mut ee.inertia)?;
         r.mat(&mut ee.damping)?;
@@ -204,7 +208,8 @@ impl MultiPointController {
         let finite = [&st.ee_hold, &st.xv_hold, &st.dq_prev, &st.acc_filt, &st.last_tau, &st.last_q]
             .iter()
             .all(|v| v.iter().all(|x| x.is_finite()))
-            && st.phi_prev.is_finite();
+            && st.phi_prev.is_finite()
+            && st.jc_rotation.iter().all(|x| x.is_finite());
         if !finite {
             return Err(MultiPointError::State("non-finite value in the saved state".into()));
         }
