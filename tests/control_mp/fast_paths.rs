@@ -38,7 +38,12 @@ fn compare_step(fast: &mut MultiPointController, reference: &mut MultiPointContr
     assert_eq!(of.saturated, or.saturated, "step {k}");
     assert_eq!(of.events.iter().collect::<Vec<_>>().len(), or.events.len(), "step {k}");
     let ds = (of.singularity_measure - or.singularity_measure).abs();
-    assert!(ds <= 1e-12 * (1.0 + or.singularity_measure), "step {k}: measure {} vs {}", of.singularity_measure, or.singularity_measure);
+    assert!(
+        ds <= 1e-12 * (1.0 + or.singularity_measure),
+        "step {k}: measure {} vs {}",
+        of.singularity_measure,
+        or.singularity_measure
+    );
     let d_tau = rel(&of.tau, &or.tau);
     assert!(d_tau < 1e-9, "step {k}: τ {} vs {} (rel {d_tau:.1e})", of.tau, or.tau);
     for (a, b, what) in [(&of.dx, &or.dx, "dx"), (&of.x_v, &or.x_v, "x_v"), (&of.dx_v, &or.dx_v, "dx_v")] {
@@ -184,7 +189,13 @@ fn fast_paths_match_reference_through_singular_postures() {
     assert!(seen.near > 0 && seen.far > 0, "{seen:?}");
     // the iiwa14 with a position task (redundant: three uncovered null directions, damped)
     let mut cfg = config("MultiPointImpedance_iiwa14.toml");
-    cfg.task = TaskConfig::Cartesian { directions: vec![DirectionSpec::Axis("x".into()), DirectionSpec::Axis("y".into()), DirectionSpec::Axis("z".into())] };
+    cfg.task = TaskConfig::Cartesian {
+        directions: vec![
+            DirectionSpec::Axis("x".into()),
+            DirectionSpec::Axis("y".into()),
+            DirectionSpec::Axis("z".into()),
+        ],
+    };
     cfg.end_effector_impedance = ImpedanceConfig {
         inertia: MatrixSpec::Diagonal { diag: vec![2.0; 3] },
         damping: MatrixSpec::Diagonal { diag: vec![60.0; 3] },

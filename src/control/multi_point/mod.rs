@@ -49,17 +49,18 @@
 //! more than the estimate assumes). The default is therefore `model`.
 //!
 //! # Conditioning of Λ
-//! The eigenvalues μᵢ of Ā = M_e^½ (J M⁻¹ Jᵀ) M_e^½ (computed every step by Jacobi) are the
+//! The eigenvalues μᵢ of Ā = M_e^½ (J M⁻¹ Jᵀ) M_e^½ (computed every step) are the
 //! ratios of the target inertia to the arm's apparent inertia along each principal direction;
 //! 1/μᵢ is also the gain the measured force gets in eq. 4 through Λ M_e⁻¹. Λ = M_e^½ Ā⁻¹ M_e^½
-//! is exact while μᵢ ≥ μ₀ = 1/`numerics.max_inertia_ratio` (default 1e3); below, 1/μ is replaced
+//! is exact while μᵢ ≥ μ₀ = 1/`numerics.max_inertia_ratio` (default 1e3) (then Λ = (J M⁻¹ Jᵀ)⁻¹ by
+//! Cholesky, the μᵢ alone by Householder-QL); below (eigenvectors by Jacobi), 1/μ is replaced
 //! by μ/(μ² + μ₀²(1 − μ²/μ₀²)²) (C¹, zero at μ = 0), `near_singular` is raised and
 //! `singularity_measure` = min μ. In that band J J̄ ≠ I: the end-effector impedance is relaxed
 //! along the near-singular direction only.
 //!
 //! # Theorem 1
 //! Rows of J_c = [J_v; J] are normalised (units differ), singular values come from one-sided
-//! Jacobi, and the rank counts σ > `numerics.rank_tolerance` × σ_max (default 1e-6). Virtual rows
+//! Jacobi (started from the previous step's right rotation), and the rank counts σ > `numerics.rank_tolerance` × σ_max (default 1e-6). Virtual rows
 //! whose M_v, B_v, K_v rows are all zero are left out: they contribute nothing to τ_add (the
 //! paper's M_v = diag(0, 0.2) point is a one-row point). Classes: Redundant (full row rank,
 //! rows < m), NonSingular (square, full rank), OverConstrained (full column rank, rows > m),
