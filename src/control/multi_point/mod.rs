@@ -62,8 +62,9 @@
 //! Rows of J_c = [J_v; J] are normalised (units differ), singular values come from one-sided
 //! Jacobi (started from the previous step's right rotation, kept in the saved state), and the rank
 //! counts σ > `numerics.rank_tolerance` × σ_max (default 1e-6). Virtual rows whose M_v, B_v, K_v
-//! rows are all zero are left out: they contribute nothing to τ_add (the paper's M_v = diag(0, 0.2) point is a one-row point). Classes: Redundant (full row rank,
-//! rows < m), NonSingular (square, full rank), OverConstrained (full column rank, rows > m),
+//! rows are all zero are left out: they contribute nothing to τ_add (the paper's
+//! M_v = diag(0, 0.2) point is a one-row point). Classes: Redundant (full row rank, rows < m),
+//! NonSingular (square, full rank), OverConstrained (full column rank, rows > m),
 //! Singular (rank < min(rows, m)); a change is returned as an event.
 //!
 //! # Task coordinates
