@@ -23,6 +23,8 @@
 #include <pinocchio/serialization.hpp>
 
 #include <Eigen/Cholesky>
+
+#include "peer_inner_loop.hpp"
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -44,20 +46,14 @@ template <class T> inline __attribute__((always_inline)) void keep(T& value) {
   asm volatile("" : "+r,m"(value) : : "memory");
 }
 
-struct Arm {
+// the inner-loop workspace and memory (jac, y, tau0, z, tau, llt, σ_min warm start) come from
+// peer::InnerLoop
+struct Arm : peer::InnerLoop {
   pin::Model model;
   pin::Data data;
   pin::FrameIndex frame;
   Eigen::VectorXd stiffness, damping, posture;
-  double sigma_threshold = 0, max_damping = 0;
-  // workspace
-  // workspace, sized once (no allocation in the step)
-  Mat6X jac;
-  Eigen::Matrix<double, Eigen::Dynamic, 6> y;
-  Eigen::VectorXd tau0, z, tau, zero;
-  Eigen::LLT<Eigen::MatrixXd> llt;
-  Vec6 singular_vector = Vec6::Constant(1.0 / std::sqrt(6.0));
-  bool warm = false;
+  Eigen::VectorXd zero;  // q̈ = 0 for the kinematics pass
 };
 
 struct StepInput {
@@ -92,43 +88,8 @@ static void step(Arm& arm, const StepInput& in) {
   pin::crba(m, d, in.q, pin::Convention::WORLD);
   d.M.triangularView<Eigen::StrictlyLower>() = d.M.transpose().triangularView<Eigen::StrictlyLower>();
   pin::nonLinearEffects(m, d, in.q, in.dq);
-  auto& llt = arm.llt;
-  llt.compute(d.M);
-  arm.y = arm.jac.transpose();
-  llt.matrixL().solveInPlace(arm.y);
-  const Mat6 lambda_inv = arm.y.transpose() * arm.y;
-  const Mat6 jjt = arm.jac * arm.jac.transpose();
-  double sigma = 0;
-  Eigen::LLT<Mat6> lj(jjt);
-  if (lj.info() == Eigen::Success) {
-    Vec6 v = arm.singular_vector;
-    const int iterations = arm.warm ? 2 : 12;
-    arm.warm = true;
-    for (int i = 0; i < iterations; ++i) {
-      v = lj.solve(v);
-      const double nv = v.norm();
-      if (!(nv > 0 && std::isfinite(nv))) {
-        v = Vec6::Constant(1.0 / std::sqrt(6.0));
-        break;
-      }
-      v /= nv;
-    }
-    arm.singular_vector = v;
-    sigma = std::sqrt(std::max(0.0, v.dot(jjt * v)));
-  }
-  double lambda2 = 0;
-  if (sigma < arm.sigma_threshold) {
-    const double u = 1 - (sigma / arm.sigma_threshold) * (sigma / arm.sigma_threshold);
-    lambda2 = arm.max_damping * u * u;
-  }
-  Eigen::LLT<Mat6> lc(lambda_inv + lambda2 * Mat6::Identity());
-  if (lc.info() != Eigen::Success) lc.compute(lambda_inv + std::max(lambda2, arm.max_damping) * Mat6::Identity());
-  arm.tau0 = arm.stiffness.cwiseProduct(arm.posture - in.q) - arm.damping.cwiseProduct(in.dq);
-  arm.z = arm.tau0;
-  llt.matrixL().solveInPlace(arm.z);
-  const Vec6 f = lc.solve(in.a - bias - arm.y.transpose() * arm.z) + in.h;
-  arm.tau.noalias() = arm.jac.transpose() * f;
-  arm.tau += arm.tau0 + d.nle;
+  arm.llt.compute(d.M);
+  peer::torque(arm, arm.stiffness, arm.damping, arm.posture, in.q, in.dq, in.a, bias, in.h, d.nle);
 }
 
 int main(int argc, char** argv) {

@@ -19,6 +19,7 @@ import time
 
 import numpy as np
 import pinocchio as pin
+from peer_inner_loop import InnerLoop
 
 SAMPLES = 201
 ITERS = 20
@@ -62,9 +63,7 @@ class Arm:
         )
         self.data = self.model.createData()
         self.k, self.d, self.posture = spec["stiffness"], spec["damping"], spec["posture"]
-        self.sigma_threshold, self.max_damping = spec["singularity"]
-        self.v = np.full(6, 1 / np.sqrt(6))
-        self.warm = False
+        self.inner = InnerLoop(*spec["singularity"])
         self.zero = np.zeros(self.model.nv)
 
     def step(self, q, dq, a, h):
@@ -80,39 +79,7 @@ class Arm:
         M = np.triu(M) + np.triu(M, 1).T
         nle = pin.nonLinearEffects(m, d, q, dq)
         L = np.linalg.cholesky(M)
-        Y = np.linalg.solve(L, J.T)
-        lambda_inv = Y.T @ Y
-        jjt = J @ J.T
-        sigma = 0.0
-        try:
-            lj = np.linalg.cholesky(jjt)
-            w = np.prod(np.diag(lj))  # noqa: F841 (manipulability, as the others report it)
-            v = self.v
-            for _ in range(2 if self.warm else 12):
-                v = np.linalg.solve(jjt, v)
-                nv = np.linalg.norm(v)
-                if not (nv > 0 and np.isfinite(nv)):
-                    v = np.full(6, 1 / np.sqrt(6))
-                    break
-                v = v / nv
-            self.warm = True
-            self.v = v
-            sigma = np.sqrt(max(0.0, v @ jjt @ v))
-        except np.linalg.LinAlgError:
-            pass
-        lam2 = 0.0
-        if sigma < self.sigma_threshold:
-            u = 1 - (sigma / self.sigma_threshold) ** 2
-            lam2 = self.max_damping * u * u
-        try:
-            np.linalg.cholesky(lambda_inv + lam2 * np.eye(6))
-        except np.linalg.LinAlgError:
-            lam2 = max(lam2, self.max_damping)
-        tau0 = self.k * (self.posture - q) - self.d * dq
-        z = np.linalg.solve(L, tau0)
-        rhs = a - bias - Y.T @ z
-        fw = np.linalg.solve(lambda_inv + lam2 * np.eye(6), rhs) + h  # lc: the positive-definiteness check
-        return J.T @ fw + tau0 + nle
+        return self.inner.torque(J, L, self.k, self.d, self.posture, q, dq, a, bias, h, nle)
 
 
 def main():

@@ -56,6 +56,8 @@
 #include <string>
 #include <vector>
 
+#include "peer_inner_loop.hpp"
+
 namespace pin = pinocchio;
 using Vec3 = Eigen::Vector3d;
 using Vec6 = Eigen::Matrix<double, 6, 1>;
@@ -209,7 +211,9 @@ static Mat3 mat3(const std::vector<double>& v, size_t off = 0) {
 static Eigen::VectorXd vecx(const std::vector<double>& v) { return Eigen::Map<const Eigen::VectorXd>(v.data(), v.size()); }
 static Vec3 vec3(const std::vector<double>& v) { return Vec3(v.at(0), v.at(1), v.at(2)); }
 
-struct Arm {
+// the inner-loop workspace and memory (jac, y, tau0, z, tau, llt, σ_min warm start, σ₀, λ²_max)
+// come from peer::InnerLoop
+struct Arm : peer::InnerLoop {
   pin::Model model;
   pin::Data data;
   pin::FrameIndex control, sensor;
@@ -217,22 +221,18 @@ struct Arm {
   Vec3 base_pos, stick;
   Quat base_quat;
   Mat3 kp, kv, kpo, kvo;  // gains in the base frame
-  double share = 0, gain = 1, sigma_threshold = 0, max_damping = 0;
+  double share = 0, gain = 1;
   bool negate = false, posture_from_first = false;
   Vec6 bias;
   Eigen::VectorXd k0, d0, posture, limits, lower, upper, vmax;
   Impedance internal;
   // state carried across steps
   Vec6 filtered = Vec6::Zero();
-  bool seeded = false, memory = false, warm = false, has_output = false;
+  bool seeded = false, memory = false, has_output = false;
   Quat quat_memory, error_memory;
-  Vec6 singular_vector = Vec6::Constant(1.0 / std::sqrt(6.0));
   Eigen::VectorXd tau_out;
   // per-step values and workspace, sized once
-  Mat6X jac;
-  Eigen::Matrix<double, Eigen::Dynamic, 6> y;
-  Eigen::VectorXd tau0, z, tau, zero;
-  Eigen::LLT<Eigen::MatrixXd> llt;
+  Eigen::VectorXd zero;
   Vec3 pos, sensor_pos;
   Mat3 rot, sensor_rot;
   Quat quat;
@@ -333,42 +333,7 @@ struct FullStep {
     Vec6 acc;
     acc.head<3>() = ref.lin_acc + a.kv * (ref.lin_vel - a.twist.head<3>()) + a.kp * (ref.pos - a.pos);
     acc.tail<3>() = ref.ang_acc + a.kvo * (ref.ang_vel - a.twist.tail<3>()) + a.kpo * (a.rot * q_err.vec());
-    auto& llt = a.llt;
-    a.y = a.jac.transpose();
-    llt.matrixL().solveInPlace(a.y);
-    const Mat6 lambda_inv = a.y.transpose() * a.y;
-    const Mat6 jjt = a.jac * a.jac.transpose();
-    double sigma = 0;
-    Eigen::LLT<Mat6> lj(jjt);
-    if (lj.info() == Eigen::Success) {
-      Vec6 v = a.singular_vector;
-      const int iterations = a.warm ? 2 : 12;
-      a.warm = true;
-      for (int i = 0; i < iterations; ++i) {
-        v = lj.solve(v);
-        const double nv = v.norm();
-        if (!(nv > 0 && std::isfinite(nv))) {
-          v = Vec6::Constant(1.0 / std::sqrt(6.0));
-          break;
-        }
-        v /= nv;
-      }
-      a.singular_vector = v;
-      sigma = std::sqrt(std::max(0.0, v.dot(jjt * v)));
-    }
-    double lambda2 = 0;
-    if (sigma < a.sigma_threshold) {
-      const double u = 1 - (sigma / a.sigma_threshold) * (sigma / a.sigma_threshold);
-      lambda2 = a.max_damping * u * u;
-    }
-    Eigen::LLT<Mat6> lc(lambda_inv + lambda2 * Mat6::Identity());
-    if (lc.info() != Eigen::Success) lc.compute(lambda_inv + std::max(lambda2, a.max_damping) * Mat6::Identity());
-    a.tau0 = a.k0.cwiseProduct(a.posture - q) - a.d0.cwiseProduct(dq);
-    a.z = a.tau0;
-    llt.matrixL().solveInPlace(a.z);
-    const Vec6 f = lc.solve(acc - a.bias_acc - a.y.transpose() * a.z) + a.h_base;
-    a.tau.noalias() = a.jac.transpose() * f;
-    a.tau += a.tau0 + a.data.nle;
+    peer::torque(a, a.k0, a.d0, a.posture, q, dq, acc, a.bias_acc, a.h_base, a.data.nle);
   }
 
   void step(const StepInput& in) {

@@ -51,6 +51,7 @@ import time
 import numpy as np
 import pinocchio as pin
 import scipy.linalg
+from peer_inner_loop import InnerLoop
 
 SAMPLES = 201
 ITERS = 20
@@ -259,14 +260,12 @@ class Arm:
         self.bias, self.negate = s[:6], s[7] != 0
         c, h = s[6], head["dt"][0]
         self.gain = -np.expm1(-2 * np.pi * c * h) if c > 0 and np.isfinite(c) else 1.0
-        self.sigma_threshold, self.max_damping = head["singularity"]
+        self.inner = InnerLoop(*head["singularity"])
         ip, ie = head["internal_p"].reshape(3, 3, 3), head["internal_eps"].reshape(3, 3, 3)
         self.internal = Impedance(*ip, *ie, h)
         # state carried across steps
         self.filtered, self.seeded = np.zeros(6), False
         self.quat_memory = self.error_memory = None
-        self.v = np.full(6, 1 / np.sqrt(6))
-        self.warm = False
         self.tau_out = None
 
     def kinematics(self, q, dq):
@@ -312,39 +311,9 @@ class Arm:
         a_p = ref.lin_acc + self.kv @ (ref.lin_vel - self.twist[:3]) + self.kp @ (ref.pos - self.pos)
         a_o = ref.ang_acc + self.kvo @ (ref.ang_vel - self.twist[3:]) + self.kpo @ (self.rot @ q_err[1:])
         a = np.concatenate((a_p, a_o))
-        J, L = self.J, self.L
-        # numpy.linalg.solve for every solve (Cholesky only as the positive-definiteness check): at
-        # these sizes scipy's triangular and Cholesky solvers cost more in call overhead than they save
-        Y = np.linalg.solve(L, J.T)
-        lambda_inv = Y.T @ Y
-        jjt = J @ J.T
-        sigma = 0.0
-        try:
-            np.linalg.cholesky(jjt)
-            v = self.v
-            for _ in range(2 if self.warm else 12):
-                v = np.linalg.solve(jjt, v)
-                nv = np.linalg.norm(v)
-                if not (nv > 0 and np.isfinite(nv)):
-                    v = np.full(6, 1 / np.sqrt(6))
-                    break
-                v = v / nv
-            self.warm, self.v = True, v
-            sigma = np.sqrt(max(0.0, v @ jjt @ v))
-        except np.linalg.LinAlgError:
-            pass
-        lam2 = 0.0
-        if sigma < self.sigma_threshold:
-            u = 1 - (sigma / self.sigma_threshold) ** 2
-            lam2 = self.max_damping * u * u
-        try:
-            np.linalg.cholesky(lambda_inv + lam2 * np.eye(6))
-        except np.linalg.LinAlgError:
-            lam2 = max(lam2, self.max_damping)
-        tau0 = self.k0 * (self.posture - q) - self.d0 * dq
-        z = np.linalg.solve(L, tau0)
-        f = np.linalg.solve(lambda_inv + lam2 * np.eye(6), a - self.bias_acc - Y.T @ z) + h
-        return J.T @ f + tau0 + self.nle
+        return self.inner.torque(
+            self.J, self.L, self.k0, self.d0, self.posture, q, dq, a, self.bias_acc, h, self.nle
+        )
 
 
 class FullStep:

@@ -32,6 +32,23 @@ def us(ns):
     return f"{ns / 1000:.2f}"
 
 
+def comparison(ours, case, peers, peer_case, py, py_check, tandem_label, py_label):
+    """The table of tandem (one column per round) against the C++ peer of the same rounds and the
+    Python peer (against tandem's last round)."""
+    print("| implementation | median µs (rounds) | p99 µs | ratio to tandem | max \\|τ − τ_tandem\\| N.m |")
+    print("|---|---|---|---|---|")
+    t_med = [o[case][0] for o in ours]
+    c_med = [p[0][peer_case][0] for p in peers]
+    ratios = [c / t for c, t in zip(c_med, t_med)]
+    print(f"| {tandem_label} | {', '.join(us(x) for x in t_med)} | "
+          f"{us(statistics.median(o[case][1] for o in ours))} | 1 | — |")
+    print(f"| Pinocchio C++ (Eigen, -O3) | {', '.join(us(x) for x in c_med)} | "
+          f"{us(statistics.median(p[0][peer_case][1] for p in peers))} | "
+          f"{', '.join(f'{r:.2f}x' for r in ratios)} | {max(p[1]['max_abs_tau_diff'] for p in peers):.1e} |")
+    print(f"| {py_label} | {us(py[peer_case][0])} | {us(py[peer_case][1])} | "
+          f"{py[peer_case][0] / t_med[-1]:.0f}x (vs the last round) | {py_check['max_abs_tau_diff']:.1e} |")
+
+
 def main():
     d = sys.argv[1]
     ours = [rows(p)[0] for p in sorted(glob.glob(os.path.join(d, "control.tandem.*.txt")))]
@@ -44,19 +61,7 @@ def main():
     print("Dual iiwa14, inner-loop step of both arms (FK, J, twist, J̇q̇, M, C q̇ + g, Cholesky, Λ, σ_min, τ),")
     print("same model, same inputs (one 1 s period replayed). Median of the per-sample mean (1001 samples of")
     print("100 steps; Python 201 x 20), µs per step; ratio = peer / tandem, per round, same round.\n")
-    print("| implementation | median µs (rounds) | p99 µs | ratio to tandem | max \\|τ − τ_tandem\\| N.m |")
-    print("|---|---|---|---|---|")
-    t_med = [o[CASE][0] for o in ours]
-    c_med = [p[0][CASE][0] for p in peers]
-    ratios = [c / t for c, t in zip(c_med, t_med)]
-    print(f"| tandem (Rust, fixed-size kernel) | {', '.join(us(x) for x in t_med)} | "
-          f"{us(statistics.median(o[CASE][1] for o in ours))} | 1 | — |")
-    print(f"| Pinocchio C++ (Eigen, -O3) | {', '.join(us(x) for x in c_med)} | "
-          f"{us(statistics.median(p[0][CASE][1] for p in peers))} | "
-          f"{', '.join(f'{r:.2f}x' for r in ratios)} | {max(p[1]['max_abs_tau_diff'] for p in peers):.1e} |")
-    t_last = t_med[-1]
-    print(f"| Pinocchio Python + numpy | {us(py[CASE][0])} | {us(py[CASE][1])} | "
-          f"{py[CASE][0] / t_last:.0f}x (vs the last round) | {py_check['max_abs_tau_diff']:.1e} |")
+    comparison(ours, CASE, peers, CASE, py, py_check, "tandem (Rust, fixed-size kernel)", "Pinocchio Python + numpy")
     print()
     print(f"({header(peer_files[0])}; {header(os.path.join(d, 'control.python.txt'))})\n")
     full_files = sorted(glob.glob(os.path.join(d, "control.peer_full.*.txt")))
@@ -87,18 +92,8 @@ def full(d, ours, full_files):
     print("impedances, both inner loops, torque and rate limits, the state carried across steps. The peers build the")
     print("controller from the configured parameters (ZOH by their own matrix exponential) and replay the same period;")
     print("max |τ − τ_tandem| over a cold run of it. µs per step; ratio = peer / tandem, per round, same round.\n")
-    print("| implementation | median µs (rounds) | p99 µs | ratio to tandem | max \\|τ − τ_tandem\\| N.m |")
-    print("|---|---|---|---|---|")
-    t_med = [o[FULL_CASE][0] for o in ours]
-    c_med = [p[0][FULL_PEER][0] for p in peers]
-    ratios = [c / t for c, t in zip(c_med, t_med)]
-    print(f"| tandem (Rust, `dual_iiwa14/both`) | {', '.join(us(x) for x in t_med)} | "
-          f"{us(statistics.median(o[FULL_CASE][1] for o in ours))} | 1 | — |")
-    print(f"| Pinocchio C++ (Eigen, -O3) | {', '.join(us(x) for x in c_med)} | "
-          f"{us(statistics.median(p[0][FULL_PEER][1] for p in peers))} | "
-          f"{', '.join(f'{r:.2f}x' for r in ratios)} | {max(p[1]['max_abs_tau_diff'] for p in peers):.1e} |")
-    print(f"| Pinocchio Python + numpy + scipy | {us(py[FULL_PEER][0])} | {us(py[FULL_PEER][1])} | "
-          f"{py[FULL_PEER][0] / t_med[-1]:.0f}x (vs the last round) | {py_check['max_abs_tau_diff']:.1e} |")
+    comparison(ours, FULL_CASE, peers, FULL_PEER, py, py_check, "tandem (Rust, `dual_iiwa14/both`)",
+               "Pinocchio Python + numpy + scipy")
     print()
     checks = [p[1] for p in peers] + [py_check]
     if all("max_abs_reference_diff" in c for c in checks):

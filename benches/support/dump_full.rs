@@ -28,8 +28,13 @@
 
 use super::scenarios::MultiArmScenario;
 use std::fmt::Write as _;
-use tandem::control::multi_arm::{FaultPhase, Mode, status};
+use tandem::control::multi_arm::{FaultPhase, Mode, Motion, status};
 use tandem::dynamics::spatial::Mat3;
+
+/// [p; η; ε] of a motion's pose (7).
+fn pose7(m: &Motion) -> Vec<f64> {
+    vec![m.pos.x, m.pos.y, m.pos.z, m.quat.eta, m.quat.eps.x, m.quat.eps.y, m.quat.eps.z]
+}
 
 fn line(out: &mut String, key: &str, v: &[f64]) {
     out.push_str(key);
@@ -141,33 +146,13 @@ pub fn write(path: &std::path::Path, mut s: MultiArmScenario, resources: &std::p
         );
         line(&mut out, "time", &[inp.time]);
         let d = &inp.desired;
-        let mut dv = vec![
-            d.pos.x,
-            d.pos.y,
-            d.pos.z,
-            d.quat.eta,
-            d.quat.eps.x,
-            d.quat.eps.y,
-            d.quat.eps.z,
-        ];
+        let mut dv = pose7(d);
         for v in [&d.lin_vel, &d.ang_vel, &d.lin_acc, &d.ang_acc] {
             dv.extend(v.iter());
         }
         line(&mut out, "desired", &dv);
         let r = &res.object_reference;
-        line(
-            &mut out,
-            "diag_object",
-            &[
-                r.pos.x,
-                r.pos.y,
-                r.pos.z,
-                r.quat.eta,
-                r.quat.eps.x,
-                r.quat.eps.y,
-                r.quat.eps.z,
-            ],
-        );
+        line(&mut out, "diag_object", &pose7(r));
         for (k, (ai, ao)) in inp.arms.iter().zip(&res.arms).enumerate() {
             n_saturated += ao.saturated as usize;
             n_rate_limited += ao.rate_limited as usize;
@@ -182,15 +167,7 @@ pub fn write(path: &std::path::Path, mut s: MultiArmScenario, resources: &std::p
             line(&mut out, "wrench", ai.wrench.as_slice());
             line(&mut out, "tau", &ao.tau);
             let rf = &ao.reference;
-            let mut diag = vec![
-                rf.pos.x,
-                rf.pos.y,
-                rf.pos.z,
-                rf.quat.eta,
-                rf.quat.eps.x,
-                rf.quat.eps.y,
-                rf.quat.eps.z,
-            ];
+            let mut diag = pose7(rf);
             diag.extend(ao.wrench.iter());
             line(&mut out, "diag_arm", &diag);
         }

@@ -93,8 +93,23 @@ pub fn singular_values(
             }
         }
     }
-    let ws = &mut w.as_mut_slice()[..k * ld];
-    let norms = sv.as_mut_slice();
+    hestenes_sweeps(&mut w.as_mut_slice()[..k * ld], ld, r, k, None, sv.as_mut_slice());
+    k
+}
+
+/// One-sided Jacobi sweeps on the k columns (length r, stride `ld`) of `ws` until no pair
+/// rotates (at most MAX_SWEEPS); each rotation is also applied to the columns (length k, stride
+/// `ldv`) of `v` if given. The squared column norms are taken fresh at each sweep and updated in
+/// closed form after each rotation (α' = α − tγ, β' = β + tγ), so a pair costs one dot product.
+/// Leaves the column norms (the singular values) in `norms[..k]`, sorted decreasing.
+fn hestenes_sweeps(
+    ws: &mut [f64],
+    ld: usize,
+    r: usize,
+    k: usize,
+    mut v: Option<(&mut [f64], usize)>,
+    norms: &mut [f64],
+) {
     for _ in 0..MAX_SWEEPS {
         for j in 0..k {
             let c = &ws[j * ld..j * ld + r];
@@ -122,6 +137,15 @@ pub fn singular_values(
                     *x = c * xp - s * xq;
                     *y = s * xp + c * xq;
                 }
+                if let Some((vs, ldv)) = v.as_mut() {
+                    let ldv = *ldv;
+                    let (vh, vt) = vs.split_at_mut(q * ldv);
+                    for (x, y) in vh[p * ldv..p * ldv + k].iter_mut().zip(vt[..k].iter_mut()) {
+                        let (xp, xq) = (*x, *y);
+                        *x = c * xp - s * xq;
+                        *y = s * xp + c * xq;
+                    }
+                }
                 norms[p] = (alpha - t * gamma).max(0.0);
                 norms[q] = (beta + t * gamma).max(0.0);
             }
@@ -144,7 +168,6 @@ pub fn singular_values(
         }
         norms[j] = x;
     }
-    k
 }
 
 /// Smoothly damped reciprocal of an eigenvalue μ ≥ 0 with threshold μ₀ > 0:
@@ -438,61 +461,13 @@ pub fn singular_values_warm(
             }
         }
     }
-    let ws = &mut w.as_mut_slice()[..k * ld];
-    let vs = &mut v.as_mut_slice()[..k * ldv];
-    let norms = sv.as_mut_slice();
-    for _ in 0..MAX_SWEEPS {
-        for j in 0..k {
-            let c = &ws[j * ld..j * ld + r];
-            norms[j] = c.iter().map(|x| x * x).sum();
-        }
-        let mut rotated = false;
-        for p in 0..k {
-            for q in (p + 1)..k {
-                let (head, tail) = ws.split_at_mut(q * ld);
-                let wp = &mut head[p * ld..p * ld + r];
-                let wq = &mut tail[..r];
-                let gamma: f64 = wp.iter().zip(wq.iter()).map(|(x, y)| x * y).sum();
-                let (alpha, beta) = (norms[p], norms[q]);
-                if gamma * gamma <= 1e-30 * (alpha * beta) || gamma == 0.0 {
-                    continue;
-                }
-                rotated = true;
-                let zeta = (beta - alpha) / (2.0 * gamma);
-                let t = if zeta == 0.0 { 1.0 } else { zeta.signum() / (zeta.abs() + (1.0 + zeta * zeta).sqrt()) };
-                let c = 1.0 / (1.0 + t * t).sqrt();
-                let s = c * t;
-                for (x, y) in wp.iter_mut().zip(wq.iter_mut()) {
-                    let (xp, xq) = (*x, *y);
-                    *x = c * xp - s * xq;
-                    *y = s * xp + c * xq;
-                }
-                let (vh, vt) = vs.split_at_mut(q * ldv);
-                for (x, y) in vh[p * ldv..p * ldv + k].iter_mut().zip(vt[..k].iter_mut()) {
-                    let (xp, xq) = (*x, *y);
-                    *x = c * xp - s * xq;
-                    *y = s * xp + c * xq;
-                }
-                norms[p] = (alpha - t * gamma).max(0.0);
-                norms[q] = (beta + t * gamma).max(0.0);
-            }
-        }
-        if !rotated {
-            break;
-        }
-    }
-    for j in 0..k {
-        let c = &ws[j * ld..j * ld + r];
-        norms[j] = c.iter().map(|x| x * x).sum::<f64>().sqrt();
-    }
-    for i in 1..k {
-        let x = norms[i];
-        let mut j = i;
-        while j > 0 && norms[j - 1] < x {
-            norms[j] = norms[j - 1];
-            j -= 1;
-        }
-        norms[j] = x;
-    }
+    hestenes_sweeps(
+        &mut w.as_mut_slice()[..k * ld],
+        ld,
+        r,
+        k,
+        Some((&mut v.as_mut_slice()[..k * ldv], ldv)),
+        sv.as_mut_slice(),
+    );
     k
 }
