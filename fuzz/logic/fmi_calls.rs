@@ -156,7 +156,13 @@ pub fn run(data: &[u8]) {
                     // mostly well-formed steps, sometimes wild ones
                     let t = if b.u8() % 4 == 0 { b.f64() } else { sh.time };
                     let h = match b.u8() % 5 {
-                        0 => b.f64(),
+                        // a long but legal step (up to MAX_TICKS_PER_STEP ticks) only costs time
+                        // (seconds under ASan, which then counts as a hang): those become 5 ms;
+                        // steps the clock refuses (h ≥ 1000 s at 1 ms) are still passed on
+                        0 => match b.f64() {
+                            h if h > 0.01 && h < 1000.0 => 5e-3,
+                            h => h,
+                        },
                         1 => 0.3e-3,
                         2 => 5e-3,
                         _ => 1e-3,

@@ -13,6 +13,13 @@ use super::snapshot::{StateReader, StateWriter};
 /// Relative tolerance ε/Ts of the tick test.
 pub const TICK_EPSILON: f64 = 1e-6;
 
+/// Most ticks one communication step may run. A longer step is refused with an error instead of
+/// computing for minutes: 10^6 ticks are 1000 s of a 1 kHz controller in one DoStep.
+pub const MAX_TICKS_PER_STEP: u64 = 1_000_000;
+
+/// Largest tick index, 2^52: up to it k is exact as a float, so t_k = t0 + k·Ts is well defined.
+const MAX_TICK_INDEX: u64 = 1 << 52;
+
 /// Integer-counted sample clock (see the module documentation).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct SampledClock {
@@ -53,11 +60,24 @@ impl SampledClock {
 
     /// The ticks due in the step [t, t+h): returns their index range and marks them as run.
     /// Ticks before t − ε that were never run (a jump forward) are skipped, not run late.
-    pub fn due(&mut self, t: f64, h: f64) -> std::ops::Range<u64> {
+    /// A step whose ticks lie beyond index 2^52 (where k·Ts stops being exact) or that would run
+    /// more than [`MAX_TICKS_PER_STEP`] ticks is refused and leaves the clock unchanged.
+    pub fn due(&mut self, t: f64, h: f64) -> Result<std::ops::Range<u64>, String> {
         let eps = TICK_EPSILON * self.period;
         let begin = t - eps;
         let end = t + h - eps;
-        if self.tick_time(self.next) < begin {
+        let reach = (end - self.t0) / self.period;
+        if !(reach < MAX_TICK_INDEX as f64) || self.next > MAX_TICK_INDEX {
+            return Err(format!(
+                "the step to t = {} s is out of the control clock's range (tick index {reach:e} at period {} s from t0 = {} s; at most 2^52)",
+                t + h,
+                self.period,
+                self.t0
+            ));
+        }
+        // all indices below are < 2^52 + 2, so neither the float conversions nor `+ 1` overflow
+        let mut first = self.next;
+        if self.tick_time(first) < begin {
             let mut k = ((begin - self.t0) / self.period).ceil().max(0.0) as u64;
             while k > 0 && self.tick_time(k - 1) >= begin {
                 k -= 1;
@@ -65,12 +85,11 @@ impl SampledClock {
             while self.tick_time(k) < begin {
                 k += 1;
             }
-            self.next = k.max(self.next);
+            first = k.max(first);
         }
-        let first = self.next;
         let mut last = first;
         if self.tick_time(first) < end {
-            last = (((end - self.t0) / self.period).ceil().max(0.0) as u64).max(first + 1);
+            last = ((reach.ceil().max(0.0)) as u64).max(first + 1);
             while last > first + 1 && self.tick_time(last - 1) >= end {
                 last -= 1;
             }
@@ -78,8 +97,15 @@ impl SampledClock {
                 last += 1;
             }
         }
+        if last - first > MAX_TICKS_PER_STEP {
+            return Err(format!(
+                "communicationStepSize = {h} s spans {} control ticks of {} s; at most {MAX_TICKS_PER_STEP} are run in one step (use smaller communication steps)",
+                last - first,
+                self.period
+            ));
+        }
         self.next = last;
-        first..last
+        Ok(first..last)
     }
 
     /// Appends the clock to a saved state.
@@ -94,6 +120,9 @@ impl SampledClock {
         let t0 = r.f64()?;
         let period = r.f64()?;
         let next = r.u64()?;
+        if next > MAX_TICK_INDEX {
+            return Err(format!("next tick index {next} of the saved clock exceeds 2^52"));
+        }
         *self = SampledClock::new(t0, period)?;
         self.next = next;
         Ok(())
@@ -108,7 +137,7 @@ mod tests {
         let mut t = 0.0;
         let mut ticks = Vec::new();
         for &h in steps {
-            ticks.extend(clock.due(t, h));
+            ticks.extend(clock.due(t, h).unwrap());
             t += h;
         }
         ticks
@@ -131,12 +160,48 @@ mod tests {
     #[test]
     fn tick_at_step_start_belongs_to_that_step() {
         let mut c = SampledClock::new(0.0, 1e-3).unwrap();
-        assert_eq!(c.due(0.0, 0.5e-3), 0..1);
-        assert_eq!(c.due(0.5e-3, 0.5e-3), 1..1);
-        assert_eq!(c.due(1e-3, 1e-3), 1..2);
-        assert_eq!(c.due(2e-3, 10e-3), 2..12);
+        assert_eq!(c.due(0.0, 0.5e-3), Ok(0..1));
+        assert_eq!(c.due(0.5e-3, 0.5e-3), Ok(1..1));
+        assert_eq!(c.due(1e-3, 1e-3), Ok(1..2));
+        assert_eq!(c.due(2e-3, 10e-3), Ok(2..12));
         // a jump forward skips the missed ticks
-        assert_eq!(c.due(20e-3, 1e-3), 20..21);
+        assert_eq!(c.due(20e-3, 1e-3), Ok(20..21));
+    }
+
+    #[test]
+    fn too_long_steps_and_far_times_are_refused_and_change_nothing() {
+        let mut c = SampledClock::new(0.0, 1e-3).unwrap();
+        assert_eq!(c.due(0.0, 2e-3), Ok(0..2));
+        // exactly the maximum is run, one more tick is refused
+        let h_max = MAX_TICKS_PER_STEP as f64 * 1e-3;
+        let mut at_max = c;
+        assert_eq!(at_max.due(2e-3, h_max).map(|r| r.end - r.start), Ok(MAX_TICKS_PER_STEP));
+        let e = c.due(2e-3, h_max + 1e-3).unwrap_err();
+        assert!(e.contains("at most 1000000"), "{e}");
+        assert_eq!(c.next_tick(), 2);
+        // times whose tick index does not fit (the fuzzer's overflow: t = 1e300) are refused
+        for (t, h) in [(1e300, 1e-3), (2e-3, 1e300), (4.6e12, 1e-3), (f64::MAX, f64::MAX)] {
+            let e = c.due(t, h).unwrap_err();
+            assert!(e.contains("out of the control clock's range"), "{e}");
+            assert_eq!(c.next_tick(), 2);
+        }
+        // just below the limit a step still works
+        let t = 1e9;
+        let r = c.due(t, 1e-3).unwrap();
+        assert_eq!(r.end - r.start, 1);
+        assert!((c.tick_time(r.start) - t).abs() <= 1e-3);
+    }
+
+    #[test]
+    fn a_saved_clock_with_an_impossible_tick_index_is_refused() {
+        let mut w = StateWriter::new();
+        w.f64(0.0);
+        w.f64(1e-3);
+        w.u64(u64::MAX);
+        let bytes = w.into_bytes();
+        let mut c = SampledClock::new(0.0, 1e-3).unwrap();
+        assert!(c.load(&mut StateReader::new(&bytes)).is_err());
+        assert_eq!(c.next_tick(), 0);
     }
 
     #[test]

@@ -55,7 +55,8 @@
 //!     }
 //!     fn do_step(&mut self, v: &mut Values, t: f64, h: f64, _log: &Logger) -> StepOutcome {
 //!         self.q_now.copy_from_slice(v.slice(self.q));            // read inputs into the workspace
-//!         for _tick in self.clock.due(t, h) { /* control law at t0 + k·Ts */ }
+//!         let ticks = match self.clock.due(t, h) { Ok(k) => k, Err(m) => return StepOutcome::Error(m) };
+//!         for _tick in ticks { /* control law at t0 + k·Ts */ }
 //!         for (i, tau) in v.slice_mut(self.tau).iter_mut().enumerate() { *tau = -self.q_now[i]; }
 //!         StepOutcome::Ok
 //!     }

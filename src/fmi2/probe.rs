@@ -273,7 +273,11 @@ impl Model for Probe {
         let gain = values.get(self.gain);
         let ts = self.clock.period();
         let sum: f64 = values.slice(self.u).iter().sum();
-        for _ in self.clock.due(t, h) {
+        let ticks = match self.clock.due(t, h) {
+            Ok(ticks) => ticks,
+            Err(m) => return StepOutcome::Error(m),
+        };
+        for _ in ticks {
             self.acc += ts * (gain * sum + lcg(&mut self.rng));
             self.ticks += 1;
         }

@@ -364,7 +364,10 @@ impl Model for GravityPd {
             .iter()
             .all(|v| v.iter().all(|x| x.is_finite()));
         let mut outcome = StepOutcome::Ok;
-        let ticks = self.clock.due(t, h);
+        let ticks = match self.clock.due(t, h) {
+            Ok(ticks) => ticks,
+            Err(m) => return StepOutcome::Error(m),
+        };
         if ticks.is_empty() {
             return outcome;
         }

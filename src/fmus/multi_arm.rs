@@ -1547,7 +1547,10 @@ impl Model for MultiArmImpedanceFmu {
     }
 
     fn do_step(&mut self, values: &mut Values, _t: f64, h: f64, log: &Logger) -> StepOutcome {
-        let ticks = self.clock.due(_t, h);
+        let ticks = match self.clock.due(_t, h) {
+            Ok(ticks) => ticks,
+            Err(m) => return StepOutcome::Error(m),
+        };
         if ticks.is_empty() {
             return StepOutcome::Ok;
         }

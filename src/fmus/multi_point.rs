@@ -1194,7 +1194,10 @@ impl Model for MultiPointFmu {
     }
 
     fn do_step(&mut self, values: &mut Values, t: f64, h: f64, log: &Logger) -> StepOutcome {
-        let ticks = self.clock.due(t, h);
+        let ticks = match self.clock.due(t, h) {
+            Ok(ticks) => ticks,
+            Err(m) => return StepOutcome::Error(m),
+        };
         if ticks.is_empty() {
             return StepOutcome::Ok;
         }

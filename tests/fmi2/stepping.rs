@@ -33,6 +33,22 @@ fn do_step_checks_the_communication_point_and_the_step_size() {
         assert_eq!(f.step(t, h), ERROR, "DoStep({t}, {h})");
         assert!(f.last_text().contains(msg), "DoStep({t}, {h}): {}", f.last_text());
     }
+    // without a stop time: a step the control clock cannot represent, or one that would run
+    // more than MAX_TICKS_PER_STEP ticks (the probe's period is 1 ms), is refused with a reason
+    for (t0, h, msg) in [
+        (1e-3, 1e300, "out of the control clock's range"),
+        (1e-3, 1e13, "out of the control clock's range"),
+        (1e-3, 1000.5, "spans 1000500 control ticks"),
+    ] {
+        let f = Fmu::new(api(), &res);
+        f.init(0.0);
+        assert_eq!(f.step(0.0, 1e-3), OK);
+        assert_eq!(f.step(t0, h), ERROR, "DoStep({t0}, {h})");
+        assert!(f.last_text().contains(msg), "DoStep({t0}, {h}): {}", f.last_text());
+    }
+    let f = Fmu::new(api(), &res);
+    f.init(0.0);
+    assert_eq!(f.step(0.0, 999.0), OK, "{:?}", f.errors());
     // within tolerance: a master that computes t = n·h instead of accumulating
     let f = fresh();
     assert_eq!(f.step(1e-3 * (1.0 + 1e-12), 1e-3), OK);
