@@ -4,12 +4,15 @@
 //! [kernel...]` instead runs the fixed protocol shared with the C++ Pinocchio peer (`bench/pinocchio_peer.cpp`):
 //! per kernel a 50 ms warm-up, then `SAMPLES` samples of `ITERS` calls each, and prints the median
 //! and minimum time per call (ns) as `kernel median min` lines; `scripts/bench-dynamics` runs both
-//! programs in the same run and prints the comparison.
+//! programs in the same run and prints the comparison. `cargo bench --bench dynamics -- --lanes [rounds]`
+//! times two scalar `FixedArm<7>` passes against one two-lane `FixedArmPair<7>` in interleaved rounds.
 
 use criterion::Criterion;
 use nalgebra::DMatrix;
 use std::hint::black_box;
 use std::time::{Duration, Instant};
+use tandem::dynamics::fixed::FixedArm;
+use tandem::dynamics::fixed_lanes::{FixedArmPair, L2};
 use tandem::dynamics::*;
 use tandem::linalg::cholesky_solve_in_place;
 
@@ -128,7 +131,7 @@ macro_rules! for_each_kernel {
 }
 
 /// The protocol shared with the C++ peer: returns (median, min) ns per call.
-fn time_kernel(bench: &mut Bench, kernel: impl Fn(&mut Bench)) -> (f64, f64) {
+fn time_kernel<S>(bench: &mut S, kernel: impl Fn(&mut S)) -> (f64, f64) {
     let start = Instant::now();
     while start.elapsed() < Duration::from_millis(50) {
         for _ in 0..100 {
@@ -164,6 +167,106 @@ fn table(only: &[String]) {
     for_each_kernel!(row);
 }
 
+/// Two iiwa14 arms at different states: two scalar `FixedArm<7>` passes against one lane pair.
+struct Pair {
+    arms: [Box<FixedArm<7>>; 2],
+    pair: Box<FixedArmPair<7>>,
+    body: usize,
+    placement: Pose,
+    q: [[f64; 7]; 2],
+    v: [[f64; 7]; 2],
+    jac: [[[f64; 7]; 6]; 2],
+    jac_pair: [[L2; 7]; 6],
+}
+
+impl Pair {
+    fn new() -> Pair {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("models/iiwa14.urdf");
+        let model = load_urdf_file(&path).expect("iiwa14 model");
+        let frame = &model.frames[model.frame_id("iiwa_link_ee").expect("flange frame")];
+        let q1 = [-0.4, 0.6, -0.2, 1.1, -0.7, -0.5, 0.9];
+        let v1 = [-0.3, 0.2, -0.6, 0.4, -0.1, 0.5, -0.2];
+        Pair {
+            arms: [FixedArm::new(&model).unwrap(), FixedArm::new(&model).unwrap()],
+            pair: FixedArmPair::new(&model).unwrap(),
+            body: frame.body.expect("flange on a moving body"),
+            placement: frame.placement,
+            q: [Q, q1],
+            v: [V, v1],
+            jac: [[[0.0; 7]; 6]; 2],
+            jac_pair: [[L2::ZERO; 7]; 6],
+        }
+    }
+}
+
+/// (a) two scalar passes: compute + factor + flange J, twist and J̇q̇, per arm
+fn fixed_x2(p: &mut Pair) {
+    for k in 0..2 {
+        let arm = &mut p.arms[k];
+        arm.compute(black_box(&p.q[k]), black_box(&p.v[k]));
+        arm.factor().expect("M > 0");
+        let pos = arm.body_pose(p.body).compose(&p.placement).pos;
+        arm.point_jacobian(p.body, &pos, &mut p.jac[k]);
+        black_box(arm.point_velocity(p.body, &pos));
+        black_box(arm.point_bias_acceleration(p.body, &pos));
+    }
+    black_box(&p.jac);
+}
+
+/// (b) the same for both arms in one lane pair
+fn fixed_pair(p: &mut Pair) {
+    let pair = &mut p.pair;
+    pair.compute([black_box(&p.q[0]), black_box(&p.q[1])], [black_box(&p.v[0]), black_box(&p.v[1])]);
+    for r in pair.factor() {
+        r.expect("M > 0");
+    }
+    let (r, t) = (&pair.rot[p.body], &pair.pos[p.body]);
+    // origin of the flange: oPᵢ + oRᵢ p
+    let pos = *t + r.mul_const_v(&p.placement.pos);
+    pair.point_jacobian(p.body, &pos, &mut p.jac_pair);
+    black_box(pair.point_velocity(p.body, &pos));
+    black_box(pair.point_bias_acceleration(p.body, &pos));
+    black_box(&p.jac_pair);
+}
+
+/// `--lanes [rounds]`: (a) and (b) in interleaved rounds of the table protocol; per round the
+/// medians and their ratio, then the median over rounds.
+fn lanes(rounds: usize) {
+    let mut p = Pair::new();
+    // both variants give the same flange Jacobian
+    fixed_x2(&mut p);
+    fixed_pair(&mut p);
+    for k in 0..2 {
+        for r in 0..6 {
+            for j in 0..7 {
+                assert_eq!(p.jac[k][r][j], p.jac_pair[r][j].lane(k), "J lane {k}");
+            }
+        }
+    }
+    println!("# two iiwa14 passes (compute + factor + flange J, twist, J̇q̇), {SAMPLES} samples x {ITERS} calls, ns per call");
+    println!("# round scalar_x2_median pair_median ratio");
+    let mut ratios = Vec::new();
+    let (mut a_all, mut b_all) = (Vec::new(), Vec::new());
+    for round in 0..rounds {
+        let (a, _) = time_kernel(&mut p, fixed_x2);
+        let (b, _) = time_kernel(&mut p, fixed_pair);
+        println!("{round} {a:.2} {b:.2} {:.3}", a / b);
+        ratios.push(a / b);
+        a_all.push(a);
+        b_all.push(b);
+    }
+    let median = |v: &mut Vec<f64>| {
+        v.sort_by(f64::total_cmp);
+        v[v.len() / 2]
+    };
+    println!(
+        "median scalar_x2 {:.2} pair {:.2} ratio {:.3}",
+        median(&mut a_all),
+        median(&mut b_all),
+        median(&mut ratios)
+    );
+}
+
 fn criterion_benches(c: &mut Criterion) {
     let mut bench = Bench::new();
     let mut group = c.benchmark_group("iiwa14");
@@ -178,6 +281,11 @@ fn criterion_benches(c: &mut Criterion) {
 
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
+    if let Some(at) = args.iter().position(|a| a == "--lanes") {
+        let rounds = args.get(at + 1).and_then(|r| r.parse().ok()).unwrap_or(7);
+        lanes(rounds);
+        return;
+    }
     if let Some(at) = args.iter().position(|a| a == "--table") {
         let only: Vec<String> = args[at + 1..].iter().filter(|a| !a.starts_with("--")).cloned().collect();
         table(&only);

@@ -4,6 +4,7 @@
 
 pub mod crba;
 pub mod fixed;
+pub mod fixed_lanes;
 pub mod jacobian;
 pub mod kinematics;
 pub mod model;

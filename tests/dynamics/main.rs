@@ -10,6 +10,7 @@
 
 mod crba;
 mod fixed;
+mod fixed_lanes;
 mod jacobian;
 mod kinematics;
 mod rnea;
