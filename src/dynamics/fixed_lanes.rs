@@ -708,3 +708,14 @@ pub fn lane6(v: &[V3L; 2], k: usize) -> Vec6 {
     let (a, b) = (v[0].lane(k), v[1].lane(k));
     Vec6::new(a.x, a.y, a.z, b.x, b.y, b.z)
 }
+
+/// `a` and `b` have the same joints (kind, parent, origin, axis), inertias and gravity, so one
+/// [`FixedArmPair`] built from either computes both (names, limits and frames may differ).
+pub fn same_dynamics(a: &Model, b: &Model) -> bool {
+    a.nv == b.nv
+        && a.gravity == b.gravity
+        && a.inertias == b.inertias
+        && a.joints.iter().zip(&b.joints).all(|(x, y)| {
+            x.kind == y.kind && x.parent == y.parent && x.origin == y.origin && x.axis == y.axis
+        })
+}
