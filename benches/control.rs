@@ -16,6 +16,8 @@
 //!   parameters, `support/dump_full.rs`), inputs and torques of the first period.
 //! - `cargo bench --bench control -- --run STEPS [case...]`: STEPS untimed steps (for `perf stat`,
 //!   `valgrind --tool=callgrind`).
+//! - `cargo bench --bench control -- --lanes [rounds]`: `dual_iiwa14/both` with the two arms
+//!   evaluated together in SIMD lanes against alone (`set_lane_pairs(false)`), interleaved rounds.
 //! - `cargo bench --bench control -- --scaling`: the table protocol for 2-4 arms and 6-12 joints.
 //!
 //! Every case replays a periodic input sequence (`support/scenarios.rs`) so that the controller
@@ -273,6 +275,35 @@ fn main() {
                 let (med, p99, min) = table_run(c.as_mut());
                 println!("{name} {med:.1} {p99:.1} {min:.1}");
             }
+        }
+        Some("--lanes") => {
+            // dual_iiwa14/both with the two arms in SIMD lanes (on) or alone (off), interleaved
+            let rounds = args.get(1).and_then(|r| r.parse().ok()).unwrap_or(7);
+            let mut on = MultiArmCase::new(dual_iiwa(Mode::Both));
+            let mut off = MultiArmCase::new(dual_iiwa(Mode::Both));
+            off.s.controller.set_lane_pairs(false);
+            assert_eq!(on.s.controller.lane_pair_count(), 1, "the dual iiwa14 arms form one lane pair");
+            println!("# dual_iiwa14/both, lane pairs off / on, {SAMPLES} samples x {ITERS} steps, ns per step");
+            println!("# round off_median on_median ratio");
+            let (mut offs, mut ons, mut ratios) = (Vec::new(), Vec::new(), Vec::new());
+            for round in 0..rounds {
+                let (a, _, _) = table_run(&mut off);
+                let (b, _, _) = table_run(&mut on);
+                println!("{round} {a:.1} {b:.1} {:.3}", a / b);
+                offs.push(a);
+                ons.push(b);
+                ratios.push(a / b);
+            }
+            let median = |v: &mut Vec<f64>| {
+                v.sort_by(f64::total_cmp);
+                v[v.len() / 2]
+            };
+            println!(
+                "median off {:.1} on {:.1} ratio {:.3}",
+                median(&mut offs),
+                median(&mut ons),
+                median(&mut ratios)
+            );
         }
         Some("--scaling") => {
             println!(

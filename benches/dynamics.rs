@@ -216,7 +216,10 @@ fn fixed_x2(p: &mut Pair) {
 /// (b) the same for both arms in one lane pair
 fn fixed_pair(p: &mut Pair) {
     let pair = &mut p.pair;
-    pair.compute([black_box(&p.q[0]), black_box(&p.q[1])], [black_box(&p.v[0]), black_box(&p.v[1])]);
+    pair.compute(
+        [black_box(&p.q[0]), black_box(&p.q[1])],
+        [black_box(&p.v[0]), black_box(&p.v[1])],
+    );
     for r in pair.factor() {
         r.expect("M > 0");
     }
@@ -243,7 +246,7 @@ fn lanes(rounds: usize) {
             }
         }
     }
-    println!("# two iiwa14 passes (compute + factor + flange J, twist, J̇q̇), {SAMPLES} samples x {ITERS} calls, ns per call");
+    println!("# two iiwa14 passes (compute + factor + flange J, twist, J̇q̇), {SAMPLES} x {ITERS} calls, ns per call");
     println!("# round scalar_x2_median pair_median ratio");
     let mut ratios = Vec::new();
     let (mut a_all, mut b_all) = (Vec::new(), Vec::new());

@@ -113,18 +113,30 @@ pub struct V3L {
 }
 
 impl V3L {
-    pub const ZERO: V3L = V3L { x: L2::ZERO, y: L2::ZERO, z: L2::ZERO };
+    pub const ZERO: V3L = V3L {
+        x: L2::ZERO,
+        y: L2::ZERO,
+        z: L2::ZERO,
+    };
 
     /// the same constant vector in both lanes
     #[inline(always)]
     pub fn splat(v: &Vec3) -> V3L {
-        V3L { x: L2::splat(v.x), y: L2::splat(v.y), z: L2::splat(v.z) }
+        V3L {
+            x: L2::splat(v.x),
+            y: L2::splat(v.y),
+            z: L2::splat(v.z),
+        }
     }
 
     /// lane 0 = a, lane 1 = b
     #[inline(always)]
     pub fn pack(a: &Vec3, b: &Vec3) -> V3L {
-        V3L { x: L2::new(a.x, b.x), y: L2::new(a.y, b.y), z: L2::new(a.z, b.z) }
+        V3L {
+            x: L2::new(a.x, b.x),
+            y: L2::new(a.y, b.y),
+            z: L2::new(a.z, b.z),
+        }
     }
 
     #[inline(always)]
@@ -151,7 +163,11 @@ impl V3L {
     /// a s (s per lane)
     #[inline(always)]
     pub fn scale(&self, s: L2) -> V3L {
-        V3L { x: self.x * s, y: self.y * s, z: self.z * s }
+        V3L {
+            x: self.x * s,
+            y: self.y * s,
+            z: self.z * s,
+        }
     }
 }
 
@@ -159,7 +175,11 @@ impl Add for V3L {
     type Output = V3L;
     #[inline(always)]
     fn add(self, o: V3L) -> V3L {
-        V3L { x: self.x + o.x, y: self.y + o.y, z: self.z + o.z }
+        V3L {
+            x: self.x + o.x,
+            y: self.y + o.y,
+            z: self.z + o.z,
+        }
     }
 }
 
@@ -167,7 +187,11 @@ impl Sub for V3L {
     type Output = V3L;
     #[inline(always)]
     fn sub(self, o: V3L) -> V3L {
-        V3L { x: self.x - o.x, y: self.y - o.y, z: self.z - o.z }
+        V3L {
+            x: self.x - o.x,
+            y: self.y - o.y,
+            z: self.z - o.z,
+        }
     }
 }
 
@@ -175,7 +199,11 @@ impl Mul<f64> for V3L {
     type Output = V3L;
     #[inline(always)]
     fn mul(self, c: f64) -> V3L {
-        V3L { x: self.x * c, y: self.y * c, z: self.z * c }
+        V3L {
+            x: self.x * c,
+            y: self.y * c,
+            z: self.z * c,
+        }
     }
 }
 
@@ -183,7 +211,11 @@ impl Neg for V3L {
     type Output = V3L;
     #[inline(always)]
     fn neg(self) -> V3L {
-        V3L { x: -self.x, y: -self.y, z: -self.z }
+        V3L {
+            x: -self.x,
+            y: -self.y,
+            z: -self.z,
+        }
     }
 }
 
@@ -225,17 +257,33 @@ impl M3L {
     #[inline(always)]
     pub fn lane(&self, k: usize) -> Mat3 {
         let e = |r: usize, c: usize| self.m[r][c].0[k];
-        Mat3::new(e(0, 0), e(0, 1), e(0, 2), e(1, 0), e(1, 1), e(1, 2), e(2, 0), e(2, 1), e(2, 2))
+        Mat3::new(
+            e(0, 0),
+            e(0, 1),
+            e(0, 2),
+            e(1, 0),
+            e(1, 1),
+            e(1, 2),
+            e(2, 0),
+            e(2, 1),
+            e(2, 2),
+        )
     }
 
     #[inline(always)]
     pub fn column(&self, c: usize) -> V3L {
-        V3L { x: self.m[0][c], y: self.m[1][c], z: self.m[2][c] }
+        V3L {
+            x: self.m[0][c],
+            y: self.m[1][c],
+            z: self.m[2][c],
+        }
     }
 
     #[inline(always)]
     pub fn from_columns(c0: V3L, c1: V3L, c2: V3L) -> M3L {
-        M3L { m: [[c0.x, c1.x, c2.x], [c0.y, c1.y, c2.y], [c0.z, c1.z, c2.z]] }
+        M3L {
+            m: [[c0.x, c1.x, c2.x], [c0.y, c1.y, c2.y], [c0.z, c1.z, c2.z]],
+        }
     }
 
     /// A v (v per lane)
@@ -369,7 +417,10 @@ impl<const N: usize> FixedArmPair<N> {
     /// ≤ `EXACT_MAX` joints).
     pub fn new(model: &Model) -> Result<Box<Self>, TooManyJoints> {
         if N > EXACT_MAX || model.nv != N {
-            return Err(TooManyJoints { joints: model.nv, capacity: N });
+            return Err(TooManyJoints {
+                joints: model.nv,
+                capacity: N,
+            });
         }
         let mut bodies = [Body {
             parent: BASE,
@@ -405,7 +456,11 @@ impl<const N: usize> FixedArmPair<N> {
                 diagonal: m[(0, 1)] == 0.0 && m[(0, 2)] == 0.0 && m[(1, 2)] == 0.0,
             };
         }
-        let chain = model.joints.iter().enumerate().all(|(i, j)| j.parent == i.checked_sub(1));
+        let chain = model
+            .joints
+            .iter()
+            .enumerate()
+            .all(|(i, j)| j.parent == i.checked_sub(1));
         let z = V3L::ZERO;
         Ok(Box::new(FixedArmPair {
             chain,
@@ -448,7 +503,10 @@ impl<const N: usize> FixedArmPair<N> {
     /// World pose of body i in lane k.
     #[inline]
     pub fn body_pose(&self, lane: usize, i: usize) -> Pose {
-        Pose { rot: self.rot[i].lane(lane), pos: self.pos[i].lane(lane) }
+        Pose {
+            rot: self.rot[i].lane(lane),
+            pos: self.pos[i].lane(lane),
+        }
     }
 
     /// `FixedArm::compute` for both lanes: lane k at (`q[k]`, `v[k]`), each (N).
@@ -471,7 +529,14 @@ impl<const N: usize> FixedArmPair<N> {
                 (M3L::IDENTITY, z, z, z, z, z)
             } else {
                 let p = b.parent;
-                (self.rot[p], self.pos[p], self.omega[p], self.vel[p], self.alpha_bias[p], self.acc_bias[p])
+                (
+                    self.rot[p],
+                    self.pos[p],
+                    self.omega[p],
+                    self.vel[p],
+                    self.alpha_bias[p],
+                    self.acc_bias[p],
+                )
             };
             let qi = L2::new(q0[i], q1[i]);
             let vi = L2::new(v0[i], v1[i]);
@@ -535,7 +600,9 @@ impl<const N: usize> FixedArmPair<N> {
             }
             let e = |x: usize, y: usize| rm[x][0] * t[0][y] + rm[x][1] * t[1][y] + rm[x][2] * t[2][y];
             let (xx, xy, xz, yy, yz, zz) = (e(0, 0), e(0, 1), e(0, 2), e(1, 1), e(1, 2), e(2, 2));
-            let i_w = M3L { m: [[xx, xy, xz], [xy, yy, yz], [xz, yz, zz]] };
+            let i_w = M3L {
+                m: [[xx, xy, xz], [xy, yy, yz], [xz, yz, zz]],
+            };
             let c = rot.mul_const_v(&b.com);
             // Newton-Euler body wrench with gravity as base acceleration: f = m a_c,
             // n = I α + ω × I ω + c × f about the body origin
@@ -550,7 +617,11 @@ impl<const N: usize> FixedArmPair<N> {
             let mut ci = i_w;
             for (r_, row) in ci.m.iter_mut().enumerate() {
                 for (c_, e) in row.iter_mut().enumerate() {
-                    let d = if r_ == c_ { pn - pcv[r_] * pcv[c_] } else { -(pcv[r_] * pcv[c_]) };
+                    let d = if r_ == c_ {
+                        pn - pcv[r_] * pcv[c_]
+                    } else {
+                        -(pcv[r_] * pcv[c_])
+                    };
                     *e += d * b.mass;
                 }
             }
@@ -594,7 +665,11 @@ impl<const N: usize> FixedArmPair<N> {
             loop {
                 let bj = &self.bodies[j];
                 let vj = self.subspace_lin[j];
-                let m = if bj.prismatic { vj.dot(&ff) } else { self.axis[j].dot(&nn) + vj.dot(&ff) };
+                let m = if bj.prismatic {
+                    vj.dot(&ff)
+                } else {
+                    self.axis[j].dot(&nn) + vj.dot(&ff)
+                };
                 self.mass[i][j] = m;
                 if bj.parent == BASE {
                     break;
@@ -641,7 +716,10 @@ impl<const N: usize> FixedArmPair<N> {
                     if !(ok(s.0[0]) && ok(s.0[1])) {
                         for (k, r) in out.iter_mut().enumerate() {
                             if r.is_ok() && !ok(s.0[k]) {
-                                *r = Err(NotPositiveDefinite { pivot: i, value: s.0[k] });
+                                *r = Err(NotPositiveDefinite {
+                                    pivot: i,
+                                    value: s.0[k],
+                                });
                             }
                         }
                     }
@@ -715,7 +793,8 @@ pub fn same_dynamics(a: &Model, b: &Model) -> bool {
     a.nv == b.nv
         && a.gravity == b.gravity
         && a.inertias == b.inertias
-        && a.joints.iter().zip(&b.joints).all(|(x, y)| {
-            x.kind == y.kind && x.parent == y.parent && x.origin == y.origin && x.axis == y.axis
-        })
+        && a.joints
+            .iter()
+            .zip(&b.joints)
+            .all(|(x, y)| x.kind == y.kind && x.parent == y.parent && x.origin == y.origin && x.axis == y.axis)
 }

@@ -70,8 +70,14 @@ fn compare<const N: usize>(model: &Model, frame: usize, seed: u64) -> f64 {
             for r in 0..6 {
                 e(&lane_of(&jac_pair[r], k), &jac[k][r]);
             }
-            e(lane6(&twist, k).as_slice(), arm.point_velocity(body, &points[k]).as_slice());
-            e(lane6(&bias, k).as_slice(), arm.point_bias_acceleration(body, &points[k]).as_slice());
+            e(
+                lane6(&twist, k).as_slice(),
+                arm.point_velocity(body, &points[k]).as_slice(),
+            );
+            e(
+                lane6(&bias, k).as_slice(),
+                arm.point_bias_acceleration(body, &points[k]).as_slice(),
+            );
         }
     }
     worst
@@ -127,14 +133,20 @@ fn lane_pair_reports_a_failing_pivot_per_lane() {
         let got = status[bad].unwrap_err();
         assert_eq!(got.pivot, expected.pivot, "lane {bad}");
         assert!(
-            (got.value - expected.value).abs() <= TOL * expected.value.abs().max(1.0) || (got.value.is_nan() && expected.value.is_nan()),
+            (got.value - expected.value).abs() <= TOL * expected.value.abs().max(1.0)
+                || (got.value.is_nan() && expected.value.is_nan()),
             "lane {bad}: {got:?} vs {expected:?}"
         );
         assert!(status[good].is_ok(), "lane {good} must not fail: {:?}", status[good]);
         arm.compute(&q[good], &v[good]);
         arm.factor().unwrap();
         for i in 0..7 {
-            assert_close(&lane_of(&pair.chol[i][..=i], good), &arm.chol[i][..=i], TOL, "good lane's L");
+            assert_close(
+                &lane_of(&pair.chol[i][..=i], good),
+                &arm.chol[i][..=i],
+                TOL,
+                "good lane's L",
+            );
         }
     }
 }

@@ -23,12 +23,13 @@ use super::impedance::{Impedance3, ImpedanceState, InternalImpedance, ObjectImpe
 use super::inner_loop::{
     EndEffectorState, InnerLoop, InnerLoopGains, InnerLoopReport, NullSpaceParams, SingularityParams,
 };
+use super::kernel::{ArmKernel, LanePair};
 use super::motion::Motion;
 use super::orientation::Quaternion;
 use super::safety::{FaultEvent, FaultPhase, FaultState, MessageBuffer, TorqueLimits, status};
 use super::trajectory::{PiecewiseTrajectory, Waypoint};
+use crate::dynamics::fixed::NotPositiveDefinite;
 use crate::dynamics::spatial::{Pose, Vec3, Vec6, rotate6};
-use super::kernel::ArmKernel;
 use crate::dynamics::{Model, load_urdf_file};
 use nalgebra::DVector;
 use std::fmt::Write as _;
@@ -208,6 +209,12 @@ pub struct MultiArmController {
     object_wrench: Vec6,
     messages: MessageBuffer,
     detail: MessageBuffer,
+    /// (k, pair): arms k and k + 1 share one model and are evaluated together in SIMD lanes
+    lane_pairs: Vec<(usize, LanePair)>,
+    /// evaluate the lane pairs together (off: every arm alone, for comparisons)
+    use_lane_pairs: bool,
+    /// per arm, the result of its lane pair's evaluation in this step, if any (N)
+    evaluated: Vec<Option<Result<EndEffectorState, NotPositiveDefinite>>>,
 }
 
 const MESSAGE_CAPACITY: usize = 2048;
@@ -458,6 +465,18 @@ impl MultiArmController {
         let (start_p, start_q) = start_pose(&t.start).unwrap_or((Vec3::zeros(), Quaternion::IDENTITY));
         let trajectory = PiecewiseTrajectory::new(t.start_time, start_p, start_q, &waypoints, t.relative);
         let n_arms = arms.len();
+        let mut lane_pairs = Vec::new();
+        let mut k = 0;
+        while k + 1 < n_arms {
+            let (a, b) = (&arms[k], &arms[k + 1]);
+            match LanePair::new(&a.model, &b.model, &a.kernel, &b.kernel) {
+                Some(p) => {
+                    lane_pairs.push((k, p));
+                    k += 2;
+                }
+                None => k += 1,
+            }
+        }
         Ok(Self {
             config: config.clone(),
             initial_params: params.clone(),
@@ -485,7 +504,21 @@ impl MultiArmController {
             object_wrench: Vec6::zeros(),
             messages: MessageBuffer::with_capacity(MESSAGE_CAPACITY),
             detail: MessageBuffer::with_capacity(256),
+            lane_pairs,
+            use_lane_pairs: true,
+            evaluated: vec![None; n_arms],
         })
+    }
+
+    /// Evaluate consecutive arms of one model together in SIMD lanes (default on; same results to
+    /// round-off). Off: every arm alone.
+    pub fn set_lane_pairs(&mut self, on: bool) {
+        self.use_lane_pairs = on;
+    }
+
+    /// Number of arm pairs evaluated together in SIMD lanes.
+    pub fn lane_pair_count(&self) -> usize {
+        if self.use_lane_pairs { self.lane_pairs.len() } else { 0 }
     }
 
     /// Reads `config_file` (TOML) and builds the controller with models from `resources_dir`.
@@ -708,13 +741,37 @@ impl MultiArmController {
         let dt = self.dt;
         let mut cause = self.validate_inputs(inputs);
 
-        // kinematics and dynamics of every arm whose state is usable (also for the safe torque)
+        // kinematics and dynamics of every arm whose state is usable (also for the safe torque):
+        // first the pairs of arms with one model, in SIMD lanes
+        if self.use_lane_pairs {
+            for (k, pair) in self.lane_pairs.iter_mut() {
+                let k = *k;
+                let (lo, hi) = self.arms.split_at_mut(k + 1);
+                let (a, b) = (&mut lo[k], &mut hi[0]);
+                if !(a.state_valid && b.state_valid) {
+                    continue;
+                }
+                let (ia, ib) = (&inputs.arms[k], &inputs.arms[k + 1]);
+                let [ra, rb] = pair.evaluate(
+                    [&mut a.kernel, &mut b.kernel],
+                    [&a.inner, &b.inner],
+                    [&ia.q, &ib.q],
+                    [&ia.dq, &ib.dq],
+                );
+                self.evaluated[k] = Some(ra);
+                self.evaluated[k + 1] = Some(rb);
+            }
+        }
         for (k, a) in self.arms.iter_mut().enumerate() {
             if !a.state_valid {
                 continue;
             }
             let (q, dq) = (&inputs.arms[k].q[..], &inputs.arms[k].dq[..]);
-            match a.kernel.evaluate(&a.inner, q, dq) {
+            let evaluated = match self.evaluated[k].take() {
+                Some(r) => r,
+                None => a.kernel.evaluate(&a.inner, q, dq),
+            };
+            match evaluated {
                 Ok(ee) => a.ee = ee,
                 Err(_) => {
                     a.state_valid = false;

@@ -9,6 +9,7 @@ use super::inner_loop::{EndEffectorState, InnerLoop, InnerLoopFailure, InnerLoop
 use super::orientation::Quaternion;
 use crate::dynamics::Model;
 use crate::dynamics::fixed::{EXACT_MAX, FixedArm, NotPositiveDefinite};
+use crate::dynamics::fixed_lanes::{FixedArmPair, L2, V3L, lane6, same_dynamics};
 use crate::dynamics::spatial::{Pose, Vec6};
 use nalgebra::{DVector, Vector6};
 
@@ -144,6 +145,27 @@ impl<const N: usize> Kernel<N> {
             self.arm.point_velocity(b, &pose.pos),
             self.arm.point_bias_acceleration(b, &pose.pos),
         ))
+    }
+
+    /// `evaluate` of lane `k` of `pair` (computed and factored): copies into this kernel what
+    /// `evaluate` leaves for the readers and `torque` (body poses, M, L, C q̇ + g, g), then Σ_k's
+    /// pose; J, twist and J̇q̇ come from the pair at both lanes' points (`point`, `jac`).
+    #[inline(always)]
+    fn load_lane(&mut self, pair: &FixedArmPair<N>, k: usize) {
+        let arm = &mut *self.arm;
+        for i in 0..N {
+            arm.rot[i] = pair.rot[i].lane(k);
+            arm.pos[i] = pair.pos[i].lane(k);
+            arm.nle[i] = pair.nle[i].0[k];
+            arm.gravity_torque[i] = pair.gravity_torque[i].0[k];
+            arm.chol_inv_diag[i] = pair.chol_inv_diag[i].0[k];
+            for j in 0..=i {
+                arm.mass[i][j] = pair.mass[i][j].0[k];
+                arm.chol[i][j] = pair.chol[i][j].0[k];
+            }
+        }
+        self.control_pose = self.control.pose(&self.arm);
+        self.sensor_pose = self.sensor.pose(&self.arm);
     }
 
     /// The inner-loop torque (`InnerLoop::torque`, same law and estimates) on the factors of
@@ -322,17 +344,7 @@ impl ArmKernel {
         q: &[f64],
         dq: &[f64],
     ) -> Result<EndEffectorState, NotPositiveDefinite> {
-        let (pose, twist, bias) = dispatch!(self, k => k.evaluate(q, dq))?;
-        let mut quat = Quaternion::from_rotation_matrix(&pose.rot);
-        if inner.memory_valid {
-            quat = quat.aligned_with(&inner.quat_memory);
-        }
-        Ok(EndEffectorState {
-            pose,
-            quat,
-            twist,
-            bias,
-        })
+        Ok(end_effector(inner, dispatch!(self, k => k.evaluate(q, dq))?))
     }
 
     /// Pose of the sensor frame at the last `evaluate`, arm base frame.
@@ -364,5 +376,121 @@ impl ArmKernel {
         report: &mut InnerLoopReport,
     ) -> Result<(), InnerLoopFailure> {
         dispatch!(self, k => k.torque(inner, q, dq, a, bias, wrench, tau, report))
+    }
+}
+
+/// Two arms of one model (exact size N) evaluated in the two SIMD lanes of a [`FixedArmPair`].
+#[derive(Clone, Debug)]
+pub struct PairKernel<const N: usize> {
+    pair: Box<FixedArmPair<N>>,
+    /// J of both lanes' Σ_k origins, rows [linear; angular], (6 x N)
+    jac: [[L2; N]; 6],
+}
+
+impl<const N: usize> PairKernel<N> {
+    /// Both lanes at (q[k], dq[k]); per lane Σ_k's pose, twist and J̇q̇, or the Cholesky failure.
+    #[inline(always)]
+    fn evaluate(
+        &mut self,
+        kernels: [&mut Kernel<N>; 2],
+        q: [&[f64]; 2],
+        dq: [&[f64]; 2],
+    ) -> [Result<(Pose, Vec6, Vec6), NotPositiveDefinite>; 2] {
+        let pair = &mut *self.pair;
+        pair.compute(q, dq);
+        let status = pair.factor();
+        let [a, b] = kernels;
+        a.load_lane(pair, 0);
+        b.load_lane(pair, 1);
+        let body = a.control.body;
+        let point = V3L::pack(&a.control_pose.pos, &b.control_pose.pos);
+        pair.point_jacobian(body, &point, &mut self.jac);
+        let twist = pair.point_velocity(body, &point);
+        let bias = pair.point_bias_acceleration(body, &point);
+        let poses = [a.control_pose, b.control_pose];
+        for (k, kernel) in [a, b].into_iter().enumerate() {
+            for (dst, src) in kernel.jac.iter_mut().zip(&self.jac) {
+                for (d, s) in dst.iter_mut().zip(src) {
+                    *d = s.0[k];
+                }
+            }
+        }
+        let [s0, s1] = status;
+        [
+            s0.map(|_| (poses[0], lane6(&twist, 0), lane6(&bias, 0))),
+            s1.map(|_| (poses[1], lane6(&twist, 1), lane6(&bias, 1))),
+        ]
+    }
+}
+
+/// Two consecutive arms with the same dynamics (same model constants, exact size 6, 7 or 8, Σ_k
+/// on the same body), computed together in SIMD lanes.
+#[derive(Clone, Debug)]
+pub enum LanePair {
+    J6(PairKernel<6>),
+    J7(PairKernel<7>),
+    J8(PairKernel<8>),
+}
+
+impl LanePair {
+    /// The pair for arms `a` and `b` (their models and kernels), `None` if they cannot share one.
+    pub fn new(a_model: &Model, b_model: &Model, a: &ArmKernel, b: &ArmKernel) -> Option<LanePair> {
+        if !same_dynamics(a_model, b_model) {
+            return None;
+        }
+        macro_rules! pair {
+            ($variant:ident, $ka:expr, $kb:expr) => {{
+                if $ka.control.body != $kb.control.body {
+                    return None;
+                }
+                LanePair::$variant(PairKernel {
+                    pair: FixedArmPair::new(a_model).ok()?,
+                    jac: [[L2::ZERO; _]; 6],
+                })
+            }};
+        }
+        Some(match (a, b) {
+            (ArmKernel::J6(ka), ArmKernel::J6(kb)) => pair!(J6, ka, kb),
+            (ArmKernel::J7(ka), ArmKernel::J7(kb)) => pair!(J7, ka, kb),
+            (ArmKernel::J8(ka), ArmKernel::J8(kb)) => pair!(J8, ka, kb),
+            _ => return None,
+        })
+    }
+
+    /// `ArmKernel::evaluate` of both arms at once (arm k at `q[k]`, `dq[k]`, with `inner[k]`);
+    /// the kernels must be the pair's (`new`).
+    pub fn evaluate(
+        &mut self,
+        kernels: [&mut ArmKernel; 2],
+        inner: [&InnerLoop; 2],
+        q: [&[f64]; 2],
+        dq: [&[f64]; 2],
+    ) -> [Result<EndEffectorState, NotPositiveDefinite>; 2] {
+        let [s0, s1] = match (self, kernels) {
+            (LanePair::J6(p), [ArmKernel::J6(a), ArmKernel::J6(b)]) => p.evaluate([a, b], q, dq),
+            (LanePair::J7(p), [ArmKernel::J7(a), ArmKernel::J7(b)]) => p.evaluate([a, b], q, dq),
+            (LanePair::J8(p), [ArmKernel::J8(a), ArmKernel::J8(b)]) => p.evaluate([a, b], q, dq),
+            // not the pair's kernels: one at a time
+            (_, [a, b]) => return [a.evaluate(inner[0], q[0], dq[0]), b.evaluate(inner[1], q[1], dq[1])],
+        };
+        [
+            s0.map(|e| end_effector(inner[0], e)),
+            s1.map(|e| end_effector(inner[1], e)),
+        ]
+    }
+}
+
+/// The control frame's state after `InnerLoop::read_end_effector`'s sign rule for the quaternion.
+#[inline]
+fn end_effector(inner: &InnerLoop, (pose, twist, bias): (Pose, Vec6, Vec6)) -> EndEffectorState {
+    let mut quat = Quaternion::from_rotation_matrix(&pose.rot);
+    if inner.memory_valid {
+        quat = quat.aligned_with(&inner.quat_memory);
+    }
+    EndEffectorState {
+        pose,
+        quat,
+        twist,
+        bias,
     }
 }

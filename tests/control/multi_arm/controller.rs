@@ -688,3 +688,31 @@ fn internal_compensation_bounds_the_positional_internal_force() {
     .to_string();
     assert!(e.contains("sometimes"), "{e}");
 }
+
+/// The two iiwa14 arms are evaluated together in SIMD lanes (`lane_pair_count` 1); turning that
+/// off gives bit-identical outputs in closed loop, also across steps where one arm's state is
+/// invalid (that step evaluates the other arm alone).
+#[test]
+fn lane_pairs_give_the_same_outputs_as_single_arms() {
+    for mode in [Mode::Both, Mode::Positional, Mode::ObjectImpedance, Mode::InternalImpedance] {
+        let cfg = lift_config(mode);
+        let mut on = MultiArmController::new(&cfg, &models_dir()).unwrap();
+        let mut off = on.clone();
+        off.set_lane_pairs(false);
+        assert_eq!(on.lane_pair_count(), 1);
+        assert_eq!(off.lane_pair_count(), 0);
+        let mut plant = Plant::from_config(&cfg, None, BOX_START, &default_guesses());
+        let (mut inputs, mut o_on, mut o_off) = (on.new_inputs(), on.new_outputs(), off.new_outputs());
+        for n in 0..400 {
+            plant.write_inputs(&mut inputs);
+            if (200..205).contains(&n) {
+                inputs.arms[n % 2].q[3] = f64::NAN;
+            }
+            let s_on = on.step(&inputs, &mut o_on);
+            let s_off = off.step(&inputs, &mut o_off);
+            assert_eq!((s_on, &o_on), (s_off, &o_off), "{mode:?}, step {n}");
+            let taus: Vec<&[f64]> = o_on.arms.iter().map(|x| &x.tau[..]).collect();
+            plant.advance(&taus, cfg.control_period);
+        }
+    }
+}
