@@ -282,7 +282,7 @@ fn main() {
             let mut on = MultiArmCase::new(dual_iiwa(Mode::Both));
             let mut off = MultiArmCase::new(dual_iiwa(Mode::Both));
             off.s.controller.set_lane_pairs(false);
-            assert_eq!(on.s.controller.lane_pair_count(), 1, "the dual iiwa14 arms form one lane pair");
+            assert_eq!(on.s.controller.lane_pair_count(), 1, "the two iiwa14 arms form a pair");
             println!("# dual_iiwa14/both, lane pairs off / on, {SAMPLES} samples x {ITERS} steps, ns per step");
             println!("# round off_median on_median ratio");
             let (mut offs, mut ons, mut ratios) = (Vec::new(), Vec::new(), Vec::new());
