@@ -17,7 +17,8 @@
 //! - `cargo bench --bench control -- --run STEPS [case...]`: STEPS untimed steps (for `perf stat`,
 //!   `valgrind --tool=callgrind`).
 //! - `cargo bench --bench control -- --lanes [rounds]`: `dual_iiwa14/both` with the two arms
-//!   evaluated together in SIMD lanes against alone (`set_lane_pairs(false)`), interleaved rounds.
+//!   alone (`set_lane_pairs(false)`), as a lane pair with the torques one arm at a time
+//!   (`set_lane_torque(false)`) and with the torques in lanes too, interleaved rounds.
 //! - `cargo bench --bench control -- --scaling`: the table protocol for 2-4 arms and 6-12 joints.
 //!
 //! Every case replays a periodic input sequence (`support/scenarios.rs`) so that the controller
@@ -277,32 +278,36 @@ fn main() {
             }
         }
         Some("--lanes") => {
-            // dual_iiwa14/both with the two arms in SIMD lanes (on) or alone (off), interleaved
+            // dual_iiwa14/both: arms alone (off), a lane pair with the torques one arm at a time
+            // (pair), a lane pair with the torques in lanes too (lanes); interleaved rounds
             let rounds = args.get(1).and_then(|r| r.parse().ok()).unwrap_or(7);
-            let mut on = MultiArmCase::new(dual_iiwa(Mode::Both));
             let mut off = MultiArmCase::new(dual_iiwa(Mode::Both));
+            let mut pair = MultiArmCase::new(dual_iiwa(Mode::Both));
+            let mut lanes = MultiArmCase::new(dual_iiwa(Mode::Both));
             off.s.controller.set_lane_pairs(false);
-            assert_eq!(on.s.controller.lane_pair_count(), 1, "the two iiwa14 arms form a pair");
-            println!("# dual_iiwa14/both, lane pairs off / on, {SAMPLES} samples x {ITERS} steps, ns per step");
-            println!("# round off_median on_median ratio");
-            let (mut offs, mut ons, mut ratios) = (Vec::new(), Vec::new(), Vec::new());
+            pair.s.controller.set_lane_torque(false);
+            assert_eq!(lanes.s.controller.lane_pair_count(), 1, "the two iiwa14 arms form a pair");
+            println!("# dual_iiwa14/both, lane pairs off / pair (scalar torque) / lanes (lane torque)");
+            println!("# {SAMPLES} samples x {ITERS} steps, ns per step");
+            println!("# round off pair lanes off/lanes pair/lanes");
+            let mut rows: [Vec<f64>; 5] = Default::default();
             for round in 0..rounds {
                 let (a, _, _) = table_run(&mut off);
-                let (b, _, _) = table_run(&mut on);
-                println!("{round} {a:.1} {b:.1} {:.3}", a / b);
-                offs.push(a);
-                ons.push(b);
-                ratios.push(a / b);
+                let (b, _, _) = table_run(&mut pair);
+                let (c, _, _) = table_run(&mut lanes);
+                println!("{round} {a:.1} {b:.1} {c:.1} {:.3} {:.3}", a / c, b / c);
+                for (v, x) in rows.iter_mut().zip([a, b, c, a / c, b / c]) {
+                    v.push(x);
+                }
             }
             let median = |v: &mut Vec<f64>| {
                 v.sort_by(f64::total_cmp);
                 v[v.len() / 2]
             };
+            let m: Vec<f64> = rows.iter_mut().map(median).collect();
             println!(
-                "median off {:.1} on {:.1} ratio {:.3}",
-                median(&mut offs),
-                median(&mut ons),
-                median(&mut ratios)
+                "median off {:.1} pair {:.1} lanes {:.1} ratio off/lanes {:.3} pair/lanes {:.3}",
+                m[0], m[1], m[2], m[3], m[4]
             );
         }
         Some("--scaling") => {

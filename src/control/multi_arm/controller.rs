@@ -21,15 +21,15 @@ use super::ft_sensor::{FtSensor, FtSensorParams, wrench_at_end_effector, wrench_
 use super::grasp::Grasp;
 use super::impedance::{Impedance3, ImpedanceState, InternalImpedance, ObjectImpedance, ObjectImpedanceParams};
 use super::inner_loop::{
-    EndEffectorState, InnerLoop, InnerLoopGains, InnerLoopReport, NullSpaceParams, SingularityParams,
+    EndEffectorState, InnerLoop, InnerLoopFailure, InnerLoopGains, InnerLoopReport, NullSpaceParams, SingularityParams,
 };
-use super::kernel::{ArmKernel, LanePair};
+use super::kernel::{ArmKernel, LanePair, PairTorqueInputs};
 use super::motion::Motion;
 use super::orientation::Quaternion;
 use super::safety::{FaultEvent, FaultPhase, FaultState, MessageBuffer, TorqueLimits, status};
 use super::trajectory::{PiecewiseTrajectory, Waypoint};
 use crate::dynamics::fixed::NotPositiveDefinite;
-use crate::dynamics::spatial::{Pose, Vec3, Vec6, rotate6};
+use crate::dynamics::spatial::{Mat3, Pose, Vec3, Vec6, rotate6};
 use crate::dynamics::{Model, load_urdf_file};
 use nalgebra::DVector;
 use std::fmt::Write as _;
@@ -213,6 +213,9 @@ pub struct MultiArmController {
     lane_pairs: Vec<(usize, LanePair)>,
     /// evaluate the lane pairs together (off: every arm alone, for comparisons)
     use_lane_pairs: bool,
+    /// the lane pairs also compute the inner-loop torques in lanes (off: one arm at a time after
+    /// the pair's evaluation, for comparisons)
+    lane_torque: bool,
     /// per arm, the result of its lane pair's evaluation in this step, if any (N)
     evaluated: Vec<Option<Result<EndEffectorState, NotPositiveDefinite>>>,
 }
@@ -506,6 +509,7 @@ impl MultiArmController {
             detail: MessageBuffer::with_capacity(256),
             lane_pairs,
             use_lane_pairs: true,
+            lane_torque: true,
             evaluated: vec![None; n_arms],
         })
     }
@@ -514,6 +518,12 @@ impl MultiArmController {
     /// round-off). Off: every arm alone.
     pub fn set_lane_pairs(&mut self, on: bool) {
         self.use_lane_pairs = on;
+    }
+
+    /// With lane pairs on, also compute each pair's inner-loop torques in SIMD lanes (default on;
+    /// bit-identical results). Off: the pair's torques one arm at a time.
+    pub fn set_lane_torque(&mut self, on: bool) {
+        self.lane_torque = on;
     }
 
     /// Number of arm pairs evaluated together in SIMD lanes.
@@ -749,6 +759,7 @@ impl MultiArmController {
                 let (lo, hi) = self.arms.split_at_mut(k + 1);
                 let (a, b) = (&mut lo[k], &mut hi[0]);
                 if !(a.state_valid && b.state_valid) {
+                    pair.discard();
                     continue;
                 }
                 let (ia, ib) = (&inputs.arms[k], &inputs.arms[k + 1]);
@@ -757,6 +768,7 @@ impl MultiArmController {
                     [&a.inner, &b.inner],
                     [&ia.q, &ib.q],
                     [&ia.dq, &ib.dq],
+                    self.lane_torque,
                 );
                 self.evaluated[k] = Some(ra);
                 self.evaluated[k + 1] = Some(rb);
@@ -1153,60 +1165,144 @@ impl MultiArmController {
         };
         self.object_reference = obj_ref;
 
-        let wrench_comp = self.params.wrench_compensation;
-        let comp_internal = self.config.sensing.internal_compensation.applies(self.mode);
-        for k in 0..n_arms {
-            let arm_desired = self.grasp.closed_chain(k, &obj_ref, &r_er);
-            let a = &mut self.arms[k];
-            a.internal_world = self.internal[k];
-            let arm_ref = if self.mode.uses_internal_impedance() {
-                if restart {
-                    a.internal.imp.start_at(&arm_desired, &a.ee_world);
-                }
-                a.internal.update(&arm_desired, &self.internal[k], advance).0
-            } else {
-                arm_desired
+        // arm by arm; a lane pair's two torques together (arm k + 1's reference is computed before
+        // arm k's torque, which does not read it, and undone if arm k fails)
+        let lanes = self.use_lane_pairs && self.lane_torque;
+        let mut next_pair = 0;
+        let mut k = 0;
+        while k < n_arms {
+            while next_pair < self.lane_pairs.len() && self.lane_pairs[next_pair].0 < k {
+                next_pair += 1;
+            }
+            if !(lanes && next_pair < self.lane_pairs.len() && self.lane_pairs[next_pair].0 == k) {
+                let (acc, mut report, h) = self.arm_reference(k, &obj_ref, &r_er, restart, advance);
+                let (q, dq) = (&inputs.arms[k].q[..], &inputs.arms[k].dq[..]);
+                let a = &mut self.arms[k];
+                let r = a
+                    .kernel
+                    .torque(&mut a.inner, q, dq, &acc, &a.ee.bias, &h, &mut a.tau_ctrl, &mut report);
+                self.arm_torque_done(k, r, report, &mut warnings)?;
+                k += 1;
+                continue;
+            }
+            let (acc0, mut rep0, h0) = self.arm_reference(k, &obj_ref, &r_er, restart, advance);
+            let b = &self.arms[k + 1];
+            let saved = (
+                b.internal.imp.state,
+                b.internal_world,
+                b.reference_world,
+                b.inner.quat_memory,
+                b.inner.error_memory,
+                b.inner.memory_valid,
+            );
+            let (acc1, mut rep1, h1) = self.arm_reference(k + 1, &obj_ref, &r_er, restart, advance);
+            let (lo, hi) = self.arms.split_at_mut(k + 1);
+            let (a, b) = (&mut lo[k], &mut hi[0]);
+            let (ia, ib) = (&inputs.arms[k], &inputs.arms[k + 1]);
+            let x = PairTorqueInputs {
+                q: [&ia.q, &ib.q],
+                dq: [&ia.dq, &ib.dq],
+                acc: [&acc0, &acc1],
+                bias: [&a.ee.bias, &b.ee.bias],
+                wrench: [&h0, &h1],
             };
-            a.reference_world = arm_ref;
-            let ref_base = arm_ref.expressed_in(&a.base, &a.base_quat);
-            let (acc, mut report) = a.inner.resolved_acceleration(&a.ee, &ref_base);
-            // eq. (8): + Jᵀ h_k, or + Jᵀ h_Mk with h_Mk = h_k − h_Ik (InternalCompensation)
-            let h = match (wrench_comp, comp_internal) {
-                (false, _) => Vec6::zeros(),
-                (true, true) => a.wrench_base,
-                (true, false) => a.wrench_base - rotate6(&a.base.rot.transpose(), &self.internal[k]),
-            };
-            let (q, dq) = (&inputs.arms[k].q[..], &inputs.arms[k].dq[..]);
-            if a.kernel
-                .torque(&mut a.inner, q, dq, &acc, &a.ee.bias, &h, &mut a.tau_ctrl, &mut report)
-                .is_err()
-            {
-                let _ = write!(
-                    self.detail,
-                    "arm {k}: the operational-space inertia could not be factorised"
-                );
-                return Err(status::NUMERICAL);
+            let (r0, r1) = self.lane_pairs[next_pair].1.torque(
+                [&mut a.kernel, &mut b.kernel],
+                [&mut a.inner, &mut b.inner],
+                &x,
+                [&mut a.tau_ctrl, &mut b.tau_ctrl],
+                [&mut rep0, &mut rep1],
+            );
+            if let Err(c) = self.arm_torque_done(k, r0, rep0, &mut warnings) {
+                let b = &mut self.arms[k + 1];
+                (
+                    b.internal.imp.state,
+                    b.internal_world,
+                    b.reference_world,
+                    b.inner.quat_memory,
+                    b.inner.error_memory,
+                    b.inner.memory_valid,
+                ) = saved;
+                return Err(c);
             }
-            if a.tau_ctrl.iter().any(|x| !x.is_finite()) {
-                let _ = write!(self.detail, "arm {k}: the control law produced a non-finite torque");
-                return Err(status::NUMERICAL);
-            }
-            a.report = report;
-            if report.near_singular {
-                warnings |= status::NEAR_SINGULAR;
-                if a.warned & status::NEAR_SINGULAR == 0 {
-                    a.warned |= status::NEAR_SINGULAR;
-                    self.messages.new_line();
-                    let _ = write!(
-                        self.messages,
-                        "multi-arm controller: arm {k} near a singularity (smallest singular value of J {:.4} < {}, manipulability {:.4}), damped least squares active; reported once",
-                        report.sigma_min, a.inner.singularity.sigma_threshold, report.manipulability
-                    );
-                }
-            }
+            // r1 is None only after a failure of arm k (returned above)
+            self.arm_torque_done(k + 1, r1.unwrap_or(Err(InnerLoopFailure)), rep1, &mut warnings)?;
+            k += 2;
         }
         self.control_started = true;
         Ok(warnings)
+    }
+
+    /// Arm k's part of step 7 before its torque: Σ_kr (internal impedance, eq. 28) or the
+    /// closed-chain reference, the resolved acceleration and the wrench h of eq. (8); (a, report, h).
+    fn arm_reference(
+        &mut self,
+        k: usize,
+        obj_ref: &Motion,
+        r_er: &Mat3,
+        restart: bool,
+        advance: bool,
+    ) -> (Vec6, InnerLoopReport, Vec6) {
+        let wrench_comp = self.params.wrench_compensation;
+        let comp_internal = self.config.sensing.internal_compensation.applies(self.mode);
+        let arm_desired = self.grasp.closed_chain(k, obj_ref, r_er);
+        let a = &mut self.arms[k];
+        a.internal_world = self.internal[k];
+        let arm_ref = if self.mode.uses_internal_impedance() {
+            if restart {
+                a.internal.imp.start_at(&arm_desired, &a.ee_world);
+            }
+            a.internal.update(&arm_desired, &self.internal[k], advance).0
+        } else {
+            arm_desired
+        };
+        a.reference_world = arm_ref;
+        let ref_base = arm_ref.expressed_in(&a.base, &a.base_quat);
+        let (acc, report) = a.inner.resolved_acceleration(&a.ee, &ref_base);
+        // eq. (8): + Jᵀ h_k, or + Jᵀ h_Mk with h_Mk = h_k − h_Ik (InternalCompensation)
+        let h = match (wrench_comp, comp_internal) {
+            (false, _) => Vec6::zeros(),
+            (true, true) => a.wrench_base,
+            (true, false) => a.wrench_base - rotate6(&a.base.rot.transpose(), &self.internal[k]),
+        };
+        (acc, report, h)
+    }
+
+    /// After arm k's torque: the fault bits of a failure or a non-finite torque, else its report
+    /// kept and the near-singular warning.
+    fn arm_torque_done(
+        &mut self,
+        k: usize,
+        result: Result<(), InnerLoopFailure>,
+        report: InnerLoopReport,
+        warnings: &mut u32,
+    ) -> Result<(), u32> {
+        let a = &mut self.arms[k];
+        if result.is_err() {
+            let _ = write!(
+                self.detail,
+                "arm {k}: the operational-space inertia could not be factorised"
+            );
+            return Err(status::NUMERICAL);
+        }
+        if a.tau_ctrl.iter().any(|x| !x.is_finite()) {
+            let _ = write!(self.detail, "arm {k}: the control law produced a non-finite torque");
+            return Err(status::NUMERICAL);
+        }
+        a.report = report;
+        if report.near_singular {
+            *warnings |= status::NEAR_SINGULAR;
+            if a.warned & status::NEAR_SINGULAR == 0 {
+                a.warned |= status::NEAR_SINGULAR;
+                self.messages.new_line();
+                let _ = write!(
+                    self.messages,
+                    "multi-arm controller: arm {k} near a singularity (smallest singular value of J {:.4} < {}, manipulability {:.4}), damped least squares active; reported once",
+                    report.sigma_min, a.inner.singularity.sigma_threshold, report.manipulability
+                );
+            }
+        }
+        Ok(())
     }
 
     /// Seeds each unstarted wrench filter with h_k = W† [−m_e g; 0], the wrench arm k applies to

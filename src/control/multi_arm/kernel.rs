@@ -34,7 +34,12 @@ impl FrameRef {
 
     #[inline]
     fn pose<const N: usize>(&self, arm: &FixedArm<N>) -> Pose {
-        let b = arm.body_pose(self.body);
+        self.on(arm.body_pose(self.body))
+    }
+
+    /// The frame's pose given its body's pose `b`.
+    #[inline]
+    fn on(&self, b: Pose) -> Pose {
         if self.identity { b } else { b.compose(&self.placement) }
     }
 }
@@ -152,6 +157,28 @@ impl<const N: usize> Kernel<N> {
     /// pose; J, twist and J̇q̇ come from the pair at both lanes' points (`point`, `jac`).
     #[inline(always)]
     fn load_lane(&mut self, pair: &FixedArmPair<N>, k: usize) {
+        self.load_lane_rest(pair, k);
+        self.control_pose = self.control.pose(&self.arm);
+        self.sensor_pose = self.sensor.pose(&self.arm);
+    }
+
+    /// What the readers take from lane `k` of `pair` when the pair also computes the torque:
+    /// g, the diagonal of M, Σ_k's and the sensor's poses.
+    #[inline(always)]
+    fn load_lane_readers(&mut self, pair: &FixedArmPair<N>, k: usize) {
+        let arm = &mut *self.arm;
+        for i in 0..N {
+            arm.gravity_torque[i] = pair.gravity_torque[i].0[k];
+            arm.mass[i][i] = pair.mass[i][i].0[k];
+        }
+        self.control_pose = self.control.on(pair.body_pose(k, self.control.body));
+        self.sensor_pose = self.sensor.on(pair.body_pose(k, self.sensor.body));
+    }
+
+    /// The rest of `load_lane` (all but the poses) and J from `jac`: what the scalar `torque`
+    /// needs after `load_lane_readers`.
+    #[inline(always)]
+    fn load_lane_rest(&mut self, pair: &FixedArmPair<N>, k: usize) {
         let arm = &mut *self.arm;
         for i in 0..N {
             arm.rot[i] = pair.rot[i].lane(k);
@@ -164,8 +191,16 @@ impl<const N: usize> Kernel<N> {
                 arm.chol[i][j] = pair.chol[i][j].0[k];
             }
         }
-        self.control_pose = self.control.pose(&self.arm);
-        self.sensor_pose = self.sensor.pose(&self.arm);
+    }
+
+    /// J of lane `k` of the pair's `jac` into this kernel.
+    #[inline(always)]
+    fn load_lane_jacobian(&mut self, jac: &[[L2; N]; 6], k: usize) {
+        for (dst, src) in self.jac.iter_mut().zip(jac) {
+            for (d, s) in dst.iter_mut().zip(src) {
+                *d = s.0[k];
+            }
+        }
     }
 
     /// The inner-loop torque (`InnerLoop::torque`, same law and estimates) on the factors of
@@ -379,47 +414,330 @@ impl ArmKernel {
     }
 }
 
+/// Symmetric 6 x 6 matrix per lane, row-major.
+type Sym6L = [[L2; 6]; 6];
+
+/// `cholesky6` in both lanes (same operations per lane); `ok[k]`: lane k is positive definite.
+#[inline(always)]
+#[allow(clippy::needless_range_loop)]
+fn cholesky6_lanes(a: &Sym6L) -> (Sym6L, [L2; 6], [bool; 2]) {
+    let mut l = [[L2::ZERO; 6]; 6];
+    let mut inv = [L2::ZERO; 6];
+    let mut ok = [true; 2];
+    for i in 0..6 {
+        for j in 0..i {
+            let mut s = a[i][j];
+            for k in 0..j {
+                s -= l[i][k] * l[j][k];
+            }
+            l[i][j] = s * inv[j];
+        }
+        let mut d = a[i][i];
+        for k in 0..i {
+            d -= l[i][k] * l[i][k];
+        }
+        for (o, x) in ok.iter_mut().zip(d.0) {
+            *o &= x > 0.0 && x < f64::INFINITY;
+        }
+        let r = d.sqrt();
+        l[i][i] = r;
+        inv[i] = r.recip();
+    }
+    (l, inv, ok)
+}
+
+/// `solve6` in both lanes.
+#[inline(always)]
+#[allow(clippy::needless_range_loop)]
+fn solve6_lanes(l: &Sym6L, inv: &[L2; 6], x: &mut [L2; 6]) {
+    for i in 0..6 {
+        let mut s = x[i];
+        for k in 0..i {
+            s -= l[i][k] * x[k];
+        }
+        x[i] = s * inv[i];
+    }
+    for i in (0..6).rev() {
+        let mut s = x[i];
+        for k in i + 1..6 {
+            s -= l[k][i] * x[k];
+        }
+        x[i] = s * inv[i];
+    }
+}
+
+/// The per-arm inputs of `Kernel::torque` for a pair: `[arm a, arm b]` each.
+pub struct PairTorqueInputs<'a> {
+    pub q: [&'a [f64]; 2],
+    pub dq: [&'a [f64]; 2],
+    /// resolved acceleration a, (6)
+    pub acc: [&'a Vec6; 2],
+    /// J̇q̇, (6)
+    pub bias: [&'a Vec6; 2],
+    /// wrench h added through Jᵀ, (6)
+    pub wrench: [&'a Vec6; 2],
+}
+
+/// Result of a pair's torque: arm a's, then arm b's (`None`: not run, because arm a failed with
+/// an error or a non-finite torque, where the one-arm-at-a-time controller stops).
+pub type PairTorqueResult = (Result<(), InnerLoopFailure>, Option<Result<(), InnerLoopFailure>>);
+
 /// Two arms of one model (exact size N) evaluated in the two SIMD lanes of a [`FixedArmPair`].
 #[derive(Clone, Debug)]
 pub struct PairKernel<const N: usize> {
     pair: Box<FixedArmPair<N>>,
     /// J of both lanes' Σ_k origins, rows [linear; angular], (6 x N)
     jac: [[L2; N]; 6],
+    /// Y = L⁻¹ Jᵀ of both lanes by rows of J, (6 x N)
+    y: [[L2; N]; 6],
+    /// the last `evaluate` left L, C q̇ + g and J only here (the kernels got only what the
+    /// readers take): the next `torque` runs in lanes or loads them first
+    pending: bool,
 }
 
 impl<const N: usize> PairKernel<N> {
     /// Both lanes at (q[k], dq[k]); per lane Σ_k's pose, twist and J̇q̇, or the Cholesky failure.
+    /// With `lane_torque`, the kernels get only the readers' values (the torque follows in lanes).
     #[inline(always)]
     fn evaluate(
         &mut self,
         kernels: [&mut Kernel<N>; 2],
         q: [&[f64]; 2],
         dq: [&[f64]; 2],
+        lane_torque: bool,
     ) -> [Result<(Pose, Vec6, Vec6), NotPositiveDefinite>; 2] {
         let pair = &mut *self.pair;
         pair.compute(q, dq);
         let status = pair.factor();
         let [a, b] = kernels;
-        a.load_lane(pair, 0);
-        b.load_lane(pair, 1);
+        self.pending = lane_torque && status[0].is_ok() && status[1].is_ok();
+        if self.pending {
+            a.load_lane_readers(pair, 0);
+            b.load_lane_readers(pair, 1);
+        } else {
+            a.load_lane(pair, 0);
+            b.load_lane(pair, 1);
+        }
         let body = a.control.body;
         let point = V3L::pack(&a.control_pose.pos, &b.control_pose.pos);
         pair.point_jacobian(body, &point, &mut self.jac);
         let twist = pair.point_velocity(body, &point);
         let bias = pair.point_bias_acceleration(body, &point);
         let poses = [a.control_pose, b.control_pose];
-        for (k, kernel) in [a, b].into_iter().enumerate() {
-            for (dst, src) in kernel.jac.iter_mut().zip(&self.jac) {
-                for (d, s) in dst.iter_mut().zip(src) {
-                    *d = s.0[k];
-                }
-            }
+        if !self.pending {
+            a.load_lane_jacobian(&self.jac, 0);
+            b.load_lane_jacobian(&self.jac, 1);
         }
         let [s0, s1] = status;
         [
             s0.map(|_| (poses[0], lane6(&twist, 0), lane6(&bias, 0))),
             s1.map(|_| (poses[1], lane6(&twist, 1), lane6(&bias, 1))),
         ]
+    }
+
+    /// `Kernel::torque` of arm a, then of arm b, after `evaluate`: in lanes when every per-lane
+    /// decision (finite Y, J Jᵀ factorable, warm start, the iteration's fallback, the damped
+    /// factor's retry) takes the same branch in both, else the scalar `Kernel::torque` of each.
+    #[allow(clippy::too_many_arguments)]
+    fn torque(
+        &mut self,
+        kernels: [&mut Kernel<N>; 2],
+        inner: [&mut InnerLoop; 2],
+        x: &PairTorqueInputs,
+        tau: [&mut DVector<f64>; 2],
+        report: [&mut InnerLoopReport; 2],
+    ) -> PairTorqueResult {
+        let [ka, kb] = kernels;
+        let [ia, ib] = inner;
+        let [ta, tb] = tau;
+        let [ra, rb] = report;
+        if self.pending {
+            self.pending = false;
+            match self.torque_lanes([&mut *ia, &mut *ib], x, [&mut *ta, &mut *tb], [&mut *ra, &mut *rb]) {
+                Some(true) => return (Ok(()), Some(Ok(()))),
+                Some(false) => return (Ok(()), None),
+                None => {
+                    for (k, kernel) in [&mut *ka, &mut *kb].into_iter().enumerate() {
+                        kernel.load_lane_rest(&self.pair, k);
+                        kernel.load_lane_jacobian(&self.jac, k);
+                    }
+                }
+            }
+        }
+        let r0 = ka.torque(ia, x.q[0], x.dq[0], x.acc[0], x.bias[0], x.wrench[0], ta, ra);
+        if r0.is_err() || ta.iter().any(|v| !v.is_finite()) {
+            return (r0, None);
+        }
+        (
+            r0,
+            Some(kb.torque(ib, x.q[1], x.dq[1], x.acc[1], x.bias[1], x.wrench[1], tb, rb)),
+        )
+    }
+
+    /// `Kernel::torque` in lanes on the pair's factors; `None` (nothing stored but the reports,
+    /// which the scalar path rewrites) where the lanes would branch differently or a lane takes a
+    /// failure or retry branch. `Some(false)`: lane 0's torque is not finite, lane 1 not stored.
+    #[allow(clippy::needless_range_loop)]
+    #[inline(always)]
+    fn torque_lanes(
+        &mut self,
+        inner: [&mut InnerLoop; 2],
+        x: &PairTorqueInputs,
+        tau: [&mut DVector<f64>; 2],
+        report: [&mut InnerLoopReport; 2],
+    ) -> Option<bool> {
+        let pack = |a: f64, b: f64| L2::new(a, b);
+        let pair = &*self.pair;
+        let (l, inv) = (&pair.chol, &pair.chol_inv_diag);
+        let (jac, y) = (&self.jac, &mut self.y);
+        // Y = L⁻¹ Jᵀ by forward substitution
+        for i in 0..N {
+            for r in 0..6 {
+                let mut s = jac[r][i];
+                for k in 0..i {
+                    s -= l[i][k] * y[r][k];
+                }
+                y[r][i] = s * inv[i];
+            }
+        }
+        let mut finite = true;
+        for row in y.iter() {
+            finite &= row.iter().all(|v| v.0[0].is_finite() && v.0[1].is_finite());
+        }
+        if !finite {
+            return None;
+        }
+        // Λ⁻¹ = YᵀY and J Jᵀ (lower triangles)
+        let mut lambda_inv = [[L2::ZERO; 6]; 6];
+        let mut jjt = [[L2::ZERO; 6]; 6];
+        for r in 0..6 {
+            for c in 0..=r {
+                let (mut s, mut t) = (L2::ZERO, L2::ZERO);
+                for i in 0..N {
+                    s += y[r][i] * y[c][i];
+                    t += jac[r][i] * jac[c][i];
+                }
+                lambda_inv[r][c] = s;
+                jjt[r][c] = t;
+            }
+        }
+        let [ia, ib] = inner;
+        // σ_min: Cholesky of J Jᵀ and inverse iteration, one branch for both lanes
+        let (lj, invj, ok) = cholesky6_lanes(&jjt);
+        if ok[0] != ok[1] {
+            return None;
+        }
+        let factored = ok[0];
+        let mut v = [L2::ZERO; 6];
+        let (mut w, mut sigma) = (L2::ZERO, L2::ZERO);
+        if factored {
+            if ia.singular_warm != ib.singular_warm {
+                return None;
+            }
+            let mut det = L2::splat(1.0);
+            for i in 0..6 {
+                det = det * lj[i][i];
+            }
+            w = pack(det.0[0].abs(), det.0[1].abs());
+            for r in 0..6 {
+                v[r] = pack(ia.singular_vector[r], ib.singular_vector[r]);
+            }
+            let iterations = if ia.singular_warm { 2 } else { 12 };
+            for _ in 0..iterations {
+                solve6_lanes(&lj, &invj, &mut v);
+                let mut ss = L2::ZERO;
+                for e in &v {
+                    ss += *e * *e;
+                }
+                let nv = ss.sqrt();
+                if !nv.0.iter().all(|&e| e > 0.0 && e.is_finite()) {
+                    return None;
+                }
+                let inv_nv = nv.recip();
+                for e in v.iter_mut() {
+                    *e = *e * inv_nv;
+                }
+            }
+            // Rayleigh quotient vᵀ (J Jᵀ) v from the lower triangle
+            let mut rq = L2::ZERO;
+            for r in 0..6 {
+                rq += jjt[r][r] * v[r] * v[r];
+                for c in 0..r {
+                    rq += jjt[r][c] * 2.0 * v[r] * v[c];
+                }
+            }
+            sigma = pack(rq.0[0].max(0.0).sqrt(), rq.0[1].max(0.0).sqrt());
+        }
+        let [ra, rb] = report;
+        let damping = pack(
+            ia.singularity.assess(w.0[0], sigma.0[0], ra),
+            ib.singularity.assess(w.0[1], sigma.0[1], rb),
+        );
+        let mut damped = lambda_inv;
+        for (i, row) in damped.iter_mut().enumerate() {
+            row[i] += damping;
+        }
+        let (lc, invc, ok) = cholesky6_lanes(&damped);
+        if !(ok[0] && ok[1]) {
+            return None;
+        }
+        // posture torque τ₀ and J M⁻¹ τ₀ = Yᵀ (L⁻¹ τ₀)
+        let (na, nb) = (&ia.null_space, &ib.null_space);
+        let (q, dq) = (x.q, x.dq);
+        let mut tau0 = [L2::ZERO; N];
+        let mut z = [L2::ZERO; N];
+        for i in 0..N {
+            let t0 = pack(na.stiffness[i], nb.stiffness[i])
+                * (pack(na.posture[i], nb.posture[i]) - pack(q[0][i], q[1][i]))
+                - pack(na.damping[i], nb.damping[i]) * pack(dq[0][i], dq[1][i]);
+            tau0[i] = t0;
+            z[i] = t0;
+        }
+        for i in 0..N {
+            let mut s = z[i];
+            for k in 0..i {
+                s -= l[i][k] * z[k];
+            }
+            z[i] = s * inv[i];
+        }
+        let mut f = [L2::ZERO; 6];
+        for r in 0..6 {
+            let mut c = L2::ZERO;
+            for i in 0..N {
+                c += y[r][i] * z[i];
+            }
+            f[r] = pack(x.acc[0][r], x.acc[1][r]) - pack(x.bias[0][r], x.bias[1][r]) - c;
+        }
+        solve6_lanes(&lc, &invc, &mut f);
+        for r in 0..6 {
+            f[r] += pack(x.wrench[0][r], x.wrench[1][r]);
+        }
+        let mut out = [L2::ZERO; N];
+        for i in 0..N {
+            let mut s = tau0[i] + pair.nle[i];
+            for r in 0..6 {
+                s += jac[r][i] * f[r];
+            }
+            out[i] = s;
+        }
+        // store lane 0, then lane 1 unless the controller stops at lane 0
+        let [ta, tb] = tau;
+        for (k, (inner, tau)) in [(ia, ta), (ib, tb)].into_iter().enumerate() {
+            if factored {
+                inner.singular_warm = true;
+                inner.singular_vector = Vector6::from_fn(|r, _| v[r].0[k]);
+            }
+            let t = &mut tau.as_mut_slice()[..N];
+            let mut finite = true;
+            for (d, s) in t.iter_mut().zip(&out) {
+                *d = s.0[k];
+                finite &= d.is_finite();
+            }
+            if !finite {
+                return Some(false);
+            }
+        }
+        Some(true)
     }
 }
 
@@ -446,6 +764,8 @@ impl LanePair {
                 LanePair::$variant(PairKernel {
                     pair: FixedArmPair::new(a_model).ok()?,
                     jac: [[L2::ZERO; _]; 6],
+                    y: [[L2::ZERO; _]; 6],
+                    pending: false,
                 })
             }};
         }
@@ -458,18 +778,23 @@ impl LanePair {
     }
 
     /// `ArmKernel::evaluate` of both arms at once (arm k at `q[k]`, `dq[k]`, with `inner[k]`);
-    /// the kernels must be the pair's (`new`).
+    /// the kernels must be the pair's (`new`). With `lane_torque` the kernels receive only what
+    /// `sensor_pose`, `gravity_torque` and `mass_diagonal` read, and the arms' torques must then
+    /// come from [`LanePair::torque`] (which loads the rest where it falls back to one arm at a
+    /// time); without, the kernels are complete (any torque path).
     pub fn evaluate(
         &mut self,
         kernels: [&mut ArmKernel; 2],
         inner: [&InnerLoop; 2],
         q: [&[f64]; 2],
         dq: [&[f64]; 2],
+        lane_torque: bool,
     ) -> [Result<EndEffectorState, NotPositiveDefinite>; 2] {
+        let t = lane_torque;
         let [s0, s1] = match (self, kernels) {
-            (LanePair::J6(p), [ArmKernel::J6(a), ArmKernel::J6(b)]) => p.evaluate([a, b], q, dq),
-            (LanePair::J7(p), [ArmKernel::J7(a), ArmKernel::J7(b)]) => p.evaluate([a, b], q, dq),
-            (LanePair::J8(p), [ArmKernel::J8(a), ArmKernel::J8(b)]) => p.evaluate([a, b], q, dq),
+            (LanePair::J6(p), [ArmKernel::J6(a), ArmKernel::J6(b)]) => p.evaluate([a, b], q, dq, t),
+            (LanePair::J7(p), [ArmKernel::J7(a), ArmKernel::J7(b)]) => p.evaluate([a, b], q, dq, t),
+            (LanePair::J8(p), [ArmKernel::J8(a), ArmKernel::J8(b)]) => p.evaluate([a, b], q, dq, t),
             // not the pair's kernels: one at a time
             (_, [a, b]) => return [a.evaluate(inner[0], q[0], dq[0]), b.evaluate(inner[1], q[1], dq[1])],
         };
@@ -477,6 +802,46 @@ impl LanePair {
             s0.map(|e| end_effector(inner[0], e)),
             s1.map(|e| end_effector(inner[1], e)),
         ]
+    }
+}
+
+impl LanePair {
+    /// The next `torque` must not use the pair's lanes (the arms were evaluated otherwise).
+    pub fn discard(&mut self) {
+        match self {
+            LanePair::J6(p) => p.pending = false,
+            LanePair::J7(p) => p.pending = false,
+            LanePair::J8(p) => p.pending = false,
+        }
+    }
+
+    /// `ArmKernel::torque` of arm a, then of arm b (not run if a fails: see
+    /// [`PairTorqueResult`]), bit-identical to the one-arm calls; in SIMD lanes after a
+    /// `lane_torque` evaluate, one arm at a time otherwise or where the lanes would branch apart.
+    pub fn torque(
+        &mut self,
+        kernels: [&mut ArmKernel; 2],
+        inner: [&mut InnerLoop; 2],
+        x: &PairTorqueInputs,
+        tau: [&mut DVector<f64>; 2],
+        report: [&mut InnerLoopReport; 2],
+    ) -> PairTorqueResult {
+        match (self, kernels) {
+            (LanePair::J6(p), [ArmKernel::J6(a), ArmKernel::J6(b)]) => p.torque([a, b], inner, x, tau, report),
+            (LanePair::J7(p), [ArmKernel::J7(a), ArmKernel::J7(b)]) => p.torque([a, b], inner, x, tau, report),
+            (LanePair::J8(p), [ArmKernel::J8(a), ArmKernel::J8(b)]) => p.torque([a, b], inner, x, tau, report),
+            (_, [a, b]) => {
+                let ([ia, ib], [ta, tb], [ra, rb]) = (inner, tau, report);
+                let r0 = a.torque(ia, x.q[0], x.dq[0], x.acc[0], x.bias[0], x.wrench[0], ta, ra);
+                if r0.is_err() || ta.iter().any(|v| !v.is_finite()) {
+                    return (r0, None);
+                }
+                (
+                    r0,
+                    Some(b.torque(ib, x.q[1], x.dq[1], x.acc[1], x.bias[1], x.wrench[1], tb, rb)),
+                )
+            }
+        }
     }
 }
 

@@ -699,10 +699,14 @@ fn lane_pairs_give_the_same_outputs_as_single_arms() {
         let mut on = MultiArmController::new(&cfg, &models_dir()).unwrap();
         let mut off = on.clone();
         off.set_lane_pairs(false);
+        // pairs evaluated in lanes, torques one arm at a time
+        let mut scalar_torque = on.clone();
+        scalar_torque.set_lane_torque(false);
         assert_eq!(on.lane_pair_count(), 1);
         assert_eq!(off.lane_pair_count(), 0);
         let mut plant = Plant::from_config(&cfg, None, BOX_START, &default_guesses());
         let (mut inputs, mut o_on, mut o_off) = (on.new_inputs(), on.new_outputs(), off.new_outputs());
+        let mut o_st = on.new_outputs();
         for n in 0..400 {
             plant.write_inputs(&mut inputs);
             if (200..205).contains(&n) {
@@ -710,9 +714,55 @@ fn lane_pairs_give_the_same_outputs_as_single_arms() {
             }
             let s_on = on.step(&inputs, &mut o_on);
             let s_off = off.step(&inputs, &mut o_off);
+            let s_st = scalar_torque.step(&inputs, &mut o_st);
             assert_eq!((s_on, &o_on), (s_off, &o_off), "{mode:?}, step {n}");
+            assert_eq!((s_st, &o_st), (s_off, &o_off), "{mode:?}, step {n}");
             let taus: Vec<&[f64]> = o_on.arms.iter().map(|x| &x.tau[..]).collect();
             plant.advance(&taus, cfg.control_period);
         }
     }
+}
+
+/// The pair's torque in lanes through singular postures: one arm moves through the stretched-out
+/// singularity (σ_min → 0, damping on for that arm only), then the other, then both at once and
+/// exactly singular (J Jᵀ not factorable); outputs bit-identical to one arm at a time, and the
+/// sequence does reach the one-arm-damped and both-damped cases.
+#[test]
+fn lane_torque_matches_single_arms_through_singular_postures() {
+    let cfg = lift_config(Mode::Both);
+    let mut on = MultiArmController::new(&cfg, &models_dir()).unwrap();
+    let mut off = on.clone();
+    off.set_lane_pairs(false);
+    let mut scalar_torque = on.clone();
+    scalar_torque.set_lane_torque(false);
+    let plant = Plant::from_config(&cfg, None, BOX_START, &default_guesses());
+    let mut inputs = on.new_inputs();
+    plant.write_inputs(&mut inputs);
+    let q_start: Vec<Vec<f64>> = inputs.arms.iter().map(|a| a.q.clone()).collect();
+    let (mut o_on, mut o_off, mut o_st) = (on.new_outputs(), off.new_outputs(), on.new_outputs());
+    let (mut one_damped, mut both_damped) = (0, 0);
+    for n in 0..300 {
+        // scale s ∈ [0, 1] of each arm's start posture: 1 → 0 → 1 over 100 steps
+        let ramp = |m: usize| ((m as f64 / 50.0) - 1.0).abs();
+        let scales = match n {
+            0..100 => [ramp(n), 1.0],
+            100..200 => [1.0, ramp(n - 100)],
+            _ => [ramp(n - 200), ramp(n - 200)],
+        };
+        for (k, a) in inputs.arms.iter_mut().enumerate() {
+            for (i, (q, q0)) in a.q.iter_mut().zip(&q_start[k]).enumerate() {
+                *q = q0 * scales[k];
+                a.dq[i] = 0.01 * (n as f64 * 0.1 + i as f64).sin();
+            }
+        }
+        let s_on = on.step(&inputs, &mut o_on);
+        let s_off = off.step(&inputs, &mut o_off);
+        let s_st = scalar_torque.step(&inputs, &mut o_st);
+        assert_eq!((s_on, &o_on), (s_off, &o_off), "step {n}");
+        assert_eq!((s_st, &o_st), (s_off, &o_off), "step {n}");
+        let damped = [o_on.arms[0].dls_damping > 0.0, o_on.arms[1].dls_damping > 0.0];
+        one_damped += usize::from(damped[0] != damped[1]);
+        both_damped += usize::from(damped[0] && damped[1]);
+    }
+    assert!(one_damped > 10 && both_damped > 5, "one arm damped {one_damped} steps, both {both_damped}");
 }
