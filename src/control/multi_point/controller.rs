@@ -17,10 +17,8 @@ use super::linalg::{
     singular_values, singular_values_warm, spd_sqrt_and_inverse, spectral_apply, symmetric_eigen, symmetric_eigenvalues,
 };
 use super::task::{paper_circle, polar_map, rotation_exp, rotation_log, unwrap_near};
-use crate::dynamics::{
-    Data, Model, Vec3, Vec6, compute_all_terms, factor_mass_matrix, gravity, load_urdf_file, point_bias_acceleration,
-    point_jacobian, point_velocity,
-};
+use super::kernel::{DynamicsKernel, PointKinematics};
+use crate::dynamics::{Data, Model, Vec3, gravity, load_urdf_file};
 use crate::linalg::{cholesky_in_place, cholesky_solve_columns_in_place};
 
 /// Theorem 1's classification of J_c = [J_v; J] (active virtual rows only).
@@ -401,6 +399,8 @@ pub struct MultiPointController {
     config: MultiPointConfig,
     model: Model,
     data: Data,
+    /// the fixed-size all-terms pass (3, 6 or 7 joints; off with the reference kernels)
+    kernel: DynamicsKernel,
     ee: PointRef,
     task: Task,
     l: usize,
@@ -608,6 +608,7 @@ impl MultiPointController {
         let mut c = MultiPointController {
             config: config.clone(),
             data: Data::new(&model),
+            kernel: DynamicsKernel::new(&model),
             model,
             ee,
             task,
@@ -908,14 +909,17 @@ impl MultiPointController {
         let model = &self.model;
         let data = &mut self.data;
         let (s, t, st) = (&mut self.s, &mut self.terms, &mut self.st);
+        let generic = self.reference_kernels;
 
-        compute_all_terms(model, data, inp.q.as_slice(), inp.dq.as_slice());
-        factor_mass_matrix(data).map_err(|_| numerical("mass matrix"))?;
+        if !self.kernel.compute(model, data, inp.q.as_slice(), inp.dq.as_slice(), generic) {
+            return Err(numerical("mass matrix"));
+        }
         t.mass_matrix.copy_from(&data.mass_matrix);
 
         // ---- end-effector task coordinates, Jacobian J, J̇q̇, force F_e (task) and the wrench
         // part outside the task, which is cancelled like a virtual-point force (eq. 13)
-        let (p, v6, a6) = point_kinematics(model, data, &self.ee, &mut s.j6);
+        let ee_kin = point_kinematics(&self.kernel, model, data, &self.ee, &mut s.j6, generic);
+        let (p, v6, a6) = (ee_kin.pos, ee_kin.twist, ee_kin.bias);
         let w = &inp.ee_wrench;
         s.g_ext.fill(0.0);
         let mut unselected = [0.0, 0.0, 0.0, w[3], w[4], w[5]];
@@ -957,7 +961,7 @@ impl MultiPointController {
                 unselected[2] = w[2];
             }
             Task::Pose => {
-                let log_r = rotation_log(&data.frame_pose[self.ee.frame].rot);
+                let log_r = rotation_log(&ee_kin.frame_pose.rot);
                 for r in 0..6 {
                     out.x[r] = if r < 3 { p[r] } else { log_r[r - 3] };
                     t.x_dot[r] = v6[r];
@@ -1011,7 +1015,7 @@ impl MultiPointController {
         if let Task::Pose = self.task {
             // orientation error e_o = log(R R_dᵀ), world frame
             let r_d = rotation_exp(&Vec3::new(t.x_d[3], t.x_d[4], t.x_d[5]));
-            let e_o = rotation_log(&(data.frame_pose[self.ee.frame].rot * r_d.transpose()));
+            let e_o = rotation_log(&(ee_kin.frame_pose.rot * r_d.transpose()));
             for k in 0..3 {
                 out.dx[3 + k] = e_o[k];
             }
@@ -1071,11 +1075,13 @@ impl MultiPointController {
         let nr = self.n_rows;
         let model = &self.model;
         let data = &self.data;
+        let generic = self.reference_kernels;
         let (s, t, st) = (&mut self.s, &mut self.terms, &mut self.st);
 
         // J_v, J̇_v q̇, X_v, Ẋ_v, F_v (eq. 10); g_ext += Σ J_ptᵀ f (the whole force acts on the arm)
         for (vp, f) in self.points.iter().zip(&inp.virtual_forces) {
-            let (p, v6, a6) = point_kinematics(model, data, &vp.point, &mut s.j6);
+            let kin = point_kinematics(&self.kernel, model, data, &vp.point, &mut s.j6, generic);
+            let (p, v6, a6) = (kin.pos, kin.twist, kin.bias);
             for j in 0..m {
                 s.g_ext[j] += s.j6[(0, j)] * f[0] + s.j6[(1, j)] * f[1] + s.j6[(2, j)] * f[2];
             }
@@ -1419,12 +1425,17 @@ fn cancellation_torque(t: &mut Terms, s: &mut Scratch, m: usize, l: usize) {
     }
 }
 
-/// World position, twist [ṗ; ω] and J̇q̇ = [a; α] of a point fixed on a body; its Jacobian into `j6`.
-fn point_kinematics(model: &Model, data: &Data, pt: &PointRef, j6: &mut DMatrix<f64>) -> (Vec3, Vec6, Vec6) {
-    let fp = &data.frame_pose[pt.frame];
-    let p = fp.pos + fp.rot * pt.offset;
-    point_jacobian(model, data, pt.body, &p, j6);
-    (p, point_velocity(data, pt.body, &p), point_bias_acceleration(data, pt.body, &p))
+/// World position, twist [ṗ; ω], J̇q̇ = [a; α] and frame pose of a point fixed on a body (the
+/// fixed-size pass unless `generic`); its Jacobian into `j6`.
+fn point_kinematics(
+    kernel: &DynamicsKernel,
+    model: &Model,
+    data: &Data,
+    pt: &PointRef,
+    j6: &mut DMatrix<f64>,
+    generic: bool,
+) -> PointKinematics {
+    kernel.point(model, data, pt.frame, pt.body, &pt.offset, j6, generic)
 }
 
 /// out = S A S on the top-left n×n blocks (S symmetric), as S (A S): 2n³ instead of n⁴.

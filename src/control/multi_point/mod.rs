@@ -107,6 +107,7 @@
 
 pub mod config;
 pub mod controller;
+mod kernel;
 pub mod linalg;
 mod state;
 pub mod task;
