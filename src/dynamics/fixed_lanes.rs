@@ -300,12 +300,7 @@ impl M3L {
     /// A v (v a constant shared by both lanes)
     #[inline(always)]
     pub fn mul_const_v(&self, v: &Vec3) -> V3L {
-        let m = &self.m;
-        V3L {
-            x: m[0][0] * v.x + m[0][1] * v.y + m[0][2] * v.z,
-            y: m[1][0] * v.x + m[1][1] * v.y + m[1][2] * v.z,
-            z: m[2][0] * v.x + m[2][1] * v.y + m[2][2] * v.z,
-        }
+        self.mul_v(&V3L::splat(v))
     }
 
     /// A B (B a constant shared by both lanes)

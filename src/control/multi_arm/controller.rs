@@ -220,6 +220,36 @@ pub struct MultiArmController {
     evaluated: Vec<Option<Result<EndEffectorState, NotPositiveDefinite>>>,
 }
 
+/// What `arm_reference` advances in one arm: internal-impedance state, internal wrench and
+/// reference (world), the inner loop's quaternion memories.
+type ReferenceState = (ImpedanceState, Vec6, Motion, Quaternion, Quaternion, bool);
+
+impl Arm {
+    fn reference_state(&self) -> ReferenceState {
+        (
+            self.internal.imp.state,
+            self.internal_world,
+            self.reference_world,
+            self.inner.quat_memory,
+            self.inner.error_memory,
+            self.inner.memory_valid,
+        )
+    }
+
+    /// Puts back a `reference_state`: a pair's second arm whose reference ran before the first
+    /// arm's torque failed, which the one-arm order would never have reached.
+    fn restore_reference_state(&mut self, s: ReferenceState) {
+        (
+            self.internal.imp.state,
+            self.internal_world,
+            self.reference_world,
+            self.inner.quat_memory,
+            self.inner.error_memory,
+            self.inner.memory_valid,
+        ) = s;
+    }
+}
+
 const MESSAGE_CAPACITY: usize = 2048;
 
 impl MultiArmController {
@@ -1186,15 +1216,7 @@ impl MultiArmController {
                 continue;
             }
             let (acc0, mut rep0, h0) = self.arm_reference(k, &obj_ref, &r_er, restart, advance);
-            let b = &self.arms[k + 1];
-            let saved = (
-                b.internal.imp.state,
-                b.internal_world,
-                b.reference_world,
-                b.inner.quat_memory,
-                b.inner.error_memory,
-                b.inner.memory_valid,
-            );
+            let saved = self.arms[k + 1].reference_state();
             let (acc1, mut rep1, h1) = self.arm_reference(k + 1, &obj_ref, &r_er, restart, advance);
             let (lo, hi) = self.arms.split_at_mut(k + 1);
             let (a, b) = (&mut lo[k], &mut hi[0]);
@@ -1214,15 +1236,7 @@ impl MultiArmController {
                 [&mut rep0, &mut rep1],
             );
             if let Err(c) = self.arm_torque_done(k, r0, rep0, &mut warnings) {
-                let b = &mut self.arms[k + 1];
-                (
-                    b.internal.imp.state,
-                    b.internal_world,
-                    b.reference_world,
-                    b.inner.quat_memory,
-                    b.inner.error_memory,
-                    b.inner.memory_valid,
-                ) = saved;
+                self.arms[k + 1].restore_reference_state(saved);
                 return Err(c);
             }
             // r1 is None only after a failure of arm k (returned above)
