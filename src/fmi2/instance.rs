@@ -3,6 +3,7 @@
 //! machine and catch panics; everything else happens here.
 
 use std::collections::HashMap;
+use std::ops::Range;
 use std::ffi::CString;
 
 use super::Status;
@@ -52,8 +53,10 @@ pub struct Instance {
     last_successful_time: f64,
     /// a value was set since calculated initial values were last computed
     initial_dirty: bool,
-    /// store indices of the Real outputs (checked finite after each step)
-    real_outputs: Vec<u32>,
+    /// what get/set need of each variable, by value reference (packed for the per-step calls)
+    access: Vec<Access>,
+    /// store index ranges of the Real outputs (checked finite after each step), in store order
+    real_outputs: Vec<Range<usize>>,
     /// their values before the current step (restored if the model produced a non-finite one)
     output_backup: Vec<f64>,
     /// strings handed out by the last fmi2GetString (valid until the next one)
@@ -62,6 +65,40 @@ pub struct Instance {
     states: HashMap<usize, Box<SavedState>>,
     /// scratch for tunable changes
     changes: Changes,
+}
+
+/// One variable as the get/set loops read it: a few bytes instead of the whole [`Variable`]
+/// (the table's GUID pins it, so it survives fmi2Reset).
+#[derive(Clone, Copy, Debug)]
+struct Access {
+    /// index in the store of its type
+    index: u32,
+    ty: VarType,
+    /// bit p set: in phase p the variable may be set with no value check (inputs; a parameter's
+    /// bounds are checked on the full path)
+    plain_set: u8,
+    /// not an input: setting it during stepping is a tunable change
+    tunable: bool,
+}
+
+impl Access {
+    fn of(v: &Variable) -> Access {
+        let phases = [SetPhase::Instantiated, SetPhase::Initialization, SetPhase::Stepping];
+        let plain = v.causality != Causality::Parameter;
+        Access {
+            index: v.index,
+            ty: v.ty,
+            plain_set: phases
+                .iter()
+                .filter(|&&p| plain && v.settable_in(p))
+                .fold(0, |bits, &p| bits | phase_bit(p)),
+            tunable: v.causality != Causality::Input,
+        }
+    }
+}
+
+fn phase_bit(p: SetPhase) -> u8 {
+    1 << p as u8
 }
 
 fn model(built: &mut Built) -> &mut dyn Model {
@@ -128,14 +165,23 @@ impl Instance {
     fn from_built(log: Logger, config_text: String, built: Built, registry: &'static [ModelEntry]) -> Instance {
         let identity = snapshot::sha256(built.guid.as_bytes());
         let values = built.table.start_values.clone();
-        let real_outputs: Vec<u32> = built
+        let mut output_indices: Vec<usize> = built
             .table
             .variables
             .iter()
             .filter(|v| v.causality == Causality::Output && v.ty == VarType::Real)
-            .map(|v| v.index)
+            .map(|v| v.index as usize)
             .collect();
-        let output_backup = vec![0.0; real_outputs.len()];
+        output_indices.sort_unstable();
+        let output_backup = vec![0.0; output_indices.len()];
+        let mut real_outputs: Vec<Range<usize>> = Vec::new();
+        for ix in output_indices {
+            match real_outputs.last_mut() {
+                Some(r) if r.end == ix => r.end += 1,
+                _ => real_outputs.push(ix..ix + 1),
+            }
+        }
+        let access = built.table.variables.iter().map(Access::of).collect();
         let n_tunables = built
             .table
             .variables
@@ -154,6 +200,7 @@ impl Instance {
             time: 0.0,
             last_successful_time: 0.0,
             initial_dirty: true,
+            access,
             real_outputs,
             output_backup,
             string_out: Vec::new(),
@@ -331,9 +378,12 @@ impl Instance {
             return Status::Error;
         }
         for (i, &vr) in vrs.iter().enumerate() {
-            let index = match self.lookup(call, vr, T::TYPE) {
-                Ok(v) => v.index as usize,
-                Err(s) => return s,
+            let index = match self.access.get(vr as usize) {
+                Some(a) if a.ty == T::TYPE => a.index as usize,
+                _ => match self.lookup(call, vr, T::TYPE) {
+                    Ok(v) => v.index as usize,
+                    Err(s) => return s,
+                },
             };
             out[i] = conv(&T::store(&self.values)[index]);
         }
@@ -419,7 +469,14 @@ impl Instance {
     /// rejects them.
     pub fn set<T: Scalar>(&mut self, call: Call, vrs: &[u32], value: impl Fn(usize) -> T) -> Status {
         let mut any_tunable = false;
+        let plain = phase_bit(self.phase());
         for (i, &vr) in vrs.iter().enumerate() {
+            if let Some(a) = self.access.get(vr as usize) {
+                if a.ty == T::TYPE && a.plain_set & plain != 0 {
+                    any_tunable |= a.tunable;
+                    continue;
+                }
+            }
             let v = match self.lookup(call, vr, T::TYPE) {
                 Ok(v) => v,
                 Err(s) => return s,
@@ -458,9 +515,9 @@ impl Instance {
                 names.join(", ")
             ));
         } else {
+            let store = T::store_mut(&mut self.values);
             for (i, &vr) in vrs.iter().enumerate() {
-                let ix = self.built.table.variables[vr as usize].index as usize;
-                T::store_mut(&mut self.values)[ix] = value(i);
+                store[self.access[vr as usize].index as usize] = value(i);
             }
             if !stepping {
                 self.initial_dirty = true;
@@ -502,8 +559,11 @@ impl Instance {
                 );
             }
         }
-        for (b, &ix) in self.output_backup.iter_mut().zip(&self.real_outputs) {
-            *b = self.values.real[ix as usize];
+        let mut at = 0;
+        for r in &self.real_outputs {
+            let n = r.len();
+            self.output_backup[at..at + n].copy_from_slice(&self.values.real[r.clone()]);
+            at += n;
         }
         let outcome = self.built.model.do_step(&mut self.values, t, h, &self.log);
         let status = match outcome {
@@ -521,24 +581,35 @@ impl Instance {
             }
             StepOutcome::Error(m) => return self.error(call, format_args!("at t = {t} s: {m}")),
         };
-        for &ix in &self.real_outputs {
-            let y = self.values.real[ix as usize];
-            if !y.is_finite() {
-                let name = self
-                    .built
-                    .table
-                    .variables
-                    .iter()
-                    .find(|v| v.ty == VarType::Real && v.index == ix)
-                    .map_or("?", |v| v.name.as_str());
-                for (b, &jx) in self.output_backup.iter().zip(&self.real_outputs) {
-                    self.values.real[jx as usize] = *b;
-                }
-                return self.error(
-                    call,
-                    format_args!("at t = {t} s the model produced the non-finite output '{name}' = {y}; refusing to deliver it (the outputs keep their previous values)"),
-                );
+        let all_finite = self
+            .real_outputs
+            .iter()
+            .all(|r| self.values.real[r.clone()].iter().fold(true, |ok, y| ok & y.is_finite()));
+        if !all_finite {
+            let ix = self
+                .real_outputs
+                .iter()
+                .flat_map(Clone::clone)
+                .find(|&ix| !self.values.real[ix].is_finite())
+                .expect("a non-finite output");
+            let y = self.values.real[ix];
+            let name = self
+                .built
+                .table
+                .variables
+                .iter()
+                .find(|v| v.ty == VarType::Real && v.index as usize == ix)
+                .map_or("?", |v| v.name.as_str());
+            let mut at = 0;
+            for r in &self.real_outputs {
+                let n = r.len();
+                self.values.real[r.clone()].copy_from_slice(&self.output_backup[at..at + n]);
+                at += n;
             }
+            return self.error(
+                call,
+                format_args!("at t = {t} s the model produced the non-finite output '{name}' = {y}; refusing to deliver it (the outputs keep their previous values)"),
+            );
         }
         self.time = t + h;
         self.last_successful_time = self.time;
