@@ -377,6 +377,7 @@ impl Instance {
         if self.update_initial_values(call) == Status::Error {
             return Status::Error;
         }
+        let store = T::store(&self.values).as_slice();
         for (i, &vr) in vrs.iter().enumerate() {
             let index = match self.access.get(vr as usize) {
                 Some(a) if a.ty == T::TYPE => a.index as usize,
@@ -385,7 +386,7 @@ impl Instance {
                     Err(s) => return s,
                 },
             };
-            out[i] = conv(&T::store(&self.values)[index]);
+            out[i] = conv(&store[index]);
         }
         Status::Ok
     }
@@ -515,9 +516,10 @@ impl Instance {
                 names.join(", ")
             ));
         } else {
-            let store = T::store_mut(&mut self.values);
-            for (i, &vr) in vrs.iter().enumerate() {
-                store[self.access[vr as usize].index as usize] = value(i);
+            // plain slices: through the Vecs every store would reload their pointers
+            let (store, access) = (T::store_mut(&mut self.values).as_mut_slice(), self.access.as_slice());
+            for (&vr, i) in vrs.iter().zip(0..) {
+                store[access[vr as usize].index as usize] = value(i);
             }
             if !stepping {
                 self.initial_dirty = true;
