@@ -257,7 +257,7 @@ impl<const N: usize> FixedArm<N> {
                 pos += s * q[i];
                 (r_o, s)
             } else {
-                let (sn, cs) = q[i].sin_cos();
+                let (sn, cs) = super::trig::sin_cos(q[i]);
                 let (c0, c1, c2) = (
                     r_o.column(0).into_owned(),
                     r_o.column(1).into_owned(),

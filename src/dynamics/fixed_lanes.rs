@@ -509,12 +509,11 @@ impl<const N: usize> FixedArmPair<N> {
     pub fn compute(&mut self, q: [&[f64]; 2], v: [&[f64]; 2]) {
         let (q0, q1, v0, v1) = (&q[0][..N], &q[1][..N], &v[0][..N], &v[1][..N]);
         let a0 = V3L::splat(&-self.gravity);
-        // sin and cos of every joint first: the libm calls clobber every SSE register, so keep
-        // them out of the chain
+        // sin and cos of every joint first, in packed arithmetic (bit-identical to
+        // `FixedArm::compute`'s one at a time)
         let mut sin_cos = [(L2::ZERO, L2::ZERO); N];
         for (i, sc) in sin_cos.iter_mut().enumerate() {
-            let (s0, c0) = q0[i].sin_cos();
-            let (s1, c1) = q1[i].sin_cos();
+            let [(s0, c0), (s1, c1)] = super::trig::sin_cos_pair([q0[i], q1[i]]);
             *sc = (L2::new(s0, s1), L2::new(c0, c1));
         }
         for i in 0..N {

@@ -20,7 +20,7 @@ pub fn joint_placement(joint: &Joint, q: f64) -> Pose {
     let a = &joint.axis;
     match joint.kind {
         JointKind::Revolute => {
-            let (s, c) = q.sin_cos();
+            let (s, c) = super::trig::sin_cos(q);
             let (r0, r1, r2) = (o.rot.column(0).into_owned(), o.rot.column(1).into_owned(), o.rot.column(2).into_owned());
             // R_o Rz(θ) = [c r0 + s r1, c r1 − s r0, r2], and cyclically for x and y
             let rot = match principal_axis(a) {

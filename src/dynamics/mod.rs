@@ -10,6 +10,7 @@ pub mod kinematics;
 pub mod model;
 pub mod rnea;
 pub mod spatial;
+pub mod trig;
 pub mod urdf;
 
 pub use crba::{compute_all_terms, crba, factor_mass_matrix, forward_dynamics};
