@@ -132,6 +132,7 @@ fn planar6(points: &[(&str, &str, [f64; 3])], extra: &str) -> MultiPointConfig {
 fn fast_paths_match_reference_on_the_paper_circle() {
     let cfg = config("MultiPointImpedance.toml");
     let q0 = cfg.initial_posture.clone().unwrap();
+    assert!(controller(&cfg).uses_fixed_size_law(), "the paper's sizes (3, 2, 2) have the fixed-size law");
     let seen = closed_loop(&cfg, &q0, 2000, &no_loads(1));
     eprintln!("paper circle: {seen:?}");
     assert_eq!(seen.steps, 2000);
@@ -210,6 +211,7 @@ fn fast_paths_match_reference_through_singular_postures() {
 #[test]
 fn fast_paths_match_reference_on_the_iiwa14_hold() {
     let cfg = config("MultiPointImpedance_iiwa14.toml");
+    assert!(controller(&cfg).uses_fixed_size_law(), "the iiwa14 sizes (7, 6, 1) have the fixed-size law");
     let q0 = cfg.initial_posture.clone().unwrap();
     // pushes at the flange and the elbow keep it moving (without them it rests at g(q))
     let loads = |q: &DVector<f64>| Loads {
@@ -220,4 +222,51 @@ fn fast_paths_match_reference_on_the_iiwa14_hold() {
     eprintln!("iiwa14 hold: {seen:?}");
     assert!(seen.max_tau_rel > 0.0, "the two paths are different computations");
     assert_eq!(seen.classes, vec![RankClass::NonSingular]);
+}
+
+/// Impedances replaced at run time reach the fixed-size law's copies: after the change the two
+/// paths still agree (the paper's arm swept through its stretched posture).
+#[test]
+fn fast_paths_match_reference_after_impedance_changes() {
+    let cfg = config("MultiPointImpedance.toml");
+    let (mut fast, mut reference) = pair(&cfg);
+    assert!(fast.uses_fixed_size_law() && !reference.uses_fixed_size_law());
+    let mut inp = Inputs::new(&fast);
+    let (qa, qb) = ([0.8, -0.4, 0.3], [0.6, 0.4, -0.3]);
+    let steps = 600;
+    let dt = cfg.control_period;
+    let mut seen = Seen::default();
+    let ee = Impedance {
+        inertia: nalgebra::DMatrix::from_row_slice(2, 2, &[0.02, 0.001, 0.001, 0.3]),
+        damping: nalgebra::DMatrix::from_diagonal(&DVector::from_vec(vec![2.0, 3.0])),
+        stiffness: nalgebra::DMatrix::from_diagonal(&DVector::from_vec(vec![40.0, 8.0])),
+    };
+    // the x row gets an impedance too: J_c goes from 3 to 4 rows
+    let vp = Impedance {
+        inertia: nalgebra::DMatrix::from_diagonal(&DVector::from_vec(vec![0.1, 0.3])),
+        damping: nalgebra::DMatrix::from_diagonal(&DVector::from_vec(vec![10.0, 25.0])),
+        stiffness: nalgebra::DMatrix::from_diagonal(&DVector::from_vec(vec![200.0, 600.0])),
+    };
+    for i in 0..steps {
+        if i == 200 {
+            fast.set_end_effector_impedance(&ee).unwrap();
+            reference.set_end_effector_impedance(&ee).unwrap();
+        }
+        if i == 400 {
+            fast.set_virtual_impedance(0, &vp).unwrap();
+            reference.set_virtual_impedance(0, &vp).unwrap();
+        }
+        let s = i as f64 / (steps - 1) as f64;
+        inp.time = i as f64 * dt;
+        for j in 0..3 {
+            inp.q[j] = qa[j] + (qb[j] - qa[j]) * s;
+            inp.dq[j] = (qb[j] - qa[j]) / (steps as f64 * dt);
+        }
+        inp.virtual_forces[0] = [0.3, -0.2, 0.1];
+        inp.ee_wrench = [0.4, -0.3, 0.2, 0.01, 0.02, -0.01];
+        compare_step(&mut fast, &mut reference, &inp, &mut seen);
+    }
+    eprintln!("impedance changes: {seen:?}");
+    assert!(seen.near > 0 && seen.far > 0, "{seen:?}");
+    assert!(seen.classes.contains(&RankClass::OverConstrained), "{seen:?}");
 }

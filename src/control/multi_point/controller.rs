@@ -18,6 +18,7 @@ use super::linalg::{
 };
 use super::task::{paper_circle, polar_map, rotation_exp, rotation_log, unwrap_near};
 use super::kernel::{DynamicsKernel, PointKinematics};
+use super::small::{SV_CAP, SmallInputs, SmallKernel, singular_values_warm_small};
 use crate::dynamics::{Data, Model, Vec3, gravity, load_urdf_file};
 use crate::linalg::{cholesky_in_place, cholesky_solve_columns_in_place};
 
@@ -100,7 +101,7 @@ impl Default for Events {
 
 impl Events {
     pub fn clear(&mut self) {
-        self.items = [None; MAX_EVENTS];
+        // entries past `len` are never read
         self.len = 0;
     }
     fn push(&mut self, e: ControllerEvent) {
@@ -401,6 +402,9 @@ pub struct MultiPointController {
     data: Data,
     /// the fixed-size all-terms pass (3, 6 or 7 joints; off with the reference kernels)
     kernel: DynamicsKernel,
+    /// the fixed-size law (model source, the (m, l, n_rows) it is built for; off with the
+    /// reference kernels)
+    small: SmallKernel,
     ee: PointRef,
     task: Task,
     l: usize,
@@ -609,6 +613,7 @@ impl MultiPointController {
             config: config.clone(),
             data: Data::new(&model),
             kernel: DynamicsKernel::new(&model),
+            small: SmallKernel::None,
             model,
             ee,
             task,
@@ -631,6 +636,7 @@ impl MultiPointController {
             st,
         };
         c.update_active_rows();
+        c.small = SmallKernel::new((m, l, n_rows), &c.ee_imp, &c.me_sqrt, &c.me_inv, &c.points, &c.vp_imp, &c.mv_sqrt);
         Ok(c)
     }
 
@@ -684,6 +690,17 @@ impl MultiPointController {
         self.reference_kernels = on;
     }
 
+    /// True when the step runs the fixed-size law (multi-point mode, model source, sizes it is
+    /// built for, reference kernels off). For tests that check which path they compare.
+    #[doc(hidden)]
+    pub fn uses_fixed_size_law(&self) -> bool {
+        self.config.mode == ControlMode::MultiPoint
+            && self.n_rows > 0
+            && !self.reference_kernels
+            && self.config.acceleration_source == AccelerationSource::Model
+            && self.small.is_some()
+    }
+
     /// Replaces M_e, B_e, K_e after the same checks as at setup; on rejection the old values stay.
     pub fn set_end_effector_impedance(&mut self, imp: &Impedance) -> Result<(), MultiPointError> {
         check_impedance(imp, self.l, "end_effector_impedance", Definiteness::Positive)?;
@@ -691,6 +708,7 @@ impl MultiPointController {
         self.ee_imp = imp.clone();
         self.me_sqrt = sq;
         self.me_inv = inv;
+        self.small.set_end_effector(&self.ee_imp, &self.me_sqrt, &self.me_inv);
         Ok(())
     }
 
@@ -711,6 +729,7 @@ impl MultiPointController {
         )?;
         self.vp_imp[point] = imp.clone();
         self.mv_sqrt[point] = psd_sqrt(&imp.inertia);
+        self.small.set_virtual(&self.points, &self.vp_imp, &self.mv_sqrt);
         self.update_active_rows();
         Ok(())
     }
@@ -1022,19 +1041,17 @@ impl MultiPointController {
         }
 
         let mu0 = 1.0 / self.config.numerics.max_inertia_ratio;
-        let mu_min = lambda_and_projector(&data.mass_chol, &self.me_sqrt, mu0, self.reference_kernels, t, s, m, l);
-        let near = mu_min < mu0;
-        if near != st.near_singular {
-            out.events.push(if near {
-                ControllerEvent::NearSingularEntered { measure: mu_min }
-            } else {
-                ControllerEvent::NearSingularLeft { measure: mu_min }
-            });
-            st.near_singular = near;
+        // the fixed-size law does eqs. 4, 6-9, 13 and 16 at once in `virtual_point_terms`
+        let small = multi
+            && !self.reference_kernels
+            && self.config.acceleration_source == AccelerationSource::Model
+            && self.small.is_some();
+        if !small {
+            let mu_min =
+                lambda_and_projector(&data.mass_chol, &self.me_sqrt, mu0, self.reference_kernels, t, s, m, l);
+            near_singular_events(st, out, mu_min, mu0);
+            effector_torque(&self.ee_imp, &self.me_inv, &out.dx, t, s, m, l);
         }
-        out.near_singular = near;
-        out.singularity_measure = mu_min;
-        effector_torque(&self.ee_imp, &self.me_inv, &out.dx, t, s, m, l);
         // ---- eq. 5: τ_comp = h̃(q, q̇) = C(q, q̇) q̇ + g(q)
         t.tau_comp.copy_from(&data.nle);
         t.tau_add.fill(0.0);
@@ -1043,7 +1060,9 @@ impl MultiPointController {
         t.acc_used.fill(0.0);
 
         if nr > 0 {
-            self.virtual_point_terms(inp, out, multi);
+            if let Some(mu_min) = self.virtual_point_terms(inp, out, multi, small) {
+                near_singular_events(&mut self.st, out, mu_min, mu0);
+            }
         }
         let t = &mut self.terms;
         for j in 0..m {
@@ -1069,7 +1088,9 @@ impl MultiPointController {
 
     /// Eqs. 10-11 (virtual arms: X_v, J_v, J̇_v q̇, F_v) and, in multi-point mode, eq. 13's
     /// cancellation and eq. 16's τ_add = N(−J_vᵀ(M_v dẌ_v + B_v dẊ_v + K_v dX_v) + M q̈).
-    fn virtual_point_terms(&mut self, inp: &Inputs, out: &mut Outputs, multi: bool) {
+    /// With `small` (multi-point, model source, sizes of `self.small`) the fixed-size law computes
+    /// eqs. 4, 6-9, 13 and 16 and its min eig(Ā) is returned.
+    fn virtual_point_terms(&mut self, inp: &Inputs, out: &mut Outputs, multi: bool, small: bool) -> Option<f64> {
         let m = self.model.nv;
         let l = self.l;
         let nr = self.n_rows;
@@ -1116,7 +1137,22 @@ impl MultiPointController {
             s.dxv_dot[r] = t.xv_dot[r] - t.dxv_d[r];
         }
         if !multi {
-            return;
+            return None;
+        }
+        if small {
+            let si = SmallInputs {
+                chol: &data.mass_chol,
+                mass: &data.mass_matrix,
+                dx: &out.dx,
+                dx_v: &out.dx_v,
+                dxv_dot: &s.dxv_dot,
+                g_ext: &s.g_ext,
+                dq: inp.dq.as_slice(),
+                mu0: 1.0 / self.config.numerics.max_inertia_ratio,
+                nu0: self.config.numerics.min_null_inertia_ratio,
+                null_damping: self.config.null_space_damping,
+            };
+            return self.small.step(&si, t);
         }
 
         cancellation_torque(t, s, m, l);
@@ -1210,6 +1246,7 @@ impl MultiPointController {
                 t.tau_add[j] += s.damp_m[j];
             }
         }
+        None
     }
 
     /// Theorem 1: numerical rank of the row-normalised J_c = [J_v(active rows); J] and its class.
@@ -1218,30 +1255,51 @@ impl MultiPointController {
         let l = self.l;
         let multi = self.config.mode == ControlMode::MultiPoint;
         let (s, t) = (&mut self.s, &mut self.terms);
-        let mut rows = 0;
-        let mut add_row = |src: &DMatrix<f64>, r: usize, jc: &mut DMatrix<f64>| {
-            let mut n2 = 0.0;
-            for j in 0..m {
-                n2 += src[(r, j)] * src[(r, j)];
-            }
-            let inv = if n2 > 0.0 { 1.0 / n2.sqrt() } else { 0.0 };
-            for j in 0..m {
-                jc[(rows, j)] = src[(r, j)] * inv;
-            }
-            rows += 1;
-        };
         let mut n_active = 0;
         if multi {
             for r in 0..self.n_rows {
                 if self.active_rows[r] {
-                    add_row(&t.jv, r, &mut s.jc);
                     n_active += 1;
                 }
             }
         }
-        for r in 0..l {
-            add_row(&t.jacobian, r, &mut s.jc);
+        let rows = n_active + l;
+        // row-normalised J_c = [J_v(active rows); J]: on a stack array for the fixed-size sweeps,
+        // else in the DMatrix buffer
+        let small = !self.reference_kernels && m <= SV_CAP && rows <= SV_CAP;
+        let mut jc = [[0.0; SV_CAP]; SV_CAP];
+        let mut row = 0;
+        macro_rules! add_row {
+            ($src:expr, $r:expr) => {{
+                let (src, r) = (&$src, $r);
+                let mut n2 = 0.0;
+                for j in 0..m {
+                    n2 += src[(r, j)] * src[(r, j)];
+                }
+                let inv = if n2 > 0.0 { 1.0 / n2.sqrt() } else { 0.0 };
+                if small {
+                    for j in 0..m {
+                        jc[row][j] = src[(r, j)] * inv;
+                    }
+                } else {
+                    for j in 0..m {
+                        s.jc[(row, j)] = src[(r, j)] * inv;
+                    }
+                }
+                row += 1;
+            }};
         }
+        if multi {
+            for r in 0..self.n_rows {
+                if self.active_rows[r] {
+                    add_row!(t.jv, r);
+                }
+            }
+        }
+        for r in 0..l {
+            add_row!(t.jacobian, r);
+        }
+        debug_assert_eq!(row, rows);
         let k = if self.reference_kernels {
             singular_values(&s.jc, rows, m, &mut s.jc_work, &mut s.sv)
         } else {
@@ -1250,7 +1308,11 @@ impl MultiPointController {
                 self.st.jc_rotation.fill_with_identity();
                 self.st.jc_rotation_rows = rows;
             }
-            singular_values_warm(&s.jc, rows, m, &mut s.jc_work, &mut self.st.jc_rotation, &mut s.sv)
+            if small {
+                singular_values_warm_small(&jc, rows, m, &mut self.st.jc_rotation, &mut s.sv)
+            } else {
+                singular_values_warm(&s.jc, rows, m, &mut s.jc_work, &mut self.st.jc_rotation, &mut s.sv)
+            }
         };
         let smax = if k > 0 { s.sv[0] } else { 0.0 };
         let tol = self.config.numerics.rank_tolerance * smax;
@@ -1278,6 +1340,21 @@ impl MultiPointController {
         out.jc_rank = rank;
         out.jc_rows = rows;
     }
+}
+
+/// `near_singular` and its events from min eig(Ā) = `mu_min` against μ₀.
+fn near_singular_events(st: &mut RunState, out: &mut Outputs, mu_min: f64, mu0: f64) {
+    let near = mu_min < mu0;
+    if near != st.near_singular {
+        out.events.push(if near {
+            ControllerEvent::NearSingularEntered { measure: mu_min }
+        } else {
+            ControllerEvent::NearSingularLeft { measure: mu_min }
+        });
+        st.near_singular = near;
+    }
+    out.near_singular = near;
+    out.singularity_measure = mu_min;
 }
 
 /// Λ = (J M⁻¹ Jᵀ)⁻¹ = M_e^½ Ā⁻¹ M_e^½ with Ā = M_e^½ J M⁻¹ Jᵀ M_e^½ (eigenvalues below μ₀ damped),

@@ -109,6 +109,7 @@ pub mod config;
 pub mod controller;
 mod kernel;
 pub mod linalg;
+mod small;
 mod state;
 pub mod task;
 

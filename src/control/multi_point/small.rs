@@ -1,0 +1,979 @@
+//! The multi-point law (model acceleration source) with compile-time sizes: m joints, l task
+//! rows, n_r virtual rows as const generics, every intermediate in a stack array. Same equations
+//! and the same fast paths as the generic code in `controller.rs` (eqs. 4, 6-9, 13, 16 and the
+//! low-rank solve of eq. 18); only the storage differs, and one factor is shared:
+//! J̃ᵀ = L⁻¹ Jᵀ gives both M⁻¹ Jᵀ = L⁻ᵀ J̃ᵀ and J M⁻¹ Jᵀ = J̃ J̃ᵀ. Also the warm-started singular
+//! values of J_c (Theorem 1) on fixed-capacity arrays.
+
+// dense kernels on small matrices read best as index loops
+#![allow(clippy::needless_range_loop)]
+
+use nalgebra::{DMatrix, DVector};
+
+use super::controller::{Impedance, Terms, VirtualPoint};
+use super::linalg::{damped_reciprocal, damped_reciprocal_over};
+
+/// Largest number of Jacobi sweeps (as in `linalg`).
+const MAX_SWEEPS: usize = 60;
+
+/// Constant parameters of the law in fixed-size form (block-diagonal over the virtual points).
+#[derive(Clone, Debug)]
+pub(crate) struct SmallLaw<const M: usize, const L: usize, const R: usize> {
+    /// M_e^½, M_e⁻¹, B_e, K_e, (l x l)
+    me_sqrt: [[f64; L]; L],
+    me_inv: [[f64; L]; L],
+    be: [[f64; L]; L],
+    ke: [[f64; L]; L],
+    /// M_v, B_v, K_v, M_v^½ of all virtual rows, block diagonal, (n_r x n_r)
+    mv: [[f64; R]; R],
+    bv: [[f64; R]; R],
+    kv: [[f64; R]; R],
+    mv_sqrt: [[f64; R]; R],
+}
+
+/// Per-step inputs of the fixed-size law (all read from the controller's buffers).
+pub(crate) struct SmallInputs<'a> {
+    /// L with M = L Lᵀ, and M, (m x m)
+    pub chol: &'a DMatrix<f64>,
+    pub mass: &'a DMatrix<f64>,
+    /// dX (l), dX_v (n_r), dẊ_v (n_r), g_ext (m), q̇ (m)
+    pub dx: &'a DVector<f64>,
+    pub dx_v: &'a DVector<f64>,
+    pub dxv_dot: &'a DVector<f64>,
+    pub g_ext: &'a DVector<f64>,
+    pub dq: &'a [f64],
+    /// 1/max_inertia_ratio, min_null_inertia_ratio, null-space damping D
+    pub mu0: f64,
+    pub nu0: f64,
+    pub null_damping: f64,
+}
+
+fn load<const N: usize>(src: &DMatrix<f64>) -> [[f64; N]; N] {
+    let mut a = [[0.0; N]; N];
+    for i in 0..N {
+        for j in 0..N {
+            a[i][j] = src[(i, j)];
+        }
+    }
+    a
+}
+
+impl<const M: usize, const L: usize, const R: usize> SmallLaw<M, L, R> {
+    pub fn new(
+        ee: &Impedance,
+        me_sqrt: &DMatrix<f64>,
+        me_inv: &DMatrix<f64>,
+        points: &[VirtualPoint],
+        imps: &[Impedance],
+        mv_sqrt: &[DMatrix<f64>],
+    ) -> Self {
+        let mut s = SmallLaw {
+            me_sqrt: [[0.0; L]; L],
+            me_inv: [[0.0; L]; L],
+            be: [[0.0; L]; L],
+            ke: [[0.0; L]; L],
+            mv: [[0.0; R]; R],
+            bv: [[0.0; R]; R],
+            kv: [[0.0; R]; R],
+            mv_sqrt: [[0.0; R]; R],
+        };
+        s.set_end_effector(ee, me_sqrt, me_inv);
+        s.set_virtual(points, imps, mv_sqrt);
+        s
+    }
+
+    pub fn set_end_effector(&mut self, ee: &Impedance, me_sqrt: &DMatrix<f64>, me_inv: &DMatrix<f64>) {
+        self.me_sqrt = load(me_sqrt);
+        self.me_inv = load(me_inv);
+        self.be = load(&ee.damping);
+        self.ke = load(&ee.stiffness);
+    }
+
+    pub fn set_virtual(&mut self, points: &[VirtualPoint], imps: &[Impedance], mv_sqrt: &[DMatrix<f64>]) {
+        for ((vp, imp), sq) in points.iter().zip(imps).zip(mv_sqrt) {
+            for a in 0..vp.rows {
+                for b in 0..vp.rows {
+                    let (ra, rb) = (vp.row + a, vp.row + b);
+                    self.mv[ra][rb] = imp.inertia[(a, b)];
+                    self.bv[ra][rb] = imp.damping[(a, b)];
+                    self.kv[ra][rb] = imp.stiffness[(a, b)];
+                    self.mv_sqrt[ra][rb] = sq[(a, b)];
+                }
+            }
+        }
+    }
+
+    /// Λ, J̄, N, τ_effector, τ_cancel, the model q̈, τ_add (with the uncovered-direction damping),
+    /// the subtask torque and H's eigenvalues into `t`; returns min eig(Ā) (as
+    /// `lambda_and_projector`). Reads J, J̇q̇, Ẋ, F_e, the desired trajectories, J_v, J̇_v q̇ and F_v
+    /// from `t`.
+    pub fn step(&self, inp: &SmallInputs, t: &mut Terms) -> f64 {
+        let chol: [[f64; M]; M] = load(inp.chol);
+        let mut jac = [[0.0; M]; L];
+        for r in 0..L {
+            for j in 0..M {
+                jac[r][j] = t.jacobian[(r, j)];
+            }
+        }
+        let mut jv = [[0.0; M]; R];
+        for r in 0..R {
+            for j in 0..M {
+                jv[r][j] = t.jv[(r, j)];
+            }
+        }
+        // J̃ᵀ = L⁻¹ Jᵀ (column r of J̃ᵀ = row r of jt), M⁻¹ Jᵀ = L⁻ᵀ J̃ᵀ, D = J̃ J̃ᵀ = J M⁻¹ Jᵀ
+        let mut jt = jac;
+        for r in 0..L {
+            forward(&chol, &mut jt[r]);
+        }
+        let mut minv_jt = jt;
+        for r in 0..L {
+            backward_t(&chol, &mut minv_jt[r]);
+        }
+        let mut d = [[0.0; L]; L];
+        for a in 0..L {
+            for b in 0..=a {
+                let v = dot(&jt[a], &jt[b]);
+                d[a][b] = v;
+                d[b][a] = v;
+            }
+        }
+        // Ā = M_e^½ D M_e^½
+        let mut abar = sandwich(&self.me_sqrt, &d);
+        symmetrize(&mut abar);
+        let mut lambda = [[0.0; L]; L];
+        let mut mu_min = f64::INFINITY;
+        let mut undamped = false;
+        let mut eig = [0.0; L];
+        if symmetric_eigenvalues(&abar, &mut eig) {
+            for r in 0..L {
+                mu_min = mu_min.min(eig[r]);
+            }
+            if mu_min >= inp.mu0 {
+                if let Some(inv) = spd_inverse(&d) {
+                    lambda = inv;
+                    undamped = true;
+                }
+            }
+        }
+        if !undamped {
+            mu_min = f64::INFINITY;
+            let mut v = [[0.0; L]; L];
+            symmetric_eigen(&mut abar, &mut v, &mut eig);
+            let mut f = [0.0; L];
+            for r in 0..L {
+                mu_min = mu_min.min(eig[r]);
+                f[r] = damped_reciprocal(eig[r], inp.mu0);
+            }
+            let mut dd = [[0.0; L]; L];
+            for i in 0..L {
+                for j in 0..L {
+                    let mut s = 0.0;
+                    for k in 0..L {
+                        s += v[i][k] * f[k] * v[j][k];
+                    }
+                    dd[i][j] = s;
+                }
+            }
+            lambda = sandwich(&self.me_sqrt, &dd);
+            symmetrize(&mut lambda);
+        }
+        // J̄ = M⁻¹ Jᵀ Λ (stored as J̄ᵀ rows: jbar_t[r] = column r of J̄), N = I − Jᵀ J̄ᵀ
+        let mut jbar_t = [[0.0; M]; L];
+        for r in 0..L {
+            for i in 0..M {
+                let mut acc = 0.0;
+                for k in 0..L {
+                    acc += minv_jt[k][i] * lambda[k][r];
+                }
+                jbar_t[r][i] = acc;
+            }
+        }
+        let mut proj = [[0.0; M]; M];
+        for i in 0..M {
+            for j in 0..M {
+                let mut acc = if i == j { 1.0 } else { 0.0 };
+                for r in 0..L {
+                    acc -= jac[r][i] * jbar_t[r][j];
+                }
+                proj[i][j] = acc;
+            }
+        }
+
+        // eq. 4: τ_e = Jᵀ(Λ a − F_e), a = Ẍ_d − M_e⁻¹(B_e dẊ + K_e dX − F_e) − J̇q̇
+        let mut t1 = [0.0; L];
+        for r in 0..L {
+            let mut acc = -t.f_task[r];
+            for k in 0..L {
+                acc += self.be[r][k] * (t.x_dot[k] - t.dx_d[k]) + self.ke[r][k] * inp.dx[k];
+            }
+            t1[r] = acc;
+        }
+        let mut a_task = [0.0; L];
+        for r in 0..L {
+            let mut acc = t.ddx_d[r] - t.jdot_qdot[r];
+            for k in 0..L {
+                acc -= self.me_inv[r][k] * t1[k];
+            }
+            a_task[r] = acc;
+        }
+        let mut w_l = [0.0; L];
+        for r in 0..L {
+            let mut acc = -t.f_task[r];
+            for k in 0..L {
+                acc += lambda[r][k] * a_task[k];
+            }
+            w_l[r] = acc;
+        }
+        let mut g_ext = [0.0; M];
+        let mut dq = [0.0; M];
+        for j in 0..M {
+            g_ext[j] = inp.g_ext[j];
+            dq[j] = inp.dq[j];
+        }
+        // eq. 13 cancellation −Jᵀ(J̄ᵀ g_ext)
+        let mut t2 = [0.0; L];
+        for r in 0..L {
+            t2[r] = dot(&jbar_t[r], &g_ext);
+        }
+        for j in 0..M {
+            let (mut te, mut tc) = (0.0, 0.0);
+            for r in 0..L {
+                te += jac[r][j] * w_l[r];
+                tc += jac[r][j] * t2[r];
+            }
+            t.tau_effector[j] = te;
+            t.tau_cancel[j] = -tc;
+        }
+
+        // model acceleration source (as `model_acceleration` + `null_space_low_rank`)
+        let mut fv = [0.0; R];
+        let mut dxv = [0.0; R];
+        let mut dxv_dot = [0.0; R];
+        for r in 0..R {
+            fv[r] = t.f_v[r];
+            dxv[r] = inp.dx_v[r];
+            dxv_dot[r] = inp.dxv_dot[r];
+        }
+        // g_u = g_ext − J_vᵀ F_v
+        let mut g_u = g_ext;
+        for j in 0..M {
+            let mut acc = 0.0;
+            for r in 0..R {
+                acc += jv[r][j] * fv[r];
+            }
+            g_u[j] -= acc;
+        }
+        // z = J̄ a
+        let mut z = [0.0; M];
+        for j in 0..M {
+            let mut acc = 0.0;
+            for r in 0..L {
+                acc += jbar_t[r][j] * a_task[r];
+            }
+            z[j] = acc;
+        }
+        // r₀ = M_v (J_v z + J̇_v q̇ − Ẍ_v^d) + B_v dẊ_v + K_v dX_v − F_v
+        let mut rv = [0.0; R];
+        for r in 0..R {
+            rv[r] = t.jv_dot_qdot[r] - t.ddxv_d[r] + dot(&jv[r], &z);
+        }
+        let mut r0 = [0.0; R];
+        for a in 0..R {
+            let mut acc = -fv[a];
+            for b in 0..R {
+                acc += self.mv[a][b] * rv[b] + self.bv[a][b] * dxv_dot[b] + self.kv[a][b] * dxv[b];
+            }
+            r0[a] = acc;
+        }
+        // e = L⁻¹ (J_vᵀ r₀ − g_u)
+        let mut e = [0.0; M];
+        for j in 0..M {
+            let mut acc = -g_u[j];
+            for r in 0..R {
+                acc += jv[r][j] * r0[r];
+            }
+            e[j] = acc;
+        }
+        forward(&chol, &mut e);
+        // P̃ = I − J̃ᵀ Λ J̃ (symmetric)
+        let mut q = [[0.0; L]; M];
+        for i in 0..M {
+            for a in 0..L {
+                let mut acc = 0.0;
+                for b in 0..L {
+                    acc += jt[b][i] * lambda[b][a];
+                }
+                q[i][a] = acc;
+            }
+        }
+        let mut pt = [[0.0; M]; M];
+        for i in 0..M {
+            for j in 0..M {
+                let mut acc = if i == j { 1.0 } else { 0.0 };
+                for a in 0..L {
+                    acc -= q[i][a] * jt[a][j];
+                }
+                pt[i][j] = acc;
+            }
+        }
+        symmetrize(&mut pt);
+        // b = −P̃ e
+        let mut bm = [0.0; M];
+        for i in 0..M {
+            bm[i] = -dot(&pt[i], &e);
+        }
+        // G = L⁻¹ J_vᵀ (rows of gt = columns of G), K = P̃ G, C = K M_v^½ (columns as rows of ct)
+        let mut gt = jv;
+        for r in 0..R {
+            forward(&chol, &mut gt[r]);
+        }
+        let mut kt = [[0.0; M]; R];
+        for r in 0..R {
+            for i in 0..M {
+                kt[r][i] = dot(&pt[i], &gt[r]);
+            }
+        }
+        let mut ct = [[0.0; M]; R];
+        for a in 0..R {
+            for i in 0..M {
+                let mut acc = 0.0;
+                for b in 0..R {
+                    acc += kt[b][i] * self.mv_sqrt[b][a];
+                }
+                ct[a][i] = acc;
+            }
+        }
+        // Cᵀ C = U diag(ν) Uᵀ
+        let mut s_rr = [[0.0; R]; R];
+        for a in 0..R {
+            for b in 0..=a {
+                let v = dot(&ct[a], &ct[b]);
+                s_rr[a][b] = v;
+                s_rr[b][a] = v;
+            }
+        }
+        let mut u = [[0.0; R]; R];
+        let mut nu = [0.0; R];
+        if R == 1 {
+            nu[0] = s_rr[0][0];
+            u[0][0] = 1.0;
+        } else {
+            symmetric_eigen(&mut s_rr, &mut u, &mut nu);
+        }
+        // H's eigenvalues, decreasing: the ν (the largest m of them) and zeros
+        let mut ratios = [f64::NEG_INFINITY; M];
+        for k in 0..R {
+            let x = nu[k];
+            if x <= ratios[M - 1] {
+                continue;
+            }
+            let mut i = M - 1;
+            while i > 0 && ratios[i - 1] < x {
+                ratios[i] = ratios[i - 1];
+                i -= 1;
+            }
+            ratios[i] = x;
+        }
+        for i in 0..M {
+            t.null_inertia_ratios[i] = if ratios[i] == f64::NEG_INFINITY { 0.0 } else { ratios[i] };
+        }
+        // w = C U diag(f(ν)/ν) Uᵀ Cᵀ b, q̈ = J̄ a + L⁻ᵀ w
+        let mut w = low_rank_apply(&ct, &u, &nu, &bm, |x| damped_reciprocal_over(x, inp.nu0));
+        backward_t(&chol, &mut w);
+        let mut acc_used = [0.0; M];
+        for j in 0..M {
+            acc_used[j] = z[j] + w[j];
+            t.acc_used[j] = acc_used[j];
+        }
+        // damping of the uncovered directions: τ_d = −L (P̃ e − C U diag(f(ν)) Uᵀ Cᵀ e), e = L⁻¹ D q̇
+        let mut damp = [0.0; M];
+        if inp.null_damping > 0.0 {
+            let mut ed = [0.0; M];
+            for j in 0..M {
+                ed[j] = inp.null_damping * dq[j];
+            }
+            forward(&chol, &mut ed);
+            let wd = low_rank_apply(&ct, &u, &nu, &ed, |x| damped_reciprocal(x, inp.nu0));
+            let mut pu = [0.0; M];
+            for i in 0..M {
+                pu[i] = dot(&pt[i], &ed) - wd[i];
+            }
+            for i in 0..M {
+                let mut acc = 0.0;
+                for k in 0..=i {
+                    acc += chol[i][k] * pu[k];
+                }
+                damp[i] = -acc;
+            }
+        }
+
+        // eq. 16: τ_add = N(−J_vᵀ r_v + M q̈) + τ_d, r_v = M_v dẌ_v + B_v dẊ_v + K_v dX_v
+        for r in 0..R {
+            rv[r] = t.jv_dot_qdot[r] - t.ddxv_d[r] + dot(&jv[r], &acc_used);
+        }
+        let mut rr = [0.0; R];
+        for a in 0..R {
+            let mut acc = 0.0;
+            for b in 0..R {
+                acc += self.mv[a][b] * rv[b] + self.bv[a][b] * dxv_dot[b] + self.kv[a][b] * dxv[b];
+            }
+            rr[a] = acc;
+        }
+        let mut y = [0.0; M];
+        for j in 0..M {
+            let mut acc = 0.0;
+            for r in 0..R {
+                acc -= jv[r][j] * rr[r];
+            }
+            for k in 0..M {
+                acc += inp.mass[(j, k)] * acc_used[k];
+            }
+            y[j] = acc;
+            t.subtask_torque[j] = acc;
+        }
+        for i in 0..M {
+            t.tau_add[i] = dot(&proj[i], &y) + damp[i];
+        }
+
+        // diagnostics
+        for a in 0..L {
+            for b in 0..L {
+                t.lambda[(a, b)] = lambda[a][b];
+            }
+        }
+        for i in 0..M {
+            for r in 0..L {
+                t.jbar[(i, r)] = jbar_t[r][i];
+            }
+            for j in 0..M {
+                t.projector[(i, j)] = proj[i][j];
+            }
+        }
+        mu_min.max(0.0)
+    }
+}
+
+#[inline(always)]
+fn dot<const N: usize>(a: &[f64; N], b: &[f64; N]) -> f64 {
+    let mut s = 0.0;
+    for i in 0..N {
+        s += a[i] * b[i];
+    }
+    s
+}
+
+/// L y = b in place (L lower triangular).
+#[inline(always)]
+fn forward<const N: usize>(l: &[[f64; N]; N], b: &mut [f64; N]) {
+    for i in 0..N {
+        let mut s = b[i];
+        for k in 0..i {
+            s -= l[i][k] * b[k];
+        }
+        b[i] = s / l[i][i];
+    }
+}
+
+/// Lᵀ x = b in place (L lower triangular).
+#[inline(always)]
+fn backward_t<const N: usize>(l: &[[f64; N]; N], b: &mut [f64; N]) {
+    for i in (0..N).rev() {
+        let mut s = b[i];
+        for k in (i + 1)..N {
+            s -= l[k][i] * b[k];
+        }
+        b[i] = s / l[i][i];
+    }
+}
+
+/// S A S (S symmetric).
+fn sandwich<const N: usize>(sm: &[[f64; N]; N], a: &[[f64; N]; N]) -> [[f64; N]; N] {
+    let mut out = [[0.0; N]; N];
+    for j in 0..N {
+        let mut col = [0.0; N];
+        for p in 0..N {
+            let mut sa = 0.0;
+            for q in 0..N {
+                sa += a[p][q] * sm[q][j];
+            }
+            col[p] = sa;
+        }
+        for i in 0..N {
+            out[i][j] = dot(&sm[i], &col);
+        }
+    }
+    out
+}
+
+fn symmetrize<const N: usize>(a: &mut [[f64; N]; N]) {
+    for i in 0..N {
+        for j in (i + 1)..N {
+            let v = 0.5 * (a[i][j] + a[j][i]);
+            a[i][j] = v;
+            a[j][i] = v;
+        }
+    }
+}
+
+/// A⁻¹ of a symmetric positive-definite A by Cholesky (symmetrised); None if A is not definite.
+fn spd_inverse<const N: usize>(a: &[[f64; N]; N]) -> Option<[[f64; N]; N]> {
+    let mut l = [[0.0; N]; N];
+    for j in 0..N {
+        let mut d = a[j][j];
+        for k in 0..j {
+            d -= l[j][k] * l[j][k];
+        }
+        #[allow(clippy::neg_cmp_op_on_partial_ord)] // also rejects NaN
+        if !(d > 0.0) || !d.is_finite() {
+            return None;
+        }
+        let d = d.sqrt();
+        l[j][j] = d;
+        for i in (j + 1)..N {
+            let mut x = a[i][j];
+            for k in 0..j {
+                x -= l[i][k] * l[j][k];
+            }
+            l[i][j] = x / d;
+        }
+    }
+    let mut inv = [[0.0; N]; N];
+    for c in 0..N {
+        let mut e = [0.0; N];
+        e[c] = 1.0;
+        forward(&l, &mut e);
+        backward_t(&l, &mut e);
+        inv[c] = e;
+    }
+    symmetrize(&mut inv);
+    Some(inv)
+}
+
+/// C U diag(g(ν)) Uᵀ Cᵀ x (columns of C as rows of `ct`).
+#[inline(always)]
+fn low_rank_apply<const M: usize, const R: usize>(
+    ct: &[[f64; M]; R],
+    u: &[[f64; R]; R],
+    nu: &[f64; R],
+    x: &[f64; M],
+    g: impl Fn(f64) -> f64,
+) -> [f64; M] {
+    let mut y = [0.0; R];
+    for r in 0..R {
+        y[r] = dot(&ct[r], x);
+    }
+    let mut z = [0.0; R];
+    for k in 0..R {
+        let mut acc = 0.0;
+        for r in 0..R {
+            acc += u[r][k] * y[r];
+        }
+        z[k] = acc * g(nu[k]);
+    }
+    for r in 0..R {
+        let mut acc = 0.0;
+        for k in 0..R {
+            acc += u[r][k] * z[k];
+        }
+        y[r] = acc;
+    }
+    let mut w = [0.0; M];
+    for i in 0..M {
+        let mut acc = 0.0;
+        for r in 0..R {
+            acc += ct[r][i] * y[r];
+        }
+        w[i] = acc;
+    }
+    w
+}
+
+/// Cyclic Jacobi (as `linalg::symmetric_eigen`): A = V diag(λ) Vᵀ, A destroyed, eigenvectors in
+/// the columns of V (v[i][k]: component i of vector k). Unsorted.
+fn symmetric_eigen<const N: usize>(a: &mut [[f64; N]; N], v: &mut [[f64; N]; N], eig: &mut [f64; N]) {
+    for i in 0..N {
+        for j in 0..N {
+            v[i][j] = if i == j { 1.0 } else { 0.0 };
+        }
+    }
+    let mut scale = 0.0f64;
+    for i in 0..N {
+        for j in 0..N {
+            scale = scale.max(a[i][j].abs());
+        }
+    }
+    if scale > 0.0 && scale.is_finite() {
+        for _ in 0..MAX_SWEEPS {
+            let mut off = 0.0;
+            for p in 0..N {
+                for q in (p + 1)..N {
+                    off += a[p][q] * a[p][q];
+                }
+            }
+            if off.sqrt() <= 1e-300 + f64::EPSILON * 1e-3 * scale {
+                break;
+            }
+            for p in 0..N {
+                for q in (p + 1)..N {
+                    let apq = a[p][q];
+                    if apq.abs() <= 1e-300 {
+                        continue;
+                    }
+                    let (app, aqq) = (a[p][p], a[q][q]);
+                    let zeta = (aqq - app) / (2.0 * apq);
+                    let t = zeta.signum() / (zeta.abs() + (1.0 + zeta * zeta).sqrt());
+                    let t = if zeta == 0.0 { 1.0 } else { t };
+                    let c = 1.0 / (1.0 + t * t).sqrt();
+                    let s = t * c;
+                    for k in 0..N {
+                        let (akp, akq) = (a[k][p], a[k][q]);
+                        a[k][p] = c * akp - s * akq;
+                        a[k][q] = s * akp + c * akq;
+                    }
+                    for k in 0..N {
+                        let (apk, aqk) = (a[p][k], a[q][k]);
+                        a[p][k] = c * apk - s * aqk;
+                        a[q][k] = s * apk + c * aqk;
+                    }
+                    for k in 0..N {
+                        let (vkp, vkq) = (v[k][p], v[k][q]);
+                        v[k][p] = c * vkp - s * vkq;
+                        v[k][q] = s * vkp + c * vkq;
+                    }
+                }
+            }
+        }
+    }
+    for i in 0..N {
+        eig[i] = a[i][i];
+    }
+}
+
+/// Eigenvalues only (as `linalg::symmetric_eigenvalues`): n ≤ 2 in closed form, larger n by
+/// Householder tridiagonalisation and implicit QL; false if QL did not converge.
+fn symmetric_eigenvalues<const N: usize>(a0: &[[f64; N]; N], eig: &mut [f64; N]) -> bool {
+    match N {
+        0 => return true,
+        1 => {
+            eig[0] = a0[0][0];
+            return eig[0].is_finite();
+        }
+        2 => {
+            let (app, apq, aqq) = (a0[0][0], 0.5 * (a0[0][1] + a0[1][0]), a0[1][1]);
+            if apq == 0.0 {
+                eig[0] = app;
+                eig[1] = aqq;
+            } else {
+                let zeta = (aqq - app) / (2.0 * apq);
+                let t = if zeta == 0.0 { 1.0 } else { zeta.signum() / (zeta.abs() + (1.0 + zeta * zeta).sqrt()) };
+                eig[0] = app - t * apq;
+                eig[1] = aqq + t * apq;
+            }
+            return eig[0].is_finite() && eig[1].is_finite();
+        }
+        _ => {}
+    }
+    let n = N;
+    let mut a = *a0;
+    let mut off = [0.0; N];
+    for i in (1..n).rev() {
+        let l = i - 1;
+        let mut h = 0.0;
+        if l > 0 {
+            let mut scale = 0.0;
+            for k in 0..=l {
+                scale += a[i][k].abs();
+            }
+            if scale == 0.0 {
+                off[i] = a[i][l];
+            } else {
+                for k in 0..=l {
+                    a[i][k] /= scale;
+                    h += a[i][k] * a[i][k];
+                }
+                let f = a[i][l];
+                let g = if f >= 0.0 { -h.sqrt() } else { h.sqrt() };
+                off[i] = scale * g;
+                h -= f * g;
+                a[i][l] = f - g;
+                let mut f = 0.0;
+                for j in 0..=l {
+                    let mut g = 0.0;
+                    for k in 0..=j {
+                        g += a[j][k] * a[i][k];
+                    }
+                    for k in (j + 1)..=l {
+                        g += a[k][j] * a[i][k];
+                    }
+                    off[j] = g / h;
+                    f += off[j] * a[i][j];
+                }
+                let hh = f / (h + h);
+                for j in 0..=l {
+                    let f = a[i][j];
+                    let g = off[j] - hh * f;
+                    off[j] = g;
+                    for k in 0..=j {
+                        a[j][k] -= f * off[k] + g * a[i][k];
+                    }
+                }
+            }
+        } else {
+            off[i] = a[i][l];
+        }
+    }
+    for i in 0..n {
+        eig[i] = a[i][i];
+    }
+    for i in 1..n {
+        off[i - 1] = off[i];
+    }
+    off[n - 1] = 0.0;
+    for l in 0..n {
+        let mut iter = 0;
+        loop {
+            let mut m = l;
+            while m + 1 < n {
+                let dd = eig[m].abs() + eig[m + 1].abs();
+                if off[m].abs() <= f64::EPSILON * dd {
+                    break;
+                }
+                m += 1;
+            }
+            if m == l {
+                break;
+            }
+            iter += 1;
+            if iter > 60 {
+                return false;
+            }
+            let mut g = (eig[l + 1] - eig[l]) / (2.0 * off[l]);
+            let mut r = (g * g + 1.0).sqrt();
+            g = eig[m] - eig[l] + off[l] / (g + if g >= 0.0 { r.abs() } else { -r.abs() });
+            let (mut s, mut c, mut p) = (1.0, 1.0, 0.0);
+            let mut i = m;
+            let mut deflated = false;
+            while i > l {
+                i -= 1;
+                let f = s * off[i];
+                let b = c * off[i];
+                r = (f * f + g * g).sqrt();
+                off[i + 1] = r;
+                if r == 0.0 {
+                    eig[i + 1] -= p;
+                    off[m] = 0.0;
+                    deflated = true;
+                    break;
+                }
+                s = f / r;
+                c = g / r;
+                g = eig[i + 1] - p;
+                r = (eig[i] - g) * s + 2.0 * c * b;
+                p = s * r;
+                eig[i + 1] = g + p;
+                g = c * r - b;
+            }
+            if deflated {
+                continue;
+            }
+            eig[l] -= p;
+            off[l] = g;
+            off[m] = 0.0;
+        }
+    }
+    (0..n).all(|i| eig[i].is_finite())
+}
+
+/// Capacity of the fixed-size singular-value routine (rows and columns of J_c).
+pub(crate) const SV_CAP: usize = 8;
+
+/// As `linalg::singular_values_warm` on stack arrays: singular values of the rows x cols matrix
+/// `a` (a[i][j], row-major) by one-sided Jacobi started from the k x k right rotation `rot`
+/// (k = min(rows, cols), re-orthonormalised, replaced by I if not close to orthogonal), which
+/// returns the new rotation; into `sv[..k]`, decreasing. rows, cols ≤ SV_CAP.
+pub(crate) fn singular_values_warm_small(
+    a: &[[f64; SV_CAP]; SV_CAP],
+    rows: usize,
+    cols: usize,
+    rot: &mut DMatrix<f64>,
+    sv: &mut DVector<f64>,
+) -> usize {
+    let (r, k) = if rows >= cols { (rows, cols) } else { (cols, rows) };
+    assert!(r <= SV_CAP && k <= SV_CAP && rot.nrows() >= k && rot.ncols() >= k && sv.len() >= k);
+    // v[j][x]: component x of column j
+    let mut v = [[0.0; SV_CAP]; SV_CAP];
+    for j in 0..k {
+        for x in 0..k {
+            v[j][x] = rot[(x, j)];
+        }
+    }
+    let mut ok = true;
+    'mgs: for j in 0..k {
+        for i in 0..j {
+            let mut d = 0.0;
+            for x in 0..k {
+                d += v[i][x] * v[j][x];
+            }
+            for x in 0..k {
+                v[j][x] -= d * v[i][x];
+            }
+        }
+        let mut n2 = 0.0;
+        for x in 0..k {
+            n2 += v[j][x] * v[j][x];
+        }
+        if !(n2 > 0.25 && n2 < 4.0) {
+            ok = false;
+            break 'mgs;
+        }
+        let inv = 1.0 / n2.sqrt();
+        for x in 0..k {
+            v[j][x] *= inv;
+        }
+    }
+    if !ok {
+        for j in 0..k {
+            for x in 0..k {
+                v[j][x] = if x == j { 1.0 } else { 0.0 };
+            }
+        }
+    }
+    // W = A V (tall) or Aᵀ V (wide): w[j] is column j, length r
+    let mut w = [[0.0; SV_CAP]; SV_CAP];
+    for j in 0..k {
+        for i in 0..r {
+            let mut acc = 0.0;
+            for x in 0..k {
+                let at = if rows >= cols { a[i][x] } else { a[x][i] };
+                acc += at * v[j][x];
+            }
+            w[j][i] = acc;
+        }
+    }
+    let mut norms = [0.0; SV_CAP];
+    for _ in 0..MAX_SWEEPS {
+        for j in 0..k {
+            norms[j] = w[j][..r].iter().map(|x| x * x).sum();
+        }
+        let mut rotated = false;
+        for p in 0..k {
+            for q in (p + 1)..k {
+                let mut gamma = 0.0;
+                for i in 0..r {
+                    gamma += w[p][i] * w[q][i];
+                }
+                let (alpha, beta) = (norms[p], norms[q]);
+                if gamma * gamma <= 1e-30 * (alpha * beta) || gamma == 0.0 {
+                    continue;
+                }
+                rotated = true;
+                let zeta = (beta - alpha) / (2.0 * gamma);
+                let t = if zeta == 0.0 { 1.0 } else { zeta.signum() / (zeta.abs() + (1.0 + zeta * zeta).sqrt()) };
+                let c = 1.0 / (1.0 + t * t).sqrt();
+                let s = c * t;
+                for i in 0..r {
+                    let (xp, xq) = (w[p][i], w[q][i]);
+                    w[p][i] = c * xp - s * xq;
+                    w[q][i] = s * xp + c * xq;
+                }
+                for x in 0..k {
+                    let (xp, xq) = (v[p][x], v[q][x]);
+                    v[p][x] = c * xp - s * xq;
+                    v[q][x] = s * xp + c * xq;
+                }
+                norms[p] = (alpha - t * gamma).max(0.0);
+                norms[q] = (beta + t * gamma).max(0.0);
+            }
+        }
+        if !rotated {
+            break;
+        }
+    }
+    for j in 0..k {
+        norms[j] = w[j][..r].iter().map(|x| x * x).sum::<f64>().sqrt();
+    }
+    for i in 1..k {
+        let x = norms[i];
+        let mut j = i;
+        while j > 0 && norms[j - 1] < x {
+            norms[j] = norms[j - 1];
+            j -= 1;
+        }
+        norms[j] = x;
+    }
+    for j in 0..k {
+        sv[j] = norms[j];
+        for x in 0..k {
+            rot[(x, j)] = v[j][x];
+        }
+    }
+    k
+}
+
+/// The fixed-size law for the sizes it is instantiated for (m, l, n_r); `None` otherwise.
+#[derive(Clone, Debug)]
+pub(crate) enum SmallKernel {
+    None,
+    P3x2x2(Box<SmallLaw<3, 2, 2>>),
+    P3x2x1(Box<SmallLaw<3, 2, 1>>),
+    P6x2x2(Box<SmallLaw<6, 2, 2>>),
+    P7x6x1(Box<SmallLaw<7, 6, 1>>),
+    P7x3x1(Box<SmallLaw<7, 3, 1>>),
+}
+
+macro_rules! each_small {
+    ($self:expr, $law:ident => $body:expr, $none:expr) => {
+        match $self {
+            SmallKernel::None => $none,
+            SmallKernel::P3x2x2($law) => $body,
+            SmallKernel::P3x2x1($law) => $body,
+            SmallKernel::P6x2x2($law) => $body,
+            SmallKernel::P7x6x1($law) => $body,
+            SmallKernel::P7x3x1($law) => $body,
+        }
+    };
+}
+
+impl SmallKernel {
+    pub fn new(
+        sizes: (usize, usize, usize),
+        ee: &Impedance,
+        me_sqrt: &DMatrix<f64>,
+        me_inv: &DMatrix<f64>,
+        points: &[VirtualPoint],
+        imps: &[Impedance],
+        mv_sqrt: &[DMatrix<f64>],
+    ) -> Self {
+        macro_rules! mk {
+            ($v:ident) => {
+                SmallKernel::$v(Box::new(SmallLaw::new(ee, me_sqrt, me_inv, points, imps, mv_sqrt)))
+            };
+        }
+        match sizes {
+            (3, 2, 2) => mk!(P3x2x2),
+            (3, 2, 1) => mk!(P3x2x1),
+            (6, 2, 2) => mk!(P6x2x2),
+            (7, 6, 1) => mk!(P7x6x1),
+            (7, 3, 1) => mk!(P7x3x1),
+            _ => SmallKernel::None,
+        }
+    }
+
+    pub fn is_some(&self) -> bool {
+        !matches!(self, SmallKernel::None)
+    }
+
+    pub fn set_end_effector(&mut self, ee: &Impedance, me_sqrt: &DMatrix<f64>, me_inv: &DMatrix<f64>) {
+        each_small!(self, law => law.set_end_effector(ee, me_sqrt, me_inv), ())
+    }
+
+    pub fn set_virtual(&mut self, points: &[VirtualPoint], imps: &[Impedance], mv_sqrt: &[DMatrix<f64>]) {
+        each_small!(self, law => law.set_virtual(points, imps, mv_sqrt), ())
+    }
+
+    /// `SmallLaw::step`; None when no size matches.
+    pub fn step(&self, inp: &SmallInputs, t: &mut Terms) -> Option<f64> {
+        each_small!(self, law => Some(law.step(inp, t)), None)
+    }
+}
