@@ -216,8 +216,9 @@ pub struct MultiArmController {
     /// the lane pairs also compute the inner-loop torques in lanes (off: one arm at a time after
     /// the pair's evaluation, for comparisons)
     lane_torque: bool,
-    /// per arm, the result of its lane pair's evaluation in this step, if any (N)
-    evaluated: Vec<Option<Result<EndEffectorState, NotPositiveDefinite>>>,
+    /// per arm, whether its lane pair evaluated it in this step (the state is then in `Arm::ee`)
+    /// and with what outcome (N)
+    evaluated: Vec<Option<Result<(), NotPositiveDefinite>>>,
 }
 
 /// What `arm_reference` advances in one arm: internal-impedance state, internal wrench and
@@ -779,6 +780,7 @@ impl MultiArmController {
         self.detail.clear();
         let policy = self.params.fault;
         let dt = self.dt;
+        let half_over_dt = 0.5 / dt;
         let mut cause = self.validate_inputs(inputs);
 
         // kinematics and dynamics of every arm whose state is usable (also for the safe torque):
@@ -800,8 +802,9 @@ impl MultiArmController {
                     [&ia.dq, &ib.dq],
                     self.lane_torque,
                 );
-                self.evaluated[k] = Some(ra);
-                self.evaluated[k + 1] = Some(rb);
+                // the states go to their arms at once (no second move through `evaluated`)
+                self.evaluated[k] = Some(ra.map(|ee| a.ee = ee));
+                self.evaluated[k + 1] = Some(rb.map(|ee| b.ee = ee));
             }
         }
         for (k, a) in self.arms.iter_mut().enumerate() {
@@ -811,10 +814,10 @@ impl MultiArmController {
             let (q, dq) = (&inputs.arms[k].q[..], &inputs.arms[k].dq[..]);
             let evaluated = match self.evaluated[k].take() {
                 Some(r) => r,
-                None => a.kernel.evaluate(&a.inner, q, dq),
+                None => a.kernel.evaluate(&a.inner, q, dq).map(|ee| a.ee = ee),
             };
             match evaluated {
-                Ok(ee) => a.ee = ee,
+                Ok(()) => {}
                 Err(_) => {
                     a.state_valid = false;
                     if cause == 0 {
@@ -827,8 +830,8 @@ impl MultiArmController {
             // explicit damping on a joint of inertia M_ii is stable at the period h only for
             // d < 2 M_ii / h; the safe torque keeps d ≤ ½ M_ii / h
             a.gravity_lv.as_mut_slice().copy_from_slice(a.kernel.gravity_torque());
-            for i in 0..a.model.nv {
-                a.damping_lv[i] = policy.safe_damping.min(0.5 * a.kernel.mass_diagonal(i) / dt);
+            for (i, d) in a.damping_lv.as_mut_slice().iter_mut().enumerate() {
+                *d = policy.safe_damping.min(a.kernel.mass_diagonal(i) * half_over_dt);
             }
             if a.posture_from_initial && !a.posture_captured {
                 a.inner.null_space.posture.copy_from_slice(q);
@@ -841,14 +844,15 @@ impl MultiArmController {
         // would be a constant torque)
         for (k, a) in self.arms.iter_mut().enumerate() {
             let dq = inputs.arms.get(k).map(|i| &i.dq[..]).filter(|d| d.len() == a.model.nv);
-            for i in 0..a.model.nv {
+            let (g, d, vmax) = (a.gravity_lv.as_slice(), a.damping_lv.as_slice(), &a.vmax[..]);
+            for (i, t) in a.tau_safe.as_mut_slice().iter_mut().enumerate() {
                 let v = dq.map_or(0.0, |d| d[i]);
-                let v = if v.is_finite() && v.abs() <= policy.velocity_factor * a.vmax[i] {
+                let v = if v.is_finite() && v.abs() <= policy.velocity_factor * vmax[i] {
                     v
                 } else {
                     0.0
                 };
-                a.tau_safe[i] = a.gravity_lv[i] - a.damping_lv[i] * v;
+                *t = g[i] - d[i] * v;
             }
         }
 
@@ -974,8 +978,8 @@ impl MultiArmController {
                 continue;
             }
             let mut ok = true;
-            for i in 0..n {
-                let (q, v) = (inp.q[i], inp.dq[i]);
+            let (lower, upper, vmax) = (&a.lower[..n], &a.upper[..n], &a.vmax[..n]);
+            for (i, (&q, &v)) in inp.q.iter().zip(&inp.dq).enumerate() {
                 if !q.is_finite() {
                     note(
                         &mut cause,
@@ -983,13 +987,13 @@ impl MultiArmController {
                         format_args!("arm {k}: q[{i}] = {q} (non-finite joint position)"),
                     );
                     ok = false;
-                } else if q < a.lower[i] - policy.position_margin || q > a.upper[i] + policy.position_margin {
+                } else if q < lower[i] - policy.position_margin || q > upper[i] + policy.position_margin {
                     note(
                         &mut cause,
                         status::STATE_OUT_OF_RANGE,
                         format_args!(
                             "arm {k}: q[{i}] = {q} is more than {} outside the limits [{}, {}]",
-                            policy.position_margin, a.lower[i], a.upper[i]
+                            policy.position_margin, lower[i], upper[i]
                         ),
                     );
                     ok = false;
@@ -1001,13 +1005,13 @@ impl MultiArmController {
                         format_args!("arm {k}: dq[{i}] = {v} (non-finite joint velocity)"),
                     );
                     ok = false;
-                } else if v.abs() > policy.velocity_factor * a.vmax[i] {
+                } else if v.abs() > policy.velocity_factor * vmax[i] {
                     note(
                         &mut cause,
                         status::STATE_OUT_OF_RANGE,
                         format_args!(
                             "arm {k}: dq[{i}] = {v} exceeds {} x the velocity limit {}",
-                            policy.velocity_factor, a.vmax[i]
+                            policy.velocity_factor, vmax[i]
                         ),
                     );
                     ok = false;
@@ -1024,8 +1028,16 @@ impl MultiArmController {
                         format_args!("arm {k}: wrench = {:?} is not finite", w.as_slice()),
                     );
                 } else {
-                    let f = (w[0] * w[0] + w[1] * w[1] + w[2] * w[2]).sqrt();
-                    let m = (w[3] * w[3] + w[4] * w[4] + w[5] * w[5]).sqrt();
+                    let f2 = w[0] * w[0] + w[1] * w[1] + w[2] * w[2];
+                    let m2 = w[3] * w[3] + w[4] * w[4] + w[5] * w[5];
+                    // the square roots only near or past a bound: √x > b needs x > b²(1 − 2⁻⁵⁰)
+                    // (or an overflowed x, where b² may overflow too)
+                    let near = |x2: f64, b: f64| x2 > b * b * (1.0 - f64::EPSILON * 4.0) || x2 == f64::INFINITY;
+                    let (f, m) = if near(f2, policy.max_force) || near(m2, policy.max_moment) {
+                        (f2.sqrt(), m2.sqrt())
+                    } else {
+                        (0.0, 0.0)
+                    };
                     if f > policy.max_force || m > policy.max_moment {
                         note(
                             &mut cause,
@@ -1102,7 +1114,6 @@ impl MultiArmController {
             let a = &mut self.arms[k];
             let (b, bq) = (&a.base, &a.base_quat);
             let ee = &a.ee;
-            let r_world = b.rot * ee.pose.rot;
             a.ee_world = Motion {
                 pos: b.transform_point(&ee.pose.pos),
                 quat: bq.mul(&ee.quat),
@@ -1115,7 +1126,7 @@ impl MultiArmController {
             a.wrench_base = wrench_at_end_effector(&sensor_pose, &ee.pose.pos, &w_s);
             a.wrench_world = rotate6(&b.rot, &a.wrench_base);
             self.wrenches[k] = a.wrench_world;
-            let obj = self.grasp.object_from_arm(k, &a.ee_world, &r_world);
+            let obj = self.grasp.object_from_arm_in_base(k, &a.ee_world, &b.rot, &ee.pose.rot);
             let qk = match quat_ref {
                 Some(r) => obj.quat.aligned_with(&r),
                 None => {
@@ -1299,7 +1310,7 @@ impl MultiArmController {
             );
             return Err(status::NUMERICAL);
         }
-        if a.tau_ctrl.iter().any(|x| !x.is_finite()) {
+        if a.tau_ctrl.as_slice().iter().any(|x| !x.is_finite()) {
             let _ = write!(self.detail, "arm {k}: the control law produced a non-finite torque");
             return Err(status::NUMERICAL);
         }

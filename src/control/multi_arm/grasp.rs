@@ -293,11 +293,22 @@ impl Grasp {
     /// p_e = p_k − o_k, R_e = R_k, ṗ_e = ṗ_k − ω_k × o_k, ω_e = ω_k (o_k from R_k).
     #[inline]
     pub fn object_from_arm(&self, k: usize, arm: &Motion, r_k: &Mat3) -> Motion {
-        let o = -(r_k * self.sticks_object[k]);
+        Self::object_from_offset(arm, &-(r_k * self.sticks_object[k]))
+    }
+
+    /// `object_from_arm` with R_k = R_b ᵇR_k from the base rotation R_b and the orientation ᵇR_k
+    /// in the base frame: o_k = −R_b (ᵇR_k ᵉs_k), two matrix-vector products instead of R_b ᵇR_k.
+    #[inline]
+    pub fn object_from_arm_in_base(&self, k: usize, arm: &Motion, r_base: &Mat3, r_k_base: &Mat3) -> Motion {
+        Self::object_from_offset(arm, &-(r_base * (r_k_base * self.sticks_object[k])))
+    }
+
+    #[inline]
+    fn object_from_offset(arm: &Motion, o: &Vec3) -> Motion {
         Motion {
             pos: arm.pos - o,
             quat: arm.quat,
-            lin_vel: arm.lin_vel - arm.ang_vel.cross(&o),
+            lin_vel: arm.lin_vel - arm.ang_vel.cross(o),
             ang_vel: arm.ang_vel,
             ..Default::default()
         }

@@ -84,9 +84,27 @@ impl ZohDiscretisation {
     /// [x; ẋ](t + dt) = Φ [x; ẋ](t) + Γ u.
     #[inline]
     pub fn step(&self, x: &Vec3, dx: &Vec3, u: &Vec3) -> (Vec3, Vec3) {
-        let s = Vector6::new(x.x, x.y, x.z, dx.x, dx.y, dx.z);
-        let n = self.phi * s + self.gamma * u;
+        self.forced(&self.free(x, dx), u)
+    }
+
+    /// Φ [x; ẋ]: the unforced part of `step`, shared by steps from one state with different inputs (6).
+    #[inline]
+    pub fn free(&self, x: &Vec3, dx: &Vec3) -> Vector6<f64> {
+        self.phi * Vector6::new(x.x, x.y, x.z, dx.x, dx.y, dx.z)
+    }
+
+    /// [x; ẋ](t + dt) = `free` + Γ u.
+    #[inline]
+    pub fn forced(&self, free: &Vector6<f64>, u: &Vec3) -> (Vec3, Vec3) {
+        let n = free + self.gamma * u;
         (Vec3::new(n[0], n[1], n[2]), Vec3::new(n[3], n[4], n[5]))
+    }
+
+    /// x(t + dt) alone: the first three rows of `forced` (3).
+    #[inline]
+    pub fn forced_position(&self, free: &Vector6<f64>, u: &Vec3) -> Vec3 {
+        let g = self.gamma.fixed_view::<3, 3>(0, 0);
+        Vec3::new(free[0], free[1], free[2]) + g * u
     }
 
     /// ẍ = M⁻¹ (u − D ẋ − K x).
@@ -192,13 +210,15 @@ impl SixDofImpedance {
         // nonlinear remainder r = K'ε − Kφ over the step
         let k = &self.rotational.stiffness;
         let phi = s.q_dr.to_rotation_vector();
+        // predictor and corrector start from one state: Φ [φ; Δω] once, the predictor's Δω unused
+        let free = self.zoh_r.free(&phi, &s.dw);
         let r0 = elastic_moment(&s.q_dr, k) - k * phi;
-        let (phi_pred, _) = self.zoh_r.step(&phi, &s.dw, &(u_eps - r0));
+        let phi_pred = self.zoh_r.forced_position(&free, &(u_eps - r0));
         let q_pred = Quaternion::from_rotation_vector(&(phi_pred - phi))
             .mul(&s.q_dr)
             .normalized();
         let r1 = elastic_moment(&q_pred, k) - k * phi_pred;
-        let (phi_new, dw) = self.zoh_r.step(&phi, &s.dw, &(u_eps - (r0 + r1) * 0.5));
+        let (phi_new, dw) = self.zoh_r.forced(&free, &(u_eps - (r0 + r1) * 0.5));
         s.q_dr = Quaternion::from_rotation_vector(&(phi_new - phi))
             .mul(&s.q_dr)
             .normalized();

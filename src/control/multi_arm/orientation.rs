@@ -47,11 +47,12 @@ impl Quaternion {
     #[inline]
     pub fn from_rotation_vector(phi: &Vec3) -> Self {
         let theta2 = phi.norm_squared();
-        let theta = theta2.sqrt();
-        // sin(θ/2)/θ, with its Taylor series where the quotient loses precision
-        let (s_over_theta, c) = if theta < 1e-4 {
+        // sin(θ/2)/θ, with its Taylor series where the quotient loses precision (θ < 1e-4, tested
+        // on θ² so that the small steps of the impedance integrators need no square root)
+        let (s_over_theta, c) = if theta2 < 1e-8 {
             (0.5 - theta2 / 48.0, 1.0 - theta2 / 8.0)
         } else {
+            let theta = theta2.sqrt();
             let (s, c) = (0.5 * theta).sin_cos();
             (s / theta, c)
         };
@@ -65,9 +66,17 @@ impl Quaternion {
     /// the quaternion carries (η < 0 gives |ϑ| > π; it is not folded to the short way).
     #[inline]
     pub fn to_rotation_vector(&self) -> Vec3 {
-        let s = self.eps.norm();
+        let s2 = self.eps.norm_squared();
+        if self.eta > 0.0 && s2 * SERIES_RATIO_INV2 <= self.eta * self.eta {
+            // |ε| ≤ η/16 (ϑ ≤ 7.2°, the impedances' usual displacements): 2 atan2(s, η)/s =
+            // (2/η) atan(x)/x with x² = s²/η², by the series (no square root, no atan2)
+            let inv_eta = 1.0 / self.eta;
+            return self.eps * (2.0 * inv_eta * atan_over_arg(s2 * inv_eta * inv_eta));
+        }
+        let s = s2.sqrt();
         if s < 1e-8 {
-            // atan2(s, η)/s → 1/η (η ≈ ±1 here); second-order term s²/(3η³) is below roundoff
+            // atan2(s, η)/s → 1/η (η ≈ −1 here, η > 0 took the series); second-order term
+            // s²/(3η³) is below roundoff
             return self.eps * (2.0 / self.eta);
         }
         self.eps * (2.0 * s.atan2(self.eta) / s)
@@ -75,7 +84,13 @@ impl Quaternion {
 
     /// Rotation angle ϑ ∈ [0, π] of the orientation (sign-independent).
     pub fn angle(&self) -> f64 {
-        2.0 * self.eps.norm().atan2(self.eta.abs())
+        let (s2, c) = (self.eps.norm_squared(), self.eta.abs());
+        if s2 * SERIES_RATIO_INV2 <= c * c && c > 0.0 {
+            // 2 atan(x) = 2 x (atan(x)/x), x = |ε|/|η| ≤ 1/16
+            let x = s2.sqrt() / c;
+            return 2.0 * x * atan_over_arg(x * x);
+        }
+        2.0 * s2.sqrt().atan2(c)
     }
 
     /// Q⁻¹ = {η, −ε} (eq. 34's Q₁⁻¹).
@@ -121,9 +136,11 @@ impl Quaternion {
     pub fn normalized(&self) -> Quaternion {
         let n = self.norm();
         if n > 0.0 && n.is_finite() {
+            // one division: the four quotients differ from η/|Q|, ε/|Q| by rounding only
+            let inv = 1.0 / n;
             Quaternion {
-                eta: self.eta / n,
-                eps: self.eps / n,
+                eta: self.eta * inv,
+                eps: self.eps * inv,
             }
         } else {
             Quaternion::IDENTITY
@@ -176,36 +193,31 @@ impl Quaternion {
     }
 
     /// Inverse of eq. (30) by Shepperd's method (largest of 1 + tr R, 1 + 2Rᵢᵢ − tr R as pivot, so no
-    /// division by a small number); returns η ≥ 0. `r` must be a rotation matrix.
+    /// division by a small number); returns η ≥ 0. `r` must be a rotation matrix. Each branch forms
+    /// 4p Q for its pivot component p (e.g. 4η Q = {4η², 4η ε} = {1 + tr R, R₂₁ − R₁₂, ...}), which
+    /// the normalisation scales back to Q: one square root and no quotient per component.
     pub fn from_rotation_matrix(r: &Mat3) -> Quaternion {
         let tr = r[(0, 0)] + r[(1, 1)] + r[(2, 2)];
         let q = if tr >= r[(0, 0)] && tr >= r[(1, 1)] && tr >= r[(2, 2)] {
-            let s = 2.0 * (1.0 + tr).max(0.0).sqrt(); // 4η
+            // tr R ≥ every Rᵢᵢ implies tr R ≥ 0: the pivot 1 + tr R is at least 1
             Quaternion {
-                eta: 0.25 * s,
-                eps: Vec3::new(
-                    (r[(2, 1)] - r[(1, 2)]) / s,
-                    (r[(0, 2)] - r[(2, 0)]) / s,
-                    (r[(1, 0)] - r[(0, 1)]) / s,
-                ),
+                eta: 1.0 + tr,
+                eps: Vec3::new(r[(2, 1)] - r[(1, 2)], r[(0, 2)] - r[(2, 0)], r[(1, 0)] - r[(0, 1)]),
             }
         } else if r[(0, 0)] >= r[(1, 1)] && r[(0, 0)] >= r[(2, 2)] {
-            let s = 2.0 * (1.0 + 2.0 * r[(0, 0)] - tr).max(0.0).sqrt(); // 4εx
             Quaternion {
-                eta: (r[(2, 1)] - r[(1, 2)]) / s,
-                eps: Vec3::new(0.25 * s, (r[(0, 1)] + r[(1, 0)]) / s, (r[(0, 2)] + r[(2, 0)]) / s),
+                eta: r[(2, 1)] - r[(1, 2)],
+                eps: Vec3::new(1.0 + 2.0 * r[(0, 0)] - tr, r[(0, 1)] + r[(1, 0)], r[(0, 2)] + r[(2, 0)]),
             }
         } else if r[(1, 1)] >= r[(2, 2)] {
-            let s = 2.0 * (1.0 + 2.0 * r[(1, 1)] - tr).max(0.0).sqrt(); // 4εy
             Quaternion {
-                eta: (r[(0, 2)] - r[(2, 0)]) / s,
-                eps: Vec3::new((r[(0, 1)] + r[(1, 0)]) / s, 0.25 * s, (r[(1, 2)] + r[(2, 1)]) / s),
+                eta: r[(0, 2)] - r[(2, 0)],
+                eps: Vec3::new(r[(0, 1)] + r[(1, 0)], 1.0 + 2.0 * r[(1, 1)] - tr, r[(1, 2)] + r[(2, 1)]),
             }
         } else {
-            let s = 2.0 * (1.0 + 2.0 * r[(2, 2)] - tr).max(0.0).sqrt(); // 4εz
             Quaternion {
-                eta: (r[(1, 0)] - r[(0, 1)]) / s,
-                eps: Vec3::new((r[(0, 2)] + r[(2, 0)]) / s, (r[(1, 2)] + r[(2, 1)]) / s, 0.25 * s),
+                eta: r[(1, 0)] - r[(0, 1)],
+                eps: Vec3::new(r[(0, 2)] + r[(2, 0)], r[(1, 2)] + r[(2, 1)], 1.0 + 2.0 * r[(2, 2)] - tr),
             }
         };
         q.normalized().with_positive_scalar()
@@ -234,6 +246,17 @@ impl Quaternion {
     }
 }
 
+/// 1/x² bound of the argument of [`atan_over_arg`]: x ≤ 1/16.
+const SERIES_RATIO_INV2: f64 = 256.0;
+
+/// atan(x)/x = 1 − x²/3 + x⁴/5 − … for t = x² ≤ 1/256, to the term in t⁶: the first omitted
+/// term t⁷/15 is below 2⁻⁵⁹, so the sum is atan(x)/x to rounding.
+#[inline]
+pub fn atan_over_arg(t: f64) -> f64 {
+    1.0 + t
+        * (-1.0 / 3.0 + t * (1.0 / 5.0 + t * (-1.0 / 7.0 + t * (1.0 / 9.0 + t * (-1.0 / 11.0 + t * (1.0 / 13.0))))))
+}
+
 /// E(η, ε) = η I − S(ε) (eq. 32).
 #[inline]
 pub fn e_matrix(q: &Quaternion) -> Mat3 {
@@ -256,10 +279,12 @@ pub fn equivalent_stiffness(q_dr: &Quaternion, k: &Mat3) -> Mat3 {
     (Mat3::identity() * q_dr.eta + skew(&q_dr.eps)) * k * 2.0
 }
 
-/// Elastic moment K' ε_dr (eqs. 15-16); γᵢ sin ϑ uᵢ for a rotation ϑ about an eigen-axis uᵢ (eq. 18).
+/// Elastic moment K' ε_dr = 2 (η Kε + ε × Kε) (eqs. 15-16, K' applied to ε without forming it);
+/// γᵢ sin ϑ uᵢ for a rotation ϑ about an eigen-axis uᵢ (eq. 18).
 #[inline]
 pub fn elastic_moment(q_dr: &Quaternion, k: &Mat3) -> Vec3 {
-    equivalent_stiffness(q_dr, k) * q_dr.eps
+    let k_eps = k * q_dr.eps;
+    (k_eps * q_dr.eta + q_dr.eps.cross(&k_eps)) * 2.0
 }
 
 /// Largest deviation from orthonormality accepted for principal axes, |UᵀU − I|max.

@@ -268,9 +268,10 @@ impl TorqueLimits {
     pub fn apply(&self, tau: &mut DVector<f64>, previous: Option<&DVector<f64>>, dt: f64) -> LimitReport {
         let mut report = LimitReport::default();
         let max_step = self.rate * dt;
-        for i in 0..tau.len() {
-            let lim = self.limits[i];
-            let mut t = tau[i];
+        let limits = &self.limits.as_slice()[..tau.len()];
+        let previous = previous.map(|p| &p.as_slice()[..tau.len()]);
+        for (i, (t_out, &lim)) in tau.as_mut_slice().iter_mut().zip(limits).enumerate() {
+            let mut t = *t_out;
             if !t.is_finite() {
                 t = previous.map_or(0.0, |p| p[i]);
             }
@@ -287,7 +288,7 @@ impl TorqueLimits {
                     t = p[i] + d.clamp(-max_step, max_step);
                 }
             }
-            tau[i] = t;
+            *t_out = t;
         }
         report
     }
