@@ -843,8 +843,16 @@ impl MultiArmController {
         // safe torque g(q_lv) − d ⊙ q̇, damping only with a usable current velocity (a stale one
         // would be a constant torque)
         for (k, a) in self.arms.iter_mut().enumerate() {
-            let dq = inputs.arms.get(k).map(|i| &i.dq[..]).filter(|d| d.len() == a.model.nv);
             let (g, d, vmax) = (a.gravity_lv.as_slice(), a.damping_lv.as_slice(), &a.vmax[..]);
+            if a.state_valid {
+                // validated: every q̇ᵢ is finite and plausible
+                let dq = &inputs.arms[k].dq;
+                for (((t, &g), &d), &v) in a.tau_safe.as_mut_slice().iter_mut().zip(g).zip(d).zip(dq) {
+                    *t = g - d * v;
+                }
+                continue;
+            }
+            let dq = inputs.arms.get(k).map(|i| &i.dq[..]).filter(|d| d.len() == a.model.nv);
             for (i, t) in a.tau_safe.as_mut_slice().iter_mut().enumerate() {
                 let v = dq.map_or(0.0, |d| d[i]);
                 let v = if v.is_finite() && v.abs() <= policy.velocity_factor * vmax[i] {
@@ -977,44 +985,57 @@ impl MultiArmController {
                 );
                 continue;
             }
-            let mut ok = true;
             let (lower, upper, vmax) = (&a.lower[..n], &a.upper[..n], &a.vmax[..n]);
-            for (i, (&q, &v)) in inp.q.iter().zip(&inp.dq).enumerate() {
-                if !q.is_finite() {
-                    note(
-                        &mut cause,
-                        status::NONFINITE_STATE,
-                        format_args!("arm {k}: q[{i}] = {q} (non-finite joint position)"),
-                    );
-                    ok = false;
-                } else if q < lower[i] - policy.position_margin || q > upper[i] + policy.position_margin {
-                    note(
-                        &mut cause,
-                        status::STATE_OUT_OF_RANGE,
-                        format_args!(
-                            "arm {k}: q[{i}] = {q} is more than {} outside the limits [{}, {}]",
-                            policy.position_margin, lower[i], upper[i]
-                        ),
-                    );
-                    ok = false;
-                }
-                if !v.is_finite() {
-                    note(
-                        &mut cause,
-                        status::NONFINITE_STATE,
-                        format_args!("arm {k}: dq[{i}] = {v} (non-finite joint velocity)"),
-                    );
-                    ok = false;
-                } else if v.abs() > policy.velocity_factor * vmax[i] {
-                    note(
-                        &mut cause,
-                        status::STATE_OUT_OF_RANGE,
-                        format_args!(
-                            "arm {k}: dq[{i}] = {v} exceeds {} x the velocity limit {}",
-                            policy.velocity_factor, vmax[i]
-                        ),
-                    );
-                    ok = false;
+            // one pass without branches; the pass that names the offending element (and decides)
+            // only if it finds something
+            let (margin, factor) = (policy.position_margin, policy.velocity_factor);
+            let mut all_inside = true;
+            for (((&q, &v), (&lo, &hi)), &vm) in inp.q.iter().zip(&inp.dq).zip(lower.iter().zip(upper)).zip(vmax) {
+                all_inside &= q.is_finite()
+                    & (q >= lo - margin)
+                    & (q <= hi + margin)
+                    & v.is_finite()
+                    & (v.abs() <= factor * vm);
+            }
+            let mut ok = true;
+            if !all_inside {
+                for (i, (&q, &v)) in inp.q.iter().zip(&inp.dq).enumerate() {
+                    if !q.is_finite() {
+                        note(
+                            &mut cause,
+                            status::NONFINITE_STATE,
+                            format_args!("arm {k}: q[{i}] = {q} (non-finite joint position)"),
+                        );
+                        ok = false;
+                    } else if q < lower[i] - policy.position_margin || q > upper[i] + policy.position_margin {
+                        note(
+                            &mut cause,
+                            status::STATE_OUT_OF_RANGE,
+                            format_args!(
+                                "arm {k}: q[{i}] = {q} is more than {} outside the limits [{}, {}]",
+                                policy.position_margin, lower[i], upper[i]
+                            ),
+                        );
+                        ok = false;
+                    }
+                    if !v.is_finite() {
+                        note(
+                            &mut cause,
+                            status::NONFINITE_STATE,
+                            format_args!("arm {k}: dq[{i}] = {v} (non-finite joint velocity)"),
+                        );
+                        ok = false;
+                    } else if v.abs() > policy.velocity_factor * vmax[i] {
+                        note(
+                            &mut cause,
+                            status::STATE_OUT_OF_RANGE,
+                            format_args!(
+                                "arm {k}: dq[{i}] = {v} exceeds {} x the velocity limit {}",
+                                policy.velocity_factor, vmax[i]
+                            ),
+                        );
+                        ok = false;
+                    }
                 }
             }
             a.state_valid = ok;

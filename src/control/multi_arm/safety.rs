@@ -226,9 +226,10 @@ impl FaultState {
     /// Fraction s ∈ [0, 1] of the ramp (Ramp: towards the safe torque; Recovering: towards the
     /// control torque).
     pub fn blend(&self, policy: &FaultPolicy, dt: f64) -> f64 {
-        let n = ramp_periods(policy.ramp_time, dt);
         match self.phase {
-            FaultPhase::Ramp | FaultPhase::Recovering => (self.periods as f64 / n as f64).clamp(0.0, 1.0),
+            FaultPhase::Ramp | FaultPhase::Recovering => {
+                (self.periods as f64 / ramp_periods(policy.ramp_time, dt) as f64).clamp(0.0, 1.0)
+            }
             FaultPhase::Safe => 1.0,
             _ => 0.0,
         }

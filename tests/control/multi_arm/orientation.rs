@@ -2,7 +2,8 @@
 
 use super::helpers::Rng;
 use tandem::control::multi_arm::orientation::{
-    Quaternion, e_matrix, elastic_moment, equivalent_stiffness, propagation_rate, stiffness_from_principal,
+    Quaternion, atan_over_arg, e_matrix, elastic_moment, equivalent_stiffness, propagation_rate,
+    stiffness_from_principal,
 };
 use tandem::dynamics::spatial::{Mat3, Vec3, rotation_about_axis, skew};
 
@@ -254,4 +255,48 @@ fn exponential_and_logarithm() {
     let q = Quaternion::from_axis_angle(&Vec3::z(), 4.0);
     assert!((q.to_rotation_vector() - Vec3::z() * 4.0).norm() < 1e-13);
     assert!((q.angle() - (2.0 * std::f64::consts::PI - 4.0)).abs() < 1e-13);
+}
+
+/// The small-angle series of the logarithm and of the angle (|ε| ≤ η/16) agree with the atan2
+/// forms to a few ulps, on both sides of the switch, for unit and non-unit quaternions and both
+/// signs; the series itself against `f64::atan` up to its bound.
+#[test]
+fn small_angle_logarithm_series_matches_atan2() {
+    let ulp = f64::EPSILON;
+    let mut worst_t = 0.0f64;
+    for i in 0..=2000 {
+        let x = (1.0 / 16.0) * i as f64 / 2000.0;
+        if x == 0.0 {
+            assert_eq!(atan_over_arg(0.0), 1.0);
+            continue;
+        }
+        let rel = (atan_over_arg(x * x) - x.atan() / x).abs();
+        worst_t = worst_t.max(rel);
+        assert!(rel <= 2.0 * ulp, "x = {x}: series off by {rel:e}");
+    }
+    let mut rng = Rng(29);
+    let (mut worst_v, mut worst_a) = (0.0f64, 0.0f64);
+    for i in 0..4000 {
+        // half angles from 1e-12 to twice the switch (tan(ϑ/2) = 1/16 at ϑ ≈ 0.1247 rad)
+        let theta = if i % 4 == 0 {
+            10f64.powf(rng.uniform(-12.0, -1.0))
+        } else {
+            rng.uniform(0.0, 0.25)
+        };
+        let scale = if i % 3 == 0 { rng.uniform(0.5, 2.0) } else { 1.0 };
+        // η < 0 only where |ε| ≥ 1e-8 (below, the logarithm keeps its η → −1 limit 2ε/η)
+        let sign = if i % 5 == 0 && theta > 1e-6 { -1.0 } else { 1.0 };
+        let q0 = Quaternion::from_axis_angle(&rng.unit_vec3(), theta);
+        let q = Quaternion::new(q0.eta * scale * sign, q0.eps * scale * sign);
+        let s = q.eps.norm();
+        let v_ref = q.eps * (2.0 * s.atan2(q.eta) / s);
+        let dv = (q.to_rotation_vector() - v_ref).norm() / v_ref.norm();
+        worst_v = worst_v.max(dv);
+        assert!(dv <= 4.0 * ulp, "theta {theta}, scale {scale}, sign {sign}: log off by {dv:e}");
+        let a_ref = 2.0 * s.atan2(q.eta.abs());
+        let da = (q.angle() - a_ref).abs() / a_ref;
+        worst_a = worst_a.max(da);
+        assert!(da <= 4.0 * ulp, "theta {theta}: angle off by {da:e}");
+    }
+    println!("atan series: worst {worst_t:.1e} (atan(x)/x), {worst_v:.1e} (log), {worst_a:.1e} (angle), relative");
 }
