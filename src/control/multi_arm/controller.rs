@@ -991,11 +991,8 @@ impl MultiArmController {
             let (margin, factor) = (policy.position_margin, policy.velocity_factor);
             let mut all_inside = true;
             for (((&q, &v), (&lo, &hi)), &vm) in inp.q.iter().zip(&inp.dq).zip(lower.iter().zip(upper)).zip(vmax) {
-                all_inside &= q.is_finite()
-                    & (q >= lo - margin)
-                    & (q <= hi + margin)
-                    & v.is_finite()
-                    & (v.abs() <= factor * vm);
+                all_inside &=
+                    q.is_finite() & (q >= lo - margin) & (q <= hi + margin) & v.is_finite() & (v.abs() <= factor * vm);
             }
             let mut ok = true;
             if !all_inside {

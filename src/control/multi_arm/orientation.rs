@@ -50,7 +50,7 @@ impl Quaternion {
         // sin(θ/2)/θ, with its Taylor series where the quotient loses precision (θ < 1e-4, tested
         // on θ² so that the small steps of the impedance integrators need no square root)
         let (s_over_theta, c) = if theta2 < 1e-8 {
-            (0.5 - theta2 / 48.0, 1.0 - theta2 / 8.0)
+            (0.5 - theta2 * (1.0 / 48.0), 1.0 - theta2 * 0.125)
         } else {
             let theta = theta2.sqrt();
             let (s, c) = (0.5 * theta).sin_cos();
@@ -250,11 +250,14 @@ impl Quaternion {
 const SERIES_RATIO_INV2: f64 = 256.0;
 
 /// atan(x)/x = 1 − x²/3 + x⁴/5 − … for t = x² ≤ 1/256, to the term in t⁶: the first omitted
-/// term t⁷/15 is below 2⁻⁵⁹, so the sum is atan(x)/x to rounding.
+/// term t⁷/15 is below 2⁻⁵⁹, so the sum is atan(x)/x to rounding. Summed in powers t² and t⁴
+/// (Estrin) rather than nested (Horner): three dependent steps instead of six.
 #[inline]
 pub fn atan_over_arg(t: f64) -> f64 {
-    1.0 + t
-        * (-1.0 / 3.0 + t * (1.0 / 5.0 + t * (-1.0 / 7.0 + t * (1.0 / 9.0 + t * (-1.0 / 11.0 + t * (1.0 / 13.0))))))
+    let (t2, t4) = (t * t, (t * t) * (t * t));
+    let low = (1.0 - t * (1.0 / 3.0)) + t2 * (1.0 / 5.0 - t * (1.0 / 7.0));
+    let high = (1.0 / 9.0 - t * (1.0 / 11.0)) + t2 * (1.0 / 13.0);
+    low + t4 * high
 }
 
 /// E(η, ε) = η I − S(ε) (eq. 32).

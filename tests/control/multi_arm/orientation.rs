@@ -292,7 +292,10 @@ fn small_angle_logarithm_series_matches_atan2() {
         let v_ref = q.eps * (2.0 * s.atan2(q.eta) / s);
         let dv = (q.to_rotation_vector() - v_ref).norm() / v_ref.norm();
         worst_v = worst_v.max(dv);
-        assert!(dv <= 4.0 * ulp, "theta {theta}, scale {scale}, sign {sign}: log off by {dv:e}");
+        assert!(
+            dv <= 4.0 * ulp,
+            "theta {theta}, scale {scale}, sign {sign}: log off by {dv:e}"
+        );
         let a_ref = 2.0 * s.atan2(q.eta.abs());
         let da = (q.angle() - a_ref).abs() / a_ref;
         worst_a = worst_a.max(da);
