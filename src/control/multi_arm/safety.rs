@@ -226,9 +226,10 @@ impl FaultState {
     /// Fraction s ∈ [0, 1] of the ramp (Ramp: towards the safe torque; Recovering: towards the
     /// control torque).
     pub fn blend(&self, policy: &FaultPolicy, dt: f64) -> f64 {
-        let n = ramp_periods(policy.ramp_time, dt);
         match self.phase {
-            FaultPhase::Ramp | FaultPhase::Recovering => (self.periods as f64 / n as f64).clamp(0.0, 1.0),
+            FaultPhase::Ramp | FaultPhase::Recovering => {
+                (self.periods as f64 / ramp_periods(policy.ramp_time, dt) as f64).clamp(0.0, 1.0)
+            }
             FaultPhase::Safe => 1.0,
             _ => 0.0,
         }
@@ -268,9 +269,10 @@ impl TorqueLimits {
     pub fn apply(&self, tau: &mut DVector<f64>, previous: Option<&DVector<f64>>, dt: f64) -> LimitReport {
         let mut report = LimitReport::default();
         let max_step = self.rate * dt;
-        for i in 0..tau.len() {
-            let lim = self.limits[i];
-            let mut t = tau[i];
+        let limits = &self.limits.as_slice()[..tau.len()];
+        let previous = previous.map(|p| &p.as_slice()[..tau.len()]);
+        for (i, (t_out, &lim)) in tau.as_mut_slice().iter_mut().zip(limits).enumerate() {
+            let mut t = *t_out;
             if !t.is_finite() {
                 t = previous.map_or(0.0, |p| p[i]);
             }
@@ -287,7 +289,7 @@ impl TorqueLimits {
                     t = p[i] + d.clamp(-max_step, max_step);
                 }
             }
-            tau[i] = t;
+            *t_out = t;
         }
         report
     }
