@@ -65,8 +65,8 @@ impl Quaternion {
     /// Logarithm: the rotation vector ϑ r with ϑ = 2 atan2(|ε|, η), in (−2π, 2π) around the sign
     /// the quaternion carries (η < 0 gives |ϑ| > π; it is not folded to the short way), except
     /// within |ε| < 1e-8 of η = −1: there r = ε/|ε| is lost to roundoff and the short-way vector
-    /// 2ε/η (length below 2e-8) is returned. The controller's quaternions have η ≥ 0 (sign
-    /// memory), so it never meets that corner.
+    /// 2ε/η (length below 2e-8) is returned. Trajectory segments pass η ≥ 0; an impedance's
+    /// displacement quaternion gets there only after turning by nearly 2π.
     #[inline]
     pub fn to_rotation_vector(&self) -> Vec3 {
         let s2 = self.eps.norm_squared();
