@@ -16,6 +16,8 @@ struct Seen {
     near: usize,
     far: usize,
     max_tau_rel: f64,
+    /// largest |σ_fast − σ_ref|∞ / σ_max(J_c)
+    max_sv_rel: f64,
 }
 
 /// |a − b|∞ / (1 + |b|∞)
@@ -76,6 +78,7 @@ fn compare_step(fast: &mut MultiPointController, reference: &mut MultiPointContr
         seen.far += 1;
     }
     seen.max_tau_rel = seen.max_tau_rel.max(d_tau);
+    seen.max_sv_rel = seen.max_sv_rel.max(dsv / smax);
 }
 
 fn pair(cfg: &MultiPointConfig) -> (MultiPointController, MultiPointController) {

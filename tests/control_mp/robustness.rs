@@ -206,6 +206,60 @@ fn fault_policy_hold_ramp_recover() {
     assert!(o2.tau.iter().all(|t| *t == 0.0));
 }
 
+/// Non-finite values in inputs the configuration does not read (q̈ with the model source, the
+/// desired trajectories with built-in ones) are not faults and leave τ bit-identical; several bad
+/// inputs at once report the first in the documented order (time, q, q̇, wrench, virtual forces),
+/// its first bad element, and a finite out-of-range q after them.
+#[test]
+fn non_finite_detection_reads_only_used_inputs_in_order() {
+    let cfg = config("MultiPointImpedance.toml");
+    let q0 = cfg.initial_posture.clone().unwrap();
+    let mut sim = Sim::new(&cfg, &q0);
+    sim.run(20, &no_loads(1), &mut no_inputs());
+    let (ctrl0, inp0) = (sim.ctrl.clone(), sim.inp.clone());
+    let step = |inp: &Inputs| {
+        let mut c = ctrl0.clone();
+        let mut o = Outputs::new(&c);
+        c.step(inp, &mut o);
+        let first = o.events.iter().find_map(|e| match e {
+            ControllerEvent::FaultRaised(f) => Some(*f),
+            _ => None,
+        });
+        (o.tau.clone(), o.fault, first)
+    };
+    let (tau_clean, fault_clean, _) = step(&inp0);
+    assert_eq!(fault_clean, FaultCode::None);
+    let mut unread = inp0.clone();
+    unread.ddq[1] = f64::NAN;
+    unread.x_d[0] = f64::INFINITY;
+    unread.dx_d[1] = f64::NAN;
+    unread.xv_d[0] = f64::NEG_INFINITY;
+    unread.ddxv_d[1] = f64::NAN;
+    let (tau_unread, fault_unread, _) = step(&unread);
+    assert_eq!(fault_unread, FaultCode::None);
+    assert_eq!(tau_unread.as_slice(), tau_clean.as_slice());
+    let nonfinite = |input, index| Some(FaultInfo { code: FaultCode::NonFiniteInput, input, index });
+    let mut bad = unread.clone();
+    bad.virtual_forces[0][2] = f64::NAN;
+    assert_eq!(step(&bad).2, nonfinite("virtual_forces", 2));
+    bad.ee_wrench[4] = f64::INFINITY;
+    assert_eq!(step(&bad).2, nonfinite("ee_wrench", 4));
+    bad.dq[2] = f64::NAN;
+    bad.dq[1] = f64::NAN;
+    assert_eq!(step(&bad).2, nonfinite("dq", 1));
+    bad.q[2] = f64::NAN;
+    assert_eq!(step(&bad).2, nonfinite("q", 2));
+    bad.time = f64::NAN;
+    assert_eq!(step(&bad).2, nonfinite("time", 0));
+    // finite but out of range after a non-finite unread input: the range fault
+    let mut range = unread.clone();
+    range.q[0] = 50.0;
+    assert_eq!(
+        step(&range).2,
+        Some(FaultInfo { code: FaultCode::JointPositionOutOfRange, input: "q", index: 0 })
+    );
+}
+
 /// save_state at step 500, continue; a fresh controller loading that state continues
 /// bit-identically (every source, with the filter and the hold targets in the state).
 #[test]

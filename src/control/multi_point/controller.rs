@@ -800,6 +800,29 @@ impl MultiPointController {
         if let Some(&(input, got, _)) = sizes.iter().find(|(_, got, want)| got != want) {
             return Some(FaultInfo { code: FaultCode::InputSize, input, index: got });
         }
+        // one branch-free pass over every input (a superset of what is checked below): only when
+        // something is NaN or ±∞ is the first offending element searched for
+        if !all_finite(inp) {
+            if let Some(f) = self.first_non_finite(inp) {
+                return Some(f);
+            }
+        }
+        for i in 0..self.model.nv {
+            if inp.q[i] < self.q_lower[i] || inp.q[i] > self.q_upper[i] {
+                return Some(FaultInfo { code: FaultCode::JointPositionOutOfRange, input: "q", index: i });
+            }
+            if inp.dq[i].abs() > self.v_limit[i] {
+                return Some(FaultInfo { code: FaultCode::JointVelocityOutOfRange, input: "dq", index: i });
+            }
+        }
+        None
+    }
+
+    /// First non-finite input the configuration reads (time, q, q̇, wrench, virtual forces, then
+    /// q̈ and the trajectories when they are inputs), if any.
+    #[cold]
+    #[inline(never)]
+    fn first_non_finite(&self, inp: &Inputs) -> Option<FaultInfo> {
         let nf = |input: &'static str, v: &[f64]| {
             v.iter().position(|x| !x.is_finite()).map(|index| FaultInfo {
                 code: FaultCode::NonFiniteInput,
@@ -846,14 +869,6 @@ impl MultiPointController {
                 .or_else(|| nf("ddx_d", inp.ddx_d.as_slice()));
             if r.is_some() {
                 return r;
-            }
-        }
-        for i in 0..self.model.nv {
-            if inp.q[i] < self.q_lower[i] || inp.q[i] > self.q_upper[i] {
-                return Some(FaultInfo { code: FaultCode::JointPositionOutOfRange, input: "q", index: i });
-            }
-            if inp.dq[i].abs() > self.v_limit[i] {
-                return Some(FaultInfo { code: FaultCode::JointVelocityOutOfRange, input: "dq", index: i });
             }
         }
         None
@@ -924,7 +939,6 @@ impl MultiPointController {
         let nr = self.n_rows;
         let numerical = |stage: &'static str| FaultInfo { code: FaultCode::NumericalFailure, input: stage, index: 0 };
         let multi = self.config.mode == ControlMode::MultiPoint && nr > 0;
-        let phi_reference0 = self.initial_phi_reference(inp);
         let model = &self.model;
         let data = &mut self.data;
         let (s, t, st) = (&mut self.s, &mut self.terms, &mut self.st);
@@ -962,7 +976,8 @@ impl MultiPointController {
             }
             Task::Polar { centre } => {
                 let pm = polar_map(*centre, [p[0], p[1]], [v6[0], v6[1]], self.config.numerics.min_polar_radius);
-                let reference = if st.phi_valid { st.phi_prev } else { phi_reference0 };
+                let reference =
+                    if st.phi_valid { st.phi_prev } else { Self::initial_phi_reference(&self.config.trajectory.end_effector, inp) };
                 let phi = unwrap_near(pm.phi_wrapped, reference);
                 st.phi_prev = phi;
                 st.phi_valid = true;
@@ -1076,8 +1091,8 @@ impl MultiPointController {
     }
 
     /// φ reference for the first unwrap: the desired angle at this time.
-    fn initial_phi_reference(&self, inp: &Inputs) -> f64 {
-        match &self.config.trajectory.end_effector {
+    fn initial_phi_reference(traj: &EndEffectorTrajectory, inp: &Inputs) -> f64 {
+        match traj {
             EndEffectorTrajectory::Input => inp.x_d[0],
             EndEffectorTrajectory::Hold => 0.0,
             EndEffectorTrajectory::PaperCircle { radius, duration, start_angle, start_time } => {
@@ -1340,6 +1355,31 @@ impl MultiPointController {
         out.jc_rank = rank;
         out.jc_rows = rows;
     }
+}
+
+/// True when no input value is NaN or ±∞: |x·0| is +0 (all bits clear) for every finite x and
+/// NaN otherwise, so the OR of the bit patterns is 0 exactly when all are finite.
+#[inline]
+fn all_finite(inp: &Inputs) -> bool {
+    #[inline(always)]
+    fn fold(acc: u64, v: &[f64]) -> u64 {
+        v.iter().fold(acc, |a, x| a | (x * 0.0).abs().to_bits())
+    }
+    let mut acc = (inp.time * 0.0).abs().to_bits();
+    acc = fold(acc, inp.q.as_slice());
+    acc = fold(acc, inp.dq.as_slice());
+    acc = fold(acc, inp.ddq.as_slice());
+    acc = fold(acc, &inp.ee_wrench);
+    for f in &inp.virtual_forces {
+        acc = fold(acc, f);
+    }
+    acc = fold(acc, inp.x_d.as_slice());
+    acc = fold(acc, inp.dx_d.as_slice());
+    acc = fold(acc, inp.ddx_d.as_slice());
+    acc = fold(acc, inp.xv_d.as_slice());
+    acc = fold(acc, inp.dxv_d.as_slice());
+    acc = fold(acc, inp.ddxv_d.as_slice());
+    acc == 0
 }
 
 /// `near_singular` and its events from min eig(Ā) = `mu_min` against μ₀.

@@ -791,8 +791,154 @@ pub(crate) const SV_CAP: usize = 8;
 /// As `linalg::singular_values_warm` on stack arrays: singular values of the rows x cols matrix
 /// `a` (a[i][j], row-major) by one-sided Jacobi started from the k x k right rotation `rot`
 /// (k = min(rows, cols), re-orthonormalised, replaced by I if not close to orthogonal), which
-/// returns the new rotation; into `sv[..k]`, decreasing. rows, cols ≤ SV_CAP.
+/// returns the new rotation; into `sv[..k]`, decreasing. rows, cols ≤ SV_CAP. The usual shapes
+/// run with compile-time sizes.
 pub(crate) fn singular_values_warm_small(
+    a: &[[f64; SV_CAP]; SV_CAP],
+    rows: usize,
+    cols: usize,
+    rot: &mut DMatrix<f64>,
+    sv: &mut DVector<f64>,
+) -> usize {
+    let (r, k) = if rows >= cols { (rows, cols) } else { (cols, rows) };
+    assert!(r <= SV_CAP && k <= SV_CAP && rot.nrows() >= k && rot.ncols() >= k && sv.len() >= k);
+    let tall = rows >= cols;
+    macro_rules! shapes {
+        ($(($rr:literal, $kk:literal)),*) => {
+            match (r, k) {
+                $(($rr, $kk) => singular_values_warm_fixed::<$rr, $kk>(a, tall, rot, sv),)*
+                _ => singular_values_warm_dyn(a, rows, cols, rot, sv),
+            }
+        };
+    }
+    shapes!((2, 2), (3, 2), (3, 3), (4, 3), (6, 3), (6, 4), (6, 6), (7, 4), (7, 6), (7, 7))
+}
+
+/// Jacobi rotation (c, s, t = s/c) that zeroes γ between columns of squared norms α, β:
+/// ζ = (β − α)/(2γ), t = sign ζ/(|ζ| + √(1 + ζ²)), c = 1/√(1 + t²). For |ζ| ≥ 2²⁷ (the late
+/// sweeps of a warm start) t = γ/(β − α) to within 2⁻⁵⁶ relative and 1 + t² rounds to 1, so
+/// c = 1 exactly: no square root or second division there.
+#[inline(always)]
+fn jacobi_rotation(alpha: f64, beta: f64, gamma: f64) -> (f64, f64, f64) {
+    let diff = beta - alpha;
+    if diff.abs() >= 268_435_456.0 * gamma.abs() {
+        let t = gamma / diff;
+        return (1.0, t, t);
+    }
+    let zeta = diff / (2.0 * gamma);
+    let t = if zeta == 0.0 { 1.0 } else { zeta.signum() / (zeta.abs() + (1.0 + zeta * zeta).sqrt()) };
+    let c = 1.0 / (1.0 + t * t).sqrt();
+    (c, c * t, t)
+}
+
+/// `singular_values_warm_small` for an R x K (tall) or K x R (wide, `!tall`) matrix, R ≥ K.
+#[inline(never)]
+fn singular_values_warm_fixed<const R: usize, const K: usize>(
+    a: &[[f64; SV_CAP]; SV_CAP],
+    tall: bool,
+    rot: &mut DMatrix<f64>,
+    sv: &mut DVector<f64>,
+) -> usize {
+    // v[j][x]: component x of column j
+    let mut v = [[0.0; K]; K];
+    for j in 0..K {
+        for x in 0..K {
+            v[j][x] = rot[(x, j)];
+        }
+    }
+    let mut ok = true;
+    'mgs: for j in 0..K {
+        for i in 0..j {
+            let d = dot(&v[i], &v[j]);
+            for x in 0..K {
+                v[j][x] -= d * v[i][x];
+            }
+        }
+        let n2 = dot(&v[j], &v[j]);
+        if !(n2 > 0.25 && n2 < 4.0) {
+            ok = false;
+            break 'mgs;
+        }
+        let inv = 1.0 / n2.sqrt();
+        for x in 0..K {
+            v[j][x] *= inv;
+        }
+    }
+    if !ok {
+        for j in 0..K {
+            for x in 0..K {
+                v[j][x] = if x == j { 1.0 } else { 0.0 };
+            }
+        }
+    }
+    // W = A V (tall) or Aᵀ V (wide): w[j] is column j, length R
+    let mut w = [[0.0; R]; K];
+    for j in 0..K {
+        for i in 0..R {
+            let mut acc = 0.0;
+            for x in 0..K {
+                let at = if tall { a[i][x] } else { a[x][i] };
+                acc += at * v[j][x];
+            }
+            w[j][i] = acc;
+        }
+    }
+    let mut norms = [0.0; K];
+    for _ in 0..MAX_SWEEPS {
+        for j in 0..K {
+            norms[j] = w[j].iter().map(|x| x * x).sum();
+        }
+        let mut rotated = false;
+        for p in 0..K {
+            for q in (p + 1)..K {
+                let gamma = dot(&w[p], &w[q]);
+                let (alpha, beta) = (norms[p], norms[q]);
+                if gamma * gamma <= 1e-30 * (alpha * beta) || gamma == 0.0 {
+                    continue;
+                }
+                rotated = true;
+                let (c, s, t) = jacobi_rotation(alpha, beta, gamma);
+                for i in 0..R {
+                    let (xp, xq) = (w[p][i], w[q][i]);
+                    w[p][i] = c * xp - s * xq;
+                    w[q][i] = s * xp + c * xq;
+                }
+                for x in 0..K {
+                    let (xp, xq) = (v[p][x], v[q][x]);
+                    v[p][x] = c * xp - s * xq;
+                    v[q][x] = s * xp + c * xq;
+                }
+                norms[p] = (alpha - t * gamma).max(0.0);
+                norms[q] = (beta + t * gamma).max(0.0);
+            }
+        }
+        if !rotated {
+            break;
+        }
+    }
+    for j in 0..K {
+        norms[j] = w[j].iter().map(|x| x * x).sum::<f64>().sqrt();
+    }
+    for i in 1..K {
+        let x = norms[i];
+        let mut j = i;
+        while j > 0 && norms[j - 1] < x {
+            norms[j] = norms[j - 1];
+            j -= 1;
+        }
+        norms[j] = x;
+    }
+    for j in 0..K {
+        sv[j] = norms[j];
+        for x in 0..K {
+            rot[(x, j)] = v[j][x];
+        }
+    }
+    K
+}
+
+/// `singular_values_warm_small` for the sizes without a compile-time instance.
+fn singular_values_warm_dyn(
     a: &[[f64; SV_CAP]; SV_CAP],
     rows: usize,
     cols: usize,
@@ -868,10 +1014,7 @@ pub(crate) fn singular_values_warm_small(
                     continue;
                 }
                 rotated = true;
-                let zeta = (beta - alpha) / (2.0 * gamma);
-                let t = if zeta == 0.0 { 1.0 } else { zeta.signum() / (zeta.abs() + (1.0 + zeta * zeta).sqrt()) };
-                let c = 1.0 / (1.0 + t * t).sqrt();
-                let s = c * t;
+                let (c, s, t) = jacobi_rotation(alpha, beta, gamma);
                 for i in 0..r {
                     let (xp, xq) = (w[p][i], w[q][i]);
                     w[p][i] = c * xp - s * xq;

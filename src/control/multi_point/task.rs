@@ -3,7 +3,8 @@
 
 use std::f64::consts::PI;
 
-use crate::dynamics::spatial::{rotation_about_axis, skew};
+use crate::dynamics::spatial::skew;
+use crate::dynamics::trig::sin_cos;
 use crate::dynamics::{Mat3, Vec3};
 
 /// Polar coordinates of a planar point about a centre, with their first and second derivatives.
@@ -82,7 +83,9 @@ pub fn rotation_log(r: &Mat3) -> Vec3 {
         return w * (0.5 + theta * theta / 12.0);
     }
     if theta < PI - 1e-3 {
-        return w * (theta / (2.0 * theta.sin()));
+        // sin θ = sin(acos c) = √((1 − c)(1 + c)), no libm call (1 − c is exact for c ≥ ½)
+        let sin = ((1.0 - cos) * (1.0 + cos)).sqrt();
+        return w * (theta / (2.0 * sin));
     }
     // near π: R + Rᵀ = 2(cos θ I + (1 − cos θ) a aᵀ); largest diagonal gives the best-conditioned axis
     let one_minus = 1.0 - cos;
@@ -99,8 +102,24 @@ pub fn rotation_log(r: &Mat3) -> Vec3 {
     if a.dot(&w) < 0.0 { -a * theta } else { a * theta }
 }
 
-/// R = exp([v]×) (Rodrigues), v a rotation vector.
+/// R = exp([v]×) = cos θ I + sin θ [a]× + (1 − cos θ) a aᵀ (Rodrigues), v = θ a a rotation vector.
 pub fn rotation_exp(v: &Vec3) -> Mat3 {
     let theta = v.norm();
-    if theta < 1e-12 { Mat3::identity() + skew(v) } else { rotation_about_axis(&(v / theta), theta) }
+    if theta < 1e-12 {
+        return Mat3::identity() + skew(v);
+    }
+    let (x, y, z) = (v.x / theta, v.y / theta, v.z / theta);
+    let (s, c) = sin_cos(theta);
+    let t = 1.0 - c;
+    Mat3::new(
+        t * x * x + c,
+        t * x * y - s * z,
+        t * x * z + s * y,
+        t * x * y + s * z,
+        t * y * y + c,
+        t * y * z - s * x,
+        t * x * z - s * y,
+        t * y * z + s * x,
+        t * z * z + c,
+    )
 }
