@@ -621,11 +621,7 @@ fn symmetric_eigen<const N: usize>(a: &mut [[f64; N]; N], v: &mut [[f64; N]; N],
                         continue;
                     }
                     let (app, aqq) = (a[p][p], a[q][q]);
-                    let zeta = (aqq - app) / (2.0 * apq);
-                    let t = zeta.signum() / (zeta.abs() + (1.0 + zeta * zeta).sqrt());
-                    let t = if zeta == 0.0 { 1.0 } else { t };
-                    let c = 1.0 / (1.0 + t * t).sqrt();
-                    let s = t * c;
+                    let (c, s, _) = jacobi_rotation(app, aqq, apq);
                     for k in 0..N {
                         let (akp, akq) = (a[k][p], a[k][q]);
                         a[k][p] = c * akp - s * akq;
@@ -815,20 +811,30 @@ pub(crate) fn singular_values_warm_small(
 }
 
 /// Jacobi rotation (c, s, t = s/c) that zeroes γ between columns of squared norms α, β:
-/// ζ = (β − α)/(2γ), t = sign ζ/(|ζ| + √(1 + ζ²)), c = 1/√(1 + t²). For |ζ| ≥ 2²⁷ (the late
-/// sweeps of a warm start) t = γ/(β − α) to within 2⁻⁵⁶ relative and 1 + t² rounds to 1, so
-/// c = 1 exactly: no square root or second division there.
+/// ζ = (β − α)/(2γ), t = sign ζ/(|ζ| + √(1 + ζ²)), c = 1/√(1 + t²). With u = 1/(2ζ) = γ/(β − α),
+/// t = u − u³ + 2u⁵ − … and c = 1 − t²/2 + 3t⁴/8 − …; for |u| ≤ 2⁻¹⁴ (the later sweeps of a warm
+/// start) the dropped terms are below 2⁻⁵⁵ relative, so t = u(1 − u²), c = 1 − t²/2 agree with the
+/// closed form to rounding, with one division and no square root.
 #[inline(always)]
 fn jacobi_rotation(alpha: f64, beta: f64, gamma: f64) -> (f64, f64, f64) {
     let diff = beta - alpha;
-    if diff.abs() >= 268_435_456.0 * gamma.abs() {
-        let t = gamma / diff;
-        return (1.0, t, t);
+    if diff.abs() >= 16_384.0 * gamma.abs() {
+        let u = gamma / diff;
+        let t = u - u * u * u;
+        let c = 1.0 - 0.5 * (t * t);
+        return (c, c * t, t);
     }
     let zeta = diff / (2.0 * gamma);
     let t = if zeta == 0.0 { 1.0 } else { zeta.signum() / (zeta.abs() + (1.0 + zeta * zeta).sqrt()) };
     let c = 1.0 / (1.0 + t * t).sqrt();
     (c, c * t, t)
+}
+
+/// 1/√x; for |x − 1| ≤ 2⁻²⁸ (a column of a rotation that was orthonormal last step) the Newton
+/// form 3/2 − x/2, whose error (3/8)(x − 1)² is below 2⁻⁵⁷.
+#[inline(always)]
+fn inv_sqrt_near_one(x: f64) -> f64 {
+    if (x - 1.0).abs() <= 3.725_290_298_461_914e-9 { 1.5 - 0.5 * x } else { 1.0 / x.sqrt() }
 }
 
 /// `singular_values_warm_small` for an R x K (tall) or K x R (wide, `!tall`) matrix, R ≥ K.
@@ -859,7 +865,7 @@ fn singular_values_warm_fixed<const R: usize, const K: usize>(
             ok = false;
             break 'mgs;
         }
-        let inv = 1.0 / n2.sqrt();
+        let inv = inv_sqrt_near_one(n2);
         for x in 0..K {
             v[j][x] *= inv;
         }
