@@ -114,8 +114,8 @@ pub fn forward_dynamics<'a>(model: &Model, data: &'a mut Data, q: &[f64], v: &[f
     crba_pass(model, data);
     rnea_pass(model, data, Forward::Recurse { v, a: None }, true, InertiaAxes::World, Output::Nle);
     factor_mass_matrix(data)?;
-    for i in 0..model.nv {
-        data.ddq[i] = tau[i] - data.nle[i];
+    for ((ddq, t), nle) in data.ddq.iter_mut().zip(tau).zip(data.nle.iter()) {
+        *ddq = t - nle;
     }
     cholesky_solve_in_place(&data.mass_chol, data.ddq.as_mut_slice());
     Ok(&data.ddq)

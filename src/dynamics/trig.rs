@@ -14,7 +14,7 @@
 /// Largest |x| reduced here: n = round(x·2/π) stays below 2^20.
 const REDUCED_MAX: f64 = 524_288.0;
 /// 2/π
-const INV_PIO2: f64 = 6.366_197_723_675_814e-1;
+const INV_PIO2: f64 = std::f64::consts::FRAC_2_PI;
 /// π/2 in three parts of 33 significant bits and the rest
 const PIO2_1: f64 = 1.570_796_326_734_125_6;
 const PIO2_2: f64 = 6.077_100_506_303_966e-11;
@@ -79,7 +79,7 @@ fn by_quadrant(t: f64, sin: f64, cos: f64) -> (f64, f64) {
 /// (sin x, cos x) within 1 ulp; `f64::sin_cos` for |x| ≥ 2^19 and non-finite x.
 #[inline]
 pub fn sin_cos(x: f64) -> (f64, f64) {
-    if !(x.abs() < REDUCED_MAX) {
+    if x.is_nan() || x.abs() >= REDUCED_MAX {
         return x.sin_cos();
     }
     let (t, s, c) = reduce_and_evaluate!(x);

@@ -67,7 +67,7 @@ impl SampledClock {
         let begin = t - eps;
         let end = t + h - eps;
         let reach = (end - self.t0) / self.period;
-        if !(reach < MAX_TICK_INDEX as f64) || self.next > MAX_TICK_INDEX {
+        if reach.is_nan() || reach >= MAX_TICK_INDEX as f64 || self.next > MAX_TICK_INDEX {
             return Err(format!(
                 "the step to t = {} s is out of the control clock's range (tick index {reach:e} at period {} s from t0 = {} s; at most 2^52)",
                 t + h,

@@ -300,7 +300,7 @@ impl MultiArmPlant {
         }
         if let Some(p) = &c.plate {
             let d = Vec3::from(p.direction);
-            if !((d.norm() - 1.0).abs() < 1e-6) {
+            if d.norm().is_nan() || (d.norm() - 1.0).abs() >= 1e-6 {
                 return Err(param_err("plate.direction", p.direction, "must be a unit vector"));
             }
             for (name, v) in [("plate.stiffness", p.stiffness), ("plate.mass", p.mass), ("plate.contact_stiffness", p.contact_stiffness)] {
@@ -410,7 +410,7 @@ impl MultiArmPlant {
     /// `tau` holds the torques of arm 1, then arm 2, ... (`total_joints` entries).
     pub fn step(&mut self, tau: &[f64], h: f64) -> Result<(), PlantError> {
         assert_eq!(tau.len(), self.total_joints(), "one torque per joint of every arm");
-        if !(h > 0.0) {
+        if h.is_nan() || h <= 0.0 {
             return Ok(());
         }
         // n = ⌈h / max_substep⌉ with a relative tolerance: masters that pass h = t_{k+1} − t_k
