@@ -36,7 +36,7 @@ pub fn rotation_from_rpy(roll: f64, pitch: f64, yaw: f64) -> Mat3 {
 /// Rodrigues: rotation by `angle` about the unit vector `axis`, R = I + sin θ S(a) + (1 − cos θ) S(a)².
 #[inline]
 pub fn rotation_about_axis(axis: &Vec3, angle: f64) -> Mat3 {
-    let (s, c) = angle.sin_cos();
+    let (s, c) = super::trig::sin_cos(angle);
     let t = 1.0 - c;
     let (x, y, z) = (axis.x, axis.y, axis.z);
     Mat3::new(

@@ -3,8 +3,6 @@
 
 use std::f64::consts::PI;
 
-use crate::dynamics::spatial::skew;
-use crate::dynamics::trig::sin_cos;
 use crate::dynamics::{Mat3, Vec3};
 
 /// Polar coordinates of a planar point about a centre, with their first and second derivatives.
@@ -102,24 +100,5 @@ pub fn rotation_log(r: &Mat3) -> Vec3 {
     if a.dot(&w) < 0.0 { -a * theta } else { a * theta }
 }
 
-/// R = exp([v]×) = cos θ I + sin θ [a]× + (1 − cos θ) a aᵀ (Rodrigues), v = θ a a rotation vector.
-pub fn rotation_exp(v: &Vec3) -> Mat3 {
-    let theta = v.norm();
-    if theta < 1e-12 {
-        return Mat3::identity() + skew(v);
-    }
-    let (x, y, z) = (v.x / theta, v.y / theta, v.z / theta);
-    let (s, c) = sin_cos(theta);
-    let t = 1.0 - c;
-    Mat3::new(
-        t * x * x + c,
-        t * x * y - s * z,
-        t * x * z + s * y,
-        t * x * y + s * z,
-        t * y * y + c,
-        t * y * z - s * x,
-        t * x * z - s * y,
-        t * y * z + s * x,
-        t * z * z + c,
-    )
-}
+/// R = exp([v]×), v = θ a a rotation vector: the dynamics' exponential map (Rodrigues).
+pub use crate::dynamics::spatial::rotation_exp;
