@@ -45,7 +45,14 @@ impl Bench {
         let tau = rnea(&model, &mut data, &Q, &V, &A).as_slice().to_vec();
         let jac = DMatrix::zeros(6, model.nv);
         crba(&model, &mut data, &Q);
-        Bench { model, data, frame, tau, jac, rhs: vec![0.0; 7] }
+        Bench {
+            model,
+            data,
+            frame,
+            tau,
+            jac,
+            rhs: vec![0.0; 7],
+        }
     }
 }
 
@@ -154,8 +161,19 @@ fn time_kernel<S>(bench: &mut S, kernel: impl Fn(&mut S)) -> (f64, f64) {
 /// The protocol table; `only` restricts it to the named kernels.
 fn table(only: &[String]) {
     let mut bench = Bench::new();
-    println!("# tandem {} samples x {} calls, ns per call: kernel median min", SAMPLES, ITERS);
-    println!("check_tau {}", bench.tau.iter().map(|x| format!("{x:.12e}")).collect::<Vec<_>>().join(" "));
+    println!(
+        "# tandem {} samples x {} calls, ns per call: kernel median min",
+        SAMPLES, ITERS
+    );
+    println!(
+        "check_tau {}",
+        bench
+            .tau
+            .iter()
+            .map(|x| format!("{x:.12e}"))
+            .collect::<Vec<_>>()
+            .join(" ")
+    );
     macro_rules! row {
         ($name:literal, $f:ident) => {
             if only.is_empty() || only.iter().any(|k| k == $name) {
@@ -289,8 +307,29 @@ fn main() {
         lanes(rounds);
         return;
     }
+    if let Some(at) = args.iter().position(|a| a == "--run") {
+        // `--run CALLS scalar|pair`: untimed calls of one lane variant (for callgrind / perf stat)
+        let calls: usize = args
+            .get(at + 1)
+            .and_then(|r| r.parse().ok())
+            .expect("--run CALLS scalar|pair");
+        let mut p = Pair::new();
+        let f = match args.get(at + 2).map(String::as_str) {
+            Some("scalar") => fixed_x2,
+            Some("pair") => fixed_pair,
+            other => panic!("--run CALLS scalar|pair, not {other:?}"),
+        };
+        for _ in 0..calls {
+            f(&mut p);
+        }
+        return;
+    }
     if let Some(at) = args.iter().position(|a| a == "--table") {
-        let only: Vec<String> = args[at + 1..].iter().filter(|a| !a.starts_with("--")).cloned().collect();
+        let only: Vec<String> = args[at + 1..]
+            .iter()
+            .filter(|a| !a.starts_with("--"))
+            .cloned()
+            .collect();
         table(&only);
         return;
     }

@@ -21,6 +21,27 @@ pub const EXACT_MAX: usize = 8;
 /// `NONE` as a parent: the body hangs from the fixed base.
 const BASE: usize = usize::MAX;
 
+/// m v for a constant v, skipping its exactly-zero components: the same sum of the remaining
+/// products in the same order (joint offsets and centres of mass often have one or two zeros)
+#[inline(always)]
+fn mul_sparse(m: &Mat3, v: &Vec3) -> Vec3 {
+    let (mut x, mut y, mut z) = (0.0, 0.0, 0.0);
+    let mut first = true;
+    for k in 0..3 {
+        let c = v[k];
+        if c != 0.0 {
+            let (tx, ty, tz) = (m[(0, k)] * c, m[(1, k)] * c, m[(2, k)] * c);
+            if first {
+                (x, y, z) = (tx, ty, tz);
+                first = false;
+            } else {
+                (x, y, z) = (x + tx, y + ty, z + tz);
+            }
+        }
+    }
+    Vec3::new(x, y, z)
+}
+
 /// Rotation of a joint about its axis, resolved once.
 #[derive(Clone, Copy, Debug, PartialEq)]
 enum AxisKind {
@@ -235,23 +256,16 @@ impl<const N: usize> FixedArm<N> {
         let a0 = -self.gravity;
         for i in 0..n {
             let b = &self.bodies[i];
-            let (r_p, p_p, w_p, v_p, al_p, a_p) = if b.parent == BASE {
-                let z = Vec3::zeros();
-                (Mat3::identity(), z, z, z, z, z)
+            let root = b.parent == BASE;
+            let p = if root { 0 } else { b.parent };
+            // oRᵢ = oRλ R_o R_J(qᵢ), oPᵢ = oPλ + oRλ p_o (+ oRᵢ a qᵢ if prismatic); a body on the
+            // base takes R_o and p_o as they are
+            let (r_o, mut pos) = if root {
+                (b.origin.rot, b.origin.pos)
             } else {
-                let p = b.parent;
-                (
-                    self.rot[p],
-                    self.pos[p],
-                    self.omega[p],
-                    self.vel[p],
-                    self.alpha_bias[p],
-                    self.acc_bias[p],
-                )
+                let r_p = &self.rot[p];
+                (r_p * b.origin.rot, self.pos[p] + mul_sparse(r_p, &b.origin.pos))
             };
-            // oRᵢ = oRλ R_o R_J(qᵢ), oPᵢ = oPλ + oRλ p_o (+ oRᵢ a qᵢ if prismatic)
-            let r_o = r_p * b.origin.rot;
-            let mut pos = p_p + r_p * b.origin.pos;
             let (rot, s) = if b.prismatic {
                 let s = r_o * b.axis;
                 pos += s * q[i];
@@ -283,18 +297,25 @@ impl<const N: usize> FixedArm<N> {
                     }
                 }
             };
-            // velocities and velocity-product accelerations (r = pᵢ − pλ)
-            let r = pos - p_p;
+            // velocities and velocity-product accelerations (r = pᵢ − pλ); on the base: the joint's
+            // own velocity, no velocity product
             let sq = s * v[i];
-            let w_x_r = w_p.cross(&r);
-            let mut vel = v_p + w_x_r;
-            let mut acc = a_p + al_p.cross(&r) + w_p.cross(&w_x_r);
-            let (w, al) = if b.prismatic {
-                vel += sq;
-                acc += w_p.cross(&sq) * 2.0;
-                (w_p, al_p)
+            let (vel, acc, w, al) = if root {
+                let z = Vec3::zeros();
+                if b.prismatic { (sq, z, z, z) } else { (z, z, sq, z) }
             } else {
-                (w_p + sq, al_p + w_p.cross(&sq))
+                let (p_p, w_p, al_p) = (self.pos[p], self.omega[p], self.alpha_bias[p]);
+                let r = pos - p_p;
+                let w_x_r = w_p.cross(&r);
+                let mut vel = self.vel[p] + w_x_r;
+                let mut acc = self.acc_bias[p] + al_p.cross(&r) + w_p.cross(&w_x_r);
+                if b.prismatic {
+                    vel += sq;
+                    acc += w_p.cross(&sq) * 2.0;
+                    (vel, acc, w_p, al_p)
+                } else {
+                    (vel, acc, w_p + sq, al_p + w_p.cross(&sq))
+                }
             };
             // world inertia R I Rᵀ (six distinct entries) and centre-of-mass offset R c
             let t = if b.diagonal {
@@ -310,7 +331,7 @@ impl<const N: usize> FixedArm<N> {
             let e = |x: usize, y: usize| rot[(x, 0)] * t[(0, y)] + rot[(x, 1)] * t[(1, y)] + rot[(x, 2)] * t[(2, y)];
             let (xx, xy, xz, yy, yz, zz) = (e(0, 0), e(0, 1), e(0, 2), e(1, 1), e(1, 2), e(2, 2));
             let i_w = Mat3::new(xx, xy, xz, xy, yy, yz, xz, yz, zz);
-            let c = rot * b.com;
+            let c = mul_sparse(&rot, &b.com);
             // Newton-Euler body wrench with gravity as base acceleration: f = m a_c,
             // n = I α + ω × I ω + c × f about the body origin
             let f = (acc + a0 + al.cross(&c) + w.cross(&w.cross(&c))) * b.mass;

@@ -303,6 +303,29 @@ impl M3L {
         self.mul_v(&V3L::splat(v))
     }
 
+    /// A v for a constant v, skipping its exactly-zero components (the same sum of the other
+    /// products, in the same order, as `FixedArm`'s `mul_sparse`)
+    #[inline(always)]
+    pub fn mul_sparse_v(&self, v: &Vec3) -> V3L {
+        let mut out: Option<V3L> = None;
+        for k in 0..3 {
+            if v[k] != 0.0 {
+                let t = self.column(k) * v[k];
+                out = Some(match out {
+                    None => t,
+                    Some(o) => o + t,
+                });
+            }
+        }
+        out.unwrap_or(V3L::ZERO)
+    }
+
+    /// the same constant matrix in both lanes
+    #[inline(always)]
+    pub fn splat(a: &Mat3) -> M3L {
+        M3L::pack(a, a)
+    }
+
     /// A B (B a constant shared by both lanes)
     #[inline(always)]
     pub fn mul_const_m(&self, b: &Mat3) -> M3L {
@@ -518,25 +541,21 @@ impl<const N: usize> FixedArmPair<N> {
         }
         for i in 0..N {
             let b = self.bodies[i];
-            let (r_p, p_p, w_p, v_p, al_p, a_p) = if b.parent == BASE {
-                let z = V3L::ZERO;
-                (M3L::IDENTITY, z, z, z, z, z)
-            } else {
-                let p = b.parent;
-                (
-                    self.rot[p],
-                    self.pos[p],
-                    self.omega[p],
-                    self.vel[p],
-                    self.alpha_bias[p],
-                    self.acc_bias[p],
-                )
-            };
+            let root = b.parent == BASE;
+            let p = if root { 0 } else { b.parent };
             let qi = L2::new(q0[i], q1[i]);
             let vi = L2::new(v0[i], v1[i]);
-            // oRᵢ = oRλ R_o R_J(qᵢ), oPᵢ = oPλ + oRλ p_o (+ oRᵢ a qᵢ if prismatic)
-            let r_o = r_p.mul_const_m(&b.origin.rot);
-            let mut pos = p_p + r_p.mul_const_v(&b.origin.pos);
+            // oRᵢ = oRλ R_o R_J(qᵢ), oPᵢ = oPλ + oRλ p_o (+ oRᵢ a qᵢ if prismatic); a body on the
+            // base takes R_o and p_o as they are
+            let (r_o, mut pos) = if root {
+                (M3L::splat(&b.origin.rot), V3L::splat(&b.origin.pos))
+            } else {
+                let r_p = &self.rot[p];
+                (
+                    r_p.mul_const_m(&b.origin.rot),
+                    self.pos[p] + r_p.mul_sparse_v(&b.origin.pos),
+                )
+            };
             let (rot, s) = if b.prismatic {
                 let s = r_o.mul_const_v(&b.axis);
                 pos += s.scale(qi);
@@ -567,19 +586,53 @@ impl<const N: usize> FixedArmPair<N> {
                     }
                 }
             };
-            // velocities and velocity-product accelerations (r = pᵢ − pλ)
-            let r = pos - p_p;
+            // velocities and velocity-product accelerations (r = pᵢ − pλ); on the base: the joint's
+            // own velocity, no velocity product
             let sq = s.scale(vi);
-            let w_x_r = w_p.cross(&r);
-            let mut vel = v_p + w_x_r;
-            let mut acc = a_p + al_p.cross(&r) + w_p.cross(&w_x_r);
-            let (w, al) = if b.prismatic {
-                vel += sq;
-                acc += w_p.cross(&sq) * 2.0;
-                (w_p, al_p)
+            let (vel, acc, w, al) = if root {
+                let z = V3L::ZERO;
+                if b.prismatic { (sq, z, z, z) } else { (z, z, sq, z) }
             } else {
-                (w_p + sq, al_p + w_p.cross(&sq))
+                let (p_p, w_p, al_p) = (self.pos[p], self.omega[p], self.alpha_bias[p]);
+                let r = pos - p_p;
+                let w_x_r = w_p.cross(&r);
+                let mut vel = self.vel[p] + w_x_r;
+                let mut acc = self.acc_bias[p] + al_p.cross(&r) + w_p.cross(&w_x_r);
+                if b.prismatic {
+                    vel += sq;
+                    acc += w_p.cross(&sq) * 2.0;
+                    (vel, acc, w_p, al_p)
+                } else {
+                    (vel, acc, w_p + sq, al_p + w_p.cross(&sq))
+                }
             };
+            self.subspace_lin[i] = if b.prismatic { s } else { pos.cross(&s) };
+            self.rot[i] = rot;
+            self.pos[i] = pos;
+            self.axis[i] = s;
+            self.omega[i] = w;
+            self.vel[i] = vel;
+            self.alpha_bias[i] = al;
+            self.acc_bias[i] = acc;
+        }
+        if !self.chain {
+            for row in self.mass.iter_mut() {
+                row.fill(L2::ZERO);
+            }
+        }
+        let g = V3L::splat(&self.gravity);
+        // backward: body i's own wrench and inertia, then its subtree's (children in descending
+        // order, the order in which `FixedArm` accumulates them)
+        for i in (0..N).rev() {
+            let b = self.bodies[i];
+            let s = self.axis[i];
+            let (rot, pos, w, al, acc) = (
+                self.rot[i],
+                self.pos[i],
+                self.omega[i],
+                self.alpha_bias[i],
+                self.acc_bias[i],
+            );
             // world inertia R I Rᵀ (six distinct entries): t = I Rᵀ, t[k][y] = Σₘ I[k][m] R[y][m]
             let rm = &rot.m;
             let mut t = [[L2::ZERO; 3]; 3];
@@ -597,13 +650,13 @@ impl<const N: usize> FixedArmPair<N> {
             let i_w = M3L {
                 m: [[xx, xy, xz], [xy, yy, yz], [xz, yz, zz]],
             };
-            let c = rot.mul_const_v(&b.com);
+            let c = rot.mul_sparse_v(&b.com);
             // Newton-Euler body wrench with gravity as base acceleration: f = m a_c,
             // n = I α + ω × I ω + c × f about the body origin
             let f = (acc + a0 + al.cross(&c) + w.cross(&w.cross(&c))) * b.mass;
             let i_w_w = i_w.mul_v(&w);
-            self.moment[i] = i_w.mul_v(&al) + w.cross(&i_w_w) + c.cross(&f);
-            self.force[i] = f;
+            let mut mo = i_w.mul_v(&al) + w.cross(&i_w_w) + c.cross(&f);
+            let mut f = f;
             // composite inertia about the world origin: Ī = I_w + m (|p_c|² I − p_c p_cᵀ)
             let pc = pos + c;
             let pn = pc.dot(&pc);
@@ -619,29 +672,28 @@ impl<const N: usize> FixedArmPair<N> {
                     *e += d * b.mass;
                 }
             }
-            self.comp_mass[i] = L2::splat(b.mass);
-            self.comp_first[i] = pc * b.mass;
-            self.comp_inertia[i] = ci;
-            self.subspace_lin[i] = if b.prismatic { s } else { pos.cross(&s) };
-            self.rot[i] = rot;
-            self.pos[i] = pos;
-            self.axis[i] = s;
-            self.omega[i] = w;
-            self.vel[i] = vel;
-            self.alpha_bias[i] = al;
-            self.acc_bias[i] = acc;
-        }
-        if !self.chain {
-            for row in self.mass.iter_mut() {
-                row.fill(L2::ZERO);
+            let (mut cm, mut ch) = (L2::splat(b.mass), pc * b.mass);
+            let children = if self.chain { i + 1..(i + 2).min(N) } else { i + 1..N };
+            for c in children.rev() {
+                if self.bodies[c].parent != i {
+                    continue;
+                }
+                let (fc, r) = (self.force[c], self.pos[c] - pos);
+                f += fc;
+                mo += self.moment[c] + r.cross(&fc);
+                cm += self.comp_mass[c];
+                ch += self.comp_first[c];
+                for (dst, src) in ci.m.iter_mut().zip(&self.comp_inertia[c].m) {
+                    for (d, s_) in dst.iter_mut().zip(src) {
+                        *d += *s_;
+                    }
+                }
             }
-        }
-        let g = V3L::splat(&self.gravity);
-        for i in (0..N).rev() {
-            let b = self.bodies[i];
-            let s = self.axis[i];
-            let (f, mo) = (self.force[i], self.moment[i]);
-            let (cm, ch, ci) = (self.comp_mass[i], self.comp_first[i], self.comp_inertia[i]);
+            self.force[i] = f;
+            self.moment[i] = mo;
+            self.comp_mass[i] = cm;
+            self.comp_first[i] = ch;
+            self.comp_inertia[i] = ci;
             let v0 = self.subspace_lin[i];
             let (nn, ff) = if b.prismatic {
                 self.nle[i] = s.dot(&f);
@@ -669,19 +721,6 @@ impl<const N: usize> FixedArmPair<N> {
                     break;
                 }
                 j = bj.parent;
-            }
-            let p = b.parent;
-            if p != BASE {
-                let r = self.pos[i] - self.pos[p];
-                self.force[p] += f;
-                self.moment[p] += mo + r.cross(&f);
-                self.comp_mass[p] += cm;
-                self.comp_first[p] += ch;
-                for (dst, src) in self.comp_inertia[p].m.iter_mut().zip(&ci.m) {
-                    for (d, s_) in dst.iter_mut().zip(src) {
-                        *d += *s_;
-                    }
-                }
             }
         }
     }

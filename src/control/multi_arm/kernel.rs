@@ -50,6 +50,8 @@ pub struct Kernel<const N: usize> {
     pub arm: Box<FixedArm<N>>,
     control: FrameRef,
     sensor: FrameRef,
+    /// the sensor frame is Σ_k (same body, same placement): its pose is not computed twice
+    sensor_is_control: bool,
     /// control frame Σ_k, arm base frame
     pub control_pose: Pose,
     /// sensor frame, arm base frame
@@ -118,10 +120,15 @@ fn solve6(l: &Sym6, inv: &[f64; 6], x: &mut [f64; 6]) {
 impl<const N: usize> Kernel<N> {
     fn new(model: &Model, control_frame: usize, sensor_frame: usize) -> Option<Self> {
         let arm = FixedArm::<N>::new(model).ok()?;
+        let (control, sensor) = (
+            FrameRef::new(model, control_frame)?,
+            FrameRef::new(model, sensor_frame)?,
+        );
         Some(Kernel {
             arm,
-            control: FrameRef::new(model, control_frame)?,
-            sensor: FrameRef::new(model, sensor_frame)?,
+            control,
+            sensor,
+            sensor_is_control: control.body == sensor.body && control.placement == sensor.placement,
             control_pose: Pose::IDENTITY,
             sensor_pose: Pose::IDENTITY,
             jac: [[0.0; N]; 6],
@@ -142,7 +149,11 @@ impl<const N: usize> Kernel<N> {
         self.arm.factor()?;
         let pose = self.control.pose(&self.arm);
         self.control_pose = pose;
-        self.sensor_pose = self.sensor.pose(&self.arm);
+        self.sensor_pose = if self.sensor_is_control {
+            pose
+        } else {
+            self.sensor.pose(&self.arm)
+        };
         let b = self.control.body;
         self.arm.point_jacobian(b, &pose.pos, &mut self.jac);
         Ok((
@@ -159,7 +170,11 @@ impl<const N: usize> Kernel<N> {
     fn load_lane(&mut self, pair: &FixedArmPair<N>, k: usize) {
         self.load_lane_rest(pair, k);
         self.control_pose = self.control.pose(&self.arm);
-        self.sensor_pose = self.sensor.pose(&self.arm);
+        self.sensor_pose = if self.sensor_is_control {
+            self.control_pose
+        } else {
+            self.sensor.pose(&self.arm)
+        };
     }
 
     /// What the readers take from lane `k` of `pair` when the pair also computes the torque:
@@ -172,7 +187,11 @@ impl<const N: usize> Kernel<N> {
             arm.mass[i][i] = pair.mass[i][i].0[k];
         }
         self.control_pose = self.control.on(pair.body_pose(k, self.control.body));
-        self.sensor_pose = self.sensor.on(pair.body_pose(k, self.sensor.body));
+        self.sensor_pose = if self.sensor_is_control {
+            self.control_pose
+        } else {
+            self.sensor.on(pair.body_pose(k, self.sensor.body))
+        };
     }
 
     /// The rest of `load_lane` (all but the poses) and J from `jac`: what the scalar `torque`
@@ -417,11 +436,11 @@ impl ArmKernel {
 /// Symmetric 6 x 6 matrix per lane, row-major.
 type Sym6L = [[L2; 6]; 6];
 
-/// `cholesky6` in both lanes (same operations per lane); `ok[k]`: lane k is positive definite.
+/// `cholesky6` in both lanes (same operations per lane) into `l` (lower triangle written) and
+/// 1/Lᵢᵢ; `ok[k]`: lane k is positive definite.
 #[inline(always)]
 #[allow(clippy::needless_range_loop)]
-fn cholesky6_lanes(a: &Sym6L) -> (Sym6L, [L2; 6], [bool; 2]) {
-    let mut l = [[L2::ZERO; 6]; 6];
+fn cholesky6_lanes(a: &Sym6L, l: &mut Sym6L) -> ([L2; 6], [bool; 2]) {
     let mut inv = [L2::ZERO; 6];
     let mut ok = [true; 2];
     for i in 0..6 {
@@ -443,7 +462,7 @@ fn cholesky6_lanes(a: &Sym6L) -> (Sym6L, [L2; 6], [bool; 2]) {
         l[i][i] = r;
         inv[i] = r.recip();
     }
-    (l, inv, ok)
+    (inv, ok)
 }
 
 /// `solve6` in both lanes.
@@ -490,6 +509,13 @@ pub struct PairKernel<const N: usize> {
     jac: [[L2; N]; 6],
     /// Y = L⁻¹ Jᵀ of both lanes by rows of J, (6 x N)
     y: [[L2; N]; 6],
+    /// Λ⁻¹ = J M⁻¹ Jᵀ, then Λ⁻¹ + λ²I, lower triangle (6 x 6)
+    lambda_inv: Sym6L,
+    /// J Jᵀ, lower triangle (6 x 6)
+    jjt: Sym6L,
+    /// Cholesky factors of J Jᵀ and of Λ⁻¹ + λ²I, lower triangles (6 x 6)
+    jjt_chol: Sym6L,
+    damped_chol: Sym6L,
     /// the last `evaluate` left L, C q̇ + g and J only here (the kernels got only what the
     /// readers take): the next `torque` runs in lanes or loads them first
     pending: bool,
@@ -600,16 +626,11 @@ impl<const N: usize> PairKernel<N> {
                 y[r][i] = s * inv[i];
             }
         }
-        let mut finite = true;
-        for row in y.iter() {
-            finite &= row.iter().all(|v| v.0[0].is_finite() && v.0[1].is_finite());
-        }
-        if !finite {
-            return None;
-        }
+        // no finiteness check of Y here: an infinite or NaN Y_ri makes the diagonal (Λ⁻¹)_rr, hence
+        // a pivot of the damped factor below, infinite or NaN, and that returns `None` before
+        // anything but the reports is stored (the scalar path then reports the failure)
         // Λ⁻¹ = YᵀY and J Jᵀ (lower triangles)
-        let mut lambda_inv = [[L2::ZERO; 6]; 6];
-        let mut jjt = [[L2::ZERO; 6]; 6];
+        let (lambda_inv, jjt, lj) = (&mut self.lambda_inv, &mut self.jjt, &mut self.jjt_chol);
         for r in 0..6 {
             for c in 0..=r {
                 let (mut s, mut t) = (L2::ZERO, L2::ZERO);
@@ -623,7 +644,8 @@ impl<const N: usize> PairKernel<N> {
         }
         let [ia, ib] = inner;
         // σ_min: Cholesky of J Jᵀ and inverse iteration, one branch for both lanes
-        let (lj, invj, ok) = cholesky6_lanes(&jjt);
+        let (invj, ok) = cholesky6_lanes(jjt, lj);
+        let lj = &*lj;
         if ok[0] != ok[1] {
             return None;
         }
@@ -673,11 +695,12 @@ impl<const N: usize> PairKernel<N> {
             ia.singularity.assess(w.0[0], sigma.0[0], ra),
             ib.singularity.assess(w.0[1], sigma.0[1], rb),
         );
-        let mut damped = lambda_inv;
-        for (i, row) in damped.iter_mut().enumerate() {
+        for (i, row) in lambda_inv.iter_mut().enumerate() {
             row[i] += damping;
         }
-        let (lc, invc, ok) = cholesky6_lanes(&damped);
+        let lc = &mut self.damped_chol;
+        let (invc, ok) = cholesky6_lanes(lambda_inv, lc);
+        let lc = &*lc;
         if !(ok[0] && ok[1]) {
             return None;
         }
@@ -765,6 +788,10 @@ impl LanePair {
                     pair: FixedArmPair::new(a_model).ok()?,
                     jac: [[L2::ZERO; _]; 6],
                     y: [[L2::ZERO; _]; 6],
+                    lambda_inv: [[L2::ZERO; 6]; 6],
+                    jjt: [[L2::ZERO; 6]; 6],
+                    jjt_chol: [[L2::ZERO; 6]; 6],
+                    damped_chol: [[L2::ZERO; 6]; 6],
                     pending: false,
                 })
             }};
@@ -796,7 +823,9 @@ impl LanePair {
             (LanePair::J7(p), [ArmKernel::J7(a), ArmKernel::J7(b)]) => p.evaluate([a, b], q, dq, t),
             (LanePair::J8(p), [ArmKernel::J8(a), ArmKernel::J8(b)]) => p.evaluate([a, b], q, dq, t),
             // not the pair's kernels: one at a time
-            (_, [a, b]) => return [a.evaluate(inner[0], q[0], dq[0]), b.evaluate(inner[1], q[1], dq[1])],
+            (_, [a, b]) => {
+                return [a.evaluate(inner[0], q[0], dq[0]), b.evaluate(inner[1], q[1], dq[1])];
+            }
         };
         [
             s0.map(|e| end_effector(inner[0], e)),
