@@ -540,7 +540,7 @@ impl<const N: usize> FixedArmPair<N> {
             *sc = (L2::new(s0, s1), L2::new(c0, c1));
         }
         for i in 0..N {
-            let b = self.bodies[i];
+            let b = &self.bodies[i];
             let root = b.parent == BASE;
             let p = if root { 0 } else { b.parent };
             let qi = L2::new(q0[i], q1[i]);
@@ -624,7 +624,7 @@ impl<const N: usize> FixedArmPair<N> {
         // backward: body i's own wrench and inertia, then its subtree's (children in descending
         // order, the order in which `FixedArm` accumulates them)
         for i in (0..N).rev() {
-            let b = self.bodies[i];
+            let b = &self.bodies[i];
             let s = self.axis[i];
             let (rot, pos, w, al, acc) = (
                 self.rot[i],
@@ -730,7 +730,9 @@ impl<const N: usize> FixedArmPair<N> {
     /// first failing pivot on); the other lane is unaffected.
     #[inline(always)]
     pub fn factor(&mut self) -> [Result<(), NotPositiveDefinite>; 2] {
-        let mut out = [Ok(()), Ok(())];
+        // every pivot s in (0, ∞) ⇔ every √s and 1/√s finite (s ≤ 0, ∞ or NaN gives a NaN or an
+        // infinity in one of them): Σ 0·(√s + 1/√s) = 0, one test after the loop
+        let mut probe = L2::ZERO;
         for i in 0..N {
             for j in 0..=i {
                 let mut s = self.mass[i][j];
@@ -742,20 +744,28 @@ impl<const N: usize> FixedArmPair<N> {
                     self.chol[i][j] = s * self.chol_inv_diag[j];
                 } else {
                     let d = s.sqrt();
+                    let inv = d.recip();
                     self.chol[i][i] = d;
-                    self.chol_inv_diag[i] = d.recip();
-                    // a NaN fails the comparison
-                    let ok = |x: f64| x > 0.0 && x < f64::INFINITY;
-                    if !(ok(s.0[0]) && ok(s.0[1])) {
-                        for (k, r) in out.iter_mut().enumerate() {
-                            if r.is_ok() && !ok(s.0[k]) {
-                                *r = Err(NotPositiveDefinite {
-                                    pivot: i,
-                                    value: s.0[k],
-                                });
-                            }
-                        }
-                    }
+                    self.chol_inv_diag[i] = inv;
+                    probe += (d + inv) * 0.0;
+                }
+            }
+        }
+        let mut out = [Ok(()), Ok(())];
+        if probe.0[0] == 0.0 && probe.0[1] == 0.0 {
+            return out;
+        }
+        // cold: the first failing pivot of each failing lane, recomputed with the same operations
+        for (k, r) in out.iter_mut().enumerate() {
+            for i in 0..N {
+                let mut s = self.mass[i][i].0[k];
+                for c in 0..i {
+                    s -= self.chol[i][c].0[k] * self.chol[i][c].0[k];
+                }
+                // a NaN fails the comparison
+                if !(s > 0.0 && s < f64::INFINITY) {
+                    *r = Err(NotPositiveDefinite { pivot: i, value: s });
+                    break;
                 }
             }
         }

@@ -442,7 +442,7 @@ type Sym6L = [[L2; 6]; 6];
 #[allow(clippy::needless_range_loop)]
 fn cholesky6_lanes(a: &Sym6L, l: &mut Sym6L) -> ([L2; 6], [bool; 2]) {
     let mut inv = [L2::ZERO; 6];
-    let mut ok = [true; 2];
+    let mut probe = L2::ZERO;
     for i in 0..6 {
         for j in 0..i {
             let mut s = a[i][j];
@@ -455,14 +455,13 @@ fn cholesky6_lanes(a: &Sym6L, l: &mut Sym6L) -> ([L2; 6], [bool; 2]) {
         for k in 0..i {
             d -= l[i][k] * l[i][k];
         }
-        for (o, x) in ok.iter_mut().zip(d.0) {
-            *o &= x > 0.0 && x < f64::INFINITY;
-        }
         let r = d.sqrt();
         l[i][i] = r;
         inv[i] = r.recip();
+        // d in (0, ∞) ⇔ √d and 1/√d finite (see `FixedArmPair::factor`)
+        probe += (r + inv[i]) * 0.0;
     }
-    (inv, ok)
+    (inv, [probe.0[0] == 0.0, probe.0[1] == 0.0])
 }
 
 /// `solve6` in both lanes.
