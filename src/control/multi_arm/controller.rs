@@ -26,7 +26,7 @@ use super::inner_loop::{
 use super::kernel::{ArmKernel, LanePair, PairTorqueInputs};
 use super::motion::Motion;
 use super::orientation::Quaternion;
-use super::safety::{FaultEvent, FaultPhase, FaultState, MessageBuffer, TorqueLimits, status};
+use super::safety::{FaultEvent, FaultPhase, FaultPolicy, FaultState, MessageBuffer, TorqueLimits, status};
 use super::trajectory::{PiecewiseTrajectory, Waypoint};
 use crate::dynamics::fixed::NotPositiveDefinite;
 use crate::dynamics::spatial::{Mat3, Pose, Vec3, Vec6, rotate6};
@@ -148,6 +148,11 @@ struct Arm {
     lower: Vec<f64>,
     upper: Vec<f64>,
     vmax: Vec<f64>,
+    /// the input bounds of the fault policy, set with the parameters: lower − margin,
+    /// upper + margin, factor · vmax (n)
+    q_min: Vec<f64>,
+    q_max: Vec<f64>,
+    dq_max: Vec<f64>,
     /// null-space posture is taken from the first valid state
     posture_from_initial: bool,
     posture_captured: bool,
@@ -226,6 +231,15 @@ pub struct MultiArmController {
 type ReferenceState = (ImpedanceState, Vec6, Motion, Quaternion, Quaternion, bool);
 
 impl Arm {
+    /// q ∈ [lower − margin, upper + margin], |q̇| ≤ factor · vmax: the bounds of `validate_inputs`.
+    fn set_input_bounds(&mut self, policy: &FaultPolicy) {
+        for i in 0..self.lower.len() {
+            self.q_min[i] = self.lower[i] - policy.position_margin;
+            self.q_max[i] = self.upper[i] + policy.position_margin;
+            self.dq_max[i] = policy.velocity_factor * self.vmax[i];
+        }
+    }
+
     fn reference_state(&self) -> ReferenceState {
         (
             self.internal.imp.state,
@@ -458,6 +472,9 @@ impl MultiArmController {
                     limits: p.torque_limits.clone(),
                     rate: params.torque_rate,
                 },
+                q_min: vec![0.0; n],
+                q_max: vec![0.0; n],
+                dq_max: vec![0.0; n],
                 lower,
                 upper,
                 vmax,
@@ -485,6 +502,9 @@ impl MultiArmController {
                 warned: 0,
                 model,
             });
+        }
+        for a in arms.iter_mut() {
+            a.set_input_bounds(&params.fault);
         }
         let t = &config.trajectory;
         let waypoints: Vec<Waypoint> = t
@@ -715,6 +735,7 @@ impl MultiArmController {
             a.limits.limits.copy_from(&p.torque_limits);
             a.limits.rate = params.torque_rate;
             a.sensor.set_params(p.sensor, dt);
+            a.set_input_bounds(&params.fault);
         }
         self.params = params.clone();
         Ok(())
@@ -802,9 +823,12 @@ impl MultiArmController {
                     [&ia.dq, &ib.dq],
                     self.lane_torque,
                 );
-                // the states go to their arms at once (no second move through `evaluated`)
-                self.evaluated[k] = Some(ra.map(|ee| a.ee = ee));
-                self.evaluated[k + 1] = Some(rb.map(|ee| b.ee = ee));
+                // the states go to their arms at once, copied once from the returned pair
+                let put = |r: &Result<EndEffectorState, NotPositiveDefinite>, ee: &mut EndEffectorState| {
+                    r.as_ref().map(|s| *ee = *s).map_err(|e| *e)
+                };
+                self.evaluated[k] = Some(put(&ra, &mut a.ee));
+                self.evaluated[k + 1] = Some(put(&rb, &mut b.ee));
             }
         }
         for (k, a) in self.arms.iter_mut().enumerate() {
@@ -897,22 +921,26 @@ impl MultiArmController {
         let phase = self.fault.phase;
         let s = self.fault.blend(&policy, dt);
         for a in self.arms.iter_mut() {
-            match phase {
-                FaultPhase::Normal => a.tau_cmd.copy_from(&a.tau_ctrl),
+            // the phase's command is read where it is (a blend is formed in `tau_cmd`) and limited
+            // straight into `tau_out`, which holds the previous output
+            let cmd = match phase {
+                FaultPhase::Normal => &a.tau_ctrl,
                 FaultPhase::Recovering => {
                     a.tau_cmd.copy_from(&a.tau_from);
                     a.tau_cmd.axpy(s, &a.tau_ctrl, 1.0 - s);
+                    &a.tau_cmd
                 }
-                FaultPhase::Hold => a.tau_cmd.copy_from(&a.tau_hold),
+                FaultPhase::Hold => &a.tau_hold,
                 FaultPhase::Ramp => {
                     a.tau_cmd.copy_from(&a.tau_hold);
                     a.tau_cmd.axpy(s, &a.tau_safe, 1.0 - s);
+                    &a.tau_cmd
                 }
-                FaultPhase::Safe => a.tau_cmd.copy_from(&a.tau_safe),
-            }
-            let prev = if a.has_output { Some(&a.tau_out) } else { None };
-            let rep = a.limits.apply(&mut a.tau_cmd, prev, dt);
-            a.tau_out.copy_from(&a.tau_cmd);
+                FaultPhase::Safe => &a.tau_safe,
+            };
+            let rep = a
+                .limits
+                .apply_into(cmd.as_slice(), a.tau_out.as_mut_slice(), a.has_output, dt);
             a.has_output = true;
             a.saturated = rep.saturated_joint.is_some();
             a.rate_limited = rep.rate_limited;
@@ -986,13 +1014,12 @@ impl MultiArmController {
                 continue;
             }
             let (lower, upper, vmax) = (&a.lower[..n], &a.upper[..n], &a.vmax[..n]);
-            // one pass without branches; the pass that names the offending element (and decides)
-            // only if it finds something
-            let (margin, factor) = (policy.position_margin, policy.velocity_factor);
+            // one pass without branches over the bounds set with the parameters; the pass that
+            // names the offending element (and decides) only if it finds something
+            let (q_min, q_max, dq_max) = (&a.q_min[..n], &a.q_max[..n], &a.dq_max[..n]);
             let mut all_inside = true;
-            for (((&q, &v), (&lo, &hi)), &vm) in inp.q.iter().zip(&inp.dq).zip(lower.iter().zip(upper)).zip(vmax) {
-                all_inside &=
-                    q.is_finite() & (q >= lo - margin) & (q <= hi + margin) & v.is_finite() & (v.abs() <= factor * vm);
+            for (((&q, &v), (&lo, &hi)), &vm) in inp.q.iter().zip(&inp.dq).zip(q_min.iter().zip(q_max)).zip(dq_max) {
+                all_inside &= q.is_finite() & (q >= lo) & (q <= hi) & v.is_finite() & (v.abs() <= vm);
             }
             let mut ok = true;
             if !all_inside {

@@ -27,7 +27,7 @@
 use super::motion::Motion;
 use super::orientation::{Quaternion, elastic_moment};
 use crate::dynamics::spatial::{Mat3, Vec3, Vec6};
-use nalgebra::{Matrix6, Matrix6x3, SMatrix, Vector6};
+use nalgebra::SMatrix;
 
 /// Mass (inertia), damping and stiffness of a 3-DOF impedance, each symmetric positive
 /// definite (3x3): kg, N.s/m, N/m for translation; kg.m², N.m.s/rad, N.m/rad for rotation.
@@ -39,16 +39,35 @@ pub struct Impedance3 {
 }
 
 /// Exact zero-order-hold discretisation of M ẍ + D ẋ + K x = u over one period.
+///
+/// Φ and Γ are kept as plain column arrays: their products are written out column by column
+/// (the order nalgebra's matrix-vector product sums in), which the compiler maps onto packed
+/// pairs of rows; the generic 6x6 product cost about twice as many instructions.
 #[derive(Clone, Copy, Debug)]
 pub struct ZohDiscretisation {
-    /// state transition e^{A dt} of [x; ẋ], (6x6)
-    phi: Matrix6<f64>,
-    /// input matrix ∫₀^dt e^{A s} ds B of a held u, (6x3)
-    gamma: Matrix6x3<f64>,
+    /// columns of the state transition e^{A dt} of [x; ẋ], (6x6)
+    phi: [[f64; 6]; 6],
+    /// columns of the input matrix ∫₀^dt e^{A s} ds B of a held u, (6x3)
+    gamma: [[f64; 6]; 3],
     /// M⁻¹ (3x3)
     m_inv: Mat3,
     damping: Mat3,
     stiffness: Mat3,
+}
+
+/// y = Σⱼ cⱼ xⱼ over the columns cⱼ, summed in column order (6).
+#[inline(always)]
+fn combine<const C: usize>(cols: &[[f64; 6]; C], x: &[f64; C]) -> [f64; 6] {
+    let mut y = [0.0; 6];
+    for (i, v) in y.iter_mut().enumerate() {
+        *v = cols[0][i] * x[0];
+    }
+    for j in 1..C {
+        for (i, v) in y.iter_mut().enumerate() {
+            *v += cols[j][i] * x[j];
+        }
+    }
+    y
 }
 
 impl ZohDiscretisation {
@@ -67,10 +86,20 @@ impl ZohDiscretisation {
         } else {
             aug.exp()
         };
-        let phi = e.fixed_view::<6, 6>(0, 0).clone_owned();
-        let gamma = e.fixed_view::<6, 3>(0, 6).clone_owned();
-        if phi.iter().chain(gamma.iter()).any(|x| !x.is_finite()) {
+        if e.fixed_view::<6, 9>(0, 0).iter().any(|x| !x.is_finite()) {
             return None;
+        }
+        let mut phi = [[0.0; 6]; 6];
+        let mut gamma = [[0.0; 6]; 3];
+        for (j, c) in phi.iter_mut().enumerate() {
+            for (i, v) in c.iter_mut().enumerate() {
+                *v = e[(i, j)];
+            }
+        }
+        for (j, c) in gamma.iter_mut().enumerate() {
+            for (i, v) in c.iter_mut().enumerate() {
+                *v = e[(i, 6 + j)];
+            }
         }
         Some(Self {
             phi,
@@ -89,22 +118,24 @@ impl ZohDiscretisation {
 
     /// Φ [x; ẋ]: the unforced part of `step`, shared by steps from one state with different inputs (6).
     #[inline]
-    pub fn free(&self, x: &Vec3, dx: &Vec3) -> Vector6<f64> {
-        self.phi * Vector6::new(x.x, x.y, x.z, dx.x, dx.y, dx.z)
+    pub fn free(&self, x: &Vec3, dx: &Vec3) -> [f64; 6] {
+        combine(&self.phi, &[x.x, x.y, x.z, dx.x, dx.y, dx.z])
     }
 
     /// [x; ẋ](t + dt) = `free` + Γ u.
     #[inline]
-    pub fn forced(&self, free: &Vector6<f64>, u: &Vec3) -> (Vec3, Vec3) {
-        let n = free + self.gamma * u;
+    pub fn forced(&self, free: &[f64; 6], u: &Vec3) -> (Vec3, Vec3) {
+        let g = combine(&self.gamma, &[u.x, u.y, u.z]);
+        let n: [f64; 6] = std::array::from_fn(|i| free[i] + g[i]);
         (Vec3::new(n[0], n[1], n[2]), Vec3::new(n[3], n[4], n[5]))
     }
 
     /// x(t + dt) alone: the first three rows of `forced` (3).
     #[inline]
-    pub fn forced_position(&self, free: &Vector6<f64>, u: &Vec3) -> Vec3 {
-        let g = self.gamma.fixed_view::<3, 3>(0, 0);
-        Vec3::new(free[0], free[1], free[2]) + g * u
+    pub fn forced_position(&self, free: &[f64; 6], u: &Vec3) -> Vec3 {
+        let g = &self.gamma;
+        let row = |i: usize| free[i] + (g[0][i] * u.x + g[1][i] * u.y + g[2][i] * u.z);
+        Vec3::new(row(0), row(1), row(2))
     }
 
     /// ẍ = M⁻¹ (u − D ẋ − K x).

@@ -164,7 +164,8 @@ impl FaultState {
     pub fn update(&mut self, cause: u32, policy: &FaultPolicy, dt: f64) -> FaultEvent {
         let valid = cause == 0;
         self.valid_streak = if valid { self.valid_streak + 1 } else { 0 };
-        let ramp_periods = ramp_periods(policy.ramp_time, dt);
+        // the ramp length only where a phase counts towards it (not in Normal)
+        let ramp = || ramp_periods(policy.ramp_time, dt);
         match self.phase {
             FaultPhase::Normal => {
                 if !valid {
@@ -178,7 +179,7 @@ impl FaultState {
                     return FaultEvent::Entered;
                 }
                 self.periods += 1;
-                if self.periods >= ramp_periods {
+                if self.periods >= ramp() {
                     self.phase = FaultPhase::Normal;
                     self.periods = 0;
                 }
@@ -197,7 +198,7 @@ impl FaultState {
                     self.phase = FaultPhase::Ramp;
                     self.periods = 1;
                 }
-                if self.phase == FaultPhase::Ramp && self.periods >= ramp_periods {
+                if self.phase == FaultPhase::Ramp && self.periods >= ramp() {
                     self.phase = FaultPhase::Safe;
                     self.periods = 0;
                 }
@@ -264,34 +265,57 @@ pub struct LimitReport {
 }
 
 impl TorqueLimits {
-    /// Clamps `tau` in place to ±limits, then limits its change from `previous` to rate·dt
-    /// (skipped when `previous` is `None`). Non-finite entries become the previous value (or 0).
-    pub fn apply(&self, tau: &mut DVector<f64>, previous: Option<&DVector<f64>>, dt: f64) -> LimitReport {
-        let mut report = LimitReport::default();
-        let max_step = self.rate * dt;
-        let limits = &self.limits.as_slice()[..tau.len()];
-        let previous = previous.map(|p| &p.as_slice()[..tau.len()]);
-        for (i, (t_out, &lim)) in tau.as_mut_slice().iter_mut().zip(limits).enumerate() {
-            let mut t = *t_out;
-            if !t.is_finite() {
-                t = previous.map_or(0.0, |p| p[i]);
+    /// Clamps `cmd` to ±limits, then limits its change from the previous output to rate·dt, into
+    /// `out`, which holds that previous output on entry when `has_previous` (each element is read
+    /// before it is overwritten; without one the rate limit is skipped). Non-finite entries become
+    /// the previous value (or 0).
+    pub fn apply_into(&self, cmd: &[f64], out: &mut [f64], has_previous: bool, dt: f64) -> LimitReport {
+        let n = cmd.len();
+        let (limits, out) = (&self.limits.as_slice()[..n], &mut out[..n]);
+        let mut saturated = None;
+        let mut rate_limited = false;
+        if has_previous {
+            let max_step = self.rate * dt;
+            for (i, ((&c, &lim), o)) in cmd.iter().zip(limits).zip(out.iter_mut()).enumerate() {
+                let p = *o;
+                let t = if c.is_finite() { c } else { p };
+                let t = clip(t, lim, &mut saturated, i);
+                let d = t - p;
+                // the step is rebuilt only when it is clipped (p + d need not equal t)
+                *o = if d > max_step {
+                    rate_limited = true;
+                    p + max_step
+                } else if d < -max_step {
+                    rate_limited = true;
+                    p - max_step
+                } else {
+                    t
+                };
             }
-            if t > lim || t < -lim {
-                if report.saturated_joint.is_none() {
-                    report.saturated_joint = Some(i);
-                }
-                t = t.clamp(-lim, lim);
+        } else {
+            for (i, ((&c, &lim), o)) in cmd.iter().zip(limits).zip(out.iter_mut()).enumerate() {
+                let t = if c.is_finite() { c } else { 0.0 };
+                *o = clip(t, lim, &mut saturated, i);
             }
-            if let Some(p) = previous {
-                let d = t - p[i];
-                if d > max_step || d < -max_step {
-                    report.rate_limited = true;
-                    t = p[i] + d.clamp(-max_step, max_step);
-                }
-            }
-            *t_out = t;
         }
-        report
+        LimitReport {
+            saturated_joint: saturated,
+            rate_limited,
+        }
+    }
+}
+
+/// t clamped to [−lim, lim]; the first clipped index goes to `first`.
+#[inline(always)]
+fn clip(t: f64, lim: f64, first: &mut Option<usize>, i: usize) -> f64 {
+    if t > lim {
+        *first = first.or(Some(i));
+        lim
+    } else if t < -lim {
+        *first = first.or(Some(i));
+        -lim
+    } else {
+        t
     }
 }
 
