@@ -190,6 +190,17 @@ pub struct SixDofImpedance {
     zoh_t: ZohDiscretisation,
     zoh_r: ZohDiscretisation,
     pub state: ImpedanceState,
+    /// K'ε_dr at the Q_dr whose bits are `spring_at` (a step starts from the state at which the
+    /// last one set the accelerations, so its first K'ε is that one), referred to Σ_r (3)
+    spring: Vec3,
+    /// bits of the Q_dr of `spring` (none after construction or new parameters)
+    spring_at: Option<[u64; 4]>,
+}
+
+/// The bits of Q, the key of the elastic-moment cache.
+#[inline]
+fn quat_bits(q: &Quaternion) -> [u64; 4] {
+    [q.eta.to_bits(), q.eps.x.to_bits(), q.eps.y.to_bits(), q.eps.z.to_bits()]
 }
 
 impl SixDofImpedance {
@@ -201,6 +212,8 @@ impl SixDofImpedance {
             translational,
             rotational,
             state: ImpedanceState::default(),
+            spring: Vec3::zeros(),
+            spring_at: None,
         })
     }
 
@@ -214,6 +227,8 @@ impl SixDofImpedance {
             translational,
             rotational,
             state: self.state,
+            spring: Vec3::zeros(),
+            spring_at: None,
         };
         Some(())
     }
@@ -233,6 +248,7 @@ impl SixDofImpedance {
     /// Advances M z̈ + D ż + K z = u_p and M Δω̇ + D Δω + K'ε_dr = u_ε (u_ε referred to Σ_r)
     /// over one period with held inputs, then sets the accelerations at the new state.
     pub fn advance(&mut self, u_p: &Vec3, u_eps: &Vec3) {
+        let spring0 = self.elastic_at_state();
         let s = &mut self.state;
         let (dp, dp_dot) = self.zoh_t.step(&s.dp, &s.dp_dot, u_p);
         s.dp = dp;
@@ -243,26 +259,37 @@ impl SixDofImpedance {
         let phi = s.q_dr.to_rotation_vector();
         // predictor and corrector start from one state: Φ [φ; Δω] once, the predictor's Δω unused
         let free = self.zoh_r.free(&phi, &s.dw);
-        let r0 = elastic_moment(&s.q_dr, k) - k * phi;
+        let r0 = spring0 - k * phi;
         let phi_pred = self.zoh_r.forced_position(&free, &(u_eps - r0));
         let q_pred = Quaternion::from_rotation_vector(&(phi_pred - phi))
             .mul(&s.q_dr)
-            .normalized();
+            .renormalized();
         let r1 = elastic_moment(&q_pred, k) - k * phi_pred;
         let (phi_new, dw) = self.zoh_r.forced(&free, &(u_eps - (r0 + r1) * 0.5));
         s.q_dr = Quaternion::from_rotation_vector(&(phi_new - phi))
             .mul(&s.q_dr)
-            .normalized();
+            .renormalized();
         s.dw = dw;
         self.refresh_accelerations(u_p, u_eps);
     }
 
     /// z̈ = M⁻¹(u_p − D ż − K z), Δω̇ = M⁻¹(u_ε − D Δω − K'ε_dr) at the current state.
     pub fn refresh_accelerations(&mut self, u_p: &Vec3, u_eps: &Vec3) {
+        let spring = self.elastic_at_state();
         let s = &mut self.state;
         s.dp_ddot = self.zoh_t.acceleration(&s.dp, &s.dp_dot, u_p);
-        let spring = elastic_moment(&s.q_dr, &self.rotational.stiffness);
         s.dw_dot = self.zoh_r.acceleration_with_spring(&s.dw, &spring, u_eps);
+    }
+
+    /// K'ε_dr at the current Q_dr, from the cache when Q_dr is bit-identical to its key (3).
+    #[inline]
+    fn elastic_at_state(&mut self) -> Vec3 {
+        let bits = quat_bits(&self.state.q_dr);
+        if self.spring_at != Some(bits) {
+            self.spring = elastic_moment(&self.state.q_dr, &self.rotational.stiffness);
+            self.spring_at = Some(bits);
+        }
+        self.spring
     }
 
     /// Sets the displacement so that the reference coincides with `actual` (pose and twist) for

@@ -150,6 +150,24 @@ impl Quaternion {
         }
     }
 
+    /// Q/|Q| for a Q within 1e-8 of unit norm (the product of two unit quaternions): 1/|Q| by one
+    /// Newton step from 1, (3 − |Q|²)/2, whose error 3δ²/8 (δ = |Q|² − 1) is below half an ulp;
+    /// `normalized` further away.
+    #[inline]
+    pub fn renormalized(&self) -> Quaternion {
+        let n2 = self.eta * self.eta + self.eps.norm_squared();
+        let d = n2 - 1.0;
+        if d.abs() < 1e-8 {
+            let inv = 1.5 - 0.5 * n2;
+            Quaternion {
+                eta: self.eta * inv,
+                eps: self.eps * inv,
+            }
+        } else {
+            self.normalized()
+        }
+    }
+
     #[inline]
     pub fn negated(&self) -> Quaternion {
         Quaternion {
