@@ -998,6 +998,10 @@ impl MultiArmController {
             return cause;
         }
         let wrench_used = self.params.wrench_compensation || self.mode != Mode::Positional;
+        // |f|², |μ|² at most these (finite) are inside the bounds without a square root: the
+        // thresholds of `near` below
+        let fast = |b: f64| (b * b * (1.0 - f64::EPSILON * 4.0)).min(f64::MAX);
+        let (f2_fast, m2_fast) = (fast(policy.max_force), fast(policy.max_moment));
         for (k, (a, inp)) in self.arms.iter_mut().zip(&inputs.arms).enumerate() {
             let n = a.model.nv;
             a.state_valid = false;
@@ -1066,6 +1070,12 @@ impl MultiArmController {
             a.sensor.observe_raw(&inp.wrench);
             if wrench_used {
                 let w = &inp.wrench;
+                let f2 = w[0] * w[0] + w[1] * w[1] + w[2] * w[2];
+                let m2 = w[3] * w[3] + w[4] * w[4] + w[5] * w[5];
+                // finite squared norms below the thresholds need no further look (false for NaN)
+                if f2 <= f2_fast && m2 <= m2_fast {
+                    continue;
+                }
                 if w.iter().any(|x| !x.is_finite()) {
                     note(
                         &mut cause,
@@ -1073,8 +1083,6 @@ impl MultiArmController {
                         format_args!("arm {k}: wrench = {:?} is not finite", w.as_slice()),
                     );
                 } else {
-                    let f2 = w[0] * w[0] + w[1] * w[1] + w[2] * w[2];
-                    let m2 = w[3] * w[3] + w[4] * w[4] + w[5] * w[5];
                     // the square roots only near or past a bound: √x > b needs x > b²(1 − 2⁻⁵⁰)
                     // (or an overflowed x, where b² may overflow too)
                     let near = |x2: f64, b: f64| x2 > b * b * (1.0 - f64::EPSILON * 4.0) || x2 == f64::INFINITY;
