@@ -168,7 +168,8 @@ struct Arm {
     gravity_lv: DVector<f64>,
     /// safe-torque damping per joint at the last valid state, min(d_safe, ½ M_ii / h) (n)
     damping_lv: DVector<f64>,
-    /// control torque, safe torque, held torque, blend start, command scratch, last output (n)
+    /// control torque, safe torque (formed in the phases that use it), held torque, blend start,
+    /// command scratch, last output (n)
     tau_ctrl: DVector<f64>,
     tau_safe: DVector<f64>,
     tau_hold: DVector<f64>,
@@ -864,30 +865,6 @@ impl MultiArmController {
             }
         }
 
-        // safe torque g(q_lv) − d ⊙ q̇, damping only with a usable current velocity (a stale one
-        // would be a constant torque)
-        for (k, a) in self.arms.iter_mut().enumerate() {
-            let (g, d, vmax) = (a.gravity_lv.as_slice(), a.damping_lv.as_slice(), &a.vmax[..]);
-            if a.state_valid {
-                // validated: every q̇ᵢ is finite and plausible
-                let dq = &inputs.arms[k].dq;
-                for (((t, &g), &d), &v) in a.tau_safe.as_mut_slice().iter_mut().zip(g).zip(d).zip(dq) {
-                    *t = g - d * v;
-                }
-                continue;
-            }
-            let dq = inputs.arms.get(k).map(|i| &i.dq[..]).filter(|d| d.len() == a.model.nv);
-            for (i, t) in a.tau_safe.as_mut_slice().iter_mut().enumerate() {
-                let v = dq.map_or(0.0, |d| d[i]);
-                let v = if v.is_finite() && v.abs() <= policy.velocity_factor * vmax[i] {
-                    v
-                } else {
-                    0.0
-                };
-                *t = g[i] - d[i] * v;
-            }
-        }
-
         let event = self.fault.update(cause, &policy, dt);
         match event {
             FaultEvent::Entered => self.on_fault_entered(cause),
@@ -917,9 +894,12 @@ impl MultiArmController {
             }
         }
 
-        // output torque by phase, then limits
+        // output torque by phase, then limits; the safe torque only in the phases that use it
         let phase = self.fault.phase;
         let s = self.fault.blend(&policy, dt);
+        if matches!(phase, FaultPhase::Ramp | FaultPhase::Safe) {
+            self.safe_torques(inputs);
+        }
         for a in self.arms.iter_mut() {
             // the phase's command is read where it is (a blend is formed in `tau_cmd`) and limited
             // straight into `tau_out`, which holds the previous output
@@ -968,6 +948,33 @@ impl MultiArmController {
         }
         self.steps += 1;
         self.fill_outputs(out, cause, warnings)
+    }
+
+    /// τ_safe = g(q_lv) − d ⊙ q̇ per arm, with the damping only for a usable current velocity (a
+    /// stale one would be a constant torque).
+    fn safe_torques(&mut self, inputs: &Inputs) {
+        let policy = self.params.fault;
+        for (k, a) in self.arms.iter_mut().enumerate() {
+            let (g, d, vmax) = (a.gravity_lv.as_slice(), a.damping_lv.as_slice(), &a.vmax[..]);
+            if a.state_valid {
+                // validated: every q̇ᵢ is finite and plausible
+                let dq = &inputs.arms[k].dq;
+                for (((t, &g), &d), &v) in a.tau_safe.as_mut_slice().iter_mut().zip(g).zip(d).zip(dq) {
+                    *t = g - d * v;
+                }
+                continue;
+            }
+            let dq = inputs.arms.get(k).map(|i| &i.dq[..]).filter(|d| d.len() == a.model.nv);
+            for (i, t) in a.tau_safe.as_mut_slice().iter_mut().enumerate() {
+                let v = dq.map_or(0.0, |d| d[i]);
+                let v = if v.is_finite() && v.abs() <= policy.velocity_factor * vmax[i] {
+                    v
+                } else {
+                    0.0
+                };
+                *t = g[i] - d[i] * v;
+            }
+        }
     }
 
     /// Checks every input; sets `state_valid` per arm and returns the fault cause bits (0 = valid),
