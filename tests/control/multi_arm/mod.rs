@@ -12,4 +12,5 @@ mod inner_loop;
 mod kernel;
 mod orientation;
 mod plant;
+mod safety;
 mod trajectory;

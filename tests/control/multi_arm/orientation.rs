@@ -303,3 +303,34 @@ fn small_angle_logarithm_series_matches_atan2() {
     }
     println!("atan series: worst {worst_t:.1e} (atan(x)/x), {worst_v:.1e} (log), {worst_a:.1e} (angle), relative");
 }
+
+/// `renormalized` (one Newton step for 1/|Q| within 1e-8 of unit norm) agrees with `normalized`
+/// to an ulp near unit norm and is `normalized` further away (zero and non-finite included).
+#[test]
+fn renormalized_agrees_with_normalized() {
+    let mut rng = Rng(0x5eed_0004);
+    let mut worst: f64 = 0.0;
+    for _ in 0..2000 {
+        let q = rng.quaternion();
+        for d in [0.0f64, 1e-16, -3e-16, 1e-12, -1e-10, 4e-9] {
+            let s = (1.0 + d).sqrt();
+            let p = Quaternion::new(q.eta * s, q.eps * s);
+            let (a, b) = (p.renormalized(), p.normalized());
+            let err = (a.eta - b.eta).abs().max((a.eps - b.eps).abs().max());
+            worst = worst.max(err);
+            assert!((a.norm() - 1.0).abs() < 4e-16, "|Q| = {} after renormalising", a.norm());
+        }
+        // far from unit norm: the exact quotient
+        let p = Quaternion::new(q.eta * 1.5, q.eps * 1.5);
+        assert_eq!(p.renormalized(), p.normalized());
+    }
+    assert!(
+        worst <= 3.0 * f64::EPSILON,
+        "largest difference from normalized {worst:e}"
+    );
+    assert_eq!(Quaternion::new(0.0, Vec3::zeros()).renormalized(), Quaternion::IDENTITY);
+    assert_eq!(
+        Quaternion::new(f64::NAN, Vec3::zeros()).renormalized(),
+        Quaternion::IDENTITY
+    );
+}
