@@ -26,7 +26,7 @@ use super::inner_loop::{
 use super::kernel::{ArmKernel, LanePair, PairTorqueInputs};
 use super::motion::Motion;
 use super::orientation::Quaternion;
-use super::safety::{FaultEvent, FaultPhase, FaultState, MessageBuffer, TorqueLimits, status};
+use super::safety::{FaultEvent, FaultPhase, FaultPolicy, FaultState, MessageBuffer, TorqueLimits, status};
 use super::trajectory::{PiecewiseTrajectory, Waypoint};
 use crate::dynamics::fixed::NotPositiveDefinite;
 use crate::dynamics::spatial::{Mat3, Pose, Vec3, Vec6, rotate6};
@@ -148,6 +148,11 @@ struct Arm {
     lower: Vec<f64>,
     upper: Vec<f64>,
     vmax: Vec<f64>,
+    /// the input bounds of the fault policy, set with the parameters: lower − margin,
+    /// upper + margin, factor · vmax (n)
+    q_min: Vec<f64>,
+    q_max: Vec<f64>,
+    dq_max: Vec<f64>,
     /// null-space posture is taken from the first valid state
     posture_from_initial: bool,
     posture_captured: bool,
@@ -163,7 +168,8 @@ struct Arm {
     gravity_lv: DVector<f64>,
     /// safe-torque damping per joint at the last valid state, min(d_safe, ½ M_ii / h) (n)
     damping_lv: DVector<f64>,
-    /// control torque, safe torque, held torque, blend start, command scratch, last output (n)
+    /// control torque, safe torque (formed in the phases that use it), held torque, blend start,
+    /// command scratch, last output (n)
     tau_ctrl: DVector<f64>,
     tau_safe: DVector<f64>,
     tau_hold: DVector<f64>,
@@ -226,6 +232,15 @@ pub struct MultiArmController {
 type ReferenceState = (ImpedanceState, Vec6, Motion, Quaternion, Quaternion, bool);
 
 impl Arm {
+    /// q ∈ [lower − margin, upper + margin], |q̇| ≤ factor · vmax: the bounds of `validate_inputs`.
+    fn set_input_bounds(&mut self, policy: &FaultPolicy) {
+        for i in 0..self.lower.len() {
+            self.q_min[i] = self.lower[i] - policy.position_margin;
+            self.q_max[i] = self.upper[i] + policy.position_margin;
+            self.dq_max[i] = policy.velocity_factor * self.vmax[i];
+        }
+    }
+
     fn reference_state(&self) -> ReferenceState {
         (
             self.internal.imp.state,
@@ -458,6 +473,9 @@ impl MultiArmController {
                     limits: p.torque_limits.clone(),
                     rate: params.torque_rate,
                 },
+                q_min: vec![0.0; n],
+                q_max: vec![0.0; n],
+                dq_max: vec![0.0; n],
                 lower,
                 upper,
                 vmax,
@@ -485,6 +503,9 @@ impl MultiArmController {
                 warned: 0,
                 model,
             });
+        }
+        for a in arms.iter_mut() {
+            a.set_input_bounds(&params.fault);
         }
         let t = &config.trajectory;
         let waypoints: Vec<Waypoint> = t
@@ -715,6 +736,7 @@ impl MultiArmController {
             a.limits.limits.copy_from(&p.torque_limits);
             a.limits.rate = params.torque_rate;
             a.sensor.set_params(p.sensor, dt);
+            a.set_input_bounds(&params.fault);
         }
         self.params = params.clone();
         Ok(())
@@ -802,9 +824,12 @@ impl MultiArmController {
                     [&ia.dq, &ib.dq],
                     self.lane_torque,
                 );
-                // the states go to their arms at once (no second move through `evaluated`)
-                self.evaluated[k] = Some(ra.map(|ee| a.ee = ee));
-                self.evaluated[k + 1] = Some(rb.map(|ee| b.ee = ee));
+                // the states go to their arms at once, copied once from the returned pair
+                let put = |r: &Result<EndEffectorState, NotPositiveDefinite>, ee: &mut EndEffectorState| {
+                    r.as_ref().map(|s| *ee = *s).map_err(|e| *e)
+                };
+                self.evaluated[k] = Some(put(&ra, &mut a.ee));
+                self.evaluated[k + 1] = Some(put(&rb, &mut b.ee));
             }
         }
         for (k, a) in self.arms.iter_mut().enumerate() {
@@ -840,30 +865,6 @@ impl MultiArmController {
             }
         }
 
-        // safe torque g(q_lv) − d ⊙ q̇, damping only with a usable current velocity (a stale one
-        // would be a constant torque)
-        for (k, a) in self.arms.iter_mut().enumerate() {
-            let (g, d, vmax) = (a.gravity_lv.as_slice(), a.damping_lv.as_slice(), &a.vmax[..]);
-            if a.state_valid {
-                // validated: every q̇ᵢ is finite and plausible
-                let dq = &inputs.arms[k].dq;
-                for (((t, &g), &d), &v) in a.tau_safe.as_mut_slice().iter_mut().zip(g).zip(d).zip(dq) {
-                    *t = g - d * v;
-                }
-                continue;
-            }
-            let dq = inputs.arms.get(k).map(|i| &i.dq[..]).filter(|d| d.len() == a.model.nv);
-            for (i, t) in a.tau_safe.as_mut_slice().iter_mut().enumerate() {
-                let v = dq.map_or(0.0, |d| d[i]);
-                let v = if v.is_finite() && v.abs() <= policy.velocity_factor * vmax[i] {
-                    v
-                } else {
-                    0.0
-                };
-                *t = g[i] - d[i] * v;
-            }
-        }
-
         let event = self.fault.update(cause, &policy, dt);
         match event {
             FaultEvent::Entered => self.on_fault_entered(cause),
@@ -893,26 +894,33 @@ impl MultiArmController {
             }
         }
 
-        // output torque by phase, then limits
+        // output torque by phase, then limits; the safe torque only in the phases that use it
         let phase = self.fault.phase;
         let s = self.fault.blend(&policy, dt);
+        if matches!(phase, FaultPhase::Ramp | FaultPhase::Safe) {
+            self.safe_torques(inputs);
+        }
         for a in self.arms.iter_mut() {
-            match phase {
-                FaultPhase::Normal => a.tau_cmd.copy_from(&a.tau_ctrl),
+            // the phase's command is read where it is (a blend is formed in `tau_cmd`) and limited
+            // straight into `tau_out`, which holds the previous output
+            let cmd = match phase {
+                FaultPhase::Normal => &a.tau_ctrl,
                 FaultPhase::Recovering => {
                     a.tau_cmd.copy_from(&a.tau_from);
                     a.tau_cmd.axpy(s, &a.tau_ctrl, 1.0 - s);
+                    &a.tau_cmd
                 }
-                FaultPhase::Hold => a.tau_cmd.copy_from(&a.tau_hold),
+                FaultPhase::Hold => &a.tau_hold,
                 FaultPhase::Ramp => {
                     a.tau_cmd.copy_from(&a.tau_hold);
                     a.tau_cmd.axpy(s, &a.tau_safe, 1.0 - s);
+                    &a.tau_cmd
                 }
-                FaultPhase::Safe => a.tau_cmd.copy_from(&a.tau_safe),
-            }
-            let prev = if a.has_output { Some(&a.tau_out) } else { None };
-            let rep = a.limits.apply(&mut a.tau_cmd, prev, dt);
-            a.tau_out.copy_from(&a.tau_cmd);
+                FaultPhase::Safe => &a.tau_safe,
+            };
+            let rep = a
+                .limits
+                .apply_into(cmd.as_slice(), a.tau_out.as_mut_slice(), a.has_output, dt);
             a.has_output = true;
             a.saturated = rep.saturated_joint.is_some();
             a.rate_limited = rep.rate_limited;
@@ -940,6 +948,33 @@ impl MultiArmController {
         }
         self.steps += 1;
         self.fill_outputs(out, cause, warnings)
+    }
+
+    /// τ_safe = g(q_lv) − d ⊙ q̇ per arm, with the damping only for a usable current velocity (a
+    /// stale one would be a constant torque).
+    fn safe_torques(&mut self, inputs: &Inputs) {
+        let policy = self.params.fault;
+        for (k, a) in self.arms.iter_mut().enumerate() {
+            let (g, d, vmax) = (a.gravity_lv.as_slice(), a.damping_lv.as_slice(), &a.vmax[..]);
+            if a.state_valid {
+                // validated: every q̇ᵢ is finite and plausible
+                let dq = &inputs.arms[k].dq;
+                for (((t, &g), &d), &v) in a.tau_safe.as_mut_slice().iter_mut().zip(g).zip(d).zip(dq) {
+                    *t = g - d * v;
+                }
+                continue;
+            }
+            let dq = inputs.arms.get(k).map(|i| &i.dq[..]).filter(|d| d.len() == a.model.nv);
+            for (i, t) in a.tau_safe.as_mut_slice().iter_mut().enumerate() {
+                let v = dq.map_or(0.0, |d| d[i]);
+                let v = if v.is_finite() && v.abs() <= policy.velocity_factor * vmax[i] {
+                    v
+                } else {
+                    0.0
+                };
+                *t = g[i] - d[i] * v;
+            }
+        }
     }
 
     /// Checks every input; sets `state_valid` per arm and returns the fault cause bits (0 = valid),
@@ -970,6 +1005,10 @@ impl MultiArmController {
             return cause;
         }
         let wrench_used = self.params.wrench_compensation || self.mode != Mode::Positional;
+        // |f|², |μ|² at most these (finite) are inside the bounds without a square root: the
+        // thresholds of `near` below
+        let fast = |b: f64| (b * b * (1.0 - f64::EPSILON * 4.0)).min(f64::MAX);
+        let (f2_fast, m2_fast) = (fast(policy.max_force), fast(policy.max_moment));
         for (k, (a, inp)) in self.arms.iter_mut().zip(&inputs.arms).enumerate() {
             let n = a.model.nv;
             a.state_valid = false;
@@ -986,13 +1025,12 @@ impl MultiArmController {
                 continue;
             }
             let (lower, upper, vmax) = (&a.lower[..n], &a.upper[..n], &a.vmax[..n]);
-            // one pass without branches; the pass that names the offending element (and decides)
-            // only if it finds something
-            let (margin, factor) = (policy.position_margin, policy.velocity_factor);
+            // one pass without branches over the bounds set with the parameters; the pass that
+            // names the offending element (and decides) only if it finds something
+            let (q_min, q_max, dq_max) = (&a.q_min[..n], &a.q_max[..n], &a.dq_max[..n]);
             let mut all_inside = true;
-            for (((&q, &v), (&lo, &hi)), &vm) in inp.q.iter().zip(&inp.dq).zip(lower.iter().zip(upper)).zip(vmax) {
-                all_inside &=
-                    q.is_finite() & (q >= lo - margin) & (q <= hi + margin) & v.is_finite() & (v.abs() <= factor * vm);
+            for (((&q, &v), (&lo, &hi)), &vm) in inp.q.iter().zip(&inp.dq).zip(q_min.iter().zip(q_max)).zip(dq_max) {
+                all_inside &= q.is_finite() & (q >= lo) & (q <= hi) & v.is_finite() & (v.abs() <= vm);
             }
             let mut ok = true;
             if !all_inside {
@@ -1039,6 +1077,12 @@ impl MultiArmController {
             a.sensor.observe_raw(&inp.wrench);
             if wrench_used {
                 let w = &inp.wrench;
+                let f2 = w[0] * w[0] + w[1] * w[1] + w[2] * w[2];
+                let m2 = w[3] * w[3] + w[4] * w[4] + w[5] * w[5];
+                // finite squared norms below the thresholds need no further look (false for NaN)
+                if f2 <= f2_fast && m2 <= m2_fast {
+                    continue;
+                }
                 if w.iter().any(|x| !x.is_finite()) {
                     note(
                         &mut cause,
@@ -1046,8 +1090,6 @@ impl MultiArmController {
                         format_args!("arm {k}: wrench = {:?} is not finite", w.as_slice()),
                     );
                 } else {
-                    let f2 = w[0] * w[0] + w[1] * w[1] + w[2] * w[2];
-                    let m2 = w[3] * w[3] + w[4] * w[4] + w[5] * w[5];
                     // the square roots only near or past a bound: √x > b needs x > b²(1 − 2⁻⁵⁰)
                     // (or an overflowed x, where b² may overflow too)
                     let near = |x2: f64, b: f64| x2 > b * b * (1.0 - f64::EPSILON * 4.0) || x2 == f64::INFINITY;

@@ -27,7 +27,7 @@
 use super::motion::Motion;
 use super::orientation::{Quaternion, elastic_moment};
 use crate::dynamics::spatial::{Mat3, Vec3, Vec6};
-use nalgebra::{Matrix6, Matrix6x3, SMatrix, Vector6};
+use nalgebra::SMatrix;
 
 /// Mass (inertia), damping and stiffness of a 3-DOF impedance, each symmetric positive
 /// definite (3x3): kg, N.s/m, N/m for translation; kg.m², N.m.s/rad, N.m/rad for rotation.
@@ -39,16 +39,35 @@ pub struct Impedance3 {
 }
 
 /// Exact zero-order-hold discretisation of M ẍ + D ẋ + K x = u over one period.
+///
+/// Φ and Γ are kept as plain column arrays: their products are written out column by column
+/// (the order nalgebra's matrix-vector product sums in), which the compiler maps onto packed
+/// pairs of rows; the generic 6x6 product cost about twice as many instructions.
 #[derive(Clone, Copy, Debug)]
 pub struct ZohDiscretisation {
-    /// state transition e^{A dt} of [x; ẋ], (6x6)
-    phi: Matrix6<f64>,
-    /// input matrix ∫₀^dt e^{A s} ds B of a held u, (6x3)
-    gamma: Matrix6x3<f64>,
+    /// columns of the state transition e^{A dt} of [x; ẋ], (6x6)
+    phi: [[f64; 6]; 6],
+    /// columns of the input matrix ∫₀^dt e^{A s} ds B of a held u, (6x3)
+    gamma: [[f64; 6]; 3],
     /// M⁻¹ (3x3)
     m_inv: Mat3,
     damping: Mat3,
     stiffness: Mat3,
+}
+
+/// y = Σⱼ cⱼ xⱼ over the columns cⱼ, summed in column order (6).
+#[inline(always)]
+fn combine<const C: usize>(cols: &[[f64; 6]; C], x: &[f64; C]) -> [f64; 6] {
+    let mut y = [0.0; 6];
+    for (i, v) in y.iter_mut().enumerate() {
+        *v = cols[0][i] * x[0];
+    }
+    for j in 1..C {
+        for (i, v) in y.iter_mut().enumerate() {
+            *v += cols[j][i] * x[j];
+        }
+    }
+    y
 }
 
 impl ZohDiscretisation {
@@ -67,10 +86,20 @@ impl ZohDiscretisation {
         } else {
             aug.exp()
         };
-        let phi = e.fixed_view::<6, 6>(0, 0).clone_owned();
-        let gamma = e.fixed_view::<6, 3>(0, 6).clone_owned();
-        if phi.iter().chain(gamma.iter()).any(|x| !x.is_finite()) {
+        if e.fixed_view::<6, 9>(0, 0).iter().any(|x| !x.is_finite()) {
             return None;
+        }
+        let mut phi = [[0.0; 6]; 6];
+        let mut gamma = [[0.0; 6]; 3];
+        for (j, c) in phi.iter_mut().enumerate() {
+            for (i, v) in c.iter_mut().enumerate() {
+                *v = e[(i, j)];
+            }
+        }
+        for (j, c) in gamma.iter_mut().enumerate() {
+            for (i, v) in c.iter_mut().enumerate() {
+                *v = e[(i, 6 + j)];
+            }
         }
         Some(Self {
             phi,
@@ -89,22 +118,24 @@ impl ZohDiscretisation {
 
     /// Φ [x; ẋ]: the unforced part of `step`, shared by steps from one state with different inputs (6).
     #[inline]
-    pub fn free(&self, x: &Vec3, dx: &Vec3) -> Vector6<f64> {
-        self.phi * Vector6::new(x.x, x.y, x.z, dx.x, dx.y, dx.z)
+    pub fn free(&self, x: &Vec3, dx: &Vec3) -> [f64; 6] {
+        combine(&self.phi, &[x.x, x.y, x.z, dx.x, dx.y, dx.z])
     }
 
     /// [x; ẋ](t + dt) = `free` + Γ u.
     #[inline]
-    pub fn forced(&self, free: &Vector6<f64>, u: &Vec3) -> (Vec3, Vec3) {
-        let n = free + self.gamma * u;
+    pub fn forced(&self, free: &[f64; 6], u: &Vec3) -> (Vec3, Vec3) {
+        let g = combine(&self.gamma, &[u.x, u.y, u.z]);
+        let n: [f64; 6] = std::array::from_fn(|i| free[i] + g[i]);
         (Vec3::new(n[0], n[1], n[2]), Vec3::new(n[3], n[4], n[5]))
     }
 
     /// x(t + dt) alone: the first three rows of `forced` (3).
     #[inline]
-    pub fn forced_position(&self, free: &Vector6<f64>, u: &Vec3) -> Vec3 {
-        let g = self.gamma.fixed_view::<3, 3>(0, 0);
-        Vec3::new(free[0], free[1], free[2]) + g * u
+    pub fn forced_position(&self, free: &[f64; 6], u: &Vec3) -> Vec3 {
+        let g = &self.gamma;
+        let row = |i: usize| free[i] + (g[0][i] * u.x + g[1][i] * u.y + g[2][i] * u.z);
+        Vec3::new(row(0), row(1), row(2))
     }
 
     /// ẍ = M⁻¹ (u − D ẋ − K x).
@@ -159,6 +190,17 @@ pub struct SixDofImpedance {
     zoh_t: ZohDiscretisation,
     zoh_r: ZohDiscretisation,
     pub state: ImpedanceState,
+    /// K'ε_dr at the Q_dr whose bits are `spring_at` (a step starts from the state at which the
+    /// last one set the accelerations, so its first K'ε is that one), referred to Σ_r (3)
+    spring: Vec3,
+    /// bits of the Q_dr of `spring` (none after construction or new parameters)
+    spring_at: Option<[u64; 4]>,
+}
+
+/// The bits of Q, the key of the elastic-moment cache.
+#[inline]
+fn quat_bits(q: &Quaternion) -> [u64; 4] {
+    [q.eta.to_bits(), q.eps.x.to_bits(), q.eps.y.to_bits(), q.eps.z.to_bits()]
 }
 
 impl SixDofImpedance {
@@ -170,6 +212,8 @@ impl SixDofImpedance {
             translational,
             rotational,
             state: ImpedanceState::default(),
+            spring: Vec3::zeros(),
+            spring_at: None,
         })
     }
 
@@ -183,6 +227,8 @@ impl SixDofImpedance {
             translational,
             rotational,
             state: self.state,
+            spring: Vec3::zeros(),
+            spring_at: None,
         };
         Some(())
     }
@@ -202,6 +248,7 @@ impl SixDofImpedance {
     /// Advances M z̈ + D ż + K z = u_p and M Δω̇ + D Δω + K'ε_dr = u_ε (u_ε referred to Σ_r)
     /// over one period with held inputs, then sets the accelerations at the new state.
     pub fn advance(&mut self, u_p: &Vec3, u_eps: &Vec3) {
+        let spring0 = self.elastic_at_state();
         let s = &mut self.state;
         let (dp, dp_dot) = self.zoh_t.step(&s.dp, &s.dp_dot, u_p);
         s.dp = dp;
@@ -212,26 +259,37 @@ impl SixDofImpedance {
         let phi = s.q_dr.to_rotation_vector();
         // predictor and corrector start from one state: Φ [φ; Δω] once, the predictor's Δω unused
         let free = self.zoh_r.free(&phi, &s.dw);
-        let r0 = elastic_moment(&s.q_dr, k) - k * phi;
+        let r0 = spring0 - k * phi;
         let phi_pred = self.zoh_r.forced_position(&free, &(u_eps - r0));
         let q_pred = Quaternion::from_rotation_vector(&(phi_pred - phi))
             .mul(&s.q_dr)
-            .normalized();
+            .renormalized();
         let r1 = elastic_moment(&q_pred, k) - k * phi_pred;
         let (phi_new, dw) = self.zoh_r.forced(&free, &(u_eps - (r0 + r1) * 0.5));
         s.q_dr = Quaternion::from_rotation_vector(&(phi_new - phi))
             .mul(&s.q_dr)
-            .normalized();
+            .renormalized();
         s.dw = dw;
         self.refresh_accelerations(u_p, u_eps);
     }
 
     /// z̈ = M⁻¹(u_p − D ż − K z), Δω̇ = M⁻¹(u_ε − D Δω − K'ε_dr) at the current state.
     pub fn refresh_accelerations(&mut self, u_p: &Vec3, u_eps: &Vec3) {
+        let spring = self.elastic_at_state();
         let s = &mut self.state;
         s.dp_ddot = self.zoh_t.acceleration(&s.dp, &s.dp_dot, u_p);
-        let spring = elastic_moment(&s.q_dr, &self.rotational.stiffness);
         s.dw_dot = self.zoh_r.acceleration_with_spring(&s.dw, &spring, u_eps);
+    }
+
+    /// K'ε_dr at the current Q_dr, from the cache when Q_dr is bit-identical to its key (3).
+    #[inline]
+    fn elastic_at_state(&mut self) -> Vec3 {
+        let bits = quat_bits(&self.state.q_dr);
+        if self.spring_at != Some(bits) {
+            self.spring = elastic_moment(&self.state.q_dr, &self.rotational.stiffness);
+            self.spring_at = Some(bits);
+        }
+        self.spring
     }
 
     /// Sets the displacement so that the reference coincides with `actual` (pose and twist) for
