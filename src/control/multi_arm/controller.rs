@@ -817,19 +817,17 @@ impl MultiArmController {
                     continue;
                 }
                 let (ia, ib) = (&inputs.arms[k], &inputs.arms[k + 1]);
+                // the states are written into their arms
                 let [ra, rb] = pair.evaluate(
                     [&mut a.kernel, &mut b.kernel],
                     [&a.inner, &b.inner],
                     [&ia.q, &ib.q],
                     [&ia.dq, &ib.dq],
                     self.lane_torque,
+                    [&mut a.ee, &mut b.ee],
                 );
-                // the states go to their arms at once, copied once from the returned pair
-                let put = |r: &Result<EndEffectorState, NotPositiveDefinite>, ee: &mut EndEffectorState| {
-                    r.as_ref().map(|s| *ee = *s).map_err(|e| *e)
-                };
-                self.evaluated[k] = Some(put(&ra, &mut a.ee));
-                self.evaluated[k + 1] = Some(put(&rb, &mut b.ee));
+                self.evaluated[k] = Some(ra);
+                self.evaluated[k + 1] = Some(rb);
             }
         }
         for (k, a) in self.arms.iter_mut().enumerate() {
@@ -855,9 +853,8 @@ impl MultiArmController {
             // explicit damping on a joint of inertia M_ii is stable at the period h only for
             // d < 2 M_ii / h; the safe torque keeps d ≤ ½ M_ii / h
             a.gravity_lv.as_mut_slice().copy_from_slice(a.kernel.gravity_torque());
-            for (i, d) in a.damping_lv.as_mut_slice().iter_mut().enumerate() {
-                *d = policy.safe_damping.min(a.kernel.mass_diagonal(i) * half_over_dt);
-            }
+            a.kernel
+                .capped_mass_diagonal(policy.safe_damping, half_over_dt, a.damping_lv.as_mut_slice());
             if a.posture_from_initial && !a.posture_captured {
                 a.inner.null_space.posture.copy_from_slice(q);
                 self.params.arms[k].posture.copy_from_slice(q);

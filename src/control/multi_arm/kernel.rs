@@ -10,7 +10,7 @@ use super::orientation::Quaternion;
 use crate::dynamics::Model;
 use crate::dynamics::fixed::{EXACT_MAX, FixedArm, NotPositiveDefinite};
 use crate::dynamics::fixed_lanes::{FixedArmPair, L2, V3L, lane6, same_dynamics};
-use crate::dynamics::spatial::{Pose, Vec6};
+use crate::dynamics::spatial::{Pose, Vec3, Vec6};
 use nalgebra::{DVector, Vector6};
 
 /// A frame on a body: its body and its placement in the body frame.
@@ -19,6 +19,8 @@ struct FrameRef {
     body: usize,
     placement: Pose,
     identity: bool,
+    /// the placement only translates (a flange offset)
+    translation_only: bool,
 }
 
 impl FrameRef {
@@ -29,6 +31,7 @@ impl FrameRef {
             body: f.body?,
             placement,
             identity: placement == Pose::IDENTITY,
+            translation_only: placement.rot == Pose::IDENTITY.rot,
         })
     }
 
@@ -37,10 +40,29 @@ impl FrameRef {
         self.on(arm.body_pose(self.body))
     }
 
-    /// The frame's pose given its body's pose `b`.
+    /// The frame's pose given its body's pose `b`: (R R_f, p + R p_f), with R_f = I skipped and the
+    /// zero components of p_f skipped.
     #[inline]
     fn on(&self, b: Pose) -> Pose {
-        if self.identity { b } else { b.compose(&self.placement) }
+        if self.identity {
+            return b;
+        }
+        // R p_f as the sum of its non-zero terms in order (the same sum as the full product)
+        let t = &self.placement.pos;
+        let mut r_t: Option<Vec3> = None;
+        for k in 0..3 {
+            if t[k] != 0.0 {
+                let c = b.rot.column(k) * t[k];
+                r_t = Some(r_t.map_or(c, |s| s + c));
+            }
+        }
+        let pos = r_t.map_or(b.pos, |s| s + b.pos);
+        let rot = if self.translation_only {
+            b.rot
+        } else {
+            b.rot * self.placement.rot
+        };
+        Pose { rot, pos }
     }
 }
 
@@ -414,6 +436,15 @@ impl ArmKernel {
     /// Mᵢᵢ at the last `evaluate`.
     pub fn mass_diagonal(&self, i: usize) -> f64 {
         dispatch!(self, k => k.arm.mass[i][i])
+    }
+
+    /// outᵢ = min(cap, Mᵢᵢ · scale) at the last `evaluate`, (n): one dispatch for all joints.
+    pub fn capped_mass_diagonal(&self, cap: f64, scale: f64, out: &mut [f64]) {
+        dispatch!(self, k => {
+            for (i, d) in out[..k.nv()].iter_mut().enumerate() {
+                *d = cap.min(k.arm.mass[i][i] * scale);
+            }
+        })
     }
 
     /// See [`Kernel::torque`].
@@ -803,7 +834,8 @@ impl LanePair {
         })
     }
 
-    /// `ArmKernel::evaluate` of both arms at once (arm k at `q[k]`, `dq[k]`, with `inner[k]`);
+    /// `ArmKernel::evaluate` of both arms at once (arm k at `q[k]`, `dq[k]`, with `inner[k]`, its
+    /// state into `ee[k]`, left as it was where M is not positive definite);
     /// the kernels must be the pair's (`new`). With `lane_torque` the kernels receive only what
     /// `sensor_pose`, `gravity_torque` and `mass_diagonal` read, and the arms' torques must then
     /// come from [`LanePair::torque`] (which loads the rest where it falls back to one arm at a
@@ -815,20 +847,26 @@ impl LanePair {
         q: [&[f64]; 2],
         dq: [&[f64]; 2],
         lane_torque: bool,
-    ) -> [Result<EndEffectorState, NotPositiveDefinite>; 2] {
+        ee: [&mut EndEffectorState; 2],
+    ) -> [Result<(), NotPositiveDefinite>; 2] {
         let t = lane_torque;
+        let [ea, eb] = ee;
         let [s0, s1] = match (self, kernels) {
             (LanePair::J6(p), [ArmKernel::J6(a), ArmKernel::J6(b)]) => p.evaluate([a, b], q, dq, t),
             (LanePair::J7(p), [ArmKernel::J7(a), ArmKernel::J7(b)]) => p.evaluate([a, b], q, dq, t),
             (LanePair::J8(p), [ArmKernel::J8(a), ArmKernel::J8(b)]) => p.evaluate([a, b], q, dq, t),
             // not the pair's kernels: one at a time
             (_, [a, b]) => {
-                return [a.evaluate(inner[0], q[0], dq[0]), b.evaluate(inner[1], q[1], dq[1])];
+                return [
+                    a.evaluate(inner[0], q[0], dq[0]).map(|e| *ea = e),
+                    b.evaluate(inner[1], q[1], dq[1]).map(|e| *eb = e),
+                ];
             }
         };
+        // written in place (an arm whose M is not positive definite keeps its last state)
         [
-            s0.map(|e| end_effector(inner[0], e)),
-            s1.map(|e| end_effector(inner[1], e)),
+            s0.map(|e| end_effector_into(inner[0], e, ea)),
+            s1.map(|e| end_effector_into(inner[1], e, eb)),
         ]
     }
 }
@@ -873,17 +911,23 @@ impl LanePair {
     }
 }
 
-/// The control frame's state after `InnerLoop::read_end_effector`'s sign rule for the quaternion.
-#[inline]
-fn end_effector(inner: &InnerLoop, (pose, twist, bias): (Pose, Vec6, Vec6)) -> EndEffectorState {
+/// `end_effector` written into `out`.
+#[inline(always)]
+fn end_effector_into(inner: &InnerLoop, (pose, twist, bias): (Pose, Vec6, Vec6), out: &mut EndEffectorState) {
     let mut quat = Quaternion::from_rotation_matrix(&pose.rot);
     if inner.memory_valid {
         quat = quat.aligned_with(&inner.quat_memory);
     }
-    EndEffectorState {
-        pose,
-        quat,
-        twist,
-        bias,
-    }
+    out.pose = pose;
+    out.quat = quat;
+    out.twist = twist;
+    out.bias = bias;
+}
+
+/// The control frame's state after `InnerLoop::read_end_effector`'s sign rule for the quaternion.
+#[inline]
+fn end_effector(inner: &InnerLoop, state: (Pose, Vec6, Vec6)) -> EndEffectorState {
+    let mut out = EndEffectorState::default();
+    end_effector_into(inner, state, &mut out);
+    out
 }
