@@ -18,6 +18,7 @@ use super::linalg::{
 };
 use super::task::{paper_circle, polar_map, rotation_exp, rotation_log, unwrap_near};
 use super::kernel::{DynamicsKernel, PointKinematics};
+use super::pipeline;
 use super::small::{SV_CAP, SmallInputs, SmallKernel, singular_values_warm_small};
 use crate::dynamics::{Data, Model, Vec3, gravity, load_urdf_file};
 use crate::linalg::{cholesky_in_place, cholesky_solve_columns_in_place};
@@ -225,6 +226,8 @@ pub(crate) struct PointRef {
     pub body: Option<usize>,
     /// offset in the frame's axes, m (3)
     pub offset: Vec3,
+    /// the point in its body's coordinates, placement ∘ offset, m (3)
+    pub body_offset: Vec3,
 }
 
 /// End-effector task coordinates, resolved.
@@ -448,7 +451,10 @@ impl MultiPointController {
             let frame = model.frame_id(pc_frame).map_err(|_| {
                 MultiPointError::param(name, pc_frame, format!("must name a frame of robot '{}'", model.name))
             })?;
-            Ok(PointRef { frame, body: model.frames[frame].body, offset: Vec3::new(offset[0], offset[1], offset[2]) })
+            let offset = Vec3::new(offset[0], offset[1], offset[2]);
+            let pl = model.frames[frame].placement;
+            let body_offset = pl.pos + pl.rot * offset;
+            Ok(PointRef { frame, body: model.frames[frame].body, offset, body_offset })
         };
         let ee = resolve(&config.end_effector.frame, config.end_effector.offset, "end_effector.frame")?;
         if ee.body.is_none() {
@@ -934,6 +940,9 @@ impl MultiPointController {
     /// Eq. 3/13: τ = τ_effector (eq. 4) + τ_comp (eq. 5) + τ_add (eq. 16) − (J̄J)ᵀ J_vᵀ F_v; Err on a
     /// numerical failure (the caller then applies the fault policy).
     fn control_law(&mut self, inp: &Inputs, out: &mut Outputs) -> Result<(), FaultInfo> {
+        if let Some(r) = self.fixed_pipeline(inp, out) {
+            return r;
+        }
         let m = self.model.nv;
         let l = self.l;
         let nr = self.n_rows;
@@ -1092,13 +1101,44 @@ impl MultiPointController {
 
     /// φ reference for the first unwrap: the desired angle at this time.
     fn initial_phi_reference(traj: &EndEffectorTrajectory, inp: &Inputs) -> f64 {
-        match traj {
-            EndEffectorTrajectory::Input => inp.x_d[0],
-            EndEffectorTrajectory::Hold => 0.0,
-            EndEffectorTrajectory::PaperCircle { radius, duration, start_angle, start_time } => {
-                paper_circle(inp.time, *radius, *duration, *start_angle, *start_time).0[0]
-            }
+        pipeline::initial_phi_reference(traj, inp)
+    }
+
+    /// The whole law on stack arrays (`pipeline::step`) when the fixed-size law and the fixed-size
+    /// dynamics pass both cover this configuration; None otherwise (the general path runs).
+    #[inline(always)]
+    fn fixed_pipeline(&mut self, inp: &Inputs, out: &mut Outputs) -> Option<Result<(), FaultInfo>> {
+        if !self.uses_fixed_size_law() {
+            return None;
         }
+        let setup = pipeline::Setup {
+            model: &self.model,
+            config: &self.config,
+            ee: &self.ee,
+            task: &self.task,
+            points: &self.points,
+            active_rows: &self.active_rows,
+        };
+        let (t, st) = (&mut self.terms, &mut self.st);
+        let mut jc = [[0.0; SV_CAP]; SV_CAP];
+        let r = match (&mut self.kernel, &self.small) {
+            (DynamicsKernel::Arm3(a), SmallKernel::P3x2x2(law)) => pipeline::step(a, law, &setup, inp, out, t, st, &mut jc),
+            (DynamicsKernel::Arm3(a), SmallKernel::P3x2x1(law)) => pipeline::step(a, law, &setup, inp, out, t, st, &mut jc),
+            (DynamicsKernel::Arm6(a), SmallKernel::P6x2x2(law)) => pipeline::step(a, law, &setup, inp, out, t, st, &mut jc),
+            (DynamicsKernel::Arm7(a), SmallKernel::P7x6x1(law)) => pipeline::step(a, law, &setup, inp, out, t, st, &mut jc),
+            (DynamicsKernel::Arm7(a), SmallKernel::P7x3x1(law)) => pipeline::step(a, law, &setup, inp, out, t, st, &mut jc),
+            _ => return None,
+        };
+        let (mu_min, rows, n_active) = match r {
+            Ok(v) => v,
+            Err(f) => return Some(Err(f)),
+        };
+        near_singular_events(&mut self.st, out, mu_min, 1.0 / self.config.numerics.max_inertia_ratio);
+        if self.terms.tau_unclamped.iter().any(|x| !x.is_finite()) {
+            return Some(Err(FaultInfo { code: FaultCode::NumericalFailure, input: "torque", index: 0 }));
+        }
+        self.classify_rows(&jc, rows, n_active, out);
+        Some(Ok(()))
     }
 
     /// Eqs. 10-11 (virtual arms: X_v, J_v, J̇_v q̇, F_v) and, in multi-point mode, eq. 13's
@@ -1315,6 +1355,11 @@ impl MultiPointController {
             add_row!(t.jacobian, r);
         }
         debug_assert_eq!(row, rows);
+        if small {
+            self.classify_rows(&jc, rows, n_active, out);
+            return;
+        }
+        let s = &mut self.s;
         let k = if self.reference_kernels {
             singular_values(&s.jc, rows, m, &mut s.jc_work, &mut s.sv)
         } else {
@@ -1323,12 +1368,26 @@ impl MultiPointController {
                 self.st.jc_rotation.fill_with_identity();
                 self.st.jc_rotation_rows = rows;
             }
-            if small {
-                singular_values_warm_small(&jc, rows, m, &mut self.st.jc_rotation, &mut s.sv)
-            } else {
-                singular_values_warm(&s.jc, rows, m, &mut s.jc_work, &mut self.st.jc_rotation, &mut s.sv)
-            }
+            singular_values_warm(&s.jc, rows, m, &mut s.jc_work, &mut self.st.jc_rotation, &mut s.sv)
         };
+        self.rank_class_from(k, rows, n_active, out);
+    }
+
+    /// Theorem 1 on a row-normalised J_c already on the stack (`rows` x m, warm-started sweeps).
+    fn classify_rows(&mut self, jc: &[[f64; SV_CAP]; SV_CAP], rows: usize, n_active: usize, out: &mut Outputs) {
+        let m = self.model.nv;
+        if self.st.jc_rotation_rows != rows {
+            self.st.jc_rotation.fill_with_identity();
+            self.st.jc_rotation_rows = rows;
+        }
+        let k = singular_values_warm_small(jc, rows, m, &mut self.st.jc_rotation, &mut self.s.sv);
+        self.rank_class_from(k, rows, n_active, out);
+    }
+
+    /// Rank (σ > tolerance × σ_max over the k values in `s.sv`) and class of J_c; an event on a change.
+    fn rank_class_from(&mut self, k: usize, rows: usize, n_active: usize, out: &mut Outputs) {
+        let m = self.model.nv;
+        let (s, t) = (&mut self.s, &mut self.terms);
         let smax = if k > 0 { s.sv[0] } else { 0.0 };
         let tol = self.config.numerics.rank_tolerance * smax;
         let rank = (0..k).filter(|&i| s.sv[i] > tol).count();

@@ -108,6 +108,7 @@
 pub mod config;
 pub mod controller;
 mod kernel;
+mod pipeline;
 pub mod linalg;
 mod small;
 mod state;

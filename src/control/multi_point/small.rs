@@ -103,32 +103,59 @@ impl<const M: usize, const L: usize, const R: usize> SmallLaw<M, L, R> {
         }
     }
 
-    /// Λ, J̄, N, τ_effector, τ_cancel, the model q̈, τ_add (with the uncovered-direction damping),
-    /// the subtask torque and H's eigenvalues into `t`; returns min eig(Ā) (as
-    /// `lambda_and_projector`). Reads J, J̇q̇, Ẋ, F_e, the desired trajectories, J_v, J̇_v q̇ and F_v
-    /// from `t`.
+    /// The fallback entry (quantities in the controller's buffers): loads `t` and `inp` into a
+    /// [`LawIn`], runs [`SmallLaw::solve`] and writes its results into `t`; returns min eig(Ā).
     pub fn step(&self, inp: &SmallInputs, t: &mut Terms) -> f64 {
-        let chol: [[f64; M]; M] = load(inp.chol);
-        let mut jac = [[0.0; M]; L];
+        let mut x = LawIn::<M, L, R>::zeroed(inp.mu0, inp.nu0, inp.null_damping);
+        for i in 0..M {
+            for j in 0..M {
+                x.chol[i][j] = if j <= i { inp.chol[(i, j)] } else { 0.0 };
+                x.mass[i][j] = inp.mass[(i, j)];
+            }
+            x.chol_inv_diag[i] = 1.0 / x.chol[i][i];
+            x.g_ext[i] = inp.g_ext[i];
+            x.dq[i] = inp.dq[i];
+        }
         for r in 0..L {
             for j in 0..M {
-                jac[r][j] = t.jacobian[(r, j)];
+                x.jac[r][j] = t.jacobian[(r, j)];
             }
+            x.jdot_qdot[r] = t.jdot_qdot[r];
+            x.x_dot[r] = t.x_dot[r];
+            x.f_task[r] = t.f_task[r];
+            x.dx[r] = inp.dx[r];
+            x.dx_d[r] = t.dx_d[r];
+            x.ddx_d[r] = t.ddx_d[r];
         }
-        let mut jv = [[0.0; M]; R];
         for r in 0..R {
             for j in 0..M {
-                jv[r][j] = t.jv[(r, j)];
+                x.jv[r][j] = t.jv[(r, j)];
             }
+            x.jv_dot_qdot[r] = t.jv_dot_qdot[r];
+            x.f_v[r] = t.f_v[r];
+            x.dx_v[r] = inp.dx_v[r];
+            x.dxv_dot[r] = inp.dxv_dot[r];
+            x.ddxv_d[r] = t.ddxv_d[r];
         }
+        let o = self.solve(&x);
+        o.write_terms(t);
+        o.mu_min
+    }
+
+    /// Λ, J̄, N, τ_effector, τ_cancel, the model q̈, τ_add (with the uncovered-direction damping),
+    /// the subtask torque, H's eigenvalues and min eig(Ā) (as `lambda_and_projector`), all from `x`.
+    #[inline(always)]
+    pub fn solve(&self, x: &LawIn<M, L, R>) -> LawOut<M, L, R> {
+        let (chol, inv_d) = (&x.chol, &x.chol_inv_diag);
+        let (jac, jv) = (&x.jac, &x.jv);
         // J̃ᵀ = L⁻¹ Jᵀ (column r of J̃ᵀ = row r of jt), M⁻¹ Jᵀ = L⁻ᵀ J̃ᵀ, D = J̃ J̃ᵀ = J M⁻¹ Jᵀ
-        let mut jt = jac;
+        let mut jt = *jac;
         for r in 0..L {
-            forward(&chol, &mut jt[r]);
+            forward(chol, inv_d, &mut jt[r]);
         }
         let mut minv_jt = jt;
         for r in 0..L {
-            backward_t(&chol, &mut minv_jt[r]);
+            backward_t(chol, inv_d, &mut minv_jt[r]);
         }
         let mut d = [[0.0; L]; L];
         for a in 0..L {
@@ -149,7 +176,7 @@ impl<const M: usize, const L: usize, const R: usize> SmallLaw<M, L, R> {
             for r in 0..L {
                 mu_min = mu_min.min(eig[r]);
             }
-            if mu_min >= inp.mu0 {
+            if mu_min >= x.mu0 {
                 if let Some(inv) = spd_inverse(&d) {
                     lambda = inv;
                     undamped = true;
@@ -163,7 +190,7 @@ impl<const M: usize, const L: usize, const R: usize> SmallLaw<M, L, R> {
             let mut f = [0.0; L];
             for r in 0..L {
                 mu_min = mu_min.min(eig[r]);
-                f[r] = damped_reciprocal(eig[r], inp.mu0);
+                f[r] = damped_reciprocal(eig[r], x.mu0);
             }
             let mut dd = [[0.0; L]; L];
             for i in 0..L {
@@ -203,15 +230,15 @@ impl<const M: usize, const L: usize, const R: usize> SmallLaw<M, L, R> {
         // eq. 4: τ_e = Jᵀ(Λ a − F_e), a = Ẍ_d − M_e⁻¹(B_e dẊ + K_e dX − F_e) − J̇q̇
         let mut t1 = [0.0; L];
         for r in 0..L {
-            let mut acc = -t.f_task[r];
+            let mut acc = -x.f_task[r];
             for k in 0..L {
-                acc += self.be[r][k] * (t.x_dot[k] - t.dx_d[k]) + self.ke[r][k] * inp.dx[k];
+                acc += self.be[r][k] * (x.x_dot[k] - x.dx_d[k]) + self.ke[r][k] * x.dx[k];
             }
             t1[r] = acc;
         }
         let mut a_task = [0.0; L];
         for r in 0..L {
-            let mut acc = t.ddx_d[r] - t.jdot_qdot[r];
+            let mut acc = x.ddx_d[r] - x.jdot_qdot[r];
             for k in 0..L {
                 acc -= self.me_inv[r][k] * t1[k];
             }
@@ -219,42 +246,32 @@ impl<const M: usize, const L: usize, const R: usize> SmallLaw<M, L, R> {
         }
         let mut w_l = [0.0; L];
         for r in 0..L {
-            let mut acc = -t.f_task[r];
+            let mut acc = -x.f_task[r];
             for k in 0..L {
                 acc += lambda[r][k] * a_task[k];
             }
             w_l[r] = acc;
         }
-        let mut g_ext = [0.0; M];
-        let mut dq = [0.0; M];
-        for j in 0..M {
-            g_ext[j] = inp.g_ext[j];
-            dq[j] = inp.dq[j];
-        }
+        let g_ext = x.g_ext;
         // eq. 13 cancellation −Jᵀ(J̄ᵀ g_ext)
         let mut t2 = [0.0; L];
         for r in 0..L {
             t2[r] = dot(&jbar_t[r], &g_ext);
         }
+        let mut tau_effector = [0.0; M];
+        let mut tau_cancel = [0.0; M];
         for j in 0..M {
             let (mut te, mut tc) = (0.0, 0.0);
             for r in 0..L {
                 te += jac[r][j] * w_l[r];
                 tc += jac[r][j] * t2[r];
             }
-            t.tau_effector[j] = te;
-            t.tau_cancel[j] = -tc;
+            tau_effector[j] = te;
+            tau_cancel[j] = -tc;
         }
 
         // model acceleration source (as `model_acceleration` + `null_space_low_rank`)
-        let mut fv = [0.0; R];
-        let mut dxv = [0.0; R];
-        let mut dxv_dot = [0.0; R];
-        for r in 0..R {
-            fv[r] = t.f_v[r];
-            dxv[r] = inp.dx_v[r];
-            dxv_dot[r] = inp.dxv_dot[r];
-        }
+        let (fv, dxv, dxv_dot) = (&x.f_v, &x.dx_v, &x.dxv_dot);
         // g_u = g_ext − J_vᵀ F_v
         let mut g_u = g_ext;
         for j in 0..M {
@@ -276,7 +293,7 @@ impl<const M: usize, const L: usize, const R: usize> SmallLaw<M, L, R> {
         // r₀ = M_v (J_v z + J̇_v q̇ − Ẍ_v^d) + B_v dẊ_v + K_v dX_v − F_v
         let mut rv = [0.0; R];
         for r in 0..R {
-            rv[r] = t.jv_dot_qdot[r] - t.ddxv_d[r] + dot(&jv[r], &z);
+            rv[r] = x.jv_dot_qdot[r] - x.ddxv_d[r] + dot(&jv[r], &z);
         }
         let mut r0 = [0.0; R];
         for a in 0..R {
@@ -295,7 +312,7 @@ impl<const M: usize, const L: usize, const R: usize> SmallLaw<M, L, R> {
             }
             e[j] = acc;
         }
-        forward(&chol, &mut e);
+        forward(chol, inv_d, &mut e);
         // P̃ = I − J̃ᵀ Λ J̃ (symmetric)
         let mut q = [[0.0; L]; M];
         for i in 0..M {
@@ -324,9 +341,9 @@ impl<const M: usize, const L: usize, const R: usize> SmallLaw<M, L, R> {
             bm[i] = -dot(&pt[i], &e);
         }
         // G = L⁻¹ J_vᵀ (rows of gt = columns of G), K = P̃ G, C = K M_v^½ (columns as rows of ct)
-        let mut gt = jv;
+        let mut gt = *jv;
         for r in 0..R {
-            forward(&chol, &mut gt[r]);
+            forward(chol, inv_d, &mut gt[r]);
         }
         let mut kt = [[0.0; M]; R];
         for r in 0..R {
@@ -364,37 +381,38 @@ impl<const M: usize, const L: usize, const R: usize> SmallLaw<M, L, R> {
         // H's eigenvalues, decreasing: the ν (the largest m of them) and zeros
         let mut ratios = [f64::NEG_INFINITY; M];
         for k in 0..R {
-            let x = nu[k];
-            if x <= ratios[M - 1] {
+            let v = nu[k];
+            if v <= ratios[M - 1] {
                 continue;
             }
             let mut i = M - 1;
-            while i > 0 && ratios[i - 1] < x {
+            while i > 0 && ratios[i - 1] < v {
                 ratios[i] = ratios[i - 1];
                 i -= 1;
             }
-            ratios[i] = x;
+            ratios[i] = v;
         }
-        for i in 0..M {
-            t.null_inertia_ratios[i] = if ratios[i] == f64::NEG_INFINITY { 0.0 } else { ratios[i] };
+        for r in ratios.iter_mut() {
+            if *r == f64::NEG_INFINITY {
+                *r = 0.0;
+            }
         }
         // w = C U diag(f(ν)/ν) Uᵀ Cᵀ b, q̈ = J̄ a + L⁻ᵀ w
-        let mut w = low_rank_apply(&ct, &u, &nu, &bm, |x| damped_reciprocal_over(x, inp.nu0));
-        backward_t(&chol, &mut w);
+        let mut w = low_rank_apply(&ct, &u, &nu, &bm, |v| damped_reciprocal_over(v, x.nu0));
+        backward_t(chol, inv_d, &mut w);
         let mut acc_used = [0.0; M];
         for j in 0..M {
             acc_used[j] = z[j] + w[j];
-            t.acc_used[j] = acc_used[j];
         }
         // damping of the uncovered directions: τ_d = −L (P̃ e − C U diag(f(ν)) Uᵀ Cᵀ e), e = L⁻¹ D q̇
         let mut damp = [0.0; M];
-        if inp.null_damping > 0.0 {
+        if x.null_damping > 0.0 {
             let mut ed = [0.0; M];
             for j in 0..M {
-                ed[j] = inp.null_damping * dq[j];
+                ed[j] = x.null_damping * x.dq[j];
             }
-            forward(&chol, &mut ed);
-            let wd = low_rank_apply(&ct, &u, &nu, &ed, |x| damped_reciprocal(x, inp.nu0));
+            forward(chol, inv_d, &mut ed);
+            let wd = low_rank_apply(&ct, &u, &nu, &ed, |v| damped_reciprocal(v, x.nu0));
             let mut pu = [0.0; M];
             for i in 0..M {
                 pu[i] = dot(&pt[i], &ed) - wd[i];
@@ -410,7 +428,7 @@ impl<const M: usize, const L: usize, const R: usize> SmallLaw<M, L, R> {
 
         // eq. 16: τ_add = N(−J_vᵀ r_v + M q̈) + τ_d, r_v = M_v dẌ_v + B_v dẊ_v + K_v dX_v
         for r in 0..R {
-            rv[r] = t.jv_dot_qdot[r] - t.ddxv_d[r] + dot(&jv[r], &acc_used);
+            rv[r] = x.jv_dot_qdot[r] - x.ddxv_d[r] + dot(&jv[r], &acc_used);
         }
         let mut rr = [0.0; R];
         for a in 0..R {
@@ -420,37 +438,140 @@ impl<const M: usize, const L: usize, const R: usize> SmallLaw<M, L, R> {
             }
             rr[a] = acc;
         }
-        let mut y = [0.0; M];
+        let mut subtask = [0.0; M];
         for j in 0..M {
             let mut acc = 0.0;
             for r in 0..R {
                 acc -= jv[r][j] * rr[r];
             }
             for k in 0..M {
-                acc += inp.mass[(j, k)] * acc_used[k];
+                acc += x.mass[j][k] * acc_used[k];
             }
-            y[j] = acc;
-            t.subtask_torque[j] = acc;
+            subtask[j] = acc;
         }
+        let mut tau_add = [0.0; M];
         for i in 0..M {
-            t.tau_add[i] = dot(&proj[i], &y) + damp[i];
+            tau_add[i] = dot(&proj[i], &subtask) + damp[i];
         }
+        LawOut {
+            lambda,
+            jbar_t,
+            proj,
+            tau_effector,
+            tau_cancel,
+            tau_add,
+            acc_used,
+            subtask,
+            null_ratios: ratios,
+            mu_min: mu_min.max(0.0),
+        }
+    }
+}
 
-        // diagnostics
-        for a in 0..L {
-            for b in 0..L {
-                t.lambda[(a, b)] = lambda[a][b];
+/// Per-step quantities the fixed-size law reads, on the stack.
+pub(crate) struct LawIn<const M: usize, const L: usize, const R: usize> {
+    /// L with M = L Lᵀ (zero upper part), M (both triangles), (m x m); 1/Lᵢᵢ, (m)
+    pub chol: [[f64; M]; M],
+    pub mass: [[f64; M]; M],
+    pub chol_inv_diag: [f64; M],
+    /// task Jacobian J, (l x m)
+    pub jac: [[f64; M]; L],
+    /// J̇q̇, Ẋ, F_e, dX, Ẋ_d, Ẍ_d in task coordinates, (l)
+    pub jdot_qdot: [f64; L],
+    pub x_dot: [f64; L],
+    pub f_task: [f64; L],
+    pub dx: [f64; L],
+    pub dx_d: [f64; L],
+    pub ddx_d: [f64; L],
+    /// virtual Jacobian J_v, (n_r x m)
+    pub jv: [[f64; M]; R],
+    /// J̇_v q̇, F_v, dX_v, dẊ_v, Ẍ_v^d, (n_r)
+    pub jv_dot_qdot: [f64; R],
+    pub f_v: [f64; R],
+    pub dx_v: [f64; R],
+    pub dxv_dot: [f64; R],
+    pub ddxv_d: [f64; R],
+    /// g_ext = Σ J_ptᵀ fᵢ + J6ᵀ h_u, q̇, (m)
+    pub g_ext: [f64; M],
+    pub dq: [f64; M],
+    /// 1/max_inertia_ratio, min_null_inertia_ratio, null-space damping D
+    pub mu0: f64,
+    pub nu0: f64,
+    pub null_damping: f64,
+}
+
+impl<const M: usize, const L: usize, const R: usize> LawIn<M, L, R> {
+    pub fn zeroed(mu0: f64, nu0: f64, null_damping: f64) -> Self {
+        LawIn {
+            chol: [[0.0; M]; M],
+            mass: [[0.0; M]; M],
+            chol_inv_diag: [0.0; M],
+            jac: [[0.0; M]; L],
+            jdot_qdot: [0.0; L],
+            x_dot: [0.0; L],
+            f_task: [0.0; L],
+            dx: [0.0; L],
+            dx_d: [0.0; L],
+            ddx_d: [0.0; L],
+            jv: [[0.0; M]; R],
+            jv_dot_qdot: [0.0; R],
+            f_v: [0.0; R],
+            dx_v: [0.0; R],
+            dxv_dot: [0.0; R],
+            ddxv_d: [0.0; R],
+            g_ext: [0.0; M],
+            dq: [0.0; M],
+            mu0,
+            nu0,
+            null_damping,
+        }
+    }
+}
+
+/// Results of [`SmallLaw::solve`].
+pub(crate) struct LawOut<const M: usize, const L: usize, const R: usize> {
+    /// Λ, (l x l); J̄ᵀ, (l x m); N, (m x m)
+    pub lambda: [[f64; L]; L],
+    pub jbar_t: [[f64; M]; L],
+    pub proj: [[f64; M]; M],
+    /// τ_effector, τ_cancel, τ_add, the model q̈, the subtask torque y, H's eigenvalues, (m)
+    pub tau_effector: [f64; M],
+    pub tau_cancel: [f64; M],
+    pub tau_add: [f64; M],
+    pub acc_used: [f64; M],
+    pub subtask: [f64; M],
+    pub null_ratios: [f64; M],
+    /// min eig(Ā) (≥ 0)
+    pub mu_min: f64,
+}
+
+impl<const M: usize, const L: usize, const R: usize> LawOut<M, L, R> {
+    /// The results into the diagnostics (Λ, J̄, N, τ parts, q̈, y, ν).
+    #[inline(always)]
+    pub fn write_terms(&self, t: &mut Terms) {
+        let lam = t.lambda.as_mut_slice();
+        for b in 0..L {
+            for a in 0..L {
+                lam[b * L + a] = self.lambda[a][b];
             }
         }
-        for i in 0..M {
-            for r in 0..L {
-                t.jbar[(i, r)] = jbar_t[r][i];
-            }
-            for j in 0..M {
-                t.projector[(i, j)] = proj[i][j];
+        // column-major: J̄ column r is jbar_t[r]
+        let jb = t.jbar.as_mut_slice();
+        for r in 0..L {
+            jb[r * M..(r + 1) * M].copy_from_slice(&self.jbar_t[r]);
+        }
+        let pr = t.projector.as_mut_slice();
+        for j in 0..M {
+            for i in 0..M {
+                pr[j * M + i] = self.proj[i][j];
             }
         }
-        mu_min.max(0.0)
+        t.tau_effector.as_mut_slice()[..M].copy_from_slice(&self.tau_effector);
+        t.tau_cancel.as_mut_slice()[..M].copy_from_slice(&self.tau_cancel);
+        t.tau_add.as_mut_slice()[..M].copy_from_slice(&self.tau_add);
+        t.acc_used.as_mut_slice()[..M].copy_from_slice(&self.acc_used);
+        t.subtask_torque.as_mut_slice()[..M].copy_from_slice(&self.subtask);
+        t.null_inertia_ratios.as_mut_slice()[..M].copy_from_slice(&self.null_ratios);
     }
 }
 
@@ -463,27 +584,27 @@ fn dot<const N: usize>(a: &[f64; N], b: &[f64; N]) -> f64 {
     s
 }
 
-/// L y = b in place (L lower triangular).
+/// L y = b in place (L lower triangular, `inv_d` = 1/Lᵢᵢ).
 #[inline(always)]
-fn forward<const N: usize>(l: &[[f64; N]; N], b: &mut [f64; N]) {
+fn forward<const N: usize>(l: &[[f64; N]; N], inv_d: &[f64; N], b: &mut [f64; N]) {
     for i in 0..N {
         let mut s = b[i];
         for k in 0..i {
             s -= l[i][k] * b[k];
         }
-        b[i] = s / l[i][i];
+        b[i] = s * inv_d[i];
     }
 }
 
-/// Lᵀ x = b in place (L lower triangular).
+/// Lᵀ x = b in place (L lower triangular, `inv_d` = 1/Lᵢᵢ).
 #[inline(always)]
-fn backward_t<const N: usize>(l: &[[f64; N]; N], b: &mut [f64; N]) {
+fn backward_t<const N: usize>(l: &[[f64; N]; N], inv_d: &[f64; N], b: &mut [f64; N]) {
     for i in (0..N).rev() {
         let mut s = b[i];
         for k in (i + 1)..N {
             s -= l[k][i] * b[k];
         }
-        b[i] = s / l[i][i];
+        b[i] = s * inv_d[i];
     }
 }
 
@@ -519,6 +640,7 @@ fn symmetrize<const N: usize>(a: &mut [[f64; N]; N]) {
 /// A⁻¹ of a symmetric positive-definite A by Cholesky (symmetrised); None if A is not definite.
 fn spd_inverse<const N: usize>(a: &[[f64; N]; N]) -> Option<[[f64; N]; N]> {
     let mut l = [[0.0; N]; N];
+    let mut inv_d = [0.0; N];
     for j in 0..N {
         let mut d = a[j][j];
         for k in 0..j {
@@ -530,6 +652,7 @@ fn spd_inverse<const N: usize>(a: &[[f64; N]; N]) -> Option<[[f64; N]; N]> {
         }
         let d = d.sqrt();
         l[j][j] = d;
+        inv_d[j] = 1.0 / d;
         for i in (j + 1)..N {
             let mut x = a[i][j];
             for k in 0..j {
@@ -542,8 +665,8 @@ fn spd_inverse<const N: usize>(a: &[[f64; N]; N]) -> Option<[[f64; N]; N]> {
     for c in 0..N {
         let mut e = [0.0; N];
         e[c] = 1.0;
-        forward(&l, &mut e);
-        backward_t(&l, &mut e);
+        forward(&l, &inv_d, &mut e);
+        backward_t(&l, &inv_d, &mut e);
         inv[c] = e;
     }
     symmetrize(&mut inv);
