@@ -922,6 +922,9 @@ pub(crate) fn singular_values_warm_small(
     let (r, k) = if rows >= cols { (rows, cols) } else { (cols, rows) };
     assert!(r <= SV_CAP && k <= SV_CAP && rot.nrows() >= k && rot.ncols() >= k && sv.len() >= k);
     let tall = rows >= cols;
+    if (k == 2 || k == 3) && gram_singular_values(a, rows, cols, sv) {
+        return k;
+    }
     macro_rules! shapes {
         ($(($rr:literal, $kk:literal)),*) => {
             match (r, k) {
@@ -931,6 +934,74 @@ pub(crate) fn singular_values_warm_small(
         };
     }
     shapes!((2, 2), (3, 2), (3, 3), (4, 3), (6, 3), (6, 4), (6, 6), (7, 4), (7, 6), (7, 7))
+}
+
+/// Smallest λ_min/λ_max of the Gram matrix for which `gram_singular_values` answers: σ_min ≥
+/// 10^-1.5 σ_max.
+const GRAM_MIN_RATIO: f64 = 1e-3;
+
+/// Singular values of the rows x cols matrix `a` (k = min(rows, cols) = 2 or 3) as σᵢ = √λᵢ of its
+/// k x k Gram matrix G (AᵀA or AAᵀ), the λ in closed form: k = 2 from the mean and half-gap, k = 3
+/// by the trigonometric solution of the characteristic cubic (λ = q + 2p cos(φ + 2πj/3), φ =
+/// acos(det((G − qI)/p)/2)/3). Each λ has an absolute error of a few ε λ_max, i.e. σᵢ one of a few
+/// ε σ_max²/σᵢ; only when λ_min ≥ `GRAM_MIN_RATIO` λ_max (then that is ≤ ~32 · few ε σ_max, below
+/// 10⁻¹³ σ_max) are the values taken (into `sv[..k]`, decreasing, true), else false and the
+/// caller runs Jacobi. The rank test (σ > 10⁻⁶ σ_max by default) is then full rank either way.
+fn gram_singular_values(a: &[[f64; SV_CAP]; SV_CAP], rows: usize, cols: usize, sv: &mut DVector<f64>) -> bool {
+    let tall = rows >= cols;
+    let (k, n) = if tall { (cols, rows) } else { (rows, cols) };
+    // g[i][j] = Σ_x A(x, i) A(x, j) (tall) or Σ_x A(i, x) A(j, x) (wide)
+    let mut g = [[0.0; 3]; 3];
+    for i in 0..k {
+        for j in 0..=i {
+            let mut acc = 0.0;
+            for x in 0..n {
+                acc += if tall { a[x][i] * a[x][j] } else { a[i][x] * a[j][x] };
+            }
+            g[i][j] = acc;
+        }
+    }
+    let mut lam = [0.0; 3];
+    if k == 2 {
+        let (p, q, r) = (g[0][0], g[1][0], g[1][1]);
+        let mean = 0.5 * (p + r);
+        let half = 0.5 * (p - r);
+        let d = (half * half + q * q).sqrt();
+        lam[0] = mean + d;
+        lam[1] = mean - d;
+    } else {
+        let (a00, a11, a22, a01, a02, a12) = (g[0][0], g[1][1], g[2][2], g[1][0], g[2][0], g[2][1]);
+        let p1 = a01 * a01 + a02 * a02 + a12 * a12;
+        let q = (a00 + a11 + a22) / 3.0;
+        let (b00, b11, b22) = (a00 - q, a11 - q, a22 - q);
+        let p2 = b00 * b00 + b11 * b11 + b22 * b22 + 2.0 * p1;
+        if p2 > 0.0 {
+            let p = (p2 / 6.0).sqrt();
+            // det(G − qI)
+            let det = b00 * (b11 * b22 - a12 * a12) - a01 * (a01 * b22 - a12 * a02) + a02 * (a01 * a12 - b11 * a02);
+            let r = (det / (2.0 * p * p * p)).clamp(-1.0, 1.0);
+            let (sn, cs) = crate::dynamics::trig::sin_cos(r.acos() / 3.0);
+            // cos(φ + 2π/3) = −cos φ / 2 − (√3/2) sin φ
+            lam[0] = q + 2.0 * p * cs;
+            lam[2] = q - p * (cs + 3f64.sqrt() * sn);
+            lam[1] = 3.0 * q - lam[0] - lam[2];
+        } else {
+            lam = [q; 3];
+        }
+    }
+    let (lmax, lmin) = (lam[0], lam[k - 1]);
+    #[allow(clippy::neg_cmp_op_on_partial_ord)] // also rejects NaN
+    if !(lmin >= GRAM_MIN_RATIO * lmax && lmax > 0.0 && lmax.is_finite()) {
+        return false;
+    }
+    // λ₂ from the trace can sit a rounding error outside [λ₃, λ₁]
+    if k == 3 {
+        lam[1] = lam[1].clamp(lam[2], lam[0]);
+    }
+    for i in 0..k {
+        sv[i] = lam[i].sqrt();
+    }
+    true
 }
 
 /// Jacobi rotation (c, s, t = s/c) that zeroes γ between columns of squared norms α, β:
