@@ -273,3 +273,85 @@ fn fast_paths_match_reference_after_impedance_changes() {
     assert!(seen.near > 0 && seen.far > 0, "{seen:?}");
     assert!(seen.classes.contains(&RankClass::OverConstrained), "{seen:?}");
 }
+
+/// The stack-array pipeline's input-trajectory branches (end effector and virtual rows from the
+/// inputs) against the reference path: the paper's arm swept through its stretched posture.
+#[test]
+fn fast_paths_match_reference_with_input_trajectories() {
+    let mut cfg = config("MultiPointImpedance.toml");
+    cfg.trajectory.end_effector = EndEffectorTrajectory::Input;
+    cfg.trajectory.virtual_points = VirtualTrajectory::Input;
+    let (mut fast, mut reference) = pair(&cfg);
+    assert!(fast.uses_fixed_size_law());
+    let mut inp = Inputs::new(&fast);
+    let (qa, qb) = ([0.8, -0.4, 0.3], [0.6, 0.4, -0.3]);
+    let steps = 801;
+    let dt = cfg.control_period;
+    let mut seen = Seen::default();
+    for i in 0..steps {
+        let s = i as f64 / (steps - 1) as f64;
+        let time = i as f64 * dt;
+        inp.time = time;
+        for j in 0..3 {
+            inp.q[j] = qa[j] + (qb[j] - qa[j]) * s;
+            inp.dq[j] = (qb[j] - qa[j]) / (steps as f64 * dt);
+        }
+        // (φ, r) about the centre and joint 3's (x, y), moving
+        inp.x_d[0] = 0.2 * (3.0 * time).sin();
+        inp.x_d[1] = 0.25 + 0.01 * time;
+        inp.dx_d[0] = 0.6 * (3.0 * time).cos();
+        inp.dx_d[1] = 0.01;
+        inp.ddx_d[0] = -1.8 * (3.0 * time).sin();
+        inp.xv_d[0] = 0.55 + 0.02 * time;
+        inp.xv_d[1] = 0.30 - 0.01 * time;
+        inp.dxv_d[0] = 0.02;
+        inp.dxv_d[1] = -0.01;
+        inp.ddxv_d[1] = 0.1;
+        inp.virtual_forces[0] = [0.3, -0.2, 0.1];
+        inp.ee_wrench = [0.4, -0.3, 0.2, 0.01, 0.02, -0.01];
+        compare_step(&mut fast, &mut reference, &inp, &mut seen);
+    }
+    eprintln!("input trajectories: {seen:?}");
+    assert!(seen.near > 0 && seen.far > 0, "{seen:?}");
+}
+
+/// Faults on the pipeline's configuration: bad inputs mid-run give the same fault, message,
+/// torque and recovery as the reference path (hold, ramp, resume with the same unwrapped φ).
+#[test]
+fn fast_paths_match_reference_through_faults() {
+    let cfg = config("MultiPointImpedance.toml");
+    let (mut fast, mut reference) = pair(&cfg);
+    let mut inp = Inputs::new(&fast);
+    let q0 = cfg.initial_posture.clone().unwrap();
+    let (mut of, mut or) = (Outputs::new(&fast), Outputs::new(&reference));
+    let mut faults = 0;
+    for i in 0..300 {
+        let time = i as f64 * cfg.control_period;
+        inp.time = time;
+        for j in 0..3 {
+            inp.q[j] = q0[j] + 0.05 * (time * (j + 1) as f64).sin();
+            inp.dq[j] = 0.05 * (j + 1) as f64 * (time * (j + 1) as f64).cos();
+        }
+        inp.virtual_forces[0] = [0.3, -0.2, 0.1];
+        match i {
+            50..=59 => inp.q[1] = f64::NAN,
+            120..=129 => inp.dq[2] = 1e6,
+            200..=209 => inp.virtual_forces[0][1] = f64::INFINITY,
+            _ => {}
+        }
+        fast.step(&inp, &mut of);
+        reference.step(&inp, &mut or);
+        assert_eq!(of.fault, or.fault, "step {i}");
+        let fe: Vec<_> = of.events.iter().copied().collect();
+        let re: Vec<_> = or.events.iter().copied().collect();
+        assert_eq!(format!("{fe:?}"), format!("{re:?}"), "step {i}");
+        assert!(of.tau.iter().all(|t| t.is_finite()), "step {i}");
+        let d = (&of.tau - &or.tau).amax() / (1.0 + or.tau.amax());
+        assert!(d < 1e-9, "step {i}: τ {} vs {}", of.tau, or.tau);
+        assert!((of.x[0] - or.x[0]).abs() < 1e-12, "step {i}: φ");
+        if of.fault != FaultCode::None {
+            faults += 1;
+        }
+    }
+    assert_eq!(faults, 30);
+}
