@@ -642,7 +642,7 @@ impl MultiPointController {
             st,
         };
         c.update_active_rows();
-        c.small = SmallKernel::new((m, l, n_rows), &c.ee_imp, &c.me_sqrt, &c.me_inv, &c.points, &c.vp_imp, &c.mv_sqrt);
+        c.rebuild_small_kernel();
         Ok(c)
     }
 
@@ -735,9 +735,29 @@ impl MultiPointController {
         )?;
         self.vp_imp[point] = imp.clone();
         self.mv_sqrt[point] = psd_sqrt(&imp.inertia);
-        self.small.set_virtual(&self.points, &self.vp_imp, &self.mv_sqrt);
         self.update_active_rows();
+        let n_active = self.active_rows.iter().filter(|&&a| a).count();
+        if self.small.sizes().map(|s| s.2) == Some(n_active) {
+            self.small.set_virtual(&self.points, &self.vp_imp, &self.mv_sqrt, &self.active_rows);
+        } else {
+            self.rebuild_small_kernel();
+        }
         Ok(())
+    }
+
+    /// The fixed-size law for (m, l, active virtual rows), if it is instantiated for them.
+    fn rebuild_small_kernel(&mut self) {
+        let n_active = self.active_rows.iter().filter(|&&a| a).count();
+        self.small = SmallKernel::new(
+            (self.model.nv, self.l, n_active),
+            &self.ee_imp,
+            &self.me_sqrt,
+            &self.me_inv,
+            &self.points,
+            &self.vp_imp,
+            &self.mv_sqrt,
+            &self.active_rows,
+        );
     }
 
     /// A virtual row takes part in J_c when its row of M_v, B_v or K_v is not all zero.
@@ -1206,6 +1226,7 @@ impl MultiPointController {
                 mu0: 1.0 / self.config.numerics.max_inertia_ratio,
                 nu0: self.config.numerics.min_null_inertia_ratio,
                 null_damping: self.config.null_space_damping,
+                active: &self.active_rows,
             };
             return self.small.step(&si, t);
         }

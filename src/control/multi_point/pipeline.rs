@@ -199,9 +199,15 @@ pub(crate) fn step<const M: usize, const L: usize, const R: usize>(
         }
     }
 
-    // ---- virtual points: J_v, J̇_v q̇, X_v, Ẋ_v, F_v (eq. 10); g_ext += Σ J_ptᵀ f
-    let mut xv = [0.0; R];
-    let mut xv_dot = [0.0; R];
+    // ---- virtual points: J_v, J̇_v q̇, X_v, Ẋ_v, F_v (eq. 10) of every row into the outputs and
+    // diagnostics, the active rows (compacted, in row order) into the law; g_ext += Σ J_ptᵀ f
+    let (ox, odx) = (out.x_v.as_mut_slice(), out.dx_v.as_mut_slice());
+    let (t_jv, t_jvdq, t_xv_dot, t_fv) =
+        (&mut t.jv, t.jv_dot_qdot.as_mut_slice(), t.xv_dot.as_mut_slice(), t.f_v.as_mut_slice());
+    let (t_xv_d, t_dxv_d, t_ddxv_d) = (t.xv_d.as_mut_slice(), t.dxv_d.as_mut_slice(), t.ddxv_d.as_mut_slice());
+    let hold = c.config.trajectory.virtual_points == VirtualTrajectory::Hold;
+    let xv_hold = st.xv_hold.as_mut_slice();
+    let mut a = 0;
     for (vp, f) in c.points.iter().zip(&inp.virtual_forces) {
         let k = point_state(arm, c.model, &vp.point);
         for j in 0..M {
@@ -209,34 +215,44 @@ pub(crate) fn step<const M: usize, const L: usize, const R: usize>(
         }
         for (i, d) in vp.dirs.iter().enumerate() {
             let r = vp.row + i;
-            xv[r] = d.dot(&k.pos);
-            xv_dot[r] = d[0] * k.twist[0] + d[1] * k.twist[1] + d[2] * k.twist[2];
-            x.jv_dot_qdot[r] = d[0] * k.bias[0] + d[1] * k.bias[1] + d[2] * k.bias[2];
-            x.f_v[r] = d[0] * f[0] + d[1] * f[1] + d[2] * f[2];
+            let xv = d.dot(&k.pos);
+            let xv_dot = d[0] * k.twist[0] + d[1] * k.twist[1] + d[2] * k.twist[2];
+            let jvdq = d[0] * k.bias[0] + d[1] * k.bias[1] + d[2] * k.bias[2];
+            let fv = d[0] * f[0] + d[1] * f[1] + d[2] * f[2];
+            let mut jrow = [0.0; M];
             for j in 0..M {
-                x.jv[r][j] = d[0] * k.jac[0][j] + d[1] * k.jac[1][j] + d[2] * k.jac[2][j];
+                jrow[j] = d[0] * k.jac[0][j] + d[1] * k.jac[1][j] + d[2] * k.jac[2][j];
+                t_jv[(r, j)] = jrow[j];
+            }
+            let (xv_d, dxv_d, ddxv_d) = if hold {
+                if !st.initialized {
+                    xv_hold[r] = xv;
+                }
+                (xv_hold[r], 0.0, 0.0)
+            } else {
+                (inp.xv_d[r], inp.dxv_d[r], inp.ddxv_d[r])
+            };
+            let (dxv, dxv_dot) = (xv - xv_d, xv_dot - dxv_d);
+            ox[r] = xv;
+            odx[r] = dxv;
+            t_jvdq[r] = jvdq;
+            t_xv_dot[r] = xv_dot;
+            t_fv[r] = fv;
+            t_xv_d[r] = xv_d;
+            t_dxv_d[r] = dxv_d;
+            t_ddxv_d[r] = ddxv_d;
+            if c.active_rows[r] && a < R {
+                x.jv[a] = jrow;
+                x.jv_dot_qdot[a] = jvdq;
+                x.f_v[a] = fv;
+                x.dx_v[a] = dxv;
+                x.dxv_dot[a] = dxv_dot;
+                x.ddxv_d[a] = ddxv_d;
+                a += 1;
             }
         }
     }
-    let mut xv_d = [0.0; R];
-    let mut dxv_d = [0.0; R];
-    match c.config.trajectory.virtual_points {
-        VirtualTrajectory::Hold => {
-            if !st.initialized {
-                st.xv_hold.as_mut_slice()[..R].copy_from_slice(&xv);
-            }
-            xv_d.copy_from_slice(&st.xv_hold.as_slice()[..R]);
-        }
-        VirtualTrajectory::Input => {
-            xv_d.copy_from_slice(&inp.xv_d.as_slice()[..R]);
-            dxv_d.copy_from_slice(&inp.dxv_d.as_slice()[..R]);
-            x.ddxv_d.copy_from_slice(&inp.ddxv_d.as_slice()[..R]);
-        }
-    }
-    for r in 0..R {
-        x.dx_v[r] = xv[r] - xv_d[r];
-        x.dxv_dot[r] = xv_dot[r] - dxv_d[r];
-    }
+    debug_assert_eq!(a, R, "the law is built for the active row count");
 
     // ---- eqs. 4, 6-9, 13, 16, 18
     let o = law.solve(&x);
@@ -255,11 +271,9 @@ pub(crate) fn step<const M: usize, const L: usize, const R: usize>(
         }
         rows += 1;
     };
-    for r in 0..R {
-        if c.active_rows[r] {
-            add_row(&x.jv[r]);
-            n_active += 1;
-        }
+    for r in 0..a {
+        add_row(&x.jv[r]);
+        n_active += 1;
     }
     for r in 0..L {
         add_row(&x.jac[r]);
@@ -268,8 +282,6 @@ pub(crate) fn step<const M: usize, const L: usize, const R: usize>(
     // ---- outputs and diagnostics
     out.x.as_mut_slice()[..L].copy_from_slice(&xo);
     out.dx.as_mut_slice()[..L].copy_from_slice(&x.dx);
-    out.x_v.as_mut_slice()[..R].copy_from_slice(&xv);
-    out.dx_v.as_mut_slice()[..R].copy_from_slice(&x.dx_v);
     let mm = t.mass_matrix.as_mut_slice();
     for j in 0..M {
         // column-major; M symmetric
@@ -281,24 +293,12 @@ pub(crate) fn step<const M: usize, const L: usize, const R: usize>(
             jm[j * L + r] = x.jac[r][j];
         }
     }
-    let jvm = t.jv.as_mut_slice();
-    for j in 0..M {
-        for r in 0..R {
-            jvm[j * R + r] = x.jv[r][j];
-        }
-    }
     t.jdot_qdot.as_mut_slice()[..L].copy_from_slice(&x.jdot_qdot);
     t.x_dot.as_mut_slice()[..L].copy_from_slice(&x.x_dot);
     t.f_task.as_mut_slice()[..L].copy_from_slice(&x.f_task);
     t.x_d.as_mut_slice()[..L].copy_from_slice(&x_d);
     t.dx_d.as_mut_slice()[..L].copy_from_slice(&x.dx_d);
     t.ddx_d.as_mut_slice()[..L].copy_from_slice(&x.ddx_d);
-    t.jv_dot_qdot.as_mut_slice()[..R].copy_from_slice(&x.jv_dot_qdot);
-    t.xv_dot.as_mut_slice()[..R].copy_from_slice(&xv_dot);
-    t.f_v.as_mut_slice()[..R].copy_from_slice(&x.f_v);
-    t.xv_d.as_mut_slice()[..R].copy_from_slice(&xv_d);
-    t.dxv_d.as_mut_slice()[..R].copy_from_slice(&dxv_d);
-    t.ddxv_d.as_mut_slice()[..R].copy_from_slice(&x.ddxv_d);
     t.tau_comp.as_mut_slice()[..M].copy_from_slice(&arm.nle);
     o.write_terms(t);
     let tu = t.tau_unclamped.as_mut_slice();

@@ -24,7 +24,8 @@ pub(crate) struct SmallLaw<const M: usize, const L: usize, const R: usize> {
     me_inv: [[f64; L]; L],
     be: [[f64; L]; L],
     ke: [[f64; L]; L],
-    /// M_v, B_v, K_v, M_v^½ of all virtual rows, block diagonal, (n_r x n_r)
+    /// M_v, B_v, K_v, M_v^½ of the active virtual rows (rows of zero impedance left out: they add
+    /// nothing to eqs. 16 and 18), block diagonal, (n_r x n_r), n_r = number of active rows
     mv: [[f64; R]; R],
     bv: [[f64; R]; R],
     kv: [[f64; R]; R],
@@ -46,6 +47,8 @@ pub(crate) struct SmallInputs<'a> {
     pub mu0: f64,
     pub nu0: f64,
     pub null_damping: f64,
+    /// virtual row takes part (the law's rows), (all rows)
+    pub active: &'a [bool],
 }
 
 fn load<const N: usize>(src: &DMatrix<f64>) -> [[f64; N]; N] {
@@ -66,6 +69,7 @@ impl<const M: usize, const L: usize, const R: usize> SmallLaw<M, L, R> {
         points: &[VirtualPoint],
         imps: &[Impedance],
         mv_sqrt: &[DMatrix<f64>],
+        active: &[bool],
     ) -> Self {
         let mut s = SmallLaw {
             me_sqrt: [[0.0; L]; L],
@@ -78,7 +82,7 @@ impl<const M: usize, const L: usize, const R: usize> SmallLaw<M, L, R> {
             mv_sqrt: [[0.0; R]; R],
         };
         s.set_end_effector(ee, me_sqrt, me_inv);
-        s.set_virtual(points, imps, mv_sqrt);
+        s.set_virtual(points, imps, mv_sqrt, active);
         s
     }
 
@@ -89,17 +93,27 @@ impl<const M: usize, const L: usize, const R: usize> SmallLaw<M, L, R> {
         self.ke = load(&ee.stiffness);
     }
 
-    pub fn set_virtual(&mut self, points: &[VirtualPoint], imps: &[Impedance], mv_sqrt: &[DMatrix<f64>]) {
+    /// The blocks of the active rows (`active`: per virtual row), compacted in row order; an
+    /// inactive row's row and column are zero in M_v, B_v, K_v (symmetric) and in M_v^½.
+    pub fn set_virtual(&mut self, points: &[VirtualPoint], imps: &[Impedance], mv_sqrt: &[DMatrix<f64>], active: &[bool]) {
+        (self.mv, self.bv, self.kv, self.mv_sqrt) = ([[0.0; R]; R], [[0.0; R]; R], [[0.0; R]; R], [[0.0; R]; R]);
+        let mut base = 0;
         for ((vp, imp), sq) in points.iter().zip(imps).zip(mv_sqrt) {
-            for a in 0..vp.rows {
-                for b in 0..vp.rows {
-                    let (ra, rb) = (vp.row + a, vp.row + b);
-                    self.mv[ra][rb] = imp.inertia[(a, b)];
-                    self.bv[ra][rb] = imp.damping[(a, b)];
-                    self.kv[ra][rb] = imp.stiffness[(a, b)];
-                    self.mv_sqrt[ra][rb] = sq[(a, b)];
+            let mut ia = base;
+            for a in (0..vp.rows).filter(|&a| active[vp.row + a]) {
+                let mut ib = base;
+                for b in (0..vp.rows).filter(|&b| active[vp.row + b]) {
+                    if ia < R && ib < R {
+                        self.mv[ia][ib] = imp.inertia[(a, b)];
+                        self.bv[ia][ib] = imp.damping[(a, b)];
+                        self.kv[ia][ib] = imp.stiffness[(a, b)];
+                        self.mv_sqrt[ia][ib] = sq[(a, b)];
+                    }
+                    ib += 1;
                 }
+                ia += 1;
             }
+            base = ia;
         }
     }
 
@@ -127,15 +141,17 @@ impl<const M: usize, const L: usize, const R: usize> SmallLaw<M, L, R> {
             x.dx_d[r] = t.dx_d[r];
             x.ddx_d[r] = t.ddx_d[r];
         }
-        for r in 0..R {
+        let mut a = 0;
+        for r in (0..inp.active.len()).filter(|&r| inp.active[r]).take(R) {
             for j in 0..M {
-                x.jv[r][j] = t.jv[(r, j)];
+                x.jv[a][j] = t.jv[(r, j)];
             }
-            x.jv_dot_qdot[r] = t.jv_dot_qdot[r];
-            x.f_v[r] = t.f_v[r];
-            x.dx_v[r] = inp.dx_v[r];
-            x.dxv_dot[r] = inp.dxv_dot[r];
-            x.ddxv_d[r] = t.ddxv_d[r];
+            x.jv_dot_qdot[a] = t.jv_dot_qdot[r];
+            x.f_v[a] = t.f_v[r];
+            x.dx_v[a] = inp.dx_v[r];
+            x.dxv_dot[a] = inp.dxv_dot[r];
+            x.ddxv_d[a] = t.ddxv_d[r];
+            a += 1;
         }
         let o = self.solve(&x);
         o.write_terms(t);
@@ -1254,7 +1270,8 @@ fn singular_values_warm_dyn(
     k
 }
 
-/// The fixed-size law for the sizes it is instantiated for (m, l, n_r); `None` otherwise.
+/// The fixed-size law for the sizes it is instantiated for (m, l, n_r active virtual rows);
+/// `None` otherwise.
 #[derive(Clone, Debug)]
 pub(crate) enum SmallKernel {
     None,
@@ -1287,10 +1304,11 @@ impl SmallKernel {
         points: &[VirtualPoint],
         imps: &[Impedance],
         mv_sqrt: &[DMatrix<f64>],
+        active: &[bool],
     ) -> Self {
         macro_rules! mk {
             ($v:ident) => {
-                SmallKernel::$v(Box::new(SmallLaw::new(ee, me_sqrt, me_inv, points, imps, mv_sqrt)))
+                SmallKernel::$v(Box::new(SmallLaw::new(ee, me_sqrt, me_inv, points, imps, mv_sqrt, active)))
             };
         }
         match sizes {
@@ -1311,8 +1329,16 @@ impl SmallKernel {
         each_small!(self, law => law.set_end_effector(ee, me_sqrt, me_inv), ())
     }
 
-    pub fn set_virtual(&mut self, points: &[VirtualPoint], imps: &[Impedance], mv_sqrt: &[DMatrix<f64>]) {
-        each_small!(self, law => law.set_virtual(points, imps, mv_sqrt), ())
+    pub fn set_virtual(&mut self, points: &[VirtualPoint], imps: &[Impedance], mv_sqrt: &[DMatrix<f64>], active: &[bool]) {
+        each_small!(self, law => law.set_virtual(points, imps, mv_sqrt, active), ())
+    }
+
+    /// (m, l, n_r) the law is built for (n_r: active virtual rows).
+    pub fn sizes(&self) -> Option<(usize, usize, usize)> {
+        fn of<const M: usize, const L: usize, const R: usize>(_: &SmallLaw<M, L, R>) -> (usize, usize, usize) {
+            (M, L, R)
+        }
+        each_small!(self, law => Some(of(law)), None)
     }
 
     /// `SmallLaw::step`; None when no size matches.
