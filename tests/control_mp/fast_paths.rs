@@ -135,7 +135,7 @@ fn planar6(points: &[(&str, &str, [f64; 3])], extra: &str) -> MultiPointConfig {
 fn fast_paths_match_reference_on_the_paper_circle() {
     let cfg = config("MultiPointImpedance.toml");
     let q0 = cfg.initial_posture.clone().unwrap();
-    assert!(controller(&cfg).uses_fixed_size_law(), "the paper's sizes (3, 2, 2) have the fixed-size law");
+    assert!(controller(&cfg).uses_fixed_size_law(), "the paper's sizes (3, 2, 1 active row) have the fixed-size law");
     let seen = closed_loop(&cfg, &q0, 2000, &no_loads(1));
     eprintln!("paper circle: {seen:?}");
     assert_eq!(seen.steps, 2000);
@@ -284,6 +284,9 @@ fn fast_paths_match_reference_with_input_trajectories() {
     let (mut fast, mut reference) = pair(&cfg);
     assert!(fast.uses_fixed_size_law());
     let mut inp = Inputs::new(&fast);
+    // the same arm with the hold trajectories, for the posture's own task coordinates
+    let mut probe = controller(&config("MultiPointImpedance.toml"));
+    let mut probe_out = Outputs::new(&probe);
     let (qa, qb) = ([0.8, -0.4, 0.3], [0.6, 0.4, -0.3]);
     let steps = 801;
     let dt = cfg.control_period;
@@ -296,23 +299,26 @@ fn fast_paths_match_reference_with_input_trajectories() {
             inp.q[j] = qa[j] + (qb[j] - qa[j]) * s;
             inp.dq[j] = (qb[j] - qa[j]) / (steps as f64 * dt);
         }
-        // (φ, r) about the centre and joint 3's (x, y), moving
-        inp.x_d[0] = 0.2 * (3.0 * time).sin();
-        inp.x_d[1] = 0.25 + 0.01 * time;
-        inp.dx_d[0] = 0.6 * (3.0 * time).cos();
+        inp.virtual_forces[0] = [0.3, -0.2, 0.1];
+        inp.ee_wrench = [0.4, -0.3, 0.2, 0.01, 0.02, -0.01];
+        // desired (φ, r) and joint-3 (x, y) a few mm / mrad off the posture's own, moving
+        probe.step(&inp, &mut probe_out);
+        let wobble = (3.0 * time).sin();
+        inp.x_d[0] = probe_out.x[0] + 0.01 * wobble;
+        inp.x_d[1] = probe_out.x[1] - 0.004;
+        inp.dx_d[0] = 0.03 * (3.0 * time).cos();
         inp.dx_d[1] = 0.01;
-        inp.ddx_d[0] = -1.8 * (3.0 * time).sin();
-        inp.xv_d[0] = 0.55 + 0.02 * time;
-        inp.xv_d[1] = 0.30 - 0.01 * time;
+        inp.ddx_d[0] = -0.09 * wobble;
+        inp.xv_d[0] = probe_out.x_v[0] + 0.003;
+        inp.xv_d[1] = probe_out.x_v[1] - 0.002 * wobble;
         inp.dxv_d[0] = 0.02;
         inp.dxv_d[1] = -0.01;
         inp.ddxv_d[1] = 0.1;
-        inp.virtual_forces[0] = [0.3, -0.2, 0.1];
-        inp.ee_wrench = [0.4, -0.3, 0.2, 0.01, 0.02, -0.01];
         compare_step(&mut fast, &mut reference, &inp, &mut seen);
     }
     eprintln!("input trajectories: {seen:?}");
     assert!(seen.near > 0 && seen.far > 0, "{seen:?}");
+    assert!(seen.max_tau_rel > 0.0, "the two paths are different computations (no saturation)");
 }
 
 /// Faults on the pipeline's configuration: bad inputs mid-run give the same fault, message,

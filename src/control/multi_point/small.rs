@@ -654,7 +654,24 @@ fn symmetrize<const N: usize>(a: &mut [[f64; N]; N]) {
 }
 
 /// A⁻¹ of a symmetric positive-definite A by Cholesky (symmetrised); None if A is not definite.
+/// N = 2: [[d, −b], [−b, a]] / (ad − b²), definite iff a > 0 and ad − b² > 0 (the two Cholesky
+/// pivots are a and (ad − b²)/a).
 fn spd_inverse<const N: usize>(a: &[[f64; N]; N]) -> Option<[[f64; N]; N]> {
+    if N == 2 {
+        let (p, q, r) = (a[0][0], 0.5 * (a[0][1] + a[1][0]), a[1][1]);
+        let det = p * r - q * q;
+        #[allow(clippy::neg_cmp_op_on_partial_ord)] // also rejects NaN
+        if !(p > 0.0 && det > 0.0) || !p.is_finite() || !det.is_finite() {
+            return None;
+        }
+        let inv = 1.0 / det;
+        let mut out = [[0.0; N]; N];
+        out[0][0] = r * inv;
+        out[1][1] = p * inv;
+        out[0][1] = -q * inv;
+        out[1][0] = -q * inv;
+        return Some(out);
+    }
     let mut l = [[0.0; N]; N];
     let mut inv_d = [0.0; N];
     for j in 0..N {

@@ -26,16 +26,18 @@ pub fn polar_map(centre: [f64; 2], p: [f64; 2], v: [f64; 2], r_min: f64) -> Pola
     let (dx, dy) = (p[0] - centre[0], p[1] - centre[1]);
     let r_true = (dx * dx + dy * dy).sqrt();
     let r = r_true.max(r_min);
-    let r2 = r * r;
+    // one division: 1/r, 1/r² (the products differ from the quotients by rounding only)
+    let inv_r = 1.0 / r;
+    let inv_r2 = inv_r * inv_r;
     let cross = dx * v[1] - dy * v[0];
     let dot = dx * v[0] + dy * v[1];
     PolarMap {
         phi_wrapped: dy.atan2(dx),
         r: r_true,
-        jac: [[-dy / r2, dx / r2], [dx / r, dy / r]],
-        jdot_xdot: [-2.0 * cross * dot / (r2 * r2), cross * cross / (r2 * r)],
+        jac: [[-dy * inv_r2, dx * inv_r2], [dx * inv_r, dy * inv_r]],
+        jdot_xdot: [-2.0 * cross * dot * (inv_r2 * inv_r2), cross * cross * (inv_r2 * inv_r)],
         // F_polar = J_p⁻ᵀ F_cart = [d × F (moment about the centre); d·F / r (radial force)]
-        inv_t: [[-dy, dx], [dx / r, dy / r]],
+        inv_t: [[-dy, dx], [dx * inv_r, dy * inv_r]],
     }
 }
 
