@@ -811,20 +811,18 @@ impl MultiPointController {
     /// factor × velocity limit.
     fn check_inputs(&self, inp: &Inputs) -> Option<FaultInfo> {
         let (m, l, nr) = (self.model.nv, self.l, self.n_rows);
-        let sizes: [(&'static str, usize, usize); 10] = [
-            ("q", inp.q.len(), m),
-            ("dq", inp.dq.len(), m),
-            ("ddq", inp.ddq.len(), m),
-            ("virtual_forces", inp.virtual_forces.len(), self.points.len()),
-            ("x_d", inp.x_d.len(), l),
-            ("dx_d", inp.dx_d.len(), l),
-            ("ddx_d", inp.ddx_d.len(), l),
-            ("xv_d", inp.xv_d.len(), nr),
-            ("dxv_d", inp.dxv_d.len(), nr),
-            ("ddxv_d", inp.ddxv_d.len(), nr),
-        ];
-        if let Some(&(input, got, _)) = sizes.iter().find(|(_, got, want)| got != want) {
-            return Some(FaultInfo { code: FaultCode::InputSize, input, index: got });
+        let sized = inp.q.len() == m
+            && inp.dq.len() == m
+            && inp.ddq.len() == m
+            && inp.virtual_forces.len() == self.points.len()
+            && inp.x_d.len() == l
+            && inp.dx_d.len() == l
+            && inp.ddx_d.len() == l
+            && inp.xv_d.len() == nr
+            && inp.dxv_d.len() == nr
+            && inp.ddxv_d.len() == nr;
+        if !sized {
+            return Some(self.input_size_fault(inp));
         }
         // one branch-free pass over every input (a superset of what is checked below): only when
         // something is NaN or ±∞ is the first offending element searched for
@@ -842,6 +840,27 @@ impl MultiPointController {
             }
         }
         None
+    }
+
+    /// The first input of the wrong length (`check_inputs` found one).
+    #[cold]
+    #[inline(never)]
+    fn input_size_fault(&self, inp: &Inputs) -> FaultInfo {
+        let (m, l, nr) = (self.model.nv, self.l, self.n_rows);
+        let sizes: [(&'static str, usize, usize); 10] = [
+            ("q", inp.q.len(), m),
+            ("dq", inp.dq.len(), m),
+            ("ddq", inp.ddq.len(), m),
+            ("virtual_forces", inp.virtual_forces.len(), self.points.len()),
+            ("x_d", inp.x_d.len(), l),
+            ("dx_d", inp.dx_d.len(), l),
+            ("ddx_d", inp.ddx_d.len(), l),
+            ("xv_d", inp.xv_d.len(), nr),
+            ("dxv_d", inp.dxv_d.len(), nr),
+            ("ddxv_d", inp.ddxv_d.len(), nr),
+        ];
+        let (input, got, _) = sizes.iter().copied().find(|(_, got, want)| got != want).unwrap_or(("q", m, m));
+        FaultInfo { code: FaultCode::InputSize, input, index: got }
     }
 
     /// First non-finite input the configuration reads (time, q, q̇, wrench, virtual forces, then
