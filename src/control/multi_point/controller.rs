@@ -831,11 +831,12 @@ impl MultiPointController {
                 return Some(f);
             }
         }
-        for i in 0..self.model.nv {
-            if inp.q[i] < self.q_lower[i] || inp.q[i] > self.q_upper[i] {
+        let limits = self.q_lower.iter().zip(self.q_upper.iter()).zip(self.v_limit.iter());
+        for (i, ((q, dq), ((lo, hi), vmax))) in inp.q.iter().zip(inp.dq.iter()).zip(limits).enumerate() {
+            if q < lo || q > hi {
                 return Some(FaultInfo { code: FaultCode::JointPositionOutOfRange, input: "q", index: i });
             }
-            if inp.dq[i].abs() > self.v_limit[i] {
+            if dq.abs() > *vmax {
                 return Some(FaultInfo { code: FaultCode::JointVelocityOutOfRange, input: "dq", index: i });
             }
         }
@@ -1428,13 +1429,13 @@ impl MultiPointController {
     fn rank_class_from(&mut self, k: usize, rows: usize, n_active: usize, out: &mut Outputs) {
         let m = self.model.nv;
         let (s, t) = (&mut self.s, &mut self.terms);
-        let smax = if k > 0 { s.sv[0] } else { 0.0 };
+        let sv = &s.sv.as_slice()[..k];
+        let smax = sv.first().copied().unwrap_or(0.0);
         let tol = self.config.numerics.rank_tolerance * smax;
-        let rank = (0..k).filter(|&i| s.sv[i] > tol).count();
-        t.jc_singular_values.fill(0.0);
-        for i in 0..k {
-            t.jc_singular_values[i] = s.sv[i];
-        }
+        let rank = sv.iter().filter(|&&x| x > tol).count();
+        let out_sv = t.jc_singular_values.as_mut_slice();
+        out_sv[..k].copy_from_slice(sv);
+        out_sv[k..].fill(0.0);
         let class = if n_active == 0 {
             RankClass::NoSubTask
         } else if rank < rows.min(m) {

@@ -955,7 +955,16 @@ pub(crate) fn singular_values_warm_small(
     let (r, k) = if rows >= cols { (rows, cols) } else { (cols, rows) };
     assert!(r <= SV_CAP && k <= SV_CAP && rot.nrows() >= k && rot.ncols() >= k && sv.len() >= k);
     let tall = rows >= cols;
-    if (k == 2 || k == 3) && gram_singular_values(a, rows, cols, sv) {
+    let gram = match (r, k) {
+        (2, 2) => gram_singular_values::<2, 2>(a, tall, sv),
+        (3, 2) => gram_singular_values::<2, 3>(a, tall, sv),
+        (3, 3) => gram_singular_values::<3, 3>(a, tall, sv),
+        (4, 3) => gram_singular_values::<3, 4>(a, tall, sv),
+        (r, 2) => gram_singular_values_dyn::<2>(a, tall, r, sv),
+        (r, 3) => gram_singular_values_dyn::<3>(a, tall, r, sv),
+        _ => false,
+    };
+    if gram {
         return k;
     }
     macro_rules! shapes {
@@ -980,18 +989,46 @@ const GRAM_MIN_RATIO: f64 = 1e-3;
 /// ε σ_max²/σᵢ; only when λ_min ≥ `GRAM_MIN_RATIO` λ_max (then that is ≤ ~32 · few ε σ_max, below
 /// 10⁻¹³ σ_max) are the values taken (into `sv[..k]`, decreasing, true), else false and the
 /// caller runs Jacobi. The rank test (σ > 10⁻⁶ σ_max by default) is then full rank either way.
-fn gram_singular_values(a: &[[f64; SV_CAP]; SV_CAP], rows: usize, cols: usize, sv: &mut DVector<f64>) -> bool {
-    let tall = rows >= cols;
-    let (k, n) = if tall { (cols, rows) } else { (rows, cols) };
+/// K = min(rows, cols), N = max(rows, cols) at compile time (`tall`: rows ≥ cols).
+#[inline(always)]
+fn gram_singular_values<const K: usize, const N: usize>(
+    a: &[[f64; SV_CAP]; SV_CAP],
+    tall: bool,
+    sv: &mut DVector<f64>,
+) -> bool {
+    gram_singular_values_dyn::<K>(a, tall, N, sv)
+}
+
+/// `gram_singular_values` with the long side n at run time.
+#[inline(always)]
+fn gram_singular_values_dyn<const K: usize>(
+    a: &[[f64; SV_CAP]; SV_CAP],
+    tall: bool,
+    n: usize,
+    sv: &mut DVector<f64>,
+) -> bool {
+    let k = K;
     // g[i][j] = Σ_x A(x, i) A(x, j) (tall) or Σ_x A(i, x) A(j, x) (wide)
     let mut g = [[0.0; 3]; 3];
-    for i in 0..k {
-        for j in 0..=i {
-            let mut acc = 0.0;
-            for x in 0..n {
-                acc += if tall { a[x][i] * a[x][j] } else { a[i][x] * a[j][x] };
+    if tall {
+        for i in 0..K {
+            for j in 0..=i {
+                let mut acc = 0.0;
+                for x in 0..n.min(SV_CAP) {
+                    acc += a[x][i] * a[x][j];
+                }
+                g[i][j] = acc;
             }
-            g[i][j] = acc;
+        }
+    } else {
+        for i in 0..K {
+            for j in 0..=i {
+                let mut acc = 0.0;
+                for x in 0..n.min(SV_CAP) {
+                    acc += a[i][x] * a[j][x];
+                }
+                g[i][j] = acc;
+            }
         }
     }
     let mut lam = [0.0; 3];
@@ -1031,8 +1068,9 @@ fn gram_singular_values(a: &[[f64; SV_CAP]; SV_CAP], rows: usize, cols: usize, s
     if k == 3 {
         lam[1] = lam[1].clamp(lam[2], lam[0]);
     }
+    let out = &mut sv.as_mut_slice()[..k];
     for i in 0..k {
-        sv[i] = lam[i].sqrt();
+        out[i] = lam[i].sqrt();
     }
     true
 }
