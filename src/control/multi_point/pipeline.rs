@@ -282,12 +282,12 @@ pub(crate) fn step<const M: usize, const L: usize, const R: usize>(
     // ---- outputs and diagnostics
     out.x.as_mut_slice()[..L].copy_from_slice(&xo);
     out.dx.as_mut_slice()[..L].copy_from_slice(&x.dx);
-    let mm = t.mass_matrix.as_mut_slice();
+    let mm = &mut t.mass_matrix.as_mut_slice()[..M * M];
     for j in 0..M {
         // column-major; M symmetric
         mm[j * M..(j + 1) * M].copy_from_slice(&x.mass[j]);
     }
-    let jm = t.jacobian.as_mut_slice();
+    let jm = &mut t.jacobian.as_mut_slice()[..L * M];
     for j in 0..M {
         for r in 0..L {
             jm[j * L + r] = x.jac[r][j];
@@ -301,7 +301,7 @@ pub(crate) fn step<const M: usize, const L: usize, const R: usize>(
     t.ddx_d.as_mut_slice()[..L].copy_from_slice(&x.ddx_d);
     t.tau_comp.as_mut_slice()[..M].copy_from_slice(&arm.nle);
     o.write_terms(t);
-    let tu = t.tau_unclamped.as_mut_slice();
+    let tu = &mut t.tau_unclamped.as_mut_slice()[..M];
     for j in 0..M {
         tu[j] = o.tau_effector[j] + arm.nle[j] + o.tau_add[j] + o.tau_cancel[j];
     }

@@ -565,18 +565,18 @@ impl<const M: usize, const L: usize, const R: usize> LawOut<M, L, R> {
     /// The results into the diagnostics (Λ, J̄, N, τ parts, q̈, y, ν).
     #[inline(always)]
     pub fn write_terms(&self, t: &mut Terms) {
-        let lam = t.lambda.as_mut_slice();
+        let lam = &mut t.lambda.as_mut_slice()[..L * L];
         for b in 0..L {
             for a in 0..L {
                 lam[b * L + a] = self.lambda[a][b];
             }
         }
         // column-major: J̄ column r is jbar_t[r]
-        let jb = t.jbar.as_mut_slice();
+        let jb = &mut t.jbar.as_mut_slice()[..M * L];
         for r in 0..L {
             jb[r * M..(r + 1) * M].copy_from_slice(&self.jbar_t[r]);
         }
-        let pr = t.projector.as_mut_slice();
+        let pr = &mut t.projector.as_mut_slice()[..M * M];
         for j in 0..M {
             for i in 0..M {
                 pr[j * M + i] = self.proj[i][j];
