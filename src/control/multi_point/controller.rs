@@ -788,17 +788,16 @@ impl MultiPointController {
                     out.events.push(ControllerEvent::FaultCleared);
                 }
                 let mut sat = false;
-                for i in 0..self.model.nv {
-                    let t = self.terms.tau_unclamped[i];
-                    let lim = self.torque_limit[i];
+                let (unclamped, limits) = (self.terms.tau_unclamped.as_slice(), self.torque_limit.as_slice());
+                for ((tau, &t), &lim) in out.tau.as_mut_slice().iter_mut().zip(unclamped).zip(limits) {
                     let c = t.clamp(-lim, lim);
                     sat |= c != t;
-                    out.tau[i] = c;
+                    *tau = c;
                 }
                 out.saturated = sat;
                 out.fault = FaultCode::None;
-                self.st.last_tau.copy_from(&out.tau);
-                self.st.last_q.copy_from(&inp.q);
+                self.st.last_tau.as_mut_slice().copy_from_slice(out.tau.as_slice());
+                self.st.last_q.as_mut_slice().copy_from_slice(inp.q.as_slice());
                 self.st.have_last = true;
                 self.st.initialized = true;
             }
@@ -831,8 +830,10 @@ impl MultiPointController {
                 return Some(f);
             }
         }
-        let limits = self.q_lower.iter().zip(self.q_upper.iter()).zip(self.v_limit.iter());
-        for (i, ((q, dq), ((lo, hi), vmax))) in inp.q.iter().zip(inp.dq.iter()).zip(limits).enumerate() {
+        // slice iterators (nalgebra's own iterators handle strides and are slower)
+        let limits = self.q_lower.as_slice().iter().zip(self.q_upper.as_slice()).zip(self.v_limit.as_slice());
+        let states = inp.q.as_slice().iter().zip(inp.dq.as_slice());
+        for (i, ((q, dq), ((lo, hi), vmax))) in states.zip(limits).enumerate() {
             if q < lo || q > hi {
                 return Some(FaultInfo { code: FaultCode::JointPositionOutOfRange, input: "q", index: i });
             }
@@ -1174,7 +1175,7 @@ impl MultiPointController {
             Err(f) => return Some(Err(f)),
         };
         near_singular_events(&mut self.st, out, mu_min, 1.0 / self.config.numerics.max_inertia_ratio);
-        if self.terms.tau_unclamped.iter().any(|x| !x.is_finite()) {
+        if self.terms.tau_unclamped.as_slice().iter().any(|x| !x.is_finite()) {
             return Some(Err(FaultInfo { code: FaultCode::NumericalFailure, input: "torque", index: 0 }));
         }
         self.classify_rows(&jc, rows, n_active, out);

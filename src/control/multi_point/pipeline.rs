@@ -180,11 +180,10 @@ pub(crate) fn step<const M: usize, const L: usize, const R: usize>(
         }
         EndEffectorTrajectory::PaperCircle { radius, duration, start_angle, start_time } => {
             let (xc, dxc, ddxc) = paper_circle(inp.time, *radius, *duration, *start_angle, *start_time);
-            for r in 0..2.min(L) {
-                x_d[r] = xc[r];
-                x.dx_d[r] = dxc[r];
-                x.ddx_d[r] = ddxc[r];
-            }
+            let n = 2.min(L);
+            x_d[..n].copy_from_slice(&xc[..n]);
+            x.dx_d[..n].copy_from_slice(&dxc[..n]);
+            x.ddx_d[..n].copy_from_slice(&ddxc[..n]);
         }
     }
     for r in 0..L {

@@ -99,21 +99,18 @@ impl<const M: usize, const L: usize, const R: usize> SmallLaw<M, L, R> {
         (self.mv, self.bv, self.kv, self.mv_sqrt) = ([[0.0; R]; R], [[0.0; R]; R], [[0.0; R]; R], [[0.0; R]; R]);
         let mut base = 0;
         for ((vp, imp), sq) in points.iter().zip(imps).zip(mv_sqrt) {
-            let mut ia = base;
-            for a in (0..vp.rows).filter(|&a| active[vp.row + a]) {
-                let mut ib = base;
-                for b in (0..vp.rows).filter(|&b| active[vp.row + b]) {
+            let rows_of = || (0..vp.rows).filter(|&a| active[vp.row + a]);
+            for (ia, a) in (base..).zip(rows_of()) {
+                for (ib, b) in (base..).zip(rows_of()) {
                     if ia < R && ib < R {
                         self.mv[ia][ib] = imp.inertia[(a, b)];
                         self.bv[ia][ib] = imp.damping[(a, b)];
                         self.kv[ia][ib] = imp.stiffness[(a, b)];
                         self.mv_sqrt[ia][ib] = sq[(a, b)];
                     }
-                    ib += 1;
                 }
-                ia += 1;
             }
-            base = ia;
+            base += rows_of().count();
         }
     }
 
@@ -141,8 +138,7 @@ impl<const M: usize, const L: usize, const R: usize> SmallLaw<M, L, R> {
             x.dx_d[r] = t.dx_d[r];
             x.ddx_d[r] = t.ddx_d[r];
         }
-        let mut a = 0;
-        for r in (0..inp.active.len()).filter(|&r| inp.active[r]).take(R) {
+        for (a, r) in (0..inp.active.len()).filter(|&r| inp.active[r]).take(R).enumerate() {
             for j in 0..M {
                 x.jv[a][j] = t.jv[(r, j)];
             }
@@ -151,7 +147,6 @@ impl<const M: usize, const L: usize, const R: usize> SmallLaw<M, L, R> {
             x.dx_v[a] = inp.dx_v[r];
             x.dxv_dot[a] = inp.dxv_dot[r];
             x.ddxv_d[a] = t.ddxv_d[r];
-            a += 1;
         }
         let o = self.solve(&x);
         o.write_terms(t);
@@ -661,7 +656,7 @@ fn spd_inverse<const N: usize>(a: &[[f64; N]; N]) -> Option<[[f64; N]; N]> {
         let (p, q, r) = (a[0][0], 0.5 * (a[0][1] + a[1][0]), a[1][1]);
         let det = p * r - q * q;
         #[allow(clippy::neg_cmp_op_on_partial_ord)] // also rejects NaN
-        if !(p > 0.0 && det > 0.0) || !p.is_finite() || !det.is_finite() {
+        if !(p > 0.0 && det > 0.0 && p.is_finite() && det.is_finite()) {
             return None;
         }
         let inv = 1.0 / det;
@@ -1351,6 +1346,7 @@ macro_rules! each_small {
 }
 
 impl SmallKernel {
+    #[allow(clippy::too_many_arguments)]
     pub fn new(
         sizes: (usize, usize, usize),
         ee: &Impedance,
