@@ -60,7 +60,9 @@
 //!
 //! # Theorem 1
 //! Rows of J_c = [J_v; J] are normalised (units differ), singular values come from one-sided
-//! Jacobi (started from the previous step's right rotation, kept in the saved state), and the rank
+//! Jacobi (started from the previous step's right rotation, kept in the saved state) or, with
+//! two or three of them and σ_min ≥ 10^-1.5 σ_max, from the eigenvalues of the 2 x 2 or 3 x 3 Gram
+//! matrix in closed form (absolute error a few ε σ_max²/σ_min, below 10⁻¹³ σ_max there), and the rank
 //! counts σ > `numerics.rank_tolerance` × σ_max (default 1e-6). Virtual rows whose M_v, B_v, K_v
 //! rows are all zero are left out: they contribute nothing to τ_add (the paper's
 //! M_v = diag(0, 0.2) point is a one-row point). Classes: Redundant (full row rank, rows < m),
