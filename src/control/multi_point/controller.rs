@@ -20,7 +20,7 @@ use super::task::{paper_circle, polar_map, rotation_exp, rotation_log, unwrap_ne
 use super::kernel::{DynamicsKernel, PointKinematics};
 use super::pipeline;
 use super::small::{SV_CAP, SmallInputs, SmallKernel, singular_values_warm_small};
-use crate::dynamics::{Data, Model, Vec3, gravity, load_urdf_file};
+use crate::dynamics::{Data, JointKind, Model, Vec3, gravity, load_urdf_file};
 use crate::linalg::{cholesky_in_place, cholesky_solve_columns_in_place};
 
 /// Theorem 1's classification of J_c = [J_v; J] (active virtual rows only).
@@ -426,6 +426,8 @@ pub struct MultiPointController {
     reference_kernels: bool,
     /// virtual row has a non-zero impedance row (takes part in J_c), (n_rows)
     active_rows: Vec<bool>,
+    /// every joint revolute, parent of joint i is joint i − 1 (the pipeline's point Jacobians)
+    revolute_chain: bool,
     torque_limit: DVector<f64>,
     q_lower: DVector<f64>,
     q_upper: DVector<f64>,
@@ -615,6 +617,11 @@ impl MultiPointController {
             jc_rotation: DMatrix::identity(big, big),
             jc_rotation_rows: 0,
         };
+        let model_revolute_chain = model
+            .joints
+            .iter()
+            .enumerate()
+            .all(|(i, j)| j.kind == JointKind::Revolute && j.parent == i.checked_sub(1));
         let mut c = MultiPointController {
             config: config.clone(),
             data: Data::new(&model),
@@ -633,6 +640,7 @@ impl MultiPointController {
             vp_imp,
             reference_kernels: false,
             active_rows: vec![false; n_rows],
+            revolute_chain: model_revolute_chain,
             torque_limit,
             q_lower,
             q_upper,
@@ -1159,6 +1167,7 @@ impl MultiPointController {
             task: &self.task,
             points: &self.points,
             active_rows: &self.active_rows,
+            revolute_chain: self.revolute_chain,
         };
         let (t, st) = (&mut self.terms, &mut self.st);
         let mut jc = [[0.0; SV_CAP]; SV_CAP];

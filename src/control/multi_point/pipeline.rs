@@ -24,6 +24,8 @@ pub(crate) struct Setup<'a> {
     pub task: &'a Task,
     pub points: &'a [VirtualPoint],
     pub active_rows: &'a [bool],
+    /// every joint revolute and the parent of body i is i − 1
+    pub revolute_chain: bool,
 }
 
 /// Kinematics of one point on the stack: world position, twist [ṗ; ω], J̇q̇ = [a; α], Jacobian
@@ -36,16 +38,28 @@ struct PointState<const M: usize> {
 }
 
 /// p = oPᵦ + oRᵦ p_b (p_b the point in body coordinates), J, twist and J̇q̇ of `arm`; zero motion for
-/// a point on the base.
+/// a point on the base. On a revolute chain column j ≤ b of J is [sⱼ × (p − pⱼ); sⱼ] (the columns
+/// of `FixedArm::point_jacobian`, in a loop of compile-time length), 0 beyond.
 #[inline(always)]
-fn point_state<const M: usize>(arm: &FixedArm<M>, model: &Model, pt: &PointRef) -> PointState<M> {
+fn point_state<const M: usize>(arm: &FixedArm<M>, model: &Model, pt: &PointRef, revolute_chain: bool) -> PointState<M> {
     let mut jac = [[0.0; M]; 6];
     let Some(body) = pt.body else {
         let fp = model.frames[pt.frame].placement;
         return PointState { pos: fp.pos + fp.rot * pt.offset, twist: [0.0; 6], bias: [0.0; 6], jac };
     };
     let pos = arm.pos[body] + arm.rot[body] * pt.body_offset;
-    arm.point_jacobian(body, &pos, &mut jac);
+    if revolute_chain {
+        for j in 0..M {
+            if j <= body {
+                let s = arm.axis[j];
+                let lin = s.cross(&(pos - arm.pos[j]));
+                (jac[0][j], jac[1][j], jac[2][j]) = (lin.x, lin.y, lin.z);
+                (jac[3][j], jac[4][j], jac[5][j]) = (s.x, s.y, s.z);
+            }
+        }
+    } else {
+        arm.point_jacobian(body, &pos, &mut jac);
+    }
     let v = arm.point_velocity(body, &pos);
     let a = arm.point_bias_acceleration(body, &pos);
     PointState { pos, twist: [v[0], v[1], v[2], v[3], v[4], v[5]], bias: [a[0], a[1], a[2], a[3], a[4], a[5]], jac }
@@ -94,7 +108,7 @@ pub(crate) fn step<const M: usize, const L: usize, const R: usize>(
     }
 
     // ---- end-effector task coordinates, J, J̇q̇, F_e and the wrench outside the task (eq. 13)
-    let ee = point_state(arm, c.model, c.ee);
+    let ee = point_state(arm, c.model, c.ee, c.revolute_chain);
     let (p, v6, a6, j6) = (&ee.pos, &ee.twist, &ee.bias, &ee.jac);
     let w = &inp.ee_wrench;
     let mut xo = [0.0; L];
@@ -208,7 +222,7 @@ pub(crate) fn step<const M: usize, const L: usize, const R: usize>(
     let xv_hold = st.xv_hold.as_mut_slice();
     let mut a = 0;
     for (vp, f) in c.points.iter().zip(&inp.virtual_forces) {
-        let k = point_state(arm, c.model, &vp.point);
+        let k = point_state(arm, c.model, &vp.point, c.revolute_chain);
         for j in 0..M {
             x.g_ext[j] += k.jac[0][j] * f[0] + k.jac[1][j] * f[1] + k.jac[2][j] * f[2];
         }
