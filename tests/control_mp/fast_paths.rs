@@ -18,6 +18,10 @@ struct Seen {
     max_tau_rel: f64,
     /// largest |σ_fast − σ_ref|∞ / σ_max(J_c)
     max_sv_rel: f64,
+    /// steps with σ_min/σ_max(J_c) below and at or above 10^-1.5 (where the 2- and 3-value
+    /// shapes switch between Jacobi and the Gram matrix's closed form)
+    sv_ratio_low: usize,
+    sv_ratio_high: usize,
 }
 
 /// |a − b|∞ / (1 + |b|∞)
@@ -79,6 +83,12 @@ fn compare_step(fast: &mut MultiPointController, reference: &mut MultiPointContr
     }
     seen.max_tau_rel = seen.max_tau_rel.max(d_tau);
     seen.max_sv_rel = seen.max_sv_rel.max(dsv / smax);
+    let k = or.jc_rows.min(reference.nv());
+    if k > 0 && tr.jc_singular_values[k - 1] < 10f64.powf(-1.5) * smax {
+        seen.sv_ratio_low += 1;
+    } else {
+        seen.sv_ratio_high += 1;
+    }
 }
 
 fn pair(cfg: &MultiPointConfig) -> (MultiPointController, MultiPointController) {
@@ -186,6 +196,8 @@ fn fast_paths_match_reference_through_singular_postures() {
     let seen = sweep(&cfg, &[0.8, -0.4, 0.3], &[0.6, 0.4, -0.3], 1001);
     eprintln!("planar3 stretched: {seen:?}");
     assert!(seen.near > 0 && seen.far > 0, "{seen:?}");
+    // J_c is 3 x 3 here: both the Gram closed form and the Jacobi fallback ran
+    assert!(seen.sv_ratio_low > 0 && seen.sv_ratio_high > 0, "{seen:?}");
     // the iiwa14 pose task through the straight arm (q2 = q4 = q6 = 0 half-way)
     let cfg = config("MultiPointImpedance_iiwa14.toml");
     let seen = sweep(&cfg, &[0.2, 0.4, -0.1, -0.5, 0.2, 0.4, 0.1], &[0.3, -0.4, 0.1, 0.5, -0.2, -0.4, 0.2], 1001);

@@ -512,6 +512,7 @@ pub(crate) struct LawIn<const M: usize, const L: usize, const R: usize> {
 }
 
 impl<const M: usize, const L: usize, const R: usize> LawIn<M, L, R> {
+    /// Every array zero, the numerics as given.
     pub fn zeroed(mu0: f64, nu0: f64, null_damping: f64) -> Self {
         LawIn {
             chol: [[0.0; M]; M],
