@@ -18,6 +18,10 @@ struct Seen {
     max_tau_rel: f64,
     /// largest |σ_fast − σ_ref|∞ / σ_max(J_c)
     max_sv_rel: f64,
+    /// steps with σ_min/σ_max(J_c) below and at or above 10^-1.5 (where the 2- and 3-value
+    /// shapes switch between Jacobi and the Gram matrix's closed form)
+    sv_ratio_low: usize,
+    sv_ratio_high: usize,
 }
 
 /// |a − b|∞ / (1 + |b|∞)
@@ -79,6 +83,12 @@ fn compare_step(fast: &mut MultiPointController, reference: &mut MultiPointContr
     }
     seen.max_tau_rel = seen.max_tau_rel.max(d_tau);
     seen.max_sv_rel = seen.max_sv_rel.max(dsv / smax);
+    let k = or.jc_rows.min(reference.nv());
+    if k > 0 && tr.jc_singular_values[k - 1] < 10f64.powf(-1.5) * smax {
+        seen.sv_ratio_low += 1;
+    } else {
+        seen.sv_ratio_high += 1;
+    }
 }
 
 fn pair(cfg: &MultiPointConfig) -> (MultiPointController, MultiPointController) {
@@ -135,7 +145,7 @@ fn planar6(points: &[(&str, &str, [f64; 3])], extra: &str) -> MultiPointConfig {
 fn fast_paths_match_reference_on_the_paper_circle() {
     let cfg = config("MultiPointImpedance.toml");
     let q0 = cfg.initial_posture.clone().unwrap();
-    assert!(controller(&cfg).uses_fixed_size_law(), "the paper's sizes (3, 2, 2) have the fixed-size law");
+    assert!(controller(&cfg).uses_fixed_size_law(), "the paper's sizes (3, 2, 1 active row) have the fixed-size law");
     let seen = closed_loop(&cfg, &q0, 2000, &no_loads(1));
     eprintln!("paper circle: {seen:?}");
     assert_eq!(seen.steps, 2000);
@@ -186,6 +196,8 @@ fn fast_paths_match_reference_through_singular_postures() {
     let seen = sweep(&cfg, &[0.8, -0.4, 0.3], &[0.6, 0.4, -0.3], 1001);
     eprintln!("planar3 stretched: {seen:?}");
     assert!(seen.near > 0 && seen.far > 0, "{seen:?}");
+    // J_c is 3 x 3 here: both the Gram closed form and the Jacobi fallback ran
+    assert!(seen.sv_ratio_low > 0 && seen.sv_ratio_high > 0, "{seen:?}");
     // the iiwa14 pose task through the straight arm (q2 = q4 = q6 = 0 half-way)
     let cfg = config("MultiPointImpedance_iiwa14.toml");
     let seen = sweep(&cfg, &[0.2, 0.4, -0.1, -0.5, 0.2, 0.4, 0.1], &[0.3, -0.4, 0.1, 0.5, -0.2, -0.4, 0.2], 1001);
@@ -272,4 +284,92 @@ fn fast_paths_match_reference_after_impedance_changes() {
     eprintln!("impedance changes: {seen:?}");
     assert!(seen.near > 0 && seen.far > 0, "{seen:?}");
     assert!(seen.classes.contains(&RankClass::OverConstrained), "{seen:?}");
+}
+
+/// The stack-array pipeline's input-trajectory branches (end effector and virtual rows from the
+/// inputs) against the reference path: the paper's arm swept through its stretched posture.
+#[test]
+fn fast_paths_match_reference_with_input_trajectories() {
+    let mut cfg = config("MultiPointImpedance.toml");
+    cfg.trajectory.end_effector = EndEffectorTrajectory::Input;
+    cfg.trajectory.virtual_points = VirtualTrajectory::Input;
+    let (mut fast, mut reference) = pair(&cfg);
+    assert!(fast.uses_fixed_size_law());
+    let mut inp = Inputs::new(&fast);
+    // the same arm with the hold trajectories, for the posture's own task coordinates
+    let mut probe = controller(&config("MultiPointImpedance.toml"));
+    let mut probe_out = Outputs::new(&probe);
+    let (qa, qb) = ([0.8, -0.4, 0.3], [0.6, 0.4, -0.3]);
+    let steps = 801;
+    let dt = cfg.control_period;
+    let mut seen = Seen::default();
+    for i in 0..steps {
+        let s = i as f64 / (steps - 1) as f64;
+        let time = i as f64 * dt;
+        inp.time = time;
+        for j in 0..3 {
+            inp.q[j] = qa[j] + (qb[j] - qa[j]) * s;
+            inp.dq[j] = (qb[j] - qa[j]) / (steps as f64 * dt);
+        }
+        inp.virtual_forces[0] = [0.3, -0.2, 0.1];
+        inp.ee_wrench = [0.4, -0.3, 0.2, 0.01, 0.02, -0.01];
+        // desired (φ, r) and joint-3 (x, y) a few mm / mrad off the posture's own, moving
+        probe.step(&inp, &mut probe_out);
+        let wobble = (3.0 * time).sin();
+        inp.x_d[0] = probe_out.x[0] + 0.01 * wobble;
+        inp.x_d[1] = probe_out.x[1] - 0.004;
+        inp.dx_d[0] = 0.03 * (3.0 * time).cos();
+        inp.dx_d[1] = 0.01;
+        inp.ddx_d[0] = -0.09 * wobble;
+        inp.xv_d[0] = probe_out.x_v[0] + 0.003;
+        inp.xv_d[1] = probe_out.x_v[1] - 0.002 * wobble;
+        inp.dxv_d[0] = 0.02;
+        inp.dxv_d[1] = -0.01;
+        inp.ddxv_d[1] = 0.1;
+        compare_step(&mut fast, &mut reference, &inp, &mut seen);
+    }
+    eprintln!("input trajectories: {seen:?}");
+    assert!(seen.near > 0 && seen.far > 0, "{seen:?}");
+    assert!(seen.max_tau_rel > 0.0, "the two paths are different computations (no saturation)");
+}
+
+/// Faults on the pipeline's configuration: bad inputs mid-run give the same fault, message,
+/// torque and recovery as the reference path (hold, ramp, resume with the same unwrapped φ).
+#[test]
+fn fast_paths_match_reference_through_faults() {
+    let cfg = config("MultiPointImpedance.toml");
+    let (mut fast, mut reference) = pair(&cfg);
+    let mut inp = Inputs::new(&fast);
+    let q0 = cfg.initial_posture.clone().unwrap();
+    let (mut of, mut or) = (Outputs::new(&fast), Outputs::new(&reference));
+    let mut faults = 0;
+    for i in 0..300 {
+        let time = i as f64 * cfg.control_period;
+        inp.time = time;
+        for j in 0..3 {
+            inp.q[j] = q0[j] + 0.05 * (time * (j + 1) as f64).sin();
+            inp.dq[j] = 0.05 * (j + 1) as f64 * (time * (j + 1) as f64).cos();
+        }
+        inp.virtual_forces[0] = [0.3, -0.2, 0.1];
+        match i {
+            50..=59 => inp.q[1] = f64::NAN,
+            120..=129 => inp.dq[2] = 1e6,
+            200..=209 => inp.virtual_forces[0][1] = f64::INFINITY,
+            _ => {}
+        }
+        fast.step(&inp, &mut of);
+        reference.step(&inp, &mut or);
+        assert_eq!(of.fault, or.fault, "step {i}");
+        let fe: Vec<_> = of.events.iter().copied().collect();
+        let re: Vec<_> = or.events.iter().copied().collect();
+        assert_eq!(format!("{fe:?}"), format!("{re:?}"), "step {i}");
+        assert!(of.tau.iter().all(|t| t.is_finite()), "step {i}");
+        let d = (&of.tau - &or.tau).amax() / (1.0 + or.tau.amax());
+        assert!(d < 1e-9, "step {i}: τ {} vs {}", of.tau, or.tau);
+        assert!((of.x[0] - or.x[0]).abs() < 1e-12, "step {i}: φ");
+        if of.fault != FaultCode::None {
+            faults += 1;
+        }
+    }
+    assert_eq!(faults, 30);
 }

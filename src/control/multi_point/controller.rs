@@ -18,8 +18,9 @@ use super::linalg::{
 };
 use super::task::{paper_circle, polar_map, rotation_exp, rotation_log, unwrap_near};
 use super::kernel::{DynamicsKernel, PointKinematics};
+use super::pipeline;
 use super::small::{SV_CAP, SmallInputs, SmallKernel, singular_values_warm_small};
-use crate::dynamics::{Data, Model, Vec3, gravity, load_urdf_file};
+use crate::dynamics::{Data, JointKind, Model, Vec3, gravity, load_urdf_file};
 use crate::linalg::{cholesky_in_place, cholesky_solve_columns_in_place};
 
 /// Theorem 1's classification of J_c = [J_v; J] (active virtual rows only).
@@ -225,6 +226,8 @@ pub(crate) struct PointRef {
     pub body: Option<usize>,
     /// offset in the frame's axes, m (3)
     pub offset: Vec3,
+    /// the point in its body's coordinates, placement ∘ offset, m (3)
+    pub body_offset: Vec3,
 }
 
 /// End-effector task coordinates, resolved.
@@ -423,6 +426,8 @@ pub struct MultiPointController {
     reference_kernels: bool,
     /// virtual row has a non-zero impedance row (takes part in J_c), (n_rows)
     active_rows: Vec<bool>,
+    /// every joint revolute, parent of joint i is joint i − 1 (the pipeline's point Jacobians)
+    revolute_chain: bool,
     torque_limit: DVector<f64>,
     q_lower: DVector<f64>,
     q_upper: DVector<f64>,
@@ -448,7 +453,10 @@ impl MultiPointController {
             let frame = model.frame_id(pc_frame).map_err(|_| {
                 MultiPointError::param(name, pc_frame, format!("must name a frame of robot '{}'", model.name))
             })?;
-            Ok(PointRef { frame, body: model.frames[frame].body, offset: Vec3::new(offset[0], offset[1], offset[2]) })
+            let offset = Vec3::new(offset[0], offset[1], offset[2]);
+            let pl = model.frames[frame].placement;
+            let body_offset = pl.pos + pl.rot * offset;
+            Ok(PointRef { frame, body: model.frames[frame].body, offset, body_offset })
         };
         let ee = resolve(&config.end_effector.frame, config.end_effector.offset, "end_effector.frame")?;
         if ee.body.is_none() {
@@ -609,6 +617,11 @@ impl MultiPointController {
             jc_rotation: DMatrix::identity(big, big),
             jc_rotation_rows: 0,
         };
+        let model_revolute_chain = model
+            .joints
+            .iter()
+            .enumerate()
+            .all(|(i, j)| j.kind == JointKind::Revolute && j.parent == i.checked_sub(1));
         let mut c = MultiPointController {
             config: config.clone(),
             data: Data::new(&model),
@@ -627,6 +640,7 @@ impl MultiPointController {
             vp_imp,
             reference_kernels: false,
             active_rows: vec![false; n_rows],
+            revolute_chain: model_revolute_chain,
             torque_limit,
             q_lower,
             q_upper,
@@ -636,7 +650,7 @@ impl MultiPointController {
             st,
         };
         c.update_active_rows();
-        c.small = SmallKernel::new((m, l, n_rows), &c.ee_imp, &c.me_sqrt, &c.me_inv, &c.points, &c.vp_imp, &c.mv_sqrt);
+        c.rebuild_small_kernel();
         Ok(c)
     }
 
@@ -729,9 +743,29 @@ impl MultiPointController {
         )?;
         self.vp_imp[point] = imp.clone();
         self.mv_sqrt[point] = psd_sqrt(&imp.inertia);
-        self.small.set_virtual(&self.points, &self.vp_imp, &self.mv_sqrt);
         self.update_active_rows();
+        let n_active = self.active_rows.iter().filter(|&&a| a).count();
+        if self.small.sizes().map(|s| s.2) == Some(n_active) {
+            self.small.set_virtual(&self.points, &self.vp_imp, &self.mv_sqrt, &self.active_rows);
+        } else {
+            self.rebuild_small_kernel();
+        }
         Ok(())
+    }
+
+    /// The fixed-size law for (m, l, active virtual rows), if it is instantiated for them.
+    fn rebuild_small_kernel(&mut self) {
+        let n_active = self.active_rows.iter().filter(|&&a| a).count();
+        self.small = SmallKernel::new(
+            (self.model.nv, self.l, n_active),
+            &self.ee_imp,
+            &self.me_sqrt,
+            &self.me_inv,
+            &self.points,
+            &self.vp_imp,
+            &self.mv_sqrt,
+            &self.active_rows,
+        );
     }
 
     /// A virtual row takes part in J_c when its row of M_v, B_v or K_v is not all zero.
@@ -762,17 +796,16 @@ impl MultiPointController {
                     out.events.push(ControllerEvent::FaultCleared);
                 }
                 let mut sat = false;
-                for i in 0..self.model.nv {
-                    let t = self.terms.tau_unclamped[i];
-                    let lim = self.torque_limit[i];
+                let (unclamped, limits) = (self.terms.tau_unclamped.as_slice(), self.torque_limit.as_slice());
+                for ((tau, &t), &lim) in out.tau.as_mut_slice().iter_mut().zip(unclamped).zip(limits) {
                     let c = t.clamp(-lim, lim);
                     sat |= c != t;
-                    out.tau[i] = c;
+                    *tau = c;
                 }
                 out.saturated = sat;
                 out.fault = FaultCode::None;
-                self.st.last_tau.copy_from(&out.tau);
-                self.st.last_q.copy_from(&inp.q);
+                self.st.last_tau.as_mut_slice().copy_from_slice(out.tau.as_slice());
+                self.st.last_q.as_mut_slice().copy_from_slice(inp.q.as_slice());
                 self.st.have_last = true;
                 self.st.initialized = true;
             }
@@ -784,6 +817,45 @@ impl MultiPointController {
     /// First offending input, if any: non-finite values, q beyond limits + margin, q̇ beyond
     /// factor × velocity limit.
     fn check_inputs(&self, inp: &Inputs) -> Option<FaultInfo> {
+        let (m, l, nr) = (self.model.nv, self.l, self.n_rows);
+        let sized = inp.q.len() == m
+            && inp.dq.len() == m
+            && inp.ddq.len() == m
+            && inp.virtual_forces.len() == self.points.len()
+            && inp.x_d.len() == l
+            && inp.dx_d.len() == l
+            && inp.ddx_d.len() == l
+            && inp.xv_d.len() == nr
+            && inp.dxv_d.len() == nr
+            && inp.ddxv_d.len() == nr;
+        if !sized {
+            return Some(self.input_size_fault(inp));
+        }
+        // one branch-free pass over every input (a superset of what is checked below): only when
+        // something is NaN or ±∞ is the first offending element searched for
+        if !all_finite(inp) {
+            if let Some(f) = self.first_non_finite(inp) {
+                return Some(f);
+            }
+        }
+        // slice iterators (nalgebra's own iterators handle strides and are slower)
+        let limits = self.q_lower.as_slice().iter().zip(self.q_upper.as_slice()).zip(self.v_limit.as_slice());
+        let states = inp.q.as_slice().iter().zip(inp.dq.as_slice());
+        for (i, ((q, dq), ((lo, hi), vmax))) in states.zip(limits).enumerate() {
+            if q < lo || q > hi {
+                return Some(FaultInfo { code: FaultCode::JointPositionOutOfRange, input: "q", index: i });
+            }
+            if dq.abs() > *vmax {
+                return Some(FaultInfo { code: FaultCode::JointVelocityOutOfRange, input: "dq", index: i });
+            }
+        }
+        None
+    }
+
+    /// The first input of the wrong length (`check_inputs` found one).
+    #[cold]
+    #[inline(never)]
+    fn input_size_fault(&self, inp: &Inputs) -> FaultInfo {
         let (m, l, nr) = (self.model.nv, self.l, self.n_rows);
         let sizes: [(&'static str, usize, usize); 10] = [
             ("q", inp.q.len(), m),
@@ -797,25 +869,8 @@ impl MultiPointController {
             ("dxv_d", inp.dxv_d.len(), nr),
             ("ddxv_d", inp.ddxv_d.len(), nr),
         ];
-        if let Some(&(input, got, _)) = sizes.iter().find(|(_, got, want)| got != want) {
-            return Some(FaultInfo { code: FaultCode::InputSize, input, index: got });
-        }
-        // one branch-free pass over every input (a superset of what is checked below): only when
-        // something is NaN or ±∞ is the first offending element searched for
-        if !all_finite(inp) {
-            if let Some(f) = self.first_non_finite(inp) {
-                return Some(f);
-            }
-        }
-        for i in 0..self.model.nv {
-            if inp.q[i] < self.q_lower[i] || inp.q[i] > self.q_upper[i] {
-                return Some(FaultInfo { code: FaultCode::JointPositionOutOfRange, input: "q", index: i });
-            }
-            if inp.dq[i].abs() > self.v_limit[i] {
-                return Some(FaultInfo { code: FaultCode::JointVelocityOutOfRange, input: "dq", index: i });
-            }
-        }
-        None
+        let (input, got, _) = sizes.iter().copied().find(|(_, got, want)| got != want).unwrap_or(("q", m, m));
+        FaultInfo { code: FaultCode::InputSize, input, index: got }
     }
 
     /// First non-finite input the configuration reads (time, q, q̇, wrench, virtual forces, then
@@ -934,6 +989,9 @@ impl MultiPointController {
     /// Eq. 3/13: τ = τ_effector (eq. 4) + τ_comp (eq. 5) + τ_add (eq. 16) − (J̄J)ᵀ J_vᵀ F_v; Err on a
     /// numerical failure (the caller then applies the fault policy).
     fn control_law(&mut self, inp: &Inputs, out: &mut Outputs) -> Result<(), FaultInfo> {
+        if let Some(r) = self.fixed_pipeline(inp, out) {
+            return r;
+        }
         let m = self.model.nv;
         let l = self.l;
         let nr = self.n_rows;
@@ -1092,13 +1150,45 @@ impl MultiPointController {
 
     /// φ reference for the first unwrap: the desired angle at this time.
     fn initial_phi_reference(traj: &EndEffectorTrajectory, inp: &Inputs) -> f64 {
-        match traj {
-            EndEffectorTrajectory::Input => inp.x_d[0],
-            EndEffectorTrajectory::Hold => 0.0,
-            EndEffectorTrajectory::PaperCircle { radius, duration, start_angle, start_time } => {
-                paper_circle(inp.time, *radius, *duration, *start_angle, *start_time).0[0]
-            }
+        pipeline::initial_phi_reference(traj, inp)
+    }
+
+    /// The whole law on stack arrays (`pipeline::step`) when the fixed-size law and the fixed-size
+    /// dynamics pass both cover this configuration; None otherwise (the general path runs).
+    #[inline(always)]
+    fn fixed_pipeline(&mut self, inp: &Inputs, out: &mut Outputs) -> Option<Result<(), FaultInfo>> {
+        if !self.uses_fixed_size_law() {
+            return None;
         }
+        let setup = pipeline::Setup {
+            model: &self.model,
+            config: &self.config,
+            ee: &self.ee,
+            task: &self.task,
+            points: &self.points,
+            active_rows: &self.active_rows,
+            revolute_chain: self.revolute_chain,
+        };
+        let (t, st) = (&mut self.terms, &mut self.st);
+        let mut jc = [[0.0; SV_CAP]; SV_CAP];
+        let r = match (&mut self.kernel, &self.small) {
+            (DynamicsKernel::Arm3(a), SmallKernel::P3x2x2(law)) => pipeline::step(a, law, &setup, inp, out, t, st, &mut jc),
+            (DynamicsKernel::Arm3(a), SmallKernel::P3x2x1(law)) => pipeline::step(a, law, &setup, inp, out, t, st, &mut jc),
+            (DynamicsKernel::Arm6(a), SmallKernel::P6x2x2(law)) => pipeline::step(a, law, &setup, inp, out, t, st, &mut jc),
+            (DynamicsKernel::Arm7(a), SmallKernel::P7x6x1(law)) => pipeline::step(a, law, &setup, inp, out, t, st, &mut jc),
+            (DynamicsKernel::Arm7(a), SmallKernel::P7x3x1(law)) => pipeline::step(a, law, &setup, inp, out, t, st, &mut jc),
+            _ => return None,
+        };
+        let (mu_min, rows, n_active) = match r {
+            Ok(v) => v,
+            Err(f) => return Some(Err(f)),
+        };
+        near_singular_events(&mut self.st, out, mu_min, 1.0 / self.config.numerics.max_inertia_ratio);
+        if self.terms.tau_unclamped.as_slice().iter().any(|x| !x.is_finite()) {
+            return Some(Err(FaultInfo { code: FaultCode::NumericalFailure, input: "torque", index: 0 }));
+        }
+        self.classify_rows(&jc, rows, n_active, out);
+        Some(Ok(()))
     }
 
     /// Eqs. 10-11 (virtual arms: X_v, J_v, J̇_v q̇, F_v) and, in multi-point mode, eq. 13's
@@ -1166,6 +1256,7 @@ impl MultiPointController {
                 mu0: 1.0 / self.config.numerics.max_inertia_ratio,
                 nu0: self.config.numerics.min_null_inertia_ratio,
                 null_damping: self.config.null_space_damping,
+                active: &self.active_rows,
             };
             return self.small.step(&si, t);
         }
@@ -1315,6 +1406,11 @@ impl MultiPointController {
             add_row!(t.jacobian, r);
         }
         debug_assert_eq!(row, rows);
+        if small {
+            self.classify_rows(&jc, rows, n_active, out);
+            return;
+        }
+        let s = &mut self.s;
         let k = if self.reference_kernels {
             singular_values(&s.jc, rows, m, &mut s.jc_work, &mut s.sv)
         } else {
@@ -1323,19 +1419,33 @@ impl MultiPointController {
                 self.st.jc_rotation.fill_with_identity();
                 self.st.jc_rotation_rows = rows;
             }
-            if small {
-                singular_values_warm_small(&jc, rows, m, &mut self.st.jc_rotation, &mut s.sv)
-            } else {
-                singular_values_warm(&s.jc, rows, m, &mut s.jc_work, &mut self.st.jc_rotation, &mut s.sv)
-            }
+            singular_values_warm(&s.jc, rows, m, &mut s.jc_work, &mut self.st.jc_rotation, &mut s.sv)
         };
-        let smax = if k > 0 { s.sv[0] } else { 0.0 };
-        let tol = self.config.numerics.rank_tolerance * smax;
-        let rank = (0..k).filter(|&i| s.sv[i] > tol).count();
-        t.jc_singular_values.fill(0.0);
-        for i in 0..k {
-            t.jc_singular_values[i] = s.sv[i];
+        self.rank_class_from(k, rows, n_active, out);
+    }
+
+    /// Theorem 1 on a row-normalised J_c already on the stack (`rows` x m, warm-started sweeps).
+    fn classify_rows(&mut self, jc: &[[f64; SV_CAP]; SV_CAP], rows: usize, n_active: usize, out: &mut Outputs) {
+        let m = self.model.nv;
+        if self.st.jc_rotation_rows != rows {
+            self.st.jc_rotation.fill_with_identity();
+            self.st.jc_rotation_rows = rows;
         }
+        let k = singular_values_warm_small(jc, rows, m, &mut self.st.jc_rotation, &mut self.s.sv);
+        self.rank_class_from(k, rows, n_active, out);
+    }
+
+    /// Rank (σ > tolerance × σ_max over the k values in `s.sv`) and class of J_c; an event on a change.
+    fn rank_class_from(&mut self, k: usize, rows: usize, n_active: usize, out: &mut Outputs) {
+        let m = self.model.nv;
+        let (s, t) = (&mut self.s, &mut self.terms);
+        let sv = &s.sv.as_slice()[..k];
+        let smax = sv.first().copied().unwrap_or(0.0);
+        let tol = self.config.numerics.rank_tolerance * smax;
+        let rank = sv.iter().filter(|&&x| x > tol).count();
+        let out_sv = t.jc_singular_values.as_mut_slice();
+        out_sv[..k].copy_from_slice(sv);
+        out_sv[k..].fill(0.0);
         let class = if n_active == 0 {
             RankClass::NoSubTask
         } else if rank < rows.min(m) {
