@@ -74,6 +74,8 @@ struct Body {
     inertia: Mat3,
     /// `inertia` is diagonal
     diagonal: bool,
+    /// the joint frame is not rotated from the parent body frame at q = 0 (R_o = I)
+    unrotated: bool,
 }
 
 impl Default for Body {
@@ -89,6 +91,7 @@ impl Default for Body {
             com: Vec3::zeros(),
             inertia: Mat3::zeros(),
             diagonal: true,
+            unrotated: true,
         }
     }
 }
@@ -181,6 +184,7 @@ impl<const N: usize> FixedArm<N> {
                 com: inertia.com,
                 inertia: m,
                 diagonal: m[(0, 1)] == 0.0 && m[(0, 2)] == 0.0 && m[(1, 2)] == 0.0,
+                unrotated: j.origin.rot == Mat3::identity(),
             };
         }
         let chain = model
@@ -264,7 +268,10 @@ impl<const N: usize> FixedArm<N> {
                 (b.origin.rot, b.origin.pos)
             } else {
                 let r_p = &self.rot[p];
-                (r_p * b.origin.rot, self.pos[p] + mul_sparse(r_p, &b.origin.pos))
+                (
+                    if b.unrotated { *r_p } else { r_p * b.origin.rot },
+                    self.pos[p] + mul_sparse(r_p, &b.origin.pos),
+                )
             };
             let (rot, s) = if b.prismatic {
                 let s = r_o * b.axis;

@@ -384,6 +384,8 @@ struct Body {
     inertia: Mat3,
     /// `inertia` is diagonal
     diagonal: bool,
+    /// the joint frame is not rotated from the parent body frame at q = 0 (R_o = I)
+    unrotated: bool,
 }
 
 /// Model constants (one model) and the two-lane workspace; every field has lane k = arm k, all
@@ -451,6 +453,7 @@ impl<const N: usize> FixedArmPair<N> {
             com: Vec3::zeros(),
             inertia: Mat3::zeros(),
             diagonal: true,
+            unrotated: true,
         }; N];
         for (b, (j, inertia)) in bodies.iter_mut().zip(model.joints.iter().zip(&model.inertias)) {
             let a = j.axis;
@@ -472,6 +475,7 @@ impl<const N: usize> FixedArmPair<N> {
                 com: inertia.com,
                 inertia: m,
                 diagonal: m[(0, 1)] == 0.0 && m[(0, 2)] == 0.0 && m[(1, 2)] == 0.0,
+                unrotated: j.origin.rot == Mat3::identity(),
             };
         }
         let chain = model
@@ -552,7 +556,11 @@ impl<const N: usize> FixedArmPair<N> {
             } else {
                 let r_p = &self.rot[p];
                 (
-                    r_p.mul_const_m(&b.origin.rot),
+                    if b.unrotated {
+                        *r_p
+                    } else {
+                        r_p.mul_const_m(&b.origin.rot)
+                    },
                     self.pos[p] + r_p.mul_sparse_v(&b.origin.pos),
                 )
             };
