@@ -6,6 +6,7 @@
 //! and minimum time per call (ns) as `kernel median min` lines; `scripts/bench-dynamics` runs both
 //! programs in the same run and prints the comparison. `cargo bench --bench dynamics -- --lanes [rounds]`
 //! times two scalar `FixedArm<7>` passes against one two-lane `FixedArmPair<7>` in interleaved rounds.
+//! `-- --run CALLS scalar|pair` makes that many untimed calls of one of the two (for callgrind / perf).
 
 use criterion::Criterion;
 use nalgebra::DMatrix;
