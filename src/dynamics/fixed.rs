@@ -24,7 +24,7 @@ const BASE: usize = usize::MAX;
 /// m v for a constant v, skipping its exactly-zero components: the same sum of the remaining
 /// products in the same order (joint offsets and centres of mass often have one or two zeros)
 #[inline(always)]
-fn mul_sparse(m: &Mat3, v: &Vec3) -> Vec3 {
+pub(crate) fn mul_sparse(m: &Mat3, v: &Vec3) -> Vec3 {
     let (mut x, mut y, mut z) = (0.0, 0.0, 0.0);
     let mut first = true;
     for k in 0..3 {

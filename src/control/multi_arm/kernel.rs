@@ -8,9 +8,9 @@
 use super::inner_loop::{EndEffectorState, InnerLoop, InnerLoopFailure, InnerLoopReport};
 use super::orientation::Quaternion;
 use crate::dynamics::Model;
-use crate::dynamics::fixed::{EXACT_MAX, FixedArm, NotPositiveDefinite};
+use crate::dynamics::fixed::{EXACT_MAX, FixedArm, NotPositiveDefinite, mul_sparse};
 use crate::dynamics::fixed_lanes::{FixedArmPair, L2, V3L, lane6, same_dynamics};
-use crate::dynamics::spatial::{Pose, Vec3, Vec6};
+use crate::dynamics::spatial::{Pose, Vec6};
 use nalgebra::{DVector, Vector6};
 
 /// A frame on a body: its body and its placement in the body frame.
@@ -48,15 +48,7 @@ impl FrameRef {
             return b;
         }
         // R p_f as the sum of its non-zero terms in order (the same sum as the full product)
-        let t = &self.placement.pos;
-        let mut r_t: Option<Vec3> = None;
-        for k in 0..3 {
-            if t[k] != 0.0 {
-                let c = b.rot.column(k) * t[k];
-                r_t = Some(r_t.map_or(c, |s| s + c));
-            }
-        }
-        let pos = r_t.map_or(b.pos, |s| s + b.pos);
+        let pos = mul_sparse(&b.rot, &self.placement.pos) + b.pos;
         let rot = if self.translation_only {
             b.rot
         } else {
