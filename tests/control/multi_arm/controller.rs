@@ -4,7 +4,7 @@ use super::helpers::{default_config, models_dir};
 use super::plant::{Plant, default_guesses};
 use tandem::control::multi_arm::config::WaypointConfig;
 use tandem::control::multi_arm::{
-    ConfigError, Matrix3Spec, Mode, MultiArmConfig, MultiArmController, StepStatus, status,
+    ConfigError, FaultPhase, Matrix3Spec, Mode, MultiArmConfig, MultiArmController, StepStatus, status,
 };
 use tandem::dynamics::spatial::Vec3;
 
@@ -721,6 +721,69 @@ fn lane_pairs_give_the_same_outputs_as_single_arms() {
             plant.advance(&taus, cfg.control_period);
         }
     }
+}
+
+/// A lane pair whose first arm's torque fails (non-finite) while the second arm's succeeds: the
+/// pair has already run arm 1's internal impedance and resolved acceleration, which the one-arm
+/// order never reaches, so the controller puts arm 1's reference state back. Outputs, fault
+/// phases and both arms' internal impedance states stay bit-identical to one arm at a time,
+/// through the fault, the hold and ramp, and the recovery after the parameters are fixed.
+#[test]
+fn lane_pair_first_arm_failure_matches_single_arms() {
+    let cfg = lift_config(Mode::Both);
+    let mut on = MultiArmController::new(&cfg, &models_dir()).unwrap();
+    let mut off = on.clone();
+    off.set_lane_pairs(false);
+    let mut scalar_torque = on.clone();
+    scalar_torque.set_lane_torque(false);
+    let good = on.params().clone();
+    // arm 0 only: K (q_d − q) overflows to ±∞ on joint 3 (the stiffness is finite, so valid)
+    let mut bad = good.clone();
+    bad.arms[0].null_stiffness[3] = f64::MAX;
+    bad.arms[0].posture[3] += 3.0;
+    let mut plant = Plant::from_config(&cfg, None, BOX_START, &default_guesses());
+    let (mut inputs, mut o_on, mut o_off) = (on.new_inputs(), on.new_outputs(), off.new_outputs());
+    let mut o_st = on.new_outputs();
+    let (mut failed, mut recovered) = (0, false);
+    for n in 0..900 {
+        plant.write_inputs(&mut inputs);
+        let p = match n {
+            300 => Some(&bad),
+            310 => Some(&good),
+            _ => None,
+        };
+        if let Some(p) = p {
+            for c in [&mut on, &mut off, &mut scalar_torque] {
+                c.apply_params(p).unwrap();
+            }
+        }
+        let s_on = on.step(&inputs, &mut o_on);
+        let s_off = off.step(&inputs, &mut o_off);
+        let s_st = scalar_torque.step(&inputs, &mut o_st);
+        assert_eq!((s_on, &o_on), (s_off, &o_off), "step {n}");
+        assert_eq!((s_st, &o_st), (s_off, &o_off), "step {n}");
+        for k in 0..2 {
+            let reference = off.internal_impedance_state(k);
+            let scalar = scalar_torque.internal_impedance_state(k);
+            assert_eq!(on.internal_impedance_state(k), reference, "arm {k}, step {n}");
+            assert_eq!(scalar, reference, "arm {k}, step {n}");
+        }
+        if (300..310).contains(&n) && o_on.status & status::NUMERICAL != 0 {
+            if failed == 0 {
+                let log = on.log_messages();
+                let expected = "arm 0: the control law produced a non-finite torque";
+                assert!(log.contains(expected), "{log}");
+            }
+            failed += 1;
+        }
+        recovered |= n > 310 && o_on.phase == FaultPhase::Normal;
+        let taus: Vec<&[f64]> = o_on.arms.iter().map(|x| &x.tau[..]).collect();
+        assert!(taus.iter().all(|t| t.iter().all(|x| x.is_finite())), "step {n}");
+        plant.advance(&taus, cfg.control_period);
+    }
+    // the failure path ran, the controller came back to normal control
+    assert!(failed > 0, "arm 0's torque never failed");
+    assert!(recovered, "no recovery after the parameters were fixed");
 }
 
 /// The pair's torque in lanes through singular postures: one arm moves through the stretched-out
