@@ -255,6 +255,17 @@ impl<const N: usize> FixedArm<N> {
     /// FK, velocities, bias accelerations, M (lower), C q̇ + g and g in one forward and one
     /// backward sweep (the algorithm of `compute_all_terms`). `q`, `v`: (nv).
     pub fn compute(&mut self, q: &[f64], v: &[f64]) {
+        self.sweep::<true>(q, v);
+    }
+
+    /// `compute` without g(q) (`gravity_torque` is left as it was): for callers that need g only
+    /// on a fault path, where they compute it themselves.
+    pub fn compute_without_gravity(&mut self, q: &[f64], v: &[f64]) {
+        self.sweep::<false>(q, v);
+    }
+
+    #[inline(always)]
+    fn sweep<const GRAVITY: bool>(&mut self, q: &[f64], v: &[f64]) {
         let n = self.nv();
         let (q, v) = (&q[..n], &v[..n]);
         let a0 = -self.gravity;
@@ -373,13 +384,17 @@ impl<const N: usize> FixedArm<N> {
             let v0 = self.subspace_lin[i];
             let (nn, ff) = if b.prismatic {
                 self.nle[i] = s.dot(&f);
-                self.gravity_torque[i] = -s.dot(&(g * cm));
+                if GRAVITY {
+                    self.gravity_torque[i] = -s.dot(&(g * cm));
+                }
                 // F = Ī S with S = (0, s)
                 (ch.cross(&v0), v0 * cm)
             } else {
                 self.nle[i] = s.dot(&mo);
                 // gᵢ = −sᵢ · ((h − m pᵢ) × g)
-                self.gravity_torque[i] = -s.dot(&(ch - self.pos[i] * cm).cross(&g));
+                if GRAVITY {
+                    self.gravity_torque[i] = -s.dot(&(ch - self.pos[i] * cm).cross(&g));
+                }
                 (ci * s + ch.cross(&v0), v0 * cm - ch.cross(&s))
             };
             // Mⱼᵢ = Sⱼ · Fᵢ for j = i and its ancestors

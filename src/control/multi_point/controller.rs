@@ -831,9 +831,9 @@ impl MultiPointController {
         if !sized {
             return Some(self.input_size_fault(inp));
         }
-        // one branch-free pass over every input (a superset of what is checked below): only when
-        // something is NaN or ±∞ is the first offending element searched for
-        if !all_finite(inp) {
+        // one branch-free pass over the inputs read: only when something is NaN or ±∞ is the first
+        // offending element searched for
+        if !self.read_inputs_finite(inp) {
             if let Some(f) = self.first_non_finite(inp) {
                 return Some(f);
             }
@@ -927,6 +927,41 @@ impl MultiPointController {
             }
         }
         None
+    }
+
+    /// True when no input `first_non_finite` reads is NaN or ±∞: |x·0| is +0 (all bits clear) for
+    /// every finite x and NaN otherwise, so the OR of the bit patterns is 0 exactly when all are
+    /// finite (one branch-free pass; inputs the configuration ignores are not read).
+    #[inline]
+    fn read_inputs_finite(&self, inp: &Inputs) -> bool {
+        #[inline(always)]
+        fn fold(acc: u64, v: &[f64]) -> u64 {
+            v.iter().fold(acc, |a, x| a | (x * 0.0).abs().to_bits())
+        }
+        let c = &self.config;
+        let mut acc = (inp.time * 0.0).abs().to_bits();
+        acc = fold(acc, inp.q.as_slice());
+        acc = fold(acc, inp.dq.as_slice());
+        acc = fold(acc, &inp.ee_wrench);
+        if c.mode == ControlMode::MultiPoint {
+            for f in &inp.virtual_forces {
+                acc = fold(acc, f);
+            }
+            if c.acceleration_source == AccelerationSource::Input {
+                acc = fold(acc, inp.ddq.as_slice());
+            }
+            if c.trajectory.virtual_points == VirtualTrajectory::Input {
+                acc = fold(acc, inp.xv_d.as_slice());
+                acc = fold(acc, inp.dxv_d.as_slice());
+                acc = fold(acc, inp.ddxv_d.as_slice());
+            }
+        }
+        if c.trajectory.end_effector == EndEffectorTrajectory::Input {
+            acc = fold(acc, inp.x_d.as_slice());
+            acc = fold(acc, inp.dx_d.as_slice());
+            acc = fold(acc, inp.ddx_d.as_slice());
+        }
+        acc == 0
     }
 
     /// Fault policy: hold the last valid torque for `hold_periods`, then ramp linearly over
@@ -1465,31 +1500,6 @@ impl MultiPointController {
         out.jc_rank = rank;
         out.jc_rows = rows;
     }
-}
-
-/// True when no input value is NaN or ±∞: |x·0| is +0 (all bits clear) for every finite x and
-/// NaN otherwise, so the OR of the bit patterns is 0 exactly when all are finite.
-#[inline]
-fn all_finite(inp: &Inputs) -> bool {
-    #[inline(always)]
-    fn fold(acc: u64, v: &[f64]) -> u64 {
-        v.iter().fold(acc, |a, x| a | (x * 0.0).abs().to_bits())
-    }
-    let mut acc = (inp.time * 0.0).abs().to_bits();
-    acc = fold(acc, inp.q.as_slice());
-    acc = fold(acc, inp.dq.as_slice());
-    acc = fold(acc, inp.ddq.as_slice());
-    acc = fold(acc, &inp.ee_wrench);
-    for f in &inp.virtual_forces {
-        acc = fold(acc, f);
-    }
-    acc = fold(acc, inp.x_d.as_slice());
-    acc = fold(acc, inp.dx_d.as_slice());
-    acc = fold(acc, inp.ddx_d.as_slice());
-    acc = fold(acc, inp.xv_d.as_slice());
-    acc = fold(acc, inp.dxv_d.as_slice());
-    acc = fold(acc, inp.ddxv_d.as_slice());
-    acc == 0
 }
 
 /// `near_singular` and its events from min eig(Ā) = `mu_min` against μ₀.

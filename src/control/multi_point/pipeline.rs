@@ -90,7 +90,8 @@ pub(crate) fn step<const M: usize, const L: usize, const R: usize>(
 ) -> Result<(f64, usize, usize), FaultInfo> {
     let q = &inp.q.as_slice()[..M];
     let dq = &inp.dq.as_slice()[..M];
-    arm.compute(q, dq);
+    // g(q) only on the fault path (`MultiPointController::fault_step` computes it)
+    arm.compute_without_gravity(q, dq);
     if arm.factor().is_err() {
         return Err(FaultInfo { code: FaultCode::NumericalFailure, input: "mass matrix", index: 0 });
     }
