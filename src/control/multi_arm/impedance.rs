@@ -53,6 +53,15 @@ pub struct ZohDiscretisation {
     m_inv: Mat3,
     damping: Mat3,
     stiffness: Mat3,
+    /// M, D and K diagonal, so every axis is a separate second-order system: Φ couples only xᵢ
+    /// and ẋᵢ, Γ maps uᵢ alone, and the products skip the exact zeros (same sums of the remaining
+    /// terms in the same order, so the same values)
+    decoupled: bool,
+}
+
+/// Off-diagonal entries all exactly zero.
+fn is_diagonal(m: &Mat3) -> bool {
+    (0..3).all(|i| (0..3).all(|j| i == j || m[(i, j)] == 0.0))
 }
 
 /// y = Σⱼ cⱼ xⱼ over the columns cⱼ, summed in column order (6).
@@ -101,13 +110,35 @@ impl ZohDiscretisation {
                 *v = e[(i, 6 + j)];
             }
         }
+        // the exponential of a per-axis block matrix keeps the other entries exactly zero; checked
+        // rather than assumed
+        let axis_pair = |i: usize, j: usize| i % 3 == j % 3;
+        let decoupled = is_diagonal(&m_inv)
+            && is_diagonal(&imp.damping)
+            && is_diagonal(&imp.stiffness)
+            && (0..6).all(|j| (0..6).all(|i| axis_pair(i, j) || phi[j][i] == 0.0))
+            && (0..3).all(|j| (0..6).all(|i| axis_pair(i, j) || gamma[j][i] == 0.0));
         Some(Self {
             phi,
             gamma,
             m_inv,
             damping: imp.damping,
             stiffness: imp.stiffness,
+            decoupled,
         })
+    }
+
+    /// Whether M, D and K are diagonal and the products take the per-axis form.
+    pub fn is_decoupled(&self) -> bool {
+        self.decoupled
+    }
+
+    /// The same discretisation with the full 6 x 6 and 3 x 3 products (a reference for the
+    /// per-axis form).
+    #[doc(hidden)]
+    pub fn with_full_products(mut self) -> Self {
+        self.decoupled = false;
+        self
     }
 
     /// [x; ẋ](t + dt) = Φ [x; ẋ](t) + Γ u.
@@ -119,13 +150,31 @@ impl ZohDiscretisation {
     /// Φ [x; ẋ]: the unforced part of `step`, shared by steps from one state with different inputs (6).
     #[inline]
     pub fn free(&self, x: &Vec3, dx: &Vec3) -> [f64; 6] {
-        combine(&self.phi, &[x.x, x.y, x.z, dx.x, dx.y, dx.z])
+        let p = &self.phi;
+        if self.decoupled {
+            let (x, dx) = ([x.x, x.y, x.z], [dx.x, dx.y, dx.z]);
+            return std::array::from_fn(|i| {
+                let a = i % 3;
+                p[a][i] * x[a] + p[a + 3][i] * dx[a]
+            });
+        }
+        combine(p, &[x.x, x.y, x.z, dx.x, dx.y, dx.z])
+    }
+
+    /// Γ u (6).
+    #[inline(always)]
+    fn input(&self, u: &Vec3) -> [f64; 6] {
+        if self.decoupled {
+            let u = [u.x, u.y, u.z];
+            return std::array::from_fn(|i| self.gamma[i % 3][i] * u[i % 3]);
+        }
+        combine(&self.gamma, &[u.x, u.y, u.z])
     }
 
     /// [x; ẋ](t + dt) = `free` + Γ u.
     #[inline]
     pub fn forced(&self, free: &[f64; 6], u: &Vec3) -> (Vec3, Vec3) {
-        let g = combine(&self.gamma, &[u.x, u.y, u.z]);
+        let g = self.input(u);
         let n: [f64; 6] = std::array::from_fn(|i| free[i] + g[i]);
         (Vec3::new(n[0], n[1], n[2]), Vec3::new(n[3], n[4], n[5]))
     }
@@ -134,6 +183,13 @@ impl ZohDiscretisation {
     #[inline]
     pub fn forced_position(&self, free: &[f64; 6], u: &Vec3) -> Vec3 {
         let g = &self.gamma;
+        if self.decoupled {
+            return Vec3::new(
+                free[0] + g[0][0] * u.x,
+                free[1] + g[1][1] * u.y,
+                free[2] + g[2][2] * u.z,
+            );
+        }
         let row = |i: usize| free[i] + (g[0][i] * u.x + g[1][i] * u.y + g[2][i] * u.z);
         Vec3::new(row(0), row(1), row(2))
     }
@@ -141,12 +197,20 @@ impl ZohDiscretisation {
     /// ẍ = M⁻¹ (u − D ẋ − K x).
     #[inline]
     pub fn acceleration(&self, x: &Vec3, dx: &Vec3, u: &Vec3) -> Vec3 {
+        if self.decoupled {
+            let (m, d, k) = (&self.m_inv, &self.damping, &self.stiffness);
+            return Vec3::from_fn(|i, _| m[(i, i)] * (u[i] - d[(i, i)] * dx[i] - k[(i, i)] * x[i]));
+        }
         self.m_inv * (u - self.damping * dx - self.stiffness * x)
     }
 
     /// ẍ = M⁻¹ (u − D ẋ − s) for a given elastic force s.
     #[inline]
     pub fn acceleration_with_spring(&self, dx: &Vec3, spring: &Vec3, u: &Vec3) -> Vec3 {
+        if self.decoupled {
+            let (m, d) = (&self.m_inv, &self.damping);
+            return Vec3::from_fn(|i, _| m[(i, i)] * (u[i] - d[(i, i)] * dx[i] - spring[i]));
+        }
         self.m_inv * (u - self.damping * dx - spring)
     }
 }

@@ -2,7 +2,9 @@
 //! reference integration; folding eq. (20)-(21) into the object dynamics gives eqs. (22)-(23).
 
 use super::helpers::Rng;
-use tandem::control::multi_arm::impedance::{Impedance3, ObjectImpedance, ObjectImpedanceParams, SixDofImpedance};
+use tandem::control::multi_arm::impedance::{
+    Impedance3, ObjectImpedance, ObjectImpedanceParams, SixDofImpedance, ZohDiscretisation,
+};
 use tandem::control::multi_arm::motion::Motion;
 use tandem::control::multi_arm::orientation::{Quaternion, stiffness_from_principal};
 use tandem::dynamics::spatial::{Mat3, Vec3, Vec6};
@@ -405,4 +407,39 @@ fn rotational_large_skew_rotation_against_rk4() {
     );
     assert!(max_angle.to_degrees() > 40.0);
     assert!(worst.to_degrees() < 0.05, "{worst}");
+}
+
+/// The per-axis products of a diagonal M, D, K (Φ and Γ couple only xᵢ, ẋᵢ and uᵢ) give exactly
+/// the full 6 x 6 and 3 x 3 products' values, for random states and inputs; a coupled stiffness
+/// keeps the full products.
+#[test]
+fn zoh_per_axis_products_equal_the_full_products() {
+    let dt = 1e-3;
+    let diagonal = Impedance3 {
+        mass: diag(2.0, 1.0, 0.5),
+        damping: diag(8.0, 300.0, 20.0),
+        stiffness: diag(2000.0, 500.0, 200.0),
+    };
+    let axis = ZohDiscretisation::new(&diagonal, dt).unwrap();
+    assert!(axis.is_decoupled());
+    let full = axis.with_full_products();
+    assert!(!full.is_decoupled());
+    let mut rng = Rng(11);
+    for _ in 0..1000 {
+        let (x, dx, u, s) = (rng.vec3(1.0), rng.vec3(5.0), rng.vec3(50.0), rng.vec3(20.0));
+        let (fa, ff) = (axis.free(&x, &dx), full.free(&x, &dx));
+        assert_eq!(fa, ff);
+        assert_eq!(axis.forced(&fa, &u), full.forced(&ff, &u));
+        assert_eq!(axis.forced_position(&fa, &u), full.forced_position(&ff, &u));
+        assert_eq!(axis.step(&x, &dx, &u), full.step(&x, &dx, &u));
+        assert_eq!(axis.acceleration(&x, &dx, &u), full.acceleration(&x, &dx, &u));
+        assert_eq!(
+            axis.acceleration_with_spring(&dx, &s, &u),
+            full.acceleration_with_spring(&dx, &s, &u)
+        );
+    }
+    let mut coupled = diagonal;
+    coupled.stiffness[(0, 1)] = 50.0;
+    coupled.stiffness[(1, 0)] = 50.0;
+    assert!(!ZohDiscretisation::new(&coupled, dt).unwrap().is_decoupled());
 }
