@@ -689,6 +689,17 @@ fn internal_compensation_bounds_the_positional_internal_force() {
     assert!(e.contains("sometimes"), "{e}");
 }
 
+/// One controller three ways: lane pairs with the torque in lanes (the default), every arm
+/// alone, and lane pairs with the torques one arm at a time.
+fn three_ways(cfg: &MultiArmConfig) -> (MultiArmController, MultiArmController, MultiArmController) {
+    let on = MultiArmController::new(cfg, &models_dir()).unwrap();
+    let mut off = on.clone();
+    off.set_lane_pairs(false);
+    let mut scalar_torque = on.clone();
+    scalar_torque.set_lane_torque(false);
+    (on, off, scalar_torque)
+}
+
 /// The two iiwa14 arms are evaluated together in SIMD lanes (`lane_pair_count` 1); turning that
 /// off gives bit-identical outputs in closed loop, also across steps where one arm's state is
 /// invalid (that step evaluates the other arm alone).
@@ -696,12 +707,7 @@ fn internal_compensation_bounds_the_positional_internal_force() {
 fn lane_pairs_give_the_same_outputs_as_single_arms() {
     for mode in [Mode::Both, Mode::Positional, Mode::ObjectImpedance, Mode::InternalImpedance] {
         let cfg = lift_config(mode);
-        let mut on = MultiArmController::new(&cfg, &models_dir()).unwrap();
-        let mut off = on.clone();
-        off.set_lane_pairs(false);
-        // pairs evaluated in lanes, torques one arm at a time
-        let mut scalar_torque = on.clone();
-        scalar_torque.set_lane_torque(false);
+        let (mut on, mut off, mut scalar_torque) = three_ways(&cfg);
         assert_eq!(on.lane_pair_count(), 1);
         assert_eq!(off.lane_pair_count(), 0);
         let mut plant = Plant::from_config(&cfg, None, BOX_START, &default_guesses());
@@ -731,11 +737,7 @@ fn lane_pairs_give_the_same_outputs_as_single_arms() {
 #[test]
 fn lane_pair_first_arm_failure_matches_single_arms() {
     let cfg = lift_config(Mode::Both);
-    let mut on = MultiArmController::new(&cfg, &models_dir()).unwrap();
-    let mut off = on.clone();
-    off.set_lane_pairs(false);
-    let mut scalar_torque = on.clone();
-    scalar_torque.set_lane_torque(false);
+    let (mut on, mut off, mut scalar_torque) = three_ways(&cfg);
     let good = on.params().clone();
     // arm 0 only: K (q_d − q) overflows to ±∞ on joint 3 (the stiffness is finite, so valid)
     let mut bad = good.clone();
@@ -793,11 +795,7 @@ fn lane_pair_first_arm_failure_matches_single_arms() {
 #[test]
 fn lane_torque_matches_single_arms_through_singular_postures() {
     let cfg = lift_config(Mode::Both);
-    let mut on = MultiArmController::new(&cfg, &models_dir()).unwrap();
-    let mut off = on.clone();
-    off.set_lane_pairs(false);
-    let mut scalar_torque = on.clone();
-    scalar_torque.set_lane_torque(false);
+    let (mut on, mut off, mut scalar_torque) = three_ways(&cfg);
     let plant = Plant::from_config(&cfg, None, BOX_START, &default_guesses());
     let mut inputs = on.new_inputs();
     plant.write_inputs(&mut inputs);
