@@ -350,3 +350,47 @@ fn bad_states_are_rejected() {
     }
     let _ = (DVector::<f64>::zeros(1), DMatrix::<f64>::zeros(1, 1));
 }
+
+/// With q̈ and both desired trajectories read from the inputs, a non-finite value in any of them
+/// is a fault that names it: the finiteness pass covers every input this configuration reads.
+#[test]
+fn non_finite_detection_covers_the_inputs_the_configuration_reads() {
+    let mut cfg = config("MultiPointImpedance.toml");
+    cfg.acceleration_source = AccelerationSource::Input;
+    cfg.trajectory.end_effector = EndEffectorTrajectory::Input;
+    cfg.trajectory.virtual_points = VirtualTrajectory::Input;
+    let q0 = cfg.initial_posture.clone().unwrap();
+    let sim = Sim::new(&cfg, &q0);
+    let mut clean = Inputs::new(&sim.ctrl);
+    clean.q.copy_from(&sim.q);
+    // desired = the arm's own task and virtual-point coordinates at rest
+    let mut probe = sim.ctrl.clone();
+    let mut o = Outputs::new(&probe);
+    probe.step(&clean, &mut o);
+    clean.x_d.copy_from(&o.x);
+    clean.xv_d.copy_from(&o.x_v);
+    let step = |inp: &Inputs| {
+        let mut c = sim.ctrl.clone();
+        let mut o = Outputs::new(&c);
+        c.step(inp, &mut o);
+        o.events.iter().find_map(|e| match e {
+            ControllerEvent::FaultRaised(f) => Some(*f),
+            _ => None,
+        })
+    };
+    assert_eq!(step(&clean), None);
+    let cases: [(&str, usize, fn(&mut Inputs)); 7] = [
+        ("ddq", 1, |i| i.ddq[1] = f64::NAN),
+        ("x_d", 0, |i| i.x_d[0] = f64::INFINITY),
+        ("dx_d", 1, |i| i.dx_d[1] = f64::NAN),
+        ("ddx_d", 0, |i| i.ddx_d[0] = f64::NEG_INFINITY),
+        ("xv_d", 1, |i| i.xv_d[1] = f64::NAN),
+        ("dxv_d", 0, |i| i.dxv_d[0] = f64::INFINITY),
+        ("ddxv_d", 1, |i| i.ddxv_d[1] = f64::NAN),
+    ];
+    for (input, index, spoil) in cases {
+        let mut bad = clean.clone();
+        spoil(&mut bad);
+        assert_eq!(step(&bad), Some(FaultInfo { code: FaultCode::NonFiniteInput, input, index }), "{input}");
+    }
+}
