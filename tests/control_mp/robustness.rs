@@ -391,6 +391,7 @@ fn non_finite_detection_covers_the_inputs_the_configuration_reads() {
     for (input, index, spoil) in cases {
         let mut bad = clean.clone();
         spoil(&mut bad);
-        assert_eq!(step(&bad), Some(FaultInfo { code: FaultCode::NonFiniteInput, input, index }), "{input}");
+        let expected = FaultInfo { code: FaultCode::NonFiniteInput, input, index };
+        assert_eq!(step(&bad), Some(expected), "{input}");
     }
 }
