@@ -42,6 +42,48 @@ pub(crate) fn mul_sparse(m: &Mat3, v: &Vec3) -> Vec3 {
     Vec3::new(x, y, z)
 }
 
+/// How R_λ R_o is formed for a joint frame's rotation R_o (resolved once).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) enum OriginRotation {
+    /// R_o = I: R_λ as it is
+    Identity,
+    /// a signed permutation (quarter-turn frames): column c of R_o is s_c e_{r_c}, given as
+    /// (r_c, s_c); column c of R_λ R_o is s_c times column r_c of R_λ
+    SignedPermutation([(usize, f64); 3]),
+    /// any other rotation: the full product
+    General,
+}
+
+impl OriginRotation {
+    pub(crate) fn of(r: &Mat3) -> OriginRotation {
+        if *r == Mat3::identity() {
+            return OriginRotation::Identity;
+        }
+        let mut p = [(0, 1.0); 3];
+        for (c, pc) in p.iter_mut().enumerate() {
+            let col = r.column(c);
+            let mut nonzero = (0..3).filter(|&i| col[i] != 0.0);
+            match (nonzero.next(), nonzero.next()) {
+                (Some(i), None) if col[i].abs() == 1.0 => *pc = (i, col[i]),
+                _ => return OriginRotation::General,
+            }
+        }
+        OriginRotation::SignedPermutation(p)
+    }
+}
+
+/// A R_o for a signed permutation R_o (`OriginRotation::SignedPermutation`): column c is s_c times column r_c
+/// of A, a copy or a negation. Equal to the full product (the dropped terms are products with an
+/// exact 0, the kept one a product with ±1), up to the sign of a zero.
+#[inline(always)]
+pub(crate) fn mul_signed_permutation(a: &Mat3, p: &[(usize, f64); 3]) -> Mat3 {
+    let col = |c: usize| {
+        let v = a.column(p[c].0).into_owned();
+        if p[c].1 < 0.0 { -v } else { v }
+    };
+    Mat3::from_columns(&[col(0), col(1), col(2)])
+}
+
 /// Rotation of a joint about its axis, resolved once.
 #[derive(Clone, Copy, Debug, PartialEq)]
 enum AxisKind {
@@ -74,8 +116,8 @@ struct Body {
     inertia: Mat3,
     /// `inertia` is diagonal
     diagonal: bool,
-    /// the joint frame is not rotated from the parent body frame at q = 0 (R_o = I)
-    unrotated: bool,
+    /// the joint frame's rotation R_o from the parent body frame at q = 0, resolved
+    origin_kind: OriginRotation,
 }
 
 impl Default for Body {
@@ -91,7 +133,7 @@ impl Default for Body {
             com: Vec3::zeros(),
             inertia: Mat3::zeros(),
             diagonal: true,
-            unrotated: true,
+            origin_kind: OriginRotation::Identity,
         }
     }
 }
@@ -184,7 +226,7 @@ impl<const N: usize> FixedArm<N> {
                 com: inertia.com,
                 inertia: m,
                 diagonal: m[(0, 1)] == 0.0 && m[(0, 2)] == 0.0 && m[(1, 2)] == 0.0,
-                unrotated: j.origin.rot == Mat3::identity(),
+                origin_kind: OriginRotation::of(&j.origin.rot),
             };
         }
         let chain = model
@@ -280,7 +322,11 @@ impl<const N: usize> FixedArm<N> {
             } else {
                 let r_p = &self.rot[p];
                 (
-                    if b.unrotated { *r_p } else { r_p * b.origin.rot },
+                    match &b.origin_kind {
+                        OriginRotation::Identity => *r_p,
+                        OriginRotation::SignedPermutation(perm) => mul_signed_permutation(r_p, perm),
+                        OriginRotation::General => r_p * b.origin.rot,
+                    },
                     self.pos[p] + mul_sparse(r_p, &b.origin.pos),
                 )
             };
@@ -531,5 +577,43 @@ impl<const N: usize> FixedArm<N> {
         let r = point - self.pos[body];
         let a = self.acc_bias[body] + al.cross(&r) + w.cross(&w.cross(&r));
         Vec6::new(a.x, a.y, a.z, al.x, al.y, al.z)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Every signed permutation (rotations and reflections) is recognised and its product equals
+    /// the full product; the identity and any other rotation take their own forms.
+    #[test]
+    fn signed_permutation_products_equal_the_full_products() {
+        let a = Mat3::new(0.3, -1.7, 2.9, 4.1, 0.0, -0.6, -2.2, 5.3, 1.1);
+        let perms = [[0, 1, 2], [0, 2, 1], [1, 0, 2], [1, 2, 0], [2, 0, 1], [2, 1, 0]];
+        let mut count = 0;
+        for p in perms {
+            for signs in 0..8 {
+                let mut r = Mat3::zeros();
+                for (c, &row) in p.iter().enumerate() {
+                    r[(row, c)] = if signs >> c & 1 == 1 { -1.0 } else { 1.0 };
+                }
+                let kind = OriginRotation::of(&r);
+                if r == Mat3::identity() {
+                    assert_eq!(kind, OriginRotation::Identity);
+                    continue;
+                }
+                let OriginRotation::SignedPermutation(perm) = kind else {
+                    panic!("{r} not recognised");
+                };
+                assert_eq!(mul_signed_permutation(&a, &perm), a * r);
+                count += 1;
+            }
+        }
+        assert_eq!(count, 47);
+        // cos(π/2) as computed is 6.1e-17, not 0: the full product
+        let h = std::f64::consts::FRAC_PI_2;
+        let raw = crate::dynamics::spatial::rotation_from_rpy_unrounded(h, 0.0, 0.0);
+        assert_eq!(OriginRotation::of(&raw), OriginRotation::General);
+        assert_eq!(OriginRotation::of(&(Mat3::identity() * 2.0)), OriginRotation::General);
     }
 }

@@ -7,7 +7,7 @@
 //! both lanes. Same algorithm, same frame conventions and (up to the order of a few sums) the same
 //! round-off as `FixedArm`. Only exact sizes (N = nv ≤ `EXACT_MAX`).
 
-use super::fixed::{EXACT_MAX, NotPositiveDefinite, TooManyJoints};
+use super::fixed::{EXACT_MAX, NotPositiveDefinite, OriginRotation, TooManyJoints};
 use super::model::{JointKind, Model};
 use super::spatial::{Mat3, Pose, Vec3, Vec6, rotation_about_axis};
 use std::ops::{Add, AddAssign, Mul, Neg, Sub, SubAssign};
@@ -338,6 +338,16 @@ impl M3L {
         M3L { m: out }
     }
 
+    /// A R_o for a signed permutation R_o (`fixed::mul_signed_permutation`, per lane)
+    #[inline(always)]
+    pub fn mul_signed_permutation(&self, p: &[(usize, f64); 3]) -> M3L {
+        let col = |c: usize| {
+            let v = self.column(p[c].0);
+            if p[c].1 < 0.0 { -v } else { v }
+        };
+        M3L::from_columns(col(0), col(1), col(2))
+    }
+
     /// A B (both per lane)
     #[inline(always)]
     pub fn mul_m(&self, b: &M3L) -> M3L {
@@ -384,8 +394,8 @@ struct Body {
     inertia: Mat3,
     /// `inertia` is diagonal
     diagonal: bool,
-    /// the joint frame is not rotated from the parent body frame at q = 0 (R_o = I)
-    unrotated: bool,
+    /// R_o, resolved (as in `FixedArm`)
+    origin_kind: OriginRotation,
 }
 
 /// Model constants (one model) and the two-lane workspace; every field has lane k = arm k, all
@@ -453,7 +463,7 @@ impl<const N: usize> FixedArmPair<N> {
             com: Vec3::zeros(),
             inertia: Mat3::zeros(),
             diagonal: true,
-            unrotated: true,
+            origin_kind: OriginRotation::Identity,
         }; N];
         for (b, (j, inertia)) in bodies.iter_mut().zip(model.joints.iter().zip(&model.inertias)) {
             let a = j.axis;
@@ -475,7 +485,7 @@ impl<const N: usize> FixedArmPair<N> {
                 com: inertia.com,
                 inertia: m,
                 diagonal: m[(0, 1)] == 0.0 && m[(0, 2)] == 0.0 && m[(1, 2)] == 0.0,
-                unrotated: j.origin.rot == Mat3::identity(),
+                origin_kind: OriginRotation::of(&j.origin.rot),
             };
         }
         let chain = model
@@ -556,10 +566,10 @@ impl<const N: usize> FixedArmPair<N> {
             } else {
                 let r_p = &self.rot[p];
                 (
-                    if b.unrotated {
-                        *r_p
-                    } else {
-                        r_p.mul_const_m(&b.origin.rot)
+                    match &b.origin_kind {
+                        OriginRotation::Identity => *r_p,
+                        OriginRotation::SignedPermutation(perm) => r_p.mul_signed_permutation(perm),
+                        OriginRotation::General => r_p.mul_const_m(&b.origin.rot),
                     },
                     self.pos[p] + r_p.mul_sparse_v(&b.origin.pos),
                 )

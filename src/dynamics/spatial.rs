@@ -15,8 +15,35 @@ pub fn skew(a: &Vec3) -> Mat3 {
     Mat3::new(0.0, -a.z, a.y, a.z, 0.0, -a.x, -a.y, a.x, 0.0)
 }
 
-/// R = Rz(yaw) Ry(pitch) Rx(roll), the URDF convention for `rpy`.
+/// Largest distance of every entry from 0 or ±1 at which a rotation is taken as a quarter-turn
+/// frame: cos(π/2) in f64 is 6.1e-17, not 0.
+pub const QUARTER_TURN_TOLERANCE: f64 = 1e-12;
+
+/// R = Rz(yaw) Ry(pitch) Rx(roll), the URDF convention for `rpy`. Angles that are multiples of
+/// π/2 to within f64 rounding give an exact signed permutation matrix (each entry within
+/// [`QUARTER_TURN_TOLERANCE`] of 0 or ±1 is rounded to it, only when all nine are), so that
+/// quarter-turn joint frames cost no arithmetic in the dynamics (see `signed_permutation`).
 pub fn rotation_from_rpy(roll: f64, pitch: f64, yaw: f64) -> Mat3 {
+    snap_quarter_turn(rotation_from_rpy_unrounded(roll, pitch, yaw))
+}
+
+/// `r` with every entry rounded to 0 or ±1 if every entry is within [`QUARTER_TURN_TOLERANCE`]
+/// of one of them, else `r` unchanged.
+pub fn snap_quarter_turn(r: Mat3) -> Mat3 {
+    let snapped = r.map(|x| x.round());
+    let near = r
+        .iter()
+        .zip(snapped.iter())
+        .all(|(x, s)| s.abs() <= 1.0 && (x - s).abs() <= QUARTER_TURN_TOLERANCE);
+    if near {
+        snapped.map(|x| if x == 0.0 { 0.0 } else { x })
+    } else {
+        r
+    }
+}
+
+/// R = Rz(yaw) Ry(pitch) Rx(roll) as computed, without the quarter-turn rounding.
+pub fn rotation_from_rpy_unrounded(roll: f64, pitch: f64, yaw: f64) -> Mat3 {
     let (sr, cr) = roll.sin_cos();
     let (sp, cp) = pitch.sin_cos();
     let (sy, cy) = yaw.sin_cos();

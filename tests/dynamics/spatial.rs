@@ -164,3 +164,54 @@ fn rpy_of_a_quarter_turn_about_each_axis() {
     let rz = rotation_from_rpy(0.0, 0.0, q);
     assert!(close((rz * Vec3::x()).as_slice(), &[0.0, 1.0, 0.0], 1e-15));
 }
+
+/// rpy in multiples of π/2 gives every one of the 24 quarter-turn rotations as an exact signed
+/// permutation (entries 0 or ±1, no −0, one non-zero per row and column, det = +1), within 1e-15
+/// of the rotation as computed.
+#[test]
+fn rpy_quarter_turns_are_exact_signed_permutations() {
+    use std::f64::consts::{FRAC_PI_2, PI};
+    let angles = [-PI, -FRAC_PI_2, 0.0, FRAC_PI_2, PI];
+    let mut distinct: Vec<Mat3> = Vec::new();
+    for r in angles {
+        for p in angles {
+            for y in angles {
+                let m = rotation_from_rpy(r, p, y);
+                assert!(
+                    m.iter().all(|x| (*x == 0.0 && x.is_sign_positive()) || x.abs() == 1.0),
+                    "{m}"
+                );
+                for i in 0..3 {
+                    assert_eq!(m.row(i).iter().filter(|x| **x != 0.0).count(), 1);
+                    assert_eq!(m.column(i).iter().filter(|x| **x != 0.0).count(), 1);
+                }
+                assert_eq!(m.determinant(), 1.0);
+                assert!((m - rotation_from_rpy_unrounded(r, p, y)).amax() < 1e-15);
+                if !distinct.contains(&m) {
+                    distinct.push(m);
+                }
+            }
+        }
+    }
+    assert_eq!(distinct.len(), 24);
+}
+
+/// Any rotation that is not a quarter turn to within the tolerance keeps every bit.
+#[test]
+fn rpy_off_quarter_turns_is_not_rounded() {
+    let h = std::f64::consts::FRAC_PI_2;
+    for (r, p, y) in [
+        (h + 1e-9, 0.0, 0.0),
+        (1e-8, 0.0, 0.0),
+        (0.3, -1.2, 2.0),
+        (h, 0.0, 1e-10),
+        (h, h, 1e-11),
+    ] {
+        let (m, raw) = (rotation_from_rpy(r, p, y), rotation_from_rpy_unrounded(r, p, y));
+        assert!(
+            m.iter().zip(raw.iter()).all(|(a, b)| a.to_bits() == b.to_bits()),
+            "({r}, {p}, {y})"
+        );
+    }
+    assert!(QUARTER_TURN_TOLERANCE < 1e-10);
+}

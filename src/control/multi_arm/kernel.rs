@@ -665,6 +665,11 @@ impl<const N: usize> PairKernel<N> {
             }
         }
         let [ia, ib] = inner;
+        // Λ⁻¹'s factor is formed first, undamped: it is the damped factor whenever σ_min turns out
+        // above its threshold (λ² = 0, the usual case), and so it runs beside the σ_min chain
+        // below instead of after it
+        let lc = &mut self.damped_chol;
+        let (mut invc, mut ok_c) = cholesky6_lanes(lambda_inv, lc);
         // σ_min: Cholesky of J Jᵀ and inverse iteration, one branch for both lanes
         let (invj, ok) = cholesky6_lanes(jjt, lj);
         let lj = &*lj;
@@ -717,13 +722,14 @@ impl<const N: usize> PairKernel<N> {
             ia.singularity.assess(w.0[0], sigma.0[0], ra),
             ib.singularity.assess(w.0[1], sigma.0[1], rb),
         );
-        for (i, row) in lambda_inv.iter_mut().enumerate() {
-            row[i] += damping;
+        if damping.0 != [0.0, 0.0] {
+            for (i, row) in lambda_inv.iter_mut().enumerate() {
+                row[i] += damping;
+            }
+            (invc, ok_c) = cholesky6_lanes(lambda_inv, &mut self.damped_chol);
         }
-        let lc = &mut self.damped_chol;
-        let (invc, ok) = cholesky6_lanes(lambda_inv, lc);
-        let lc = &*lc;
-        if !(ok[0] && ok[1]) {
+        let lc = &self.damped_chol;
+        if !(ok_c[0] && ok_c[1]) {
             return None;
         }
         // posture torque τ₀ and J M⁻¹ τ₀ = Yᵀ (L⁻¹ τ₀)
