@@ -42,6 +42,14 @@ pub(crate) fn mul_sparse(m: &Mat3, v: &Vec3) -> Vec3 {
     Vec3::new(x, y, z)
 }
 
+/// A Cholesky pivot s is usable: s > 0 with s and 1/s finite (a NaN fails). The factors then take
+/// 1/√s as (1/s)·√s, so that the division runs beside the square root instead of after it on the
+/// pivot chain (within 1.5 ulp of 1/√s); a pivot whose reciprocal overflows is rejected with it.
+#[inline(always)]
+pub(crate) fn pivot_ok(s: f64) -> bool {
+    s > 0.0 && s < f64::INFINITY && 1.0 / s < f64::INFINITY
+}
+
 /// How R_λ R_o is formed for a joint frame's rotation R_o (resolved once).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub(crate) enum OriginRotation {
@@ -471,7 +479,7 @@ impl<const N: usize> FixedArm<N> {
         }
     }
 
-    /// L with M = L Lᵀ into `chol` (row-oriented Cholesky–Banachiewicz), and 1/Lᵢᵢ.
+    /// L with M = L Lᵀ into `chol` (row-oriented Cholesky–Banachiewicz), and 1/Lᵢᵢ (`pivot_ok`).
     pub fn factor(&mut self) -> Result<(), NotPositiveDefinite> {
         let n = self.nv();
         for i in 0..n {
@@ -484,13 +492,12 @@ impl<const N: usize> FixedArm<N> {
                 if j < i {
                     self.chol[i][j] = s * self.chol_inv_diag[j];
                 } else {
-                    #[allow(clippy::neg_cmp_op_on_partial_ord)] // also rejects NaN
-                    if !(s > 0.0) || !s.is_finite() {
+                    if !pivot_ok(s) {
                         return Err(NotPositiveDefinite { pivot: i, value: s });
                     }
                     let d = s.sqrt();
                     self.chol[i][i] = d;
-                    self.chol_inv_diag[i] = 1.0 / d;
+                    self.chol_inv_diag[i] = (1.0 / s) * d;
                 }
             }
         }
@@ -615,5 +622,23 @@ mod tests {
         let raw = crate::dynamics::spatial::rotation_from_rpy_unrounded(h, 0.0, 0.0);
         assert_eq!(OriginRotation::of(&raw), OriginRotation::General);
         assert_eq!(OriginRotation::of(&(Mat3::identity() * 2.0)), OriginRotation::General);
+    }
+
+    /// The pivot test rejects what has no finite 1/√s as (1/s)·√s, and that reciprocal is within
+    /// 2 ulp of 1/√s over 60 decades.
+    #[test]
+    fn pivots_and_their_reciprocal_square_roots() {
+        for bad in [0.0, -0.0, -1.0, f64::NAN, f64::INFINITY, 4e-309] {
+            assert!(!pivot_ok(bad), "{bad}");
+        }
+        for good in [1e-300, 6e-309, 1.0, 1e300, f64::MAX] {
+            assert!(pivot_ok(good), "{good}");
+        }
+        let mut s: f64 = 1e-30;
+        while s < 1e30 {
+            let (fast, exact) = ((1.0 / s) * s.sqrt(), 1.0 / s.sqrt());
+            assert!((fast - exact).abs() <= 2.0 * f64::EPSILON * exact, "{s}");
+            s *= 1.37;
+        }
     }
 }

@@ -7,7 +7,7 @@
 //! both lanes. Same algorithm, same frame conventions and (up to the order of a few sums) the same
 //! round-off as `FixedArm`. Only exact sizes (N = nv ≤ `EXACT_MAX`).
 
-use super::fixed::{EXACT_MAX, NotPositiveDefinite, OriginRotation, TooManyJoints};
+use super::fixed::{EXACT_MAX, NotPositiveDefinite, OriginRotation, TooManyJoints, pivot_ok};
 use super::model::{JointKind, Model};
 use super::spatial::{Mat3, Pose, Vec3, Vec6, rotation_about_axis};
 use std::ops::{Add, AddAssign, Mul, Neg, Sub, SubAssign};
@@ -748,8 +748,9 @@ impl<const N: usize> FixedArmPair<N> {
     /// first failing pivot on); the other lane is unaffected.
     #[inline(always)]
     pub fn factor(&mut self) -> [Result<(), NotPositiveDefinite>; 2] {
-        // every pivot s in (0, ∞) ⇔ every √s and 1/√s finite (s ≤ 0, ∞ or NaN gives a NaN or an
-        // infinity in one of them): Σ 0·(√s + 1/√s) = 0, one test after the loop
+        // every pivot `pivot_ok` ⇔ every √s and 1/√s = (1/s)·√s finite (s ≤ 0, ∞, NaN or an
+        // overflowing 1/s gives a NaN or an infinity in one of them): Σ 0·(√s + 1/√s) = 0, one
+        // test after the loop
         let mut probe = L2::ZERO;
         for i in 0..N {
             for j in 0..=i {
@@ -762,7 +763,7 @@ impl<const N: usize> FixedArmPair<N> {
                     self.chol[i][j] = s * self.chol_inv_diag[j];
                 } else {
                     let d = s.sqrt();
-                    let inv = d.recip();
+                    let inv = s.recip() * d;
                     self.chol[i][i] = d;
                     self.chol_inv_diag[i] = inv;
                     probe += (d + inv) * 0.0;
@@ -773,21 +774,29 @@ impl<const N: usize> FixedArmPair<N> {
         if probe.0[0] == 0.0 && probe.0[1] == 0.0 {
             return out;
         }
-        // cold: the first failing pivot of each failing lane, recomputed with the same operations
         for (k, r) in out.iter_mut().enumerate() {
-            for i in 0..N {
-                let mut s = self.mass[i][i].0[k];
-                for c in 0..i {
-                    s -= self.chol[i][c].0[k] * self.chol[i][c].0[k];
-                }
-                // a NaN fails the comparison
-                if !(s > 0.0 && s < f64::INFINITY) {
-                    *r = Err(NotPositiveDefinite { pivot: i, value: s });
-                    break;
-                }
+            if let Some(e) = self.first_failing_pivot(k) {
+                *r = Err(e);
             }
         }
         out
+    }
+
+    /// The first pivot of lane k that is not `pivot_ok`, recomputed with the same operations as
+    /// `factor` (cold: only after a failure).
+    #[cold]
+    #[inline(never)]
+    fn first_failing_pivot(&self, k: usize) -> Option<NotPositiveDefinite> {
+        for i in 0..N {
+            let mut s = self.mass[i][i].0[k];
+            for c in 0..i {
+                s -= self.chol[i][c].0[k] * self.chol[i][c].0[k];
+            }
+            if !pivot_ok(s) {
+                return Some(NotPositiveDefinite { pivot: i, value: s });
+            }
+        }
+        None
     }
 
     /// `FixedArm::point_jacobian` for both lanes: rows [linear; angular] (6 x N, world axes) of

@@ -8,7 +8,7 @@
 use super::inner_loop::{EndEffectorState, InnerLoop, InnerLoopFailure, InnerLoopReport};
 use super::orientation::Quaternion;
 use crate::dynamics::Model;
-use crate::dynamics::fixed::{EXACT_MAX, FixedArm, NotPositiveDefinite, mul_sparse};
+use crate::dynamics::fixed::{EXACT_MAX, FixedArm, NotPositiveDefinite, mul_sparse, pivot_ok};
 use crate::dynamics::fixed_lanes::{FixedArmPair, L2, V3L, lane6, same_dynamics};
 use crate::dynamics::spatial::{Pose, Vec6};
 use nalgebra::{DVector, Vector6};
@@ -83,7 +83,8 @@ pub struct Kernel<const N: usize> {
 type Sym6 = [[f64; 6]; 6];
 
 /// 6 x 6 Cholesky A = L Lᵀ: L (lower, row-major; the strict upper part is left as is) and
-/// 1/Lᵢᵢ; `None` if A is not positive definite. Only the lower triangle of `a` is read.
+/// 1/Lᵢᵢ = (1/s)·√s; `None` unless every pivot s is `pivot_ok`. Only the lower triangle of `a` is
+/// read.
 #[inline(always)]
 #[allow(clippy::needless_range_loop)] // index form mirrors the formulas
 fn cholesky6(a: &Sym6) -> Option<(Sym6, [f64; 6])> {
@@ -102,11 +103,10 @@ fn cholesky6(a: &Sym6) -> Option<(Sym6, [f64; 6])> {
         for k in 0..i {
             d -= l[i][k] * l[i][k];
         }
-        // a NaN fails the comparison
-        ok &= d > 0.0 && d < f64::INFINITY;
+        ok &= pivot_ok(d);
         let r = d.sqrt();
         l[i][i] = r;
-        inv[i] = 1.0 / r;
+        inv[i] = (1.0 / d) * r;
     }
     ok.then_some((l, inv))
 }
@@ -480,8 +480,8 @@ fn cholesky6_lanes(a: &Sym6L, l: &mut Sym6L) -> ([L2; 6], [bool; 2]) {
         }
         let r = d.sqrt();
         l[i][i] = r;
-        inv[i] = r.recip();
-        // d in (0, ∞) ⇔ √d and 1/√d finite (see `FixedArmPair::factor`)
+        inv[i] = d.recip() * r;
+        // `pivot_ok(d)` ⇔ √d and 1/√d finite (see `FixedArmPair::factor`)
         probe += (r + inv[i]) * 0.0;
     }
     (inv, [probe.0[0] == 0.0, probe.0[1] == 0.0])
