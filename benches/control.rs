@@ -22,7 +22,10 @@
 //! - `cargo bench --bench control -- --scaling`: the table protocol for 2-4 arms and 6-12 joints.
 //!
 //! Every case replays a periodic input sequence (`support/scenarios.rs`) so that the controller
-//! sees a moving, grasp-consistent state and never a jump.
+//! sees a moving, grasp-consistent state and never a jump. The `dual_iiwa14/<mode>` and
+//! `scaling/` cases time `MultiArmController::step_command` (torques, flags and status, as the
+//! peers compute them); `dual_iiwa14/both+diagnostics` times `step`, which also forms the
+//! diagnostic outputs.
 
 use criterion::Criterion;
 use std::hint::black_box;
@@ -58,14 +61,21 @@ struct MultiArmCase {
     s: MultiArmScenario,
     out: ma::Outputs,
     i: usize,
+    /// `step` (command and diagnostics) instead of `step_command`
+    diagnostics: bool,
 }
 
 impl MultiArmCase {
     fn new(s: MultiArmScenario) -> Self {
+        Self::with_diagnostics(s, false)
+    }
+
+    fn with_diagnostics(s: MultiArmScenario, diagnostics: bool) -> Self {
         let mut c = MultiArmCase {
             out: s.controller.new_outputs(),
             s,
             i: 0,
+            diagnostics,
         };
         // one period first: the impedances and filters are in their steady regime
         for _ in 0..c.len() {
@@ -80,7 +90,11 @@ impl Case for MultiArmCase {
     #[inline]
     fn step(&mut self) {
         let inp = &self.s.inputs[self.i];
-        let st = self.s.controller.step(black_box(inp), &mut self.out);
+        let st = if self.diagnostics {
+            self.s.controller.step(black_box(inp), &mut self.out)
+        } else {
+            self.s.controller.step_command(black_box(inp), &mut self.out)
+        };
         black_box((&self.out, st));
         self.i += 1;
     }
@@ -133,6 +147,7 @@ impl Case for MultiPointCase {
 /// Every case by name (constructed lazily: building one runs IK or a closed loop).
 fn case_names() -> Vec<String> {
     let mut v: Vec<String> = MODES.iter().map(|m| format!("dual_iiwa14/{}", mode_name(*m))).collect();
+    v.push(DIAGNOSTICS_CASE.into());
     v.push("multi_point/planar3".into());
     v.push("multi_point/iiwa14".into());
     v.push("inner_loop/dual_iiwa14".into());
@@ -142,7 +157,14 @@ fn case_names() -> Vec<String> {
     v
 }
 
+/// `dual_iiwa14/both` with the diagnostics formed every period (`step`); the `dual_iiwa14/<mode>`
+/// cases time the control step proper (`step_command`), as the peers do.
+const DIAGNOSTICS_CASE: &str = "dual_iiwa14/both+diagnostics";
+
 fn make_case(name: &str) -> Box<dyn Case> {
+    if name == DIAGNOSTICS_CASE {
+        return Box::new(MultiArmCase::with_diagnostics(dual_iiwa(Mode::Both), true));
+    }
     if let Some(m) = name.strip_prefix("dual_iiwa14/") {
         let mode = *MODES
             .iter()

@@ -303,6 +303,22 @@ impl M3L {
         self.mul_v(&V3L::splat(v))
     }
 
+    /// `mul_sparse_v` with v broadcast to both lanes beforehand (`splat3`)
+    #[inline(always)]
+    pub fn mul_sparse_l(&self, v: &[L2; 3]) -> V3L {
+        let mut out: Option<V3L> = None;
+        for k in 0..3 {
+            if v[k].0[0] != 0.0 {
+                let t = self.column(k).scale(v[k]);
+                out = Some(match out {
+                    None => t,
+                    Some(o) => o + t,
+                });
+            }
+        }
+        out.unwrap_or(V3L::ZERO)
+    }
+
     /// A v for a constant v, skipping its exactly-zero components (the same sum of the other
     /// products, in the same order, as `FixedArm`'s `mul_sparse`)
     #[inline(always)]
@@ -384,18 +400,41 @@ struct Body {
     /// unit joint axis in the body frame (3)
     axis: Vec3,
     axis_kind: AxisKind,
-    /// ±1 of a principal axis
-    sign: f64,
-    /// mass, kg
-    mass: f64,
-    /// centre of mass in the body frame, m (3)
-    com: Vec3,
-    /// rotational inertia about the centre of mass, body axes, kg.m² (3x3)
-    inertia: Mat3,
-    /// `inertia` is diagonal
+    /// the rotational inertia about the centre of mass is diagonal
     diagonal: bool,
     /// R_o, resolved (as in `FixedArm`)
     origin_kind: OriginRotation,
+    /// the constants the sweep multiplies by, broadcast to both lanes once (an aligned operand
+    /// per product instead of a load and a shuffle)
+    lanes: BodyLanes,
+}
+
+/// Body constants as (x, x) pairs.
+#[derive(Clone, Copy, Debug)]
+struct BodyLanes {
+    /// joint frame origin p_o in the parent body frame, m (3)
+    origin_pos: [L2; 3],
+    /// ±1 of a principal joint axis
+    sign: L2,
+    /// mass, kg
+    mass: L2,
+    /// centre of mass in the body frame, m (3)
+    com: [L2; 3],
+    /// rotational inertia about the centre of mass, body axes, kg.m² (3x3)
+    inertia: [[L2; 3]; 3],
+}
+
+impl BodyLanes {
+    fn of(origin_pos: &Vec3, sign: f64, mass: f64, com: &Vec3, inertia: &Mat3) -> BodyLanes {
+        let splat3 = |v: &Vec3| [L2::splat(v.x), L2::splat(v.y), L2::splat(v.z)];
+        BodyLanes {
+            origin_pos: splat3(origin_pos),
+            sign: L2::splat(sign),
+            mass: L2::splat(mass),
+            com: splat3(com),
+            inertia: std::array::from_fn(|r| std::array::from_fn(|c| L2::splat(inertia[(r, c)]))),
+        }
+    }
 }
 
 /// Model constants (one model) and the two-lane workspace; every field has lane k = arm k, all
@@ -458,12 +497,9 @@ impl<const N: usize> FixedArmPair<N> {
             origin: Pose::IDENTITY,
             axis: Vec3::z(),
             axis_kind: AxisKind::Z,
-            sign: 1.0,
-            mass: 0.0,
-            com: Vec3::zeros(),
-            inertia: Mat3::zeros(),
             diagonal: true,
             origin_kind: OriginRotation::Identity,
+            lanes: BodyLanes::of(&Vec3::zeros(), 1.0, 0.0, &Vec3::zeros(), &Mat3::zeros()),
         }; N];
         for (b, (j, inertia)) in bodies.iter_mut().zip(model.joints.iter().zip(&model.inertias)) {
             let a = j.axis;
@@ -480,12 +516,9 @@ impl<const N: usize> FixedArmPair<N> {
                 origin: j.origin,
                 axis: a,
                 axis_kind,
-                sign,
-                mass: inertia.mass,
-                com: inertia.com,
-                inertia: m,
                 diagonal: m[(0, 1)] == 0.0 && m[(0, 2)] == 0.0 && m[(1, 2)] == 0.0,
                 origin_kind: OriginRotation::of(&j.origin.rot),
+                lanes: BodyLanes::of(&j.origin.pos, sign, inertia.mass, &inertia.com, &m),
             };
         }
         let chain = model
@@ -548,13 +581,10 @@ impl<const N: usize> FixedArmPair<N> {
         let a0 = V3L::splat(&-self.gravity);
         // sin and cos of every joint first, in packed arithmetic (bit-identical to
         // `FixedArm::compute`'s one at a time)
-        let mut sin_cos = [(L2::ZERO, L2::ZERO); N];
-        for (i, sc) in sin_cos.iter_mut().enumerate() {
-            let [(s0, c0), (s1, c1)] = super::trig::sin_cos_pair([q0[i], q1[i]]);
-            *sc = (L2::new(s0, s1), L2::new(c0, c1));
-        }
+        let sin_cos = super::trig::sin_cos_pairs::<N>(q0.try_into().unwrap(), q1.try_into().unwrap());
         for i in 0..N {
             let b = &self.bodies[i];
+            let bl = &b.lanes;
             let root = b.parent == BASE;
             let p = if root { 0 } else { b.parent };
             let qi = L2::new(q0[i], q1[i]);
@@ -571,7 +601,7 @@ impl<const N: usize> FixedArmPair<N> {
                         OriginRotation::SignedPermutation(perm) => r_p.mul_signed_permutation(perm),
                         OriginRotation::General => r_p.mul_const_m(&b.origin.rot),
                     },
-                    self.pos[p] + r_p.mul_sparse_v(&b.origin.pos),
+                    self.pos[p] + r_p.mul_sparse_l(&bl.origin_pos),
                 )
             };
             let (rot, s) = if b.prismatic {
@@ -579,21 +609,21 @@ impl<const N: usize> FixedArmPair<N> {
                 pos += s.scale(qi);
                 (r_o, s)
             } else {
-                let (sn, cs) = sin_cos[i];
+                let (sn, cs) = (L2(sin_cos[i][0]), L2(sin_cos[i][1]));
                 let (c0, c1, c2) = (r_o.column(0), r_o.column(1), r_o.column(2));
-                let ss = sn * b.sign;
+                let ss = sn * bl.sign;
                 match b.axis_kind {
                     AxisKind::Z => (
                         M3L::from_columns(c0.scale(cs) + c1.scale(ss), c1.scale(cs) - c0.scale(ss), c2),
-                        c2 * b.sign,
+                        c2.scale(bl.sign),
                     ),
                     AxisKind::Y => (
                         M3L::from_columns(c0.scale(cs) - c2.scale(ss), c1, c2.scale(cs) + c0.scale(ss)),
-                        c1 * b.sign,
+                        c1.scale(bl.sign),
                     ),
                     AxisKind::X => (
                         M3L::from_columns(c0, c1.scale(cs) + c2.scale(ss), c2.scale(cs) - c1.scale(ss)),
-                        c0 * b.sign,
+                        c0.scale(bl.sign),
                     ),
                     AxisKind::General => {
                         let rj = M3L::pack(
@@ -643,6 +673,7 @@ impl<const N: usize> FixedArmPair<N> {
         // order, the order in which `FixedArm` accumulates them)
         for i in (0..N).rev() {
             let b = &self.bodies[i];
+            let bl = &b.lanes;
             let s = self.axis[i];
             let (rot, pos, w, al, acc) = (
                 self.rot[i],
@@ -657,9 +688,9 @@ impl<const N: usize> FixedArmPair<N> {
             for (k, row) in t.iter_mut().enumerate() {
                 for (y, e) in row.iter_mut().enumerate() {
                     *e = if b.diagonal {
-                        rm[y][k] * b.inertia[(k, k)]
+                        rm[y][k] * bl.inertia[k][k]
                     } else {
-                        rm[y][0] * b.inertia[(k, 0)] + rm[y][1] * b.inertia[(k, 1)] + rm[y][2] * b.inertia[(k, 2)]
+                        rm[y][0] * bl.inertia[k][0] + rm[y][1] * bl.inertia[k][1] + rm[y][2] * bl.inertia[k][2]
                     };
                 }
             }
@@ -668,10 +699,10 @@ impl<const N: usize> FixedArmPair<N> {
             let i_w = M3L {
                 m: [[xx, xy, xz], [xy, yy, yz], [xz, yz, zz]],
             };
-            let c = rot.mul_sparse_v(&b.com);
+            let c = rot.mul_sparse_l(&bl.com);
             // Newton-Euler body wrench with gravity as base acceleration: f = m a_c,
             // n = I α + ω × I ω + c × f about the body origin
-            let f = (acc + a0 + al.cross(&c) + w.cross(&w.cross(&c))) * b.mass;
+            let f = (acc + a0 + al.cross(&c) + w.cross(&w.cross(&c))).scale(bl.mass);
             let i_w_w = i_w.mul_v(&w);
             let mut mo = i_w.mul_v(&al) + w.cross(&i_w_w) + c.cross(&f);
             let mut f = f;
@@ -687,10 +718,10 @@ impl<const N: usize> FixedArmPair<N> {
                     } else {
                         -(pcv[r_] * pcv[c_])
                     };
-                    *e += d * b.mass;
+                    *e += d * bl.mass;
                 }
             }
-            let (mut cm, mut ch) = (L2::splat(b.mass), pc * b.mass);
+            let (mut cm, mut ch) = (bl.mass, pc.scale(bl.mass));
             let children = if self.chain { i + 1..(i + 2).min(N) } else { i + 1..N };
             for c in children.rev() {
                 if self.bodies[c].parent != i {

@@ -90,11 +90,43 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
 /// inlined: inside the lane sweep it would only add register pressure.
 #[inline(never)]
 pub fn sin_cos_pair(x: [f64; 2]) -> [(f64, f64); 2] {
+    let [s, c] = sin_cos_lanes(x);
+    [(s[0], c[0]), (s[1], c[1])]
+}
+
+/// [`sin_cos_pair`] of N pairs in one call, `[[sin x0ᵢ, sin x1ᵢ], [cos x0ᵢ, cos x1ᵢ]]` per i:
+/// the joints of two arms for the lane sweep (one call, and the pairs' independent polynomial
+/// chains side by side).
+#[inline(never)]
+pub fn sin_cos_pairs<const N: usize>(x0: &[f64; N], x1: &[f64; N]) -> [[[f64; 2]; 2]; N] {
+    std::array::from_fn(|i| sin_cos_lanes([x0[i], x1[i]]))
+}
+
+/// The two lanes' `[sin, cos]`, quadrants applied without branches.
+#[inline(always)]
+fn sin_cos_lanes(x: [f64; 2]) -> [[f64; 2]; 2] {
     if !(x[0].abs() < REDUCED_MAX && x[1].abs() < REDUCED_MAX) {
-        return [sin_cos(x[0]), sin_cos(x[1])];
+        let ((s0, c0), (s1, c1)) = (sin_cos(x[0]), sin_cos(x[1]));
+        return [[s0, s1], [c0, c1]];
     }
     let (t, s, c) = reduce_and_evaluate!(Lanes(x));
-    [by_quadrant(t.0[0], s.0[0], c.0[0]), by_quadrant(t.0[1], s.0[1], c.0[1])]
+    let [(s0, c0), (s1, c1)] = [
+        by_quadrant_bits(t.0[0], s.0[0], c.0[0]),
+        by_quadrant_bits(t.0[1], s.0[1], c.0[1]),
+    ];
+    [[s0, s1], [c0, c1]]
+}
+
+/// `by_quadrant` by bit selection: odd quadrants swap sin and cos, the sign bit flips sin in
+/// quadrants 2 and 3 and cos in 1 and 2 (the same values as the negations of `by_quadrant`).
+#[inline(always)]
+fn by_quadrant_bits(t: f64, sin: f64, cos: f64) -> (f64, f64) {
+    let q = t.to_bits();
+    let swap = 0u64.wrapping_sub(q & 1);
+    let (sb, cb) = (sin.to_bits(), cos.to_bits());
+    let s = ((sb & !swap) | (cb & swap)) ^ ((q & 2) << 62);
+    let c = ((cb & !swap) | (sb & swap)) ^ (((q + 1) & 2) << 62);
+    (f64::from_bits(s), f64::from_bits(c))
 }
 
 /// Two values under lane-wise arithmetic (only what the macro uses).
@@ -153,6 +185,8 @@ mod tests {
         assert!(close(c, c_ref), "cos({x:e}) = {c:e}, libm {c_ref:e}");
         let [p, _] = sin_cos_pair([x, 0.5]);
         assert_eq!((p.0.to_bits(), p.1.to_bits()), (s.to_bits(), c.to_bits()), "pair at {x:e}");
+        let [[_, sp], [_, cp]] = sin_cos_pairs(&[0.5], &[x])[0];
+        assert_eq!((sp.to_bits(), cp.to_bits()), (s.to_bits(), c.to_bits()), "pairs at {x:e}");
     }
 
     #[test]

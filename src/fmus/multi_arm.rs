@@ -1558,7 +1558,7 @@ impl Model for MultiArmImpedanceFmu {
         let mut outcome = StepOutcome::Ok;
         for k in ticks {
             self.inputs.time = self.clock.tick_time(k);
-            let status = self.ctrl.step(&self.inputs, &mut self.outputs);
+            let status = self.ctrl.step_command(&self.inputs, &mut self.outputs);
             let text = self.ctrl.log_messages();
             if text.is_empty() {
                 continue;
@@ -1582,6 +1582,8 @@ impl Model for MultiArmImpedanceFmu {
                 }
             }
         }
+        // the diagnostics are a function of the state: formed once, after the last tick
+        self.ctrl.diagnostics(&mut self.outputs);
         self.write_outputs(values);
         outcome
     }

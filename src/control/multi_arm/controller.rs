@@ -95,9 +95,10 @@ pub struct ArmOutputs {
     pub sensor_frozen: bool,
 }
 
-/// Outputs of one step (allocate once with `MultiArmController::new_outputs`). The diagnostics
-/// are updated when the control law runs (phase Normal or Recovering); in a fault they keep the
-/// values of the last control step, while `tau`, `status` and `phase` are always current.
+/// Outputs of one step (allocate once with `MultiArmController::new_outputs`). `tau`, the flags,
+/// `status` and `phase` are those of the current period (`step` or `step_command`); the
+/// diagnostics (the rest, filled by `step` or `MultiArmController::diagnostics`) are those of the
+/// last period the control law ran (phase Normal or Recovering), kept through a fault.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Outputs {
     pub arms: Vec<ArmOutputs>,
@@ -796,8 +797,20 @@ impl MultiArmController {
         self.messages.clear();
     }
 
-    /// One control period: torques and diagnostics into `out` (allocation-free).
+    /// One control period: torques, status and diagnostics into `out` (allocation-free);
+    /// [`step_command`](Self::step_command), then [`diagnostics`](Self::diagnostics).
     pub fn step(&mut self, inputs: &Inputs, out: &mut Outputs) -> StepStatus {
+        let status = self.step_command(inputs, out);
+        self.diagnostics(out);
+        status
+    }
+
+    /// One control period without the diagnostics (allocation-free): into `out` only what the
+    /// period commands and reports, i.e. each arm's `tau`, `saturated`, `rate_limited` and
+    /// `sensor_frozen`, and `status` and `phase`. The other fields keep their values until
+    /// [`diagnostics`](Self::diagnostics) fills them: a caller that reads them every k-th period
+    /// (a co-simulation step of k control periods, a logger at a lower rate) forms them only then.
+    pub fn step_command(&mut self, inputs: &Inputs, out: &mut Outputs) -> StepStatus {
         self.messages.clear();
         self.detail.clear();
         let policy = self.params.fault;
@@ -944,7 +957,7 @@ impl MultiArmController {
             }
         }
         self.steps += 1;
-        self.fill_outputs(out, cause, warnings)
+        self.fill_command(out, cause, warnings)
     }
 
     /// τ_safe = g(q_lv) − d ⊙ q̇ per arm, with the damping only for a usable current velocity (a
@@ -1411,41 +1424,14 @@ impl MultiArmController {
         }
     }
 
-    fn fill_outputs(&self, out: &mut Outputs, cause: u32, warnings: u32) -> StepStatus {
+    /// The command part of `out` (see `step_command`) and the step's status.
+    fn fill_command(&self, out: &mut Outputs, cause: u32, warnings: u32) -> StepStatus {
         let phase = self.fault.phase;
-        // the diagnostics are the controller's values of its last control step (a pure function
-        // of its state, so a restored controller reproduces them)
-        let control_ran = true;
         for (a, o) in self.arms.iter().zip(out.arms.iter_mut()) {
             o.tau.copy_from_slice(a.tau_out.as_slice());
             o.saturated = a.saturated;
             o.rate_limited = a.rate_limited;
             o.sensor_frozen = a.sensor.is_frozen(self.params.fault.frozen_periods);
-            if control_ran {
-                o.measured = a.ee_world;
-                o.reference = a.reference_world;
-                o.wrench = a.wrench_world;
-                o.internal_wrench = a.internal_world;
-                o.internal_force_norm = Vec3::new(a.internal_world[0], a.internal_world[1], a.internal_world[2]).norm();
-                o.internal_moment_norm =
-                    Vec3::new(a.internal_world[3], a.internal_world[4], a.internal_world[5]).norm();
-                o.pos_error = a.base.rot * a.report.pos_error;
-                o.ori_error = a.base.rot * a.report.ori_error;
-                o.manipulability = a.report.manipulability;
-                o.sigma_min = a.report.sigma_min;
-                o.dls_damping = a.report.damping;
-                o.near_singular = a.report.near_singular;
-            }
-        }
-        if control_ran {
-            out.object_measured = self.object_measured;
-            out.object_desired = self.object_desired;
-            out.object_reference = self.object_reference;
-            out.object_wrench = self.object_wrench;
-            out.object_pos_error = self.object_desired.pos - self.object_measured.pos;
-            let q_err = self.object_measured.quat.relative_to_self(&self.object_desired.quat);
-            out.object_ori_error = self.object_measured.quat.to_rotation_matrix() * q_err.eps;
-            out.object_angle_error = q_err.angle();
         }
         let mut bits = warnings;
         if phase != FaultPhase::Normal {
@@ -1466,6 +1452,36 @@ impl MultiArmController {
             FaultPhase::Normal if bits & status::WARNINGS != 0 => StepStatus::Warning,
             FaultPhase::Normal => StepStatus::Ok,
         }
+    }
+
+    /// The diagnostics of the last control step into `out` (the fields `step_command` leaves):
+    /// measured, reference and desired motions, wrenches, tracking errors and the singularity
+    /// estimates. A pure function of the controller's state, so it can be called at any time
+    /// and a restored controller reproduces them; in a fault they are those of the last period
+    /// the control law ran.
+    pub fn diagnostics(&self, out: &mut Outputs) {
+        for (a, o) in self.arms.iter().zip(out.arms.iter_mut()) {
+            o.measured = a.ee_world;
+            o.reference = a.reference_world;
+            o.wrench = a.wrench_world;
+            o.internal_wrench = a.internal_world;
+            o.internal_force_norm = Vec3::new(a.internal_world[0], a.internal_world[1], a.internal_world[2]).norm();
+            o.internal_moment_norm = Vec3::new(a.internal_world[3], a.internal_world[4], a.internal_world[5]).norm();
+            o.pos_error = a.base.rot * a.report.pos_error;
+            o.ori_error = a.base.rot * a.report.ori_error;
+            o.manipulability = a.report.manipulability;
+            o.sigma_min = a.report.sigma_min;
+            o.dls_damping = a.report.damping;
+            o.near_singular = a.report.near_singular;
+        }
+        out.object_measured = self.object_measured;
+        out.object_desired = self.object_desired;
+        out.object_reference = self.object_reference;
+        out.object_wrench = self.object_wrench;
+        out.object_pos_error = self.object_desired.pos - self.object_measured.pos;
+        let q_err = self.object_measured.quat.relative_to_self(&self.object_desired.quat);
+        out.object_ori_error = self.object_measured.quat.to_rotation_matrix() * q_err.eps;
+        out.object_angle_error = q_err.angle();
     }
 
     /// Serialises every piece of dynamic state (integrators, filters, previous torques, fault

@@ -313,6 +313,58 @@ fn step_allocates_nothing() {
     }
 }
 
+/// `step` = `step_command` + `diagnostics`: a controller stepped with `step_command` and asked
+/// for its diagnostics only every third period (and twice in a row once) commands exactly what
+/// `step` commands every period, leaves the diagnostic fields alone in between, and its
+/// diagnostics equal `step`'s wherever it forms them, through a fault, its hold and ramp, and the
+/// recovery. `step_command` allocates nothing either.
+#[test]
+fn step_command_and_diagnostics_compose_to_step() {
+    let mut cfg = lift_config(Mode::Both);
+    cfg.fault.ramp_time = 0.02;
+    let mut plant = Plant::from_config(&cfg, None, BOX_START, &default_guesses());
+    let mut full = MultiArmController::new(&cfg, &models_dir()).unwrap();
+    let mut lean = full.clone();
+    let mut inputs = full.new_inputs();
+    let (mut o_full, mut o_lean) = (full.new_outputs(), lean.new_outputs());
+    let mut phases = std::collections::HashSet::new();
+    let mut allocations = 0;
+    for n in 0..400 {
+        plant.write_inputs(&mut inputs);
+        if (100..150).contains(&n) {
+            inputs.arms[1].dq[4] = f64::NAN;
+        }
+        let s_full = full.step(&inputs, &mut o_full);
+        let before = o_lean.clone();
+        let (s_lean, a) = crate::common::count_allocations(|| lean.step_command(&inputs, &mut o_lean));
+        allocations += a;
+        assert_eq!(s_lean, s_full, "step {n}");
+        assert_eq!((o_lean.status, o_lean.phase), (o_full.status, o_full.phase), "step {n}");
+        for (k, (l, f)) in o_lean.arms.iter().zip(&o_full.arms).enumerate() {
+            assert_eq!(
+                (&l.tau, l.saturated, l.rate_limited, l.sensor_frozen),
+                (&f.tau, f.saturated, f.rate_limited, f.sensor_frozen),
+                "arm {k}, step {n}"
+            );
+            assert_eq!(l.measured, before.arms[k].measured, "step_command left arm {k}'s diagnostics, step {n}");
+            assert_eq!(l.sigma_min.to_bits(), before.arms[k].sigma_min.to_bits(), "step {n}");
+        }
+        assert_eq!(o_lean.object_reference, before.object_reference, "step {n}");
+        if n % 3 == 0 {
+            lean.diagnostics(&mut o_lean);
+            if n == 120 {
+                lean.diagnostics(&mut o_lean);
+            }
+            assert_eq!(o_lean, o_full, "step {n}");
+        }
+        phases.insert(o_full.phase as u8);
+        let taus: Vec<&[f64]> = o_full.arms.iter().map(|a| &a.tau[..]).collect();
+        plant.advance(&taus, cfg.control_period);
+    }
+    assert!(phases.len() >= 4, "the run passes a fault and its recovery: phases {phases:?}");
+    assert_eq!(allocations, 0, "step_command allocated {allocations} times");
+}
+
 /// save_state / load_state: a restored controller continues bit-identically, also from inside
 /// a fault; malformed states are rejected and leave the controller unchanged.
 #[test]
