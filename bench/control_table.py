@@ -87,7 +87,9 @@ def full(d, ours, full_files):
     peers = [rows(p) for p in full_files]
     py, py_check = rows(os.path.join(d, "control.python_full.txt"))
     print(f"### Full controller step (same run, {len(ours)} alternating rounds)\n")
-    print("Dual iiwa14, `MultiArmController::step` in mode both: input checks, both arms' kinematics and dynamics,")
+    print("Dual iiwa14, `MultiArmController::step_command` in mode both (the step without the diagnostic outputs,")
+    print("which the peers do not form either; `dual_iiwa14/both+diagnostics` below is `step`): input checks, both arms'")
+    print("kinematics and dynamics,")
     print("wrench filters, object pose from the arms, W and W† (h_e, h_I), object impedance, closed chain, internal")
     print("impedances, both inner loops, torque and rate limits, the state carried across steps. The peers build the")
     print("controller from the configured parameters (ZOH by their own matrix exponential) and replay the same period;")
