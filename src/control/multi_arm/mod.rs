@@ -14,7 +14,8 @@
 //! - [`safety`]: torque and rate limits, input validation, the fault policy and status bits;
 //! - [`trajectory`]: the built-in quintic object trajectory;
 //! - [`config`]: the TOML configuration, validation and the tunable parameters;
-//! - [`controller`]: [`MultiArmController`], `step`, parameters at run time, state save/load.
+//! - [`controller`]: [`MultiArmController`], `step` (`step_command`, then `diagnostics`),
+//!   parameters at run time, state save/load.
 
 pub mod config;
 pub mod controller;
