@@ -303,30 +303,14 @@ impl M3L {
         self.mul_v(&V3L::splat(v))
     }
 
-    /// `mul_sparse_v` with v broadcast to both lanes beforehand (`splat3`)
+    /// A v for a constant v given as (x, x) pairs, skipping its exactly-zero components (the same
+    /// sum of the other products, in the same order, as `FixedArm`'s `mul_sparse`)
     #[inline(always)]
     pub fn mul_sparse_l(&self, v: &[L2; 3]) -> V3L {
         let mut out: Option<V3L> = None;
         for k in 0..3 {
             if v[k].0[0] != 0.0 {
                 let t = self.column(k).scale(v[k]);
-                out = Some(match out {
-                    None => t,
-                    Some(o) => o + t,
-                });
-            }
-        }
-        out.unwrap_or(V3L::ZERO)
-    }
-
-    /// A v for a constant v, skipping its exactly-zero components (the same sum of the other
-    /// products, in the same order, as `FixedArm`'s `mul_sparse`)
-    #[inline(always)]
-    pub fn mul_sparse_v(&self, v: &Vec3) -> V3L {
-        let mut out: Option<V3L> = None;
-        for k in 0..3 {
-            if v[k] != 0.0 {
-                let t = self.column(k) * v[k];
                 out = Some(match out {
                     None => t,
                     Some(o) => o + t,
