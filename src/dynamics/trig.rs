@@ -8,7 +8,7 @@
 //! published coefficients). Error within 1 ulp of the exact value; outside |x| < 2^19 and for
 //! non-finite x it defers to `f64::sin_cos`.
 //!
-//! [`sin_cos`] and [`sin_cos_pair`] perform the same IEEE operations per value, so the SIMD-lane
+//! [`sin_cos`] and [`sin_cos_pairs`] perform the same IEEE operations per value, so the SIMD-lane
 //! dynamics stay bit-identical to the one-arm dynamics.
 
 /// Largest |x| reduced here: n = round(x·2/π) stays below 2^20.
@@ -86,17 +86,10 @@ pub fn sin_cos(x: f64) -> (f64, f64) {
     by_quadrant(t, s, c)
 }
 
-/// [`sin_cos`] of two values at once (packed arithmetic), bit-identical to two calls. Not
-/// inlined: inside the lane sweep it would only add register pressure.
-#[inline(never)]
-pub fn sin_cos_pair(x: [f64; 2]) -> [(f64, f64); 2] {
-    let [s, c] = sin_cos_lanes(x);
-    [(s[0], c[0]), (s[1], c[1])]
-}
-
-/// [`sin_cos_pair`] of N pairs in one call, `[[sin x0ᵢ, sin x1ᵢ], [cos x0ᵢ, cos x1ᵢ]]` per i:
-/// the joints of two arms for the lane sweep (one call, and the pairs' independent polynomial
-/// chains side by side).
+/// [`sin_cos`] of N pairs of values in SIMD lanes, `[[sin x0ᵢ, sin x1ᵢ], [cos x0ᵢ, cos x1ᵢ]]` per
+/// i, bit-identical to it: the joints of two arms for the lane sweep (one call, and the pairs'
+/// independent polynomial chains side by side). Not inlined: inside the lane sweep it would
+/// only add register pressure.
 #[inline(never)]
 pub fn sin_cos_pairs<const N: usize>(x0: &[f64; N], x1: &[f64; N]) -> [[[f64; 2]; 2]; N] {
     std::array::from_fn(|i| sin_cos_lanes([x0[i], x1[i]]))
@@ -183,8 +176,8 @@ mod tests {
         let close = |a: f64, b: f64| ulps(a, b) <= 1;
         assert!(close(s, s_ref), "sin({x:e}) = {s:e}, libm {s_ref:e}");
         assert!(close(c, c_ref), "cos({x:e}) = {c:e}, libm {c_ref:e}");
-        let [p, _] = sin_cos_pair([x, 0.5]);
-        assert_eq!((p.0.to_bits(), p.1.to_bits()), (s.to_bits(), c.to_bits()), "pair at {x:e}");
+        let [[sp, _], [cp, _]] = sin_cos_pairs(&[x], &[0.5])[0];
+        assert_eq!((sp.to_bits(), cp.to_bits()), (s.to_bits(), c.to_bits()), "pair at {x:e}");
         let [[_, sp], [_, cp]] = sin_cos_pairs(&[0.5], &[x])[0];
         assert_eq!((sp.to_bits(), cp.to_bits()), (s.to_bits(), c.to_bits()), "pairs at {x:e}");
     }
@@ -217,9 +210,9 @@ mod tests {
         for x in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
             let (s, c) = sin_cos(x);
             assert!(s.is_nan() && c.is_nan());
-            let [a, b] = sin_cos_pair([x, 1.0]);
-            assert!(a.0.is_nan() && a.1.is_nan());
-            assert_eq!(b, sin_cos(1.0));
+            let [[s0, s1], [c0, c1]] = sin_cos_pairs(&[x], &[1.0])[0];
+            assert!(s0.is_nan() && c0.is_nan());
+            assert_eq!((s1, c1), sin_cos(1.0));
         }
         assert_eq!(sin_cos(1e300), 1e300f64.sin_cos());
     }
