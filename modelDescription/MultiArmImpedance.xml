@@ -2,13 +2,13 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="MultiArmImpedance"
-  guid="{f3657005-d244-59d3-2425-1257cd2f8cdc}"
+  guid="{1a415162-3d8c-397f-5f79-387bafa25056}"
   description="Cooperative impedance control of 2 arms rigidly holding one object (Caccavale &amp; Villani): object impedance, internal-force impedance and an inverse-dynamics inner loop per arm"
   author="tandem contributors"
   version="0.1.0"
   license="Apache-2.0"
   generationTool="tandem 0.1.0 (Rust FMI 2.0 layer)"
-  generationDateAndTime="2026-12-13T07:32:11Z"
+  generationDateAndTime="2026-12-22T07:59:26Z"
   variableNamingConvention="structured"
   numberOfEventIndicators="0">
   <CoSimulation
@@ -98,25 +98,25 @@
   </LogCategories>
   <DefaultExperiment startTime="0.0" stopTime="8.0" stepSize="0.001"/>
   <ModelVariables>
-    <ScalarVariable name="arm1.q[1]" valueReference="0" description="measured angle of joint iiwa_joint_1" causality="input" variability="continuous">
+    <ScalarVariable name="arm1.q[1]" valueReference="0" description="measured angle (starts at the home posture arms[k].q0) of joint iiwa_joint_1" causality="input" variability="continuous">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="arm1.q[2]" valueReference="1" description="measured angle of joint iiwa_joint_2" causality="input" variability="continuous">
+    <ScalarVariable name="arm1.q[2]" valueReference="1" description="measured angle (starts at the home posture arms[k].q0) of joint iiwa_joint_2" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="0.5885166316724085"/>
+    </ScalarVariable>
+    <ScalarVariable name="arm1.q[3]" valueReference="2" description="measured angle (starts at the home posture arms[k].q0) of joint iiwa_joint_3" causality="input" variability="continuous">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="arm1.q[3]" valueReference="2" description="measured angle of joint iiwa_joint_3" causality="input" variability="continuous">
+    <ScalarVariable name="arm1.q[4]" valueReference="3" description="measured angle (starts at the home posture arms[k].q0) of joint iiwa_joint_4" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="-1.533061181517803"/>
+    </ScalarVariable>
+    <ScalarVariable name="arm1.q[5]" valueReference="4" description="measured angle (starts at the home posture arms[k].q0) of joint iiwa_joint_5" causality="input" variability="continuous">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="arm1.q[4]" valueReference="3" description="measured angle of joint iiwa_joint_4" causality="input" variability="continuous">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    <ScalarVariable name="arm1.q[6]" valueReference="5" description="measured angle (starts at the home posture arms[k].q0) of joint iiwa_joint_6" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="-0.5507814863952746"/>
     </ScalarVariable>
-    <ScalarVariable name="arm1.q[5]" valueReference="4" description="measured angle of joint iiwa_joint_5" causality="input" variability="continuous">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="arm1.q[6]" valueReference="5" description="measured angle of joint iiwa_joint_6" causality="input" variability="continuous">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="arm1.q[7]" valueReference="6" description="measured angle of joint iiwa_joint_7" causality="input" variability="continuous">
+    <ScalarVariable name="arm1.q[7]" valueReference="6" description="measured angle (starts at the home posture arms[k].q0) of joint iiwa_joint_7" causality="input" variability="continuous">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm1.dq[1]" valueReference="7" description="measured velocity of joint iiwa_joint_1" causality="input" variability="continuous">
@@ -140,22 +140,22 @@
     <ScalarVariable name="arm1.dq[7]" valueReference="13" description="measured velocity of joint iiwa_joint_7" causality="input" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="arm1.ft.force[1]" valueReference="14" description="wrist sensor force: the force the flange applies to the object, sensor frame (MultiArmPlant&apos;s and MuJoCo&apos;s convention) [1]" causality="input" variability="continuous">
+    <ScalarVariable name="arm1.ft.force[1]" valueReference="14" description="wrist sensor force: the force the flange applies to the object, sensor frame (MultiArmPlant&apos;s and MuJoCo&apos;s convention; sensor.negate flips it); starts at the reading that holds the object at rest at the home posture [1]" causality="input" variability="continuous">
+      <Real unit="N" start="-14.715"/>
+    </ScalarVariable>
+    <ScalarVariable name="arm1.ft.force[2]" valueReference="15" description="wrist sensor force: the force the flange applies to the object, sensor frame (MultiArmPlant&apos;s and MuJoCo&apos;s convention; sensor.negate flips it); starts at the reading that holds the object at rest at the home posture [2]" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="arm1.ft.force[2]" valueReference="15" description="wrist sensor force: the force the flange applies to the object, sensor frame (MultiArmPlant&apos;s and MuJoCo&apos;s convention) [2]" causality="input" variability="continuous">
-      <Real unit="N" start="0.0"/>
+    <ScalarVariable name="arm1.ft.force[3]" valueReference="16" description="wrist sensor force: the force the flange applies to the object, sensor frame (MultiArmPlant&apos;s and MuJoCo&apos;s convention; sensor.negate flips it); starts at the reading that holds the object at rest at the home posture [3]" causality="input" variability="continuous">
+      <Real unit="N" start="-5.938474711975062e-13"/>
     </ScalarVariable>
-    <ScalarVariable name="arm1.ft.force[3]" valueReference="16" description="wrist sensor force: the force the flange applies to the object, sensor frame (MultiArmPlant&apos;s and MuJoCo&apos;s convention) [3]" causality="input" variability="continuous">
-      <Real unit="N" start="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="arm1.ft.torque[1]" valueReference="17" description="wrist sensor moment: the moment the flange applies to the object about the sensor origin, sensor frame [1]" causality="input" variability="continuous">
+    <ScalarVariable name="arm1.ft.torque[1]" valueReference="17" description="wrist sensor moment: the moment the flange applies to the object about the sensor origin, sensor frame; starts at the reading that holds the object at rest at the home posture [1]" causality="input" variability="continuous">
       <Real unit="N.m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="arm1.ft.torque[2]" valueReference="18" description="wrist sensor moment: the moment the flange applies to the object about the sensor origin, sensor frame [2]" causality="input" variability="continuous">
+    <ScalarVariable name="arm1.ft.torque[2]" valueReference="18" description="wrist sensor moment: the moment the flange applies to the object about the sensor origin, sensor frame; starts at the reading that holds the object at rest at the home posture [2]" causality="input" variability="continuous">
       <Real unit="N.m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="arm1.ft.torque[3]" valueReference="19" description="wrist sensor moment: the moment the flange applies to the object about the sensor origin, sensor frame [3]" causality="input" variability="continuous">
+    <ScalarVariable name="arm1.ft.torque[3]" valueReference="19" description="wrist sensor moment: the moment the flange applies to the object about the sensor origin, sensor frame; starts at the reading that holds the object at rest at the home posture [3]" causality="input" variability="continuous">
       <Real unit="N.m" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm1.tau[1]" valueReference="20" description="commanded torque (eq. 8, limited; always finite); at initialization the torque of the tick at t0 on the initial inputs of joint iiwa_joint_1" causality="output" variability="discrete" initial="calculated">
@@ -449,25 +449,25 @@
     <ScalarVariable name="arm1.sensor.cutoff_hz" valueReference="116" description="first-order low-pass cutoff of the wrist wrench (&lt;= 0: no filter) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error)" causality="parameter" variability="tunable">
       <Real unit="Hz" start="50.0"/>
     </ScalarVariable>
-    <ScalarVariable name="arm2.q[1]" valueReference="117" description="measured angle of joint iiwa_joint_1" causality="input" variability="continuous">
+    <ScalarVariable name="arm2.q[1]" valueReference="117" description="measured angle (starts at the home posture arms[k].q0) of joint iiwa_joint_1" causality="input" variability="continuous">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="arm2.q[2]" valueReference="118" description="measured angle of joint iiwa_joint_2" causality="input" variability="continuous">
+    <ScalarVariable name="arm2.q[2]" valueReference="118" description="measured angle (starts at the home posture arms[k].q0) of joint iiwa_joint_2" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="0.588516631672409"/>
+    </ScalarVariable>
+    <ScalarVariable name="arm2.q[3]" valueReference="119" description="measured angle (starts at the home posture arms[k].q0) of joint iiwa_joint_3" causality="input" variability="continuous">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="arm2.q[3]" valueReference="119" description="measured angle of joint iiwa_joint_3" causality="input" variability="continuous">
+    <ScalarVariable name="arm2.q[4]" valueReference="120" description="measured angle (starts at the home posture arms[k].q0) of joint iiwa_joint_4" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="-1.533061181517803"/>
+    </ScalarVariable>
+    <ScalarVariable name="arm2.q[5]" valueReference="121" description="measured angle (starts at the home posture arms[k].q0) of joint iiwa_joint_5" causality="input" variability="continuous">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="arm2.q[4]" valueReference="120" description="measured angle of joint iiwa_joint_4" causality="input" variability="continuous">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+    <ScalarVariable name="arm2.q[6]" valueReference="122" description="measured angle (starts at the home posture arms[k].q0) of joint iiwa_joint_6" causality="input" variability="continuous">
+      <Real unit="rad" displayUnit="deg" start="-0.5507814863952751"/>
     </ScalarVariable>
-    <ScalarVariable name="arm2.q[5]" valueReference="121" description="measured angle of joint iiwa_joint_5" causality="input" variability="continuous">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="arm2.q[6]" valueReference="122" description="measured angle of joint iiwa_joint_6" causality="input" variability="continuous">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="arm2.q[7]" valueReference="123" description="measured angle of joint iiwa_joint_7" causality="input" variability="continuous">
+    <ScalarVariable name="arm2.q[7]" valueReference="123" description="measured angle (starts at the home posture arms[k].q0) of joint iiwa_joint_7" causality="input" variability="continuous">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm2.dq[1]" valueReference="124" description="measured velocity of joint iiwa_joint_1" causality="input" variability="continuous">
@@ -491,22 +491,22 @@
     <ScalarVariable name="arm2.dq[7]" valueReference="130" description="measured velocity of joint iiwa_joint_7" causality="input" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="arm2.ft.force[1]" valueReference="131" description="wrist sensor force: the force the flange applies to the object, sensor frame (MultiArmPlant&apos;s and MuJoCo&apos;s convention) [1]" causality="input" variability="continuous">
+    <ScalarVariable name="arm2.ft.force[1]" valueReference="131" description="wrist sensor force: the force the flange applies to the object, sensor frame (MultiArmPlant&apos;s and MuJoCo&apos;s convention; sensor.negate flips it); starts at the reading that holds the object at rest at the home posture [1]" causality="input" variability="continuous">
+      <Real unit="N" start="-14.715"/>
+    </ScalarVariable>
+    <ScalarVariable name="arm2.ft.force[2]" valueReference="132" description="wrist sensor force: the force the flange applies to the object, sensor frame (MultiArmPlant&apos;s and MuJoCo&apos;s convention; sensor.negate flips it); starts at the reading that holds the object at rest at the home posture [2]" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="arm2.ft.force[2]" valueReference="132" description="wrist sensor force: the force the flange applies to the object, sensor frame (MultiArmPlant&apos;s and MuJoCo&apos;s convention) [2]" causality="input" variability="continuous">
-      <Real unit="N" start="0.0"/>
+    <ScalarVariable name="arm2.ft.force[3]" valueReference="133" description="wrist sensor force: the force the flange applies to the object, sensor frame (MultiArmPlant&apos;s and MuJoCo&apos;s convention; sensor.negate flips it); starts at the reading that holds the object at rest at the home posture [3]" causality="input" variability="continuous">
+      <Real unit="N" start="-5.913969314264023e-13"/>
     </ScalarVariable>
-    <ScalarVariable name="arm2.ft.force[3]" valueReference="133" description="wrist sensor force: the force the flange applies to the object, sensor frame (MultiArmPlant&apos;s and MuJoCo&apos;s convention) [3]" causality="input" variability="continuous">
-      <Real unit="N" start="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="arm2.ft.torque[1]" valueReference="134" description="wrist sensor moment: the moment the flange applies to the object about the sensor origin, sensor frame [1]" causality="input" variability="continuous">
+    <ScalarVariable name="arm2.ft.torque[1]" valueReference="134" description="wrist sensor moment: the moment the flange applies to the object about the sensor origin, sensor frame; starts at the reading that holds the object at rest at the home posture [1]" causality="input" variability="continuous">
       <Real unit="N.m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="arm2.ft.torque[2]" valueReference="135" description="wrist sensor moment: the moment the flange applies to the object about the sensor origin, sensor frame [2]" causality="input" variability="continuous">
+    <ScalarVariable name="arm2.ft.torque[2]" valueReference="135" description="wrist sensor moment: the moment the flange applies to the object about the sensor origin, sensor frame; starts at the reading that holds the object at rest at the home posture [2]" causality="input" variability="continuous">
       <Real unit="N.m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="arm2.ft.torque[3]" valueReference="136" description="wrist sensor moment: the moment the flange applies to the object about the sensor origin, sensor frame [3]" causality="input" variability="continuous">
+    <ScalarVariable name="arm2.ft.torque[3]" valueReference="136" description="wrist sensor moment: the moment the flange applies to the object about the sensor origin, sensor frame; starts at the reading that holds the object at rest at the home posture [3]" causality="input" variability="continuous">
       <Real unit="N.m" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm2.tau[1]" valueReference="137" description="commanded torque (eq. 8, limited; always finite); at initialization the torque of the tick at t0 on the initial inputs of joint iiwa_joint_1" causality="output" variability="discrete" initial="calculated">
@@ -800,25 +800,25 @@
     <ScalarVariable name="arm2.sensor.cutoff_hz" valueReference="233" description="first-order low-pass cutoff of the wrist wrench (&lt;= 0: no filter) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error)" causality="parameter" variability="tunable">
       <Real unit="Hz" start="50.0"/>
     </ScalarVariable>
-    <ScalarVariable name="desired.position[1]" valueReference="234" description="desired object position p_ed, world (used unless trajectory.use_builtin) [1]" causality="input" variability="continuous">
+    <ScalarVariable name="desired.position[1]" valueReference="234" description="desired object position p_ed, world (used unless trajectory.use_builtin); starts at the object&apos;s home position [1]" causality="input" variability="continuous">
+      <Real unit="m" start="-5.551115123125783e-17"/>
+    </ScalarVariable>
+    <ScalarVariable name="desired.position[2]" valueReference="235" description="desired object position p_ed, world (used unless trajectory.use_builtin); starts at the object&apos;s home position [2]" causality="input" variability="continuous">
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="desired.position[2]" valueReference="235" description="desired object position p_ed, world (used unless trajectory.use_builtin) [2]" causality="input" variability="continuous">
-      <Real unit="m" start="0.0"/>
+    <ScalarVariable name="desired.position[3]" valueReference="236" description="desired object position p_ed, world (used unless trajectory.use_builtin); starts at the object&apos;s home position [3]" causality="input" variability="continuous">
+      <Real unit="m" start="0.5000000000000762"/>
     </ScalarVariable>
-    <ScalarVariable name="desired.position[3]" valueReference="236" description="desired object position p_ed, world (used unless trajectory.use_builtin) [3]" causality="input" variability="continuous">
-      <Real unit="m" start="0.0"/>
-    </ScalarVariable>
-    <ScalarVariable name="desired.quaternion[1]" valueReference="237" description="desired object orientation Q_ed (w, x, y, z), world; normalised by the controller, either sign (norm must be in [0.5, 2]) [1]" causality="input" variability="continuous">
+    <ScalarVariable name="desired.quaternion[1]" valueReference="237" description="desired object orientation Q_ed (w, x, y, z), world; normalised by the controller, either sign (norm must be in [0.5, 2]); starts at the object&apos;s home orientation [1]" causality="input" variability="continuous">
       <Real unit="1" start="1.0"/>
     </ScalarVariable>
-    <ScalarVariable name="desired.quaternion[2]" valueReference="238" description="desired object orientation Q_ed (w, x, y, z), world; normalised by the controller, either sign (norm must be in [0.5, 2]) [2]" causality="input" variability="continuous">
+    <ScalarVariable name="desired.quaternion[2]" valueReference="238" description="desired object orientation Q_ed (w, x, y, z), world; normalised by the controller, either sign (norm must be in [0.5, 2]); starts at the object&apos;s home orientation [2]" causality="input" variability="continuous">
       <Real unit="1" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="desired.quaternion[3]" valueReference="239" description="desired object orientation Q_ed (w, x, y, z), world; normalised by the controller, either sign (norm must be in [0.5, 2]) [3]" causality="input" variability="continuous">
-      <Real unit="1" start="0.0"/>
+    <ScalarVariable name="desired.quaternion[3]" valueReference="239" description="desired object orientation Q_ed (w, x, y, z), world; normalised by the controller, either sign (norm must be in [0.5, 2]); starts at the object&apos;s home orientation [3]" causality="input" variability="continuous">
+      <Real unit="1" start="2.017830347256222e-14"/>
     </ScalarVariable>
-    <ScalarVariable name="desired.quaternion[4]" valueReference="240" description="desired object orientation Q_ed (w, x, y, z), world; normalised by the controller, either sign (norm must be in [0.5, 2]) [4]" causality="input" variability="continuous">
+    <ScalarVariable name="desired.quaternion[4]" valueReference="240" description="desired object orientation Q_ed (w, x, y, z), world; normalised by the controller, either sign (norm must be in [0.5, 2]); starts at the object&apos;s home orientation [4]" causality="input" variability="continuous">
       <Real unit="1" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="desired.velocity[1]" valueReference="241" description="desired object linear velocity, world [1]" causality="input" variability="continuous">

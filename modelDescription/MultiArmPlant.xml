@@ -2,13 +2,13 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="MultiArmPlant"
-  guid="{14289995-e982-6cea-1976-1e83476eefb6}"
+  guid="{b026fc30-564d-62ca-fd13-fb9950c5ad82}"
   description="2 arms grasping one rigid object through stiff spring-dampers, with a compliant plate"
   author="tandem contributors"
   version="0.1.0"
   license="Apache-2.0"
   generationTool="tandem 0.1.0 (Rust FMI 2.0 layer)"
-  generationDateAndTime="2026-12-13T05:41:13Z"
+  generationDateAndTime="2026-12-22T07:59:26Z"
   variableNamingConvention="structured"
   numberOfEventIndicators="0">
   <CoSimulation
@@ -79,25 +79,25 @@
   </LogCategories>
   <DefaultExperiment startTime="0.0" stopTime="2.0" stepSize="0.001"/>
   <ModelVariables>
-    <ScalarVariable name="arm1.tau[1]" valueReference="0" description="applied torque of joint iiwa_joint_1" causality="input" variability="continuous">
+    <ScalarVariable name="arm1.tau[1]" valueReference="0" description="applied torque (starts at the torque that holds the object at rest at q0) of joint iiwa_joint_1" causality="input" variability="continuous">
       <Real unit="N.m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="arm1.tau[2]" valueReference="1" description="applied torque of joint iiwa_joint_2" causality="input" variability="continuous">
-      <Real unit="N.m" start="0.0"/>
+    <ScalarVariable name="arm1.tau[2]" valueReference="1" description="applied torque (starts at the torque that holds the object at rest at q0) of joint iiwa_joint_2" causality="input" variability="continuous">
+      <Real unit="N.m" start="-62.38754561312717"/>
     </ScalarVariable>
-    <ScalarVariable name="arm1.tau[3]" valueReference="2" description="applied torque of joint iiwa_joint_3" causality="input" variability="continuous">
-      <Real unit="N.m" start="0.0"/>
+    <ScalarVariable name="arm1.tau[3]" valueReference="2" description="applied torque (starts at the torque that holds the object at rest at q0) of joint iiwa_joint_3" causality="input" variability="continuous">
+      <Real unit="N.m" start="-0.4725868638242452"/>
     </ScalarVariable>
-    <ScalarVariable name="arm1.tau[4]" valueReference="3" description="applied torque of joint iiwa_joint_4" causality="input" variability="continuous">
-      <Real unit="N.m" start="0.0"/>
+    <ScalarVariable name="arm1.tau[4]" valueReference="3" description="applied torque (starts at the torque that holds the object at rest at q0) of joint iiwa_joint_4" causality="input" variability="continuous">
+      <Real unit="N.m" start="27.683911394416135"/>
     </ScalarVariable>
-    <ScalarVariable name="arm1.tau[5]" valueReference="4" description="applied torque of joint iiwa_joint_5" causality="input" variability="continuous">
-      <Real unit="N.m" start="0.0"/>
+    <ScalarVariable name="arm1.tau[5]" valueReference="4" description="applied torque (starts at the torque that holds the object at rest at q0) of joint iiwa_joint_5" causality="input" variability="continuous">
+      <Real unit="N.m" start="-0.6083866435489323"/>
     </ScalarVariable>
-    <ScalarVariable name="arm1.tau[6]" valueReference="5" description="applied torque of joint iiwa_joint_6" causality="input" variability="continuous">
-      <Real unit="N.m" start="0.0"/>
+    <ScalarVariable name="arm1.tau[6]" valueReference="5" description="applied torque (starts at the torque that holds the object at rest at q0) of joint iiwa_joint_6" causality="input" variability="continuous">
+      <Real unit="N.m" start="-3.0536568000000006"/>
     </ScalarVariable>
-    <ScalarVariable name="arm1.tau[7]" valueReference="6" description="applied torque of joint iiwa_joint_7" causality="input" variability="continuous">
+    <ScalarVariable name="arm1.tau[7]" valueReference="6" description="applied torque (starts at the torque that holds the object at rest at q0) of joint iiwa_joint_7" causality="input" variability="continuous">
       <Real unit="N.m" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm1.q[1]" valueReference="7" description="angle of joint iiwa_joint_1" causality="output" variability="continuous" initial="calculated">
@@ -142,13 +142,13 @@
     <ScalarVariable name="arm1.dq[7]" valueReference="20" description="velocity of joint iiwa_joint_7" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="arm1.ft.force[1]" valueReference="21" description="wrist force sensor: force of the flange on the object, sensor (flange) frame [1]" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="arm1.ft.force[1]" valueReference="21" description="wrist force sensor: force of the flange on the object (of the object on the flange with sensor_negate), sensor frame [1]" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="arm1.ft.force[2]" valueReference="22" description="wrist force sensor: force of the flange on the object, sensor (flange) frame [2]" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="arm1.ft.force[2]" valueReference="22" description="wrist force sensor: force of the flange on the object (of the object on the flange with sensor_negate), sensor frame [2]" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="arm1.ft.force[3]" valueReference="23" description="wrist force sensor: force of the flange on the object, sensor (flange) frame [3]" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="arm1.ft.force[3]" valueReference="23" description="wrist force sensor: force of the flange on the object (of the object on the flange with sensor_negate), sensor frame [3]" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <ScalarVariable name="arm1.ft.torque[1]" valueReference="24" description="wrist torque sensor: moment of the flange on the object about the sensor origin, sensor frame [1]" causality="output" variability="continuous" initial="calculated">
@@ -160,46 +160,46 @@
     <ScalarVariable name="arm1.ft.torque[3]" valueReference="26" description="wrist torque sensor: moment of the flange on the object about the sensor origin, sensor frame [3]" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="arm1.q0[1]" valueReference="27" description="initial angle (the grasp starts unstrained at it) of joint iiwa_joint_1" causality="parameter" variability="fixed">
+    <ScalarVariable name="arm1.q0[1]" valueReference="27" description="initial angle (the grasp starts unstrained at it, or preloaded with grasp.preload) of joint iiwa_joint_1" causality="parameter" variability="fixed">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="arm1.q0[2]" valueReference="28" description="initial angle (the grasp starts unstrained at it) of joint iiwa_joint_2" causality="parameter" variability="fixed">
+    <ScalarVariable name="arm1.q0[2]" valueReference="28" description="initial angle (the grasp starts unstrained at it, or preloaded with grasp.preload) of joint iiwa_joint_2" causality="parameter" variability="fixed">
       <Real unit="rad" displayUnit="deg" start="0.5885166316724085"/>
     </ScalarVariable>
-    <ScalarVariable name="arm1.q0[3]" valueReference="29" description="initial angle (the grasp starts unstrained at it) of joint iiwa_joint_3" causality="parameter" variability="fixed">
+    <ScalarVariable name="arm1.q0[3]" valueReference="29" description="initial angle (the grasp starts unstrained at it, or preloaded with grasp.preload) of joint iiwa_joint_3" causality="parameter" variability="fixed">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="arm1.q0[4]" valueReference="30" description="initial angle (the grasp starts unstrained at it) of joint iiwa_joint_4" causality="parameter" variability="fixed">
+    <ScalarVariable name="arm1.q0[4]" valueReference="30" description="initial angle (the grasp starts unstrained at it, or preloaded with grasp.preload) of joint iiwa_joint_4" causality="parameter" variability="fixed">
       <Real unit="rad" displayUnit="deg" start="-1.533061181517803"/>
     </ScalarVariable>
-    <ScalarVariable name="arm1.q0[5]" valueReference="31" description="initial angle (the grasp starts unstrained at it) of joint iiwa_joint_5" causality="parameter" variability="fixed">
+    <ScalarVariable name="arm1.q0[5]" valueReference="31" description="initial angle (the grasp starts unstrained at it, or preloaded with grasp.preload) of joint iiwa_joint_5" causality="parameter" variability="fixed">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="arm1.q0[6]" valueReference="32" description="initial angle (the grasp starts unstrained at it) of joint iiwa_joint_6" causality="parameter" variability="fixed">
+    <ScalarVariable name="arm1.q0[6]" valueReference="32" description="initial angle (the grasp starts unstrained at it, or preloaded with grasp.preload) of joint iiwa_joint_6" causality="parameter" variability="fixed">
       <Real unit="rad" displayUnit="deg" start="-0.5507814863952746"/>
     </ScalarVariable>
-    <ScalarVariable name="arm1.q0[7]" valueReference="33" description="initial angle (the grasp starts unstrained at it) of joint iiwa_joint_7" causality="parameter" variability="fixed">
+    <ScalarVariable name="arm1.q0[7]" valueReference="33" description="initial angle (the grasp starts unstrained at it, or preloaded with grasp.preload) of joint iiwa_joint_7" causality="parameter" variability="fixed">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="arm2.tau[1]" valueReference="34" description="applied torque of joint iiwa_joint_1" causality="input" variability="continuous">
+    <ScalarVariable name="arm2.tau[1]" valueReference="34" description="applied torque (starts at the torque that holds the object at rest at q0) of joint iiwa_joint_1" causality="input" variability="continuous">
       <Real unit="N.m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="arm2.tau[2]" valueReference="35" description="applied torque of joint iiwa_joint_2" causality="input" variability="continuous">
-      <Real unit="N.m" start="0.0"/>
+    <ScalarVariable name="arm2.tau[2]" valueReference="35" description="applied torque (starts at the torque that holds the object at rest at q0) of joint iiwa_joint_2" causality="input" variability="continuous">
+      <Real unit="N.m" start="-62.387545613127195"/>
     </ScalarVariable>
-    <ScalarVariable name="arm2.tau[3]" valueReference="36" description="applied torque of joint iiwa_joint_3" causality="input" variability="continuous">
-      <Real unit="N.m" start="0.0"/>
+    <ScalarVariable name="arm2.tau[3]" valueReference="36" description="applied torque (starts at the torque that holds the object at rest at q0) of joint iiwa_joint_3" causality="input" variability="continuous">
+      <Real unit="N.m" start="-0.4725868638242455"/>
     </ScalarVariable>
-    <ScalarVariable name="arm2.tau[4]" valueReference="37" description="applied torque of joint iiwa_joint_4" causality="input" variability="continuous">
-      <Real unit="N.m" start="0.0"/>
+    <ScalarVariable name="arm2.tau[4]" valueReference="37" description="applied torque (starts at the torque that holds the object at rest at q0) of joint iiwa_joint_4" causality="input" variability="continuous">
+      <Real unit="N.m" start="27.68391139441614"/>
     </ScalarVariable>
-    <ScalarVariable name="arm2.tau[5]" valueReference="38" description="applied torque of joint iiwa_joint_5" causality="input" variability="continuous">
-      <Real unit="N.m" start="0.0"/>
+    <ScalarVariable name="arm2.tau[5]" valueReference="38" description="applied torque (starts at the torque that holds the object at rest at q0) of joint iiwa_joint_5" causality="input" variability="continuous">
+      <Real unit="N.m" start="-0.6083866435489321"/>
     </ScalarVariable>
-    <ScalarVariable name="arm2.tau[6]" valueReference="39" description="applied torque of joint iiwa_joint_6" causality="input" variability="continuous">
-      <Real unit="N.m" start="0.0"/>
+    <ScalarVariable name="arm2.tau[6]" valueReference="39" description="applied torque (starts at the torque that holds the object at rest at q0) of joint iiwa_joint_6" causality="input" variability="continuous">
+      <Real unit="N.m" start="-3.0536568000000006"/>
     </ScalarVariable>
-    <ScalarVariable name="arm2.tau[7]" valueReference="40" description="applied torque of joint iiwa_joint_7" causality="input" variability="continuous">
+    <ScalarVariable name="arm2.tau[7]" valueReference="40" description="applied torque (starts at the torque that holds the object at rest at q0) of joint iiwa_joint_7" causality="input" variability="continuous">
       <Real unit="N.m" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm2.q[1]" valueReference="41" description="angle of joint iiwa_joint_1" causality="output" variability="continuous" initial="calculated">
@@ -244,13 +244,13 @@
     <ScalarVariable name="arm2.dq[7]" valueReference="54" description="velocity of joint iiwa_joint_7" causality="output" variability="continuous" initial="calculated">
       <Real unit="rad/s" displayUnit="deg/s"/>
     </ScalarVariable>
-    <ScalarVariable name="arm2.ft.force[1]" valueReference="55" description="wrist force sensor: force of the flange on the object, sensor (flange) frame [1]" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="arm2.ft.force[1]" valueReference="55" description="wrist force sensor: force of the flange on the object (of the object on the flange with sensor_negate), sensor frame [1]" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="arm2.ft.force[2]" valueReference="56" description="wrist force sensor: force of the flange on the object, sensor (flange) frame [2]" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="arm2.ft.force[2]" valueReference="56" description="wrist force sensor: force of the flange on the object (of the object on the flange with sensor_negate), sensor frame [2]" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
-    <ScalarVariable name="arm2.ft.force[3]" valueReference="57" description="wrist force sensor: force of the flange on the object, sensor (flange) frame [3]" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="arm2.ft.force[3]" valueReference="57" description="wrist force sensor: force of the flange on the object (of the object on the flange with sensor_negate), sensor frame [3]" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <ScalarVariable name="arm2.ft.torque[1]" valueReference="58" description="wrist torque sensor: moment of the flange on the object about the sensor origin, sensor frame [1]" causality="output" variability="continuous" initial="calculated">
@@ -262,25 +262,25 @@
     <ScalarVariable name="arm2.ft.torque[3]" valueReference="60" description="wrist torque sensor: moment of the flange on the object about the sensor origin, sensor frame [3]" causality="output" variability="continuous" initial="calculated">
       <Real unit="N.m"/>
     </ScalarVariable>
-    <ScalarVariable name="arm2.q0[1]" valueReference="61" description="initial angle (the grasp starts unstrained at it) of joint iiwa_joint_1" causality="parameter" variability="fixed">
+    <ScalarVariable name="arm2.q0[1]" valueReference="61" description="initial angle (the grasp starts unstrained at it, or preloaded with grasp.preload) of joint iiwa_joint_1" causality="parameter" variability="fixed">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="arm2.q0[2]" valueReference="62" description="initial angle (the grasp starts unstrained at it) of joint iiwa_joint_2" causality="parameter" variability="fixed">
+    <ScalarVariable name="arm2.q0[2]" valueReference="62" description="initial angle (the grasp starts unstrained at it, or preloaded with grasp.preload) of joint iiwa_joint_2" causality="parameter" variability="fixed">
       <Real unit="rad" displayUnit="deg" start="0.588516631672409"/>
     </ScalarVariable>
-    <ScalarVariable name="arm2.q0[3]" valueReference="63" description="initial angle (the grasp starts unstrained at it) of joint iiwa_joint_3" causality="parameter" variability="fixed">
+    <ScalarVariable name="arm2.q0[3]" valueReference="63" description="initial angle (the grasp starts unstrained at it, or preloaded with grasp.preload) of joint iiwa_joint_3" causality="parameter" variability="fixed">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="arm2.q0[4]" valueReference="64" description="initial angle (the grasp starts unstrained at it) of joint iiwa_joint_4" causality="parameter" variability="fixed">
+    <ScalarVariable name="arm2.q0[4]" valueReference="64" description="initial angle (the grasp starts unstrained at it, or preloaded with grasp.preload) of joint iiwa_joint_4" causality="parameter" variability="fixed">
       <Real unit="rad" displayUnit="deg" start="-1.533061181517803"/>
     </ScalarVariable>
-    <ScalarVariable name="arm2.q0[5]" valueReference="65" description="initial angle (the grasp starts unstrained at it) of joint iiwa_joint_5" causality="parameter" variability="fixed">
+    <ScalarVariable name="arm2.q0[5]" valueReference="65" description="initial angle (the grasp starts unstrained at it, or preloaded with grasp.preload) of joint iiwa_joint_5" causality="parameter" variability="fixed">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="arm2.q0[6]" valueReference="66" description="initial angle (the grasp starts unstrained at it) of joint iiwa_joint_6" causality="parameter" variability="fixed">
+    <ScalarVariable name="arm2.q0[6]" valueReference="66" description="initial angle (the grasp starts unstrained at it, or preloaded with grasp.preload) of joint iiwa_joint_6" causality="parameter" variability="fixed">
       <Real unit="rad" displayUnit="deg" start="-0.5507814863952751"/>
     </ScalarVariable>
-    <ScalarVariable name="arm2.q0[7]" valueReference="67" description="initial angle (the grasp starts unstrained at it) of joint iiwa_joint_7" causality="parameter" variability="fixed">
+    <ScalarVariable name="arm2.q0[7]" valueReference="67" description="initial angle (the grasp starts unstrained at it, or preloaded with grasp.preload) of joint iiwa_joint_7" causality="parameter" variability="fixed">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="object.mass" valueReference="68" description="object mass" causality="parameter" variability="fixed">

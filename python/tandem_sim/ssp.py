@@ -235,7 +235,8 @@ def controller_parameters(plant: FmuInterface, controller: FmuInterface) -> dict
         params["trajectory.start_measured"] = False
         params["trajectory.start.xyz"] = plant.start("object.xyz0")
         params["trajectory.start.rpy"] = plant.start("object.rpy0")
-    for k in (1, 2):
+    arms = sorted({int(m.group(1)) for n in plant.variables if (m := re.match(r"arm(\d+)\.q0\[", n))})
+    for k in arms:
         if f"arm{k}.posture_from_initial" in controller.variables:
             params[f"arm{k}.posture_from_initial"] = False
             params[f"arm{k}.posture"] = plant.start(f"arm{k}.q0")
@@ -263,7 +264,7 @@ def carry_parameters(goal=CARRY, start_time: float = CARRY_START_TIME, slots: in
 
 def multiarm_system(fmu_dir: Path = FMU_DIR, controller: str = "MultiArmImpedance",
                     stop_time: float | None = None, controller_params: Mapping[str, object] | None = None,
-                    plant_params: Mapping[str, object] | None = None) -> System:
+                    plant_params: Mapping[str, object] | None = None, plant: str = "MultiArmPlant") -> System:
     """The controller FMU and MultiArmPlant connected by name (see the module docstring).
 
     `controller = "GravityPD"` builds the stand-in used before MultiArmImpedance existed: one
@@ -271,14 +272,14 @@ def multiarm_system(fmu_dir: Path = FMU_DIR, controller: str = "MultiArmImpedanc
     angles (bound to its `q_d` inputs). `controller_params` / `plant_params` add start values
     (base names, arrays allowed) to the bindings.
     """
-    fmu_dir = Path(fmu_dir)
-    plant_fmu = FmuInterface(fmu_dir / "MultiArmPlant.fmu")
+    fmu_dir, plant_name = Path(fmu_dir), plant
+    plant_fmu = FmuInterface(fmu_dir / f"{plant_name}.fmu")
     arms = sorted({int(m.group(1)) for n in plant_fmu.variables if (m := re.match(r"arm(\d+)\.tau\[", n))})
     plant_inputs = [f"arm{k}.tau" for k in arms]
     plant_outputs = [f"arm{k}.{s}" for k in arms for s in MEASUREMENTS]
     plant = Component("plant", plant_fmu.path,
                       plant_fmu.connectors(plant_inputs, "input")
-                      + plant_fmu.connectors(plant_outputs + list(PLANT_OBSERVED), "output"),
+                      + plant_fmu.connectors(plant_outputs + [n for n in PLANT_OBSERVED if n in plant_fmu._bases or n in plant_fmu.variables], "output"),
                       plant_fmu.parameter_values(plant_params or {}))
     components = [plant]
     connections: list[tuple[str, str, str, str]] = []
@@ -313,7 +314,8 @@ def multiarm_system(fmu_dir: Path = FMU_DIR, controller: str = "MultiArmImpedanc
                 connections.append(("controller", n, "plant", n))
         de = ctrl.md.defaultExperiment
         stop = stop_time if stop_time is not None else float(de.stopTime) if de and de.stopTime else 8.0
-        description = f"{controller} (cooperative impedance control) on MultiArmPlant (two iiwa14, box, plate)"
+        description = f"{controller} (cooperative impedance control) on {plant_name} ({len(arms)} arms, object"
+        description += ", plate)" if any(n.startswith("plate.") for n in plant_fmu.variables) else ")"
     _check_connections(components, connections)
     return System("MultiArm", components, connections, 0.0, float(stop), STEP, description)
 

@@ -31,11 +31,12 @@
 
 use crate::control::multi_arm::config::{StartSpec, WaypointConfig};
 use crate::control::multi_arm::orientation::stiffness_from_principal;
+use crate::control::multi_arm::{OperatingPoint, operating_point};
 use crate::control::multi_arm::{
     Inputs, InternalCompensation, Matrix3Spec, Mode, MultiArmConfig, MultiArmController, MultiArmParams, Outputs,
     Quaternion, StepStatus,
 };
-use crate::dynamics::spatial::{Mat3, Vec3};
+use crate::dynamics::spatial::{Mat3, Vec3, Vec6};
 use crate::dynamics::{Model as Robot, parse_urdf};
 use crate::fmi2::variables::Initial;
 use crate::fmi2::{
@@ -531,6 +532,18 @@ impl MultiArmImpedanceFmu {
     }
 }
 
+/// The home postures `arms[k].q0` and the operating point there, if every arm has one.
+fn nominal_operating_point(config: &MultiArmConfig, robots: &[Robot]) -> Result<Option<(Vec<Vec<f64>>, OperatingPoint)>, String> {
+    let Some(q0) = config.arms.iter().map(|a| a.q0.clone()).collect::<Option<Vec<_>>>() else {
+        if let Some(k) = config.arms.iter().position(|a| a.q0.is_some()) {
+            return Err(format!("config.toml: arm{} has q0 but not every arm does (give every arm a home posture, or none)", k + 1));
+        }
+        return Ok(None);
+    };
+    let op = operating_point(config, robots, &q0).map_err(|e| fmi_names(&e.to_string()))?;
+    Ok(Some((q0, op)))
+}
+
 impl Model for MultiArmImpedanceFmu {
     fn build(ctx: &BuildContext<'_>, vars: &mut VariableBuilder) -> Result<Self, String> {
         // the controller's configuration plus `stop_time` (s) of the default experiment
@@ -558,6 +571,8 @@ impl Model for MultiArmImpedanceFmu {
         let ctrl = MultiArmController::from_models(&config, robots.clone()).map_err(|e| fmi_names(&e.to_string()))?;
         let p = ctrl.params().clone();
         let n_arms = ctrl.num_arms();
+        // start values: the operating point at the home postures, else every joint at 0 and no load
+        let home = nominal_operating_point(&config, &robots)?;
 
         // ------------------------------------------------------------ per-arm inputs and outputs
         let mut arms = Vec::with_capacity(n_arms);
@@ -609,12 +624,16 @@ impl Model for MultiArmImpedanceFmu {
                     .description(d)
                     .add()
             };
+            let (q0, reading) = match &home {
+                Some((q0, op)) => (q0[k].clone(), op.arms[k].reading),
+                None => (vec![0.0; n], Vec6::zeros()),
+            };
             let q = vars
                 .real_vec(&name("q"), n)
                 .input()
-                .start(0.0)
+                .starts(&q0)
                 .unit("rad")
-                .element_descriptions(per_joint("measured angle"))
+                .element_descriptions(per_joint("measured angle (starts at the home posture arms[k].q0)"))
                 .add()?;
             let dq = vars
                 .real_vec(&name("dq"), n)
@@ -623,10 +642,10 @@ impl Model for MultiArmImpedanceFmu {
                 .unit("rad/s")
                 .element_descriptions(per_joint("measured velocity"))
                 .add()?;
-            let force = vars.real_vec(&name("ft.force"), 3).input().start(0.0).unit("N")
-                .description("wrist sensor force: the force the flange applies to the object, sensor frame (MultiArmPlant's and MuJoCo's convention)").add()?;
-            let torque = vars.real_vec(&name("ft.torque"), 3).input().start(0.0).unit("N.m")
-                .description("wrist sensor moment: the moment the flange applies to the object about the sensor origin, sensor frame").add()?;
+            let force = vars.real_vec(&name("ft.force"), 3).input().starts(&reading.as_slice()[..3]).unit("N")
+                .description("wrist sensor force: the force the flange applies to the object, sensor frame (MultiArmPlant's and MuJoCo's convention; sensor.negate flips it); starts at the reading that holds the object at rest at the home posture").add()?;
+            let torque = vars.real_vec(&name("ft.torque"), 3).input().starts(&reading.as_slice()[3..]).unit("N.m")
+                .description("wrist sensor moment: the moment the flange applies to the object about the sensor origin, sensor frame; starts at the reading that holds the object at rest at the home posture").add()?;
             let tau = vars
                 .real_vec(&name("tau"), n)
                 .output()
@@ -877,14 +896,17 @@ impl Model for MultiArmImpedanceFmu {
         let in3 = |vars: &mut VariableBuilder, s: &str, unit: &str, d: &str| {
             vars.real_vec(s, 3).input().start(0.0).unit(unit).description(d).add()
         };
-        let d_position = in3(
-            vars,
-            "desired.position",
-            "m",
-            "desired object position p_ed, world (used unless trajectory.use_builtin)",
-        )?;
-        let d_quaternion = vars.real_vec("desired.quaternion", 4).input().starts(&[1.0, 0.0, 0.0, 0.0]).unit("1")
-            .description("desired object orientation Q_ed (w, x, y, z), world; normalised by the controller, either sign (norm must be in [0.5, 2])").add()?;
+        let (home_position, home_quaternion) = match &home {
+            Some((_, op)) => {
+                let q = &op.object_quaternion;
+                (op.object_position, [q.eta, q.eps.x, q.eps.y, q.eps.z])
+            }
+            None => (Vec3::zeros(), [1.0, 0.0, 0.0, 0.0]),
+        };
+        let d_position = vars.real_vec("desired.position", 3).input().starts(home_position.as_slice()).unit("m")
+            .description("desired object position p_ed, world (used unless trajectory.use_builtin); starts at the object's home position").add()?;
+        let d_quaternion = vars.real_vec("desired.quaternion", 4).input().starts(&home_quaternion).unit("1")
+            .description("desired object orientation Q_ed (w, x, y, z), world; normalised by the controller, either sign (norm must be in [0.5, 2]); starts at the object's home orientation").add()?;
         let d_velocity = in3(vars, "desired.velocity", "m/s", "desired object linear velocity, world")?;
         let d_omega = in3(vars, "desired.omega", "rad/s", "desired object angular velocity, world")?;
         let d_acceleration = in3(

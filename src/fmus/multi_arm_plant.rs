@@ -133,7 +133,7 @@ impl Model for MultiArmPlantFmu {
             let p = format!("arm{}", k + 1);
             let names: Vec<String> = arm.model.joints.iter().map(|j| j.name.clone()).collect();
             let per_joint = |what: &str| names.iter().map(|n| format!("{what} of joint {n}")).collect::<Vec<_>>();
-            let tau = vars.real_vec(&format!("{p}.tau"), arm.model.nv).input().start(0.0).unit("N.m").element_descriptions(per_joint("applied torque")).add()?;
+            let tau = vars.real_vec(&format!("{p}.tau"), arm.model.nv).input().starts(arm.holding_torque.as_slice()).unit("N.m").element_descriptions(per_joint("applied torque (starts at the torque that holds the object at rest at q0)")).add()?;
             let q = vars.real_vec(&format!("{p}.q"), arm.model.nv).output().initial(Initial::Calculated).unit("rad").element_descriptions(per_joint("angle")).add()?;
             let dq = vars.real_vec(&format!("{p}.dq"), arm.model.nv).output().initial(Initial::Calculated).unit("rad/s").element_descriptions(per_joint("velocity")).add()?;
             let force = vars
@@ -141,7 +141,7 @@ impl Model for MultiArmPlantFmu {
                 .output()
                 .initial(Initial::Calculated)
                 .unit("N")
-                .description("wrist force sensor: force of the flange on the object, sensor (flange) frame")
+                .description("wrist force sensor: force of the flange on the object (of the object on the flange with sensor_negate), sensor frame")
                 .add()?;
             let torque = vars
                 .real_vec(&format!("{p}.ft.torque"), 3)
@@ -150,7 +150,7 @@ impl Model for MultiArmPlantFmu {
                 .unit("N.m")
                 .description("wrist torque sensor: moment of the flange on the object about the sensor origin, sensor frame")
                 .add()?;
-            let q0 = vars.real_vec(&format!("{p}.q0"), arm.model.nv).parameter().fixed().starts(&cfg.plant.arms[k].q0).unit("rad").element_descriptions(per_joint("initial angle (the grasp starts unstrained at it)")).add()?;
+            let q0 = vars.real_vec(&format!("{p}.q0"), arm.model.nv).parameter().fixed().starts(&cfg.plant.arms[k].q0).unit("rad").element_descriptions(per_joint("initial angle (the grasp starts unstrained at it, or preloaded with grasp.preload)")).add()?;
             arms.push(ArmVars { tau, q, dq, force, torque, q0 });
         }
         let o = &cfg.plant.object;

@@ -10,8 +10,10 @@
 //! massless body between flange and object: the wrench the flange applies to the object, expressed
 //! in the sensor (flange) frame, torque about the sensor origin.
 
-use crate::dynamics::spatial::{rotation_exp, rotation_from_rpy, rotation_log, Mat3, Pose, Vec3, Vec6};
-use crate::dynamics::{compute_all_terms, factor_mass_matrix, frame_jacobian, frame_velocity, load_urdf_file, Data, Model};
+use crate::control::multi_arm::ft_sensor::wrench_at_sensor;
+use crate::control::multi_arm::grasp::Grasp;
+use crate::dynamics::spatial::{rotate6, rotation_exp, rotation_from_rpy, rotation_log, Mat3, Pose, Vec3, Vec6};
+use crate::dynamics::{compute_all_terms, factor_mass_matrix, gravity, frame_jacobian, frame_velocity, load_urdf_file, Data, Model};
 use crate::linalg::cholesky_solve_in_place;
 use nalgebra::{DMatrix, DVector};
 use serde::Deserialize;
@@ -22,6 +24,12 @@ fn default_gravity() -> [f64; 3] {
 }
 fn default_substep() -> f64 {
     1e-4
+}
+
+/// The object's inertia tensor about its centre of mass, object axes (3 x 3).
+fn object_inertia(o: &PlantObjectConfig) -> Mat3 {
+    let ([xx, yy, zz], [xy, xz, yz]) = (o.inertia, o.inertia_products);
+    Mat3::new(xx, xy, xz, xy, yy, yz, xz, yz, zz)
 }
 
 /// One arm of the plant.
@@ -43,6 +51,12 @@ pub struct PlantArmConfig {
     /// viscous joint damping that the plant applies (a controller does not model it), N.m.s/rad (nv or empty)
     #[serde(default)]
     pub joint_damping: Vec<f64>,
+    /// frame the wrist sensor reports in (default: the flange frame)
+    #[serde(default)]
+    pub sensor_frame: Option<String>,
+    /// the sensor reports the wrench the object applies to the flange (default: flange on object)
+    #[serde(default)]
+    pub sensor_negate: bool,
 }
 
 /// The grasped rigid object.
@@ -51,8 +65,11 @@ pub struct PlantArmConfig {
 pub struct PlantObjectConfig {
     /// mass, kg
     pub mass: f64,
-    /// principal moments of inertia about the centre of mass, object axes, kg.m2
+    /// moments of inertia Ixx, Iyy, Izz about the centre of mass, object axes, kg.m2
     pub inertia: [f64; 3],
+    /// products of inertia Ixy, Ixz, Iyz, object axes, kg.m2 (default 0: principal axes)
+    #[serde(default)]
+    pub inertia_products: [f64; 3],
     /// box edge lengths along the object axes, m (contact corners)
     pub size: [f64; 3],
     /// initial centre-of-mass position, m
@@ -74,6 +91,10 @@ pub struct PlantGraspConfig {
     pub angular_stiffness: f64,
     /// rotational damping, N.m.s/rad
     pub angular_damping: f64,
+    /// start with every spring carrying its share W† h of the object's weight (eq. 5), so that the
+    /// plant is at rest at q0 under the holding torques; otherwise the grasps start unstrained
+    #[serde(default)]
+    pub preload: bool,
 }
 
 /// A compliant plate on a slide joint along `direction`.
@@ -135,6 +156,12 @@ pub struct PlantArm {
     data: Data,
     /// flange frame index in `model`
     pub flange: usize,
+    /// sensor frame index in `model`
+    pub sensor: usize,
+    /// the sensor reports object-on-flange instead of flange-on-object
+    pub sensor_negate: bool,
+    /// τ = g(q0) + Jᵀ h_k: the torques that hold the object at rest at q0, N.m (nv)
+    pub holding_torque: DVector<f64>,
     /// base pose in the world
     pub base: Pose,
     /// grasp frame in the object frame (the flange pose relative to the object at rest)
@@ -147,7 +174,7 @@ pub struct PlantArm {
     pub damping: DVector<f64>,
     /// joint accelerations of the last substep, (nv)
     pub qdd: DVector<f64>,
-    /// last sensor wrench [f; μ] in the flange frame (flange on object, moment about the flange origin), (6)
+    /// last sensor reading [f; μ] in the sensor frame (flange on object unless negated, moment about the sensor origin), (6)
     pub sensor_wrench: Vec6,
     /// force the object applies to the flange, world, N
     grasp_force: Vec3,
@@ -223,7 +250,9 @@ impl MultiArmPlant {
             let base = Pose::from_xyz_rpy(a.base_xyz, a.base_rpy);
             // the dynamics core works in the arm's base frame: gravity in base axes
             model.gravity = base.rot.transpose() * Vec3::from(config.gravity);
-            let flange = model.frame_id(&a.flange_frame).map_err(|e| PlantError::Model(format!("arm {}: {e}", k + 1)))?;
+            let frame = |name: &str| model.frame_id(name).map_err(|e| PlantError::Model(format!("arm {}: {e}", k + 1)));
+            let flange = frame(&a.flange_frame)?;
+            let sensor = frame(a.sensor_frame.as_deref().unwrap_or(&a.flange_frame))?;
             let n = model.nv;
             if a.q0.len() != n || a.q0.iter().any(|x| !x.is_finite()) {
                 return Err(param_err(&format!("arms[{k}].q0"), &a.q0, &format!("needs {n} finite entries")));
@@ -238,10 +267,16 @@ impl MultiArmPlant {
             let flange_world = base.compose(&data.frame_pose[flange]);
             let grasp = object_pose.inverse().compose(&flange_world);
             let damping = if a.joint_damping.is_empty() { DVector::zeros(n) } else { DVector::from_column_slice(&a.joint_damping) };
+            let mut jac = DMatrix::zeros(6, n);
+            frame_jacobian(&model, &data, flange, &mut jac);
+            let holding_torque = gravity(&model, &mut data, q.as_slice()).clone();
             arms.push(PlantArm {
                 model,
                 data,
                 flange,
+                sensor,
+                sensor_negate: a.sensor_negate,
+                holding_torque,
                 base,
                 grasp,
                 q,
@@ -253,15 +288,36 @@ impl MultiArmPlant {
                 grasp_moment: Vec3::zeros(),
                 grasp_point: Vec3::zeros(),
                 rhs: DVector::zeros(n),
-                jac: DMatrix::zeros(6, n),
+                jac,
             });
         }
-        let i = config.object.inertia;
+        // each arm's share h_k = W† h_e of the weight (eq. 5), at its flange point, world
+        let sticks: Vec<Vec3> = arms.iter().map(|a| -a.grasp.pos).collect();
+        let mut split = Grasp::new(&sticks, None).map_err(|m| PlantError::Model(format!("grasp: {m}")))?;
+        split.update(&obj_rot);
+        let support = -Vec3::from(config.gravity) * config.object.mass;
+        let mut shares = vec![Vec6::zeros(); arms.len()];
+        split.motion_wrenches(&Vec6::new(support.x, support.y, support.z, 0.0, 0.0, 0.0), &mut shares);
+        for (arm, h) in arms.iter_mut().zip(&shares) {
+            let (f, m) = (Vec3::new(h[0], h[1], h[2]), Vec3::new(h[3], h[4], h[5]));
+            let bt = arm.base.rot.transpose();
+            let h_base = rotate6(&bt, h);
+            arm.holding_torque.gemv_tr(1.0, &arm.jac, &h_base, 1.0);
+            if config.grasp.preload {
+                // the springs hold −h_k on the flange: e_p = −f/k, e_r = −μ/k_r (the force acts at
+                // the moved grasp point, but (−f/k) × f = 0 leaves the moment about the object as is)
+                let flange_world = arm.base.compose(&arm.data.frame_pose[arm.flange]);
+                let grasp_pos = flange_world.pos - f / config.grasp.stiffness;
+                let e_r = -m / config.grasp.angular_stiffness;
+                let grasp_rot = flange_world.rot * rotation_exp(&(flange_world.rot.transpose() * e_r));
+                arm.grasp = object_pose.inverse().compose(&Pose::new(grasp_rot, grasp_pos));
+            }
+        }
         let mut plant = MultiArmPlant {
             config: config.clone(),
             arms,
             object: ObjectState { pos: object_pose.pos, rot: obj_rot, vel: Vec3::zeros(), omega: Vec3::zeros() },
-            object_inertia: Mat3::from_diagonal(&Vec3::new(i[0], i[1], i[2])),
+            object_inertia: object_inertia(&config.object),
             plate_x: 0.0,
             plate_v: 0.0,
             contact_force: 0.0,
@@ -280,9 +336,12 @@ impl MultiArmPlant {
         if !(o.mass.is_finite() && o.mass > 0.0) {
             return Err(param_err("object.mass", o.mass, "must be > 0 kg"));
         }
-        let [a, b, cc] = o.inertia;
-        if !o.inertia.iter().all(|x| x.is_finite() && *x > 0.0) || a + b < cc || a + cc < b || b + cc < a {
-            return Err(param_err("object.inertia", o.inertia, "principal moments > 0 satisfying the triangle inequality"));
+        // finite first: the eigen-solver is not asked about NaN
+        let finite = o.inertia.iter().chain(&o.inertia_products).all(|x| x.is_finite() && x.abs() < 1e6);
+        let ev = if finite { object_inertia(o).symmetric_eigenvalues() } else { Vec3::zeros() };
+        let (lo, hi, sum) = (ev.min(), ev.max(), ev.sum());
+        if !(finite && lo > 0.0 && sum - hi >= hi * (1.0 - 1e-9)) {
+            return Err(param_err("object.inertia", (o.inertia, o.inertia_products), "a positive definite tensor whose principal moments satisfy the triangle inequality"));
         }
         if !o.size.iter().all(|x| x.is_finite() && *x > 0.0) {
             return Err(param_err("object.size", o.size, "must be > 0 m"));
@@ -356,6 +415,12 @@ impl MultiArmPlant {
         a.base.compose(&a.data.frame_pose[a.flange])
     }
 
+    /// Sensor frame pose of arm `k` in the world.
+    pub fn sensor_pose(&self, k: usize) -> Pose {
+        let a = &self.arms[k];
+        a.base.compose(&a.data.frame_pose[a.sensor])
+    }
+
     /// Object pose in the world.
     pub fn object_pose(&self) -> Pose {
         Pose::new(self.object.rot, self.object.pos)
@@ -387,11 +452,12 @@ impl MultiArmPlant {
             arm.grasp_force = f_on_flange;
             arm.grasp_moment = m_on_flange;
             arm.grasp_point = grasp_pos;
-            // sensor: wrench the flange applies to the object, about the flange origin, flange axes
-            let rt = flange.rot.transpose();
-            let f_s = -(rt * f_on_flange);
-            let m_s = rt * (-m_on_flange + e_p.cross(&(-f_on_flange)));
-            arm.sensor_wrench = Vec6::new(f_s.x, f_s.y, f_s.z, m_s.x, m_s.y, m_s.z);
+            // sensor: wrench the flange applies to the object about the flange origin (the force acts
+            // at the grasp point), moved to the sensor frame; base axes in between
+            let m_on_object = -m_on_flange + e_p.cross(&(-f_on_flange));
+            let on_object = rotate6(&base_rot.transpose(), &Vec6::new(-f_on_flange.x, -f_on_flange.y, -f_on_flange.z, m_on_object.x, m_on_object.y, m_on_object.z));
+            let reading = wrench_at_sensor(&arm.data.frame_pose[arm.sensor], &flange_local.pos, &on_object);
+            arm.sensor_wrench = if arm.sensor_negate { -reading } else { reading };
             // J^T w with the wrench in the arm's base axes
             frame_jacobian(&arm.model, &arm.data, arm.flange, &mut arm.jac);
             let fb = base_rot.transpose() * f_on_flange;

@@ -147,3 +147,61 @@ fn step_count_is_robust_to_rounding_of_the_step_size() {
     assert!(d_sub > 1e-9, "an extra substep must be visible at this tolerance");
     assert!(d_up < 1e-12 && d_down < 1e-12);
 }
+
+/// With `grasp.preload`, the holding torques keep the preloaded plant at rest at q0 (the springs
+/// already carry the weight), the wrist readings add up to the object's weight, and a sensor
+/// frame other than the flange reads the same wrench moved there (negated with `sensor_negate`).
+#[test]
+fn preloaded_plant_rests_under_the_holding_torques() {
+    let extra = "preload = true";
+    let mut plant = MultiArmPlant::new(&config(extra, 200.0), models()).unwrap();
+    let tau: Vec<f64> = plant.arms.iter().flat_map(|a| a.holding_torque.iter().copied()).collect();
+    let p0 = plant.object.pos;
+    let q0: Vec<f64> = plant.arms.iter().flat_map(|a| a.q.iter().copied()).collect();
+    for _ in 0..500 {
+        plant.step(&tau, 1e-3).unwrap();
+    }
+    let q: Vec<f64> = plant.arms.iter().flat_map(|a| a.q.iter().copied()).collect();
+    let dq = q.iter().zip(&q0).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
+    let dp = (plant.object.pos - p0).norm();
+    eprintln!("after 0.5 s at rest: object moved {dp:e} m, joints {dq:e} rad");
+    assert!(dp < 1e-9 && dq < 1e-9, "object moved {dp} m, joints {dq} rad");
+    // Σ_k (flange on object) = −m g, read through each sensor (flange frame) and rotated to the world
+    let mut total = tandem::dynamics::spatial::Vec3::zeros();
+    for (k, arm) in plant.arms.iter().enumerate() {
+        total += plant.sensor_pose(k).rot * arm.sensor_wrench.fixed_rows::<3>(0);
+    }
+    assert!((total - tandem::dynamics::spatial::Vec3::new(0.0, 0.0, 2.0 * 9.81)).norm() < 1e-9, "sum of readings {total}");
+    // without preload the same torques let the object sag by about m g / (2 k) before it settles
+    let mut slack = MultiArmPlant::new(&config("", 200.0), models()).unwrap();
+    for _ in 0..500 {
+        slack.step(&tau, 1e-3).unwrap();
+    }
+    let sag = p0.z - slack.object.pos.z;
+    assert!(sag > 0.2 * 2.0 * 9.81 / (2.0 * 2e4), "unpreloaded sag {sag} m");
+}
+
+/// A sensor frame on another link reads the flange wrench moved there; `sensor_negate` flips it.
+#[test]
+fn sensor_frame_and_negation() {
+    let base = MultiArmPlant::new(&config("preload = true", 200.0), models()).unwrap();
+    let text = |negate: bool| {
+        let mut c = config("preload = true", 200.0);
+        c.arms[0].sensor_frame = Some("iiwa_link_7".into());
+        c.arms[0].sensor_negate = negate;
+        MultiArmPlant::new(&c, models()).unwrap()
+    };
+    let (moved, negated) = (text(false), text(true));
+    assert_eq!(negated.arms[0].sensor_wrench, -moved.arms[0].sensor_wrench);
+    // the force is the same vector in the world; the moment about the new origin adds r × f
+    let fl = base.flange_pose(0);
+    let s7 = moved.sensor_pose(0);
+    let f_w = fl.rot * base.arms[0].sensor_wrench.fixed_rows::<3>(0);
+    let m_w = fl.rot * base.arms[0].sensor_wrench.fixed_rows::<3>(3);
+    let f_s = s7.rot * moved.arms[0].sensor_wrench.fixed_rows::<3>(0);
+    let m_s = s7.rot * moved.arms[0].sensor_wrench.fixed_rows::<3>(3);
+    assert!((f_s - f_w).norm() < 1e-12 * f_w.norm().max(1.0));
+    let expected = m_w + (fl.pos - s7.pos).cross(&f_w);
+    assert!((m_s - expected).norm() < 1e-9, "{m_s} vs {expected}");
+    assert!(f_w.norm() > 5.0, "the preloaded sensor should read about half the weight, {f_w}");
+}

@@ -237,6 +237,9 @@ pub struct ArmConfig {
     pub torque_limits: Option<Vec<f64>>,
     /// null-space rest posture, rad (default: the joint angles at the first valid step)
     pub posture: Option<Vec<f64>>,
+    /// home posture, rad: the nominal operating point (see `operating_point`). The FMU's joint
+    /// inputs start at it and its wrench inputs at the readings that hold the object at rest there
+    pub q0: Option<Vec<f64>>,
     /// per-joint null-space stiffness, N.m/rad (default `null_space.stiffness`)
     pub null_stiffness: Option<Vec<f64>>,
     /// per-joint null-space damping, N.m.s/rad (default `null_space.damping`)

@@ -17,7 +17,7 @@
 //! 8. inner loop (eqs. 8-11) in the arm's base frame, then torque and torque-rate limits.
 
 use super::config::{ArmParams, ConfigError, Mode, MultiArmConfig, MultiArmParams, start_pose, vec6};
-use super::ft_sensor::{FtSensor, FtSensorParams, wrench_at_end_effector, wrench_at_sensor};
+use super::ft_sensor::{FtSensor, FtSensorParams, state_fingerprint, wrench_at_end_effector, wrench_at_sensor};
 use super::grasp::Grasp;
 use super::impedance::{Impedance3, ImpedanceState, InternalImpedance, ObjectImpedance, ObjectImpedanceParams};
 use super::inner_loop::{
@@ -1084,7 +1084,7 @@ impl MultiArmController {
                 }
             }
             a.state_valid = ok;
-            a.sensor.observe_raw(&inp.wrench);
+            a.sensor.observe_raw(&inp.wrench, state_fingerprint(&inp.q, &inp.dq));
             if wrench_used {
                 let w = &inp.wrench;
                 let f2 = w[0] * w[0] + w[1] * w[1] + w[2] * w[2];
@@ -1526,6 +1526,7 @@ impl MultiArmController {
                 w.u64(b);
             }
             w.u64(a.sensor.identical_count);
+            w.u64(a.sensor.last_state);
             w.quat(&a.inner.quat_memory);
             w.quat(&a.inner.error_memory);
             w.bool(a.inner.memory_valid);
@@ -1628,6 +1629,7 @@ impl MultiArmController {
                 *b = r.u64()?;
             }
             a.sensor.identical_count = r.u64()?;
+            a.sensor.last_state = r.u64()?;
             a.inner.quat_memory = r.quat()?;
             a.inner.error_memory = r.quat()?;
             a.inner.memory_valid = r.bool()?;

@@ -49,8 +49,10 @@ pub struct FtSensor {
     pub initialised: bool,
     /// bit patterns of the last raw reading (6)
     pub last_raw_bits: [u64; 6],
-    /// consecutive periods with a bit-identical raw reading
+    /// consecutive periods with a bit-identical raw reading while the joint state changed
     pub identical_count: u64,
+    /// fingerprint of the joint state at the last reading
+    pub last_state: u64,
 }
 
 impl FtSensor {
@@ -62,6 +64,7 @@ impl FtSensor {
             initialised: false,
             last_raw_bits: [u64::MAX; 6],
             identical_count: 0,
+            last_state: 0,
         }
     }
 
@@ -75,15 +78,26 @@ impl FtSensor {
         self.gain
     }
 
-    /// Counts bit-identical raw readings (for the frozen flag); call once per period.
-    pub fn observe_raw(&mut self, raw: &Vec6) {
+    /// Counts the periods in which the arm moved and the raw reading stayed bit-identical (for
+    /// the frozen flag); call once per period with a fingerprint of the arm's joint state
+    /// ([`state_fingerprint`]). A period in which the joint state is bit-identical too neither
+    /// counts nor resets: a master that holds every input (a plant that is paused, a stock
+    /// importer stepping with the start values) says nothing about the sensor, while a sensor
+    /// that reads the same bits while the arm moves has stopped updating.
+    pub fn observe_raw(&mut self, raw: &Vec6, state: u64) {
         let mut same = true;
         for (b, x) in self.last_raw_bits.iter_mut().zip(raw.iter()) {
             let bits = x.to_bits();
             same &= *b == bits;
             *b = bits;
         }
-        self.identical_count = if same { self.identical_count + 1 } else { 0 };
+        let moved = state != self.last_state;
+        self.last_state = state;
+        if !same {
+            self.identical_count = 0;
+        } else if moved {
+            self.identical_count += 1;
+        }
     }
 
     /// The raw reading has been bit-identical for at least `periods` periods (0 = never).
@@ -112,6 +126,17 @@ impl FtSensor {
         }
         self.filtered
     }
+}
+
+/// A fingerprint of the bit patterns of joint positions and velocities (equal states give equal
+/// fingerprints; a change of any bit changes it except with probability ~2⁻⁶⁴).
+#[inline]
+pub fn state_fingerprint(q: &[f64], dq: &[f64]) -> u64 {
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    for x in q.iter().chain(dq) {
+        h = (h ^ x.to_bits()).wrapping_mul(0x0000_0100_0000_01b3).rotate_left(29);
+    }
+    h
 }
 
 /// 1 − e^{−2π f_c dt}, or 1 (pass-through) for f_c ≤ 0, f_c = ∞ or dt ≤ 0.

@@ -2,7 +2,7 @@
 //! the wrench to the end-effector point in the base frame.
 
 use super::helpers::Rng;
-use tandem::control::multi_arm::ft_sensor::{FtSensor, FtSensorParams, filter_gain, wrench_at_end_effector};
+use tandem::control::multi_arm::ft_sensor::{FtSensor, FtSensorParams, filter_gain, state_fingerprint, wrench_at_end_effector};
 use tandem::dynamics::spatial::{Pose, Vec3, Vec6, shift_wrench};
 
 /// The discrete filter's step response equals the continuous 1 − e^{−2π f_c t} at every sample.
@@ -45,17 +45,44 @@ fn low_pass_filter_is_exact_at_the_samples() {
 }
 
 #[test]
-fn frozen_readings_are_counted_bitwise() {
+fn frozen_readings_are_counted_bitwise_while_the_arm_moves() {
     let mut s = FtSensor::new(FtSensorParams::default(), 1e-3);
     let w = Vec6::new(1.0, 2.0, 3.0, 4.0, 5.0, 6.0);
-    for _ in 0..50 {
-        s.observe_raw(&w);
+    let state = |i: usize| state_fingerprint(&[0.1 + 1e-9 * i as f64, 0.2], &[0.0, 0.0]);
+    for i in 0..51 {
+        s.observe_raw(&w, state(i));
     }
-    assert!(s.is_frozen(49) && !s.is_frozen(50) && !s.is_frozen(0));
+    // the first reading has nothing to compare with: 50 identical repeats after it
+    assert!(s.is_frozen(50) && !s.is_frozen(51) && !s.is_frozen(0));
     let mut w2 = w;
     w2[3] = f64::from_bits(w[3].to_bits() + 1); // one ulp
-    s.observe_raw(&w2);
+    s.observe_raw(&w2, state(51));
     assert_eq!(s.identical_count, 0);
+}
+
+/// A master that holds every input (joint state and reading bit-identical) neither freezes the
+/// sensor nor clears a freeze it has seen; a reading that repeats while q moves does.
+#[test]
+fn frozen_counter_holds_while_the_joint_state_is_held() {
+    let mut s = FtSensor::new(FtSensorParams::default(), 1e-3);
+    let w = Vec6::new(1.0, 2.0, 3.0, 4.0, 5.0, 6.0);
+    let held = state_fingerprint(&[0.3, -0.4], &[0.0, 0.0]);
+    for _ in 0..1000 {
+        s.observe_raw(&w, held);
+    }
+    assert_eq!(s.identical_count, 0, "held inputs are not a frozen sensor");
+    for i in 0..10 {
+        s.observe_raw(&w, state_fingerprint(&[0.3 + 1e-6 * (i + 1) as f64, -0.4], &[0.0, 0.0]));
+    }
+    assert_eq!(s.identical_count, 10);
+    let last = state_fingerprint(&[0.3 + 1e-5, -0.4], &[0.0, 0.0]);
+    for _ in 0..100 {
+        s.observe_raw(&w, last);
+    }
+    assert_eq!(s.identical_count, 10, "a held state neither counts nor resets");
+    // one ulp of one velocity is a change of state
+    assert_ne!(state_fingerprint(&[0.1], &[0.0]), state_fingerprint(&[0.1], &[f64::from_bits(1)]));
+    assert_ne!(state_fingerprint(&[0.1, 0.2], &[]), state_fingerprint(&[0.2, 0.1], &[]), "order matters");
 }
 
 /// f = R_s ˢf, μ = R_s ˢμ + (p_s − p_ee) × f: the same as moving the base-frame wrench with

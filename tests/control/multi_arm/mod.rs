@@ -10,6 +10,7 @@ mod helpers;
 mod impedance;
 mod inner_loop;
 mod kernel;
+mod operating_point;
 mod orientation;
 mod plant;
 mod safety;

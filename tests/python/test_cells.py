@@ -1,0 +1,140 @@
+"""The cell tools (scripts/cell, python/tandem_sim/cell): every example cell in cells/ verifies on
+MuJoCo through its generated FMU; every generated and shipped multi-arm FMU passes fmpy's
+validation and steps 1 s at its start values with fmi2OK and no status bit; bad cells get one line
+naming the cause (never a traceback)."""
+
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+from fmpy import extract, read_model_description
+from fmpy.fmi2 import FMU2Slave
+from fmpy.validation import validate_fmu
+
+REPO = Path(__file__).resolve().parents[2]
+sys.path.insert(0, str(REPO / "python"))
+
+from tandem_sim.cell.verify import verify  # noqa: E402
+
+CELLS = ["dual_iiwa14", "dual_ur5e", "iiwa14_ur5e", "triple_iiwa14"]
+
+
+@pytest.fixture(scope="module", params=CELLS)
+def verified(request):
+    return verify(REPO / "cells" / f"{request.param}.toml")
+
+
+def _check(report, scenario, figure):
+    s = next(s for s in report["scenarios"] if s["name"] == scenario)
+    return next(c for c in s["checks"] if c["figure"].startswith(figure))
+
+
+def test_cell_verifies(verified):
+    failed = [f"{s['name']}: {s['summary']} {s['notes']}" for s in verified["scenarios"] if not s["passed"]]
+    assert verified["passed"] and not failed, failed
+    names = {s["name"] for s in verified["scenarios"]}
+    assert names == {"free_space", "grasp_error", "contact", "external_wrench", "large_rotation", "mass_error"}
+    # the acceptance tolerances, read back from the report (each check compares MuJoCo with its prediction)
+    for figure, tol in (("final position error", 0.01), ("final orientation error", 0.01)):
+        c = _check(verified, "free_space", figure)
+        assert c["tolerance"] == tol and c["value"] <= tol, c
+    c = _check(verified, "grasp_error", "steady internal force")
+    assert c["tolerance"] == 0.05 and c["relative"] and c["error"] <= 0.05, c
+    c = _check(verified, "contact", "steady contact force")
+    assert c["tolerance"] == 0.01 and c["error"] <= 0.01, c
+    for figure in ("static displacement", "static rotation"):
+        c = _check(verified, "external_wrench", figure)
+        assert c["tolerance"] == 0.01 and c["error"] <= 0.01, c
+    out = Path(verified["dir"])
+    assert (out / "report.html").is_file() and (out / "report.json").is_file()
+    assert all((out / s["plot"]).is_file() for s in verified["scenarios"])
+
+
+def default_run(path: Path, seconds: float = 1.0) -> tuple[int, int, list]:
+    """Steps an FMU at its start values: (non-OK steps, OR of `status` if it has one, log messages)."""
+    md = read_model_description(str(path))
+    unzipped = extract(str(path))
+    messages = []
+    fmu = FMU2Slave(guid=md.guid, unzipDirectory=unzipped, modelIdentifier=md.coSimulation.modelIdentifier,
+                    instanceName="default", fmiCallLogger=None)
+    fmu.instantiate(loggingOn=True, callbacks=None)
+    fmu.setupExperiment(startTime=0.0)
+    fmu.enterInitializationMode()
+    fmu.exitInitializationMode()
+    status_vr = [v.valueReference for v in md.modelVariables if v.name == "status"]
+    real_out = [v.valueReference for v in md.modelVariables if v.causality == "output" and v.type == "Real"]
+    h = 1e-3
+    bad, bits = 0, 0
+    for i in range(int(round(seconds / h))):
+        if fmu.fmi2DoStep(fmu.component, i * h, h, 1) != 0:
+            bad += 1
+        if status_vr:
+            bits |= fmu.getInteger(status_vr)[0]
+    assert np.all(np.isfinite(fmu.getReal(real_out)))
+    fmu.terminate()
+    fmu.freeInstance()
+    return bad, bits, messages
+
+
+def generated_fmus() -> list[Path]:
+    return sorted((REPO / "build" / "cells").glob("*/fmus/*.fmu"))
+
+
+def test_generated_and_shipped_fmus_validate_and_run_at_their_start_values(verified, fmu_dir):
+    paths = [p for p in generated_fmus() if p.parent.parent.name == verified["cell"]]
+    assert len(paths) == 2
+    if verified["cell"] == CELLS[0]:
+        paths += [fmu_dir / "MultiArmImpedance.fmu", fmu_dir / "MultiArmPlant.fmu"]
+    for path in paths:
+        assert validate_fmu(str(path)) == [], path
+        bad, bits, _ = default_run(path)
+        assert (bad, bits) == (0, 0), f"{path.name}: {bad} non-OK steps, status bits {bits}"
+
+
+def test_the_shipped_cell_file_reproduces_the_shipped_home_posture(repo_root):
+    """cells/dual_iiwa14.toml solves to the postures of configs/MultiArmImpedance.toml (made by hand)."""
+    import tomllib
+
+    from tandem_sim.cell.build import home
+
+    h = home(repo_root / "cells" / "dual_iiwa14.toml")
+    shipped = tomllib.loads((repo_root / "configs" / "MultiArmImpedance.toml").read_text())
+    for q, arm in zip(h.q0, shipped["arms"]):
+        assert np.max(np.abs(q - np.asarray(arm["q0"]))) < 1e-9
+
+
+BAD = {
+    "unreachable": ("base_xyz = [-0.85, 0.0, 0.0]", "base_xyz = [-2.5, 0.0, 0.0]", "cannot reach its grasp"),
+    "unknown frame": ('flange = "iiwa_link_ee"\nbase_xyz = [-0.85', 'flange = "iiwa_tool"\nbase_xyz = [-0.85', "has no frame 'iiwa_tool'"),
+    "too heavy": ("mass = 3.0", "mass = 60.0", "too heavy"),
+    "wrench convention": ('flange = "iiwa_link_ee"\nbase_xyz = [0.85', 'flange = "iiwa_link_ee"\nwrench = "object_to_flange"\nbase_xyz = [0.85', "is not a wrench convention"),
+    "URDF fails to load": (None, None, "'ball'"),
+}
+
+
+@pytest.mark.parametrize("case", sorted(BAD))
+def test_bad_cells_get_one_line(case, tmp_path, repo_root):
+    old, new, expected = BAD[case]
+    text = (repo_root / "cells" / "dual_iiwa14.toml").read_text().replace("../models/", f"{repo_root}/models/")
+    if old is None:
+        broken = tmp_path / "broken.urdf"
+        broken.write_text((repo_root / "models" / "iiwa14.urdf").read_text().replace('type="revolute"', 'type="ball"', 1))
+        text = text.replace(f"{repo_root}/models/iiwa14.urdf", str(broken), 1)
+    else:
+        assert old in text, old
+        text = text.replace(old, new, 1)
+    cell = tmp_path / "cell.toml"
+    cell.write_text(text)
+    env = dict(os.environ, PYTHONPATH=str(repo_root / "python"))
+    command = "solve" if case in ("unreachable", "too heavy") else "check"
+    out = subprocess.run([sys.executable, "-m", "tandem_sim.cell", command, str(cell)], capture_output=True, text=True,
+                         env=env, cwd=repo_root)
+    assert out.returncode == 2, (out.stdout, out.stderr)
+    lines = out.stderr.strip().splitlines()
+    assert len(lines) == 1 and "Traceback" not in out.stderr, out.stderr
+    assert expected in lines[0], lines[0]
