@@ -12,6 +12,8 @@ use thiserror::Error;
 /// Why a robot description was rejected; every variant names the offending element.
 #[derive(Debug, Error, Clone, PartialEq)]
 pub enum ModelError {
+    #[error("{file}: {error}")]
+    InFile { file: String, error: Box<ModelError> },
     #[error("URDF could not be parsed: {0}")]
     Parse(String),
     #[error("URDF rejected: {0}")]
@@ -32,6 +34,8 @@ pub enum ModelError {
     InertiaTriangleInequality { link: String, moments: [f64; 3] },
     #[error("joint '{joint}' has unsupported type '{kind}' (supported: revolute, continuous, prismatic, fixed)")]
     UnsupportedJointType { joint: String, kind: String },
+    #[error("joint '{joint}' mimics joint '{mimics}': mimic joints are not supported (tandem would treat it as an independent joint)")]
+    MimicJoint { joint: String, mimics: String },
     #[error("joint '{joint}' has a zero-length axis")]
     ZeroAxis { joint: String },
     #[error("joint '{joint}' has an invalid limit: {reason}")]

@@ -1,8 +1,12 @@
 //! URDF → `Model`: revolute, continuous, prismatic and fixed joints; fixed links merged.
 //!
+//! URDFs are read as ROS users have them: `package://` and `file://` mesh references, comments,
+//! `<gazebo>`, `<transmission>` and `<ros2_control>` blocks are accepted and ignored (meshes play
+//! no part in the dynamics and are never opened). Mimic joints are refused (not modelled).
 //! The loader is defensive because URDFs arrive from FMU resource folders written by others:
-//! it bounds the input size, refuses document type declarations (entity expansion), refuses mesh
-//! paths that leave the folder the URDF lives in, and names the element behind every rejection.
+//! it bounds the input size, nesting and element counts, refuses document type declarations
+//! (entity expansion) and mesh paths that climb out of the folder the URDF lives in, and names
+//! the element behind every rejection ([`load_urdf_file`] adds the file).
 
 use super::model::{Frame, Inertia, Joint, JointKind, JointLimits, Model, ModelError, MAX_JOINTS};
 use super::spatial::{Mat3, Pose, Vec3};
@@ -14,14 +18,15 @@ pub const MAX_URDF_BYTES: usize = 4 << 20;
 /// Largest number of links accepted.
 pub const MAX_LINKS: usize = 512;
 
-/// Reads and parses a URDF file (size-checked before it is read).
+/// Reads and parses a URDF file (size-checked before it is read); every error names the file.
 pub fn load_urdf_file(path: &Path) -> Result<Model, ModelError> {
-    let meta = std::fs::metadata(path).map_err(|e| ModelError::Parse(format!("{}: {e}", path.display())))?;
+    let in_file = |error: ModelError| ModelError::InFile { file: path.display().to_string(), error: Box::new(error) };
+    let meta = std::fs::metadata(path).map_err(|e| in_file(ModelError::Parse(e.to_string())))?;
     if meta.len() > MAX_URDF_BYTES as u64 {
-        return Err(ModelError::Unsafe(format!("{} is {} bytes, more than the {} allowed", path.display(), meta.len(), MAX_URDF_BYTES)));
+        return Err(in_file(ModelError::Unsafe(format!("{} bytes, more than the {} allowed", meta.len(), MAX_URDF_BYTES))));
     }
-    let text = std::fs::read_to_string(path).map_err(|e| ModelError::Parse(format!("{}: {e}", path.display())))?;
-    parse_urdf(&text)
+    let text = std::fs::read_to_string(path).map_err(|e| in_file(ModelError::Parse(e.to_string())))?;
+    parse_urdf(&text).map_err(in_file)
 }
 
 /// Parses URDF text into a `Model` (gravity −9.81 m/s2 along base z).
@@ -29,11 +34,7 @@ pub fn parse_urdf(text: &str) -> Result<Model, ModelError> {
     if text.len() > MAX_URDF_BYTES {
         return Err(ModelError::Unsafe(format!("URDF is {} bytes, more than the {} allowed", text.len(), MAX_URDF_BYTES)));
     }
-    if text.contains("<!DOCTYPE") || text.contains("<!ENTITY") {
-        return Err(ModelError::Unsafe("document type declarations and entities are not accepted".into()));
-    }
-    check_structure(text)?;
-    check_joint_types(text)?;
+    check_tree(text)?;
     let robot = urdf_rs::read_from_string(text).map_err(|e| ModelError::Parse(e.to_string()))?;
     build_model(&robot)
 }
@@ -42,101 +43,102 @@ pub fn parse_urdf(text: &str) -> Result<Model, ModelError> {
 /// once per level, so a deeper document could overflow the host's stack).
 pub const MAX_DEPTH: usize = 64;
 
-/// One pass over the text before the XML parser sees it: refuses nesting deeper than
-/// [`MAX_DEPTH`], more than [`MAX_LINKS`] `<link>` and more than twice as many `<joint>`
-/// elements (so neither a deep document nor a huge number of links costs more than this scan). Comments, CDATA, processing instructions
-/// and quoted attribute values are skipped.
-fn check_structure(text: &str) -> Result<(), ModelError> {
-    let b = text.as_bytes();
-    let (mut depth, mut links, mut joints, mut i) = (0usize, 0usize, 0usize, 0usize);
-    let skip_to = |from: usize, end: &str| text[from..].find(end).map_or(b.len(), |e| from + e + end.len());
-    while let Some(off) = text[i..].find('<') {
-        let start = i + off;
-        let rest = &text[start..];
-        if rest.starts_with("<!--") {
-            i = skip_to(start + 4, "-->");
-            continue;
-        }
-        if rest.starts_with("<![CDATA[") {
-            i = skip_to(start + 9, "]]>");
-            continue;
-        }
-        if rest.starts_with("<?") || rest.starts_with("<!") {
-            i = skip_to(start + 2, ">");
-            continue;
-        }
-        // find the end of the tag, skipping quoted attribute values
-        let mut j = start + 1;
-        let mut quote = None;
-        while j < b.len() {
-            match (quote, b[j]) {
-                (None, b'"' | b'\'') => quote = Some(b[j]),
-                (Some(q), c) if c == q => quote = None,
-                (None, b'>') => break,
-                _ => {}
+/// Joint types the model supports (continuous = revolute without position limits).
+const SUPPORTED_JOINTS: [&str; 4] = ["revolute", "continuous", "prismatic", "fixed"];
+
+/// One streaming pass over the element tree (quick-xml, nothing built) before urdf-rs reads it.
+/// Refuses document type declarations (entities), nesting deeper than [`MAX_DEPTH`], more than
+/// [`MAX_LINKS`] links or joints, a root other than one `<robot>`, and names the joint whose type
+/// is missing or unsupported. As in urdf-rs, only `<link>` and `<joint>` children of `<robot>`
+/// count: comments, CDATA, `<gazebo>` (SDF joints), `<transmission>` and `<ros2_control>` (joint
+/// references) are not definitions.
+fn check_tree(text: &str) -> Result<(), ModelError> {
+    use quick_xml::events::Event;
+    let mut reader = quick_xml::Reader::from_str(text);
+    let (mut depth, mut roots, mut links, mut joints) = (0usize, 0usize, 0usize, 0usize);
+    loop {
+        let at = reader.buffer_position();
+        let event = reader.read_event().map_err(|e| xml_error(text, reader.error_position(), &e))?;
+        let element = match &event {
+            Event::Start(e) | Event::Empty(e) => e,
+            Event::End(_) => {
+                depth = depth.saturating_sub(1);
+                continue;
             }
-            j += 1;
-        }
-        let closing = rest.starts_with("</");
-        let self_closing = j > start + 1 && b[j - 1] == b'/';
-        if closing {
-            depth = depth.saturating_sub(1);
-        } else if !self_closing {
-            depth += 1;
-            if depth > MAX_DEPTH {
-                return Err(ModelError::Unsafe(format!("elements nested deeper than {MAX_DEPTH} levels")));
+            Event::DocType(_) => {
+                let line = line_at(text, at);
+                let cause = "document type declarations and entities are not accepted";
+                return Err(ModelError::Unsafe(format!("line {line}: {cause}")));
             }
-        }
-        let named = |name: &str| {
-            rest[1..].starts_with(name)
-                && rest[1 + name.len()..].starts_with(|c: char| c.is_whitespace() || c == '/' || c == '>')
+            Event::Eof => break,
+            _ => continue,
         };
-        if !closing && named("link") {
-            links += 1;
-            if links > MAX_LINKS {
-                return Err(ModelError::Unsafe(format!("more than {MAX_LINKS} links")));
-            }
+        if depth + 1 > MAX_DEPTH {
+            let line = line_at(text, at);
+            return Err(ModelError::Unsafe(format!("line {line}: elements nested deeper than {MAX_DEPTH} levels")));
         }
-        // a tree has one joint per link; <transmission> elements refer to joints once more
-        if !closing && named("joint") {
-            joints += 1;
-            if joints > 2 * MAX_LINKS {
-                return Err(ModelError::Unsafe(format!("more than {} joint elements", 2 * MAX_LINKS)));
+        let name = element.local_name();
+        match (depth, name.as_ref()) {
+            (0, b"robot") if roots == 0 => roots += 1,
+            (0, _) if roots > 0 => return Err(ModelError::Parse("more than one root element".into())),
+            (0, other) => {
+                let other = String::from_utf8_lossy(other);
+                return Err(ModelError::Parse(format!("the root element is <{other}>, not <robot>")));
             }
+            (1, b"link") => {
+                links += 1;
+                if links > MAX_LINKS {
+                    return Err(ModelError::Unsafe(format!("more than {MAX_LINKS} links")));
+                }
+            }
+            (1, b"joint") => {
+                joints += 1;
+                if joints > MAX_LINKS {
+                    return Err(ModelError::Unsafe(format!("more than {MAX_LINKS} joints")));
+                }
+                let attr = |key: &str| -> Result<Option<String>, ModelError> {
+                    let bad = |e: &dyn std::fmt::Display| ModelError::Parse(format!("joint attribute '{key}': {e}"));
+                    let value = element.try_get_attribute(key).map_err(|e| bad(&e))?;
+                    let value = value.map(|a| a.decode_and_unescape_value(reader.decoder()).map(|v| v.into_owned()));
+                    value.transpose().map_err(|e| bad(&e))
+                };
+                let joint = attr("name")?.unwrap_or_else(|| "?".into());
+                match attr("type")? {
+                    None => return Err(ModelError::Parse(format!("joint '{joint}' has no type"))),
+                    Some(kind) if !SUPPORTED_JOINTS.contains(&kind.as_str()) => {
+                        return Err(ModelError::UnsupportedJointType { joint, kind });
+                    }
+                    Some(_) => {}
+                }
+            }
+            _ => {}
         }
-        i = (j + 1).min(b.len());
+        if matches!(event, Event::Start(_)) {
+            depth += 1;
+        }
+    }
+    if roots == 0 {
+        return Err(ModelError::Parse("no <robot> element".into()));
     }
     Ok(())
 }
 
-/// Names the joint whose `type` is unknown (urdf-rs would only say "unknown variant").
-fn check_joint_types(text: &str) -> Result<(), ModelError> {
-    const KNOWN: [&str; 7] = ["revolute", "continuous", "prismatic", "fixed", "floating", "planar", "spherical"];
-    for (start, _) in text.match_indices("<joint") {
-        let rest = &text[start + 6..];
-        if !rest.starts_with(|c: char| c.is_whitespace()) {
-            continue;
-        }
-        let tag = &rest[..rest.find('>').unwrap_or(rest.len())];
-        // <joint name=".."> without a type is a reference (inside <transmission>), not a definition
-        let Some(kind) = attribute(tag, "type") else { continue };
-        if !KNOWN.contains(&kind) {
-            let name = attribute(tag, "name").unwrap_or("?");
-            return Err(ModelError::UnsupportedJointType { joint: name.to_string(), kind: kind.to_string() });
-        }
-    }
-    Ok(())
+/// 1-based line of byte offset `pos`.
+fn line_at(text: &str, pos: u64) -> usize {
+    let end = usize::try_from(pos).unwrap_or(usize::MAX).min(text.len());
+    1 + text.as_bytes()[..end].iter().filter(|&&b| b == b'\n').count()
 }
 
-fn attribute<'a>(tag: &'a str, key: &str) -> Option<&'a str> {
-    for quote in ['"', '\''] {
-        let pat = format!("{key}={quote}");
-        if let Some(i) = tag.find(&pat).filter(|&i| i == 0 || tag.as_bytes()[i - 1].is_ascii_whitespace()) {
-            let v = &tag[i + pat.len()..];
-            return v.find(quote).map(|e| &v[..e]);
-        }
+/// An XML syntax error with its line; `<!` markup that is neither a comment, CDATA nor a
+/// document type declaration (e.g. a bare `<!ENTITY`) is refused as unsafe, like a DTD.
+fn xml_error(text: &str, pos: u64, e: &quick_xml::Error) -> ModelError {
+    let line = line_at(text, pos);
+    match e {
+        quick_xml::Error::Syntax(quick_xml::errors::SyntaxError::InvalidBangMarkup) => ModelError::Unsafe(format!(
+            "line {line}: markup '<!' other than a comment or CDATA: document type declarations and entities are not accepted"
+        )),
+        _ => ModelError::Parse(format!("line {line}: {e}")),
     }
-    None
 }
 
 fn finite3(v: [f64; 3], element: &str) -> Result<[f64; 3], ModelError> {
@@ -147,12 +149,28 @@ fn pose_of(p: &urdf_rs::Pose, element: &str) -> Result<Pose, ModelError> {
     Ok(Pose::from_xyz_rpy(finite3(p.xyz.0, element)?, finite3(p.rpy.0, element)?))
 }
 
-/// A mesh path must stay inside the folder of the URDF: relative, no `..` above its start.
+/// Mesh references are names for a visualiser; the loader never opens them. Accepted: `package://`
+/// and `file://` URIs (resolved by ROS tools) and relative paths that stay inside the URDF's
+/// folder; refused, in case another tool opens them from an FMU's resources: relative paths that
+/// climb out with `..` (out of the package for `package://`), absolute paths, drive letters and
+/// other URI schemes.
 fn check_mesh_path(file: &str, link: &str) -> Result<(), ModelError> {
-    let path = file.strip_prefix("file://").unwrap_or(file);
-    let outside = || ModelError::Unsafe(format!("link '{link}' refers to mesh '{file}' outside the resources folder"));
-    if path.contains("://") || path.starts_with('/') || path.starts_with('\\') || path.contains(':') {
-        return Err(outside());
+    let refuse = |cause: &str| ModelError::Unsafe(format!("link '{link}' refers to mesh '{file}' {cause}"));
+    if file.starts_with("file://") {
+        return Ok(());
+    }
+    let (path, folder) = match file.strip_prefix("package://") {
+        Some(rest) => match rest.split_once('/') {
+            Some((package, path)) if !package.is_empty() => (path, "its package"),
+            _ => return Err(refuse("without a package name and path (package://<package>/<path>)")),
+        },
+        None => (file, "the resources folder"),
+    };
+    if path.contains("://") {
+        return Err(refuse("with an unsupported URI scheme (accepted: package://, file:// and relative paths)"));
+    }
+    if path.starts_with('/') || path.starts_with('\\') || path.contains(':') {
+        return Err(refuse("outside the resources folder (absolute path or drive)"));
     }
     let mut depth: i32 = 0;
     for part in path.split(['/', '\\']) {
@@ -162,7 +180,7 @@ fn check_mesh_path(file: &str, link: &str) -> Result<(), ModelError> {
             _ => depth += 1,
         }
         if depth < 0 {
-            return Err(outside());
+            return Err(refuse(&format!("outside {folder} ('..' climbs above it)")));
         }
     }
     Ok(())
@@ -250,6 +268,9 @@ fn build_model(robot: &urdf_rs::Robot) -> Result<Model, ModelError> {
     for (ji, j) in robot.joints.iter().enumerate() {
         if !joint_names.insert(j.name.as_str()) {
             return Err(ModelError::DuplicateName(j.name.clone()));
+        }
+        if let Some(m) = &j.mimic {
+            return Err(ModelError::MimicJoint { joint: j.name.clone(), mimics: m.joint.clone() });
         }
         let parent = *link_index.get(j.parent.link.as_str()).ok_or_else(|| ModelError::MissingLink {
             joint: j.name.clone(),

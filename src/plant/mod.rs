@@ -203,7 +203,7 @@ impl MultiArmPlant {
             .arms
             .iter()
             .enumerate()
-            .map(|(k, a)| load_urdf_file(&resources.join(&a.urdf)).map_err(|e| PlantError::Model(format!("arm {}: {}: {e}", k + 1, a.urdf))))
+            .map(|(k, a)| load_urdf_file(&resources.join(&a.urdf)).map_err(|e| PlantError::Model(format!("arm {}: {e}", k + 1))))
             .collect::<Result<Vec<_>, _>>()?;
         Self::from_models(config, models)
     }

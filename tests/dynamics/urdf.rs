@@ -252,18 +252,39 @@ fn rejects_document_type_declarations_and_entities() {
 
 #[test]
 fn rejects_mesh_paths_outside_the_folder() {
-    for file in [
-        "../../etc/passwd.stl",
-        "/etc/passwd",
-        "meshes/../../x.stl",
-        "file:///etc/x.stl",
-        "C:\\x.stl",
-        "http://host/x.stl",
+    for (file, cause) in [
+        ("../../etc/passwd.stl", "outside the resources folder"),
+        ("/etc/passwd", "outside the resources folder (absolute path or drive)"),
+        ("meshes/../../x.stl", "outside the resources folder"),
+        ("C:\\x.stl", "outside the resources folder (absolute path or drive)"),
+        ("http://host/x.stl", "unsupported URI scheme"),
+        ("package://ur_description/../../etc/x.stl", "outside its package"),
+        ("package:///x.stl", "without a package name"),
+        ("package://ur_description", "without a package name"),
     ] {
         let body = format!(r#"{GOOD_INERTIAL}<collision><geometry><mesh filename="{file}"/></geometry></collision>"#);
         let err = error_of(&one_link("revolute", "", &body));
         assert!(matches!(err, ModelError::Unsafe(_)), "{file}: {err:?}");
-        assert_names(&err, &["'l1'", file, "outside"]);
+        assert_names(&err, &["link 'l1'", &format!("mesh '{file}'"), cause]);
+    }
+}
+
+#[test]
+fn package_and_file_mesh_uris_are_accepted_as_names() {
+    // ROS visualisers resolve them; the loader never opens a mesh (the hostile-resources test
+    // traces the file system calls)
+    for file in [
+        "package://ur_description/meshes/ur5e/visual/base.dae",
+        "package://ur_description/meshes/../meshes/ur5e/collision/base.stl",
+        "file:///opt/ros/share/ur_description/meshes/base.stl",
+        "file://meshes/base.stl",
+    ] {
+        let body = format!(
+            r#"{GOOD_INERTIAL}<visual><geometry><mesh filename="{file}"/></geometry></visual>
+            <collision><geometry><mesh filename="{file}" scale="0.001 0.001 0.001"/></geometry></collision>"#
+        );
+        let model = parse_urdf(&one_link("revolute", "", &body)).unwrap_or_else(|e| panic!("{file}: {e}"));
+        assert_eq!((model.nv, model.inertias[0].mass), (1, 1.0), "{file}");
     }
 }
 
@@ -308,15 +329,94 @@ fn rejects_oversized_input() {
     assert!(matches!(error_of(&text), ModelError::Unsafe(m) if m.contains("bytes")));
 }
 
+/// ROS blocks that hold `<joint>` elements which are not joint definitions (all at once).
+const ROS_BLOCKS: &str = r#"
+    <transmission name="t1"><type>transmission_interface/SimpleTransmission</type>
+      <joint name="j1"><hardwareInterface>hardware_interface/EffortJointInterface</hardwareInterface></joint>
+      <actuator name="m1"><mechanicalReduction>1</mechanicalReduction></actuator></transmission>
+    <ros2_control name="r" type="system"><hardware><plugin>mock_components/GenericSystem</plugin></hardware>
+      <joint name="j1"><command_interface name="effort"><param name="min">-10</param><param name="max">10</param></command_interface>
+        <state_interface name="position"><param name="initial_value">0.0</param></state_interface>
+        <state_interface name="velocity"/></joint></ros2_control>
+    <gazebo reference="l1"><material>Gazebo/Orange</material><selfCollide>true</selfCollide></gazebo>
+    <gazebo><plugin name="gazebo_ros2_control" filename="libgazebo_ros2_control.so">
+      <parameters>controllers.yaml</parameters></plugin>
+      <joint name="sdf_ball" type="ball"><parent>base</parent><child>l1</child><pose>0 0 0.1 0 0 0</pose>
+        <axis><xyz>0 0 1</xyz><limit><lower>-1</lower><upper>1</upper></limit></axis></joint>
+      <link name="sdf_link"><pose>0 0 0 0 0 0</pose></link></gazebo>"#;
+
+/// The parts of two models that the blocks above could disturb.
+#[track_caller]
+fn assert_same_model(a: &Model, b: &Model) {
+    assert_eq!((a.nv, a.frames.len()), (b.nv, b.frames.len()));
+    for (x, y) in a.joints.iter().zip(&b.joints) {
+        assert_eq!((&x.name, x.kind, x.parent, x.axis, x.limits), (&y.name, y.kind, y.parent, y.axis, y.limits));
+    }
+    assert_eq!(a.inertias, b.inertias);
+}
+
 #[test]
-fn accepts_transmission_and_gazebo_blocks() {
-    // ROS URDFs name joints inside <transmission> without a type; they are not joint definitions
-    let extra = r#"<transmission name="t1"><type>transmission_interface/SimpleTransmission</type>
-        <joint name="j1"><hardwareInterface>hardware_interface/EffortJointInterface</hardwareInterface></joint>
-        <actuator name="m1"><mechanicalReduction>1</mechanicalReduction></actuator></transmission>
-        <gazebo reference="l1"><material>Gazebo/Orange</material></gazebo></robot>"#;
-    let urdf = one_link("revolute", "", GOOD_INERTIAL).replace("</robot>", extra);
-    let model = parse_urdf(&urdf).unwrap_or_else(|e| panic!("{e}"));
-    assert_eq!(model.nv, 1);
-    assert_eq!(model.joints[0].name, "j1");
+fn transmission_ros2_control_and_gazebo_blocks_are_ignored() {
+    let plain = one_link("revolute", r#"<limit lower="-1" upper="1" effort="10" velocity="2"/>"#, GOOD_INERTIAL);
+    let ros = plain.replace("</robot>", &format!("{ROS_BLOCKS}</robot>"));
+    // urdf-rs itself keeps only the <robot>'s own links and joints
+    let robot = urdf_rs::read_from_string(&ros).unwrap_or_else(|e| panic!("urdf-rs: {e}"));
+    let names = |v: &[String]| v.join(",");
+    assert_eq!(names(&robot.links.iter().map(|l| l.name.clone()).collect::<Vec<_>>()), "base,l1");
+    assert_eq!(names(&robot.joints.iter().map(|j| j.name.clone()).collect::<Vec<_>>()), "j1");
+    // and the loader builds the same model as without the blocks, before or after the links
+    let before = plain.replacen("<link", &format!("{ROS_BLOCKS}<link"), 1);
+    for text in [&ros, &before] {
+        let model = parse_urdf(text).unwrap_or_else(|e| panic!("{e}"));
+        assert_same_model(&model, &parse_urdf(&plain).unwrap());
+    }
+}
+
+#[test]
+fn commented_out_and_cdata_joints_are_not_definitions() {
+    let hidden = r#"<!-- an old ball joint, kept for reference:
+        <joint name="j_old" type="ball"><parent link="base"/><child link="l1"/></joint> -->
+        <![CDATA[<joint name="j_cdata" type="planar"/>]]>"#;
+    let plain = one_link("revolute", "", GOOD_INERTIAL);
+    let model = parse_urdf(&plain.replace("</robot>", &format!("{hidden}</robot>"))).unwrap_or_else(|e| panic!("{e}"));
+    assert_same_model(&model, &parse_urdf(&plain).unwrap());
+    // a comment inside the joint itself, too
+    let inside = one_link("revolute", r#"<!-- <joint name="x" type="ball"/> -->"#, GOOD_INERTIAL);
+    assert_eq!(parse_urdf(&inside).unwrap().nv, 1);
+}
+
+#[test]
+fn mimic_joints_are_refused_by_name() {
+    let urdf = r#"<robot name="gripper"><link name="base"/>
+        <joint name="finger_left" type="prismatic"><parent link="base"/><child link="l"/><axis xyz="0 1 0"/>
+          <limit lower="0" upper="0.04" effort="20" velocity="0.1"/></joint>
+        <link name="l"/>
+        <joint name="finger_right" type="prismatic"><parent link="base"/><child link="r"/><axis xyz="0 -1 0"/>
+          <limit lower="0" upper="0.04" effort="20" velocity="0.1"/><mimic joint="finger_left" multiplier="1" offset="0"/></joint>
+        <link name="r"/></robot>"#;
+    let err = error_of(urdf);
+    assert_eq!(err, ModelError::MimicJoint { joint: "finger_right".into(), mimics: "finger_left".into() });
+    assert_names(&err, &["joint 'finger_right'", "'finger_left'", "mimic joints are not supported"]);
+}
+
+#[test]
+fn rejects_a_document_that_is_not_one_robot() {
+    assert_names(&error_of(r#"<sdf version="1.6"><model name="m"/></sdf>"#), &["root element", "<sdf>", "<robot>"]);
+    let two = format!("{}<robot name='b'/>", one_link("revolute", "", GOOD_INERTIAL));
+    assert_names(&error_of(&two), &["more than one root element"]);
+    // a syntax error names its line
+    let broken = one_link("revolute", "", GOOD_INERTIAL).replace("<child link=\"l1\"/>", "<child link=\"l1\">");
+    assert_names(&error_of(&broken), &["could not be parsed", "line 3"]);
+}
+
+#[test]
+fn load_urdf_file_names_the_file() {
+    let path = std::env::temp_dir().join(format!("tandem-urdf-test-{}.urdf", std::process::id()));
+    std::fs::write(&path, one_link("ball", "", GOOD_INERTIAL)).unwrap();
+    let err = load_urdf_file(&path).unwrap_err();
+    std::fs::remove_file(&path).unwrap();
+    assert!(matches!(&err, ModelError::InFile { error, .. } if matches!(**error, ModelError::UnsupportedJointType { .. })));
+    assert_names(&err, &[&path.display().to_string(), "joint 'j1'", "'ball'"]);
+    let missing = load_urdf_file(&path).unwrap_err();
+    assert_names(&missing, &[&path.display().to_string(), "No such file"]);
 }

@@ -191,16 +191,27 @@ fn cases() -> Vec<Case> {
         }
         s.push_str("</robot>\n");
         folder(d, &gravity_config(), Some(&s))
-    }), &["models/iiwa14.urdf", "more than 1024 joint elements"]);
+    }), &["models/iiwa14.urdf", "more than 512 joints"]);
     add("mesh path with ..", with_urdf(iiwa_with(
         "<link name=\"evil\"><visual><geometry><mesh filename=\"../../outside-secret.txt\"/></geometry></visual></link>"
     )), &["mesh '../../outside-secret.txt' outside the resources folder"]);
-    add("mesh absolute file URI", with_urdf(iiwa_with(
-        "<link name=\"evil\"><collision><geometry><mesh filename=\"file:///etc/passwd\"/></geometry></collision></link>"
-    )), &["mesh 'file:///etc/passwd' outside the resources folder"]);
-    add("mesh package URI", with_urdf(iiwa_with(
-        "<link name=\"evil\"><visual><geometry><mesh filename=\"package://other/meshes/x.stl\"/></geometry></visual></link>"
-    )), &["outside the resources folder"]);
+    add("mesh absolute path", with_urdf(iiwa_with(
+        "<link name=\"evil\"><collision><geometry><mesh filename=\"/etc/passwd\"/></geometry></collision></link>"
+    )), &["mesh '/etc/passwd' outside the resources folder"]);
+    add("mesh package URI climbing out of its package", with_urdf(iiwa_with(
+        "<link name=\"evil\"><visual><geometry><mesh filename=\"package://other/../../x.stl\"/></geometry></visual></link>"
+    )), &["mesh 'package://other/../../x.stl' outside its package"]);
+    // mesh URIs are names for a ROS visualiser: accepted, never opened (the trace checks it)
+    add("mesh file:// and package:// URIs (inert)", Box::new(|d: &Path| {
+        let secret = outside_secret(d);
+        let urdf = iiwa_with(&format!(
+            "<link name=\"evil\"><visual><geometry><mesh filename=\"file://{}\"/></geometry></visual>\
+             <collision><geometry><mesh filename=\"package://other/meshes/x.stl\"/></geometry></collision></link>\
+             <joint name=\"evil_fixed\" type=\"fixed\"><parent link=\"iiwa_link_ee\"/><child link=\"evil\"/></joint>",
+            secret.display()
+        ));
+        folder(d, &gravity_config(), Some(&urdf))
+    }), &[]);
     add("URDF path with ..", with_config(gravity_config().replace("models/iiwa14.urdf", "../outside-secret.txt")), &["leaves the resources folder"]);
     add("URDF path absolute", with_config(gravity_config().replace("models/iiwa14.urdf", "/etc/passwd")), &["must be relative to the resources folder"]);
     add("URDF is a symlink out of the folder", Box::new(|d: &Path| {
