@@ -18,8 +18,14 @@ pub fn load(name: &str) -> Model {
 }
 
 /// The models every generic property is checked on, with the frame used as end effector.
-pub const MODELS: [(&str, &str); 5] =
-    [("iiwa14", "iiwa_link_ee"), ("planar3", "tip"), ("planar6", "tip"), ("tree", "tool"), ("cartpole", "pole")];
+pub const MODELS: [(&str, &str); 6] = [
+    ("iiwa14", "iiwa_link_ee"),
+    ("ur5e", "tool0"),
+    ("planar3", "tip"),
+    ("planar6", "tip"),
+    ("tree", "tool"),
+    ("cartpole", "pole"),
+];
 
 /// Random states per model and property.
 pub const STATES: usize = 25;

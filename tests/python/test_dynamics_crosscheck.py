@@ -33,6 +33,12 @@ How MuJoCo is made to model the same rigid bodies (checked by assertions below, 
 
 Pinocchio builds its fixed-base model from the same URDF (``buildModelFromUrdf``).
 
+The UR5e is checked a third time, against the figures it was written from: MuJoCo on Menagerie's
+MJCF (``tests/python/reference/ur5e_mjcf_reference.xml``, a copy of the development tree's
+``../shared/robots/``), with a site at the flange where ``models/ur5e.urdf`` puts ``tool0``.
+The reference has no armature, damping or friction (Menagerie's belong to its position servos);
+they are zeroed anyway, so that M is the rigid-body M.
+
 tandem's M, C q̇ + g, g, J and J̇q̇ are checked twice per state: from the separate algorithms
 (``crba``, ``nonlinear_effects``, ``gravity``, ``forward_kinematics`` + ``forward_velocities``) and
 from the fused ``compute_all_terms`` that a control step uses; the reported error is the worse.
@@ -79,6 +85,7 @@ class Case:
 
 CASES = [
     Case("iiwa14", "models/iiwa14.urdf", "iiwa_link_ee", seed=14),
+    Case("ur5e", "models/ur5e.urdf", "tool0", seed=55),
     # planar3 moves in the horizontal plane: with gravity along -z its gravity torques are zero, so
     # a second case puts gravity in the plane of motion to give g(q) something to compare.
     Case("planar3", "models/planar3.urdf", "tip", seed=3),
@@ -106,16 +113,21 @@ def probe_call(request: dict):
     return json.loads(out.stdout)
 
 
-def joint_names(urdf: Path) -> list[str]:
+def describe(urdf: Path, frame: str) -> dict:
+    """The probe's description of the robot, with the chain to `frame`."""
+    return probe_call({"urdf": str(urdf), "frame": frame, "describe": True})
+
+
+def joint_names(urdf: Path, frame: str) -> list[str]:
     """tandem's movable joints, in its coordinate order."""
-    return probe_call({"urdf": str(urdf), "frame": "", "describe": True})["joints"]
+    return describe(urdf, frame)["joints"]
 
 
-def random_states(urdf: Path, seed: int, n: int) -> list[dict]:
+def random_states(urdf: Path, frame: str, seed: int, n: int) -> list[dict]:
     """Seeded states in tandem's joint order: q uniform inside the joint limits (±π where
     unlimited), q̇ uniform in ±2, q̈ in ±5. The limits are Pinocchio's reading of the URDF."""
     model = pin.buildModelFromUrdf(str(urdf))
-    names = joint_names(urdf)
+    names = joint_names(urdf, frame)
     lo, hi = [], []
     for name in names:
         joint = model.joints[model.getJointId(name)]
@@ -165,9 +177,15 @@ def mujoco_model(urdf: Path, frame: str, gravity) -> tuple[mujoco.MjModel, int]:
     spec.compiler.fusestatic = False
     spec.compiler.balanceinertia = False
     spec.compiler.discardvisual = True
-    body = spec.body(frame)
-    assert body is not None, f"MuJoCo has no body for link '{frame}'"
-    body.add_site(name="tandem_frame", pos=[0, 0, 0], quat=[1, 0, 0, 0])
+    return rigid_model_with_site(spec, frame, [0, 0, 0], [1, 0, 0, 0], gravity)
+
+
+def rigid_model_with_site(spec: mujoco.MjSpec, body_name: str, pos, quat, gravity) -> tuple[mujoco.MjModel, int]:
+    """Compiles `spec` with a site at (pos, quat) in body `body_name`, armature, damping, friction
+    loss and constraints off, and `gravity`; returns the model and the site's id."""
+    body = spec.body(body_name)
+    assert body is not None, f"MuJoCo has no body '{body_name}'"
+    body.add_site(name="tandem_frame", pos=pos, quat=quat)
     model = spec.compile()
     model.dof_armature[:] = 0.0
     model.dof_damping[:] = 0.0
@@ -272,12 +290,14 @@ class Worst:
 
     err: dict = field(default_factory=lambda: {k: 0.0 for k in QUANTITIES})
     at: dict = field(default_factory=lambda: {k: -1 for k in QUANTITIES})
+    absolute: dict = field(default_factory=lambda: {k: 0.0 for k in QUANTITIES})
 
     def update(self, ours: dict, ref: dict, index: int):
         for k in QUANTITIES:
             # the separate algorithms and, where it provides the quantity, the fused compute_all_terms
             candidates = [ours[k]] + ([ours["all_terms"][k]] if k in ours.get("all_terms", {}) else [])
             for value in candidates:
+                self.absolute[k] = max(self.absolute[k], float(np.max(np.abs(np.subtract(value, ref[k])))))
                 e = rel_err(value, ref[k])
                 if not e <= self.err[k]:  # also catches NaN
                     self.err[k], self.at[k] = e, index
@@ -286,11 +306,11 @@ class Worst:
 def crosscheck(case: Case) -> dict[str, Worst]:
     """Worst errors of tandem against MuJoCo and Pinocchio for one case."""
     urdf = REPO / case.urdf
-    states = random_states(urdf, case.seed, N_STATES)
+    states = random_states(urdf, case.frame, case.seed, N_STATES)
     ours = run_probe(urdf, case.frame, case.gravity, states)
     mj_model, site = mujoco_model(urdf, case.frame, case.gravity)
     pin_model, fid = pinocchio_model(urdf, case.frame, case.gravity)
-    names = joint_names(urdf)
+    names = joint_names(urdf, case.frame)
     assert mj_model.nv == pin_model.nv == len(ours[0]["tau"]) == len(names)
     mj_order, pin_order = mujoco_order(mj_model, names), pinocchio_order(pin_model, names)
     worst = {"mujoco": Worst(), "pinocchio": Worst(), "qdd=a": Worst()}
@@ -303,6 +323,35 @@ def crosscheck(case: Case) -> dict[str, Worst]:
     return worst
 
 
+# The UR5e against the MJCF its figures come from
+# ---------------------------------------------------------------------------------------------
+
+UR5E = Case("ur5e-vs-mjcf", "models/ur5e.urdf", "tool0", seed=56)
+UR5E_MJCF = REPO / "tests" / "python" / "reference" / "ur5e_mjcf_reference.xml"
+# the flange as the reference describes it: 0.0996 m along wrist_3_link's +y, z along that +y,
+# i.e. turned -pi/2 about x (MuJoCo quat w, x, y, z)
+UR5E_FLANGE = ([0.0, 0.0996, 0.0], [np.sqrt(0.5), -np.sqrt(0.5), 0.0, 0.0])
+UR5E_EFFORT = {"shoulder_pan_joint": 150, "shoulder_lift_joint": 150, "elbow_joint": 150,
+               "wrist_1_joint": 28, "wrist_2_joint": 28, "wrist_3_joint": 28}
+
+
+def ur5e_mjcf_model(gravity) -> tuple[mujoco.MjModel, int]:
+    spec = mujoco.MjSpec.from_file(str(UR5E_MJCF))
+    return rigid_model_with_site(spec, "wrist_3_link", *UR5E_FLANGE, gravity)
+
+
+def crosscheck_ur5e_mjcf() -> Worst:
+    urdf = REPO / UR5E.urdf
+    states = random_states(urdf, UR5E.frame, UR5E.seed, N_STATES)
+    ours = run_probe(urdf, UR5E.frame, UR5E.gravity, states)
+    model, site = ur5e_mjcf_model(UR5E.gravity)
+    order = mujoco_order(model, joint_names(urdf, UR5E.frame))
+    worst = Worst()
+    for i, (s, o) in enumerate(zip(states, ours)):
+        worst.update(o, mujoco_eval(model, site, order, s, o["tau"]), i)
+    return worst
+
+
 # ---------------------------------------------------------------------------------------------
 # Tests
 # ---------------------------------------------------------------------------------------------
@@ -312,7 +361,7 @@ _cache: dict[str, dict[str, Worst]] = {}
 
 def _worst(case: Case) -> dict[str, Worst]:
     if case.name not in _cache:
-        _cache[case.name] = crosscheck(case)
+        _cache[case.name] = {"mujoco-mjcf": crosscheck_ur5e_mjcf()} if case is UR5E else crosscheck(case)
     return _cache[case.name]
 
 
@@ -333,7 +382,7 @@ def test_forward_dynamics_inverts_rnea(case: Case):
 def test_random_states_cover_the_workspace():
     """The comparison is meaningful only if the states are not degenerate (e.g. all zeros)."""
     for case in CASES:
-        states = random_states(REPO / case.urdf, case.seed, N_STATES)
+        states = random_states(REPO / case.urdf, case.frame, case.seed, N_STATES)
         q = np.array([s["q"] for s in states])
         v = np.array([s["v"] for s in states])
         assert q.std(axis=0).min() > 0.05 and v.std(axis=0).min() > 0.5, case.name
@@ -355,10 +404,10 @@ def test_comparison_detects_a_model_difference():
     """Negative control: 0.01 kg.m2 of MuJoCo armature, or a gravity tandem was not told about, is caught."""
     case = CASES[0]
     urdf = REPO / case.urdf
-    states = random_states(urdf, case.seed + 1, 3)
+    states = random_states(urdf, case.frame, case.seed + 1, 3)
     ours = run_probe(urdf, case.frame, (0.0, 0.0, -9.80), states)
     model, site = mujoco_model(urdf, case.frame, case.gravity)
-    order = mujoco_order(model, joint_names(urdf))
+    order = mujoco_order(model, joint_names(urdf, case.frame))
     ref = mujoco_eval(model, site, order, states[0], ours[0]["tau"])
     assert rel_err(ours[0]["gravity"], ref["gravity"]) > 1e-4
     model.dof_armature[:] = 0.01
@@ -366,9 +415,42 @@ def test_comparison_detects_a_model_difference():
     assert rel_err(ours[0]["M"], ref["M"]) > 1e-3
 
 
+def test_ur5e_agrees_with_mujoco_on_the_menagerie_mjcf():
+    worst = _worst(UR5E)["mujoco-mjcf"]
+    bad = {k: (worst.err[k], worst.at[k]) for k in QUANTITIES if not worst.err[k] <= REL_TOL}
+    assert not bad, f"ur5e vs MuJoCo on {UR5E_MJCF.name}: (worst relative error, state index) above {REL_TOL}: {bad}"
+
+
+def test_ur5e_mjcf_reference_is_rigid_and_is_the_shared_copy():
+    """The reference adds nothing to the rigid bodies (so zeroing is no loss), and is the development
+    tree's file where that tree is present."""
+    model = mujoco.MjModel.from_xml_path(str(UR5E_MJCF))
+    assert not model.dof_armature.any() and not model.dof_damping.any() and not model.dof_frictionloss.any()
+    assert model.nu == 0 and model.nv == 6
+    common = subprocess.run(["git", "-C", str(REPO), "rev-parse", "--path-format=absolute", "--git-common-dir"],
+                            capture_output=True, text=True, check=False).stdout.strip()
+    candidates = [REPO.parent / "shared" / "robots", Path(common).parent.parent / "shared" / "robots"] if common else []
+    shared = [c / UR5E_MJCF.name for c in candidates if (c / UR5E_MJCF.name).exists()]
+    if not shared:
+        pytest.skip("no ../shared/robots/ next to this tree (a git clone has only the copy)")
+    assert shared[0].read_bytes() == UR5E_MJCF.read_bytes(), f"{UR5E_MJCF} differs from {shared[0]}"
+
+
+def test_ur5e_comparison_detects_menageries_flange():
+    """Negative control: Menagerie's attachment_site, 0.4 mm beyond UR's flange, is caught."""
+    urdf = REPO / UR5E.urdf
+    states = random_states(urdf, UR5E.frame, UR5E.seed + 1, 3)
+    ours = run_probe(urdf, UR5E.frame, UR5E.gravity, states)
+    spec = mujoco.MjSpec.from_file(str(UR5E_MJCF))
+    model, site = rigid_model_with_site(spec, "wrist_3_link", [0.0, 0.1, 0.0], UR5E_FLANGE[1], UR5E.gravity)
+    ref = mujoco_eval(model, site, mujoco_order(model, joint_names(urdf, UR5E.frame)), states[0], ours[0]["tau"])
+    assert rel_err(ours[0]["position"], ref["position"]) > 1e-4 and rel_err(ours[0]["J"], ref["J"]) > 1e-4
+    assert rel_err(ours[0]["M"], ref["M"]) < REL_TOL
+
+
 def summary() -> str:
     lines = ["| robot | engine | " + " | ".join(QUANTITIES) + " |", "|---|---|" + "---|" * len(QUANTITIES)]
-    for case in CASES:
+    for case in CASES + [UR5E]:
         for engine, worst in _worst(case).items():
             cells = [f"{worst.err[k]:.1e}" if worst.at[k] >= 0 or engine != "qdd=a" else "" for k in QUANTITIES]
             lines.append(f"| {case.name} | {engine} | " + " | ".join(cells) + " |")
@@ -379,3 +461,5 @@ if __name__ == "__main__":
     print(f"tandem vs MuJoCo {mujoco.__version__} and Pinocchio {pin.__version__}: worst relative error over "
           f"{N_STATES} seeded random states per robot (tolerance {REL_TOL:g})\n")
     print(summary())
+    absolute = _worst(UR5E)["mujoco-mjcf"].absolute
+    print(f"\n{UR5E.name}, worst absolute error: " + ", ".join(f"{k} {v:.1e}" for k, v in absolute.items()))
