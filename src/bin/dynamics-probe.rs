@@ -7,8 +7,18 @@
 //!           "position": [3], "rotation": [[3] x 3], "qdd": [..],
 //!           "all_terms": {"M", "nle", "gravity", "J", "dJdq"} from `compute_all_terms`}], in the
 //!         model's joint order;
-//!         with "describe": true instead {"nv": n, "joints": [names], "frames": [names]}.
-//! A bad request or model prints the error on stderr and exits with status 2.
+//!         with "describe": true instead what a user needs to check a robot (keys sorted, stable):
+//!         {"robot": name, "nv": n, "joints": [names], "frames": [names],
+//!          "joint_details": [{"name", "type": "revolute" | "continuous" | "prismatic",
+//!                             "lower", "upper" (rad or m), "effort" (N m or N), "velocity" (rad/s or m/s)}],
+//!          "total_mass": kg (every link, those welded to the base included),
+//!          "links": [{"name", "mass": kg, "moved_by": movable joint carrying it, null if on the base}],
+//!          "frame": the requested frame,
+//!          "chain": [{"joint", "type", "parent", "child"}] from the root link to the frame's link,
+//!                   fixed joints included};
+//!         a limit that is absent (continuous joint, URDF effort or velocity 0) is null.
+//! A bad request or model, or a frame that does not exist (the message lists the known frames),
+//! prints one line on stderr and exits with status 2.
 
 use serde::Deserialize;
 use serde_json::json;
@@ -42,27 +52,72 @@ fn fail(message: String) -> ! {
     std::process::exit(2)
 }
 
+/// The `"describe": true` answer. Link masses, URDF joint types and fixed joints are not kept in
+/// the `Model` (fixed links are merged), so they are read from the URDF that `model` was loaded
+/// from, which the defensive loader has accepted.
+fn describe(model: &Model, path: &std::path::Path, frame: usize) -> serde_json::Value {
+    let text = std::fs::read_to_string(path).unwrap_or_else(|e| fail(format!("{}: {e}", path.display())));
+    let robot = urdf_rs::read_from_string(&text).unwrap_or_else(|e| fail(format!("{}: {e}", path.display())));
+    let kind = |j: &urdf_rs::Joint| format!("{:?}", j.joint_type).to_lowercase();
+    let urdf_joint = |name: &str| robot.joints.iter().find(|j| j.name == name).expect("a model joint is a URDF joint");
+    let joint_details: Vec<_> = model
+        .joints
+        .iter()
+        .map(|j| {
+            let l = &j.limits;
+            // infinite limits serialise as null
+            json!({"name": j.name, "type": kind(urdf_joint(&j.name)), "lower": l.lower, "upper": l.upper,
+                   "effort": l.effort, "velocity": l.velocity})
+        })
+        .collect();
+    let links: Vec<_> = robot
+        .links
+        .iter()
+        .map(|l| {
+            let body = model.frame_id(&l.name).ok().and_then(|f| model.frames[f].body);
+            json!({"name": l.name, "mass": l.inertial.mass.value, "moved_by": body.map(|b| &model.joints[b].name)})
+        })
+        .collect();
+    // walk from the frame's link up its parent joints to the root
+    let mut chain = Vec::new();
+    let mut link = model.frames[frame].name.as_str();
+    while let Some(j) = robot.joints.iter().find(|j| j.child.link == link) {
+        chain.push(json!({"joint": j.name, "type": kind(j), "parent": j.parent.link, "child": j.child.link}));
+        link = &j.parent.link;
+    }
+    chain.reverse();
+    json!({
+        "robot": model.name,
+        "nv": model.nv,
+        "joints": model.joints.iter().map(|j| &j.name).collect::<Vec<_>>(),
+        "frames": model.frames.iter().map(|f| &f.name).collect::<Vec<_>>(),
+        "joint_details": joint_details,
+        "total_mass": robot.links.iter().map(|l| l.inertial.mass.value).sum::<f64>(),
+        "links": links,
+        "frame": model.frames[frame].name,
+        "chain": chain,
+    })
+}
+
 fn main() {
     let mut input = String::new();
     if let Err(e) = std::io::stdin().read_to_string(&mut input) {
         fail(format!("cannot read stdin: {e}"));
     }
     let req: Request = serde_json::from_str(&input).unwrap_or_else(|e| fail(format!("bad request JSON: {e}")));
-    let mut model = load_urdf_file(std::path::Path::new(&req.urdf)).unwrap_or_else(|e| fail(e.to_string()));
+    let path = std::path::Path::new(&req.urdf);
+    let mut model = load_urdf_file(path).unwrap_or_else(|e| fail(e.to_string()));
+    let frame = model.frame_id(&req.frame).unwrap_or_else(|e| {
+        let known: Vec<&str> = model.frames.iter().map(|f| f.name.as_str()).collect();
+        fail(format!("{}: {e}; known frames: {}", path.display(), known.join(", ")))
+    });
     if req.describe {
-        let names = |it: &mut dyn Iterator<Item = &String>| it.cloned().collect::<Vec<_>>();
-        let out = json!({
-            "nv": model.nv,
-            "joints": names(&mut model.joints.iter().map(|j| &j.name)),
-            "frames": names(&mut model.frames.iter().map(|f| &f.name)),
-        });
-        println!("{out}");
+        println!("{}", describe(&model, path, frame));
         return;
     }
     if let Some(g) = req.gravity {
         model.gravity = Vec3::new(g[0], g[1], g[2]);
     }
-    let frame = model.frame_id(&req.frame).unwrap_or_else(|e| fail(e.to_string()));
     let mut data = Data::new(&model);
     let mut jac = nalgebra::DMatrix::zeros(6, model.nv);
     let mut out = Vec::new();

@@ -37,7 +37,8 @@ The UR5e is checked a third time, against the figures it was written from: MuJoC
 MJCF (``tests/python/reference/ur5e_mjcf_reference.xml``, a copy of the development tree's
 ``../shared/robots/``), with a site at the flange where ``models/ur5e.urdf`` puts ``tool0``.
 The reference has no armature, damping or friction (Menagerie's belong to its position servos);
-they are zeroed anyway, so that M is the rigid-body M.
+they are zeroed anyway, so that M is the rigid-body M. The probe's ``describe`` answer (joint
+limits, link masses, total mass, chain to the flange) is checked against the same MJCF.
 
 tandem's M, C q̇ + g, g, J and J̇q̇ are checked twice per state: from the separate algorithms
 (``crba``, ``nonlinear_effects``, ``gravity``, ``forward_kinematics`` + ``forward_velocities``) and
@@ -446,6 +447,60 @@ def test_ur5e_comparison_detects_menageries_flange():
     ref = mujoco_eval(model, site, mujoco_order(model, joint_names(urdf, UR5E.frame)), states[0], ours[0]["tau"])
     assert rel_err(ours[0]["position"], ref["position"]) > 1e-4 and rel_err(ours[0]["J"], ref["J"]) > 1e-4
     assert rel_err(ours[0]["M"], ref["M"]) < REL_TOL
+
+
+DESCRIBE_KEYS = {"robot", "nv", "joints", "frames", "joint_details", "total_mass", "links", "frame", "chain"}
+
+
+def test_describe_ur5e_matches_the_mjcf():
+    """Limits, masses and the chain to the flange, as the probe reports them, against the MJCF."""
+    d = describe(REPO / UR5E.urdf, "tool0")
+    assert set(d) == DESCRIBE_KEYS
+    model = mujoco.MjModel.from_xml_path(str(UR5E_MJCF))
+    mj_joints = [model.joint(i).name for i in range(model.njnt)]
+    assert d["robot"] == "ur5e" and d["nv"] == 6 and d["joints"] == mj_joints
+    assert [j["name"] for j in d["joint_details"]] == mj_joints
+    for j in d["joint_details"]:
+        assert set(j) == {"name", "type", "lower", "upper", "effort", "velocity"}
+        lower, upper = model.joint(j["name"]).range
+        assert (j["type"], j["lower"], j["upper"]) == ("revolute", lower, upper), j
+        assert (j["effort"], j["velocity"]) == (UR5E_EFFORT[j["name"]], 3.14), j
+    # every MJCF body is a link of the same mass, moved by the MJCF body's joint; the URDF's root
+    # and flange are massless
+    links = {link["name"]: link for link in d["links"]}
+    assert len(links) == len(d["links"]) == model.nbody - 1 + 2
+    for b in range(1, model.nbody):
+        body = model.body(b)
+        moved_by = model.joint(model.body_jntadr[b]).name if model.body_jntnum[b] else None
+        assert links[body.name]["mass"] == body.mass[0] and links[body.name]["moved_by"] == moved_by, body.name
+    assert links["base_link"] == {"name": "base_link", "mass": 0.0, "moved_by": None}
+    assert links["tool0"] == {"name": "tool0", "mass": 0.0, "moved_by": "wrist_3_joint"}
+    assert abs(d["total_mass"] - model.body_mass.sum()) < 1e-12 and abs(d["total_mass"] - 20.9949) < 1e-12
+    chain = d["chain"]
+    assert chain[0]["parent"] == "base_link" and chain[-1]["child"] == "tool0" and d["frame"] == "tool0"
+    assert all(a["child"] == b["parent"] for a, b in zip(chain, chain[1:]))
+    assert [c["joint"] for c in chain if c["type"] != "fixed"] == mj_joints
+    assert [c["type"] for c in chain].count("fixed") == 2
+
+
+def test_describe_reports_absent_limits_as_null():
+    """tree.urdf's j_spin is continuous with no effort or velocity limit."""
+    d = describe(REPO / "tests/dynamics/urdf/tree.urdf", "tool")
+    spin = next(j for j in d["joint_details"] if j["name"] == "j_spin")
+    assert spin == {"name": "j_spin", "type": "continuous", "lower": None, "upper": None, "effort": None,
+                    "velocity": None}
+    assert {j["type"] for j in d["joint_details"]} == {"revolute", "continuous", "prismatic"}
+
+
+def test_probe_refuses_an_unknown_frame_listing_the_known_ones():
+    for describing in (True, False):
+        request = {"urdf": str(REPO / UR5E.urdf), "frame": "tool1", "describe": describing, "states": []}
+        out = subprocess.run([str(PROBE)], input=json.dumps(request), capture_output=True, text=True, check=False)
+        assert out.returncode == 2 and out.stdout == ""
+        lines = out.stderr.splitlines()
+        assert len(lines) == 1 and "frame 'tool1' does not exist" in lines[0] and "models/ur5e.urdf" in lines[0]
+        known = lines[0].split("known frames: ")[1].split(", ")
+        assert known == describe(REPO / UR5E.urdf, "tool0")["frames"]
 
 
 def summary() -> str:
