@@ -17,8 +17,10 @@
 //!          "chain": [{"joint", "type", "parent", "child"}] from the root link to the frame's link,
 //!                   fixed joints included};
 //!         a limit that is absent (continuous joint, URDF effort or velocity 0) is null.
-//! A bad request or model, or a frame that does not exist (the message lists the known frames),
-//! prints one line on stderr and exits with status 2.
+//! A bad request or model, or a frame that does not exist, prints one line on stderr and exits
+//! with status 2; errors of the URDF or the frame start with its path, and an unknown frame's
+//! ends with "frame '<name>' does not exist; known frames: <a>, <b>, ..." (python/tandem_sim/cell
+//! relies on it).
 
 use serde::Deserialize;
 use serde_json::json;

@@ -32,15 +32,28 @@ def describe(urdf: Path, frame: str) -> dict:
     out = subprocess.run([str(PROBE)], input=req, capture_output=True, text=True)
     if out.returncode != 0:
         msg = out.stderr.strip().splitlines()[-1] if out.stderr.strip() else f"exit status {out.returncode}"
-        raise CellError(f"{urdf}: {msg.removeprefix('dynamics-probe: ')}")
+        msg = msg.removeprefix("dynamics-probe: ")
+        # the probe names the file itself where the URDF or the frame is the cause
+        raise CellError(msg if msg.startswith(f"{urdf}: ") else f"{urdf}: {msg}")
     return json.loads(out.stdout)
+
+
+UNKNOWN_FRAME = "does not exist; known frames: "
 
 
 def load_robots(cell: Cell) -> list[LoadedArm]:
     """Loads every arm's URDF with both readers and checks its frames, joints and efforts."""
     arms = []
     for a in cell.arms:
-        d = describe(a.urdf, a.flange)
+        try:
+            d = describe(a.urdf, a.flange)
+        except CellError as e:
+            # the probe refuses a flange that is not a frame, listing the frames
+            if UNKNOWN_FRAME not in str(e):
+                raise
+            frames = str(e).split(UNKNOWN_FRAME, 1)[1]
+            raise CellError(f"{cell.path}: {a.name}.flange: {a.urdf.name} has no frame {a.flange!r} "
+                            f"(its frames: {frames})") from None
         frames = d["frames"]
         for key, frame in (("flange", a.flange), ("sensor", a.sensor)):
             if frame not in frames:
