@@ -5,7 +5,8 @@ Gains (docs/cells.md): inner loops critically damped at the cell's bandwidth ω_
 k_V = 2 ω_n, 2 ω_n² on ε); object impedance with mass 1.5 m_e and stiffness m_e |g| / sag (the
 object sags by `weight_sag` under its own weight if the compensation were off), damping ratio 0.9;
 rotational inertia α_ε J_e with α_ε = max(1.5, the largest ratio of the arms' operational-space
-rotational inertia at the object to J_e), stiffness α_ε J_e,i (6 rad/s)², damping ratio 0.7; the
+rotational inertia at the object to J_e), stiffness α_ε J_e,i (6 rad/s)², damping ratio 0.7 (object
+axes: the rotational impedance is referred to the reference frame); the
 internal impedance as in configs/MultiArmImpedance.toml."""
 
 from __future__ import annotations
@@ -33,6 +34,8 @@ FMU_PACKAGE = paths.REPO_ROOT / "target" / "release" / "fmu-package"
 # a joint may need at most this share of its effort to hold the object at rest
 HOLD_SHARE = 0.8
 ROT_BANDWIDTH = 6.0  # rad/s, object-impedance rotation
+# the plant FMU's grasp springs (as configs/MultiArmPlant.toml)
+GRASP = {"stiffness": 1e6, "damping": 2000.0, "angular_stiffness": 1e4, "angular_damping": 10.0}
 ZETA_P, ZETA_EPS = 0.9, 0.7
 
 
@@ -45,6 +48,8 @@ class Home:
     # operational-space inertia at the object, object axes (3 x 3)
     holding: list[np.ndarray]
     lambda_rot: np.ndarray
+    # the fastest mode of a grasp spring-damper on one joint of the plant FMU, 1/s
+    grasp_omega: float
 
     @property
     def q0(self) -> list[np.ndarray]:
@@ -82,6 +87,16 @@ def _at_rest(geo: CellGeometry, q0: list[np.ndarray]) -> tuple[list[np.ndarray],
     full_m = np.zeros((model.nv, model.nv))
     mujoco.mj_fullM(model, data, full_m)
     holding, lam = [], np.zeros((6, 6))
+    # the fastest grasp mode of any joint: sqrt((k |J_v,i|² + k_r |J_w,i|²) / M_ii) and the damping
+    # rate (d |J_v,i|² + d_r |J_w,i|²) / M_ii, 1/s; the plant FMU's substep keeps both times h
+    # below 0.5 (its semi-implicit Euler needs ω h < 2 and, for the damping, rate h < 2)
+    omega = 0.0
+    for k in range(n_arms):
+        m_diag = np.diag(full_m)[dofs[k]]
+        v2, w2 = np.sum(jacs[k][:3] ** 2, axis=0), np.sum(jacs[k][3:] ** 2, axis=0)
+        stiff = GRASP["stiffness"] * v2 + GRASP["angular_stiffness"] * w2
+        damp = GRASP["damping"] * v2 + GRASP["angular_damping"] * w2
+        omega = max(omega, float(np.max(np.sqrt(stiff / m_diag))), float(np.max(damp / m_diag)))
     for k in range(n_arms):
         h = np.concatenate([f_k, moment])
         holding.append(data.qfrc_bias[dofs[k]] + jacs[k].T @ h)
@@ -91,7 +106,7 @@ def _at_rest(geo: CellGeometry, q0: list[np.ndarray]) -> tuple[list[np.ndarray],
         t[:3, 3:] = -skew(flange_pos[k] - p_o)
         lam += t.T @ lam_k @ t
     r_o = cell.object.rotation
-    return holding, r_o.T @ lam[3:, 3:] @ r_o
+    return holding, r_o.T @ lam[3:, 3:] @ r_o, omega
 
 
 def home(cell_path: str | Path) -> Home:
@@ -100,7 +115,7 @@ def home(cell_path: str | Path) -> Home:
     robots = load_robots(cell)
     geo = cell_geometry(cell, robots)
     postures = solve(geo)
-    holding, lam = _at_rest(geo, [p.q for p in postures])
+    holding, lam, omega = _at_rest(geo, [p.q for p in postures])
     for k, (tau, loaded) in enumerate(zip(holding, robots)):
         effort = loaded.robot.effort_limits()
         ratio = np.abs(tau) / effort
@@ -110,7 +125,7 @@ def home(cell_path: str | Path) -> Home:
             raise CellError(f"{cell.path}: the {cell.object.mass:g} kg object is too heavy for {cell.arms[k].name}: joint "
                             f"{name!r} needs {abs(tau[j]):.1f} N m to hold it at the home posture, "
                             f"{100 * ratio[j]:.0f} % of its {effort[j]:g} N m effort limit (at most {100 * HOLD_SHARE:.0f} %)")
-    return Home(cell, geo, postures, holding, lam)
+    return Home(cell, geo, postures, holding, lam, omega)
 
 
 # ------------------------------------------------------------------------------------------ TOML
@@ -182,8 +197,10 @@ def controller_config(h: Home) -> dict:
         "null_space": {"stiffness": 20.0, "damping": 5.0},
         "singularity": {"sigma_threshold": 0.1, "max_damping": 0.1},
         "object_impedance": {"alpha_p": alpha_p, "alpha_eps": alpha_eps, "damping_p": d_p, "stiffness_p": k_p,
-                             "damping_eps": r_o @ d_eps_obj @ r_o.T,
-                             "stiffness_eps": {"principal": k_eps, "axes": r_o.T}},
+                             # the rotational impedance is referred to the reference frame Σ_r
+                             # (the object's, at rest): object axes
+                             "damping_eps": d_eps_obj,
+                             "stiffness_eps": {"principal": k_eps, "axes": np.eye(3)}},
         "internal_impedance": {"mass_p": 10.0, "damping_p": 600.0, "stiffness_p": 500.0, "mass_eps": 0.5,
                                "damping_eps": 20.0, "stiffness_eps": 20.0},
         "limits": {"torque_rate": 20000.0},
@@ -201,13 +218,13 @@ def plant_config(h: Home) -> dict:
     i = o.inertia
     doc = {
         "model": "MultiArmPlant", "identifier": f"MultiArmPlant_{cell.name}", "gravity": cell.gravity,
-        "max_substep": 1e-4, "stop_time": 2.0,
+        "max_substep": min(1e-4, 0.5 / h.grasp_omega), "stop_time": 2.0,
         "arms": [{"urdf": f"models/{a.urdf.name}", "flange_frame": a.flange, "sensor_frame": a.sensor,
                   "sensor_negate": a.convention == "object_on_flange", "base_xyz": a.base_xyz, "base_rpy": a.base_rpy,
                   "q0": q0} for a, q0 in zip(cell.arms, h.q0)],
         "object": {"mass": o.mass, "inertia": [i[0, 0], i[1, 1], i[2, 2]], "inertia_products": [i[0, 1], i[0, 2], i[1, 2]],
                    "size": o.size, "xyz": o.xyz, "rpy": o.rpy},
-        "grasp": {"stiffness": 1e6, "damping": 2000.0, "angular_stiffness": 1e4, "angular_damping": 10.0, "preload": True},
+        "grasp": {**GRASP, "preload": True},
     }
     s = h.geo.surface
     if s is not None:

@@ -4,7 +4,8 @@ rule or as given, the virtual sticks, and the surface's place in front of the ob
 Default grasp rule: arm k takes the side face (±x or ±y of the object) whose outward normal points
 most towards its base, no two arms the same face; the flange origin is the face's centre (a
 cylinder's rim point), its z axis along the inward normal (approaching along the face normal), its
-x axis along the object's −z (the wrist below the approach, as an arm reaches a table object), then
+x axis the world's down direction across the approach (the wrist below the approach, as an arm
+reaches a table object; the object's −z where the approach is vertical), then
 turned by `roll` about z; `standoff` moves it out along the normal (a tool between flange and object).
 """
 
@@ -80,7 +81,13 @@ def _face_grasp(cell: Cell, face: str, standoff: float, roll: float) -> Grasp:
     centre = n * half  # face centre (rim point) from the geometric centre, object frame
     pos = centre - o.com + standoff * n
     z = -n
-    x = np.array([0.0, 0.0, -1.0])
+    # x: the world's down direction across the approach (the object's −z if that is degenerate)
+    down = o.rotation.T @ np.array([0.0, 0.0, -1.0])
+    x = down - (down @ z) * z
+    if np.linalg.norm(x) < 1e-6:
+        x = np.array([0.0, 0.0, -1.0]) - z[2] * z
+        x = x if np.linalg.norm(x) > 1e-6 else np.array([-1.0, 0.0, 0.0])
+    x /= np.linalg.norm(x)
     y = np.cross(z, x)
     rot = np.column_stack([x, y, z]) @ rotation_from_rpy((0.0, 0.0, roll))
     return Grasp(pos, rot, face)

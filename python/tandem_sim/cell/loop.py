@@ -13,6 +13,7 @@ import numpy as np
 
 from ..fmu import Fmu
 from ..plant import Plant, _id
+from .spec import CellError
 
 OBJ = mujoco.mjtObj
 
@@ -97,7 +98,10 @@ class CellPlant(Plant):
 def controller(fmu_path: Path, plant: CellPlant, parameters: dict | None = None, name: str = "cell") -> Fmu:
     """The cell's controller FMU initialised on the plant's measurements (a few fixed-point passes
     so that the first readings are those under the first torques)."""
-    fmu = Fmu(fmu_path, name=name)
+    try:
+        fmu = Fmu(fmu_path, name=name)
+    except Exception as e:  # the FMU logged why on the logger (printed above)
+        raise CellError(f"{Path(fmu_path).name} does not instantiate ({e}); its log says why") from None
     n = plant.n_arms
 
     def settle(f: Fmu):

@@ -224,11 +224,13 @@ def external_wrench(c: Context) -> Scenario:
     p = c.plant()
     fmu = c.fmu(p, {"mode": 1})
     o = c.cell.object
+    r_o = o.rotation
     k_p = stiffness(fmu, "stiffness_p")
-    k_e = stiffness(fmu, "stiffness_eps")
+    # the rotational impedance is referred to the object (reference) frame: to the world
+    k_e = r_o @ stiffness(fmu, "stiffness_eps") @ r_o.T
     m_t = float(fmu.get("object_impedance.alpha_p")) * o.mass
     d_p = fmu.get("object_impedance.damping_p").reshape(3, 3)
-    d_e = fmu.get("object_impedance.damping_eps").reshape(3, 3)
+    d_e = r_o @ fmu.get("object_impedance.damping_eps").reshape(3, 3) @ r_o.T
     j_t = float(fmu.get("object_impedance.alpha_eps")) * (o.rotation @ o.inertia @ o.rotation.T)
     force = 0.5 * o.mass * float(np.linalg.norm(c.cell.gravity))
     moment = 0.05 * float(k_e[2, 2])
