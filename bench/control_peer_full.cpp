@@ -229,7 +229,7 @@ struct Arm : peer::InnerLoop {
   // state carried across steps
   Vec6 filtered = Vec6::Zero();
   bool seeded = false, memory = false, has_output = false;
-  Quat quat_memory, error_memory;
+  Quat quat_memory;
   Eigen::VectorXd tau_out;
   // per-step values and workspace, sized once
   Eigen::VectorXd zero;
@@ -325,9 +325,7 @@ struct FullStep {
   // eqs. 10-11 and the inner-loop torque, arm base frame, into a.tau
   void torque(Arm& a, const Eigen::VectorXd& q, const Eigen::VectorXd& dq, const Motion& ref) {
     Quat q_err = a.quat.conjugate() * ref.quat;
-    if (a.memory) q_err = qaligned(q_err, a.error_memory);
-    else if (q_err.w() < 0) q_err = qneg(q_err);
-    a.error_memory = q_err;
+    if (q_err.w() < 0) q_err = qneg(q_err);  // short way on every period
     a.quat_memory = a.quat;
     a.memory = true;
     Vec6 acc;

@@ -265,7 +265,7 @@ class Arm:
         self.internal = Impedance(*ip, *ie, h)
         # state carried across steps
         self.filtered, self.seeded = np.zeros(6), False
-        self.quat_memory = self.error_memory = None
+        self.quat_memory = None
         self.tau_out = None
 
     def kinematics(self, q, dq):
@@ -303,11 +303,9 @@ class Arm:
     def torque(self, q, dq, ref, h):
         """Eqs. 10-11 and the inner-loop torque, arm base frame."""
         q_err = qmul(qinv(self.quat), ref.quat)
-        if self.error_memory is not None:
-            q_err = qaligned(q_err, self.error_memory)
-        elif q_err[0] < 0:
+        if q_err[0] < 0:  # short way on every period (the controller's tie rule at η = 0 aside)
             q_err = -q_err
-        self.error_memory, self.quat_memory = q_err, self.quat
+        self.quat_memory = self.quat
         a_p = ref.lin_acc + self.kv @ (ref.lin_vel - self.twist[:3]) + self.kp @ (ref.pos - self.pos)
         a_o = ref.ang_acc + self.kvo @ (ref.ang_vel - self.twist[3:]) + self.kpo @ (self.rot @ q_err[1:])
         a = np.concatenate((a_p, a_o))

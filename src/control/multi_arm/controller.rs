@@ -229,8 +229,8 @@ pub struct MultiArmController {
 }
 
 /// What `arm_reference` advances in one arm: internal-impedance state, internal wrench and
-/// reference (world), the inner loop's quaternion memories.
-type ReferenceState = (ImpedanceState, Vec6, Motion, Quaternion, Quaternion, bool);
+/// reference (world), the inner loop's measured-orientation sign memory.
+type ReferenceState = (ImpedanceState, Vec6, Motion, Quaternion, bool);
 
 impl Arm {
     /// q ∈ [lower − margin, upper + margin], |q̇| ≤ factor · vmax: the bounds of `validate_inputs`.
@@ -248,7 +248,6 @@ impl Arm {
             self.internal_world,
             self.reference_world,
             self.inner.quat_memory,
-            self.inner.error_memory,
             self.inner.memory_valid,
         )
     }
@@ -261,7 +260,6 @@ impl Arm {
             self.internal_world,
             self.reference_world,
             self.inner.quat_memory,
-            self.inner.error_memory,
             self.inner.memory_valid,
         ) = s;
     }
@@ -753,7 +751,6 @@ impl MultiArmController {
             a.sensor = FtSensor::new(a.sensor.params, self.dt);
             a.inner.memory_valid = false;
             a.inner.quat_memory = Quaternion::IDENTITY;
-            a.inner.error_memory = Quaternion::IDENTITY;
             a.inner.singular_vector = nalgebra::Vector6::repeat(1.0 / 6f64.sqrt());
             a.inner.singular_warm = false;
             a.posture_captured = false;
@@ -1528,7 +1525,6 @@ impl MultiArmController {
             w.u64(a.sensor.identical_count);
             w.u64(a.sensor.last_state);
             w.quat(&a.inner.quat_memory);
-            w.quat(&a.inner.error_memory);
             w.bool(a.inner.memory_valid);
             w.bool(a.posture_captured);
             for v in [
@@ -1631,7 +1627,6 @@ impl MultiArmController {
             a.sensor.identical_count = r.u64()?;
             a.sensor.last_state = r.u64()?;
             a.inner.quat_memory = r.quat()?;
-            a.inner.error_memory = r.quat()?;
             a.inner.memory_valid = r.bool()?;
             a.posture_captured = r.bool()?;
             for v in [
@@ -1694,7 +1689,7 @@ impl MultiArmController {
 }
 
 const STATE_MAGIC: &[u8] = b"TANDEM-MULTIARM\0";
-const STATE_VERSION: u32 = 1;
+const STATE_VERSION: u32 = 2;
 
 struct StateWriter<'a> {
     out: &'a mut Vec<u8>,

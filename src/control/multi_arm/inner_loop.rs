@@ -149,11 +149,10 @@ pub struct InnerLoop {
     l_inv_jt: DMatrix<f64>,
     /// L⁻¹ τ₀ scratch, (n)
     scratch: DVector<f64>,
-    /// sign memory of the measured orientation
+    /// sign memory of the measured orientation (for the object average and the internal
+    /// impedance; the error of eq. 11 does not depend on it)
     pub quat_memory: Quaternion,
-    /// sign memory of the error quaternion Q_k⁻¹ * Q_kr
-    pub error_memory: Quaternion,
-    /// the memories hold a value
+    /// `quat_memory` holds a value
     pub memory_valid: bool,
     /// eigenvector estimate of the smallest eigenvalue of J Jᵀ (warm start), (6)
     pub singular_vector: Vector6<f64>,
@@ -179,7 +178,6 @@ impl InnerLoop {
             l_inv_jt: DMatrix::zeros(n, 6),
             scratch: DVector::zeros(n),
             quat_memory: Quaternion::IDENTITY,
-            error_memory: Quaternion::IDENTITY,
             memory_valid: false,
             singular_vector: Vector6::repeat(1.0 / 6f64.sqrt()),
             singular_warm: false,
@@ -204,15 +202,10 @@ impl InnerLoop {
 
     /// a_p = p̈_r + k_Vp (ṗ_r − ṗ) + k_Pp (p_r − p) (eq. 10) and
     /// a_ε = ω̇_r + k_Vε (ω_r − ω) + k_Pε R_k ᵏε_{kr,k}, Q_{kr,k} = Q_k⁻¹ * Q_kr (eq. 11);
-    /// the error quaternion is kept sign-continuous (η ≥ 0 at the first call).
+    /// the error quaternion takes the short way on every call (η ≥ 0: |ϑ| ≤ π, no sign memory),
+    /// so a_ε is the same after any history and under Q_k → −Q_k or Q_kr → −Q_kr, bitwise.
     pub fn resolved_acceleration(&mut self, ee: &EndEffectorState, reference: &Motion) -> (Vec6, InnerLoopReport) {
-        let mut q_err = ee.quat.relative_to_self(&reference.quat);
-        q_err = if self.memory_valid {
-            q_err.aligned_with(&self.error_memory)
-        } else {
-            q_err.with_positive_scalar()
-        };
-        self.error_memory = q_err;
+        let q_err = ee.quat.relative_to_self(&reference.quat).short_way();
         self.quat_memory = ee.quat;
         self.memory_valid = true;
         let e_p = reference.pos - ee.pose.pos;

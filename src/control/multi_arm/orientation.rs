@@ -192,6 +192,20 @@ impl Quaternion {
         if self.eta < 0.0 { self.negated() } else { *self }
     }
 
+    /// The short-way representative of ±Q: η > 0, or at η = ±0 (ϑ = π) the one whose first
+    /// non-zero ε component is positive. Q and −Q give bitwise the same result (negation is exact).
+    #[inline]
+    pub fn short_way(&self) -> Quaternion {
+        let flip = if self.eta != 0.0 {
+            self.eta < 0.0
+        } else {
+            let e = &self.eps;
+            let first = if e.x != 0.0 { e.x } else if e.y != 0.0 { e.y } else { e.z };
+            first < 0.0
+        };
+        if flip { self.negated() } else { *self }
+    }
+
     pub fn is_finite(&self) -> bool {
         self.eta.is_finite() && self.eps.iter().all(|x| x.is_finite())
     }

@@ -1,16 +1,16 @@
 //! Inner motion loop (eqs. 8-11): task acceleration realised exactly, null-space property,
-//! reduction to eq. (8) for six joints, damped least squares at a singularity, and a closed loop
-//! on the iiwa14 simulated by forward dynamics.
+//! reduction to eq. (8) for six joints, damped least squares at a singularity, a closed loop
+//! on the iiwa14 simulated by forward dynamics, and the short-way quaternion error (eq. 11).
 
 use super::helpers::{Rng, load_iiwa, load_iiwa6};
 use nalgebra::{DMatrix, DVector};
 use tandem::control::multi_arm::inner_loop::{
-    InnerLoop, InnerLoopGains, InnerLoopReport, NullSpaceParams, SingularityParams,
+    EndEffectorState, InnerLoop, InnerLoopGains, InnerLoopReport, NullSpaceParams, SingularityParams,
 };
 use tandem::control::multi_arm::motion::Motion;
 use tandem::control::multi_arm::orientation::Quaternion;
 use tandem::control::multi_arm::trajectory::QuinticSegment;
-use tandem::dynamics::spatial::{Mat3, Vec3, Vec6};
+use tandem::dynamics::spatial::{Mat3, Pose, Vec3, Vec6};
 use tandem::dynamics::{Data, Model, compute_all_terms, factor_mass_matrix, forward_dynamics};
 
 fn gains(wn: f64) -> InnerLoopGains {
@@ -282,4 +282,118 @@ fn closed_loop_single_arm_tracking() {
     assert!(max_ep < 1e-3 && max_eo.to_degrees() < 0.1);
     assert!(final_ep < 1e-5 && final_eo.to_degrees() < 1e-3);
     let _ = DMatrix::<f64>::zeros(1, 1);
+}
+
+/// A reference turned by `theta` about the base z axis from the measured orientation `q_m`:
+/// Q_kr = exp(θ z) * Q_k, with fixed velocities and accelerations.
+fn turned_reference(q_m: &Quaternion, theta: f64, rng_seed: u64) -> Motion {
+    let mut rng = Rng(rng_seed);
+    Motion {
+        pos: rng.vec3(0.5),
+        quat: Quaternion::from_axis_angle(&Vec3::z(), theta).mul(q_m),
+        lin_vel: rng.vec3(0.1),
+        ang_vel: rng.vec3(0.1),
+        lin_acc: rng.vec3(0.1),
+        ang_acc: rng.vec3(0.1),
+    }
+}
+
+/// Issue 18 item 4: with the reference 200° away about z, a_ε after a fresh start equals a_ε after
+/// a continuous history that swept the reference through 180° (bitwise), and it turns the short
+/// way (−160° about z: a_ε,z < 0 with diagonal gains, zero rates).
+#[test]
+fn orientation_error_takes_the_short_way_past_180_degrees() {
+    let model = load_iiwa();
+    let frame = model.frame_id("iiwa_link_ee").unwrap();
+    let mut rng = Rng(180);
+    let mut g = gains(30.0);
+    g.kp_ori = Mat3::from_diagonal(&Vec3::new(900.0, 1400.0, 1800.0));
+    for _ in 0..10 {
+        let q_m = rng.quaternion();
+        let ee = EndEffectorState {
+            pose: Pose {
+                rot: q_m.to_rotation_matrix(),
+                pos: rng.vec3(0.5),
+            },
+            quat: q_m,
+            twist: Vec6::zeros(),
+            bias: Vec6::zeros(),
+        };
+        let fresh_loop = || InnerLoop::new(&model, frame, g, null_space(7, 0.0, 0.0, &[0.0; 7]), exact());
+        let goal = 200f64.to_radians();
+        let (a_fresh, rep_fresh) = fresh_loop().resolved_acceleration(&ee, &turned_reference(&q_m, goal, 1));
+        let mut inner = fresh_loop();
+        let steps = 1000;
+        for n in 0..=steps {
+            let theta = goal * n as f64 / steps as f64;
+            inner.resolved_acceleration(&ee, &turned_reference(&q_m, theta, 1));
+        }
+        let (a_hist, rep_hist) = inner.resolved_acceleration(&ee, &turned_reference(&q_m, goal, 1));
+        assert_eq!(a_fresh, a_hist, "fresh start vs history through 180°");
+        assert_eq!(rep_fresh.ori_error, rep_hist.ori_error);
+        // short way: R_k ε = sin(−160°/2) z; with zero rates a_ε = ω̇_r + k_Vε ω_r + k_Pε R_k ε
+        let e_o = rep_fresh.ori_error;
+        assert!((e_o - Vec3::z() * (-80f64.to_radians()).sin()).norm() < 1e-12, "{e_o:?}");
+        let reference = turned_reference(&q_m, goal, 1);
+        let a_rate = reference.ang_acc + g.kv_ori * reference.ang_vel;
+        assert!(a_fresh[5] - a_rate.z < 0.0 && (a_fresh[5] - a_rate.z + 1800.0 * 80f64.to_radians().sin()).abs() < 1e-9);
+    }
+}
+
+/// Negating the measured or the reference quaternion (the same orientations) gives bit-identical
+/// accelerations and torques, period after period, including at exactly 180° (η = 0).
+#[test]
+fn quaternion_sign_flips_give_bit_identical_torques() {
+    let model = load_iiwa();
+    let frame = model.frame_id("iiwa_link_ee").unwrap();
+    let mut data = Data::new(&model);
+    let mut rng = Rng(181);
+    let posture = [0.1, 0.4, -0.2, -1.2, 0.3, 0.8, 0.0];
+    let new_loop = || InnerLoop::new(&model, frame, gains(30.0), null_space(7, 20.0, 3.0, &posture), exact());
+    let mut loops = [new_loop(), new_loop(), new_loop(), new_loop()];
+    let mut flips = 0;
+    for n in 0..200 {
+        let (q, dq) = random_state(&mut rng, &model);
+        compute_all_terms(&model, &mut data, &q, &dq);
+        factor_mass_matrix(&mut data).unwrap();
+        let theta = rng.uniform(-1.2, 1.2) * std::f64::consts::PI;
+        let ee0 = loops[0].read_end_effector(&model, &data);
+        let mut reference = turned_reference(&ee0.quat, theta, n);
+        reference.quat = Quaternion::from_axis_angle(&rng.unit_vec3(), theta).mul(&ee0.quat);
+        if n % 10 == 0 {
+            // exactly 180°: measured {1, 0}, reference {0, ±u}: η = ±0 in the error
+            reference.quat = Quaternion::new(0.0, rng.unit_vec3());
+        }
+        let h = Vec6::from_fn(|_, _| rng.uniform(-5.0, 5.0));
+        let mut out = Vec::new();
+        for (i, inner) in loops.iter_mut().enumerate() {
+            let mut ee = inner.read_end_effector(&model, &data);
+            let mut r = reference;
+            if n % 10 == 0 {
+                ee.quat = Quaternion::IDENTITY;
+                ee.pose.rot = Mat3::identity();
+            }
+            // loop 1 flips the measured sign, loop 2 the reference's, loop 3 both, each every other period
+            let flip = n % 2 == 1 || n % 10 == 0;
+            if flip && (i == 1 || i == 3) {
+                ee.quat = ee.quat.negated();
+                flips += 1;
+            }
+            if flip && (i == 2 || i == 3) {
+                r.quat = r.quat.negated();
+            }
+            let (a, _) = inner.resolved_acceleration(&ee, &r);
+            let mut tau = DVector::zeros(7);
+            let mut rep = InnerLoopReport::default();
+            inner.torque(&data, &q, &dq, &a, &ee.bias, &h, &mut tau, &mut rep).unwrap();
+            out.push((a, tau));
+        }
+        for (i, o) in out.iter().enumerate().skip(1) {
+            let bits = |(a, t): &(Vec6, DVector<f64>)| {
+                a.iter().chain(t.iter()).map(|x| x.to_bits()).collect::<Vec<_>>()
+            };
+            assert_eq!(bits(o), bits(&out[0]), "period {n}, loop {i}");
+        }
+    }
+    assert!(flips > 100);
 }

@@ -44,23 +44,67 @@ fn eq18_elastic_moment_about_eigen_axes_at_large_angles() {
     println!("eq. 18: max |K'eps - gamma sin(theta) u| / gamma = {worst:.2e} over 20 random K, 9 angles up to 3 rad");
 }
 
-/// K' = 2(ηI + S(ε))K (eq. 16) equals twice K at the identity, and K'ε is the gradient
-/// structure of the elastic potential 2 εᵀKε only about eigen-axes (checked above); here the
-/// formula itself is checked against its definition for random K and Q.
+/// Eq. (16) against finite differences. K' = 2(ηI + S(ε))K is the secant stiffness of the
+/// elastic moment m = K'ε: (i) m is the gradient of the potential U = 2εᵀKε under a small rotation
+/// δ of the displacement, Q(δ) = exp(δ) * Q_dr (central differences, so the sign and the
+/// placement of S(ε) are checked, not retyped); (ii) the tangent ∂m/∂ε by central differences is
+/// K' itself at the identity; (iii) K' applied to ε is the moment of eq. (18), at random
+/// orientations, both signs of η, and anisotropic K.
 #[test]
-fn eq16_equivalent_stiffness_formula() {
+fn eq16_equivalent_stiffness_against_finite_differences() {
     let mut rng = Rng(16);
+    let h = 1e-5;
+    let potential = |q: &Quaternion, k: &Mat3| 2.0 * q.eps.dot(&(k * q.eps));
+    let (mut worst_grad, mut worst_tangent) = (0.0f64, 0.0f64);
     for _ in 0..50 {
         let k = stiffness_from_principal(
-            &[rng.uniform(1.0, 9.0), rng.uniform(1.0, 9.0), rng.uniform(1.0, 9.0)],
+            &[rng.uniform(1.0, 9.0), rng.uniform(10.0, 90.0), rng.uniform(100.0, 900.0)],
             &rng.rotation(),
         )
         .unwrap();
         let q = rng.quaternion();
         let kp = equivalent_stiffness(&q, &k);
-        let direct = (Mat3::identity() * q.eta + skew(&q.eps)) * k * 2.0;
-        assert!(max_abs(&(kp - direct)) < 1e-13);
-        assert!(max_abs(&(equivalent_stiffness(&Quaternion::IDENTITY, &k) - k * 2.0)) < 1e-14);
+        let m = elastic_moment(&q, &k);
+        assert!((kp * q.eps - m).norm() <= 1e-13 * m.norm());
+        // (i) m_i = ∂U/∂δ_i, central differences
+        let grad = Vec3::from_fn(|i, _| {
+            let d = Vec3::ith(i, h);
+            let up = potential(&Quaternion::from_rotation_vector(&d).mul(&q), &k);
+            let down = potential(&Quaternion::from_rotation_vector(&-d).mul(&q), &k);
+            (up - down) / (2.0 * h)
+        });
+        worst_grad = worst_grad.max((grad - m).norm() / m.norm());
+        // (ii) at the identity, ∂m/∂ε from rotations by ±h about each axis (ε = sin(h/2) eᵢ)
+        let id_k = equivalent_stiffness(&Quaternion::IDENTITY, &k);
+        for i in 0..3 {
+            let (up, down) = (
+                elastic_moment(&Quaternion::from_rotation_vector(&Vec3::ith(i, h)), &k),
+                elastic_moment(&Quaternion::from_rotation_vector(&Vec3::ith(i, -h)), &k),
+            );
+            let column = (up - down) / (2.0 * (0.5 * h).sin());
+            worst_tangent = worst_tangent.max((column - id_k.column(i)).norm() / id_k.column(i).norm());
+        }
+    }
+    println!("eq. 16 vs central differences: moment vs potential gradient {worst_grad:.1e}, tangent at identity {worst_tangent:.1e} (relative)");
+    assert!(worst_grad < 1e-6 && worst_tangent < 1e-6);
+}
+
+/// `short_way` picks η ≥ 0 and gives bitwise the same quaternion for Q and −Q, also at η = ±0.
+#[test]
+fn short_way_is_sign_independent() {
+    let mut rng = Rng(161);
+    for n in 0..200 {
+        let mut q = rng.quaternion();
+        if n % 4 == 0 {
+            q = Quaternion::new(if n % 8 == 0 { 0.0 } else { -0.0 }, rng.unit_vec3());
+        }
+        if n % 16 == 0 {
+            q = Quaternion::new(0.0, Vec3::new(0.0, -0.6, 0.8));
+        }
+        let (a, b) = (q.short_way(), q.negated().short_way());
+        let bits = |q: &Quaternion| [q.eta, q.eps.x, q.eps.y, q.eps.z].map(f64::to_bits);
+        assert_eq!(bits(&a), bits(&b), "{q:?}");
+        assert!(a.eta >= 0.0 && (a == q || a == q.negated()));
     }
 }
 
