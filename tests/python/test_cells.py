@@ -22,6 +22,9 @@ sys.path.insert(0, str(REPO / "python"))
 from tandem_sim.cell.verify import verify  # noqa: E402
 
 CELLS = ["dual_iiwa14", "dual_ur5e", "iiwa14_ur5e", "triple_iiwa14"]
+# README "Your own cell": the turn each cell reaches, deg, and the home postures' sigma_min(J)
+TURN = {"dual_iiwa14": 60, "dual_ur5e": 30, "iiwa14_ur5e": 60, "triple_iiwa14": 30}
+SIGMA_MIN = {"dual_ur5e": [0.194, 0.194], "iiwa14_ur5e": [0.236, 0.206], "triple_iiwa14": [0.189, 0.189, 0.184]}
 
 
 @pytest.fixture(scope="module", params=CELLS)
@@ -50,6 +53,11 @@ def test_cell_verifies(verified):
     for figure in ("static displacement", "static rotation"):
         c = _check(verified, "external_wrench", figure)
         assert c["tolerance"] == 0.01 and c["error"] <= 0.01, c
+    turn = next(s for s in verified["scenarios"] if s["name"] == "large_rotation")["notes"]
+    assert any(n.startswith(f"turn {TURN[verified['cell']]} deg") for n in turn), turn
+    if verified["cell"] in SIGMA_MIN:
+        sigma = [a["sigma_min"] for a in verified["arms"]]
+        assert np.allclose(sigma, SIGMA_MIN[verified["cell"]], atol=5e-4), sigma
     out = Path(verified["dir"])
     assert (out / "report.html").is_file() and (out / "report.json").is_file()
     assert all((out / s["plot"]).is_file() for s in verified["scenarios"])
@@ -138,3 +146,34 @@ def test_bad_cells_get_one_line(case, tmp_path, repo_root):
     lines = out.stderr.strip().splitlines()
     assert len(lines) == 1 and "Traceback" not in out.stderr, out.stderr
     assert expected in lines[0], lines[0]
+
+
+@pytest.mark.parametrize("master", ["fmpy", "libcosim"])
+@pytest.mark.parametrize("name", ["dual_iiwa14", "dual_ur5e"])
+def test_the_cell_ssp_holds_the_object_under_two_masters(name, master):
+    """The generated SSP (controller FMU + plant FMU of the same cell) under fmpy and OSP libcosim:
+    started at the nominal operating point, the object stays at its home pose (0.1 mm, 0.01°)."""
+    from tandem_sim import ssp
+    from tandem_sim.cell.build import build
+    from tandem_sim.cell.spec import load_cell
+
+    path = build(REPO / "cells" / f"{name}.toml")["ssp"]
+    run = ssp.RUNNERS[master](path, stop_time=1.0)
+    cell = load_cell(REPO / "cells" / f"{name}.toml")
+    pos = run.vector("plant", "object.position")
+    quat = run.vector("plant", "object.quaternion")
+    drift = np.max(np.linalg.norm(pos - cell.object.xyz, axis=1))
+    angle = np.degrees(2 * np.arccos(np.minimum(1.0, np.abs(quat[:, 0]))).max())
+    assert drift < 1e-4 and angle < 0.01, (drift, angle)
+    status = run[("controller", "status")]
+    assert np.all(status == 0), sorted(set(status.astype(int)))
+
+
+def test_cell_demo_writes_plots_and_frames(tmp_path):
+    from tandem_sim.cell.demo import demo
+
+    files = demo(REPO / "cells" / "dual_ur5e.toml", frame_every=1000)
+    names = {f.name for f in files}
+    assert {"object_pose.png", "joint_torques.png", "contact_force.png", "scene.gif"} <= names
+    assert all(f.stat().st_size > 1000 for f in files)
+    assert len(list((files[0].parent / "frames").glob("frame_*.png"))) >= 5

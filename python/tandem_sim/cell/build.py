@@ -247,8 +247,10 @@ def build(cell_path: str | Path, h: Home | None = None) -> dict:
     h = h or home(cell_path)
     cell = h.cell
     out = out_dir(cell)
-    if out.exists():
-        shutil.rmtree(out)
+    # what a build writes is replaced whole (a report of `verify` stays until verify rewrites it)
+    for old in (out / "resources", out / "fmus"):
+        if old.exists():
+            shutil.rmtree(old)
     (out / "resources" / "models").mkdir(parents=True)
     for a in cell.arms:
         dest = out / "resources" / "models" / a.urdf.name

@@ -131,7 +131,7 @@ def free_space(c: Context) -> Scenario:
     pos0, rot0 = p.object_pose()
     fmu = c.fmu(p, {"trajectory.use_builtin": True, "trajectory.start_time": 0.2,
                     **segments(([0.0, 0.0, lift], [0.0, 0.0, turn], 1.5))})
-    rec = run(p, fmu, 3.2, c.dt)
+    rec = run(p, fmu, 4.0, c.dt)
     fmu.free()
     goal_pos, goal_rot = pos0 + [0.0, 0.0, lift], rotation_from_rpy((0.0, 0.0, turn)) @ rot0
     e_p, e_r = _pose_error(rec, goal_pos, goal_rot)
