@@ -21,11 +21,39 @@ run() {
   STEPS+=("$(printf '%5ds  %s' $((SECONDS - start)) "$*")")
 }
 
+# stage NAME CMD...: `run` under a short stage name; `summary` tabulates the stages and, when
+# STAGE_TIMES names a file, writes {"stages": {NAME: seconds, ...}, "total_s": seconds} there.
+STAGE_NAMES=()
+STAGE_SECONDS=()
+stage() {
+  local name=$1 start=$EPOCHREALTIME
+  shift
+  run "$@"
+  STAGE_NAMES+=("$name")
+  STAGE_SECONDS+=("$(awk -v a="$start" -v b="$EPOCHREALTIME" 'BEGIN { printf "%.1f", b - a }')")
+}
+
 summary() {
-  log "done in $((SECONDS - ${SCRIPT_START:-0}))s"
+  local total
+  total=$(awk -v a="$SCRIPT_START_REAL" -v b="$EPOCHREALTIME" 'BEGIN { printf "%.1f", b - a }')
+  log "done in ${total}s"
   printf '%s\n' "${STEPS[@]}" >&2
+  [ ${#STAGE_NAMES[@]} -gt 0 ] || return 0
+  printf '\n%-14s %9s\n' stage seconds >&2
+  local i json=""
+  for i in "${!STAGE_NAMES[@]}"; do
+    printf '%-14s %9s\n' "${STAGE_NAMES[$i]}" "${STAGE_SECONDS[$i]}" >&2
+    json+="${json:+, }\"${STAGE_NAMES[$i]}\": ${STAGE_SECONDS[$i]}"
+  done
+  printf '%-14s %9s\n' total "$total" >&2
+  if [ -n "${STAGE_TIMES:-}" ]; then
+    mkdir -p "$(dirname "$STAGE_TIMES")"
+    printf '{"stages": {%s}, "total_s": %s}\n' "$json" "$total" > "$STAGE_TIMES"
+    log "stage times in $STAGE_TIMES"
+  fi
 }
 SCRIPT_START=$SECONDS
+SCRIPT_START_REAL=$EPOCHREALTIME
 
 _apt_updated=0
 # apt_install PKG...: installs the Debian packages that are missing, with sudo when not root.
