@@ -38,10 +38,16 @@ def _check(report, scenario, figure):
 
 
 def test_cell_verifies(verified):
-    failed = [f"{s['name']}: {s['summary']} {s['notes']}" for s in verified["scenarios"] if not s["passed"]]
+    failed = [f"{s['name']}: {s['summary']} {s['notes']}" for s in verified["scenarios"] if s["passed"] is False]
     assert verified["passed"] and not failed, failed
     names = {s["name"] for s in verified["scenarios"]}
-    assert names == {"free_space", "grasp_error", "contact", "external_wrench", "large_rotation", "mass_error"}
+    assert names == {"free_space", "grasp_error", "contact", "external_wrench", "large_rotation", "mass_error",
+                     "perturbed_plant"}
+    # the perturbed plant is measured, not predicted: its figures are reported, finite and nonzero
+    measured = next(s for s in verified["scenarios"] if s["name"] == "perturbed_plant")["measured"]
+    assert all(np.isfinite(v) and v > 0 for v in measured.values()), measured
+    if verified["cell"] == "dual_iiwa14":  # the README's figure
+        assert abs(measured["static_position_error_mm"] - 5.5) < 0.1 and abs(measured["static_orientation_error_deg"] - 0.68) < 0.01
     # the acceptance tolerances, read back from the report (each check compares MuJoCo with its prediction)
     for figure, tol in (("final position error", 0.01), ("final orientation error", 0.01)):
         c = _check(verified, "free_space", figure)
@@ -60,7 +66,7 @@ def test_cell_verifies(verified):
         assert np.allclose(sigma, SIGMA_MIN[verified["cell"]], atol=5e-4), sigma
     out = Path(verified["dir"])
     assert (out / "report.html").is_file() and (out / "report.json").is_file()
-    assert all((out / s["plot"]).is_file() for s in verified["scenarios"])
+    assert all((out / s["plot"]).is_file() for s in verified["scenarios"] if s["passed"] is not None)
 
 
 def default_run(path: Path, seconds: float = 1.0) -> tuple[int, int, list]:

@@ -45,7 +45,8 @@ def main(argv=None) -> int:
 
             report = verify(args.cell, only=args.only)
             for s in report["scenarios"]:
-                print(f"{'PASS' if s['passed'] else 'FAIL'} {s['name']}: {s['summary']}")
+                verdict = "MEASURED" if s["passed"] is None else "PASS" if s["passed"] else "FAIL"
+                print(f"{verdict} {s['name']}: {s['summary']}")
             print(f"{'PASSED' if report['passed'] else 'FAILED'}: report in {report['dir']}")
             return 0 if report["passed"] else 1
         elif args.command == "demo":

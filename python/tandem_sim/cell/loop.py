@@ -86,6 +86,26 @@ class CellPlant(Plant):
     def measure(self) -> dict:
         return self.inputs()
 
+    def perturb(self, seed: int, mass_spread: float = 0.1, viscous: float = 0.5, coulomb: float = 0.5) -> dict:
+        """A real arm is not its model: every arm link's mass and inertia times a factor drawn
+        uniformly from 1 ± `mass_spread` (seeded), and on every arm joint viscous friction
+        `viscous` (N m s/rad, MuJoCo damping) and Coulomb friction `coulomb` (N m, frictionloss).
+        Returns the factors by body name."""
+        rng = np.random.default_rng(seed)
+        factors = {}
+        for b in range(self.model.nbody):
+            name = mujoco.mj_id2name(self.model, OBJ.mjOBJ_BODY, b) or ""
+            if name.startswith("arm") and self.model.body_mass[b] > 0:
+                f = float(rng.uniform(1.0 - mass_spread, 1.0 + mass_spread))
+                self.model.body_mass[b] *= f
+                self.model.body_inertia[b] *= f
+                factors[name] = f
+        for v in np.concatenate(self.vadr):
+            self.model.dof_damping[v] = viscous
+            self.model.dof_frictionloss[v] = coulomb
+        mujoco.mj_forward(self.model, self.data)
+        return factors
+
     def inputs(self) -> dict:
         out = {}
         for k in range(self.n_arms):

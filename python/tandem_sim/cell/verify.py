@@ -17,6 +17,8 @@ Each scenario compares a MuJoCo measurement with an analytic prediction and a st
   and 0.01°;
 - mass ±10 %: the plant's object 10 % heavier and lighter than the controller's model; the object
   settles Δm |g| / K_pe lower or higher, within 5 %.
+- perturbed_plant: a measurement without a prediction (the plant's links ±10 %, joint friction):
+  the static pose error, internal force and the loop's health are reported, not judged.
 Every scenario also fails on a non-OK FMI status, a fault bit, or saturated torques.
 """
 
@@ -54,6 +56,8 @@ class Scenario:
         self.checks: list[dict] = []
         self.notes: list[str] = []
         self.plot: str | None = None
+        # measured figures without a prediction (a measurement scenario)
+        self.figures: dict = {}
 
     def check(self, figure: str, value: float, prediction: float, tolerance: float, *, relative: bool, unit: str):
         err = abs(value / prediction - 1.0) if relative else abs(value - prediction)
@@ -71,12 +75,13 @@ class Scenario:
         self.notes.append(f"{label}: peak torque {100 * rec['tau_ratio'].max():.0f} % of effort")
 
     def result(self) -> dict:
-        passed = all(c["passed"] for c in self.checks)
+        # a measurement (figures, no prediction) neither passes nor fails: "passed" is None
+        passed = None if self.figures else all(c["passed"] for c in self.checks)
         main = self.checks[0] if self.checks else None
         summary = "; ".join(f"{c['figure']} = {c['value']:.6g}{c['unit']} (prediction {c['prediction']:.6g}, "
                             f"{'rel. ' if c['relative'] else ''}error {c['error']:.3g} <= {c['tolerance']:g})"
-                            for c in self.checks if "status" not in c["figure"])
-        return {"name": self.name, "passed": passed, "figure": main and main["value"],
+                            for c in self.checks if "status" not in c["figure"]) or "; ".join(self.notes)
+        return {"name": self.name, "passed": passed, "figure": main and main["value"], "measured": self.figures,
                 "prediction": main and main["prediction"], "tolerance": main and main["tolerance"],
                 "checks": self.checks, "notes": self.notes, "plot": self.plot, "summary": summary}
 
@@ -393,12 +398,38 @@ def mass_error(c: Context) -> Scenario:
     return s
 
 
+def perturbed_plant(c: Context) -> Scenario:
+    """A measurement, not a prediction: the plant's arm links ±10 % in mass and inertia (seeded) with
+    joint friction (0.5 N m s/rad viscous, 0.5 N m Coulomb), the controller's model unchanged.
+    Reported: the static object pose error holding home, the steady internal force, and the loop's
+    health (status bits, non-OK steps); it neither passes nor fails."""
+    s = Scenario("perturbed_plant")
+    p = c.plant()
+    factors = p.perturb(seed=17)
+    pos0, rot0 = p.object_pose()
+    goal = (c.cell.object.xyz, c.cell.object.rotation)
+    fmu = c.fmu(p)
+    forces = []
+    rec = run(p, fmu, 3.0, c.dt, on_step=lambda i, t, pl: forces.append(np.linalg.norm(_internal_force_arm1(pl))))
+    fmu.free()
+    e_p, e_r = _pose_error(rec, *goal)
+    s.health(rec, "hold")
+    s.notes.append(f"static pose error {e_p * 1e3:.3f} mm, {e_r:.4f} deg; steady internal force of arm 1 "
+                   f"{np.mean(forces[-300:]):.2f} N (link factors {min(factors.values()):.3f}..{max(factors.values()):.3f}); "
+                   "no disturbance observer (eq. 8's d = 0): reported, not predicted")
+    s.figures = {"static_position_error_mm": e_p * 1e3, "static_orientation_error_deg": e_r,
+                 "steady_internal_force_N": float(np.mean(forces[-300:]))}
+    return s
+
+
 SCENARIOS = {"free_space": free_space, "grasp_error": grasp_error, "contact": contact,
-             "external_wrench": external_wrench, "large_rotation": large_rotation, "mass_error": mass_error}
+             "external_wrench": external_wrench, "large_rotation": large_rotation, "mass_error": mass_error,
+             "perturbed_plant": perturbed_plant}
 
 
 def write_report(c: Context, results: list[dict]) -> dict:
-    report = {"cell": c.cell.name, "cell_file": str(c.cell.path), "passed": all(r["passed"] for r in results),
+    report = {"cell": c.cell.name, "cell_file": str(c.cell.path),
+              "passed": all(r["passed"] for r in results if r["passed"] is not None),
               "arms": [{"name": a.name, "urdf": a.urdf.name, "q0": q.tolist(), "sigma_min": float(p.sigma[-1])}
                        for a, q, p in zip(c.cell.arms, c.h.q0, c.h.postures)],
               "scenarios": results, "dir": str(c.out)}
@@ -410,7 +441,8 @@ def write_report(c: Context, results: list[dict]) -> dict:
                          for k in r["checks"])
         notes = "".join(f"<li>{html.escape(n)}</li>" for n in r["notes"])
         img = f'<img src="{r["plot"]}" width="640">' if r["plot"] else ""
-        rows.append(f"<h2>{'PASS' if r['passed'] else 'FAIL'}: {r['name']}</h2><ul>{checks}{notes}</ul>{img}")
+        verdict = "MEASURED" if r["passed"] is None else "PASS" if r["passed"] else "FAIL"
+        rows.append(f"<h2>{verdict}: {r['name']}</h2><ul>{checks}{notes}</ul>{img}")
     (c.out / "report.html").write_text(
         f"<!doctype html><html><head><meta charset='utf-8'><title>{c.cell.name}</title></head><body>"
         f"<h1>Cell {html.escape(c.cell.name)}: {'passed' if report['passed'] else 'FAILED'}</h1>{''.join(rows)}</body></html>\n")
