@@ -103,6 +103,8 @@ pub fn multi_arm_config(mode: Mode, n_arms: usize, kind: &ArmKind) -> MultiArmCo
     let mut cfg = MultiArmConfig::from_file(&repo().join("configs/MultiArmImpedance.toml")).expect("config parses");
     cfg.mode = mode;
     cfg.trajectory.use_builtin = false;
+    // the peers implement eq. (8) without d̂: the step is timed and compared without the observer
+    cfg.observer.bandwidth = 0.0;
     let template: ArmConfig = cfg.arms[0].clone();
     // flange orientation of an arm whose base faces the box along its own +x: z to the box, x down
     let flange0 = Pose::from_xyz_rpy([0.0; 3], template.grasp_rpy).rot.transpose();

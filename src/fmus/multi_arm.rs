@@ -29,7 +29,7 @@
 //! sensor; each reported once), never a non-finite torque; the `status` output carries the bits of
 //! [`crate::control::multi_arm::status`] at every step and `fault_phase` the fault phase.
 
-use crate::control::multi_arm::config::{StartSpec, WaypointConfig};
+use crate::control::multi_arm::config::{MAX_OBSERVER_BANDWIDTH, StartSpec, WaypointConfig};
 use crate::control::multi_arm::orientation::stiffness_from_principal;
 use crate::control::multi_arm::{OperatingPoint, operating_point};
 use crate::control::multi_arm::{
@@ -79,6 +79,7 @@ struct ArmVars {
     orientation_error: VarVec<f64>,
     manipulability: Var<f64>,
     sigma_min: Var<f64>,
+    disturbance: VarVec<f64>,
     near_singular: Var<bool>,
     saturated: Var<bool>,
     rate_limited: Var<bool>,
@@ -175,6 +176,7 @@ struct GlobalVars {
     ii_damping_eps: VarVec<f64>,
     ii_stiffness_eps: Principal,
     torque_rate: Var<f64>,
+    observer_bandwidth: Var<f64>,
     wrench_compensation: Var<bool>,
     internal_compensation: Var<i32>,
 }
@@ -356,6 +358,7 @@ impl MultiArmImpedanceFmu {
         ii.damping_eps = full(g.ii_damping_eps);
         ii.stiffness_eps = principal(g.ii_stiffness_eps);
         c.limits.torque_rate = v.get(g.torque_rate);
+        c.observer.bandwidth = v.get(g.observer_bandwidth);
         c.sensing.wrench_compensation = v.get(g.wrench_compensation);
         let ic = v.get(g.internal_compensation);
         c.sensing.internal_compensation = InternalCompensation::from_index(u8::try_from(ic).unwrap_or(u8::MAX))
@@ -440,6 +443,7 @@ impl MultiArmImpedanceFmu {
         p.internal_eps.damping = m(g.ii_damping_eps);
         p.internal_eps.stiffness = k("internal_impedance.stiffness_eps", g.ii_stiffness_eps)?;
         p.torque_rate = v.get(g.torque_rate);
+        p.observer_bandwidth = v.get(g.observer_bandwidth);
         p.wrench_compensation = v.get(g.wrench_compensation);
         for (a, av) in p.arms.iter_mut().zip(&self.arms) {
             a.torque_limits.copy_from_slice(v.slice(av.torque_limits));
@@ -506,6 +510,7 @@ impl MultiArmImpedanceFmu {
             put3(v, av.orientation_error, &a.ori_error);
             v.set(av.manipulability, a.manipulability);
             v.set(av.sigma_min, a.sigma_min);
+            v.slice_mut(av.disturbance).copy_from_slice(&a.disturbance);
             v.set(av.near_singular, a.near_singular);
             v.set(av.saturated, a.saturated);
             v.set(av.rate_limited, a.rate_limited);
@@ -718,6 +723,16 @@ impl Model for MultiArmImpedanceFmu {
                 "1",
                 "smallest singular value of the control frame Jacobian (estimate)",
             )?;
+            let disturbance = vars
+                .real_vec(&name("disturbance"), n)
+                .output()
+                .discrete()
+                .initial(Initial::Calculated)
+                .unit("N.m")
+                .element_descriptions(per_joint(
+                    "d-hat of eq. 8: the observer's estimate of the torque the model misses (model error, friction), added to the command; 0 with observer.bandwidth = 0",
+                ))
+                .add()?;
             let near_singular = outb(
                 vars,
                 "near_singular",
@@ -871,6 +886,7 @@ impl Model for MultiArmImpedanceFmu {
                 orientation_error,
                 manipulability,
                 sigma_min,
+                disturbance,
                 near_singular,
                 saturated,
                 rate_limited,
@@ -1397,6 +1413,16 @@ impl Model for MultiArmImpedanceFmu {
             "N.m/s",
             "torque-rate limit per joint (> 0; inf = off)",
         )?;
+        let observer_bandwidth = vars
+            .real("observer.bandwidth")
+            .parameter()
+            .tunable()
+            .start(p.observer_bandwidth)
+            .min(0.0)
+            .max(MAX_OBSERVER_BANDWIDTH)
+            .unit("rad/s")
+            .description(&format!("bandwidth K_O of the disturbance observer that estimates eq. 8's d-hat (model error and joint friction; the measured wrench is excluded); 0 = off - {TUNABLE}"))
+            .add()?;
         let wrench_compensation = vars
             .boolean("sensing.wrench_compensation")
             .parameter()
@@ -1470,6 +1496,7 @@ impl Model for MultiArmImpedanceFmu {
             ii_damping_eps,
             ii_stiffness_eps,
             torque_rate,
+            observer_bandwidth,
             wrench_compensation,
             internal_compensation,
         };

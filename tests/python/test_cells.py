@@ -43,11 +43,11 @@ def test_cell_verifies(verified):
     names = {s["name"] for s in verified["scenarios"]}
     assert names == {"free_space", "grasp_error", "contact", "external_wrench", "large_rotation", "mass_error",
                      "perturbed_plant"}
-    # the perturbed plant is measured, not predicted: its figures are reported, finite and nonzero
-    measured = next(s for s in verified["scenarios"] if s["name"] == "perturbed_plant")["measured"]
-    assert all(np.isfinite(v) and v > 0 for v in measured.values()), measured
-    if verified["cell"] == "dual_iiwa14":  # the README's figure
-        assert abs(measured["static_position_error_mm"] - 5.5) < 0.1 and abs(measured["static_orientation_error_deg"] - 0.68) < 0.01
+    # the perturbed plant with the observer off is reported beside the checks: finite and nonzero
+    baseline = next(s for s in verified["scenarios"] if s["name"] == "perturbed_plant")["baseline"]
+    assert all(np.isfinite(v) and v > 0 for k, v in baseline.items() if k != "status_bits"), baseline
+    if verified["cell"] == "dual_iiwa14":  # the README's figures with the observer off
+        assert abs(baseline["static_position_error_mm"] - 5.5) < 0.1 and abs(baseline["static_orientation_error_deg"] - 0.68) < 0.01
     # the acceptance tolerances, read back from the report (each check compares MuJoCo with its prediction)
     for figure, tol in (("final position error", 0.01), ("final orientation error", 0.01)):
         c = _check(verified, "free_space", figure)

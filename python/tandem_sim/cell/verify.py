@@ -17,8 +17,10 @@ Each scenario compares a MuJoCo measurement with an analytic prediction and a st
   and 0.01°;
 - mass ±10 %: the plant's object 10 % heavier and lighter than the controller's model; the object
   settles Δm |g| / K_pe lower or higher, within 5 %.
-- perturbed_plant: a measurement without a prediction (the plant's links ±10 %, joint friction):
-  the static pose error, internal force and the loop's health are reported, not judged.
+- perturbed_plant: the plant's links ±10 % (seeded) and joint friction, the controller's model
+  unchanged, the disturbance observer on: holding home, the static pose error within 0.05 mm and
+  0.01°, the steady internal force within 1 N; the contact force within 2 % of eq. 22; the same
+  runs with the observer off reported beside them.
 Every scenario also fails on a non-OK FMI status, a fault bit, or saturated torques.
 """
 
@@ -58,6 +60,8 @@ class Scenario:
         self.plot: str | None = None
         # measured figures without a prediction (a measurement scenario)
         self.figures: dict = {}
+        # figures of the same runs without a feature under test (reported beside the checks)
+        self.baseline: dict = {}
 
     def check(self, figure: str, value: float, prediction: float, tolerance: float, *, relative: bool, unit: str):
         err = abs(value / prediction - 1.0) if relative else abs(value - prediction)
@@ -82,6 +86,7 @@ class Scenario:
                             f"{'rel. ' if c['relative'] else ''}error {c['error']:.3g} <= {c['tolerance']:g})"
                             for c in self.checks if "status" not in c["figure"]) or "; ".join(self.notes)
         return {"name": self.name, "passed": passed, "figure": main and main["value"], "measured": self.figures,
+                "baseline": self.baseline,
                 "prediction": main and main["prediction"], "tolerance": main and main["tolerance"],
                 "checks": self.checks, "notes": self.notes, "plot": self.plot, "summary": summary}
 
@@ -197,22 +202,11 @@ def grasp_error(c: Context) -> Scenario:
 def contact(c: Context) -> Scenario:
     s = Scenario("contact")
     surf = c.h.geo.surface
-    depth = 0.02
-    p = c.plant(surface=True)
-    # the face starts `gap` before the surface: the desired object ends `depth` beyond it
-    push = surf.normal * (c.cell.surface.gap + depth)
-    fmu = c.fmu(p, {"mode": 1, "trajectory.use_builtin": True, "trajectory.start_time": 0.2,
-                    **segments((list(push), [0.0, 0.0, 0.0], 1.5))})
-    k_e = float(surf.normal @ stiffness(fmu, "stiffness_p") @ surf.normal)
-    rec = run(p, fmu, 3.5, c.dt)
-    fmu.free()
-    k_s = surf.stiffness
-    pred = k_e * k_s / (k_e + k_s) * depth
+    steady, pred, rec = _contact_run(c, perturb=False)
     force = -rec["plate_force"]
-    steady = float(force[-500:].mean())
     s.check("steady contact force", steady, pred, 0.01, relative=True, unit=" N")
     s.health(rec, "push")
-    s.notes.append(f"desired face {depth * 1e3:.0f} mm beyond the surface; K_pe = {k_e:.1f} N/m, surface {k_s:g} N/m; "
+    s.notes.append(f"desired face 20 mm beyond the surface; surface {surf.stiffness:g} N/m; "
                    f"ripple {np.ptp(force[-500:]):.3f} N")
     fig, ax = plt.subplots(figsize=(7, 3.5))
     ax.plot(rec["t"], force, label="MuJoCo plate force")
@@ -398,27 +392,76 @@ def mass_error(c: Context) -> Scenario:
     return s
 
 
-def perturbed_plant(c: Context) -> Scenario:
-    """A measurement, not a prediction: the plant's arm links ±10 % in mass and inertia (seeded) with
-    joint friction (0.5 N m s/rad viscous, 0.5 N m Coulomb), the controller's model unchanged.
-    Reported: the static object pose error holding home, the steady internal force, and the loop's
-    health (status bits, non-OK steps); it neither passes nor fails."""
-    s = Scenario("perturbed_plant")
-    p = c.plant()
-    factors = p.perturb(seed=17)
-    pos0, rot0 = p.object_pose()
-    goal = (c.cell.object.xyz, c.cell.object.rotation)
-    fmu = c.fmu(p)
-    forces = []
-    rec = run(p, fmu, 3.0, c.dt, on_step=lambda i, t, pl: forces.append(np.linalg.norm(_internal_force_arm1(pl))))
+# the plant perturbation of `perturbed_plant` and what the observer must hold under it
+PERTURB_SEED = 17
+PERTURBED_POSITION_MM = 0.05
+PERTURBED_ORIENTATION_DEG = 0.01
+PERTURBED_INTERNAL_N = 1.0
+PERTURBED_CONTACT_REL = 0.02
+
+
+def _contact_run(c: Context, perturb: bool, params: dict | None = None) -> tuple[float, float, dict]:
+    """The contact push (see `contact`): (steady plate force, eq. 22 in series with the surface, record)."""
+    surf = c.h.geo.surface
+    depth = 0.02
+    p = c.plant(surface=True)
+    if perturb:
+        p.perturb(seed=PERTURB_SEED)
+    push = surf.normal * (c.cell.surface.gap + depth)
+    fmu = c.fmu(p, {"mode": 1, "trajectory.use_builtin": True, "trajectory.start_time": 0.2,
+                    **segments((list(push), [0.0, 0.0, 0.0], 1.5)), **(params or {})})
+    k_e = float(surf.normal @ stiffness(fmu, "stiffness_p") @ surf.normal)
+    rec = run(p, fmu, 3.5, c.dt)
     fmu.free()
-    e_p, e_r = _pose_error(rec, *goal)
-    s.health(rec, "hold")
-    s.notes.append(f"static pose error {e_p * 1e3:.3f} mm, {e_r:.4f} deg; steady internal force of arm 1 "
-                   f"{np.mean(forces[-300:]):.2f} N (link factors {min(factors.values()):.3f}..{max(factors.values()):.3f}); "
-                   "no disturbance observer (eq. 8's d = 0): reported, not predicted")
-    s.figures = {"static_position_error_mm": e_p * 1e3, "static_orientation_error_deg": e_r,
-                 "steady_internal_force_N": float(np.mean(forces[-300:]))}
+    k_s = surf.stiffness
+    return float(-rec["plate_force"][-500:].mean()), k_e * k_s / (k_e + k_s) * depth, rec
+
+
+def perturbed_plant(c: Context) -> Scenario:
+    """The plant's arm links ±10 % in mass and inertia (seeded) with joint friction (0.5 N m s/rad
+    viscous, 0.5 N m Coulomb), the controller's model unchanged, the disturbance observer on (d̂ of
+    eq. 8 at the configured bandwidth): holding home, the static object pose error within 0.05 mm
+    and 0.01° and the steady internal force of arm 1 within 1 N; with a surface, the contact force
+    within 2 % of eq. 22 in series with the surface. The same runs with the observer off are
+    reported beside them (`baseline`), not judged."""
+    s = Scenario("perturbed_plant")
+    goal = (c.cell.object.xyz, c.cell.object.rotation)
+    fig, ax = plt.subplots(figsize=(7, 3.5))
+    for on in (True, False):
+        label = "observer on" if on else "observer off"
+        p = c.plant()
+        factors = p.perturb(seed=PERTURB_SEED)
+        fmu = c.fmu(p, None if on else {"observer.bandwidth": 0.0})
+        forces = []
+        rec = run(p, fmu, 3.0, c.dt, on_step=lambda i, t, pl: forces.append(np.linalg.norm(_internal_force_arm1(pl))))
+        fmu.free()
+        e_p, e_r = _pose_error(rec, *goal)
+        f_int = float(np.mean(forces[-300:]))
+        ax.plot(rec["t"], np.linalg.norm(rec["pos"] - goal[0], axis=1) * 1e3, label=f"position error, {label}")
+        if on:
+            s.check("static position error, observer on", e_p * 1e3, 0.0, PERTURBED_POSITION_MM, relative=False, unit=" mm")
+            s.check("static orientation error, observer on", e_r, 0.0, PERTURBED_ORIENTATION_DEG, relative=False,
+                    unit=" deg")
+            s.check("steady internal force, observer on", f_int, 0.0, PERTURBED_INTERNAL_N, relative=False, unit=" N")
+            s.health(rec, "hold, observer on")
+            s.notes.append(f"link factors {min(factors.values()):.3f}..{max(factors.values()):.3f} (seed {PERTURB_SEED})")
+        else:
+            bits = int(np.bitwise_or.reduce(rec["status"]))
+            s.baseline.update({"static_position_error_mm": e_p * 1e3, "static_orientation_error_deg": e_r,
+                               "steady_internal_force_N": f_int, "status_bits": bits})
+            s.notes.append(f"observer off: static pose error {e_p * 1e3:.3f} mm, {e_r:.4f} deg; steady internal "
+                           f"force {f_int:.2f} N; status bits {bits}")
+    if c.h.geo.surface is not None:
+        steady, pred, rec = _contact_run(c, perturb=True)
+        s.check("steady contact force, observer on", steady, pred, PERTURBED_CONTACT_REL, relative=True, unit=" N")
+        s.health(rec, "push, observer on")
+        off, _, _ = _contact_run(c, perturb=True, params={"observer.bandwidth": 0.0})
+        s.baseline["steady_contact_force_N"] = off
+        s.notes.append(f"observer off: steady contact force {off:.3f} N against eq. 22's {pred:.3f} N")
+    ax.set(xlabel="t (s)", ylabel="mm", yscale="log", title=f"perturbed plant, holding home ({c.cell.name})")
+    ax.legend(fontsize=7)
+    ax.grid(alpha=0.3)
+    s.plot = c.save(fig, "perturbed_plant")
     return s
 
 

@@ -456,6 +456,33 @@ impl Default for SensingConfig {
     }
 }
 
+/// The disturbance observer of eq. (8)'s d̂ (`control::observer`).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ObserverConfig {
+    /// bandwidth K_O, rad/s (0 = off)
+    #[serde(default = "default_observer_bandwidth")]
+    pub bandwidth: f64,
+}
+
+/// K_O of the default: a third of the shipped inner loops' 30 rad/s, so that the estimate stays
+/// below the motion loop it corrects.
+pub const DEFAULT_OBSERVER_BANDWIDTH: f64 = 10.0;
+/// Largest K_O accepted, rad/s.
+pub const MAX_OBSERVER_BANDWIDTH: f64 = 1000.0;
+
+fn default_observer_bandwidth() -> f64 {
+    DEFAULT_OBSERVER_BANDWIDTH
+}
+
+impl Default for ObserverConfig {
+    fn default() -> Self {
+        Self {
+            bandwidth: DEFAULT_OBSERVER_BANDWIDTH,
+        }
+    }
+}
+
 /// Fault policy (see `safety`).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -624,6 +651,8 @@ pub struct MultiArmConfig {
     pub limits: LimitsConfig,
     #[serde(default)]
     pub sensing: SensingConfig,
+    #[serde(default)]
+    pub observer: ObserverConfig,
     #[serde(default)]
     pub fault: FaultConfig,
     #[serde(default)]
@@ -863,6 +892,8 @@ pub struct MultiArmParams {
     pub torque_rate: f64,
     /// add Jᵀ h in eq. (8)
     pub wrench_compensation: bool,
+    /// disturbance-observer bandwidth K_O, rad/s (0 = off: d̂ = 0)
+    pub observer_bandwidth: f64,
     pub fault: FaultPolicy,
     pub arms: Vec<ArmParams>,
 }
@@ -896,6 +927,13 @@ impl MultiArmParams {
         check_spd("internal_impedance.mass_eps", &self.internal_eps.mass)?;
         check_spd("internal_impedance.damping_eps", &self.internal_eps.damping)?;
         check_spd("internal_impedance.stiffness_eps", &self.internal_eps.stiffness)?;
+        if !(self.observer_bandwidth >= 0.0 && self.observer_bandwidth <= MAX_OBSERVER_BANDWIDTH) {
+            return Err(invalid(
+                "observer.bandwidth",
+                self.observer_bandwidth,
+                &format!("in [0, {MAX_OBSERVER_BANDWIDTH}] rad/s"),
+            ));
+        }
         if !(self.torque_rate > 0.0) {
             return Err(invalid(
                 "limits.torque_rate",
@@ -980,6 +1018,7 @@ impl MultiArmParams {
         }
         out.push(self.torque_rate);
         out.push(if self.wrench_compensation { 1.0 } else { 0.0 });
+        out.push(self.observer_bandwidth);
         let f = &self.fault;
         out.extend([
             f.hold_periods as f64,
@@ -1004,7 +1043,7 @@ impl MultiArmParams {
 
     /// Number of values `flatten` writes for these arm sizes.
     pub fn flat_len(dofs: &[usize]) -> usize {
-        4 * 9 + 2 + 1 + 9 + 2 + 4 * 9 + 6 * 9 + 2 + 9 + dofs.iter().map(|n| 4 * n + 8).sum::<usize>()
+        4 * 9 + 2 + 1 + 9 + 2 + 4 * 9 + 6 * 9 + 3 + 9 + dofs.iter().map(|n| 4 * n + 8).sum::<usize>()
     }
 
     /// The inverse of `flatten` into `self` (whose arm sizes give the layout); no validation.
@@ -1043,6 +1082,7 @@ impl MultiArmParams {
         }
         self.torque_rate = next();
         self.wrench_compensation = next() != 0.0;
+        self.observer_bandwidth = next();
         let to_u32 = |x: f64| {
             if x.is_finite() && x >= 0.0 && x <= u32::MAX as f64 {
                 Some(x as u32)

@@ -28,6 +28,7 @@ use super::motion::Motion;
 use super::orientation::Quaternion;
 use super::safety::{FaultEvent, FaultPhase, FaultPolicy, FaultState, MessageBuffer, TorqueLimits, status};
 use super::trajectory::{PiecewiseTrajectory, Waypoint};
+use crate::control::observer::DisturbanceObserver;
 use crate::dynamics::fixed::NotPositiveDefinite;
 use crate::dynamics::spatial::{Mat3, Pose, Vec3, Vec6, rotate6};
 use crate::dynamics::{Model, load_urdf_file};
@@ -88,6 +89,8 @@ pub struct ArmOutputs {
     /// damped-least-squares λ² in use
     pub dls_damping: f64,
     pub near_singular: bool,
+    /// d̂ of eq. (8): the joint torque the model misses (observer estimate), N.m (n)
+    pub disturbance: Vec<f64>,
     /// a torque limit clipped the command this step
     pub saturated: bool,
     /// the rate limit clipped the command this step
@@ -143,6 +146,15 @@ struct Arm {
     control_frame: usize,
     inner: InnerLoop,
     sensor: FtSensor,
+    /// d̂ of eq. (8)
+    observer: DisturbanceObserver,
+    /// τ − n − Jᵀh of this period for the observer, scratch (n)
+    balance: DVector<f64>,
+    /// h_k unfiltered (bias and sign applied) at Σ_k's origin, arm base frame (6): the
+    /// observer's balance uses the wrench of this period, not the filter's lagged one
+    wrench_raw_base: Vec6,
+    /// the control law read this period's wrench (the observer may record the period)
+    observed: bool,
     internal: InternalImpedance,
     limits: TorqueLimits,
     /// position limits and velocity limits from the URDF (n)
@@ -407,6 +419,7 @@ impl MultiArmController {
             internal_eps,
             torque_rate: config.limits.torque_rate,
             wrench_compensation: config.sensing.wrench_compensation,
+            observer_bandwidth: config.observer.bandwidth,
             fault: config.fault.to_policy(),
             arms: arm_params,
         };
@@ -467,6 +480,10 @@ impl MultiArmController {
                 control_frame,
                 inner,
                 sensor: FtSensor::new(p.sensor, dt),
+                observer: DisturbanceObserver::new(n, params.observer_bandwidth),
+                balance: DVector::zeros(n),
+                wrench_raw_base: Vec6::zeros(),
+                observed: false,
                 internal,
                 limits: TorqueLimits {
                     limits: p.torque_limits.clone(),
@@ -689,6 +706,7 @@ impl MultiArmController {
                     sigma_min: 0.0,
                     dls_damping: 0.0,
                     near_singular: false,
+                    disturbance: vec![0.0; a.model.nv],
                     saturated: false,
                     rate_limited: false,
                     sensor_frozen: false,
@@ -736,6 +754,10 @@ impl MultiArmController {
             a.limits.rate = params.torque_rate;
             a.sensor.set_params(p.sensor, dt);
             a.set_input_bounds(&params.fault);
+            a.observer.bandwidth = params.observer_bandwidth;
+            if !a.observer.enabled() {
+                a.observer.reset();
+            }
         }
         self.params = params.clone();
         Ok(())
@@ -754,6 +776,9 @@ impl MultiArmController {
             a.inner.singular_vector = nalgebra::Vector6::repeat(1.0 / 6f64.sqrt());
             a.inner.singular_warm = false;
             a.posture_captured = false;
+            a.observer.reset();
+            a.observed = false;
+            a.wrench_raw_base = Vec6::zeros();
             for v in [
                 &mut a.gravity_lv,
                 &mut a.damping_lv,
@@ -834,6 +859,7 @@ impl MultiArmController {
                     [&ia.q, &ib.q],
                     [&ia.dq, &ib.dq],
                     self.lane_torque,
+                    a.observer.enabled() || b.observer.enabled(),
                     [&mut a.ee, &mut b.ee],
                 );
                 self.evaluated[k] = Some(ra);
@@ -842,6 +868,7 @@ impl MultiArmController {
         }
         for (k, a) in self.arms.iter_mut().enumerate() {
             if !a.state_valid {
+                a.observer.interrupt();
                 continue;
             }
             let (q, dq) = (&inputs.arms[k].q[..], &inputs.arms[k].dq[..]);
@@ -853,6 +880,7 @@ impl MultiArmController {
                 Ok(()) => {}
                 Err(_) => {
                     a.state_valid = false;
+                    a.observer.interrupt();
                     if cause == 0 {
                         let _ = write!(self.detail, "arm {k}: the mass matrix is not positive definite");
                     }
@@ -862,6 +890,9 @@ impl MultiArmController {
             }
             // explicit damping on a joint of inertia M_ii is stable at the period h only for
             // d < 2 M_ii / h; the safe torque keeps d ≤ ½ M_ii / h
+            let kernel = &a.kernel;
+            a.observer
+                .update(dt, dq, a.limits.limits.as_slice(), |x, y| kernel.mass_times(x, y));
             a.gravity_lv.as_mut_slice().copy_from_slice(a.kernel.gravity_torque());
             a.kernel
                 .capped_mass_diagonal(policy.safe_damping, half_over_dt, a.damping_lv.as_mut_slice());
@@ -937,6 +968,17 @@ impl MultiArmController {
             if a.rate_limited {
                 warnings |= status::RATE_LIMITED;
             }
+        }
+        // the observer's balance of this period, with the torque actually sent
+        for (k, a) in self.arms.iter_mut().enumerate() {
+            if a.observed && a.observer.enabled() {
+                a.kernel
+                    .balance(a.tau_out.as_slice(), &a.wrench_raw_base, a.balance.as_mut_slice());
+                a.observer.record(&inputs.arms[k].dq, a.balance.as_slice());
+            } else {
+                a.observer.interrupt();
+            }
+            a.observed = false;
         }
         for k in 0..self.arms.len() {
             let a = &self.arms[k];
@@ -1191,6 +1233,11 @@ impl MultiArmController {
             let w_s = a.sensor.filter(&inputs.arms[k].wrench);
             let sensor_pose = a.kernel.sensor_pose();
             a.wrench_base = wrench_at_end_effector(&sensor_pose, &ee.pose.pos, &w_s);
+            if a.observer.enabled() {
+                let raw = a.sensor.corrected(&inputs.arms[k].wrench);
+                a.wrench_raw_base = wrench_at_end_effector(&sensor_pose, &ee.pose.pos, &raw);
+                a.observed = true;
+            }
             a.wrench_world = rotate6(&b.rot, &a.wrench_base);
             self.wrenches[k] = a.wrench_world;
             let obj = self.grasp.object_from_arm_in_base(k, &a.ee_world, &b.rot, &ee.pose.rot);
@@ -1377,6 +1424,9 @@ impl MultiArmController {
             );
             return Err(status::NUMERICAL);
         }
+        if a.observer.enabled() {
+            a.tau_ctrl += &a.observer.estimate;
+        }
         if a.tau_ctrl.as_slice().iter().any(|x| !x.is_finite()) {
             let _ = write!(self.detail, "arm {k}: the control law produced a non-finite torque");
             return Err(status::NUMERICAL);
@@ -1470,6 +1520,7 @@ impl MultiArmController {
             o.sigma_min = a.report.sigma_min;
             o.dls_damping = a.report.damping;
             o.near_singular = a.report.near_singular;
+            o.disturbance.copy_from_slice(a.observer.estimate.as_slice());
         }
         out.object_measured = self.object_measured;
         out.object_desired = self.object_desired;
@@ -1559,6 +1610,13 @@ impl MultiArmController {
             w.bool(a.report.near_singular);
             w.vec6(&self.wrenches[k]);
             w.vec6(&self.internal[k]);
+            let o = &a.observer;
+            for v in [&o.estimate, &o.velocity_prev, &o.balance_prev] {
+                for x in v.iter() {
+                    w.f64(*x);
+                }
+            }
+            w.bool(o.primed);
         }
         let mut flat = Vec::new();
         self.params.flatten(&mut flat);
@@ -1661,6 +1719,13 @@ impl MultiArmController {
             a.report.near_singular = r.bool()?;
             next.wrenches[k] = r.vec6()?;
             next.internal[k] = r.vec6()?;
+            let o = &mut a.observer;
+            for v in [&mut o.estimate, &mut o.velocity_prev, &mut o.balance_prev] {
+                for x in v.iter_mut() {
+                    *x = r.f64()?;
+                }
+            }
+            o.primed = r.bool()?;
         }
         let len = r.u32()? as usize;
         let dofs: Vec<usize> = self.arms.iter().map(|a| a.model.nv).collect();
@@ -1689,7 +1754,7 @@ impl MultiArmController {
 }
 
 const STATE_MAGIC: &[u8] = b"TANDEM-MULTIARM\0";
-const STATE_VERSION: u32 = 2;
+const STATE_VERSION: u32 = 3;
 
 struct StateWriter<'a> {
     out: &'a mut Vec<u8>,

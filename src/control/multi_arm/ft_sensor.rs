@@ -112,12 +112,15 @@ impl FtSensor {
         self.initialised = true;
     }
 
+    /// s (u − b): the reading with the bias removed and the sign applied, unfiltered.
+    pub fn corrected(&self, raw: &Vec6) -> Vec6 {
+        let u = raw - self.params.bias;
+        if self.params.negate { -u } else { u }
+    }
+
     /// y ← y + g (s (u − b) − y): bias removal, sign, exact first-order low-pass; returns y.
     pub fn filter(&mut self, raw: &Vec6) -> Vec6 {
-        let mut u = raw - self.params.bias;
-        if self.params.negate {
-            u = -u;
-        }
+        let u = self.corrected(raw);
         if !self.initialised {
             self.filtered = u;
             self.initialised = true;

@@ -177,6 +177,29 @@ impl<const N: usize> Kernel<N> {
         ))
     }
 
+    /// y = M x from the lower triangle of the last `evaluate`, (n).
+    fn mass_times(&self, x: &[f64], y: &mut [f64]) {
+        let (n, m) = (self.nv(), &self.arm.mass);
+        for i in 0..n {
+            let mut s = 0.0;
+            for j in 0..n {
+                s += if j <= i { m[i][j] } else { m[j][i] } * x[j];
+            }
+            y[i] = s;
+        }
+    }
+
+    /// out = τ − (C q̇ + g) − Jᵀ h at the last `evaluate` (the observer's torque balance), (n).
+    fn balance(&self, tau: &[f64], wrench: &Vec6, out: &mut [f64]) {
+        for i in 0..self.nv() {
+            let mut s = tau[i] - self.arm.nle[i];
+            for r in 0..6 {
+                s -= self.jac[r][i] * wrench[r];
+            }
+            out[i] = s;
+        }
+    }
+
     /// `evaluate` of lane `k` of `pair` (computed and factored): copies into this kernel what
     /// `evaluate` leaves for the readers and `torque` (body poses, M, L, C q̇ + g, g), then Σ_k's
     /// pose; J, twist and J̇q̇ come from the pair at both lanes' points (`point`, `jac`).
@@ -192,13 +215,22 @@ impl<const N: usize> Kernel<N> {
     }
 
     /// What the readers take from lane `k` of `pair` when the pair also computes the torque:
-    /// g, the diagonal of M, Σ_k's and the sensor's poses.
+    /// g, the diagonal of M, Σ_k's and the sensor's poses; with `observer` also M and C q̇ + g.
     #[inline(always)]
-    fn load_lane_readers(&mut self, pair: &FixedArmPair<N>, k: usize) {
+    fn load_lane_readers(&mut self, pair: &FixedArmPair<N>, k: usize, observer: bool) {
         let arm = &mut *self.arm;
         for i in 0..N {
             arm.gravity_torque[i] = pair.gravity_torque[i].0[k];
             arm.mass[i][i] = pair.mass[i][i].0[k];
+        }
+        if observer {
+            // what `mass_times` and `balance` read besides J
+            for i in 0..N {
+                arm.nle[i] = pair.nle[i].0[k];
+                for j in 0..i {
+                    arm.mass[i][j] = pair.mass[i][j].0[k];
+                }
+            }
         }
         self.control_pose = self.control.on(pair.body_pose(k, self.control.body));
         self.sensor_pose = if self.sensor_is_control {
@@ -439,6 +471,16 @@ impl ArmKernel {
         })
     }
 
+    /// y = M x at the last `evaluate`, (n).
+    pub fn mass_times(&self, x: &[f64], y: &mut [f64]) {
+        dispatch!(self, k => k.mass_times(x, y))
+    }
+
+    /// out = τ − (C q̇ + g) − Jᵀ h at the last `evaluate`, h at Σ_k's origin, arm base frame, (n).
+    pub fn balance(&self, tau: &[f64], wrench: &Vec6, out: &mut [f64]) {
+        dispatch!(self, k => k.balance(tau, wrench, out))
+    }
+
     /// See [`Kernel::torque`].
     #[allow(clippy::too_many_arguments)]
     pub fn torque(
@@ -545,7 +587,8 @@ pub struct PairKernel<const N: usize> {
 
 impl<const N: usize> PairKernel<N> {
     /// Both lanes at (q[k], dq[k]); per lane Σ_k's pose, twist and J̇q̇, or the Cholesky failure.
-    /// With `lane_torque`, the kernels get only the readers' values (the torque follows in lanes).
+    /// With `lane_torque`, the kernels get only the readers' values (the torque follows in lanes),
+    /// and with `observer` also what the observer reads.
     #[inline(always)]
     fn evaluate(
         &mut self,
@@ -553,6 +596,7 @@ impl<const N: usize> PairKernel<N> {
         q: [&[f64]; 2],
         dq: [&[f64]; 2],
         lane_torque: bool,
+        observer: bool,
     ) -> [Result<(Pose, Vec6, Vec6), NotPositiveDefinite>; 2] {
         let pair = &mut *self.pair;
         pair.compute(q, dq);
@@ -560,8 +604,8 @@ impl<const N: usize> PairKernel<N> {
         let [a, b] = kernels;
         self.pending = lane_torque && status[0].is_ok() && status[1].is_ok();
         if self.pending {
-            a.load_lane_readers(pair, 0);
-            b.load_lane_readers(pair, 1);
+            a.load_lane_readers(pair, 0, observer);
+            b.load_lane_readers(pair, 1, observer);
         } else {
             a.load_lane(pair, 0);
             b.load_lane(pair, 1);
@@ -572,7 +616,7 @@ impl<const N: usize> PairKernel<N> {
         let twist = pair.point_velocity(body, &point);
         let bias = pair.point_bias_acceleration(body, &point);
         let poses = [a.control_pose, b.control_pose];
-        if !self.pending {
+        if !self.pending || observer {
             a.load_lane_jacobian(&self.jac, 0);
             b.load_lane_jacobian(&self.jac, 1);
         }
@@ -837,7 +881,8 @@ impl LanePair {
     /// the kernels must be the pair's (`new`). With `lane_torque` the kernels receive only what
     /// `sensor_pose`, `gravity_torque` and `mass_diagonal` read, and the arms' torques must then
     /// come from [`LanePair::torque`] (which loads the rest where it falls back to one arm at a
-    /// time); without, the kernels are complete (any torque path).
+    /// time); without, the kernels are complete (any torque path). With `observer` the kernels
+    /// always get what `ArmKernel::mass_times` and `ArmKernel::balance` read.
     pub fn evaluate(
         &mut self,
         kernels: [&mut ArmKernel; 2],
@@ -845,14 +890,15 @@ impl LanePair {
         q: [&[f64]; 2],
         dq: [&[f64]; 2],
         lane_torque: bool,
+        observer: bool,
         ee: [&mut EndEffectorState; 2],
     ) -> [Result<(), NotPositiveDefinite>; 2] {
-        let t = lane_torque;
+        let (t, o) = (lane_torque, observer);
         let [ea, eb] = ee;
         let [s0, s1] = match (self, kernels) {
-            (LanePair::J6(p), [ArmKernel::J6(a), ArmKernel::J6(b)]) => p.evaluate([a, b], q, dq, t),
-            (LanePair::J7(p), [ArmKernel::J7(a), ArmKernel::J7(b)]) => p.evaluate([a, b], q, dq, t),
-            (LanePair::J8(p), [ArmKernel::J8(a), ArmKernel::J8(b)]) => p.evaluate([a, b], q, dq, t),
+            (LanePair::J6(p), [ArmKernel::J6(a), ArmKernel::J6(b)]) => p.evaluate([a, b], q, dq, t, o),
+            (LanePair::J7(p), [ArmKernel::J7(a), ArmKernel::J7(b)]) => p.evaluate([a, b], q, dq, t, o),
+            (LanePair::J8(p), [ArmKernel::J8(a), ArmKernel::J8(b)]) => p.evaluate([a, b], q, dq, t, o),
             // not the pair's kernels: one at a time
             (_, [a, b]) => {
                 return [

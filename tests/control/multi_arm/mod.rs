@@ -10,6 +10,7 @@ mod helpers;
 mod impedance;
 mod inner_loop;
 mod kernel;
+mod observer;
 mod operating_point;
 mod orientation;
 mod plant;

@@ -28,6 +28,8 @@ pub struct Arm {
     pub wrench: Vec6,
     /// the same in the flange (sensor) frame
     pub sensor: Vec6,
+    /// viscous joint friction the controller does not model, N.m.s/rad (n, or empty for none)
+    pub viscous: Vec<f64>,
 }
 
 pub struct Plant {
@@ -96,6 +98,7 @@ impl Plant {
                 applied: DVector::zeros(n),
                 wrench: Vec6::zeros(),
                 sensor: Vec6::zeros(),
+                viscous: Vec::new(),
                 model,
             });
         }
@@ -173,7 +176,7 @@ impl Plant {
                     for r in 0..6 {
                         s += a.jac[(r, i)] * hb[r];
                     }
-                    a.applied[i] = tau[i] - s;
+                    a.applied[i] = tau[i] - s - a.viscous.get(i).map_or(0.0, |d| d * a.dq[i]);
                 }
                 let ddq = forward_dynamics(&a.model, &mut a.data, &a.q, &a.dq, a.applied.as_slice()).unwrap();
                 for i in 0..a.model.nv {
