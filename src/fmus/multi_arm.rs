@@ -177,6 +177,8 @@ struct GlobalVars {
     ii_stiffness_eps: Principal,
     torque_rate: Var<f64>,
     observer_bandwidth: Var<f64>,
+    /// impedance_limits.{position, velocity, angle, angular_velocity}
+    impedance_limits: [Var<f64>; 4],
     wrench_compensation: Var<bool>,
     internal_compensation: Var<i32>,
 }
@@ -359,6 +361,8 @@ impl MultiArmImpedanceFmu {
         ii.stiffness_eps = principal(g.ii_stiffness_eps);
         c.limits.torque_rate = v.get(g.torque_rate);
         c.observer.bandwidth = v.get(g.observer_bandwidth);
+        let il = &mut c.impedance_limits;
+        [il.position, il.velocity, il.angle, il.angular_velocity] = g.impedance_limits.map(|x| v.get(x));
         c.sensing.wrench_compensation = v.get(g.wrench_compensation);
         let ic = v.get(g.internal_compensation);
         c.sensing.internal_compensation = InternalCompensation::from_index(u8::try_from(ic).unwrap_or(u8::MAX))
@@ -444,6 +448,8 @@ impl MultiArmImpedanceFmu {
         p.internal_eps.stiffness = k("internal_impedance.stiffness_eps", g.ii_stiffness_eps)?;
         p.torque_rate = v.get(g.torque_rate);
         p.observer_bandwidth = v.get(g.observer_bandwidth);
+        let il = &mut p.impedance_limits;
+        [il.position, il.velocity, il.angle, il.angular_velocity] = g.impedance_limits.map(|x| v.get(x));
         p.wrench_compensation = v.get(g.wrench_compensation);
         for (a, av) in p.arms.iter_mut().zip(&self.arms) {
             a.torque_limits.copy_from_slice(v.slice(av.torque_limits));
@@ -1030,7 +1036,7 @@ impl Model for MultiArmImpedanceFmu {
             .description("rotation angle between the desired and the measured object frames")
             .add()?;
         let status = vars.integer("status").output().discrete().initial(Initial::Calculated)
-            .description("status bits: 1 fault active, 2 non-finite joint state, 4 joint state out of range, 8 invalid wrench, 16 invalid trajectory, 32 near singular, 64 torque saturated, 128 rate limited, 256 sensor frozen, 512 numerical failure, 1024 recovering, 2048 bad input shape").add()?;
+            .description("status bits: 1 fault active, 2 non-finite joint state, 4 joint state out of range, 8 invalid wrench, 16 invalid trajectory, 32 near singular, 64 torque saturated, 128 rate limited, 256 sensor frozen, 512 numerical failure, 1024 recovering, 2048 bad input shape, 4096 an impedance displacement at impedance_limits").add()?;
         let fault_phase = vars.integer("fault_phase").output().discrete().initial(Initial::Calculated)
             .description("fault policy phase: 0 normal, 1 hold the last torque, 2 ramp to the safe torque, 3 safe torque (gravity compensation and damping), 4 recovering").add()?;
 
@@ -1423,6 +1429,23 @@ impl Model for MultiArmImpedanceFmu {
             .unit("rad/s")
             .description(&format!("bandwidth K_O of the disturbance observer that estimates eq. 8's d-hat (model error and joint friction; the measured wrench is excluded); 0 = off - {TUNABLE}"))
             .add()?;
+        let il = &p.impedance_limits;
+        let mut impedance_limit = |s: &str, x: f64, unit: &str, d: &str| {
+            vars.real(&format!("impedance_limits.{s}"))
+                .parameter()
+                .tunable()
+                .start(x)
+                .min(0.0)
+                .unit(unit)
+                .description(&format!("largest {d} of the object and internal impedances' displacement from the desired frame (> 0, inf = no bound; status bit 4096 when it acts) - {TUNABLE}"))
+                .add()
+        };
+        let impedance_limits = [
+            impedance_limit("position", il.position, "m", "|delta p|")?,
+            impedance_limit("velocity", il.velocity, "m/s", "|d/dt delta p|")?,
+            impedance_limit("angle", il.angle, "rad", "rotation angle")?,
+            impedance_limit("angular_velocity", il.angular_velocity, "rad/s", "|delta omega|")?,
+        ];
         let wrench_compensation = vars
             .boolean("sensing.wrench_compensation")
             .parameter()
@@ -1497,6 +1520,7 @@ impl Model for MultiArmImpedanceFmu {
             ii_stiffness_eps,
             torque_rate,
             observer_bandwidth,
+            impedance_limits,
             wrench_compensation,
             internal_compensation,
         };

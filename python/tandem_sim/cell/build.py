@@ -8,7 +8,7 @@ rotational inertia α_ε J_e with α_ε = max(1.5, the largest ratio of the arms
 rotational inertia at the object to J_e), stiffness α_ε J_e,i (6 rad/s)², damping ratio 0.7 (object
 axes: the rotational impedance is referred to the reference frame); the
 internal impedance as in configs/MultiArmImpedance.toml; the disturbance observer (eq. 8's d̂) at
-ω_n / 3."""
+K_O = 0.2 / T for the control period T."""
 
 from __future__ import annotations
 
@@ -206,8 +206,8 @@ def controller_config(h: Home) -> dict:
                                "damping_eps": 20.0, "stiffness_eps": 20.0},
         "limits": {"torque_rate": 20000.0},
         "sensing": {"cutoff_hz": 50.0, "wrench_compensation": True, "internal_compensation": "with_internal_impedance"},
-        # eq. 8's d̂ at a third of the inner loops' bandwidth
-        "observer": {"bandwidth": wn / 3.0},
+        # eq. 8's d̂ at K_O T = 0.2 (200 rad/s at 1 ms): fast enough to cancel joint friction
+        "observer": {"bandwidth": 0.2 / cell.control_period},
         "trajectory": {"use_builtin": False, "start_time": 0.5, "start": "measured", "relative": True,
                        # four slots (held at the start) for a user's or verify's relative waypoints
                        "waypoints": [{"xyz": [0.0, 0.0, 0.0], "rpy": [0.0, 0.0, 0.0], "duration": 1.0}] * 4},

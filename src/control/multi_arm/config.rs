@@ -9,7 +9,7 @@
 // `!(x > 0.0)` is deliberate throughout: it also rejects NaN.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
-use super::impedance::{Impedance3, ObjectImpedanceParams};
+use super::impedance::{DisplacementLimits, Impedance3, ObjectImpedanceParams};
 use super::inner_loop::{InnerLoopGains, SingularityParams};
 use super::orientation::{Quaternion, stiffness_from_principal};
 use super::safety::FaultPolicy;
@@ -456,6 +456,59 @@ impl Default for SensingConfig {
     }
 }
 
+/// Bounds on the object and internal impedances' displacements and rates (`DisplacementLimits`).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ImpedanceLimitsConfig {
+    /// largest |Δp|, m
+    #[serde(default = "d_limit_position")]
+    pub position: f64,
+    /// largest |Δṗ|, m/s
+    #[serde(default = "d_limit_velocity")]
+    pub velocity: f64,
+    /// largest rotation of the displacement, rad
+    #[serde(default = "d_limit_angle")]
+    pub angle: f64,
+    /// largest |Δω|, rad/s
+    #[serde(default = "d_limit_angular_velocity")]
+    pub angular_velocity: f64,
+}
+
+fn d_limit_position() -> f64 {
+    0.1
+}
+fn d_limit_velocity() -> f64 {
+    0.5
+}
+fn d_limit_angle() -> f64 {
+    0.35
+}
+fn d_limit_angular_velocity() -> f64 {
+    2.0
+}
+
+impl Default for ImpedanceLimitsConfig {
+    fn default() -> Self {
+        Self {
+            position: d_limit_position(),
+            velocity: d_limit_velocity(),
+            angle: d_limit_angle(),
+            angular_velocity: d_limit_angular_velocity(),
+        }
+    }
+}
+
+impl ImpedanceLimitsConfig {
+    pub fn to_limits(&self) -> DisplacementLimits {
+        DisplacementLimits {
+            position: self.position,
+            velocity: self.velocity,
+            angle: self.angle,
+            angular_velocity: self.angular_velocity,
+        }
+    }
+}
+
 /// The disturbance observer of eq. (8)'s d̂ (`control::observer`).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -465,9 +518,11 @@ pub struct ObserverConfig {
     pub bandwidth: f64,
 }
 
-/// K_O of the default: a third of the shipped inner loops' 30 rad/s, so that the estimate stays
-/// below the motion loop it corrects.
-pub const DEFAULT_OBSERVER_BANDWIDTH: f64 = 10.0;
+/// K_O of the default, K_O T = 0.2 at the shipped 1 ms period: fast enough to cancel joint
+/// friction before it drives the object impedance into a stick-slip cycle (on MuJoCo with 0.5 N m
+/// of Coulomb friction per joint, 10 and 30 rad/s leave a growing 3-9 mm oscillation, 100 rad/s
+/// ±0.07 mm, 200 rad/s settles to 5e-5 mm), slow enough for the sampled loop.
+pub const DEFAULT_OBSERVER_BANDWIDTH: f64 = 200.0;
 /// Largest K_O accepted, rad/s.
 pub const MAX_OBSERVER_BANDWIDTH: f64 = 1000.0;
 
@@ -653,6 +708,8 @@ pub struct MultiArmConfig {
     pub sensing: SensingConfig,
     #[serde(default)]
     pub observer: ObserverConfig,
+    #[serde(default)]
+    pub impedance_limits: ImpedanceLimitsConfig,
     #[serde(default)]
     pub fault: FaultConfig,
     #[serde(default)]
@@ -894,6 +951,8 @@ pub struct MultiArmParams {
     pub wrench_compensation: bool,
     /// disturbance-observer bandwidth K_O, rad/s (0 = off: d̂ = 0)
     pub observer_bandwidth: f64,
+    /// bounds on the object and internal impedances' displacements
+    pub impedance_limits: DisplacementLimits,
     pub fault: FaultPolicy,
     pub arms: Vec<ArmParams>,
 }
@@ -933,6 +992,17 @@ impl MultiArmParams {
                 self.observer_bandwidth,
                 &format!("in [0, {MAX_OBSERVER_BANDWIDTH}] rad/s"),
             ));
+        }
+        let l = &self.impedance_limits;
+        for (name, x) in [
+            ("impedance_limits.position", l.position),
+            ("impedance_limits.velocity", l.velocity),
+            ("impedance_limits.angle", l.angle),
+            ("impedance_limits.angular_velocity", l.angular_velocity),
+        ] {
+            if !(x > 0.0) {
+                return Err(invalid(name, x, "> 0 (inf = no bound)"));
+            }
         }
         if !(self.torque_rate > 0.0) {
             return Err(invalid(
@@ -1019,6 +1089,8 @@ impl MultiArmParams {
         out.push(self.torque_rate);
         out.push(if self.wrench_compensation { 1.0 } else { 0.0 });
         out.push(self.observer_bandwidth);
+        let l = &self.impedance_limits;
+        out.extend([l.position, l.velocity, l.angle, l.angular_velocity]);
         let f = &self.fault;
         out.extend([
             f.hold_periods as f64,
@@ -1043,7 +1115,7 @@ impl MultiArmParams {
 
     /// Number of values `flatten` writes for these arm sizes.
     pub fn flat_len(dofs: &[usize]) -> usize {
-        4 * 9 + 2 + 1 + 9 + 2 + 4 * 9 + 6 * 9 + 3 + 9 + dofs.iter().map(|n| 4 * n + 8).sum::<usize>()
+        4 * 9 + 2 + 1 + 9 + 2 + 4 * 9 + 6 * 9 + 7 + 9 + dofs.iter().map(|n| 4 * n + 8).sum::<usize>()
     }
 
     /// The inverse of `flatten` into `self` (whose arm sizes give the layout); no validation.
@@ -1083,6 +1155,11 @@ impl MultiArmParams {
         self.torque_rate = next();
         self.wrench_compensation = next() != 0.0;
         self.observer_bandwidth = next();
+        let l = &mut self.impedance_limits;
+        l.position = next();
+        l.velocity = next();
+        l.angle = next();
+        l.angular_velocity = next();
         let to_u32 = |x: f64| {
             if x.is_finite() && x >= 0.0 && x <= u32::MAX as f64 {
                 Some(x as u32)

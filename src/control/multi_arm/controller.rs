@@ -235,6 +235,8 @@ pub struct MultiArmController {
     /// the lane pairs also compute the inner-loop torques in lanes (off: one arm at a time after
     /// the pair's evaluation, for comparisons)
     lane_torque: bool,
+    /// controller-wide warnings already logged (status bits)
+    warned: u32,
     /// per arm, whether its lane pair evaluated it in this step (the state is then in `Arm::ee`)
     /// and with what outcome (N)
     evaluated: Vec<Option<Result<(), NotPositiveDefinite>>>,
@@ -420,6 +422,7 @@ impl MultiArmController {
             torque_rate: config.limits.torque_rate,
             wrench_compensation: config.sensing.wrench_compensation,
             observer_bandwidth: config.observer.bandwidth,
+            impedance_limits: config.impedance_limits.to_limits(),
             fault: config.fault.to_policy(),
             arms: arm_params,
         };
@@ -436,9 +439,10 @@ impl MultiArmController {
             value: format!("{:?}", config.arms.iter().map(|a| a.stick).collect::<Vec<_>>()),
             bound: m,
         })?;
-        let object_imp = ObjectImpedance::new(params.object, dt).ok_or_else(|| {
+        let mut object_imp = ObjectImpedance::new(params.object, dt).ok_or_else(|| {
             super::config::invalid("object_impedance", "(α − 1) m_e, J_e", "an invertible reference mass")
         })?;
+        object_imp.imp.limits = params.impedance_limits;
 
         let mut arms = Vec::with_capacity(models.len());
         for (k, model) in models.into_iter().enumerate() {
@@ -465,8 +469,9 @@ impl MultiArmController {
                 null_space,
                 params.singularity,
             );
-            let internal = InternalImpedance::new(params.internal_p, params.internal_eps, dt)
+            let mut internal = InternalImpedance::new(params.internal_p, params.internal_eps, dt)
                 .ok_or_else(|| super::config::invalid("internal_impedance", "M_pI, M_εI", "invertible"))?;
+            internal.imp.limits = params.impedance_limits;
             let lower = model.joints.iter().map(|j| j.limits.lower).collect();
             let upper = model.joints.iter().map(|j| j.limits.upper).collect();
             let vmax = model.joints.iter().map(|j| j.limits.velocity).collect();
@@ -579,6 +584,7 @@ impl MultiArmController {
             use_lane_pairs: true,
             lane_torque: true,
             evaluated: vec![None; n_arms],
+            warned: 0,
         })
     }
 
@@ -743,8 +749,10 @@ impl MultiArmController {
             internals.push(i);
         }
         self.object_imp = object_imp;
+        self.object_imp.imp.limits = params.impedance_limits;
         for ((a, p), internal) in self.arms.iter_mut().zip(&params.arms).zip(internals) {
             a.internal = internal;
+            a.internal.imp.limits = params.impedance_limits;
             a.inner.gains = params.gains.rotated(&a.base.rot);
             a.inner.singularity = params.singularity;
             a.inner.null_space.stiffness.copy_from(&p.null_stiffness);
@@ -817,6 +825,7 @@ impl MultiArmController {
         self.object_reference = Motion::default();
         self.object_wrench = Vec6::zeros();
         self.messages.clear();
+        self.warned = 0;
     }
 
     /// One control period: torques, status and diagnostics into `out` (allocation-free);
@@ -1319,6 +1328,10 @@ impl MultiArmController {
             (desired, desired.quat.to_rotation_matrix())
         };
         self.object_reference = obj_ref;
+        if self.mode.uses_object_impedance() && self.object_imp.imp.limited {
+            warnings |= status::IMPEDANCE_LIMITED;
+            self.warn_once(status::IMPEDANCE_LIMITED, "the object impedance's displacement reached impedance_limits");
+        }
 
         // arm by arm; a lane pair's two torques together (arm k + 1's reference is computed before
         // arm k's torque, which does not read it, and undone if arm k fails)
@@ -1368,8 +1381,23 @@ impl MultiArmController {
             self.arm_torque_done(k + 1, r1.unwrap_or(Err(InnerLoopFailure)), rep1, &mut warnings)?;
             k += 2;
         }
+        if self.mode.uses_internal_impedance() {
+            if self.arms.iter().any(|a| a.internal.imp.limited) {
+                warnings |= status::IMPEDANCE_LIMITED;
+                self.warn_once(status::IMPEDANCE_LIMITED, "an internal impedance's displacement reached impedance_limits");
+            }
+        }
         self.control_started = true;
         Ok(warnings)
+    }
+
+    /// Logs `what` once for the controller's lifetime (until `reset`) under the status bit `bit`.
+    fn warn_once(&mut self, bit: u32, what: &str) {
+        if self.warned & bit == 0 {
+            self.warned |= bit;
+            self.messages.new_line();
+            let _ = write!(self.messages, "multi-arm controller: {what}; reported once");
+        }
     }
 
     /// Arm k's part of step 7 before its torque: Σ_kr (internal impedance, eq. 28) or the
@@ -1556,6 +1584,7 @@ impl MultiArmController {
         w.u64(self.fault.periods);
         w.u64(self.fault.valid_streak);
         w.u32(self.fault.cause);
+        w.u32(self.warned);
         w.opt_quat(&self.desired_memory);
         w.opt_quat(&self.object_memory);
         w.imp(&self.object_imp.imp.state);
@@ -1664,6 +1693,7 @@ impl MultiArmController {
         next.fault.periods = r.u64()?;
         next.fault.valid_streak = r.u64()?;
         next.fault.cause = r.u32()?;
+        next.warned = r.u32()?;
         next.desired_memory = r.opt_quat()?;
         next.object_memory = r.opt_quat()?;
         next.object_imp.imp.state = r.imp()?;

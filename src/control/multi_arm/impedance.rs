@@ -232,6 +232,52 @@ pub struct ImpedanceState {
     pub dw_dot: Vec3,
 }
 
+impl ImpedanceState {
+    /// Projects the state into `limits`: a displacement beyond its bound is scaled back onto it and
+    /// loses the outward part of its rate, a rate beyond its bound is scaled back. Returns whether
+    /// a bound acted.
+    pub fn clamp(&mut self, limits: &DisplacementLimits) -> bool {
+        let mut acted = false;
+        let n = self.dp.norm();
+        if n > limits.position {
+            let u = self.dp / n;
+            self.dp = u * limits.position;
+            let out = self.dp_dot.dot(&u);
+            if out > 0.0 {
+                self.dp_dot -= u * out;
+            }
+            acted = true;
+        }
+        let v = self.dp_dot.norm();
+        if v > limits.velocity {
+            self.dp_dot *= limits.velocity / v;
+            acted = true;
+        }
+        // the rotation the short way (Q and −Q are one rotation; the state keeps its sign)
+        let (eta, s) = (self.q_dr.eta, self.q_dr.eps.norm());
+        let angle = 2.0 * s.atan2(eta.abs());
+        if angle > limits.angle {
+            let axis = self.q_dr.eps / s;
+            let (sin, cos) = (0.5 * limits.angle).sin_cos();
+            let sign = if eta < 0.0 { -1.0 } else { 1.0 };
+            self.q_dr = Quaternion::new(sign * cos, axis * sin);
+            // the direction in which the short-way angle grows
+            let u = axis * sign;
+            let out = self.dw.dot(&u);
+            if out > 0.0 {
+                self.dw -= u * out;
+            }
+            acted = true;
+        }
+        let w = self.dw.norm();
+        if w > limits.angular_velocity {
+            self.dw *= limits.angular_velocity / w;
+            acted = true;
+        }
+        acted
+    }
+}
+
 impl Default for ImpedanceState {
     fn default() -> Self {
         let z = Vec3::zeros();
@@ -246,6 +292,29 @@ impl Default for ImpedanceState {
     }
 }
 
+/// Bounds on an impedance's displacement of Σ_r from Σ_d and on its rates (∞ = none): whatever
+/// the measured wrench (a sensor tare error, a stuck contact), the reference stays within them.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DisplacementLimits {
+    /// largest |Δp_dr|, m
+    pub position: f64,
+    /// largest |Δṗ_dr|, m/s
+    pub velocity: f64,
+    /// largest rotation angle of Q_dr, rad
+    pub angle: f64,
+    /// largest |Δʳω_dr|, rad/s
+    pub angular_velocity: f64,
+}
+
+impl DisplacementLimits {
+    pub const NONE: Self = Self {
+        position: f64::INFINITY,
+        velocity: f64::INFINITY,
+        angle: f64::INFINITY,
+        angular_velocity: f64::INFINITY,
+    };
+}
+
 /// A 6-DOF impedance in displacement form (eqs. 14-15 with Σ_d given and Σ_r unknown).
 #[derive(Clone, Debug)]
 pub struct SixDofImpedance {
@@ -254,6 +323,10 @@ pub struct SixDofImpedance {
     zoh_t: ZohDiscretisation,
     zoh_r: ZohDiscretisation,
     pub state: ImpedanceState,
+    /// bounds applied after every `advance`
+    pub limits: DisplacementLimits,
+    /// a bound acted at the last `advance`
+    pub limited: bool,
     /// K'ε_dr at the Q_dr whose bits are `spring_at` (a step starts from the state at which the
     /// last one set the accelerations, so its first K'ε is that one), referred to Σ_r (3)
     spring: Vec3,
@@ -276,6 +349,8 @@ impl SixDofImpedance {
             translational,
             rotational,
             state: ImpedanceState::default(),
+            limits: DisplacementLimits::NONE,
+            limited: false,
             spring: Vec3::zeros(),
             spring_at: None,
         })
@@ -291,6 +366,8 @@ impl SixDofImpedance {
             translational,
             rotational,
             state: self.state,
+            limits: self.limits,
+            limited: self.limited,
             spring: Vec3::zeros(),
             spring_at: None,
         };
@@ -334,6 +411,7 @@ impl SixDofImpedance {
             .mul(&s.q_dr)
             .renormalized();
         s.dw = dw;
+        self.limited = self.state.clamp(&self.limits);
         self.refresh_accelerations(u_p, u_eps);
     }
 

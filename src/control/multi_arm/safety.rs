@@ -56,12 +56,14 @@ pub mod status {
 
     /// the inputs have the wrong number of arms or joints
     pub const BAD_INPUT_SHAPE: u32 = 1 << 11;
+    /// an impedance's displacement or its rate reached its bound (`impedance_limits`)
+    pub const IMPEDANCE_LIMITED: u32 = 1 << 12;
 
     /// Bits that are faults (they trigger the fault policy); the others are warnings.
     pub const FAULT_CAUSES: u32 =
         NONFINITE_STATE | STATE_OUT_OF_RANGE | INVALID_WRENCH | INVALID_TRAJECTORY | NUMERICAL | BAD_INPUT_SHAPE;
     /// Bits that are warnings (reported, the control law keeps running).
-    pub const WARNINGS: u32 = NEAR_SINGULAR | TORQUE_SATURATED | SENSOR_FROZEN;
+    pub const WARNINGS: u32 = NEAR_SINGULAR | TORQUE_SATURATED | SENSOR_FROZEN | IMPEDANCE_LIMITED;
 }
 
 /// How the controller reacts to invalid inputs, and what counts as invalid.

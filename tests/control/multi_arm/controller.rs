@@ -28,6 +28,8 @@ pub struct Run {
     pub max_tau_step: f64,
     pub max_tau_step_at: usize,
     pub statuses: Vec<StepStatus>,
+    /// OR of the status bits of every step
+    pub status_bits: u32,
 }
 
 /// Runs the controller against the plant for `seconds`; `each` may perturb the plant per step.
@@ -42,6 +44,7 @@ pub fn run(cfg: &MultiArmConfig, plant: &mut Plant, seconds: f64, mut each: impl
     plant.write_inputs(&mut inputs);
     for n in 0..steps {
         let st = ctrl.step(&inputs, &mut out);
+        r.status_bits |= out.status;
         if !r.statuses.contains(&st) {
             r.statuses.push(st);
         }
@@ -182,7 +185,7 @@ fn closed_loop_free_space_all_modes() {
             r.final_measured_pos_error < 1e-6 && r.final_measured_angle_deg < 1e-3,
             "{mode:?}: {r:?}"
         );
-        assert_eq!(r.statuses, vec![StepStatus::Ok]);
+        assert_eq!(r.statuses, vec![StepStatus::Ok], "{mode:?}: status bits {}", r.status_bits);
     }
 }
 

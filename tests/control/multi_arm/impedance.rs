@@ -3,7 +3,7 @@
 
 use super::helpers::Rng;
 use tandem::control::multi_arm::impedance::{
-    Impedance3, ObjectImpedance, ObjectImpedanceParams, SixDofImpedance, ZohDiscretisation,
+    DisplacementLimits, Impedance3, ObjectImpedance, ObjectImpedanceParams, SixDofImpedance, ZohDiscretisation,
 };
 use tandem::control::multi_arm::motion::Motion;
 use tandem::control::multi_arm::orientation::{Quaternion, stiffness_from_principal};
@@ -442,4 +442,59 @@ fn zoh_per_axis_products_equal_the_full_products() {
     coupled.stiffness[(0, 1)] = 50.0;
     coupled.stiffness[(1, 0)] = 50.0;
     assert!(!ZohDiscretisation::new(&coupled, dt).unwrap().is_decoupled());
+}
+
+/// A constant input that would displace the reference 0.2 m and 1.6 rad (a sensor tare error
+/// against the stiffness): with the bounds, |Δp| and the rotation angle stop at them, the rates
+/// never exceed theirs, `limited` is set; without, the displacement reaches u/K. Both signs of
+/// the state's quaternion (Q and −Q are one rotation) give the same bounded rotation.
+#[test]
+fn displacement_limits_bound_the_reference() {
+    let t = Impedance3 {
+        mass: Mat3::identity() * 2.0,
+        damping: Mat3::identity() * 40.0,
+        stiffness: Mat3::identity() * 100.0,
+    };
+    let r = Impedance3 {
+        mass: Mat3::identity() * 0.1,
+        damping: Mat3::identity() * 2.0,
+        stiffness: Mat3::identity() * 10.0,
+    };
+    let limits = DisplacementLimits {
+        position: 0.1,
+        velocity: 0.3,
+        angle: 0.5,
+        angular_velocity: 1.5,
+    };
+    let (u_p, u_eps) = (Vec3::new(12.0, 16.0, 0.0), Vec3::new(0.0, 0.0, 8.0));
+    let free = {
+        let mut imp = SixDofImpedance::new(t, r, 1e-3).unwrap();
+        for _ in 0..4000 {
+            imp.advance(&u_p, &u_eps);
+        }
+        imp
+    };
+    assert!((free.state.dp.norm() - 0.2).abs() < 1e-4 && !free.limited, "{:?}", free.state.dp);
+    for flipped in [false, true] {
+        let mut imp = SixDofImpedance::new(t, r, 1e-3).unwrap();
+        imp.limits = limits;
+        if flipped {
+            imp.state.q_dr = imp.state.q_dr.negated();
+        }
+        let (mut peak_v, mut peak_w, mut acted) = (0.0f64, 0.0f64, false);
+        for _ in 0..4000 {
+            imp.advance(&u_p, &u_eps);
+            peak_v = peak_v.max(imp.state.dp_dot.norm());
+            peak_w = peak_w.max(imp.state.dw.norm());
+            acted |= imp.limited;
+        }
+        let s = &imp.state;
+        let angle = 2.0 * s.q_dr.eps.norm().atan2(s.q_dr.eta.abs());
+        assert!(acted && imp.limited, "flipped {flipped}");
+        assert!((s.dp.norm() - 0.1).abs() < 1e-12, "{:?}", s.dp);
+        // the displacement stays along the input's direction
+        assert!((s.dp.normalize() - u_p.normalize()).norm() < 1e-9, "{:?}", s.dp);
+        assert!((angle - 0.5).abs() < 1e-12, "flipped {flipped}: {angle}");
+        assert!(peak_v <= 0.3 + 1e-12 && peak_w <= 1.5 + 1e-12, "{peak_v} {peak_w}");
+    }
 }

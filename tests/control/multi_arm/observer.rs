@@ -35,9 +35,9 @@ fn lift_run(bandwidth: f64, perturbed: bool) -> super::controller::Run {
 #[test]
 fn observer_removes_link_and_friction_error() {
     let exact = lift_run(0.0, false);
-    let exact_on = lift_run(10.0, false);
+    let exact_on = lift_run(200.0, false);
     let off = lift_run(0.0, true);
-    let on = lift_run(10.0, true);
+    let on = lift_run(200.0, true);
     println!(
         "box error: exact model {:.2e} m / {:.1e} deg (observer on {:.2e} m / {:.1e} deg); perturbed, observer off {:.2e} m / {:.2e} deg, on {:.2e} m / {:.1e} deg",
         exact.final_pos_error,
