@@ -32,6 +32,10 @@ def verified(request):
     return verify(REPO / "cells" / f"{request.param}.toml")
 
 
+def _scenario(report, name):
+    return next(s for s in report["scenarios"] if s["name"] == name)
+
+
 def _check(report, scenario, figure):
     s = next(s for s in report["scenarios"] if s["name"] == scenario)
     return next(c for c in s["checks"] if c["figure"].startswith(figure))
@@ -44,10 +48,15 @@ def test_cell_verifies(verified):
     assert names == {"free_space", "grasp_error", "contact", "external_wrench", "large_rotation", "mass_error",
                      "perturbed_plant"}
     # the perturbed plant with the observer off is reported beside the checks: finite and nonzero
-    baseline = next(s for s in verified["scenarios"] if s["name"] == "perturbed_plant")["baseline"]
+    baseline = _scenario(verified, "perturbed_plant")["baseline"]
     assert all(np.isfinite(v) and v > 0 for k, v in baseline.items() if k != "status_bits"), baseline
-    if verified["cell"] == "dual_iiwa14":  # the README's figures with the observer off
-        assert abs(baseline["static_position_error_mm"] - 5.5) < 0.1 and abs(baseline["static_orientation_error_deg"] - 0.68) < 0.01
+    if verified["cell"] == "dual_iiwa14":  # the README's figures, with the observer and without
+        checks = {c["figure"]: c["value"] for c in _scenario(verified, "perturbed_plant")["checks"]}
+        assert checks["static position error, observer on"] < 1e-4, checks  # 4.6e-5 mm
+        assert checks["static orientation error, observer on"] < 2e-5, checks  # 9.5e-6 deg
+        assert checks["steady internal force, observer on"] < 3e-4, checks  # 1.1e-4 N
+        assert abs(checks["steady contact force, observer on"] - 22.7375) < 2e-3, checks
+        assert 10.0 < baseline["peak_position_error_mm"] < 11.5, baseline  # 10.7 mm
     # the acceptance tolerances, read back from the report (each check compares MuJoCo with its prediction)
     for figure, tol in (("final position error", 0.01), ("final orientation error", 0.01)):
         c = _check(verified, "free_space", figure)

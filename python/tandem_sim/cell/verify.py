@@ -447,9 +447,11 @@ def perturbed_plant(c: Context) -> Scenario:
             s.notes.append(f"link factors {min(factors.values()):.3f}..{max(factors.values()):.3f} (seed {PERTURB_SEED})")
         else:
             bits = int(np.bitwise_or.reduce(rec["status"]))
+            peak = float(np.max(np.linalg.norm(rec["pos"] - goal[0], axis=1)))
             s.baseline.update({"static_position_error_mm": e_p * 1e3, "static_orientation_error_deg": e_r,
-                               "steady_internal_force_N": f_int, "status_bits": bits})
-            s.notes.append(f"observer off: static pose error {e_p * 1e3:.3f} mm, {e_r:.4f} deg; steady internal "
+                               "peak_position_error_mm": peak * 1e3, "steady_internal_force_N": f_int,
+                               "status_bits": bits})
+            s.notes.append(f"observer off: pose error at the end {e_p * 1e3:.3f} mm, {e_r:.4f} deg (peak {peak * 1e3:.2f} mm); internal "
                            f"force {f_int:.2f} N; status bits {bits}")
     if c.h.geo.surface is not None:
         steady, pred, rec = _contact_run(c, perturb=True)

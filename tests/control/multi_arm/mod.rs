@@ -16,3 +16,4 @@ mod orientation;
 mod plant;
 mod safety;
 mod trajectory;
+mod tuning;
