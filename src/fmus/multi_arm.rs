@@ -176,6 +176,7 @@ struct GlobalVars {
     ii_damping_eps: VarVec<f64>,
     ii_stiffness_eps: Principal,
     torque_rate: Var<f64>,
+    parameter_time_constant: Var<f64>,
     observer_bandwidth: Var<f64>,
     /// impedance_limits.{position, velocity, angle, angular_velocity}
     impedance_limits: [Var<f64>; 4],
@@ -360,6 +361,7 @@ impl MultiArmImpedanceFmu {
         ii.damping_eps = full(g.ii_damping_eps);
         ii.stiffness_eps = principal(g.ii_stiffness_eps);
         c.limits.torque_rate = v.get(g.torque_rate);
+        c.limits.parameter_time_constant = v.get(g.parameter_time_constant);
         c.observer.bandwidth = v.get(g.observer_bandwidth);
         let il = &mut c.impedance_limits;
         [il.position, il.velocity, il.angle, il.angular_velocity] = g.impedance_limits.map(|x| v.get(x));
@@ -447,6 +449,7 @@ impl MultiArmImpedanceFmu {
         p.internal_eps.damping = m(g.ii_damping_eps);
         p.internal_eps.stiffness = k("internal_impedance.stiffness_eps", g.ii_stiffness_eps)?;
         p.torque_rate = v.get(g.torque_rate);
+        p.parameter_time_constant = v.get(g.parameter_time_constant);
         p.observer_bandwidth = v.get(g.observer_bandwidth);
         let il = &mut p.impedance_limits;
         [il.position, il.velocity, il.angle, il.angular_velocity] = g.impedance_limits.map(|x| v.get(x));
@@ -1419,6 +1422,16 @@ impl Model for MultiArmImpedanceFmu {
             "N.m/s",
             "torque-rate limit per joint (> 0; inf = off)",
         )?;
+        let parameter_time_constant = vars
+            .real("limits.parameter_time_constant")
+            .parameter()
+            .tunable()
+            .start(p.parameter_time_constant)
+            .min(0.0)
+            .max(60.0)
+            .unit("s")
+            .description(&format!("time constant of the first-order filter through which the gains and impedances (inner loop, object and internal impedance, null-space stiffness and damping) move to a value set while stepping, so that the torque does not jump; limits, switches, bias and posture take effect at once; 0 = immediate - {TUNABLE}"))
+            .add()?;
         let observer_bandwidth = vars
             .real("observer.bandwidth")
             .parameter()
@@ -1519,6 +1532,7 @@ impl Model for MultiArmImpedanceFmu {
             ii_damping_eps,
             ii_stiffness_eps,
             torque_rate,
+            parameter_time_constant,
             observer_bandwidth,
             impedance_limits,
             wrench_compensation,

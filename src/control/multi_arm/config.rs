@@ -363,6 +363,14 @@ pub struct LimitsConfig {
     /// torque-rate limit, N.m/s (inf = off)
     #[serde(default = "default_torque_rate")]
     pub torque_rate: f64,
+    /// time constant of the filter through which the gains and impedances move to a value set
+    /// while stepping, s (0 = immediate; `tuning`)
+    #[serde(default = "default_parameter_time_constant")]
+    pub parameter_time_constant: f64,
+}
+
+fn default_parameter_time_constant() -> f64 {
+    0.05
 }
 
 fn default_torque_rate() -> f64 {
@@ -373,6 +381,7 @@ impl Default for LimitsConfig {
     fn default() -> Self {
         Self {
             torque_rate: default_torque_rate(),
+            parameter_time_constant: default_parameter_time_constant(),
         }
     }
 }
@@ -951,6 +960,9 @@ pub struct MultiArmParams {
     pub wrench_compensation: bool,
     /// disturbance-observer bandwidth K_O, rad/s (0 = off: d̂ = 0)
     pub observer_bandwidth: f64,
+    /// time constant of the gains' and impedances' filter after a change while stepping, s
+    /// (0 = immediate)
+    pub parameter_time_constant: f64,
     /// bounds on the object and internal impedances' displacements
     pub impedance_limits: DisplacementLimits,
     pub fault: FaultPolicy,
@@ -991,6 +1003,13 @@ impl MultiArmParams {
                 "observer.bandwidth",
                 self.observer_bandwidth,
                 &format!("in [0, {MAX_OBSERVER_BANDWIDTH}] rad/s"),
+            ));
+        }
+        if !(self.parameter_time_constant >= 0.0 && self.parameter_time_constant <= 60.0) {
+            return Err(invalid(
+                "limits.parameter_time_constant",
+                self.parameter_time_constant,
+                "in [0, 60] s",
             ));
         }
         let l = &self.impedance_limits;
@@ -1089,6 +1108,7 @@ impl MultiArmParams {
         out.push(self.torque_rate);
         out.push(if self.wrench_compensation { 1.0 } else { 0.0 });
         out.push(self.observer_bandwidth);
+        out.push(self.parameter_time_constant);
         let l = &self.impedance_limits;
         out.extend([l.position, l.velocity, l.angle, l.angular_velocity]);
         let f = &self.fault;
@@ -1115,7 +1135,7 @@ impl MultiArmParams {
 
     /// Number of values `flatten` writes for these arm sizes.
     pub fn flat_len(dofs: &[usize]) -> usize {
-        4 * 9 + 2 + 1 + 9 + 2 + 4 * 9 + 6 * 9 + 7 + 9 + dofs.iter().map(|n| 4 * n + 8).sum::<usize>()
+        4 * 9 + 2 + 1 + 9 + 2 + 4 * 9 + 6 * 9 + 8 + 9 + dofs.iter().map(|n| 4 * n + 8).sum::<usize>()
     }
 
     /// The inverse of `flatten` into `self` (whose arm sizes give the layout); no validation.
@@ -1155,6 +1175,7 @@ impl MultiArmParams {
         self.torque_rate = next();
         self.wrench_compensation = next() != 0.0;
         self.observer_bandwidth = next();
+        self.parameter_time_constant = next();
         let l = &mut self.impedance_limits;
         l.position = next();
         l.velocity = next();

@@ -28,6 +28,7 @@ use super::motion::Motion;
 use super::orientation::Quaternion;
 use super::safety::{FaultEvent, FaultPhase, FaultPolicy, FaultState, MessageBuffer, TorqueLimits, status};
 use super::trajectory::{PiecewiseTrajectory, Waypoint};
+use super::tuning;
 use crate::control::observer::DisturbanceObserver;
 use crate::dynamics::fixed::NotPositiveDefinite;
 use crate::dynamics::spatial::{Mat3, Pose, Vec3, Vec6, rotate6};
@@ -237,6 +238,9 @@ pub struct MultiArmController {
     lane_torque: bool,
     /// controller-wide warnings already logged (status bits)
     warned: u32,
+    /// the parameters last set; `params` moves to them while `blending` (`tuning`)
+    target_params: MultiArmParams,
+    blending: bool,
     /// per arm, whether its lane pair evaluated it in this step (the state is then in `Arm::ee`)
     /// and with what outcome (N)
     evaluated: Vec<Option<Result<(), NotPositiveDefinite>>>,
@@ -422,6 +426,7 @@ impl MultiArmController {
             torque_rate: config.limits.torque_rate,
             wrench_compensation: config.sensing.wrench_compensation,
             observer_bandwidth: config.observer.bandwidth,
+            parameter_time_constant: config.limits.parameter_time_constant,
             impedance_limits: config.impedance_limits.to_limits(),
             fault: config.fault.to_policy(),
             arms: arm_params,
@@ -556,6 +561,7 @@ impl MultiArmController {
         Ok(Self {
             config: config.clone(),
             initial_params: params.clone(),
+            target_params: params.clone(),
             params,
             dt,
             mode: config.mode,
@@ -585,6 +591,7 @@ impl MultiArmController {
             lane_torque: true,
             evaluated: vec![None; n_arms],
             warned: 0,
+            blending: false,
         })
     }
 
@@ -731,8 +738,51 @@ impl MultiArmController {
     }
 
     /// Validates `params` and puts them in force; on error the parameters in force are kept.
-    /// Allocates (outside the step).
+    /// Once control has started and with `parameter_time_constant` > 0 the gains and impedances
+    /// move to the new values through the filter of `tuning` (the rest at once). Allocates
+    /// (outside the step).
     pub fn apply_params(&mut self, params: &MultiArmParams) -> Result<(), ConfigError> {
+        let smooth = self.control_started && params.parameter_time_constant > 0.0;
+        if !smooth {
+            self.apply_now(params)?;
+            self.target_params = params.clone();
+            self.blending = false;
+            return Ok(());
+        }
+        // the target must be valid on its own (its impedances discretisable), not only the blends
+        let dofs: Vec<usize> = self.arms.iter().map(|a| a.model.nv).collect();
+        params.validate(&dofs)?;
+        ObjectImpedance::new(params.object, self.dt).ok_or_else(|| {
+            super::config::invalid("object_impedance", "(α − 1) m_e, J_e", "an invertible reference mass")
+        })?;
+        InternalImpedance::new(params.internal_p, params.internal_eps, self.dt)
+            .ok_or_else(|| super::config::invalid("internal_impedance", "M_pI, M_εI", "invertible"))?;
+        let now = tuning::with_continuous_of(params, &self.params);
+        self.apply_now(&now)?;
+        self.blending = now != *params;
+        self.target_params = params.clone();
+        Ok(())
+    }
+
+    /// One period of the parameter filter (`tuning`), allocation-free: the blended gains and
+    /// impedances into the loops (a blend of valid parameters is valid, so the discretisations
+    /// exist).
+    fn blend_params(&mut self) {
+        let a = -(-self.dt / self.target_params.parameter_time_constant).exp_m1();
+        let done = tuning::blend_toward(&mut self.params, &self.target_params, a);
+        let (p, dt) = (&self.params, self.dt);
+        let _ = self.object_imp.set_params(p.object, dt);
+        for (a, ap) in self.arms.iter_mut().zip(&p.arms) {
+            let _ = a.internal.imp.set_params(p.internal_p, p.internal_eps, dt);
+            a.inner.gains = p.gains.rotated(&a.base.rot);
+            a.inner.null_space.stiffness.copy_from(&ap.null_stiffness);
+            a.inner.null_space.damping.copy_from(&ap.null_damping);
+        }
+        self.blending = !done;
+    }
+
+    /// `apply_params` without the filter.
+    fn apply_now(&mut self, params: &MultiArmParams) -> Result<(), ConfigError> {
         let dofs: Vec<usize> = self.arms.iter().map(|a| a.model.nv).collect();
         params.validate(&dofs)?;
         let dt = self.dt;
@@ -826,6 +876,8 @@ impl MultiArmController {
         self.object_wrench = Vec6::zeros();
         self.messages.clear();
         self.warned = 0;
+        self.target_params = self.params.clone();
+        self.blending = false;
     }
 
     /// One control period: torques, status and diagnostics into `out` (allocation-free);
@@ -848,6 +900,9 @@ impl MultiArmController {
         let dt = self.dt;
         let half_over_dt = 0.5 / dt;
         let mut cause = self.validate_inputs(inputs);
+        if self.blending {
+            self.blend_params();
+        }
 
         // kinematics and dynamics of every arm whose state is usable (also for the safe torque):
         // first the pairs of arms with one model, in SIMD lanes
@@ -1650,6 +1705,12 @@ impl MultiArmController {
         let mut flat = Vec::new();
         self.params.flatten(&mut flat);
         w.u32(flat.len() as u32);
+        for x in &flat {
+            w.f64(*x);
+        }
+        w.bool(self.blending);
+        flat.clear();
+        self.target_params.flatten(&mut flat);
         for x in flat {
             w.f64(x);
         }
@@ -1769,13 +1830,26 @@ impl MultiArmController {
         for _ in 0..len {
             flat.push(r.f64()?);
         }
+        let blending = r.bool()?;
+        let mut target_flat = Vec::with_capacity(len);
+        for _ in 0..len {
+            target_flat.push(r.f64()?);
+        }
         if r.pos != bytes.len() {
             return Err(format!("state has {} trailing bytes", bytes.len() - r.pos));
         }
         let mut params = self.params.clone();
         params.unflatten(&flat)?;
-        next.apply_params(&params)
+        let mut target = self.params.clone();
+        target.unflatten(&target_flat)?;
+        let dofs: Vec<usize> = self.arms.iter().map(|a| a.model.nv).collect();
+        target
+            .validate(&dofs)
+            .map_err(|e| format!("state target parameters rejected: {e}"))?;
+        next.apply_now(&params)
             .map_err(|e| format!("state parameters rejected: {e}"))?;
+        next.target_params = target;
+        next.blending = blending;
         // the fault machine and the integrators were read after the parameters were set above
         next.messages.clear();
         *self = next;

@@ -29,6 +29,7 @@ pub mod operating_point;
 pub mod orientation;
 pub mod safety;
 pub mod trajectory;
+pub mod tuning;
 
 pub use config::{ConfigError, InternalCompensation, Matrix3Spec, Mode, MultiArmConfig, MultiArmParams};
 pub use controller::{ArmInputs, ArmOutputs, Inputs, MultiArmController, Outputs, StepStatus};

@@ -791,7 +791,9 @@ fn lane_pairs_give_the_same_outputs_as_single_arms() {
 /// through the fault, the hold and ramp, and the recovery after the parameters are fixed.
 #[test]
 fn lane_pair_first_arm_failure_matches_single_arms() {
-    let cfg = lift_config(Mode::Both);
+    let mut cfg = lift_config(Mode::Both);
+    // the bad stiffness in force at once (through the parameter filter it would fade in and out)
+    cfg.limits.parameter_time_constant = 0.0;
     let (mut on, mut off, mut scalar_torque) = three_ways(&cfg);
     let good = on.params().clone();
     // arm 0 only: K (q_d − q) overflows to ±∞ on joint 3 (the stiffness is finite, so valid)
