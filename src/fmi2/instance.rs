@@ -3,10 +3,10 @@
 //! machine and catch panics; everything else happens here.
 
 use std::collections::HashMap;
-use std::ops::Range;
 use std::ffi::CString;
 
 use super::Status;
+use super::checks::{self, OutputGuard};
 use super::ffi::fmi2CallbackFunctions;
 use super::logger::{Logger, c_string};
 use super::model::{Experiment, Model, ModelEntry, StepOutcome};
@@ -15,10 +15,7 @@ use super::snapshot::{self, StateReader, StateWriter};
 use super::state_machine::{Call, State};
 use super::variables::{Causality, Changes, Scalar, SetPhase, Values, VarType, Variable, VariableTable};
 
-/// Relative part of the tolerance on `currentCommunicationPoint`: 1e-6 of the step size.
-pub const COMM_POINT_REL_TOL: f64 = 1e-6;
-/// Absolute part, scaled by max(1, |t|): absorbs rounding of the importer's time.
-pub const COMM_POINT_ABS_TOL: f64 = 1e-12;
+pub use super::checks::{COMM_POINT_ABS_TOL, COMM_POINT_REL_TOL};
 /// Largest `nvr` accepted in one call (an absurd count is a caller bug, not a request).
 pub const MAX_NVR: usize = 1 << 26;
 
@@ -55,10 +52,8 @@ pub struct Instance {
     initial_dirty: bool,
     /// what get/set need of each variable, by value reference (packed for the per-step calls)
     access: Vec<Access>,
-    /// store index ranges of the Real outputs (checked finite after each step), in store order
-    real_outputs: Vec<Range<usize>>,
-    /// their values before the current step (restored if the model produced a non-finite one)
-    output_backup: Vec<f64>,
+    /// the Real outputs, checked finite after every call that computes them (restored if not)
+    outputs: OutputGuard,
     /// strings handed out by the last fmi2GetString (valid until the next one)
     string_out: Vec<CString>,
     /// live FMU states, by address
@@ -165,22 +160,7 @@ impl Instance {
     fn from_built(log: Logger, config_text: String, built: Built, registry: &'static [ModelEntry]) -> Instance {
         let identity = snapshot::sha256(built.guid.as_bytes());
         let values = built.table.start_values.clone();
-        let mut output_indices: Vec<usize> = built
-            .table
-            .variables
-            .iter()
-            .filter(|v| v.causality == Causality::Output && v.ty == VarType::Real)
-            .map(|v| v.index as usize)
-            .collect();
-        output_indices.sort_unstable();
-        let output_backup = vec![0.0; output_indices.len()];
-        let mut real_outputs: Vec<Range<usize>> = Vec::new();
-        for ix in output_indices {
-            match real_outputs.last_mut() {
-                Some(r) if r.end == ix => r.end += 1,
-                _ => real_outputs.push(ix..ix + 1),
-            }
-        }
+        let outputs = OutputGuard::new(&built.table);
         let access = built.table.variables.iter().map(Access::of).collect();
         let n_tunables = built
             .table
@@ -201,8 +181,7 @@ impl Instance {
             last_successful_time: 0.0,
             initial_dirty: true,
             access,
-            real_outputs,
-            output_backup,
+            outputs,
             string_out: Vec::new(),
             states: HashMap::new(),
             changes: Changes {
@@ -241,22 +220,8 @@ impl Instance {
     // ---------------------------------------------------------------- life cycle
 
     pub fn setup_experiment(&mut self, tolerance: Option<f64>, start: f64, stop: Option<f64>) -> Status {
-        let call = Call::SetupExperiment;
-        if !start.is_finite() {
-            return self.error(call, format_args!("startTime = {start} is not finite"));
-        }
-        if let Some(stop) = stop {
-            if stop.is_nan() || stop < start {
-                return self.error(
-                    call,
-                    format_args!("stopTime = {stop} s is before startTime = {start} s"),
-                );
-            }
-        }
-        if let Some(tol) = tolerance {
-            if !(tol.is_finite() && tol > 0.0) {
-                return self.error(call, format_args!("tolerance = {tol} must be positive and finite"));
-            }
+        if let Err(e) = checks::experiment(tolerance, start, stop) {
+            return self.error(Call::SetupExperiment, format_args!("{e}"));
         }
         self.experiment = Experiment {
             start_time: start,
@@ -279,12 +244,24 @@ impl Instance {
 
     fn update_initial_values(&mut self, call: Call) -> Status {
         if self.initial_dirty && matches!(self.state, State::InitializationMode) {
+            self.outputs.save(&self.values.real);
             if let Err(e) = model(&mut self.built).calculate_initial_values(&mut self.values) {
                 return self.error(call, format_args!("{e}"));
+            }
+            if let Some(bad) = self.outputs_not_finite() {
+                return self.error(call, format_args!("the initial values give {bad}"));
             }
             self.initial_dirty = false;
         }
         Status::Ok
+    }
+
+    /// After a call that computed outputs: `None` if all are finite, else puts the previous
+    /// outputs back and names the first non-finite one (with a hint for the log line).
+    fn outputs_not_finite(&mut self) -> Option<String> {
+        let bad = self.outputs.non_finite(&self.built.table, &self.values.real)?;
+        self.outputs.restore(&mut self.values.real);
+        Some(format!("{bad}; refusing to deliver it (the outputs keep their previous values)"))
     }
 
     pub fn exit_initialization_mode(&mut self) -> Status {
@@ -293,12 +270,16 @@ impl Instance {
             return Status::Error;
         }
         let experiment = self.experiment;
+        self.outputs.save(&self.values.real);
         if let Err(e) = self
             .built
             .model
             .exit_initialization(&mut self.values, &experiment, &self.log)
         {
             return self.error(call, format_args!("{e}"));
+        }
+        if let Some(bad) = self.outputs_not_finite() {
+            return self.error(call, format_args!("initialization gives {bad}"));
         }
         self.time = experiment.start_time;
         self.last_successful_time = experiment.start_time;
@@ -561,12 +542,7 @@ impl Instance {
                 );
             }
         }
-        let mut at = 0;
-        for r in &self.real_outputs {
-            let n = r.len();
-            self.output_backup[at..at + n].copy_from_slice(&self.values.real[r.clone()]);
-            at += n;
-        }
+        self.outputs.save(&self.values.real);
         let outcome = self.built.model.do_step(&mut self.values, t, h, &self.log);
         let status = match outcome {
             StepOutcome::Ok => Status::Ok,
@@ -575,43 +551,22 @@ impl Instance {
                 Status::Warning
             }
             StepOutcome::Discard(m) => {
+                // a failed step delivers no non-finite output either
+                let _ = self.outputs_not_finite();
                 self.log
                     .discard(format_args!("fmi2DoStep at t = {t} s: step discarded: {m}"));
-                self.last_successful_time = t;
+                // the FMU stays at its time (t is within the tolerance of it)
+                self.last_successful_time = self.time;
                 self.state = State::StepFailed;
                 return Status::Discard;
             }
-            StepOutcome::Error(m) => return self.error(call, format_args!("at t = {t} s: {m}")),
-        };
-        let all_finite = self
-            .real_outputs
-            .iter()
-            .all(|r| self.values.real[r.clone()].iter().fold(true, |ok, y| ok & y.is_finite()));
-        if !all_finite {
-            let ix = self
-                .real_outputs
-                .iter()
-                .flat_map(Clone::clone)
-                .find(|&ix| !self.values.real[ix].is_finite())
-                .expect("a non-finite output");
-            let y = self.values.real[ix];
-            let name = self
-                .built
-                .table
-                .variables
-                .iter()
-                .find(|v| v.ty == VarType::Real && v.index as usize == ix)
-                .map_or("?", |v| v.name.as_str());
-            let mut at = 0;
-            for r in &self.real_outputs {
-                let n = r.len();
-                self.values.real[r.clone()].copy_from_slice(&self.output_backup[at..at + n]);
-                at += n;
+            StepOutcome::Error(m) => {
+                let _ = self.outputs_not_finite();
+                return self.error(call, format_args!("at t = {t} s: {m}"));
             }
-            return self.error(
-                call,
-                format_args!("at t = {t} s the model produced the non-finite output '{name}' = {y}; refusing to deliver it (the outputs keep their previous values)"),
-            );
+        };
+        if let Some(bad) = self.outputs_not_finite() {
+            return self.error(call, format_args!("at t = {t} s the model produced {bad}"));
         }
         self.time = t + h;
         self.last_successful_time = self.time;
@@ -703,15 +658,25 @@ impl Instance {
         values.string = (0..n).map(|_| r.string()).collect::<Result<_, _>>()?;
         let model = r.bytes()?;
         r.finish()?;
+        let experiment = Experiment {
+            start_time,
+            stop_time: stop.0.then_some(stop.1),
+            tolerance: tol.0.then_some(tol.1),
+        };
+        // the meaning, checked as the calls that built the state check it: a state (from a file,
+        // or forged with a valid checksum) must not smuggle in what they would refuse (found by
+        // fuzzing: a negative torque limit made a clamp panic in the next step)
+        let refused = |e: String| format!("the saved state is refused: {e}");
+        checks::restored_times(time, last_successful_time, &experiment).map_err(refused)?;
+        checks::parameters_within_bounds(&self.built.table, &values).map_err(refused)?;
+        if let Some(bad) = self.outputs.non_finite(&self.built.table, &values.real) {
+            return Err(refused(format!("it holds {bad}")));
+        }
         Ok(DecodedState {
             state,
             time,
             last_successful_time,
-            experiment: Experiment {
-                start_time,
-                stop_time: stop.0.then_some(stop.1),
-                tolerance: tol.0.then_some(tol.1),
-            },
+            experiment,
             initial_dirty,
             values,
             model,
@@ -770,22 +735,25 @@ impl Instance {
             Ok(d) => d,
             Err(e) => return self.error(call, format_args!("{e}")),
         };
-        // a state (from a file, or forged with a valid checksum) must not smuggle in parameter
-        // values that fmi2SetReal/fmi2SetInteger would refuse (found by fuzzing: a negative
-        // torque limit made a clamp panic in the next step)
-        if let Err(e) = parameters_within_bounds(&self.built.table, &d.values) {
-            return self.error(call, format_args!("the saved state is refused: {e}"));
-        }
-        self.values = d.values;
+        // the model checks its own part; on a refusal it gets its current state back, as it
+        // may have taken part of the refused one
+        let mut current = StateWriter::new();
+        self.built.model.save_state(&mut current);
         let mut r = StateReader::new(d.model);
         let loaded = self
             .built
             .model
-            .load_state(&self.values, &mut r)
+            .load_state(&d.values, &mut r)
             .and_then(|_| r.finish());
         if let Err(e) = loaded {
+            let current = current.into_bytes();
+            if let Err(back) = self.built.model.load_state(&self.values, &mut StateReader::new(&current)) {
+                self.state = State::Fatal;
+                return self.error(call, format_args!("the model rejected the saved state ({e}) and could not take its own state back: {back}"));
+            }
             return self.error(call, format_args!("the model rejected the saved state: {e}"));
         }
+        self.values = d.values;
         self.state = d.state;
         self.time = d.time;
         self.last_successful_time = d.last_successful_time;
@@ -873,27 +841,4 @@ struct DecodedState<'b> {
     initial_dirty: bool,
     values: Values,
     model: &'b [u8],
-}
-
-/// Every Real or Integer parameter of `values` passes the checks of fmi2SetReal/fmi2SetInteger:
-/// not NaN, within the declared `min`/`max`.
-fn parameters_within_bounds(table: &VariableTable, values: &Values) -> Result<(), String> {
-    for v in table.variables.iter().filter(|v| v.causality == Causality::Parameter) {
-        let x = match v.ty {
-            VarType::Real => values.real.get(v.index as usize).copied(),
-            VarType::Integer => values.integer.get(v.index as usize).map(|&i| i as f64),
-            _ => continue,
-        };
-        let Some(x) = x else { return Err(format!("parameter '{}' is missing", v.name)) };
-        if x.is_nan() {
-            return Err(format!("parameter '{}' = NaN", v.name));
-        }
-        if let Some(lo) = v.min.filter(|&lo| x < lo) {
-            return Err(format!("parameter '{}' = {x} is below its minimum {lo}", v.name));
-        }
-        if let Some(hi) = v.max.filter(|&hi| x > hi) {
-            return Err(format!("parameter '{}' = {x} is above its maximum {hi}", v.name));
-        }
-    }
-    Ok(())
 }

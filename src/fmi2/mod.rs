@@ -71,6 +71,7 @@
 //! 4. `cargo run --release --bin fmu-package -- --all --out build/fmus` writes the FMU and
 //!    `modelDescription/MyModel.xml`; the Python tests validate every configured FMU.
 
+pub mod checks;
 pub mod clock;
 pub mod description;
 pub mod exports;

@@ -158,6 +158,14 @@ impl<'a> StateReader<'a> {
         }
         Ok(())
     }
+    /// As [`Self::f64s_into`], refusing a NaN or infinite value (`what` names the field).
+    pub fn finite_f64s_into(&mut self, out: &mut [f64], what: &str) -> Result<(), String> {
+        self.f64s_into(out)?;
+        match out.iter().position(|x| !x.is_finite()) {
+            Some(i) => Err(format!("the saved {what}[{}] = {} is not finite", i + 1, out[i])),
+            None => Ok(()),
+        }
+    }
     pub fn bytes(&mut self) -> Result<&'a [u8], String> {
         let n = self.len_prefix(1)?;
         self.take(n)

@@ -437,7 +437,7 @@ impl Model for GravityPd {
     fn load_state(&mut self, values: &Values, input: &mut StateReader<'_>) -> Result<(), String> {
         self.clock.load(input)?;
         self.fault = input.bool()?;
-        input.f64s_into(self.tau_now.as_mut_slice())?;
+        input.finite_f64s_into(self.tau_now.as_mut_slice(), "torque")?;
         self.check_finite(values, &[("Kp", self.kp), ("Kd", self.kd), ("tau_max", self.tau_max), ("gravity", self.gravity_param)])?;
         let g = values.slice(self.gravity_param);
         self.robot.gravity = crate::dynamics::Vec3::new(g[0], g[1], g[2]);

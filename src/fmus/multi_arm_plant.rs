@@ -273,17 +273,22 @@ impl Model for MultiArmPlantFmu {
     fn load_state(&mut self, values: &Values, input: &mut StateReader<'_>) -> Result<(), String> {
         let cfg = self.configured(values);
         let mut plant = MultiArmPlant::from_models(&cfg, self.robots.clone()).map_err(|e| e.to_string())?;
-        for arm in &mut plant.arms {
-            input.f64s_into(arm.q.as_mut_slice())?;
-            input.f64s_into(arm.v.as_mut_slice())?;
+        for (k, arm) in plant.arms.iter_mut().enumerate() {
+            input.finite_f64s_into(arm.q.as_mut_slice(), &format!("arm{}.q", k + 1))?;
+            input.finite_f64s_into(arm.v.as_mut_slice(), &format!("arm{}.dq", k + 1))?;
         }
         let o = &mut plant.object;
-        input.f64s_into(o.pos.as_mut_slice())?;
-        input.f64s_into(o.rot.as_mut_slice())?;
-        input.f64s_into(o.vel.as_mut_slice())?;
-        input.f64s_into(o.omega.as_mut_slice())?;
+        input.finite_f64s_into(o.pos.as_mut_slice(), "object position")?;
+        input.finite_f64s_into(o.rot.as_mut_slice(), "object rotation")?;
+        input.finite_f64s_into(o.vel.as_mut_slice(), "object velocity")?;
+        input.finite_f64s_into(o.omega.as_mut_slice(), "object angular velocity")?;
+        // integration keeps R orthonormal to rounding (the exponential map); anything else is forged
+        let drift = (o.rot.transpose() * o.rot - crate::dynamics::Mat3::identity()).amax();
+        if !(drift < 1e-9 && o.rot.determinant() > 0.0) {
+            return Err(format!("the saved object rotation is not a rotation (|RᵀR − I| = {drift:e})"));
+        }
         let mut rest = [0.0; 4];
-        input.f64s_into(&mut rest)?;
+        input.finite_f64s_into(&mut rest, "plate and time")?;
         (plant.plate_x, plant.plate_v, plant.contact_force, plant.time) = (rest[0], rest[1], rest[2], rest[3]);
         plant.evaluate_grasps();
         self.plant = plant;

@@ -143,6 +143,8 @@ pub enum PlantError {
     Parameter { name: String, value: String, bound: String },
     #[error("the mass matrix of arm {arm} is not positive definite")]
     Singular { arm: usize },
+    #[error("communicationStepSize = {h} s needs {substeps:e} substeps of at most max_substep = {max_substep} s; at most {MAX_SUBSTEPS_PER_STEP} are run in one step (use smaller communication steps); the plant did not advance")]
+    StepTooLong { h: f64, substeps: f64, max_substep: f64 },
 }
 
 fn param_err(name: &str, value: impl std::fmt::Debug, bound: &str) -> PlantError {
@@ -200,6 +202,11 @@ pub struct ObjectState {
     /// angular velocity, world, rad/s
     pub omega: Vec3,
 }
+
+/// Most substeps one `step` runs, as the controllers' clocks cap a step at 10^6 periods: a
+/// longer step is refused instead of computing for minutes (10^6 substeps of 1e-4 s are 100 s of
+/// plant time, 2.9 s of computing for two iiwa14 measured).
+pub const MAX_SUBSTEPS_PER_STEP: usize = 1_000_000;
 
 /// Largest number of arms a plant accepts (a configuration that lists thousands would cost
 /// seconds and hundreds of MB before anything else is checked).
@@ -473,7 +480,8 @@ impl MultiArmPlant {
     }
 
     /// Advances the plant by `h` seconds with joint torques held constant (zero-order hold);
-    /// `tau` holds the torques of arm 1, then arm 2, ... (`total_joints` entries).
+    /// `tau` holds the torques of arm 1, then arm 2, ... (`total_joints` entries). A step of more
+    /// than [`MAX_SUBSTEPS_PER_STEP`] substeps is refused and leaves the plant unchanged.
     pub fn step(&mut self, tau: &[f64], h: f64) -> Result<(), PlantError> {
         assert_eq!(tau.len(), self.total_joints(), "one torque per joint of every arm");
         if h.is_nan() || h <= 0.0 {
@@ -482,7 +490,11 @@ impl MultiArmPlant {
         // n = ⌈h / max_substep⌉ with a relative tolerance: masters that pass h = t_{k+1} − t_k
         // (libcosim, from integer nanoseconds) deliver steps a few ulps off h, which must not add a
         // substep (an extra substep changes the state by the integration error, ~1e-8 here)
-        let n_sub = (h / self.config.max_substep * (1.0 - 1e-9)).ceil().max(1.0) as usize;
+        let n_sub = (h / self.config.max_substep * (1.0 - 1e-9)).ceil().max(1.0);
+        if n_sub > MAX_SUBSTEPS_PER_STEP as f64 {
+            return Err(PlantError::StepTooLong { h, substeps: n_sub, max_substep: self.config.max_substep });
+        }
+        let n_sub = n_sub as usize;
         let dt = h / n_sub as f64;
         for _ in 0..n_sub {
             self.substep(tau, dt)?;

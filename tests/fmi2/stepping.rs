@@ -301,3 +301,30 @@ fn unknown_references_wrong_types_null_pointers_and_empty_calls() {
     let mut y = 0.0;
     assert_eq!(unsafe { (a.get_real)(c, [0u32].as_ptr(), 1, &mut y) }, ERROR);
 }
+
+/// An output that initialization computes non-finite (the probe's y0 = gain·offset[1] with
+/// offset[1] = inf, which the set call accepts) is refused by fmi2GetReal in initialization mode
+/// and by fmi2ExitInitializationMode, as after a step: fmi2Error naming it, and the outputs keep
+/// finite values.
+#[test]
+fn non_finite_initial_outputs_are_refused_like_after_a_step() {
+    let res = Resources::probe(1);
+    let (offset, y0) = (res.vr("offset[1]"), res.vr("y0"));
+    for read_first in [true, false] {
+        let f = Fmu::new(api(), &res);
+        assert_eq!(f.setup(0.0, None), OK);
+        assert_eq!(f.enter(), OK);
+        assert_eq!(f.set_reals(&[offset], &[f64::INFINITY]), OK);
+        if read_first {
+            let (st, _) = f.get_reals(&[y0]);
+            assert_eq!(st, ERROR);
+            assert!(f.last_text().contains("fmi2GetReal: the initial values give the non-finite output 'y0' = inf"), "{}", f.last_text());
+        } else {
+            assert_eq!(f.exit(), ERROR);
+            assert!(f.last_text().contains("fmi2ExitInitializationMode: the initial values give the non-finite output 'y0' = inf"), "{}", f.last_text());
+        }
+        let (st, y) = f.get_reals(&[y0]);
+        assert_eq!(st, OK);
+        assert!(y[0].is_finite(), "y0 = {} after the refusal", y[0]);
+    }
+}

@@ -20,8 +20,10 @@ mod fmu_state;
 #[path = "../../fuzz/logic/harness.rs"]
 mod harness;
 
+mod bounded;
 mod child;
 mod endurance;
+mod forged;
 mod fuzz_regressions;
 mod hostile;
 mod misuse;
