@@ -15,3 +15,4 @@ pub mod control;
 pub mod fmi2;
 pub mod fmus;
 pub mod plant;
+pub mod uri;

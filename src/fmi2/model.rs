@@ -354,6 +354,14 @@ pub fn normalize_relative(rel: &str) -> Result<String, String> {
     if parts.is_empty() {
         return Err(format!("resource path '{rel}' names no file"));
     }
+    // read literally, but a tool that decodes it must not leave the folder either
+    let forms = crate::uri::decoded_forms(rel).map_err(|e| format!("resource path '{rel}' {e}"))?;
+    for form in &forms[1..] {
+        let leaves = form.starts_with(['/', '\\']) || form.split(['/', '\\']).any(|p| p == "..");
+        if leaves {
+            return Err(format!("resource path '{rel}' leaves the resources folder once percent-decoded ('{form}')"));
+        }
+    }
     Ok(parts.join("/"))
 }
 
@@ -384,7 +392,7 @@ mod tests {
     #[test]
     fn relative_paths() {
         assert_eq!(normalize_relative("./models//a.urdf").unwrap(), "models/a.urdf");
-        for bad in ["", "/etc/passwd", "../x", "a/../../x", "a\\b", "."] {
+        for bad in ["", "/etc/passwd", "../x", "a/../../x", "a\\b", ".", "%2e%2e/x", "%2Fetc/passwd", "a/%252e%252e/%252e%252e/x", "a%00b"] {
             assert!(normalize_relative(bad).is_err(), "{bad} accepted");
         }
     }

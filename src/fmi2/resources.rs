@@ -58,32 +58,9 @@ pub fn resource_dir_from_uri(uri: Option<&[u8]>) -> Result<PathBuf, String> {
             "fmuResourceLocation '{text}' does not contain an absolute path"
         ));
     }
-    let decoded = percent_decode(path_part).map_err(|e| format!("fmuResourceLocation '{text}': {e}"))?;
+    let decoded = crate::uri::percent_decode(path_part).map_err(|e| format!("fmuResourceLocation '{text}': {e}"))?;
     use std::os::unix::ffi::OsStringExt;
     Ok(PathBuf::from(std::ffi::OsString::from_vec(decoded)))
-}
-
-fn percent_decode(s: &[u8]) -> Result<Vec<u8>, String> {
-    let mut out = Vec::with_capacity(s.len());
-    let mut i = 0;
-    while i < s.len() {
-        if s[i] == b'%' {
-            let hex = s.get(i + 1..i + 3).ok_or("truncated percent-escape")?;
-            let h = std::str::from_utf8(hex)
-                .ok()
-                .and_then(|h| u8::from_str_radix(h, 16).ok())
-                .ok_or_else(|| format!("malformed percent-escape '%{}'", String::from_utf8_lossy(hex)))?;
-            if h == 0 {
-                return Err("percent-escape %00 (NUL) in path".into());
-            }
-            out.push(h);
-            i += 3;
-        } else {
-            out.push(s[i]);
-            i += 1;
-        }
-    }
-    Ok(out)
 }
 
 /// Reads `dir/config.toml` (size-checked first; a symbolic link that leaves the folder is refused,
