@@ -17,8 +17,9 @@
 //!          "chain": [{"joint", "type", "parent", "child"}] from the root link to the frame's link,
 //!                   fixed joints included};
 //!         a limit that is absent (continuous joint, URDF effort or velocity 0) is null.
-//! A bad request or model, or a frame that does not exist, prints one line on stderr and exits
-//! with status 2; errors of the URDF or the frame start with its path, and an unknown frame's
+//! Numbers are read with round-trip precision (17 digits give back the same f64).
+//! A bad request or model, a frame that does not exist, or a non-finite result (JSON has no
+//! NaN or infinity) prints one line on stderr and exits with status 2; errors of the URDF or the frame start with its path, and an unknown frame's
 //! ends with "frame '<name>' does not exist; known frames: <a>, <b>, ..." (python/tandem_sim/cell
 //! relies on it).
 
@@ -158,5 +159,22 @@ fn main() {
             "qdd": qdd, "all_terms": all_terms,
         }));
     }
+    // json! turns a non-finite number into null, which no result has otherwise
+    for (k, state) in out.iter().enumerate() {
+        if let Some(path) = null_at(state) {
+            fail(format!("state {k}: the result {} is not finite (JSON cannot carry it)", path.trim_start_matches('.')));
+        }
+    }
     println!("{}", serde_json::to_string(&out).expect("JSON"));
+}
+
+/// Where the first null of `v` is, as `.key[i]...`.
+fn null_at(v: &serde_json::Value) -> Option<String> {
+    use serde_json::Value;
+    match v {
+        Value::Null => Some(String::new()),
+        Value::Array(a) => a.iter().enumerate().find_map(|(i, x)| null_at(x).map(|p| format!("[{i}]{p}"))),
+        Value::Object(o) => o.iter().find_map(|(key, x)| null_at(x).map(|p| format!(".{key}{p}"))),
+        _ => None,
+    }
 }

@@ -22,8 +22,12 @@ pub enum ModelError {
     KinematicLoop { link: String },
     #[error("joint '{joint}' refers to a missing {role} link '{link}'")]
     MissingLink { joint: String, role: &'static str, link: String },
-    #[error("the URDF has no root link (every link has a parent)")]
+    #[error("the URDF has no root link (every link has a parent joint: the joints form a loop)")]
     NoRoot,
+    #[error("the URDF defines no <link>")]
+    NoLinks,
+    #[error("link '{link}' is not connected to the root link '{root}' (it hangs from a loop of joints detached from the tree)")]
+    Detached { link: String, root: String },
     #[error("the URDF has several root links: '{0}' and '{1}'")]
     SeveralRoots(String, String),
     #[error("link '{link}' has a negative mass {mass} kg")]
@@ -112,11 +116,9 @@ impl Inertia {
     /// (parallel-axis theorem about the combined centre of mass).
     pub fn merged(&self, other: &Inertia, placement: &Pose) -> Inertia {
         let m = self.mass + other.mass;
-        if m <= 0.0 {
-            return Inertia::ZERO;
-        }
         let c_other = placement.transform_point(&other.com);
-        let com = (self.com * self.mass + c_other * other.mass) / m;
+        // two massless bodies: no centre of mass, but their rotational inertias still add
+        let com = if m > 0.0 { (self.com * self.mass + c_other * other.mass) / m } else { self.com };
         let shift = |mass: f64, c: &Vec3| {
             let d = c - com;
             (Mat3::identity() * d.dot(&d) - d * d.transpose()) * mass

@@ -56,6 +56,8 @@ fn check_tree(text: &str) -> Result<(), ModelError> {
     use quick_xml::events::Event;
     let mut reader = quick_xml::Reader::from_str(text);
     let (mut depth, mut roots, mut links, mut joints) = (0usize, 0usize, 0usize, 0usize);
+    // the <link> or <joint> being read ("link 'l1'"), for the number check of its elements
+    let mut owner: Option<String> = None;
     loop {
         let at = reader.buffer_position();
         let event = reader.read_event().map_err(|e| xml_error(text, reader.error_position(), &e))?;
@@ -63,6 +65,9 @@ fn check_tree(text: &str) -> Result<(), ModelError> {
             Event::Start(e) | Event::Empty(e) => e,
             Event::End(_) => {
                 depth = depth.saturating_sub(1);
+                if depth == 1 {
+                    owner = None;
+                }
                 continue;
             }
             Event::DocType(_) => {
@@ -78,6 +83,18 @@ fn check_tree(text: &str) -> Result<(), ModelError> {
             return Err(ModelError::Unsafe(format!("line {line}: elements nested deeper than {MAX_DEPTH} levels")));
         }
         let name = element.local_name();
+        let attr = |key: &str| -> Result<Option<String>, ModelError> {
+            let bad = |e: &dyn std::fmt::Display| ModelError::Parse(format!("attribute '{key}': {e}"));
+            let value = element.try_get_attribute(key).map_err(|e| bad(&e))?;
+            let value = value.map(|a| a.decode_and_unescape_value(reader.decoder()).map(|v| v.into_owned()));
+            value.transpose().map_err(|e| bad(&e))
+        };
+        if depth == 1 {
+            owner = None;
+        }
+        if let Some(owner) = owner.as_deref().filter(|_| depth >= 2) {
+            check_numbers(owner, &String::from_utf8_lossy(name.as_ref()), &attr, line_at(text, at))?;
+        }
         match (depth, name.as_ref()) {
             (0, b"robot") if roots == 0 => roots += 1,
             (0, _) if roots > 0 => return Err(ModelError::Parse("more than one root element".into())),
@@ -90,26 +107,26 @@ fn check_tree(text: &str) -> Result<(), ModelError> {
                 if links > MAX_LINKS {
                     return Err(ModelError::Unsafe(format!("more than {MAX_LINKS} links")));
                 }
+                owner = Some(format!("link '{}'", attr("name")?.unwrap_or_else(|| "?".into())));
             }
             (1, b"joint") => {
                 joints += 1;
                 if joints > MAX_LINKS {
                     return Err(ModelError::Unsafe(format!("more than {MAX_LINKS} joints")));
                 }
-                let attr = |key: &str| -> Result<Option<String>, ModelError> {
-                    let bad = |e: &dyn std::fmt::Display| ModelError::Parse(format!("joint attribute '{key}': {e}"));
-                    let value = element.try_get_attribute(key).map_err(|e| bad(&e))?;
-                    let value = value.map(|a| a.decode_and_unescape_value(reader.decoder()).map(|v| v.into_owned()));
-                    value.transpose().map_err(|e| bad(&e))
-                };
                 let joint = attr("name")?.unwrap_or_else(|| "?".into());
                 match attr("type")? {
-                    None => return Err(ModelError::Parse(format!("joint '{joint}' has no type"))),
+                    None => {
+                        let line = line_at(text, at);
+                        let cause = "has no type attribute (revolute, continuous, prismatic or fixed)";
+                        return Err(ModelError::Parse(format!("line {line}: joint '{joint}' {cause}")));
+                    }
                     Some(kind) if !SUPPORTED_JOINTS.contains(&kind.as_str()) => {
                         return Err(ModelError::UnsupportedJointType { joint, kind });
                     }
                     Some(_) => {}
                 }
+                owner = Some(format!("joint '{joint}'"));
             }
             _ => {}
         }
@@ -119,6 +136,48 @@ fn check_tree(text: &str) -> Result<(), ModelError> {
     }
     if roots == 0 {
         return Err(ModelError::Parse("no <robot> element".into()));
+    }
+    Ok(())
+}
+
+/// The numeric attributes of the URDF elements inside a link or joint, with their count of numbers.
+const NUMERIC: &[(&str, &[(&str, usize)])] = &[
+    ("origin", &[("xyz", 3), ("rpy", 3)]),
+    ("axis", &[("xyz", 3)]),
+    ("mass", &[("value", 1)]),
+    ("inertia", &[("ixx", 1), ("ixy", 1), ("ixz", 1), ("iyy", 1), ("iyz", 1), ("izz", 1)]),
+    ("limit", &[("lower", 1), ("upper", 1), ("effort", 1), ("velocity", 1)]),
+    ("dynamics", &[("damping", 1), ("friction", 1)]),
+    ("mimic", &[("multiplier", 1), ("offset", 1)]),
+    ("safety_controller", &[("soft_lower_limit", 1), ("soft_upper_limit", 1), ("k_position", 1), ("k_velocity", 1)]),
+    ("calibration", &[("rising", 1), ("falling", 1)]),
+    ("box", &[("size", 3)]),
+    ("cylinder", &[("radius", 1), ("length", 1)]),
+    ("capsule", &[("radius", 1), ("length", 1)]),
+    ("sphere", &[("radius", 1)]),
+    ("mesh", &[("scale", 3)]),
+    ("color", &[("rgba", 4)]),
+];
+
+/// Every numeric attribute of `element` is a list of exactly its count of numbers (urdf-rs would
+/// skip a token that is not one: `1 O 0` read as two numbers, `0.1 0.2 oops 0.3` as three).
+fn check_numbers(
+    owner: &str,
+    element: &str,
+    attr: &dyn Fn(&str) -> Result<Option<String>, ModelError>,
+    line: usize,
+) -> Result<(), ModelError> {
+    let Some((_, attrs)) = NUMERIC.iter().find(|(e, _)| *e == element) else { return Ok(()) };
+    for &(key, count) in attrs.iter() {
+        let Some(value) = attr(key)? else { continue };
+        let bad = |cause: String| ModelError::Parse(format!("line {line}: {owner} <{element} {key}=\"{value}\">: {cause}"));
+        let tokens: Vec<&str> = value.split_whitespace().collect();
+        if let Some(t) = tokens.iter().find(|t| t.parse::<f64>().is_err()) {
+            return Err(bad(format!("'{t}' is not a number")));
+        }
+        if tokens.len() != count {
+            return Err(bad(format!("{} numbers where {count} are expected", tokens.len())));
+        }
     }
     Ok(())
 }
@@ -151,26 +210,39 @@ fn pose_of(p: &urdf_rs::Pose, element: &str) -> Result<Pose, ModelError> {
 
 /// Mesh references are names for a visualiser; the loader never opens them. Accepted: `package://`
 /// and `file://` URIs (resolved by ROS tools) and relative paths that stay inside the URDF's
-/// folder; refused, in case another tool opens them from an FMU's resources: relative paths that
-/// climb out with `..` (out of the package for `package://`), absolute paths, drive letters and
-/// other URI schemes.
+/// folder; refused, in case another tool opens them from an FMU's resources: paths that climb out
+/// with `..` (out of the package for `package://`; at all for `file://`), absolute relative paths,
+/// drive letters and other URI schemes. Every percent-decoded form must pass (`%2e%2e` is `..`).
 fn check_mesh_path(file: &str, link: &str) -> Result<(), ModelError> {
     let refuse = |cause: &str| ModelError::Unsafe(format!("link '{link}' refers to mesh '{file}' {cause}"));
-    if file.starts_with("file://") {
-        return Ok(());
+    let forms = crate::uri::decoded_forms(file).map_err(|e| refuse(&format!("that {e}")))?;
+    for form in &forms {
+        if let Err(cause) = check_mesh_form(form) {
+            let decoded = if form == file { String::new() } else { format!(" (percent-decoded: '{form}')") };
+            return Err(refuse(&format!("{cause}{decoded}")));
+        }
+    }
+    Ok(())
+}
+
+/// One form of a mesh reference; the error is the cause.
+fn check_mesh_form(file: &str) -> Result<(), String> {
+    let climbs = |path: &str| path.split(['/', '\\']).any(|part| part == "..");
+    if let Some(rest) = file.strip_prefix("file://") {
+        return if climbs(rest) { Err("with '..' in a file:// URI".into()) } else { Ok(()) };
     }
     let (path, folder) = match file.strip_prefix("package://") {
         Some(rest) => match rest.split_once('/') {
             Some((package, path)) if !package.is_empty() => (path, "its package"),
-            _ => return Err(refuse("without a package name and path (package://<package>/<path>)")),
+            _ => return Err("without a package name and path (package://<package>/<path>)".into()),
         },
         None => (file, "the resources folder"),
     };
     if path.contains("://") {
-        return Err(refuse("with an unsupported URI scheme (accepted: package://, file:// and relative paths)"));
+        return Err("with an unsupported URI scheme (accepted: package://, file:// and relative paths)".into());
     }
     if path.starts_with('/') || path.starts_with('\\') || path.contains(':') {
-        return Err(refuse("outside the resources folder (absolute path or drive)"));
+        return Err("outside the resources folder (absolute path or drive)".into());
     }
     let mut depth: i32 = 0;
     for part in path.split(['/', '\\']) {
@@ -180,7 +252,7 @@ fn check_mesh_path(file: &str, link: &str) -> Result<(), ModelError> {
             _ => depth += 1,
         }
         if depth < 0 {
-            return Err(refuse(&format!("outside {folder} ('..' climbs above it)")));
+            return Err(format!("outside {folder} ('..' climbs above it)"));
         }
     }
     Ok(())
@@ -289,6 +361,9 @@ fn build_model(robot: &urdf_rs::Robot) -> Result<Model, ModelError> {
         children[parent].push(ji);
     }
     let mut roots = (0..robot.links.len()).filter(|&i| parent_joint[i].is_none());
+    if robot.links.is_empty() {
+        return Err(ModelError::NoLinks);
+    }
     let root = roots.next().ok_or(ModelError::NoRoot)?;
     if let Some(other) = roots.next() {
         return Err(ModelError::SeveralRoots(robot.links[root].name.clone(), robot.links[other].name.clone()));
@@ -345,7 +420,8 @@ fn build_model(robot: &urdf_rs::Robot) -> Result<Model, ModelError> {
         stack.extend(children[c].iter().rev());
     }
     if let Some(unreached) = placement.iter().position(|p| p.is_none()) {
-        return Err(ModelError::KinematicLoop { link: robot.links[unreached].name.clone() });
+        let (link, root) = (robot.links[unreached].name.clone(), robot.links[root].name.clone());
+        return Err(ModelError::Detached { link, root });
     }
     let frames = robot
         .links

@@ -13,6 +13,7 @@ mod fixed;
 mod fixed_lanes;
 mod jacobian;
 mod kinematics;
+mod probe;
 mod rnea;
 mod spatial;
 mod support;

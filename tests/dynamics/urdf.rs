@@ -169,7 +169,9 @@ fn rejects_a_kinematic_loop() {
         <joint name="j1" type="revolute"><parent link="base"/><child link="c"/><axis xyz="0 0 1"/></joint>
         <joint name="j2" type="revolute"><parent link="a"/><child link="b"/><axis xyz="0 0 1"/></joint>
         <joint name="j3" type="revolute"><parent link="b"/><child link="a"/><axis xyz="0 0 1"/></joint></robot>"#;
-    assert!(matches!(error_of(urdf), ModelError::KinematicLoop { .. }));
+    let err = error_of(urdf);
+    assert_eq!(err, ModelError::Detached { link: "a".into(), root: "base".into() });
+    assert_names(&err, &["'a'", "not connected to the root link 'base'", "detached"]);
     // a joint that is its own parent
     let urdf = r#"<robot name="r"><link name="base"/><link name="a"/>
         <joint name="j1" type="revolute"><parent link="base"/><child link="a"/><axis xyz="0 0 1"/></joint>
@@ -261,6 +263,20 @@ fn rejects_mesh_paths_outside_the_folder() {
         ("package://ur_description/../../etc/x.stl", "outside its package"),
         ("package:///x.stl", "without a package name"),
         ("package://ur_description", "without a package name"),
+        // every percent-decoded form is checked as the plain one
+        ("file://%2e%2e/%2e%2e/%2e%2e/etc/passwd", "with '..' in a file:// URI (percent-decoded: 'file://../../../etc/passwd')"),
+        ("file://../../etc/passwd", "with '..' in a file:// URI"),
+        ("file:///opt/ros/../../etc/passwd", "with '..' in a file:// URI"),
+        ("%2Fetc/passwd", "outside the resources folder (absolute path or drive) (percent-decoded: '/etc/passwd')"),
+        ("%2e%2e/%2e%2e/etc/passwd.stl", "('..' climbs above it) (percent-decoded: '../../etc/passwd.stl')"),
+        ("meshes/%2E%2E/%2e%2E/x.stl", "outside the resources folder ('..' climbs above it)"),
+        ("..%2F..%2Fx.stl", "outside the resources folder ('..' climbs above it)"),
+        ("..%5C..%5Cx.stl", "outside the resources folder ('..' climbs above it)"),
+        ("%252e%252e/x.stl", "(percent-decoded: '../x.stl')"),
+        ("C%3A%5Cx.stl", "absolute path or drive"),
+        ("package://ur_description/%2e%2e/%2e%2e/x.stl", "outside its package"),
+        ("http%3A//host/x.stl", "unsupported URI scheme"),
+        ("meshes/a%00.stl", "NUL"),
     ] {
         let body = format!(r#"{GOOD_INERTIAL}<collision><geometry><mesh filename="{file}"/></geometry></collision>"#);
         let err = error_of(&one_link("revolute", "", &body));
@@ -278,6 +294,9 @@ fn package_and_file_mesh_uris_are_accepted_as_names() {
         "package://ur_description/meshes/../meshes/ur5e/collision/base.stl",
         "file:///opt/ros/share/ur_description/meshes/base.stl",
         "file://meshes/base.stl",
+        "file:///opt/ros/share/ur%20description/meshes/base.stl",
+        "meshes/a%20b.stl",
+        "meshes/100%.stl",
     ] {
         let body = format!(
             r#"{GOOD_INERTIAL}<visual><geometry><mesh filename="{file}"/></geometry></visual>
@@ -419,4 +438,109 @@ fn load_urdf_file_names_the_file() {
     assert_names(&err, &[&path.display().to_string(), "joint 'j1'", "'ball'"]);
     let missing = load_urdf_file(&path).unwrap_err();
     assert_names(&missing, &[&path.display().to_string(), "No such file"]);
+}
+
+/// A massless link with rotational inertia welded to another massless link keeps it: M equals
+/// that of the same arm with the two links written as one body by hand (inertia rotated into the
+/// body frame here with nalgebra), and differs from the arm without the welded inertia.
+#[test]
+fn zero_mass_links_keep_their_inertia_through_a_fixed_joint() {
+    let (roll, pitch, yaw) = (0.3, -0.5, 0.9);
+    let tip = Mat3::new(0.2, 0.01, -0.02, 0.01, 0.15, 0.03, -0.02, 0.03, 0.1);
+    let r = *Rotation3::from_euler_angles(roll, pitch, yaw).matrix();
+    let l1 = Mat3::new(0.05, 0.0, 0.0, 0.0, 0.05, 0.0, 0.0, 0.0, 0.08);
+    let inertia = |i: &Mat3| {
+        format!(
+            r#"<inertia ixx="{:.17e}" ixy="{:.17e}" ixz="{:.17e}" iyy="{:.17e}" iyz="{:.17e}" izz="{:.17e}"/>"#,
+            i[(0, 0)], i[(0, 1)], i[(0, 2)], i[(1, 1)], i[(1, 2)], i[(2, 2)]
+        )
+    };
+    let arm = |l1_inertia: &Mat3, welded: Option<&Mat3>| {
+        let (weld, j2_parent) = match welded {
+            Some(t) => (
+                format!(
+                    r#"<joint name="weld" type="fixed"><parent link="l1"/><child link="tip"/><origin xyz="0 0 0" rpy="{roll} {pitch} {yaw}"/></joint>
+                    <link name="tip"><inertial><mass value="0"/>{}</inertial></link>"#,
+                    inertia(t)
+                ),
+                "tip",
+            ),
+            None => (String::new(), "l1"),
+        };
+        // j2's origin in its parent frame: the same place in l1 either way
+        let rpy = if welded.is_some() { "0 0 0".to_string() } else { format!("{roll} {pitch} {yaw}") };
+        format!(
+            r#"<robot name="r"><link name="base"/>
+            <joint name="j1" type="revolute"><parent link="base"/><child link="l1"/><axis xyz="0 0 1"/></joint>
+            <link name="l1"><inertial><mass value="0"/>{}</inertial></link>{weld}
+            <joint name="j2" type="revolute"><parent link="{j2_parent}"/><child link="l2"/><origin xyz="0 0 0" rpy="{rpy}"/><axis xyz="1 0 0"/></joint>
+            <link name="l2"><inertial><origin xyz="0 0.3 0"/><mass value="1.5"/>{}</inertial></link></robot>"#,
+            inertia(l1_inertia),
+            inertia(&Mat3::from_diagonal(&Vec3::new(0.01, 0.02, 0.02)))
+        )
+    };
+    let welded = parse_urdf(&arm(&l1, Some(&tip))).unwrap();
+    let by_hand = parse_urdf(&arm(&(l1 + r * tip * r.transpose()), None)).unwrap();
+    let without_tip = parse_urdf(&arm(&l1, None)).unwrap();
+    let mass_matrix = |m: &Model, q: &[f64]| crba(m, &mut Data::new(m), q).clone();
+    for q in [[0.0, 0.0], [0.4, -1.1], [2.0, 0.7]] {
+        let (a, b) = (mass_matrix(&welded, &q), mass_matrix(&by_hand, &q));
+        assert_close(a.as_slice(), b.as_slice(), 1e-14, "M with the welded massless link");
+        let lost = (&a - mass_matrix(&without_tip, &q)).abs().max();
+        assert!(lost > 0.05, "the welded inertia must be visible in M ({lost})");
+    }
+}
+
+/// A number list with a token that is not a number, the wrong count of numbers, or a number
+/// with a unit is an error naming the link or joint, the element and the token.
+#[test]
+fn number_lists_with_a_bad_token_are_refused_by_element() {
+    let axis = |xyz: &str| one_link("revolute", "", GOOD_INERTIAL).replace(r#"<axis xyz="0 0 1"/>"#, &format!(r#"<axis xyz="{xyz}"/>"#));
+    let cases = [
+        (axis("1 O 0"), &["joint 'j1'", "<axis xyz=\"1 O 0\">", "'O' is not a number"][..]),
+        (axis("1 O 0 1"), &["joint 'j1'", "'O' is not a number"][..]),
+        (axis("1 0"), &["joint 'j1'", "<axis", "2 numbers where 3 are expected"][..]),
+        (
+            one_link("revolute", "", GOOD_INERTIAL).replace(r#"xyz="0 0 0.1" rpy="0 0 0""#, r#"xyz="0.1 0.2 oops 0.3" rpy="0 0 0""#),
+            &["joint 'j1'", "<origin xyz=", "'oops' is not a number"][..],
+        ),
+        (
+            one_link("revolute", "", &GOOD_INERTIAL.replace(r#"<mass value="1"/>"#, r#"<mass value="1.5kg"/>"#)),
+            &["link 'l1'", "<mass value=\"1.5kg\">", "'1.5kg' is not a number"][..],
+        ),
+        (
+            one_link("revolute", "", &GOOD_INERTIAL.replace(r#"ixx="0.01""#, r#"ixx="0.01 0.02""#)),
+            &["link 'l1'", "<inertia ixx=", "2 numbers where 1 are expected"][..],
+        ),
+        (
+            one_link("revolute", r#"<limit lower="-1" upper="1" effort="10Nm" velocity="1"/>"#, GOOD_INERTIAL),
+            &["joint 'j1'", "<limit effort=", "'10Nm' is not a number"][..],
+        ),
+        (
+            one_link("revolute", "", &format!(r#"{GOOD_INERTIAL}<visual><geometry><box size="0.1 0.1"/></geometry><material name="m"><color rgba="1 0 0 x"/></material></visual>"#)),
+            &["link 'l1'", "<box size=", "2 numbers where 3"][..],
+        ),
+    ];
+    for (urdf, words) in &cases {
+        let err = error_of(urdf);
+        assert!(matches!(err, ModelError::Parse(_)), "{err:?}");
+        assert_names(&err, words);
+    }
+    // numbers as URDFs write them stay accepted
+    let ok = one_link("revolute", r#"<limit lower="-1.5e0" upper="+1.5" effort="1E2" velocity=" 3 "/>"#, GOOD_INERTIAL)
+        .replace(r#"<axis xyz="0 0 1"/>"#, r#"<axis xyz="  0	0
+        1 "/>"#);
+    assert!(parse_urdf(&ok).is_ok(), "{:?}", parse_urdf(&ok).err());
+}
+
+/// Files that are not robots get an error that says what they are not.
+#[test]
+fn files_without_a_robot_tree_name_the_cause() {
+    let err = error_of(r#"<robot name="empty"></robot>"#);
+    assert_eq!(err, ModelError::NoLinks);
+    assert_names(&err, &["no <link>"]);
+    let mjcf = r#"<mujoco model="arm"><worldbody><body name="l1"><joint name="j1" type="hinge"/></body></worldbody></mujoco>"#;
+    assert_names(&error_of(mjcf), &["root element is <mujoco>, not <robot>"]);
+    let untyped = one_link("revolute", "", GOOD_INERTIAL).replace(r#" type="revolute""#, "");
+    assert_names(&error_of(&untyped), &["line 2", "joint 'j1'", "has no type attribute"]);
 }
