@@ -209,6 +209,20 @@ class Plant:
         mujoco.mj_setConst(self.model, self.data)
         mujoco.mj_forward(self.model, self.data)
 
+    def perturb_links(self, seed: int, spread: float = 0.1, bodies: Sequence[str] | None = None) -> dict:
+        """A real arm is not its model: the mass and inertia of every body with mass that a joint
+        moves (or of `bodies`) times a factor drawn from U(1 − spread, 1 + spread), seeded.
+        Returns the factors by body name."""
+        rng = np.random.default_rng(seed)
+        if bodies is None:
+            bodies = [mujoco.mj_id2name(self.model, OBJ.mjOBJ_BODY, b) for b in range(1, self.model.nbody)
+                      if self.model.body_mass[b] > 0 and self.model.body_weldid[b] != 0]
+        factors = {}
+        for name in bodies:
+            factors[name] = float(rng.uniform(1.0 - spread, 1.0 + spread))
+            self.scale_body_mass(name, factors[name])
+        return factors
+
     def sensor(self, name: str) -> np.ndarray:
         i = _id(self.model, OBJ.mjOBJ_SENSOR, name)
         adr, dim = self.model.sensor_adr[i], self.model.sensor_dim[i]

@@ -26,7 +26,8 @@ use nalgebra::DMatrix;
 use crate::control::multi_point::config::{Definiteness, check_symmetric_definite};
 use crate::control::multi_point::{
     AccelerationSource, ControlMode, ControllerEvent, EndEffectorTrajectory, Impedance, ImpedanceConfig, Inputs,
-    MatrixSpec, MultiPointConfig, MultiPointController, MultiPointError, Outputs, TaskConfig, VirtualTrajectory,
+    EXIT_PERIODS, MatrixSpec, MultiPointConfig, MultiPointController, MultiPointError, Outputs, TaskConfig,
+    VirtualTrajectory,
 };
 use crate::dynamics::{Model as Robot, parse_urdf};
 use crate::fmi2::variables::Changes;
@@ -34,6 +35,9 @@ use crate::fmi2::{
     BuildContext, DefaultExperiment, Experiment, Initial, Logger, Model, ModelInfo, SampledClock, StateReader,
     StateWriter, StepOutcome, Values, Var, VarVec, VariableBuilder,
 };
+
+/// Largest observer bandwidth accepted, rad/s (K_O Δt must stay well below 1 at any usable period).
+const MAX_OBSERVER_BANDWIDTH: f64 = 1.0e4;
 
 /// Kind of a task coordinate: its unit and the unit of its generalised force.
 #[derive(Clone, Copy, PartialEq, Eq, Debug)]
@@ -394,6 +398,9 @@ pub struct MultiPointFmu {
     singularity_measure: Var<f64>,
     fault: Var<i32>,
     saturated: Var<bool>,
+    disturbance: VarVec<f64>,
+    subtask_scale: Var<f64>,
+    status: Var<i32>,
     // ---- parameters
     ee_imp: ImpedanceVars,
     mode: Var<i32>,
@@ -410,6 +417,8 @@ pub struct MultiPointFmu {
     ramp_periods: Var<i32>,
     fault_damping: Var<f64>,
     null_space_damping: Var<f64>,
+    observer_bandwidth: Var<f64>,
+    jc_sigma_threshold: Var<f64>,
     // ---- workspace
     /// the configuration as read (parameters override it at initialization)
     base: MultiPointConfig,
@@ -527,6 +536,18 @@ impl MultiPointFmu {
         }
         cfg.fault.joint_damping = v.get(self.fault_damping);
         cfg.null_space_damping = v.get(self.null_space_damping);
+        let k_o = v.get(self.observer_bandwidth);
+        if !(k_o.is_finite() && (0.0..=MAX_OBSERVER_BANDWIDTH).contains(&k_o)) {
+            return Err(format!(
+                "parameter 'observer.bandwidth' = {k_o} rejected: must be in [0, {MAX_OBSERVER_BANDWIDTH}] rad/s (0 = off)"
+            ));
+        }
+        cfg.observer.bandwidth = k_o;
+        let s0 = v.get(self.jc_sigma_threshold);
+        if !(s0 > 0.0 && s0 < 1.0) {
+            return Err(format!("parameter 'jc_sigma_threshold' = {s0} rejected: must be in (0, 1)"));
+        }
+        cfg.numerics.jc_sigma_threshold = s0;
         self.ee_imp.validate(v, Definiteness::Positive)?;
         cfg.end_effector_impedance = impedance_config(&self.ee_imp.impedance(v));
         for (p, vp) in self.points.iter().zip(cfg.virtual_points.iter_mut()) {
@@ -568,6 +589,26 @@ impl MultiPointFmu {
                 ControllerEvent::FaultCleared => {
                     log.event(format_args!("t = {t} s: inputs valid again; the control law resumes"))
                 }
+                ControllerEvent::SubtaskReduced { entered: true, scale } => log.event(format_args!(
+                    "t = {t} s: sub-task torque scaled to {scale:.3} (torque limits or J_c rank loss); the end-effector impedance keeps its torque (status bit 4)"
+                )),
+                ControllerEvent::SubtaskReduced { entered: false, .. } => log.event(format_args!(
+                    "t = {t} s: sub-task torque whole again for {} periods",
+                    EXIT_PERIODS
+                )),
+                ControllerEvent::EffectorUnmet { entered: true } => log.warning(format_args!(
+                    "t = {t} s: the torque limits bind with the sub-task given up: the end-effector impedance cannot be met, torque clamped per joint (status bit 8)"
+                )),
+                ControllerEvent::EffectorUnmet { entered: false } => log.event(format_args!(
+                    "t = {t} s: the end-effector torque is within the limits again for {EXIT_PERIODS} periods"
+                )),
+                ControllerEvent::JcRankLoss { entered: true, sigma_min } => log.event(format_args!(
+                    "t = {t} s: J_c approaches rank loss (σ_min {sigma_min:.3e} < jc_sigma_threshold {}); the sub-task fades out (status bit 16)",
+                    self.ctrl.config().numerics.jc_sigma_threshold
+                )),
+                ControllerEvent::JcRankLoss { entered: false, sigma_min } => log.event(format_args!(
+                    "t = {t} s: J_c away from rank loss (σ_min {sigma_min:.3e}) for {EXIT_PERIODS} periods"
+                )),
             }
         }
     }
@@ -879,6 +920,35 @@ impl Model for MultiPointFmu {
             .start(false)
             .description("some |τ_i| reached tau_max[i]")
             .add()?;
+        let disturbance = vars
+            .real_vec("disturbance", m)
+            .output()
+            .discrete()
+            .initial(Initial::Exact)
+            .start(0.0)
+            .unit("N.m")
+            .element_descriptions(joint(
+                "estimated model-missing torque d̂ (eq. 8, added to τ; model error and friction, not the measured forces; 0 with observer.bandwidth = 0)",
+            ))
+            .add()?;
+        let subtask_scale = vars
+            .real("subtask_scale")
+            .output()
+            .discrete()
+            .initial(Initial::Exact)
+            .start(1.0)
+            .unit("1")
+            .description("factor s·w in [0, 1] on the sub-task torque τ_add: w fades it out as σ_min(J_c) falls below jc_sigma_threshold, s is the largest factor that keeps every |τ_i| within tau_max[i]")
+            .add()?;
+        let status = vars
+            .integer("status")
+            .output()
+            .initial(Initial::Exact)
+            .start(0)
+            .description(&format!(
+                "bits: 1 Λ damped near a singularity of J (near_singular), 2 some |τ_i| at tau_max[i], 4 sub-task torque scaled down or given up (subtask_scale < 1) so that the end-effector impedance keeps its torque, 8 the end-effector impedance cannot be met within tau_max (sub-task given up and τ still clamped), 16 J_c approaching rank loss (σ_min below jc_sigma_threshold: the sub-task fades out), 32 fault active; bits 4, 8 and 16 are set on entry and cleared {EXIT_PERIODS} clear periods after, each with one log line"
+            ))
+            .add()?;
 
         // ---- parameters
         let ee_imp = ImpedanceVars::declare(vars, "ee", "the end effector", &coords, ctrl.end_effector_impedance())?;
@@ -1043,6 +1113,27 @@ impl Model for MultiPointFmu {
             .description("joint damping applied through the projector to null-space motion no virtual row covers (0 in the paper)")
             .add()?;
 
+        let observer_bandwidth = vars
+            .real("observer.bandwidth")
+            .parameter()
+            .fixed()
+            .start(base.observer.bandwidth)
+            .min(0.0)
+            .max(MAX_OBSERVER_BANDWIDTH)
+            .unit("rad/s")
+            .description("bandwidth K_O of the disturbance observer whose estimate d̂ (output disturbance) is added to τ (eq. 8): a generalized-momentum observer on the model's M, C, g minus the measured forces, so it takes up link mass and inertia errors and friction; 0 = off")
+            .add()?;
+        let jc_sigma_threshold = vars
+            .real("jc_sigma_threshold")
+            .parameter()
+            .fixed()
+            .start(base.numerics.jc_sigma_threshold)
+            .min(0.0)
+            .max(1.0)
+            .unit("1")
+            .description("smallest singular value of the row-normalised J_c = [J_v; J] below which the sub-task torque fades out smoothly (w = x²(3 − 2x), x = σ_min / threshold; status bit 16); in (0, 1)")
+            .add()?;
+
         let inp = Inputs::new(&ctrl);
         let out = Outputs::new(&ctrl);
         Ok(MultiPointFmu {
@@ -1064,6 +1155,9 @@ impl Model for MultiPointFmu {
             singularity_measure,
             fault,
             saturated,
+            disturbance,
+            subtask_scale,
+            status,
             ee_imp,
             mode,
             ee_trajectory,
@@ -1078,6 +1172,8 @@ impl Model for MultiPointFmu {
             ramp_periods,
             fault_damping,
             null_space_damping,
+            observer_bandwidth,
+            jc_sigma_threshold,
             clock: SampledClock::new(0.0, base.control_period)?,
             base,
             robot,
@@ -1246,6 +1342,9 @@ impl Model for MultiPointFmu {
         values.set(self.singularity_measure, out.singularity_measure);
         values.set(self.fault, out.fault as i32);
         values.set(self.saturated, out.saturated);
+        values.slice_mut(self.disturbance).copy_from_slice(out.disturbance.as_slice());
+        values.set(self.subtask_scale, out.subtask_scale);
+        values.set(self.status, out.status as i32);
         match warning {
             Some(w) => StepOutcome::Warning(w),
             None => StepOutcome::Ok,

@@ -187,7 +187,7 @@ def closed_loop(plant, fmu: Fmu, duration: float, *, points: Sequence[Point] = (
     for ld in loads:
         ld.point.resolve(model)
     outputs = ["tau", "ee.x", "ee.dx", "rank_class", "jc_rank", "fault", "saturated", "near_singular",
-               "singularity_measure"]
+               "singularity_measure", "disturbance", "subtask_scale", "status"]
     vp_names = sorted({v.rsplit(".", 1)[0] for v in fmu.variables if v.startswith("vp.") and v.endswith(".dx[1]")})
     outputs += [f"{v}.dx" for v in vp_names] + [f"{v}.x" for v in vp_names]
     inputs = ["q", "dq"] + (["ddq"] if ddq_input else []) + [ld.fmu_input for ld in loads]
@@ -260,18 +260,34 @@ JOINT3 = Point(site="link3")
 
 def planar_run(mode: int, *, duration: float = 3.0, dt: float = 1e-3, source: int = 0, cutoff: float | None = None,
                trajectory: int = 2, loads: Sequence[Load] = (), shadow: bool = False, integrator: str | None = None,
-               name: str = "mp") -> dict:
-    """The planar3 FMU (polar task about ee.centre, virtual point at joint 3) on MuJoCo."""
-    params = {"mode": mode, "acceleration_source": source, "control_period": dt, "ee_trajectory": trajectory}
+               name: str = "mp", observer: float = 0.0, params: dict | None = None, q0=None,
+               perturb: int | float | None = None) -> dict:
+    """The planar3 FMU (polar task about ee.centre, virtual point at joint 3) on MuJoCo.
+
+    `observer`: observer.bandwidth (rad/s; 0 here so that the law's own figures are measured),
+    `params`: further FMU parameters, `q0`: start posture (default the FMU's q start),
+    `perturb`: the plant's link masses and inertias times factors U(0.9, 1.1) of this seed (int) or
+    all times this factor (float); the FMU's URDF is unchanged."""
+    params = {"mode": mode, "acceleration_source": source, "control_period": dt, "ee_trajectory": trajectory,
+              "observer.bandwidth": observer, **(params or {})}
     if cutoff is not None:
         params["acceleration_cutoff"] = cutoff
     fmu = make_fmu(PLANAR_FMU, name, params)
     twin = make_fmu(PLANAR_FMU, name + "_conv", {**params, "mode": 0}) if shadow else None
-    plant = planar_plant("planar3", fmu.start("q"), dt, integrator)
+    plant = planar_plant("planar3", None, dt, integrator)
+    # before the posture: mj_setConst (in the scaling) resets the state to qpos0
+    if isinstance(perturb, float):
+        factors = {b: perturb for b in ("link1", "link2", "link3")}
+        for b, f in factors.items():
+            plant.scale_body_mass(b, f)
+    else:
+        factors = plant.perturb_links(perturb) if perturb is not None else {}
+    plant.set_q(fmu.start("q") if q0 is None else q0)
     try:
         rec = closed_loop(plant, fmu, duration, points=[JOINT3], loads=loads, ddq_input=(source == 1), shadow=twin,
                           ee=EE)
         rec["messages"] = list(fmu.messages)
+        rec["link_factors"] = factors
         rec["centre"] = fmu.start("ee.centre")
         rec["Me"], rec["Be"], rec["Ke"] = (matrix_param(fmu, f"ee.{p}") for p in ("inertia", "damping", "stiffness"))
         rec["Mv"], rec["Bv"], rec["Kv"] = (matrix_param(fmu, f"vp.joint3.{p}") for p in
@@ -313,6 +329,37 @@ def eq2_residual(rec, x_d, dx_d, ddx_d, f_task) -> tuple[np.ndarray, float]:
     res = np.linalg.norm(sum(terms), axis=1)
     scale = max(sum(np.linalg.norm(tm, axis=1).max() for tm in terms), 1e-300)
     return res, scale
+
+
+def planar3_posture(tip, joint3_y: float, q_ref) -> np.ndarray:
+    """q of planar3 (links 0.4 m) with the tip at `tip` (x-y) and joint 3 at height `joint3_y`,
+    joint 3 on the base side of the tip and the elbow on the side of `q_ref`."""
+    ell = 0.4
+    tip = np.asarray(tip, float)
+    dy = tip[1] - joint3_y
+    j3 = np.array([tip[0] - math.sqrt(ell**2 - dy**2), joint3_y])
+    c2 = (j3 @ j3 - 2 * ell**2) / (2 * ell**2)
+    q2 = math.copysign(math.acos(np.clip(c2, -1.0, 1.0)), q_ref[1])
+    q1 = math.atan2(j3[1], j3[0]) - math.atan2(ell * math.sin(q2), ell * (1 + math.cos(q2)))
+    q3 = math.atan2(dy, tip[0] - j3[0]) - q1 - q2
+    return np.array([q1, q2, q3])
+
+
+def high_circle(centre_y: float = 0.45, observer: float | None = None, duration: float = 3.0) -> dict:
+    """The Section 5 circle with its centre moved up to `centre_y` while joint 3 is held at the
+    shipped y = 0.30: at the top of the circle |y_e − y_3| reaches 0.4 m, link 3 vertical, where
+    J_c = [J_v; J] loses rank. Start posture: the tip on the circle at φ = 0, joint 3 at y = 0.30."""
+    probe = make_fmu(PLANAR_FMU, "probe")
+    q_ref, c = probe.start("q"), probe.start("ee.centre")
+    bw = probe.start("observer.bandwidth") if observer is None else observer
+    probe.free()
+    centre = np.array([c[0], centre_y])
+    q0 = planar3_posture(centre + [RADIUS, 0.0], 0.30, q_ref)
+    rec = planar_run(1, duration=duration, name="high", observer=float(bw), q0=q0,
+                     params={"ee.centre": centre.tolist()})
+    rec["centre"] = centre
+    m = section5_metrics(rec)
+    return {"rec": rec, "metrics": m, "q0": q0}
 
 
 def section5_metrics(rec) -> dict:

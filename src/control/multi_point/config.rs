@@ -73,6 +73,9 @@ pub struct MultiPointConfig {
     /// a period it is stable only while D Δt / I < 2 for the lightest joint inertia I
     #[serde(default)]
     pub null_space_damping: f64,
+    /// eq. 8's d̂: the joint-space disturbance observer added to the torque
+    #[serde(default)]
+    pub observer: ObserverConfig,
     /// start posture for the plant the controller is meant for, rad (nv); informational
     #[serde(default)]
     pub initial_posture: Option<Vec<f64>>,
@@ -182,6 +185,16 @@ pub enum AccelerationSource {
     /// the acceleration the closed loop will have, solved from the model in the same step
     /// (eq. 18 imposed through the null-space acceleration; see the module documentation)
     Model,
+}
+
+/// The disturbance observer of [`crate::control::observer`]: it estimates the joint torque the
+/// model misses (link mass and inertia errors, friction), not the measured contact forces.
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq, Default)]
+#[serde(deny_unknown_fields)]
+pub struct ObserverConfig {
+    /// bandwidth K_O, rad/s (≥ 0; 0 = off, d̂ = 0)
+    #[serde(default)]
+    pub bandwidth: f64,
 }
 
 /// Desired trajectories.
@@ -306,6 +319,10 @@ pub struct NumericsConfig {
     /// polar coordinates: radius below which the map is treated as singular, m
     #[serde(default = "default_min_radius")]
     pub min_polar_radius: f64,
+    /// smallest singular value of the row-normalised J_c below which the sub-task torque is
+    /// faded out (approaching rank loss); in (0, 1)
+    #[serde(default = "default_jc_sigma")]
+    pub jc_sigma_threshold: f64,
 }
 
 fn default_inertia_ratio() -> f64 {
@@ -320,6 +337,9 @@ fn default_null_ratio() -> f64 {
 fn default_min_radius() -> f64 {
     1.0e-3
 }
+fn default_jc_sigma() -> f64 {
+    0.05
+}
 
 impl Default for NumericsConfig {
     fn default() -> Self {
@@ -328,6 +348,7 @@ impl Default for NumericsConfig {
             rank_tolerance: default_rank_tol(),
             min_null_inertia_ratio: default_null_ratio(),
             min_polar_radius: default_min_radius(),
+            jc_sigma_threshold: default_jc_sigma(),
         }
     }
 }
@@ -479,6 +500,14 @@ impl MultiPointConfig {
             ));
         }
         positive_finite("numerics.min_polar_radius", nm.min_polar_radius)?;
+        if nm.jc_sigma_threshold.is_nan() || nm.jc_sigma_threshold <= 0.0 || nm.jc_sigma_threshold >= 1.0 {
+            return Err(MultiPointError::param(
+                "numerics.jc_sigma_threshold",
+                nm.jc_sigma_threshold,
+                "must be in (0, 1)",
+            ));
+        }
+        non_negative_finite("observer.bandwidth", self.observer.bandwidth)?;
         if let Some(q) = &self.initial_posture {
             finite_all("initial_posture", q)?;
         }

@@ -18,6 +18,7 @@ use super::linalg::{
 };
 use super::task::{paper_circle, polar_map, rotation_exp, rotation_log, unwrap_near};
 use super::kernel::{DynamicsKernel, PointKinematics};
+use super::actuation::{self, ActuationState};
 use super::pipeline;
 use super::small::{SV_CAP, SmallInputs, SmallKernel, singular_values_warm_small};
 use crate::dynamics::{Data, JointKind, Model, Vec3, gravity, load_urdf_file};
@@ -82,6 +83,20 @@ pub enum ControllerEvent {
     },
     FaultRaised(FaultInfo),
     FaultCleared,
+    /// the sub-task torque was scaled below 1 (torque limits or the J_c fade), or is whole again
+    SubtaskReduced {
+        entered: bool,
+        scale: f64,
+    },
+    /// the torque limits bind with the sub-task given up (the end-effector impedance is not met), or no longer
+    EffectorUnmet {
+        entered: bool,
+    },
+    /// σ_min of the row-normalised J_c fell below `numerics.jc_sigma_threshold`, or rose above it
+    JcRankLoss {
+        entered: bool,
+        sigma_min: f64,
+    },
 }
 
 /// Capacity of the per-step event list.
@@ -105,7 +120,7 @@ impl Events {
         // entries past `len` are never read
         self.len = 0;
     }
-    fn push(&mut self, e: ControllerEvent) {
+    pub(crate) fn push(&mut self, e: ControllerEvent) {
         if self.len < MAX_EVENTS {
             self.items[self.len] = Some(e);
             self.len += 1;
@@ -193,6 +208,12 @@ pub struct Outputs {
     pub singularity_measure: f64,
     /// some |τᵢ| reached its limit
     pub saturated: bool,
+    /// eq. 8's d̂ added to τ, N.m (m)
+    pub disturbance: DVector<f64>,
+    /// factor s w ∈ [0, 1] on the sub-task torque τ_add (`actuation`)
+    pub subtask_scale: f64,
+    /// `STATUS_*` bits
+    pub status: u32,
     /// active fault (None when the law ran)
     pub fault: FaultCode,
     pub events: Events,
@@ -213,6 +234,9 @@ impl Outputs {
             near_singular: false,
             singularity_measure: 0.0,
             saturated: false,
+            disturbance: DVector::zeros(m),
+            subtask_scale: 1.0,
+            status: 0,
             fault: FaultCode::None,
             events: Events::default(),
         }
@@ -305,8 +329,14 @@ pub struct Terms {
     pub tau_cancel: DVector<f64>,
     /// the vector eq. 16 projects, y = −J_vᵀ(M_v dẌ_v + B_v dẊ_v + K_v dX_v) + M q̈ − D q̇ (τ_add = N y), (m)
     pub subtask_torque: DVector<f64>,
-    /// τ before the torque limits, (m)
+    /// τ before the torque limits: τ_effector + τ_comp + τ_cancel + d̂ + w τ_add, (m)
     pub tau_unclamped: DVector<f64>,
+    /// the sub-task torque sent, s w τ_add, (m)
+    pub subtask_sent: DVector<f64>,
+    /// joint torque of the measured external forces on the robot, J_eᵀ F_e + Σ J_ptᵀ F_pt, (m)
+    pub tau_external: DVector<f64>,
+    /// the observer's sample of this period, τ_sent − τ_comp + τ_external, (m)
+    pub observed_balance: DVector<f64>,
     /// singular values of the row-normalised J_c, decreasing, (min(rows, m))
     pub jc_singular_values: DVector<f64>,
     /// eigenvalues of the projected virtual inertia H (model source), decreasing, (m); with the
@@ -395,6 +425,8 @@ pub(crate) struct RunState {
     /// row count of J_c it belongs to
     pub jc_rotation: DMatrix<f64>,
     pub jc_rotation_rows: usize,
+    /// d̂ and the latched torque-allocation conditions
+    pub actuation: ActuationState,
 }
 
 /// The multi-point impedance controller of Tsuji, Jazidie, Kaneko & Nagamachi.
@@ -549,6 +581,9 @@ impl MultiPointController {
             tau_cancel: DVector::zeros(m),
             subtask_torque: DVector::zeros(m),
             tau_unclamped: DVector::zeros(m),
+            subtask_sent: DVector::zeros(m),
+            tau_external: DVector::zeros(m),
+            observed_balance: DVector::zeros(m),
             jc_singular_values: DVector::zeros(big),
             null_inertia_ratios: DVector::zeros(m),
         };
@@ -616,6 +651,7 @@ impl MultiPointController {
             near_singular: false,
             jc_rotation: DMatrix::identity(big, big),
             jc_rotation_rows: 0,
+            actuation: ActuationState::new(m, config.observer.bandwidth),
         };
         let model_revolute_chain = model
             .joints
@@ -795,15 +831,14 @@ impl MultiPointController {
                     self.st.filter_valid = false;
                     out.events.push(ControllerEvent::FaultCleared);
                 }
-                let mut sat = false;
-                let (unclamped, limits) = (self.terms.tau_unclamped.as_slice(), self.torque_limit.as_slice());
-                for ((tau, &t), &lim) in out.tau.as_mut_slice().iter_mut().zip(unclamped).zip(limits) {
-                    let c = t.clamp(-lim, lim);
-                    sat |= c != t;
-                    *tau = c;
-                }
-                out.saturated = sat;
                 out.fault = FaultCode::None;
+                let limits = actuation::Limits {
+                    torque: self.torque_limit.as_slice(),
+                    period: self.config.control_period,
+                    sigma0: self.config.numerics.jc_sigma_threshold,
+                    subtask: out.rank_class != RankClass::NoSubTask,
+                };
+                actuation::send(&mut self.terms, &mut self.st, out, inp.dq.as_slice(), &limits);
                 self.st.last_tau.as_mut_slice().copy_from_slice(out.tau.as_slice());
                 self.st.last_q.as_mut_slice().copy_from_slice(inp.q.as_slice());
                 self.st.have_last = true;
@@ -1018,6 +1053,11 @@ impl MultiPointController {
         out.fault = f.code;
         out.rank_class = self.st.rank_class;
         out.near_singular = self.st.near_singular;
+        // the safe torque carries no d̂; the estimate is kept for the resumption
+        self.st.actuation.observer.interrupt();
+        out.disturbance.copy_from(&self.st.actuation.observer.estimate);
+        out.subtask_scale = 0.0;
+        out.status = actuation::status_bits(out, &self.st.actuation);
         self.st.fault_periods = self.st.fault_periods.saturating_add(1);
     }
 
@@ -1047,6 +1087,9 @@ impl MultiPointController {
         let ee_kin = point_kinematics(&self.kernel, model, data, &self.ee, &mut s.j6, generic);
         let (p, v6, a6) = (ee_kin.pos, ee_kin.twist, ee_kin.bias);
         let w = &inp.ee_wrench;
+        for j in 0..m {
+            t.tau_external[j] = (0..6).map(|k| s.j6[(k, j)] * w[k]).sum();
+        }
         s.g_ext.fill(0.0);
         let mut unselected = [0.0, 0.0, 0.0, w[3], w[4], w[5]];
         match &self.task {
@@ -1244,7 +1287,9 @@ impl MultiPointController {
             let kin = point_kinematics(&self.kernel, model, data, &vp.point, &mut s.j6, generic);
             let (p, v6, a6) = (kin.pos, kin.twist, kin.bias);
             for j in 0..m {
-                s.g_ext[j] += s.j6[(0, j)] * f[0] + s.j6[(1, j)] * f[1] + s.j6[(2, j)] * f[2];
+                let tj = s.j6[(0, j)] * f[0] + s.j6[(1, j)] * f[1] + s.j6[(2, j)] * f[2];
+                s.g_ext[j] += tj;
+                t.tau_external[j] += tj;
             }
             for (k, d) in vp.dirs.iter().enumerate() {
                 let r = vp.row + k;

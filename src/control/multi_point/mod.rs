@@ -107,6 +107,7 @@
 //! ctrl.load_state(&state).unwrap();
 //! ```
 
+pub mod actuation;
 pub mod config;
 pub mod controller;
 mod kernel;
@@ -118,11 +119,15 @@ pub mod task;
 
 pub use config::{
     AccelerationSource, ControlMode, DirectionSpec, EndEffectorTrajectory, FaultConfig, ImpedanceConfig, LimitsConfig,
-    MatrixSpec, MultiPointConfig, MultiPointError, NumericsConfig, PointConfig, TaskConfig, TrajectoryConfig,
+    MatrixSpec, MultiPointConfig, MultiPointError, NumericsConfig, ObserverConfig, PointConfig, TaskConfig, TrajectoryConfig,
     VirtualPointConfig, VirtualTrajectory,
 };
 pub use controller::{
     ControllerEvent, Events, FaultCode, FaultInfo, Impedance, Inputs, MAX_EVENTS, MultiPointController, Outputs,
     RankClass, Terms, VirtualPoint,
+};
+pub use actuation::{
+    ActuationState, EXIT_PERIODS, Latch, STATUS_EFFECTOR_UNMET, STATUS_FAULT, STATUS_JC_RANK_LOSS, STATUS_NEAR_SINGULAR,
+    STATUS_SATURATED, STATUS_SUBTASK_REDUCED,
 };
 pub use task::{PolarMap, paper_circle, polar_map, rotation_exp, rotation_log, unwrap_near};

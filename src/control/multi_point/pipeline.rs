@@ -112,6 +112,13 @@ pub(crate) fn step<const M: usize, const L: usize, const R: usize>(
     let ee = point_state(arm, c.model, c.ee, c.revolute_chain);
     let (p, v6, a6, j6) = (&ee.pos, &ee.twist, &ee.bias, &ee.jac);
     let w = &inp.ee_wrench;
+    // J_eᵀ F_e + Σ J_ptᵀ F_pt, the measured external joint torque (the observer's)
+    let mut ext = [0.0; M];
+    for j in 0..M {
+        for k in 0..6 {
+            ext[j] += j6[k][j] * w[k];
+        }
+    }
     let mut xo = [0.0; L];
     let mut unselected = [0.0, 0.0, 0.0, w[3], w[4], w[5]];
     let mut rot_ee = None;
@@ -225,7 +232,9 @@ pub(crate) fn step<const M: usize, const L: usize, const R: usize>(
     for (vp, f) in c.points.iter().zip(&inp.virtual_forces) {
         let k = point_state(arm, c.model, &vp.point, c.revolute_chain);
         for j in 0..M {
-            x.g_ext[j] += k.jac[0][j] * f[0] + k.jac[1][j] * f[1] + k.jac[2][j] * f[2];
+            let tj = k.jac[0][j] * f[0] + k.jac[1][j] * f[1] + k.jac[2][j] * f[2];
+            x.g_ext[j] += tj;
+            ext[j] += tj;
         }
         for (i, d) in vp.dirs.iter().enumerate() {
             let r = vp.row + i;
@@ -314,6 +323,7 @@ pub(crate) fn step<const M: usize, const L: usize, const R: usize>(
     t.dx_d.as_mut_slice()[..L].copy_from_slice(&x.dx_d);
     t.ddx_d.as_mut_slice()[..L].copy_from_slice(&x.ddx_d);
     t.tau_comp.as_mut_slice()[..M].copy_from_slice(&arm.nle);
+    t.tau_external.as_mut_slice()[..M].copy_from_slice(&ext);
     o.write_terms(t);
     let tu = &mut t.tau_unclamped.as_mut_slice()[..M];
     for j in 0..M {

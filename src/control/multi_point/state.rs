@@ -6,7 +6,7 @@ use nalgebra::{DMatrix, DVector};
 use super::config::MultiPointError;
 use super::controller::{FaultCode, Impedance, MultiPointController, RankClass, RunState};
 
-const MAGIC: &[u8; 8] = b"TNDMMPI2";
+const MAGIC: &[u8; 8] = b"TNDMMPI3";
 
 /// Input names a saved fault may refer to (kept as `&'static str` in the running state).
 const FAULT_INPUTS: [&str; 14] = [
@@ -128,7 +128,11 @@ impl MultiPointController {
                 | (st.phi_valid as u64) << 1
                 | (st.filter_valid as u64) << 2
                 | (st.have_last as u64) << 3
-                | (st.near_singular as u64) << 4,
+                | (st.near_singular as u64) << 4
+                | (st.actuation.observer.primed as u64) << 5
+                | (st.actuation.subtask.on as u64) << 6
+                | (st.actuation.unmet.on as u64) << 7
+                | (st.actuation.rank_loss.on as u64) << 8,
         );
         w.u64(st.steps);
         w.vec(&st.ee_hold);
@@ -145,6 +149,13 @@ impl MultiPointController {
         w.u64(st.rank_class as i32 as u64);
         w.u64(st.jc_rotation_rows as u64);
         w.mat(&st.jc_rotation);
+        let a = &st.actuation;
+        w.vec(&a.observer.estimate);
+        w.vec(&a.observer.velocity_prev);
+        w.vec(&a.observer.balance_prev);
+        for l in [&a.subtask, &a.unmet, &a.rank_loss] {
+            w.u64(l.clear as u64);
+        }
         for imp in std::iter::once(&self.ee_imp).chain(self.vp_imp.iter()) {
             w.mat(&imp.inertia);
             w.mat(&imp.damping);
@@ -168,7 +179,7 @@ impl MultiPointController {
         }
         let mut st: RunState = self.st.clone();
         let flags = r.u64()?;
-        if flags >> 5 != 0 {
+        if flags >> 9 != 0 {
             return Err(MultiPointError::State(format!("flags {flags:#x} unknown")));
         }
         st.initialized = flags & 1 != 0;
@@ -176,6 +187,10 @@ impl MultiPointController {
         st.filter_valid = flags & 4 != 0;
         st.have_last = flags & 8 != 0;
         st.near_singular = flags & 16 != 0;
+        st.actuation.observer.primed = flags & 32 != 0;
+        st.actuation.subtask.on = flags & 64 != 0;
+        st.actuation.unmet.on = flags & 128 != 0;
+        st.actuation.rank_loss.on = flags & 256 != 0;
         st.steps = r.u64()?;
         r.vec(&mut st.ee_hold)?;
         r.vec(&mut st.xv_hold)?;
@@ -192,6 +207,13 @@ impl MultiPointController {
         st.rank_class = rank_from(r.u64()?)?;
         st.jc_rotation_rows = r.u64()? as usize;
         r.mat(&mut st.jc_rotation)?;
+        let a = &mut st.actuation;
+        r.vec(&mut a.observer.estimate)?;
+        r.vec(&mut a.observer.velocity_prev)?;
+        r.vec(&mut a.observer.balance_prev)?;
+        for l in [&mut a.subtask, &mut a.unmet, &mut a.rank_loss] {
+            l.clear = u32::try_from(r.u64()?).map_err(|_| MultiPointError::State("latch count too large".into()))?;
+        }
         let mut ee = self.ee_imp.clone();
         r.mat(&mut ee.inertia)?;
         r.mat(&mut ee.damping)?;
@@ -205,8 +227,10 @@ impl MultiPointController {
         if r.pos != bytes.len() {
             return Err(MultiPointError::State(format!("{} trailing bytes", bytes.len() - r.pos)));
         }
+        let a = &st.actuation.observer;
         let finite = [&st.ee_hold, &st.xv_hold, &st.dq_prev, &st.acc_filt, &st.last_tau, &st.last_q]
-            .iter()
+            .into_iter()
+            .chain([&a.estimate, &a.velocity_prev, &a.balance_prev])
             .all(|v| v.iter().all(|x| x.is_finite()))
             && st.phi_prev.is_finite()
             && st.jc_rotation.iter().all(|x| x.is_finite());
