@@ -419,6 +419,7 @@ pub struct MultiPointFmu {
     null_space_damping: Var<f64>,
     observer_bandwidth: Var<f64>,
     jc_sigma_threshold: Var<f64>,
+    jc_fade_damping: Var<f64>,
     // ---- workspace
     /// the configuration as read (parameters override it at initialization)
     base: MultiPointConfig,
@@ -544,10 +545,15 @@ impl MultiPointFmu {
         }
         cfg.observer.bandwidth = k_o;
         let s0 = v.get(self.jc_sigma_threshold);
-        if !(s0 > 0.0 && s0 < 1.0) {
-            return Err(format!("parameter 'jc_sigma_threshold' = {s0} rejected: must be in (0, 1)"));
+        if !(s0 >= 0.0 && s0 < 1.0) {
+            return Err(format!("parameter 'jc_sigma_threshold' = {s0} rejected: must be in [0, 1) (0 = no fade)"));
         }
         cfg.numerics.jc_sigma_threshold = s0;
+        let dj = v.get(self.jc_fade_damping);
+        if !(dj.is_finite() && dj >= 0.0) {
+            return Err(format!("parameter 'jc_fade_damping' = {dj} rejected: must be finite and ≥ 0"));
+        }
+        cfg.numerics.jc_fade_damping = dj;
         self.ee_imp.validate(v, Definiteness::Positive)?;
         cfg.end_effector_impedance = impedance_config(&self.ee_imp.impedance(v));
         for (p, vp) in self.points.iter().zip(cfg.virtual_points.iter_mut()) {
@@ -590,7 +596,7 @@ impl MultiPointFmu {
                     log.event(format_args!("t = {t} s: inputs valid again; the control law resumes"))
                 }
                 ControllerEvent::SubtaskReduced { entered: true, scale } => log.event(format_args!(
-                    "t = {t} s: sub-task torque scaled to {scale:.3} (torque limits or J_c rank loss); the end-effector impedance keeps its torque (status bit 4)"
+                    "t = {t} s: sub-task torque reduced (subtask_scale {scale:.3} < 1: torque limits or J_c rank loss) so that the end-effector impedance keeps its torque (status bit 4)"
                 )),
                 ControllerEvent::SubtaskReduced { entered: false, .. } => log.event(format_args!(
                     "t = {t} s: sub-task torque whole again for {} periods",
@@ -644,6 +650,15 @@ q̈ in eq. 16 (acceleration_source): 0 = model (solves the algebraic loop of eq.
 model: eq. 18 exactly), 1 = the ddq input (a plant's last acceleration, one period old in a
 co-simulation), 2 = backward difference of dq through 1/(T s + 1), T = 1/(2π acceleration_cutoff).
 Closed loop (eq. 18): N J_vᵀ(M_v dẌ_v + B_v dẊ_v + K_v dX_v − F_v) = 0.
+Torque sent: τ = τ_effector + τ_comp + τ_cancel + d̂ + s w τ_add − s (1 − w) N D q̇, clamped:
+  d̂ (output disturbance): eq. 8's disturbance estimate, a generalized-momentum observer of
+  bandwidth observer.bandwidth on the model's balance M q̈ + C q̇ + g = τ + Jᵀ F_e + J_vᵀ F_v − d
+  with the torque sent; it takes up link mass and inertia errors and friction, not the measured
+  forces. w = x²(3 − 2x), x = min(σ_min(J_c)/jc_sigma_threshold, 1), fades the sub-task out near
+  a rank loss of J_c, D = jc_fade_damping damps the released null space; s ∈ [0, 1] is the largest
+  factor that keeps |τ_i| ≤ tau_max[i], so the limits take the sub-task's torque first
+  (subtask_scale = s w). When s = 0 still exceeds a limit, τ is clamped per joint and status bit 8
+  reports that the end-effector impedance cannot be met.
 Theorem 1: N J_vᵀ has full column rank iff J_c = [J_v; J] has full row rank. rank_class:
   0 no sub-task (conventional mode or all virtual impedances zero), 1 redundant (full row
   rank, rows < m), 2 non-singular (square, full rank), 3 over-constrained (rows > m),
@@ -1131,7 +1146,16 @@ impl Model for MultiPointFmu {
             .min(0.0)
             .max(1.0)
             .unit("1")
-            .description("smallest singular value of the row-normalised J_c = [J_v; J] below which the sub-task torque fades out smoothly (w = x²(3 − 2x), x = σ_min / threshold; status bit 16); in (0, 1)")
+            .description("smallest singular value of the row-normalised J_c = [J_v; J] below which the sub-task torque fades out smoothly (w = x²(3 − 2x), x = σ_min / threshold; status bit 16); in [0, 1), 0 = no fade")
+            .add()?;
+        let jc_fade_damping = vars
+            .real("jc_fade_damping")
+            .parameter()
+            .fixed()
+            .start(base.numerics.jc_fade_damping)
+            .min(0.0)
+            .unit("N.m.s/rad")
+            .description("joint damping D that replaces the faded sub-task near a rank loss of J_c: the sub-task sent is w τ_add − (1 − w) N D q̇ (≥ 0)")
             .add()?;
 
         let inp = Inputs::new(&ctrl);
@@ -1174,6 +1198,7 @@ impl Model for MultiPointFmu {
             null_space_damping,
             observer_bandwidth,
             jc_sigma_threshold,
+            jc_fade_damping,
             clock: SampledClock::new(0.0, base.control_period)?,
             base,
             robot,

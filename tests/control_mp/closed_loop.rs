@@ -43,7 +43,11 @@ pub fn paper_run(cfg: &MultiPointConfig, steps: usize) -> PaperRun {
         if !classes.contains(&r.rank_class) {
             classes.push(r.rank_class);
         }
-        stable &= r.tau.iter().all(|t| t.is_finite()) && !r.saturated && r.fault == FaultCode::None;
+        // an unstable sub-task no longer saturates: the limits cut it first (status bit 4)
+        stable &= r.tau.iter().all(|t| t.is_finite())
+            && !r.saturated
+            && r.status & STATUS_SUBTASK_REDUCED == 0
+            && r.fault == FaultCode::None;
     }
     PaperRun {
         ee_err_max: max_of(errs.iter().copied()),

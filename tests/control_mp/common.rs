@@ -13,8 +13,12 @@ pub fn repo() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
 }
 
+/// A shipped configuration with the disturbance observer off: these tests measure the law itself
+/// (eq. 2 exact on the model's plant), which d̂ of the sampling error would blur.
 pub fn config(name: &str) -> MultiPointConfig {
-    MultiPointConfig::from_file(&repo().join("configs").join(name)).expect("config parses")
+    let mut cfg = MultiPointConfig::from_file(&repo().join("configs").join(name)).expect("config parses");
+    cfg.observer.bandwidth = 0.0;
+    cfg
 }
 
 pub fn controller(cfg: &MultiPointConfig) -> MultiPointController {
@@ -142,6 +146,8 @@ pub struct Record {
     pub near_singular: bool,
     pub singularity_measure: f64,
     pub saturated: bool,
+    /// `STATUS_*` bits
+    pub status: u32,
     pub fault: FaultCode,
     pub events: Vec<ControllerEvent>,
     /// Cartesian end-effector and virtual-point positions
@@ -272,6 +278,7 @@ impl Sim {
             near_singular: self.out.near_singular,
             singularity_measure: self.out.singularity_measure,
             saturated: self.out.saturated,
+            status: self.out.status,
             fault: self.out.fault,
             events: self.out.events.iter().copied().collect(),
             ee_pos,

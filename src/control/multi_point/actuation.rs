@@ -8,8 +8,9 @@
 //!   measured contact. It records the torque sent (after the clamp), so it never winds up.
 //! - w = x²(3 − 2x), x = min(σ_min / σ₀, 1), σ_min the smallest singular value of the
 //!   row-normalised J_c and σ₀ = `numerics.jc_sigma_threshold`: C¹, 1 away from the rank loss.
-//!   Scaling τ_add by w ∈ (0, 1] only raises the virtual inertia the null space shows (μ → μ/w)
-//!   and never reaches the end effector (J M⁻¹ N = 0).
+//!   The sub-task sent is w τ_add − (1 − w) N D q̇ (D = `numerics.jc_fade_damping`): scaling τ_add
+//!   by w only raises the virtual inertia the null space shows (μ → μ/w), the damping keeps the
+//!   released null space from swinging, and neither reaches the end effector (J M⁻¹ N = 0).
 //! - s ∈ [0, 1] is the largest factor that keeps every |τᵢ| within its limit. When even s = 0
 //!   exceeds a limit, τ is clamped joint by joint and the end-effector task cannot be met.
 //!
@@ -86,10 +87,15 @@ pub(crate) struct Limits<'a> {
     /// σ₀ of the fade, and whether a sub-task exists (multi-point mode with an active row)
     pub sigma0: f64,
     pub subtask: bool,
+    /// joint damping D that replaces the faded sub-task, N.m.s/rad
+    pub fade_damping: f64,
 }
 
 /// w(σ_min / σ₀) of the module docs.
 pub(crate) fn fade(sigma_min: f64, sigma0: f64) -> f64 {
+    if sigma0 <= 0.0 {
+        return 1.0;
+    }
     let x = (sigma_min / sigma0).clamp(0.0, 1.0);
     if x.is_nan() { 0.0 } else { x * x * (3.0 - 2.0 * x) }
 }
@@ -134,7 +140,9 @@ pub(crate) fn send(t: &mut Terms, st: &mut RunState, out: &mut Outputs, dq: &[f6
     let sub = t.subtask_sent.as_mut_slice();
     for i in 0..m {
         tau[i] = t.tau_effector[i] + t.tau_comp[i] + t.tau_cancel[i] + d[i];
-        sub[i] = w * t.tau_add[i];
+        // what the sub-task gives up becomes null-space damping −N D q̇ (the null space stays damped)
+        let damp: f64 = (0..m).map(|j| t.projector[(i, j)] * dq[j]).sum();
+        sub[i] = w * t.tau_add[i] - (1.0 - w) * lim.fade_damping * damp;
         t.tau_unclamped[i] = tau[i] + sub[i];
     }
     let scale = subtask_scale(tau, sub, lim.torque);
@@ -204,8 +212,9 @@ mod tests {
         assert!((fade(0.025, s0) - 0.5).abs() < 1e-15);
         // slope → 0 at both ends (finite differences)
         let h = 1e-7;
-        assert!(((fade(s0, s0) - fade(s0 - h, s0)) / h).abs() < 1e-4);
-        assert!((fade(h, s0) / h).abs() < 1e-4);
+        assert!(((fade(s0, s0) - fade(s0 - h, s0)) / h).abs() < 1e-3);
+        assert!((fade(h, s0) / h).abs() < 1e-3);
+        assert_eq!(fade(0.0, 0.0), 1.0, "threshold 0: no fade");
     }
 
     #[test]

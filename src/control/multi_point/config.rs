@@ -320,9 +320,14 @@ pub struct NumericsConfig {
     #[serde(default = "default_min_radius")]
     pub min_polar_radius: f64,
     /// smallest singular value of the row-normalised J_c below which the sub-task torque is
-    /// faded out (approaching rank loss); in (0, 1)
+    /// faded out (approaching rank loss); in [0, 1), 0 = no fade (the paper's law, e.g. Fig. 3's
+    /// near-singular cases realise eq. 14 exactly)
     #[serde(default = "default_jc_sigma")]
     pub jc_sigma_threshold: f64,
+    /// joint damping D that takes over what the fade removes, −(1 − w) N D q̇, N.m.s/rad (≥ 0):
+    /// without it the released null space swings freely and its velocity terms can exceed the limits
+    #[serde(default = "default_fade_damping")]
+    pub jc_fade_damping: f64,
 }
 
 fn default_inertia_ratio() -> f64 {
@@ -338,7 +343,10 @@ fn default_min_radius() -> f64 {
     1.0e-3
 }
 fn default_jc_sigma() -> f64 {
-    0.05
+    0.0
+}
+fn default_fade_damping() -> f64 {
+    2.0
 }
 
 impl Default for NumericsConfig {
@@ -349,6 +357,7 @@ impl Default for NumericsConfig {
             min_null_inertia_ratio: default_null_ratio(),
             min_polar_radius: default_min_radius(),
             jc_sigma_threshold: default_jc_sigma(),
+            jc_fade_damping: default_fade_damping(),
         }
     }
 }
@@ -500,14 +509,15 @@ impl MultiPointConfig {
             ));
         }
         positive_finite("numerics.min_polar_radius", nm.min_polar_radius)?;
-        if nm.jc_sigma_threshold.is_nan() || nm.jc_sigma_threshold <= 0.0 || nm.jc_sigma_threshold >= 1.0 {
+        if nm.jc_sigma_threshold.is_nan() || nm.jc_sigma_threshold < 0.0 || nm.jc_sigma_threshold >= 1.0 {
             return Err(MultiPointError::param(
                 "numerics.jc_sigma_threshold",
                 nm.jc_sigma_threshold,
-                "must be in (0, 1)",
+                "must be in [0, 1) (0 = no fade)",
             ));
         }
         non_negative_finite("observer.bandwidth", self.observer.bandwidth)?;
+        non_negative_finite("numerics.jc_fade_damping", nm.jc_fade_damping)?;
         if let Some(q) = &self.initial_posture {
             finite_all("initial_posture", q)?;
         }

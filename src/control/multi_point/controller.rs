@@ -837,6 +837,7 @@ impl MultiPointController {
                     period: self.config.control_period,
                     sigma0: self.config.numerics.jc_sigma_threshold,
                     subtask: out.rank_class != RankClass::NoSubTask,
+                    fade_damping: self.config.numerics.jc_fade_damping,
                 };
                 actuation::send(&mut self.terms, &mut self.st, out, inp.dq.as_slice(), &limits);
                 self.st.last_tau.as_mut_slice().copy_from_slice(out.tau.as_slice());
