@@ -2,13 +2,13 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="MultiPointImpedance"
-  guid="{7d22dcb7-7377-f69a-9537-fc12597c868b}"
+  guid="{a6021d2f-eded-0489-4a3f-2a79f6bfd43f}"
   description="Multi-point impedance control (Tsuji et al.) of the 3-joint arm &apos;planar3&apos;: end-effector impedance in polar coordinates, 1 virtual point(s)"
   author="tandem contributors"
   version="0.1.0"
   license="Apache-2.0"
   generationTool="tandem 0.1.0 (Rust FMI 2.0 layer)"
-  generationDateAndTime="2026-12-13T05:19:48Z"
+  generationDateAndTime="2026-12-22T10:56:45Z"
   variableNamingConvention="structured"
   numberOfEventIndicators="0">
   <CoSimulation
@@ -266,98 +266,122 @@
     <ScalarVariable name="saturated" valueReference="58" description="some |τ_i| reached tau_max[i]" causality="output" variability="discrete" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.inertia[1,1]" valueReference="59" description="target inertia M_e of the end effector (eq. 2), row φ (angle about the centre), column φ (angle about the centre) (kg.m2); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="disturbance[1]" valueReference="59" description="estimated model-missing torque d̂ (eq. 8, added to τ; model error and friction, not the measured forces; 0 with observer.bandwidth = 0) of joint joint1" causality="output" variability="discrete" initial="exact">
+      <Real unit="N.m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="disturbance[2]" valueReference="60" description="estimated model-missing torque d̂ (eq. 8, added to τ; model error and friction, not the measured forces; 0 with observer.bandwidth = 0) of joint joint2" causality="output" variability="discrete" initial="exact">
+      <Real unit="N.m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="disturbance[3]" valueReference="61" description="estimated model-missing torque d̂ (eq. 8, added to τ; model error and friction, not the measured forces; 0 with observer.bandwidth = 0) of joint joint3" causality="output" variability="discrete" initial="exact">
+      <Real unit="N.m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="subtask_scale" valueReference="62" description="factor s·w in [0, 1] on the sub-task torque τ_add: w fades it out as σ_min(J_c) falls below jc_sigma_threshold, s is the largest factor that keeps every |τ_i| within tau_max[i]" causality="output" variability="discrete" initial="exact">
+      <Real unit="1" start="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="status" valueReference="63" description="bits: 1 Λ damped near a singularity of J (near_singular), 2 some |τ_i| at tau_max[i], 4 sub-task torque scaled down or given up (subtask_scale &lt; 1) so that the end-effector impedance keeps its torque, 8 the end-effector impedance cannot be met within tau_max (sub-task given up and τ still clamped), 16 J_c approaching rank loss (σ_min below jc_sigma_threshold: the sub-task fades out), 32 fault active; bits 4, 8 and 16 are set on entry and cleared 50 clear periods after, each with one log line" causality="output" variability="discrete" initial="exact">
+      <Integer start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.inertia[1,1]" valueReference="64" description="target inertia M_e of the end effector (eq. 2), row φ (angle about the centre), column φ (angle about the centre) (kg.m2); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real unit="kg.m2" start="0.0135"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.inertia[1,2]" valueReference="60" description="target inertia M_e of the end effector (eq. 2), row φ (angle about the centre), column r (distance from the centre) (kg.m); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.inertia[1,2]" valueReference="65" description="target inertia M_e of the end effector (eq. 2), row φ (angle about the centre), column r (distance from the centre) (kg.m); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.inertia[2,1]" valueReference="61" description="target inertia M_e of the end effector (eq. 2), row r (distance from the centre), column φ (angle about the centre) (N.s2/rad); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.inertia[2,1]" valueReference="66" description="target inertia M_e of the end effector (eq. 2), row r (distance from the centre), column φ (angle about the centre) (N.s2/rad); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.inertia[2,2]" valueReference="62" description="target inertia M_e of the end effector (eq. 2), row r (distance from the centre), column r (distance from the centre) (kg); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.inertia[2,2]" valueReference="67" description="target inertia M_e of the end effector (eq. 2), row r (distance from the centre), column r (distance from the centre) (kg); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real unit="kg" start="0.2"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.damping[1,1]" valueReference="63" description="target damping B_e of the end effector (eq. 2), row φ (angle about the centre), column φ (angle about the centre) (N.m.s/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.damping[1,1]" valueReference="68" description="target damping B_e of the end effector (eq. 2), row φ (angle about the centre), column φ (angle about the centre) (N.m.s/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real unit="N.m.s/rad" start="1.25"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.damping[1,2]" valueReference="64" description="target damping B_e of the end effector (eq. 2), row φ (angle about the centre), column r (distance from the centre) (N.s); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.damping[1,2]" valueReference="69" description="target damping B_e of the end effector (eq. 2), row φ (angle about the centre), column r (distance from the centre) (N.s); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.damping[2,1]" valueReference="65" description="target damping B_e of the end effector (eq. 2), row r (distance from the centre), column φ (angle about the centre) (N.s/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.damping[2,1]" valueReference="70" description="target damping B_e of the end effector (eq. 2), row r (distance from the centre), column φ (angle about the centre) (N.s/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.damping[2,2]" valueReference="66" description="target damping B_e of the end effector (eq. 2), row r (distance from the centre), column r (distance from the centre) (N.s/m); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.damping[2,2]" valueReference="71" description="target damping B_e of the end effector (eq. 2), row r (distance from the centre), column r (distance from the centre) (N.s/m); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real unit="N.s/m" start="2.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.stiffness[1,1]" valueReference="67" description="target stiffness K_e of the end effector (eq. 2), row φ (angle about the centre), column φ (angle about the centre) (N.m/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.stiffness[1,1]" valueReference="72" description="target stiffness K_e of the end effector (eq. 2), row φ (angle about the centre), column φ (angle about the centre) (N.m/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real unit="N.m/rad" start="32.25"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.stiffness[1,2]" valueReference="68" description="target stiffness K_e of the end effector (eq. 2), row φ (angle about the centre), column r (distance from the centre) (N); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.stiffness[1,2]" valueReference="73" description="target stiffness K_e of the end effector (eq. 2), row φ (angle about the centre), column r (distance from the centre) (N); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.stiffness[2,1]" valueReference="69" description="target stiffness K_e of the end effector (eq. 2), row r (distance from the centre), column φ (angle about the centre) (N/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.stiffness[2,1]" valueReference="74" description="target stiffness K_e of the end effector (eq. 2), row r (distance from the centre), column φ (angle about the centre) (N/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.stiffness[2,2]" valueReference="70" description="target stiffness K_e of the end effector (eq. 2), row r (distance from the centre), column r (distance from the centre) (N/m); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.stiffness[2,2]" valueReference="75" description="target stiffness K_e of the end effector (eq. 2), row r (distance from the centre), column r (distance from the centre) (N/m); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real unit="N/m" start="5.0"/>
     </ScalarVariable>
-    <ScalarVariable name="mode" valueReference="71" description="0 conventional impedance control (τ_add = 0), 1 multi-point impedance control; fixed (to switch the sub-task off at run time, set the virtual impedances to zero: rank_class becomes 0)" causality="parameter" variability="fixed">
+    <ScalarVariable name="mode" valueReference="76" description="0 conventional impedance control (τ_add = 0), 1 multi-point impedance control; fixed (to switch the sub-task off at run time, set the virtual impedances to zero: rank_class becomes 0)" causality="parameter" variability="fixed">
       <Integer min="0" max="1" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="ee_trajectory" valueReference="72" description="desired end-effector trajectory: 0 the inputs ee.x_d, ee.dx_d, ee.ddx_d, 1 hold X(t0), 2 the paper&apos;s built-in circle (circle.*)" causality="parameter" variability="fixed">
+    <ScalarVariable name="ee_trajectory" valueReference="77" description="desired end-effector trajectory: 0 the inputs ee.x_d, ee.dx_d, ee.ddx_d, 1 hold X(t0), 2 the paper&apos;s built-in circle (circle.*)" causality="parameter" variability="fixed">
       <Integer min="0" max="2" start="2"/>
     </ScalarVariable>
-    <ScalarVariable name="circle.radius" valueReference="73" description="built-in circle: r_d (&gt; 0)" causality="parameter" variability="fixed">
+    <ScalarVariable name="circle.radius" valueReference="78" description="built-in circle: r_d (&gt; 0)" causality="parameter" variability="fixed">
       <Real unit="m" start="0.25"/>
     </ScalarVariable>
-    <ScalarVariable name="circle.duration" valueReference="74" description="built-in circle: t_f, duration of the quintic (&gt; 0)" causality="parameter" variability="fixed">
+    <ScalarVariable name="circle.duration" valueReference="79" description="built-in circle: t_f, duration of the quintic (&gt; 0)" causality="parameter" variability="fixed">
       <Real unit="s" start="2.0"/>
     </ScalarVariable>
-    <ScalarVariable name="circle.start_angle" valueReference="75" description="built-in circle: φ₀" causality="parameter" variability="fixed">
+    <ScalarVariable name="circle.start_angle" valueReference="80" description="built-in circle: φ₀" causality="parameter" variability="fixed">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="circle.start_time" valueReference="76" description="built-in circle: t₀, time the quintic starts" causality="parameter" variability="fixed">
+    <ScalarVariable name="circle.start_time" valueReference="81" description="built-in circle: t₀, time the quintic starts" causality="parameter" variability="fixed">
       <Real unit="s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.centre[1]" valueReference="77" description="centre c of the polar task coordinates (φ, r), world x and y [1]" causality="parameter" variability="fixed">
+    <ScalarVariable name="ee.centre[1]" valueReference="82" description="centre c of the polar task coordinates (φ, r), world x and y [1]" causality="parameter" variability="fixed">
       <Real unit="m" start="0.7"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.centre[2]" valueReference="78" description="centre c of the polar task coordinates (φ, r), world x and y [2]" causality="parameter" variability="fixed">
+    <ScalarVariable name="ee.centre[2]" valueReference="83" description="centre c of the polar task coordinates (φ, r), world x and y [2]" causality="parameter" variability="fixed">
       <Real unit="m" start="0.3"/>
     </ScalarVariable>
-    <ScalarVariable name="vp_trajectory" valueReference="79" description="desired virtual-point trajectories: 0 hold X_v(t0) (the paper&apos;s choice), 1 the inputs vp.&lt;name&gt;.x_d, dx_d, ddx_d" causality="parameter" variability="fixed">
+    <ScalarVariable name="vp_trajectory" valueReference="84" description="desired virtual-point trajectories: 0 hold X_v(t0) (the paper&apos;s choice), 1 the inputs vp.&lt;name&gt;.x_d, dx_d, ddx_d" causality="parameter" variability="fixed">
       <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="acceleration_source" valueReference="80" description="q̈ of eq. 16: 0 model (solves the algebraic loop, eq. 18 exact), 1 the ddq input, 2 filtered differentiation of dq (acceleration_cutoff)" causality="parameter" variability="fixed">
+    <ScalarVariable name="acceleration_source" valueReference="85" description="q̈ of eq. 16: 0 model (solves the algebraic loop, eq. 18 exact), 1 the ddq input, 2 filtered differentiation of dq (acceleration_cutoff)" causality="parameter" variability="fixed">
       <Integer min="0" max="2" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="acceleration_cutoff" valueReference="81" description="cutoff of the acceleration filter (acceleration_source = 2), below 1/(2 control_period)" causality="parameter" variability="fixed">
+    <ScalarVariable name="acceleration_cutoff" valueReference="86" description="cutoff of the acceleration filter (acceleration_source = 2), below 1/(2 control_period)" causality="parameter" variability="fixed">
       <Real unit="Hz" min="0.0" start="250.0"/>
     </ScalarVariable>
-    <ScalarVariable name="control_period" valueReference="82" description="control period Δt (&gt; 0): the law runs at t0 + k Δt" causality="parameter" variability="fixed">
+    <ScalarVariable name="control_period" valueReference="87" description="control period Δt (&gt; 0): the law runs at t0 + k Δt" causality="parameter" variability="fixed">
       <Real unit="s" min="0.0" max="1.0" start="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_max[1]" valueReference="83" description="torque limit (&gt; 0) of joint joint1" causality="parameter" variability="fixed">
+    <ScalarVariable name="tau_max[1]" valueReference="88" description="torque limit (&gt; 0) of joint joint1" causality="parameter" variability="fixed">
       <Real unit="N.m" min="0.0" start="200.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_max[2]" valueReference="84" description="torque limit (&gt; 0) of joint joint2" causality="parameter" variability="fixed">
+    <ScalarVariable name="tau_max[2]" valueReference="89" description="torque limit (&gt; 0) of joint joint2" causality="parameter" variability="fixed">
       <Real unit="N.m" min="0.0" start="200.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_max[3]" valueReference="85" description="torque limit (&gt; 0) of joint joint3" causality="parameter" variability="fixed">
+    <ScalarVariable name="tau_max[3]" valueReference="90" description="torque limit (&gt; 0) of joint joint3" causality="parameter" variability="fixed">
       <Real unit="N.m" min="0.0" start="200.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fault.hold_periods" valueReference="86" description="fault policy: control periods the last valid torque is held" causality="parameter" variability="fixed">
+    <ScalarVariable name="fault.hold_periods" valueReference="91" description="fault policy: control periods the last valid torque is held" causality="parameter" variability="fixed">
       <Integer min="0" start="5"/>
     </ScalarVariable>
-    <ScalarVariable name="fault.ramp_periods" valueReference="87" description="fault policy: control periods of the ramp to the safe torque g(q) − D q̇" causality="parameter" variability="fixed">
+    <ScalarVariable name="fault.ramp_periods" valueReference="92" description="fault policy: control periods of the ramp to the safe torque g(q) − D q̇" causality="parameter" variability="fixed">
       <Integer min="0" start="100"/>
     </ScalarVariable>
-    <ScalarVariable name="fault.joint_damping" valueReference="88" description="fault policy: joint damping D of the safe torque (stable while D Δt / I &lt; 2)" causality="parameter" variability="fixed">
+    <ScalarVariable name="fault.joint_damping" valueReference="93" description="fault policy: joint damping D of the safe torque (stable while D Δt / I &lt; 2)" causality="parameter" variability="fixed">
       <Real unit="N.m.s/rad" min="0.0" start="2.0"/>
     </ScalarVariable>
-    <ScalarVariable name="null_space_damping" valueReference="89" description="joint damping applied through the projector to null-space motion no virtual row covers (0 in the paper)" causality="parameter" variability="fixed">
+    <ScalarVariable name="null_space_damping" valueReference="94" description="joint damping applied through the projector to null-space motion no virtual row covers (0 in the paper)" causality="parameter" variability="fixed">
       <Real unit="N.m.s/rad" min="0.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="observer.bandwidth" valueReference="95" description="bandwidth K_O of the disturbance observer whose estimate d̂ (output disturbance) is added to τ (eq. 8): a generalized-momentum observer on the model&apos;s M, C, g minus the measured forces, so it takes up link mass and inertia errors and friction; 0 = off" causality="parameter" variability="fixed">
+      <Real unit="rad/s" displayUnit="deg/s" min="0.0" max="10000.0" start="200.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="jc_sigma_threshold" valueReference="96" description="smallest singular value of the row-normalised J_c = [J_v; J] below which the sub-task torque fades out smoothly (w = x²(3 − 2x), x = σ_min / threshold; status bit 16); in [0, 1), 0 = no fade" causality="parameter" variability="fixed">
+      <Real unit="1" min="0.0" max="1.0" start="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="jc_fade_damping" valueReference="97" description="joint damping D that replaces the faded sub-task near a rank loss of J_c: the sub-task sent is w τ_add − (1 − w) N D q̇ (≥ 0)" causality="parameter" variability="fixed">
+      <Real unit="N.m.s/rad" min="0.0" start="2.0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
@@ -379,6 +403,11 @@
       <Unknown index="57" dependencies=""/>
       <Unknown index="58" dependencies=""/>
       <Unknown index="59" dependencies=""/>
+      <Unknown index="60" dependencies=""/>
+      <Unknown index="61" dependencies=""/>
+      <Unknown index="62" dependencies=""/>
+      <Unknown index="63" dependencies=""/>
+      <Unknown index="64" dependencies=""/>
     </Outputs>
   </ModelStructure>
 </fmiModelDescription>

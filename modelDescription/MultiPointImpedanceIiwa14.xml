@@ -2,13 +2,13 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="MultiPointImpedanceIiwa14"
-  guid="{4f7a94bf-8280-141d-ade0-f822d46543a0}"
+  guid="{3b246f87-5ba8-a595-3bb6-c63da71923a2}"
   description="Multi-point impedance control (Tsuji et al.) of the 7-joint arm &apos;iiwa14&apos;: end-effector impedance in pose coordinates, 1 virtual point(s)"
   author="tandem contributors"
   version="0.1.0"
   license="Apache-2.0"
   generationTool="tandem 0.1.0 (Rust FMI 2.0 layer)"
-  generationDateAndTime="2026-12-13T05:19:48Z"
+  generationDateAndTime="2026-12-22T10:56:45Z"
   variableNamingConvention="structured"
   numberOfEventIndicators="0">
   <CoSimulation
@@ -332,380 +332,416 @@
     <ScalarVariable name="saturated" valueReference="80" description="some |τ_i| reached tau_max[i]" causality="output" variability="discrete" initial="exact">
       <Boolean start="false"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.inertia[1,1]" valueReference="81" description="target inertia M_e of the end effector (eq. 2), row position x, column position x (kg); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="disturbance[1]" valueReference="81" description="estimated model-missing torque d̂ (eq. 8, added to τ; model error and friction, not the measured forces; 0 with observer.bandwidth = 0) of joint iiwa_joint_1" causality="output" variability="discrete" initial="exact">
+      <Real unit="N.m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="disturbance[2]" valueReference="82" description="estimated model-missing torque d̂ (eq. 8, added to τ; model error and friction, not the measured forces; 0 with observer.bandwidth = 0) of joint iiwa_joint_2" causality="output" variability="discrete" initial="exact">
+      <Real unit="N.m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="disturbance[3]" valueReference="83" description="estimated model-missing torque d̂ (eq. 8, added to τ; model error and friction, not the measured forces; 0 with observer.bandwidth = 0) of joint iiwa_joint_3" causality="output" variability="discrete" initial="exact">
+      <Real unit="N.m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="disturbance[4]" valueReference="84" description="estimated model-missing torque d̂ (eq. 8, added to τ; model error and friction, not the measured forces; 0 with observer.bandwidth = 0) of joint iiwa_joint_4" causality="output" variability="discrete" initial="exact">
+      <Real unit="N.m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="disturbance[5]" valueReference="85" description="estimated model-missing torque d̂ (eq. 8, added to τ; model error and friction, not the measured forces; 0 with observer.bandwidth = 0) of joint iiwa_joint_5" causality="output" variability="discrete" initial="exact">
+      <Real unit="N.m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="disturbance[6]" valueReference="86" description="estimated model-missing torque d̂ (eq. 8, added to τ; model error and friction, not the measured forces; 0 with observer.bandwidth = 0) of joint iiwa_joint_6" causality="output" variability="discrete" initial="exact">
+      <Real unit="N.m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="disturbance[7]" valueReference="87" description="estimated model-missing torque d̂ (eq. 8, added to τ; model error and friction, not the measured forces; 0 with observer.bandwidth = 0) of joint iiwa_joint_7" causality="output" variability="discrete" initial="exact">
+      <Real unit="N.m" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="subtask_scale" valueReference="88" description="factor s·w in [0, 1] on the sub-task torque τ_add: w fades it out as σ_min(J_c) falls below jc_sigma_threshold, s is the largest factor that keeps every |τ_i| within tau_max[i]" causality="output" variability="discrete" initial="exact">
+      <Real unit="1" start="1.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="status" valueReference="89" description="bits: 1 Λ damped near a singularity of J (near_singular), 2 some |τ_i| at tau_max[i], 4 sub-task torque scaled down or given up (subtask_scale &lt; 1) so that the end-effector impedance keeps its torque, 8 the end-effector impedance cannot be met within tau_max (sub-task given up and τ still clamped), 16 J_c approaching rank loss (σ_min below jc_sigma_threshold: the sub-task fades out), 32 fault active; bits 4, 8 and 16 are set on entry and cleared 50 clear periods after, each with one log line" causality="output" variability="discrete" initial="exact">
+      <Integer start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.inertia[1,1]" valueReference="90" description="target inertia M_e of the end effector (eq. 2), row position x, column position x (kg); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real unit="kg" start="2.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.inertia[1,2]" valueReference="82" description="target inertia M_e of the end effector (eq. 2), row position x, column position y (kg); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.inertia[1,2]" valueReference="91" description="target inertia M_e of the end effector (eq. 2), row position x, column position y (kg); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real unit="kg" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.inertia[1,3]" valueReference="83" description="target inertia M_e of the end effector (eq. 2), row position x, column position z (kg); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.inertia[1,3]" valueReference="92" description="target inertia M_e of the end effector (eq. 2), row position x, column position z (kg); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real unit="kg" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.inertia[1,4]" valueReference="84" description="target inertia M_e of the end effector (eq. 2), row position x, column rotation vector x (N.s2/rad); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.inertia[1,4]" valueReference="93" description="target inertia M_e of the end effector (eq. 2), row position x, column rotation vector x (N.s2/rad); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.inertia[1,5]" valueReference="85" description="target inertia M_e of the end effector (eq. 2), row position x, column rotation vector y (N.s2/rad); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.inertia[1,5]" valueReference="94" description="target inertia M_e of the end effector (eq. 2), row position x, column rotation vector y (N.s2/rad); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.inertia[1,6]" valueReference="86" description="target inertia M_e of the end effector (eq. 2), row position x, column rotation vector z (N.s2/rad); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.inertia[1,6]" valueReference="95" description="target inertia M_e of the end effector (eq. 2), row position x, column rotation vector z (N.s2/rad); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.inertia[2,1]" valueReference="87" description="target inertia M_e of the end effector (eq. 2), row position y, column position x (kg); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.inertia[2,1]" valueReference="96" description="target inertia M_e of the end effector (eq. 2), row position y, column position x (kg); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real unit="kg" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.inertia[2,2]" valueReference="88" description="target inertia M_e of the end effector (eq. 2), row position y, column position y (kg); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.inertia[2,2]" valueReference="97" description="target inertia M_e of the end effector (eq. 2), row position y, column position y (kg); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real unit="kg" start="2.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.inertia[2,3]" valueReference="89" description="target inertia M_e of the end effector (eq. 2), row position y, column position z (kg); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.inertia[2,3]" valueReference="98" description="target inertia M_e of the end effector (eq. 2), row position y, column position z (kg); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real unit="kg" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.inertia[2,4]" valueReference="90" description="target inertia M_e of the end effector (eq. 2), row position y, column rotation vector x (N.s2/rad); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.inertia[2,4]" valueReference="99" description="target inertia M_e of the end effector (eq. 2), row position y, column rotation vector x (N.s2/rad); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.inertia[2,5]" valueReference="91" description="target inertia M_e of the end effector (eq. 2), row position y, column rotation vector y (N.s2/rad); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.inertia[2,5]" valueReference="100" description="target inertia M_e of the end effector (eq. 2), row position y, column rotation vector y (N.s2/rad); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.inertia[2,6]" valueReference="92" description="target inertia M_e of the end effector (eq. 2), row position y, column rotation vector z (N.s2/rad); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.inertia[2,6]" valueReference="101" description="target inertia M_e of the end effector (eq. 2), row position y, column rotation vector z (N.s2/rad); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.inertia[3,1]" valueReference="93" description="target inertia M_e of the end effector (eq. 2), row position z, column position x (kg); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.inertia[3,1]" valueReference="102" description="target inertia M_e of the end effector (eq. 2), row position z, column position x (kg); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real unit="kg" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.inertia[3,2]" valueReference="94" description="target inertia M_e of the end effector (eq. 2), row position z, column position y (kg); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.inertia[3,2]" valueReference="103" description="target inertia M_e of the end effector (eq. 2), row position z, column position y (kg); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real unit="kg" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.inertia[3,3]" valueReference="95" description="target inertia M_e of the end effector (eq. 2), row position z, column position z (kg); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.inertia[3,3]" valueReference="104" description="target inertia M_e of the end effector (eq. 2), row position z, column position z (kg); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real unit="kg" start="2.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.inertia[3,4]" valueReference="96" description="target inertia M_e of the end effector (eq. 2), row position z, column rotation vector x (N.s2/rad); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.inertia[3,4]" valueReference="105" description="target inertia M_e of the end effector (eq. 2), row position z, column rotation vector x (N.s2/rad); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.inertia[3,5]" valueReference="97" description="target inertia M_e of the end effector (eq. 2), row position z, column rotation vector y (N.s2/rad); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.inertia[3,5]" valueReference="106" description="target inertia M_e of the end effector (eq. 2), row position z, column rotation vector y (N.s2/rad); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.inertia[3,6]" valueReference="98" description="target inertia M_e of the end effector (eq. 2), row position z, column rotation vector z (N.s2/rad); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.inertia[3,6]" valueReference="107" description="target inertia M_e of the end effector (eq. 2), row position z, column rotation vector z (N.s2/rad); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.inertia[4,1]" valueReference="99" description="target inertia M_e of the end effector (eq. 2), row rotation vector x, column position x (kg.m); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.inertia[4,1]" valueReference="108" description="target inertia M_e of the end effector (eq. 2), row rotation vector x, column position x (kg.m); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.inertia[4,2]" valueReference="100" description="target inertia M_e of the end effector (eq. 2), row rotation vector x, column position y (kg.m); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.inertia[4,2]" valueReference="109" description="target inertia M_e of the end effector (eq. 2), row rotation vector x, column position y (kg.m); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.inertia[4,3]" valueReference="101" description="target inertia M_e of the end effector (eq. 2), row rotation vector x, column position z (kg.m); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.inertia[4,3]" valueReference="110" description="target inertia M_e of the end effector (eq. 2), row rotation vector x, column position z (kg.m); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.inertia[4,4]" valueReference="102" description="target inertia M_e of the end effector (eq. 2), row rotation vector x, column rotation vector x (kg.m2); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.inertia[4,4]" valueReference="111" description="target inertia M_e of the end effector (eq. 2), row rotation vector x, column rotation vector x (kg.m2); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real unit="kg.m2" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.inertia[4,5]" valueReference="103" description="target inertia M_e of the end effector (eq. 2), row rotation vector x, column rotation vector y (kg.m2); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.inertia[4,5]" valueReference="112" description="target inertia M_e of the end effector (eq. 2), row rotation vector x, column rotation vector y (kg.m2); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real unit="kg.m2" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.inertia[4,6]" valueReference="104" description="target inertia M_e of the end effector (eq. 2), row rotation vector x, column rotation vector z (kg.m2); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.inertia[4,6]" valueReference="113" description="target inertia M_e of the end effector (eq. 2), row rotation vector x, column rotation vector z (kg.m2); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real unit="kg.m2" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.inertia[5,1]" valueReference="105" description="target inertia M_e of the end effector (eq. 2), row rotation vector y, column position x (kg.m); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.inertia[5,1]" valueReference="114" description="target inertia M_e of the end effector (eq. 2), row rotation vector y, column position x (kg.m); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.inertia[5,2]" valueReference="106" description="target inertia M_e of the end effector (eq. 2), row rotation vector y, column position y (kg.m); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.inertia[5,2]" valueReference="115" description="target inertia M_e of the end effector (eq. 2), row rotation vector y, column position y (kg.m); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.inertia[5,3]" valueReference="107" description="target inertia M_e of the end effector (eq. 2), row rotation vector y, column position z (kg.m); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.inertia[5,3]" valueReference="116" description="target inertia M_e of the end effector (eq. 2), row rotation vector y, column position z (kg.m); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.inertia[5,4]" valueReference="108" description="target inertia M_e of the end effector (eq. 2), row rotation vector y, column rotation vector x (kg.m2); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.inertia[5,4]" valueReference="117" description="target inertia M_e of the end effector (eq. 2), row rotation vector y, column rotation vector x (kg.m2); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real unit="kg.m2" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.inertia[5,5]" valueReference="109" description="target inertia M_e of the end effector (eq. 2), row rotation vector y, column rotation vector y (kg.m2); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.inertia[5,5]" valueReference="118" description="target inertia M_e of the end effector (eq. 2), row rotation vector y, column rotation vector y (kg.m2); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real unit="kg.m2" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.inertia[5,6]" valueReference="110" description="target inertia M_e of the end effector (eq. 2), row rotation vector y, column rotation vector z (kg.m2); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.inertia[5,6]" valueReference="119" description="target inertia M_e of the end effector (eq. 2), row rotation vector y, column rotation vector z (kg.m2); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real unit="kg.m2" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.inertia[6,1]" valueReference="111" description="target inertia M_e of the end effector (eq. 2), row rotation vector z, column position x (kg.m); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.inertia[6,1]" valueReference="120" description="target inertia M_e of the end effector (eq. 2), row rotation vector z, column position x (kg.m); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.inertia[6,2]" valueReference="112" description="target inertia M_e of the end effector (eq. 2), row rotation vector z, column position y (kg.m); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.inertia[6,2]" valueReference="121" description="target inertia M_e of the end effector (eq. 2), row rotation vector z, column position y (kg.m); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.inertia[6,3]" valueReference="113" description="target inertia M_e of the end effector (eq. 2), row rotation vector z, column position z (kg.m); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.inertia[6,3]" valueReference="122" description="target inertia M_e of the end effector (eq. 2), row rotation vector z, column position z (kg.m); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.inertia[6,4]" valueReference="114" description="target inertia M_e of the end effector (eq. 2), row rotation vector z, column rotation vector x (kg.m2); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.inertia[6,4]" valueReference="123" description="target inertia M_e of the end effector (eq. 2), row rotation vector z, column rotation vector x (kg.m2); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real unit="kg.m2" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.inertia[6,5]" valueReference="115" description="target inertia M_e of the end effector (eq. 2), row rotation vector z, column rotation vector y (kg.m2); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.inertia[6,5]" valueReference="124" description="target inertia M_e of the end effector (eq. 2), row rotation vector z, column rotation vector y (kg.m2); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real unit="kg.m2" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.inertia[6,6]" valueReference="116" description="target inertia M_e of the end effector (eq. 2), row rotation vector z, column rotation vector z (kg.m2); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.inertia[6,6]" valueReference="125" description="target inertia M_e of the end effector (eq. 2), row rotation vector z, column rotation vector z (kg.m2); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real unit="kg.m2" start="0.05"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.damping[1,1]" valueReference="117" description="target damping B_e of the end effector (eq. 2), row position x, column position x (N.s/m); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.damping[1,1]" valueReference="126" description="target damping B_e of the end effector (eq. 2), row position x, column position x (N.s/m); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real unit="N.s/m" start="60.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.damping[1,2]" valueReference="118" description="target damping B_e of the end effector (eq. 2), row position x, column position y (N.s/m); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.damping[1,2]" valueReference="127" description="target damping B_e of the end effector (eq. 2), row position x, column position y (N.s/m); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real unit="N.s/m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.damping[1,3]" valueReference="119" description="target damping B_e of the end effector (eq. 2), row position x, column position z (N.s/m); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.damping[1,3]" valueReference="128" description="target damping B_e of the end effector (eq. 2), row position x, column position z (N.s/m); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real unit="N.s/m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.damping[1,4]" valueReference="120" description="target damping B_e of the end effector (eq. 2), row position x, column rotation vector x (N.s/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.damping[1,4]" valueReference="129" description="target damping B_e of the end effector (eq. 2), row position x, column rotation vector x (N.s/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.damping[1,5]" valueReference="121" description="target damping B_e of the end effector (eq. 2), row position x, column rotation vector y (N.s/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.damping[1,5]" valueReference="130" description="target damping B_e of the end effector (eq. 2), row position x, column rotation vector y (N.s/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.damping[1,6]" valueReference="122" description="target damping B_e of the end effector (eq. 2), row position x, column rotation vector z (N.s/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.damping[1,6]" valueReference="131" description="target damping B_e of the end effector (eq. 2), row position x, column rotation vector z (N.s/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.damping[2,1]" valueReference="123" description="target damping B_e of the end effector (eq. 2), row position y, column position x (N.s/m); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.damping[2,1]" valueReference="132" description="target damping B_e of the end effector (eq. 2), row position y, column position x (N.s/m); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real unit="N.s/m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.damping[2,2]" valueReference="124" description="target damping B_e of the end effector (eq. 2), row position y, column position y (N.s/m); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.damping[2,2]" valueReference="133" description="target damping B_e of the end effector (eq. 2), row position y, column position y (N.s/m); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real unit="N.s/m" start="60.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.damping[2,3]" valueReference="125" description="target damping B_e of the end effector (eq. 2), row position y, column position z (N.s/m); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.damping[2,3]" valueReference="134" description="target damping B_e of the end effector (eq. 2), row position y, column position z (N.s/m); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real unit="N.s/m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.damping[2,4]" valueReference="126" description="target damping B_e of the end effector (eq. 2), row position y, column rotation vector x (N.s/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.damping[2,4]" valueReference="135" description="target damping B_e of the end effector (eq. 2), row position y, column rotation vector x (N.s/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.damping[2,5]" valueReference="127" description="target damping B_e of the end effector (eq. 2), row position y, column rotation vector y (N.s/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.damping[2,5]" valueReference="136" description="target damping B_e of the end effector (eq. 2), row position y, column rotation vector y (N.s/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.damping[2,6]" valueReference="128" description="target damping B_e of the end effector (eq. 2), row position y, column rotation vector z (N.s/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.damping[2,6]" valueReference="137" description="target damping B_e of the end effector (eq. 2), row position y, column rotation vector z (N.s/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.damping[3,1]" valueReference="129" description="target damping B_e of the end effector (eq. 2), row position z, column position x (N.s/m); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.damping[3,1]" valueReference="138" description="target damping B_e of the end effector (eq. 2), row position z, column position x (N.s/m); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real unit="N.s/m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.damping[3,2]" valueReference="130" description="target damping B_e of the end effector (eq. 2), row position z, column position y (N.s/m); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.damping[3,2]" valueReference="139" description="target damping B_e of the end effector (eq. 2), row position z, column position y (N.s/m); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real unit="N.s/m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.damping[3,3]" valueReference="131" description="target damping B_e of the end effector (eq. 2), row position z, column position z (N.s/m); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.damping[3,3]" valueReference="140" description="target damping B_e of the end effector (eq. 2), row position z, column position z (N.s/m); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real unit="N.s/m" start="60.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.damping[3,4]" valueReference="132" description="target damping B_e of the end effector (eq. 2), row position z, column rotation vector x (N.s/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.damping[3,4]" valueReference="141" description="target damping B_e of the end effector (eq. 2), row position z, column rotation vector x (N.s/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.damping[3,5]" valueReference="133" description="target damping B_e of the end effector (eq. 2), row position z, column rotation vector y (N.s/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.damping[3,5]" valueReference="142" description="target damping B_e of the end effector (eq. 2), row position z, column rotation vector y (N.s/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.damping[3,6]" valueReference="134" description="target damping B_e of the end effector (eq. 2), row position z, column rotation vector z (N.s/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.damping[3,6]" valueReference="143" description="target damping B_e of the end effector (eq. 2), row position z, column rotation vector z (N.s/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.damping[4,1]" valueReference="135" description="target damping B_e of the end effector (eq. 2), row rotation vector x, column position x (N.s); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.damping[4,1]" valueReference="144" description="target damping B_e of the end effector (eq. 2), row rotation vector x, column position x (N.s); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.damping[4,2]" valueReference="136" description="target damping B_e of the end effector (eq. 2), row rotation vector x, column position y (N.s); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.damping[4,2]" valueReference="145" description="target damping B_e of the end effector (eq. 2), row rotation vector x, column position y (N.s); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.damping[4,3]" valueReference="137" description="target damping B_e of the end effector (eq. 2), row rotation vector x, column position z (N.s); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.damping[4,3]" valueReference="146" description="target damping B_e of the end effector (eq. 2), row rotation vector x, column position z (N.s); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.damping[4,4]" valueReference="138" description="target damping B_e of the end effector (eq. 2), row rotation vector x, column rotation vector x (N.m.s/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.damping[4,4]" valueReference="147" description="target damping B_e of the end effector (eq. 2), row rotation vector x, column rotation vector x (N.m.s/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real unit="N.m.s/rad" start="2.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.damping[4,5]" valueReference="139" description="target damping B_e of the end effector (eq. 2), row rotation vector x, column rotation vector y (N.m.s/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.damping[4,5]" valueReference="148" description="target damping B_e of the end effector (eq. 2), row rotation vector x, column rotation vector y (N.m.s/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real unit="N.m.s/rad" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.damping[4,6]" valueReference="140" description="target damping B_e of the end effector (eq. 2), row rotation vector x, column rotation vector z (N.m.s/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.damping[4,6]" valueReference="149" description="target damping B_e of the end effector (eq. 2), row rotation vector x, column rotation vector z (N.m.s/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real unit="N.m.s/rad" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.damping[5,1]" valueReference="141" description="target damping B_e of the end effector (eq. 2), row rotation vector y, column position x (N.s); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.damping[5,1]" valueReference="150" description="target damping B_e of the end effector (eq. 2), row rotation vector y, column position x (N.s); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.damping[5,2]" valueReference="142" description="target damping B_e of the end effector (eq. 2), row rotation vector y, column position y (N.s); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.damping[5,2]" valueReference="151" description="target damping B_e of the end effector (eq. 2), row rotation vector y, column position y (N.s); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.damping[5,3]" valueReference="143" description="target damping B_e of the end effector (eq. 2), row rotation vector y, column position z (N.s); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.damping[5,3]" valueReference="152" description="target damping B_e of the end effector (eq. 2), row rotation vector y, column position z (N.s); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.damping[5,4]" valueReference="144" description="target damping B_e of the end effector (eq. 2), row rotation vector y, column rotation vector x (N.m.s/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.damping[5,4]" valueReference="153" description="target damping B_e of the end effector (eq. 2), row rotation vector y, column rotation vector x (N.m.s/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real unit="N.m.s/rad" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.damping[5,5]" valueReference="145" description="target damping B_e of the end effector (eq. 2), row rotation vector y, column rotation vector y (N.m.s/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.damping[5,5]" valueReference="154" description="target damping B_e of the end effector (eq. 2), row rotation vector y, column rotation vector y (N.m.s/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real unit="N.m.s/rad" start="2.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.damping[5,6]" valueReference="146" description="target damping B_e of the end effector (eq. 2), row rotation vector y, column rotation vector z (N.m.s/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.damping[5,6]" valueReference="155" description="target damping B_e of the end effector (eq. 2), row rotation vector y, column rotation vector z (N.m.s/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real unit="N.m.s/rad" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.damping[6,1]" valueReference="147" description="target damping B_e of the end effector (eq. 2), row rotation vector z, column position x (N.s); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.damping[6,1]" valueReference="156" description="target damping B_e of the end effector (eq. 2), row rotation vector z, column position x (N.s); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.damping[6,2]" valueReference="148" description="target damping B_e of the end effector (eq. 2), row rotation vector z, column position y (N.s); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.damping[6,2]" valueReference="157" description="target damping B_e of the end effector (eq. 2), row rotation vector z, column position y (N.s); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.damping[6,3]" valueReference="149" description="target damping B_e of the end effector (eq. 2), row rotation vector z, column position z (N.s); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.damping[6,3]" valueReference="158" description="target damping B_e of the end effector (eq. 2), row rotation vector z, column position z (N.s); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.damping[6,4]" valueReference="150" description="target damping B_e of the end effector (eq. 2), row rotation vector z, column rotation vector x (N.m.s/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.damping[6,4]" valueReference="159" description="target damping B_e of the end effector (eq. 2), row rotation vector z, column rotation vector x (N.m.s/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real unit="N.m.s/rad" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.damping[6,5]" valueReference="151" description="target damping B_e of the end effector (eq. 2), row rotation vector z, column rotation vector y (N.m.s/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.damping[6,5]" valueReference="160" description="target damping B_e of the end effector (eq. 2), row rotation vector z, column rotation vector y (N.m.s/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real unit="N.m.s/rad" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.damping[6,6]" valueReference="152" description="target damping B_e of the end effector (eq. 2), row rotation vector z, column rotation vector z (N.m.s/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.damping[6,6]" valueReference="161" description="target damping B_e of the end effector (eq. 2), row rotation vector z, column rotation vector z (N.m.s/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real unit="N.m.s/rad" start="2.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.stiffness[1,1]" valueReference="153" description="target stiffness K_e of the end effector (eq. 2), row position x, column position x (N/m); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.stiffness[1,1]" valueReference="162" description="target stiffness K_e of the end effector (eq. 2), row position x, column position x (N/m); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real unit="N/m" start="600.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.stiffness[1,2]" valueReference="154" description="target stiffness K_e of the end effector (eq. 2), row position x, column position y (N/m); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.stiffness[1,2]" valueReference="163" description="target stiffness K_e of the end effector (eq. 2), row position x, column position y (N/m); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real unit="N/m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.stiffness[1,3]" valueReference="155" description="target stiffness K_e of the end effector (eq. 2), row position x, column position z (N/m); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.stiffness[1,3]" valueReference="164" description="target stiffness K_e of the end effector (eq. 2), row position x, column position z (N/m); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real unit="N/m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.stiffness[1,4]" valueReference="156" description="target stiffness K_e of the end effector (eq. 2), row position x, column rotation vector x (N/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.stiffness[1,4]" valueReference="165" description="target stiffness K_e of the end effector (eq. 2), row position x, column rotation vector x (N/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.stiffness[1,5]" valueReference="157" description="target stiffness K_e of the end effector (eq. 2), row position x, column rotation vector y (N/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.stiffness[1,5]" valueReference="166" description="target stiffness K_e of the end effector (eq. 2), row position x, column rotation vector y (N/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.stiffness[1,6]" valueReference="158" description="target stiffness K_e of the end effector (eq. 2), row position x, column rotation vector z (N/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.stiffness[1,6]" valueReference="167" description="target stiffness K_e of the end effector (eq. 2), row position x, column rotation vector z (N/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.stiffness[2,1]" valueReference="159" description="target stiffness K_e of the end effector (eq. 2), row position y, column position x (N/m); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.stiffness[2,1]" valueReference="168" description="target stiffness K_e of the end effector (eq. 2), row position y, column position x (N/m); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real unit="N/m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.stiffness[2,2]" valueReference="160" description="target stiffness K_e of the end effector (eq. 2), row position y, column position y (N/m); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.stiffness[2,2]" valueReference="169" description="target stiffness K_e of the end effector (eq. 2), row position y, column position y (N/m); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real unit="N/m" start="600.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.stiffness[2,3]" valueReference="161" description="target stiffness K_e of the end effector (eq. 2), row position y, column position z (N/m); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.stiffness[2,3]" valueReference="170" description="target stiffness K_e of the end effector (eq. 2), row position y, column position z (N/m); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real unit="N/m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.stiffness[2,4]" valueReference="162" description="target stiffness K_e of the end effector (eq. 2), row position y, column rotation vector x (N/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.stiffness[2,4]" valueReference="171" description="target stiffness K_e of the end effector (eq. 2), row position y, column rotation vector x (N/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.stiffness[2,5]" valueReference="163" description="target stiffness K_e of the end effector (eq. 2), row position y, column rotation vector y (N/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.stiffness[2,5]" valueReference="172" description="target stiffness K_e of the end effector (eq. 2), row position y, column rotation vector y (N/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.stiffness[2,6]" valueReference="164" description="target stiffness K_e of the end effector (eq. 2), row position y, column rotation vector z (N/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.stiffness[2,6]" valueReference="173" description="target stiffness K_e of the end effector (eq. 2), row position y, column rotation vector z (N/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.stiffness[3,1]" valueReference="165" description="target stiffness K_e of the end effector (eq. 2), row position z, column position x (N/m); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.stiffness[3,1]" valueReference="174" description="target stiffness K_e of the end effector (eq. 2), row position z, column position x (N/m); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real unit="N/m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.stiffness[3,2]" valueReference="166" description="target stiffness K_e of the end effector (eq. 2), row position z, column position y (N/m); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.stiffness[3,2]" valueReference="175" description="target stiffness K_e of the end effector (eq. 2), row position z, column position y (N/m); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real unit="N/m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.stiffness[3,3]" valueReference="167" description="target stiffness K_e of the end effector (eq. 2), row position z, column position z (N/m); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.stiffness[3,3]" valueReference="176" description="target stiffness K_e of the end effector (eq. 2), row position z, column position z (N/m); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real unit="N/m" start="600.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.stiffness[3,4]" valueReference="168" description="target stiffness K_e of the end effector (eq. 2), row position z, column rotation vector x (N/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.stiffness[3,4]" valueReference="177" description="target stiffness K_e of the end effector (eq. 2), row position z, column rotation vector x (N/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.stiffness[3,5]" valueReference="169" description="target stiffness K_e of the end effector (eq. 2), row position z, column rotation vector y (N/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.stiffness[3,5]" valueReference="178" description="target stiffness K_e of the end effector (eq. 2), row position z, column rotation vector y (N/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.stiffness[3,6]" valueReference="170" description="target stiffness K_e of the end effector (eq. 2), row position z, column rotation vector z (N/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.stiffness[3,6]" valueReference="179" description="target stiffness K_e of the end effector (eq. 2), row position z, column rotation vector z (N/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.stiffness[4,1]" valueReference="171" description="target stiffness K_e of the end effector (eq. 2), row rotation vector x, column position x (N); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.stiffness[4,1]" valueReference="180" description="target stiffness K_e of the end effector (eq. 2), row rotation vector x, column position x (N); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.stiffness[4,2]" valueReference="172" description="target stiffness K_e of the end effector (eq. 2), row rotation vector x, column position y (N); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.stiffness[4,2]" valueReference="181" description="target stiffness K_e of the end effector (eq. 2), row rotation vector x, column position y (N); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.stiffness[4,3]" valueReference="173" description="target stiffness K_e of the end effector (eq. 2), row rotation vector x, column position z (N); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.stiffness[4,3]" valueReference="182" description="target stiffness K_e of the end effector (eq. 2), row rotation vector x, column position z (N); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.stiffness[4,4]" valueReference="174" description="target stiffness K_e of the end effector (eq. 2), row rotation vector x, column rotation vector x (N.m/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.stiffness[4,4]" valueReference="183" description="target stiffness K_e of the end effector (eq. 2), row rotation vector x, column rotation vector x (N.m/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real unit="N.m/rad" start="20.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.stiffness[4,5]" valueReference="175" description="target stiffness K_e of the end effector (eq. 2), row rotation vector x, column rotation vector y (N.m/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.stiffness[4,5]" valueReference="184" description="target stiffness K_e of the end effector (eq. 2), row rotation vector x, column rotation vector y (N.m/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real unit="N.m/rad" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.stiffness[4,6]" valueReference="176" description="target stiffness K_e of the end effector (eq. 2), row rotation vector x, column rotation vector z (N.m/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.stiffness[4,6]" valueReference="185" description="target stiffness K_e of the end effector (eq. 2), row rotation vector x, column rotation vector z (N.m/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real unit="N.m/rad" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.stiffness[5,1]" valueReference="177" description="target stiffness K_e of the end effector (eq. 2), row rotation vector y, column position x (N); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.stiffness[5,1]" valueReference="186" description="target stiffness K_e of the end effector (eq. 2), row rotation vector y, column position x (N); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.stiffness[5,2]" valueReference="178" description="target stiffness K_e of the end effector (eq. 2), row rotation vector y, column position y (N); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.stiffness[5,2]" valueReference="187" description="target stiffness K_e of the end effector (eq. 2), row rotation vector y, column position y (N); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.stiffness[5,3]" valueReference="179" description="target stiffness K_e of the end effector (eq. 2), row rotation vector y, column position z (N); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.stiffness[5,3]" valueReference="188" description="target stiffness K_e of the end effector (eq. 2), row rotation vector y, column position z (N); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.stiffness[5,4]" valueReference="180" description="target stiffness K_e of the end effector (eq. 2), row rotation vector y, column rotation vector x (N.m/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.stiffness[5,4]" valueReference="189" description="target stiffness K_e of the end effector (eq. 2), row rotation vector y, column rotation vector x (N.m/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real unit="N.m/rad" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.stiffness[5,5]" valueReference="181" description="target stiffness K_e of the end effector (eq. 2), row rotation vector y, column rotation vector y (N.m/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.stiffness[5,5]" valueReference="190" description="target stiffness K_e of the end effector (eq. 2), row rotation vector y, column rotation vector y (N.m/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real unit="N.m/rad" start="20.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.stiffness[5,6]" valueReference="182" description="target stiffness K_e of the end effector (eq. 2), row rotation vector y, column rotation vector z (N.m/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.stiffness[5,6]" valueReference="191" description="target stiffness K_e of the end effector (eq. 2), row rotation vector y, column rotation vector z (N.m/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real unit="N.m/rad" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.stiffness[6,1]" valueReference="183" description="target stiffness K_e of the end effector (eq. 2), row rotation vector z, column position x (N); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.stiffness[6,1]" valueReference="192" description="target stiffness K_e of the end effector (eq. 2), row rotation vector z, column position x (N); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.stiffness[6,2]" valueReference="184" description="target stiffness K_e of the end effector (eq. 2), row rotation vector z, column position y (N); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.stiffness[6,2]" valueReference="193" description="target stiffness K_e of the end effector (eq. 2), row rotation vector z, column position y (N); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.stiffness[6,3]" valueReference="185" description="target stiffness K_e of the end effector (eq. 2), row rotation vector z, column position z (N); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.stiffness[6,3]" valueReference="194" description="target stiffness K_e of the end effector (eq. 2), row rotation vector z, column position z (N); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.stiffness[6,4]" valueReference="186" description="target stiffness K_e of the end effector (eq. 2), row rotation vector z, column rotation vector x (N.m/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.stiffness[6,4]" valueReference="195" description="target stiffness K_e of the end effector (eq. 2), row rotation vector z, column rotation vector x (N.m/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real unit="N.m/rad" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.stiffness[6,5]" valueReference="187" description="target stiffness K_e of the end effector (eq. 2), row rotation vector z, column rotation vector y (N.m/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.stiffness[6,5]" valueReference="196" description="target stiffness K_e of the end effector (eq. 2), row rotation vector z, column rotation vector y (N.m/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real unit="N.m/rad" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.stiffness[6,6]" valueReference="188" description="target stiffness K_e of the end effector (eq. 2), row rotation vector z, column rotation vector z (N.m/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
+    <ScalarVariable name="ee.stiffness[6,6]" valueReference="197" description="target stiffness K_e of the end effector (eq. 2), row rotation vector z, column rotation vector z (N.m/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
       <Real unit="N.m/rad" start="20.0"/>
     </ScalarVariable>
-    <ScalarVariable name="mode" valueReference="189" description="0 conventional impedance control (τ_add = 0), 1 multi-point impedance control; fixed (to switch the sub-task off at run time, set the virtual impedances to zero: rank_class becomes 0)" causality="parameter" variability="fixed">
+    <ScalarVariable name="mode" valueReference="198" description="0 conventional impedance control (τ_add = 0), 1 multi-point impedance control; fixed (to switch the sub-task off at run time, set the virtual impedances to zero: rank_class becomes 0)" causality="parameter" variability="fixed">
       <Integer min="0" max="1" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="ee_trajectory" valueReference="190" description="desired end-effector trajectory: 0 the inputs ee.x_d, ee.dx_d, ee.ddx_d, 1 hold X(t0)" causality="parameter" variability="fixed">
+    <ScalarVariable name="ee_trajectory" valueReference="199" description="desired end-effector trajectory: 0 the inputs ee.x_d, ee.dx_d, ee.ddx_d, 1 hold X(t0)" causality="parameter" variability="fixed">
       <Integer min="0" max="1" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="vp_trajectory" valueReference="191" description="desired virtual-point trajectories: 0 hold X_v(t0) (the paper&apos;s choice), 1 the inputs vp.&lt;name&gt;.x_d, dx_d, ddx_d" causality="parameter" variability="fixed">
+    <ScalarVariable name="vp_trajectory" valueReference="200" description="desired virtual-point trajectories: 0 hold X_v(t0) (the paper&apos;s choice), 1 the inputs vp.&lt;name&gt;.x_d, dx_d, ddx_d" causality="parameter" variability="fixed">
       <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="acceleration_source" valueReference="192" description="q̈ of eq. 16: 0 model (solves the algebraic loop, eq. 18 exact), 1 the ddq input, 2 filtered differentiation of dq (acceleration_cutoff)" causality="parameter" variability="fixed">
+    <ScalarVariable name="acceleration_source" valueReference="201" description="q̈ of eq. 16: 0 model (solves the algebraic loop, eq. 18 exact), 1 the ddq input, 2 filtered differentiation of dq (acceleration_cutoff)" causality="parameter" variability="fixed">
       <Integer min="0" max="2" start="0"/>
     </ScalarVariable>
-    <ScalarVariable name="acceleration_cutoff" valueReference="193" description="cutoff of the acceleration filter (acceleration_source = 2), below 1/(2 control_period)" causality="parameter" variability="fixed">
+    <ScalarVariable name="acceleration_cutoff" valueReference="202" description="cutoff of the acceleration filter (acceleration_source = 2), below 1/(2 control_period)" causality="parameter" variability="fixed">
       <Real unit="Hz" min="0.0" start="250.0"/>
     </ScalarVariable>
-    <ScalarVariable name="control_period" valueReference="194" description="control period Δt (&gt; 0): the law runs at t0 + k Δt" causality="parameter" variability="fixed">
+    <ScalarVariable name="control_period" valueReference="203" description="control period Δt (&gt; 0): the law runs at t0 + k Δt" causality="parameter" variability="fixed">
       <Real unit="s" min="0.0" max="1.0" start="0.001"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_max[1]" valueReference="195" description="torque limit (&gt; 0) of joint iiwa_joint_1" causality="parameter" variability="fixed">
+    <ScalarVariable name="tau_max[1]" valueReference="204" description="torque limit (&gt; 0) of joint iiwa_joint_1" causality="parameter" variability="fixed">
       <Real unit="N.m" min="0.0" start="320.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_max[2]" valueReference="196" description="torque limit (&gt; 0) of joint iiwa_joint_2" causality="parameter" variability="fixed">
+    <ScalarVariable name="tau_max[2]" valueReference="205" description="torque limit (&gt; 0) of joint iiwa_joint_2" causality="parameter" variability="fixed">
       <Real unit="N.m" min="0.0" start="320.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_max[3]" valueReference="197" description="torque limit (&gt; 0) of joint iiwa_joint_3" causality="parameter" variability="fixed">
+    <ScalarVariable name="tau_max[3]" valueReference="206" description="torque limit (&gt; 0) of joint iiwa_joint_3" causality="parameter" variability="fixed">
       <Real unit="N.m" min="0.0" start="176.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_max[4]" valueReference="198" description="torque limit (&gt; 0) of joint iiwa_joint_4" causality="parameter" variability="fixed">
+    <ScalarVariable name="tau_max[4]" valueReference="207" description="torque limit (&gt; 0) of joint iiwa_joint_4" causality="parameter" variability="fixed">
       <Real unit="N.m" min="0.0" start="176.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_max[5]" valueReference="199" description="torque limit (&gt; 0) of joint iiwa_joint_5" causality="parameter" variability="fixed">
+    <ScalarVariable name="tau_max[5]" valueReference="208" description="torque limit (&gt; 0) of joint iiwa_joint_5" causality="parameter" variability="fixed">
       <Real unit="N.m" min="0.0" start="110.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_max[6]" valueReference="200" description="torque limit (&gt; 0) of joint iiwa_joint_6" causality="parameter" variability="fixed">
+    <ScalarVariable name="tau_max[6]" valueReference="209" description="torque limit (&gt; 0) of joint iiwa_joint_6" causality="parameter" variability="fixed">
       <Real unit="N.m" min="0.0" start="40.0"/>
     </ScalarVariable>
-    <ScalarVariable name="tau_max[7]" valueReference="201" description="torque limit (&gt; 0) of joint iiwa_joint_7" causality="parameter" variability="fixed">
+    <ScalarVariable name="tau_max[7]" valueReference="210" description="torque limit (&gt; 0) of joint iiwa_joint_7" causality="parameter" variability="fixed">
       <Real unit="N.m" min="0.0" start="40.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fault.hold_periods" valueReference="202" description="fault policy: control periods the last valid torque is held" causality="parameter" variability="fixed">
+    <ScalarVariable name="fault.hold_periods" valueReference="211" description="fault policy: control periods the last valid torque is held" causality="parameter" variability="fixed">
       <Integer min="0" start="5"/>
     </ScalarVariable>
-    <ScalarVariable name="fault.ramp_periods" valueReference="203" description="fault policy: control periods of the ramp to the safe torque g(q) − D q̇" causality="parameter" variability="fixed">
+    <ScalarVariable name="fault.ramp_periods" valueReference="212" description="fault policy: control periods of the ramp to the safe torque g(q) − D q̇" causality="parameter" variability="fixed">
       <Integer min="0" start="100"/>
     </ScalarVariable>
-    <ScalarVariable name="fault.joint_damping" valueReference="204" description="fault policy: joint damping D of the safe torque (stable while D Δt / I &lt; 2)" causality="parameter" variability="fixed">
+    <ScalarVariable name="fault.joint_damping" valueReference="213" description="fault policy: joint damping D of the safe torque (stable while D Δt / I &lt; 2)" causality="parameter" variability="fixed">
       <Real unit="N.m.s/rad" min="0.0" start="0.5"/>
     </ScalarVariable>
-    <ScalarVariable name="null_space_damping" valueReference="205" description="joint damping applied through the projector to null-space motion no virtual row covers (0 in the paper)" causality="parameter" variability="fixed">
+    <ScalarVariable name="null_space_damping" valueReference="214" description="joint damping applied through the projector to null-space motion no virtual row covers (0 in the paper)" causality="parameter" variability="fixed">
       <Real unit="N.m.s/rad" min="0.0" start="0.5"/>
+    </ScalarVariable>
+    <ScalarVariable name="observer.bandwidth" valueReference="215" description="bandwidth K_O of the disturbance observer whose estimate d̂ (output disturbance) is added to τ (eq. 8): a generalized-momentum observer on the model&apos;s M, C, g minus the measured forces, so it takes up link mass and inertia errors and friction; 0 = off" causality="parameter" variability="fixed">
+      <Real unit="rad/s" displayUnit="deg/s" min="0.0" max="10000.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="jc_sigma_threshold" valueReference="216" description="smallest singular value of the row-normalised J_c = [J_v; J] below which the sub-task torque fades out smoothly (w = x²(3 − 2x), x = σ_min / threshold; status bit 16); in [0, 1), 0 = no fade" causality="parameter" variability="fixed">
+      <Real unit="1" min="0.0" max="1.0" start="0.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="jc_fade_damping" valueReference="217" description="joint damping D that replaces the faded sub-task near a rank loss of J_c: the sub-task sent is w τ_add − (1 − w) N D q̇ (≥ 0)" causality="parameter" variability="fixed">
+      <Real unit="N.m.s/rad" min="0.0" start="2.0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
@@ -737,6 +773,15 @@
       <Unknown index="79" dependencies=""/>
       <Unknown index="80" dependencies=""/>
       <Unknown index="81" dependencies=""/>
+      <Unknown index="82" dependencies=""/>
+      <Unknown index="83" dependencies=""/>
+      <Unknown index="84" dependencies=""/>
+      <Unknown index="85" dependencies=""/>
+      <Unknown index="86" dependencies=""/>
+      <Unknown index="87" dependencies=""/>
+      <Unknown index="88" dependencies=""/>
+      <Unknown index="89" dependencies=""/>
+      <Unknown index="90" dependencies=""/>
     </Outputs>
   </ModelStructure>
 </fmiModelDescription>
