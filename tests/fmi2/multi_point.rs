@@ -267,8 +267,13 @@ fn invalid_impedances_set_during_stepping_are_rejected_and_change_nothing() {
 fn accepted_impedance_changes_take_effect_at_the_next_step() {
     let res = planar();
     let (a, b) = (Fmu::new(api(), &res), Fmu::new(api(), &res));
-    a.init(0.0);
-    b.init(0.0);
+    // prescribed motion: with d̂ on it would see the whole torque as disturbance and clamp both
+    for f in [&a, &b] {
+        assert_eq!(f.setup(0.0, None), OK);
+        assert_eq!(f.set_reals(&[res.vr("observer.bandwidth")], &[0.0]), OK);
+        assert_eq!(f.enter(), OK);
+        assert_eq!(f.exit(), OK, "{:?}", f.errors());
+    }
     drive(&a, &res, 0, 50, 1e-3);
     drive(&b, &res, 0, 50, 1e-3);
     let k = [res.vr("ee.stiffness[1,1]"), res.vr("vp.joint3.stiffness[2,2]")];
