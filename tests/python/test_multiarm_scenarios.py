@@ -46,8 +46,9 @@ def test_a_free_space_every_mode():
     f = report("a_free_space", ma.free_space()["figures"])
     for mode in ma.MODES:
         m = f[mode]
-        assert m["final_position_error_mm"] < 1.0, (mode, m)
-        assert m["final_angle_error_deg"] < 0.1, (mode, m)
+        # README (a): <= 5.7e-5 mm and <= 1.8e-5 deg in every mode
+        assert m["final_position_error_mm"] < 1e-4, (mode, m)
+        assert m["final_angle_error_deg"] < 4e-5, (mode, m)
         # the box really made the motion (MuJoCo), within the same bounds
         assert abs(m["travelled_m"] - 0.2) < 1e-3 and abs(m["turned_deg"] - 60.0) < 0.1, (mode, m)
         assert no_fault(m["status_bits"]) and m["peak_torque_ratio"] < 1.0, (mode, m)
@@ -60,6 +61,8 @@ def test_b_grasp_geometry_error():
     literal = f["positional eq.8 literal wn=30"]
     # positional: the internal force grows with the inner-loop gains (k_P x 4 -> about x 4)
     assert pos60["steady_internal_force_N"] > 2.5 * pos30["steady_internal_force_N"] > 2.5 * 10.0
+    # README (b): 19.2 N and 76.9 N
+    assert abs(pos30["steady_internal_force_N"] - 19.2) < 0.2 and abs(pos60["steady_internal_force_N"] - 76.9) < 0.5
     # the controller's estimate agrees with MuJoCo's sensors (squeeze along the sticks)
     for case in (pos30, pos60, imp30, imp60):
         assert abs(abs(case["steady_squeeze_N"]) - case["steady_internal_force_N"]) < 0.05 * case["steady_internal_force_N"] + 0.05
@@ -68,7 +71,7 @@ def test_b_grasp_geometry_error():
     # internal-force impedance: K_pI x half the stick error, whatever the gains, much smaller
     for imp in (imp30, imp60):
         expected = imp["predicted_internal_impedance_force_N"]
-        assert abs(imp["steady_internal_force_N"] - expected) < 0.05 * expected, imp
+        assert abs(imp["steady_internal_force_N"] - expected) < 0.004 * expected, imp  # README: 1.250 N
         assert imp["steady_internal_force_N"] < pos30["steady_internal_force_N"] / 10
         assert imp["peak_internal_force_N"] < 10.0 and no_fault(imp["status_bits"]) and not imp["saturated"]
         # the object reaches its desired pose (as the arms' kinematics see it) at steady state; the
@@ -80,26 +83,27 @@ def test_b_grasp_geometry_error():
 def test_c_contact_with_the_plate():
     f = report("c_contact", ma.contact()["figures"])
     imp, pos = f["object_impedance"], f["positional"]
-    assert abs(imp["relative_error_vs_eq22"]) < 0.05, imp
+    assert abs(imp["relative_error_vs_eq22"]) < 5e-4, imp  # README: 34.61 N vs 34.62 N
     assert imp["contact_force_ripple_N"] < 0.5 and no_fault(imp["status_bits"])
     # positional: the plate's own stiffness times the desired depth, much larger
     assert pos["steady_contact_force_N"] > 3.0 * imp["steady_contact_force_N"]
-    assert abs(pos["steady_contact_force_N"] / pos["predicted_rigid_N"] - 1.0) < 0.05
+    assert abs(pos["steady_contact_force_N"] / pos["predicted_rigid_N"] - 1.0) < 5e-4  # README: 149.98 N
 
 
 def test_d_external_wrench_follows_the_target_impedance():
     f = report("d_external_wrench", ma.external_wrench()["figures"])
     assert f["max_deviation_translation_rel"] < 0.05, f
     assert f["max_deviation_rotation_rel"] < 0.05, f
-    assert abs(f["measured_displacement_mm"] / f["static_displacement_mm"] - 1.0) < 0.01
-    assert abs(f["measured_rotation_deg"] / f["static_rotation_deg"] - 1.0) < 0.01
+    # README (d): 10.000 mm and 1.910 deg
+    assert abs(f["measured_displacement_mm"] / f["static_displacement_mm"] - 1.0) < 5e-4
+    assert abs(f["measured_rotation_deg"] / f["static_rotation_deg"] - 1.0) < 5e-4
     assert no_fault(f["status_bits"])
 
 
 def test_e_large_rotation_about_a_skew_axis():
     f = report("e_large_rotation", ma.large_rotation()["figures"])
     assert abs(f["final_turned_deg"] - 170.0) < 0.1
-    assert f["max_angle_error_deg"] < 0.1 and f["final_angle_error_deg"] < 0.01
+    assert f["max_angle_error_deg"] < 0.1 and f["final_angle_error_deg"] < 2e-3  # README: 9e-4 deg
     # no sign flip: successive quaternions stay on one hemisphere though the input flips 16 times
     assert f["input_sign_flips"] >= 10
     assert f["min_dot_successive_desired_quaternion"] > 0.999
