@@ -17,6 +17,9 @@
 //! winds up against a limit. The wrench term makes the observer see model error and friction,
 //! not the contact, which eq. (8)'s Jᵀh already compensates. |d̂ᵢ| is clamped to a bound per joint
 //! (the joint's torque limit), so a wrong sensor cannot command more than the joint can give.
+//! A period whose measured state (q, q̇) is bit-identical to the previous one carries no balance
+//! (the measurement did not advance: no plant connected, or a master repeating its values; a
+//! real or simulated arm's state always moves by a few ulp): the estimate is then held.
 
 use nalgebra::DVector;
 
@@ -27,6 +30,8 @@ pub struct DisturbanceObserver {
     pub bandwidth: f64,
     /// d̂, the estimated model-missing joint torque, N.m (n)
     pub estimate: DVector<f64>,
+    /// q at the previous period, rad (n)
+    pub position_prev: DVector<f64>,
     /// q̇ at the previous period, rad/s (n)
     pub velocity_prev: DVector<f64>,
     /// τ − n − Jᵀh at the previous period, N.m (n)
@@ -44,6 +49,7 @@ impl DisturbanceObserver {
         Self {
             bandwidth,
             estimate: DVector::zeros(n),
+            position_prev: DVector::zeros(n),
             velocity_prev: DVector::zeros(n),
             balance_prev: DVector::zeros(n),
             primed: false,
@@ -69,10 +75,17 @@ impl DisturbanceObserver {
         self.primed = false;
     }
 
-    /// d̂ₖ from q̇ₖ and the previous period's balance (module docs); `mass_times(x, y)` writes
-    /// y = Mₖ x. Non-finite results keep d̂ₖ₋₁. `bound[i]` ≥ 0 clamps |d̂ᵢ|.
-    pub fn update(&mut self, period: f64, dq: &[f64], bound: &[f64], mass_times: impl FnOnce(&[f64], &mut [f64])) {
-        if !self.enabled() || !self.primed {
+    /// d̂ₖ from qₖ, q̇ₖ and the previous period's balance (module docs); `mass_times(x, y)` writes
+    /// y = Mₖ x. Non-finite results and an unchanged state keep d̂ₖ₋₁. `bound[i]` ≥ 0 clamps |d̂ᵢ|.
+    pub fn update(
+        &mut self,
+        period: f64,
+        q: &[f64],
+        dq: &[f64],
+        bound: &[f64],
+        mass_times: impl FnOnce(&[f64], &mut [f64]),
+    ) {
+        if !self.enabled() || !self.primed || self.unchanged(q, dq) {
             return;
         }
         let n = dq.len();
@@ -95,12 +108,19 @@ impl DisturbanceObserver {
         }
     }
 
-    /// Records period k's balance τₖ − nₖ − Jᵀhₖ (`balance`) and q̇ₖ for the next update.
-    pub fn record(&mut self, dq: &[f64], balance: &[f64]) {
+    /// (q, q̇) is bit-identical to the recorded previous state.
+    fn unchanged(&self, q: &[f64], dq: &[f64]) -> bool {
+        let same = |a: &[f64], b: &[f64]| a.iter().zip(b).all(|(x, y)| x.to_bits() == y.to_bits());
+        same(q, self.position_prev.as_slice()) && same(dq, self.velocity_prev.as_slice())
+    }
+
+    /// Records period k's balance τₖ − nₖ − Jᵀhₖ (`balance`), qₖ and q̇ₖ for the next update.
+    pub fn record(&mut self, q: &[f64], dq: &[f64], balance: &[f64]) {
         if !self.enabled() {
             return;
         }
-        if dq.iter().chain(balance).all(|v| v.is_finite()) {
+        if q.iter().chain(dq).chain(balance).all(|v| v.is_finite()) {
+            self.position_prev.as_mut_slice().copy_from_slice(q);
             self.velocity_prev.as_mut_slice().copy_from_slice(dq);
             self.balance_prev.as_mut_slice().copy_from_slice(balance);
             self.primed = true;
@@ -120,15 +140,16 @@ mod tests {
     fn converges_to_a_constant_disturbance_at_its_bandwidth() {
         let (m, t, k_o, d) = (2.0, 1e-3, 50.0, 0.7);
         let mut obs = DisturbanceObserver::new(1, k_o);
-        let mut v = 0.0;
+        let (mut p, mut v) = (0.0, 0.0);
         let tau = 0.3;
         let mut estimates = vec![];
         for _ in 0..200 {
-            obs.update(t, &[v], &[10.0], |x, y| y[0] = m * x[0]);
+            obs.update(t, &[p], &[v], &[10.0], |x, y| y[0] = m * x[0]);
             estimates.push(obs.estimate[0]);
-            obs.record(&[v], &[tau]);
+            obs.record(&[p], &[v], &[tau]);
             // plant: m v̇ = τ − d (n = 0, h = 0)
             v += (tau - d) / m * t;
+            p += v * t;
         }
         // first update only primes
         assert_eq!(estimates[0], 0.0);
@@ -141,24 +162,40 @@ mod tests {
     #[test]
     fn clamps_and_ignores_non_finite_samples() {
         let mut obs = DisturbanceObserver::new(2, 1000.0);
-        obs.record(&[0.0, 0.0], &[100.0, 1.0]);
-        obs.update(1e-3, &[0.0, 0.0], &[5.0, 5.0], |x, y| y.copy_from_slice(x));
+        let q = [0.1, 0.2];
+        obs.record(&q, &[0.0, 0.0], &[100.0, 1.0]);
+        obs.update(1e-3, &[0.1, 0.2001], &[0.0, 0.0], &[5.0, 5.0], |x, y| y.copy_from_slice(x));
         assert_eq!(obs.estimate[0], 5.0);
         assert!(obs.estimate[1] > 0.5 && obs.estimate[1] < 1.0);
         let before = obs.estimate.clone();
-        obs.record(&[0.0, 0.0], &[1.0, 1.0]);
-        obs.update(1e-3, &[f64::NAN, 0.0], &[5.0, 5.0], |x, y| y.copy_from_slice(x));
+        obs.record(&q, &[0.0, 0.0], &[1.0, 1.0]);
+        obs.update(1e-3, &q, &[f64::NAN, 0.0], &[5.0, 5.0], |x, y| y.copy_from_slice(x));
         assert_eq!(obs.estimate, before);
         // a non-finite balance is not recorded: the next update only restarts
-        obs.record(&[0.0, f64::INFINITY], &[1.0, 1.0]);
+        obs.record(&q, &[0.0, f64::INFINITY], &[1.0, 1.0]);
         assert!(!obs.primed);
+    }
+
+    // a master that repeats the measured state (nothing connected) gives no balance: the
+    // estimate holds however far the torque is from the model's
+    #[test]
+    fn holds_while_the_measured_state_does_not_advance() {
+        let mut obs = DisturbanceObserver::new(1, 200.0);
+        for _ in 0..1000 {
+            obs.update(1e-3, &[0.3], &[0.0], &[50.0], |x, y| y.copy_from_slice(x));
+            obs.record(&[0.3], &[0.0], &[7.0]);
+        }
+        assert_eq!(obs.estimate[0], 0.0);
+        // one ulp of motion is a new measurement
+        obs.update(1e-3, &[0.3f64.next_up()], &[0.0], &[50.0], |x, y| y.copy_from_slice(x));
+        assert!(obs.estimate[0] > 1.0);
     }
 
     #[test]
     fn off_means_zero() {
         let mut obs = DisturbanceObserver::new(1, 0.0);
-        obs.record(&[0.0], &[3.0]);
-        obs.update(1e-3, &[1.0], &[10.0], |x, y| y.copy_from_slice(x));
+        obs.record(&[0.0], &[0.0], &[3.0]);
+        obs.update(1e-3, &[0.5], &[1.0], &[10.0], |x, y| y.copy_from_slice(x));
         assert_eq!(obs.estimate[0], 0.0);
     }
 }

@@ -56,7 +56,7 @@ def test_cell_verifies(verified):
         assert checks["static orientation error, observer on"] < 2e-5, checks  # 9.5e-6 deg
         assert checks["steady internal force, observer on"] < 3e-4, checks  # 1.1e-4 N
         assert abs(checks["steady contact force, observer on"] - 22.7375) < 2e-3, checks
-        assert 10.0 < baseline["peak_position_error_mm"] < 11.5, baseline  # 10.7 mm
+        assert 12.0 < baseline["peak_position_error_mm"] < 13.2, baseline  # 12.6 mm
     # the acceptance tolerances, read back from the report (each check compares MuJoCo with its prediction)
     for figure, tol in (("final position error", 0.01), ("final orientation error", 0.01)):
         c = _check(verified, "free_space", figure)

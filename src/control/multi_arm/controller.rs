@@ -956,7 +956,7 @@ impl MultiArmController {
             // d < 2 M_ii / h; the safe torque keeps d ≤ ½ M_ii / h
             let kernel = &a.kernel;
             a.observer
-                .update(dt, dq, a.limits.limits.as_slice(), |x, y| kernel.mass_times(x, y));
+                .update(dt, q, dq, a.limits.limits.as_slice(), |x, y| kernel.mass_times(x, y));
             a.gravity_lv.as_mut_slice().copy_from_slice(a.kernel.gravity_torque());
             a.kernel
                 .capped_mass_diagonal(policy.safe_damping, half_over_dt, a.damping_lv.as_mut_slice());
@@ -1038,7 +1038,8 @@ impl MultiArmController {
             if a.observed && a.observer.enabled() {
                 a.kernel
                     .balance(a.tau_out.as_slice(), &a.wrench_raw_base, a.balance.as_mut_slice());
-                a.observer.record(&inputs.arms[k].dq, a.balance.as_slice());
+                a.observer
+                    .record(&inputs.arms[k].q, &inputs.arms[k].dq, a.balance.as_slice());
             } else {
                 a.observer.interrupt();
             }
@@ -1695,7 +1696,7 @@ impl MultiArmController {
             w.vec6(&self.wrenches[k]);
             w.vec6(&self.internal[k]);
             let o = &a.observer;
-            for v in [&o.estimate, &o.velocity_prev, &o.balance_prev] {
+            for v in [&o.estimate, &o.position_prev, &o.velocity_prev, &o.balance_prev] {
                 for x in v.iter() {
                     w.f64(*x);
                 }
@@ -1811,7 +1812,7 @@ impl MultiArmController {
             next.wrenches[k] = r.vec6()?;
             next.internal[k] = r.vec6()?;
             let o = &mut a.observer;
-            for v in [&mut o.estimate, &mut o.velocity_prev, &mut o.balance_prev] {
+            for v in [&mut o.estimate, &mut o.position_prev, &mut o.velocity_prev, &mut o.balance_prev] {
                 for x in v.iter_mut() {
                     *x = r.f64()?;
                 }

@@ -117,14 +117,14 @@ pub(crate) fn subtask_scale(a: &[f64], b: &[f64], lim: &[f64]) -> Option<f64> {
     Some(s.clamp(0.0, 1.0))
 }
 
-/// The torque of one valid period into `out.tau` (and d̂, s w, the flags, the events); `dq` is
-/// this period's q̇. Writes `t.tau_unclamped` (τ_task + w τ_add), `t.subtask_sent` (s w τ_add)
+/// The torque of one valid period into `out.tau` (and d̂, s w, the flags, the events); `q`, `dq`
+/// are this period's q and q̇. Writes `t.tau_unclamped` (τ_task + w τ_add), `t.subtask_sent` (s w τ_add)
 /// and `t.observed_balance`.
-pub(crate) fn send(t: &mut Terms, st: &mut RunState, out: &mut Outputs, dq: &[f64], lim: &Limits) {
+pub(crate) fn send(t: &mut Terms, st: &mut RunState, out: &mut Outputs, q: &[f64], dq: &[f64], lim: &Limits) {
     let m = dq.len();
     let a = &mut st.actuation;
     let mass = &t.mass_matrix;
-    a.observer.update(lim.period, dq, lim.torque, |x, y| {
+    a.observer.update(lim.period, q, dq, lim.torque, |x, y| {
         for (i, yi) in y.iter_mut().enumerate() {
             *yi = (0..m).map(|j| mass[(i, j)] * x[j]).sum();
         }
@@ -156,7 +156,7 @@ pub(crate) fn send(t: &mut Terms, st: &mut RunState, out: &mut Outputs, dq: &[f6
         tau[i] = c;
         t.observed_balance[i] = c - t.tau_comp[i] + t.tau_external[i];
     }
-    a.observer.record(dq, t.observed_balance.as_slice());
+    a.observer.record(q, dq, t.observed_balance.as_slice());
     out.saturated = sat;
     out.subtask_scale = s * w;
     out.disturbance.as_mut_slice().copy_from_slice(a.observer.estimate.as_slice());

@@ -839,7 +839,7 @@ impl MultiPointController {
                     subtask: out.rank_class != RankClass::NoSubTask,
                     fade_damping: self.config.numerics.jc_fade_damping,
                 };
-                actuation::send(&mut self.terms, &mut self.st, out, inp.dq.as_slice(), &limits);
+                actuation::send(&mut self.terms, &mut self.st, out, inp.q.as_slice(), inp.dq.as_slice(), &limits);
                 self.st.last_tau.as_mut_slice().copy_from_slice(out.tau.as_slice());
                 self.st.last_q.as_mut_slice().copy_from_slice(inp.q.as_slice());
                 self.st.have_last = true;

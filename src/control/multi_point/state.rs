@@ -151,6 +151,7 @@ impl MultiPointController {
         w.mat(&st.jc_rotation);
         let a = &st.actuation;
         w.vec(&a.observer.estimate);
+        w.vec(&a.observer.position_prev);
         w.vec(&a.observer.velocity_prev);
         w.vec(&a.observer.balance_prev);
         for l in [&a.subtask, &a.unmet, &a.rank_loss] {
@@ -209,6 +210,7 @@ impl MultiPointController {
         r.mat(&mut st.jc_rotation)?;
         let a = &mut st.actuation;
         r.vec(&mut a.observer.estimate)?;
+        r.vec(&mut a.observer.position_prev)?;
         r.vec(&mut a.observer.velocity_prev)?;
         r.vec(&mut a.observer.balance_prev)?;
         for l in [&mut a.subtask, &mut a.unmet, &mut a.rank_loss] {
@@ -230,7 +232,7 @@ impl MultiPointController {
         let a = &st.actuation.observer;
         let finite = [&st.ee_hold, &st.xv_hold, &st.dq_prev, &st.acc_filt, &st.last_tau, &st.last_q]
             .into_iter()
-            .chain([&a.estimate, &a.velocity_prev, &a.balance_prev])
+            .chain([&a.estimate, &a.position_prev, &a.velocity_prev, &a.balance_prev])
             .all(|v| v.iter().all(|x| x.is_finite()))
             && st.phi_prev.is_finite()
             && st.jc_rotation.iter().all(|x| x.is_finite());
