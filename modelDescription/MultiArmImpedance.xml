@@ -2,13 +2,13 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="MultiArmImpedance"
-  guid="{8863c3e3-ba58-ef91-59ad-3fa6d5d8562c}"
+  guid="{c1cf5552-2a17-fd73-bd60-dfa491451854}"
   description="Cooperative impedance control of 2 arms rigidly holding one object (Caccavale &amp; Villani): object impedance, internal-force impedance and an inverse-dynamics inner loop per arm"
   author="tandem contributors"
   version="0.1.0"
   license="Apache-2.0"
   generationTool="tandem 0.1.0 (Rust FMI 2.0 layer)"
-  generationDateAndTime="2026-12-22T11:07:51Z"
+  generationDateAndTime="2026-12-22T11:35:24Z"
   variableNamingConvention="structured"
   numberOfEventIndicators="0">
   <CoSimulation
@@ -140,22 +140,22 @@
     <ScalarVariable name="arm1.dq[7]" valueReference="13" description="measured velocity of joint iiwa_joint_7" causality="input" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="arm1.ft.force[1]" valueReference="14" description="wrist sensor force: the force the flange applies to the object, sensor frame (MultiArmPlant&apos;s and MuJoCo&apos;s convention; sensor.negate flips it); starts at the reading that holds the object at rest at the home posture [1]" causality="input" variability="continuous">
+    <ScalarVariable name="arm1.ft.force[1]" valueReference="14" description="wrist sensor force, sensor frame. Convention: the force the robot (flange) applies to the environment (object), as MultiArmPlant and MuJoCo report it; arm1.sensor.negate = true flips it to the external force the environment applies to the robot; starts at the reading that holds the object at rest at the home posture [1]" causality="input" variability="continuous">
       <Real unit="N" start="-14.715"/>
     </ScalarVariable>
-    <ScalarVariable name="arm1.ft.force[2]" valueReference="15" description="wrist sensor force: the force the flange applies to the object, sensor frame (MultiArmPlant&apos;s and MuJoCo&apos;s convention; sensor.negate flips it); starts at the reading that holds the object at rest at the home posture [2]" causality="input" variability="continuous">
+    <ScalarVariable name="arm1.ft.force[2]" valueReference="15" description="wrist sensor force, sensor frame. Convention: the force the robot (flange) applies to the environment (object), as MultiArmPlant and MuJoCo report it; arm1.sensor.negate = true flips it to the external force the environment applies to the robot; starts at the reading that holds the object at rest at the home posture [2]" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="arm1.ft.force[3]" valueReference="16" description="wrist sensor force: the force the flange applies to the object, sensor frame (MultiArmPlant&apos;s and MuJoCo&apos;s convention; sensor.negate flips it); starts at the reading that holds the object at rest at the home posture [3]" causality="input" variability="continuous">
+    <ScalarVariable name="arm1.ft.force[3]" valueReference="16" description="wrist sensor force, sensor frame. Convention: the force the robot (flange) applies to the environment (object), as MultiArmPlant and MuJoCo report it; arm1.sensor.negate = true flips it to the external force the environment applies to the robot; starts at the reading that holds the object at rest at the home posture [3]" causality="input" variability="continuous">
       <Real unit="N" start="-5.938474711975062e-13"/>
     </ScalarVariable>
-    <ScalarVariable name="arm1.ft.torque[1]" valueReference="17" description="wrist sensor moment: the moment the flange applies to the object about the sensor origin, sensor frame; starts at the reading that holds the object at rest at the home posture [1]" causality="input" variability="continuous">
+    <ScalarVariable name="arm1.ft.torque[1]" valueReference="17" description="wrist sensor moment about the sensor origin, sensor frame. Convention: the moment the robot (flange) applies to the environment (object); arm1.sensor.negate = true flips it to the external moment the environment applies to the robot; starts at the reading that holds the object at rest at the home posture [1]" causality="input" variability="continuous">
       <Real unit="N.m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="arm1.ft.torque[2]" valueReference="18" description="wrist sensor moment: the moment the flange applies to the object about the sensor origin, sensor frame; starts at the reading that holds the object at rest at the home posture [2]" causality="input" variability="continuous">
+    <ScalarVariable name="arm1.ft.torque[2]" valueReference="18" description="wrist sensor moment about the sensor origin, sensor frame. Convention: the moment the robot (flange) applies to the environment (object); arm1.sensor.negate = true flips it to the external moment the environment applies to the robot; starts at the reading that holds the object at rest at the home posture [2]" causality="input" variability="continuous">
       <Real unit="N.m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="arm1.ft.torque[3]" valueReference="19" description="wrist sensor moment: the moment the flange applies to the object about the sensor origin, sensor frame; starts at the reading that holds the object at rest at the home posture [3]" causality="input" variability="continuous">
+    <ScalarVariable name="arm1.ft.torque[3]" valueReference="19" description="wrist sensor moment about the sensor origin, sensor frame. Convention: the moment the robot (flange) applies to the environment (object); arm1.sensor.negate = true flips it to the external moment the environment applies to the robot; starts at the reading that holds the object at rest at the home posture [3]" causality="input" variability="continuous">
       <Real unit="N.m" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm1.tau[1]" valueReference="20" description="commanded torque (eq. 8, limited; always finite); at initialization the torque of the tick at t0 on the initial inputs of joint iiwa_joint_1" causality="output" variability="discrete" initial="calculated">
@@ -383,7 +383,7 @@
     <ScalarVariable name="arm1.posture[7]" valueReference="94" description="null-space rest angle (used unless posture_from_initial) of joint iiwa_joint_7" causality="parameter" variability="fixed">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="arm1.sensor.negate" valueReference="95" description="the wrist sensor reports the wrench the object applies to the flange (flip the sign)" causality="parameter" variability="fixed">
+    <ScalarVariable name="arm1.sensor.negate" valueReference="95" description="flips the sign of arm1.ft.force and arm1.ft.torque: true reads them as the external wrench the environment applies to the robot, false (default) as the wrench the robot applies to the environment" causality="parameter" variability="fixed">
       <Boolean start="false"/>
     </ScalarVariable>
     <ScalarVariable name="arm1.torque_limits[1]" valueReference="96" description="torque limit (&gt; 0; default the URDF effort) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) of joint iiwa_joint_1" causality="parameter" variability="tunable">
@@ -512,22 +512,22 @@
     <ScalarVariable name="arm2.dq[7]" valueReference="137" description="measured velocity of joint iiwa_joint_7" causality="input" variability="continuous">
       <Real unit="rad/s" displayUnit="deg/s" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="arm2.ft.force[1]" valueReference="138" description="wrist sensor force: the force the flange applies to the object, sensor frame (MultiArmPlant&apos;s and MuJoCo&apos;s convention; sensor.negate flips it); starts at the reading that holds the object at rest at the home posture [1]" causality="input" variability="continuous">
+    <ScalarVariable name="arm2.ft.force[1]" valueReference="138" description="wrist sensor force, sensor frame. Convention: the force the robot (flange) applies to the environment (object), as MultiArmPlant and MuJoCo report it; arm2.sensor.negate = true flips it to the external force the environment applies to the robot; starts at the reading that holds the object at rest at the home posture [1]" causality="input" variability="continuous">
       <Real unit="N" start="-14.715"/>
     </ScalarVariable>
-    <ScalarVariable name="arm2.ft.force[2]" valueReference="139" description="wrist sensor force: the force the flange applies to the object, sensor frame (MultiArmPlant&apos;s and MuJoCo&apos;s convention; sensor.negate flips it); starts at the reading that holds the object at rest at the home posture [2]" causality="input" variability="continuous">
+    <ScalarVariable name="arm2.ft.force[2]" valueReference="139" description="wrist sensor force, sensor frame. Convention: the force the robot (flange) applies to the environment (object), as MultiArmPlant and MuJoCo report it; arm2.sensor.negate = true flips it to the external force the environment applies to the robot; starts at the reading that holds the object at rest at the home posture [2]" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="arm2.ft.force[3]" valueReference="140" description="wrist sensor force: the force the flange applies to the object, sensor frame (MultiArmPlant&apos;s and MuJoCo&apos;s convention; sensor.negate flips it); starts at the reading that holds the object at rest at the home posture [3]" causality="input" variability="continuous">
+    <ScalarVariable name="arm2.ft.force[3]" valueReference="140" description="wrist sensor force, sensor frame. Convention: the force the robot (flange) applies to the environment (object), as MultiArmPlant and MuJoCo report it; arm2.sensor.negate = true flips it to the external force the environment applies to the robot; starts at the reading that holds the object at rest at the home posture [3]" causality="input" variability="continuous">
       <Real unit="N" start="-5.913969314264023e-13"/>
     </ScalarVariable>
-    <ScalarVariable name="arm2.ft.torque[1]" valueReference="141" description="wrist sensor moment: the moment the flange applies to the object about the sensor origin, sensor frame; starts at the reading that holds the object at rest at the home posture [1]" causality="input" variability="continuous">
+    <ScalarVariable name="arm2.ft.torque[1]" valueReference="141" description="wrist sensor moment about the sensor origin, sensor frame. Convention: the moment the robot (flange) applies to the environment (object); arm2.sensor.negate = true flips it to the external moment the environment applies to the robot; starts at the reading that holds the object at rest at the home posture [1]" causality="input" variability="continuous">
       <Real unit="N.m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="arm2.ft.torque[2]" valueReference="142" description="wrist sensor moment: the moment the flange applies to the object about the sensor origin, sensor frame; starts at the reading that holds the object at rest at the home posture [2]" causality="input" variability="continuous">
+    <ScalarVariable name="arm2.ft.torque[2]" valueReference="142" description="wrist sensor moment about the sensor origin, sensor frame. Convention: the moment the robot (flange) applies to the environment (object); arm2.sensor.negate = true flips it to the external moment the environment applies to the robot; starts at the reading that holds the object at rest at the home posture [2]" causality="input" variability="continuous">
       <Real unit="N.m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="arm2.ft.torque[3]" valueReference="143" description="wrist sensor moment: the moment the flange applies to the object about the sensor origin, sensor frame; starts at the reading that holds the object at rest at the home posture [3]" causality="input" variability="continuous">
+    <ScalarVariable name="arm2.ft.torque[3]" valueReference="143" description="wrist sensor moment about the sensor origin, sensor frame. Convention: the moment the robot (flange) applies to the environment (object); arm2.sensor.negate = true flips it to the external moment the environment applies to the robot; starts at the reading that holds the object at rest at the home posture [3]" causality="input" variability="continuous">
       <Real unit="N.m" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm2.tau[1]" valueReference="144" description="commanded torque (eq. 8, limited; always finite); at initialization the torque of the tick at t0 on the initial inputs of joint iiwa_joint_1" causality="output" variability="discrete" initial="calculated">
@@ -755,7 +755,7 @@
     <ScalarVariable name="arm2.posture[7]" valueReference="218" description="null-space rest angle (used unless posture_from_initial) of joint iiwa_joint_7" causality="parameter" variability="fixed">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="arm2.sensor.negate" valueReference="219" description="the wrist sensor reports the wrench the object applies to the flange (flip the sign)" causality="parameter" variability="fixed">
+    <ScalarVariable name="arm2.sensor.negate" valueReference="219" description="flips the sign of arm2.ft.force and arm2.ft.torque: true reads them as the external wrench the environment applies to the robot, false (default) as the wrench the robot applies to the environment" causality="parameter" variability="fixed">
       <Boolean start="false"/>
     </ScalarVariable>
     <ScalarVariable name="arm2.torque_limits[1]" valueReference="220" description="torque limit (&gt; 0; default the URDF effort) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) of joint iiwa_joint_1" causality="parameter" variability="tunable">

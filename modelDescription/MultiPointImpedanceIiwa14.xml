@@ -2,13 +2,13 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="MultiPointImpedanceIiwa14"
-  guid="{3b246f87-5ba8-a595-3bb6-c63da71923a2}"
+  guid="{f449757e-c0da-0169-f87e-02fc8470c0db}"
   description="Multi-point impedance control (Tsuji et al.) of the 7-joint arm &apos;iiwa14&apos;: end-effector impedance in pose coordinates, 1 virtual point(s)"
   author="tandem contributors"
   version="0.1.0"
   license="Apache-2.0"
   generationTool="tandem 0.1.0 (Rust FMI 2.0 layer)"
-  generationDateAndTime="2026-12-22T10:56:45Z"
+  generationDateAndTime="2026-12-22T11:35:24Z"
   variableNamingConvention="structured"
   numberOfEventIndicators="0">
   <CoSimulation
@@ -152,22 +152,22 @@
     <ScalarVariable name="ddq[7]" valueReference="20" description="measured acceleration (read only when acceleration_source = 1, input; e.g. the plant&apos;s last q̈) of joint iiwa_joint_7" causality="input" variability="continuous">
       <Real unit="rad/s2" displayUnit="deg/s2" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.force[1]" valueReference="21" description="external force F_e on the end-effector point (eq. 2), world axes [1]" causality="input" variability="continuous">
+    <ScalarVariable name="ee.force[1]" valueReference="21" description="force at the end-effector point, world axes. Convention: the external force F_e the environment applies to the robot (eq. 2); ee.sensor.negate = true flips it to the force the robot applies to the environment [1]" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.force[2]" valueReference="22" description="external force F_e on the end-effector point (eq. 2), world axes [2]" causality="input" variability="continuous">
+    <ScalarVariable name="ee.force[2]" valueReference="22" description="force at the end-effector point, world axes. Convention: the external force F_e the environment applies to the robot (eq. 2); ee.sensor.negate = true flips it to the force the robot applies to the environment [2]" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.force[3]" valueReference="23" description="external force F_e on the end-effector point (eq. 2), world axes [3]" causality="input" variability="continuous">
+    <ScalarVariable name="ee.force[3]" valueReference="23" description="force at the end-effector point, world axes. Convention: the external force F_e the environment applies to the robot (eq. 2); ee.sensor.negate = true flips it to the force the robot applies to the environment [3]" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.moment[1]" valueReference="24" description="external moment on the end-effector frame, world axes (part of F_e in the pose task; with other tasks its effect on the end effector is cancelled in multi-point mode, eq. 13) [1]" causality="input" variability="continuous">
+    <ScalarVariable name="ee.moment[1]" valueReference="24" description="moment on the end-effector frame, world axes (part of F_e in the pose task; with other tasks its effect on the end effector is cancelled in multi-point mode, eq. 13). Convention: the external moment the environment applies to the robot; ee.sensor.negate = true flips it to the moment the robot applies to the environment [1]" causality="input" variability="continuous">
       <Real unit="N.m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.moment[2]" valueReference="25" description="external moment on the end-effector frame, world axes (part of F_e in the pose task; with other tasks its effect on the end effector is cancelled in multi-point mode, eq. 13) [2]" causality="input" variability="continuous">
+    <ScalarVariable name="ee.moment[2]" valueReference="25" description="moment on the end-effector frame, world axes (part of F_e in the pose task; with other tasks its effect on the end effector is cancelled in multi-point mode, eq. 13). Convention: the external moment the environment applies to the robot; ee.sensor.negate = true flips it to the moment the robot applies to the environment [2]" causality="input" variability="continuous">
       <Real unit="N.m" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="ee.moment[3]" valueReference="26" description="external moment on the end-effector frame, world axes (part of F_e in the pose task; with other tasks its effect on the end effector is cancelled in multi-point mode, eq. 13) [3]" causality="input" variability="continuous">
+    <ScalarVariable name="ee.moment[3]" valueReference="26" description="moment on the end-effector frame, world axes (part of F_e in the pose task; with other tasks its effect on the end effector is cancelled in multi-point mode, eq. 13). Convention: the external moment the environment applies to the robot; ee.sensor.negate = true flips it to the moment the robot applies to the environment [3]" causality="input" variability="continuous">
       <Real unit="N.m" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.x_d[1]" valueReference="27" description="desired end-effector coordinate X_d, position x (read when ee_trajectory = 0, inputs)" causality="input" variability="continuous">
@@ -224,13 +224,13 @@
     <ScalarVariable name="ee.ddx_d[6]" valueReference="44" description="desired end-effector acceleration Ẍ_d, rotation vector z (read when ee_trajectory = 0, inputs)" causality="input" variability="continuous">
       <Real unit="rad/s2" displayUnit="deg/s2" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="vp.elbow.force[1]" valueReference="45" description="external force on virtual point &apos;elbow&apos; (frame iiwa_link_4, offset [0.0, 0.0, 0.0]), world axes (eqs. 12-13) [1]" causality="input" variability="continuous">
+    <ScalarVariable name="vp.elbow.force[1]" valueReference="45" description="force at virtual point &apos;elbow&apos; (frame iiwa_link_4, offset [0.0, 0.0, 0.0]), world axes (eqs. 12-13). Convention: the external force the environment applies to the robot; vp.elbow.sensor.negate = true flips it to the force the robot applies to the environment [1]" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="vp.elbow.force[2]" valueReference="46" description="external force on virtual point &apos;elbow&apos; (frame iiwa_link_4, offset [0.0, 0.0, 0.0]), world axes (eqs. 12-13) [2]" causality="input" variability="continuous">
+    <ScalarVariable name="vp.elbow.force[2]" valueReference="46" description="force at virtual point &apos;elbow&apos; (frame iiwa_link_4, offset [0.0, 0.0, 0.0]), world axes (eqs. 12-13). Convention: the external force the environment applies to the robot; vp.elbow.sensor.negate = true flips it to the force the robot applies to the environment [2]" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="vp.elbow.force[3]" valueReference="47" description="external force on virtual point &apos;elbow&apos; (frame iiwa_link_4, offset [0.0, 0.0, 0.0]), world axes (eqs. 12-13) [3]" causality="input" variability="continuous">
+    <ScalarVariable name="vp.elbow.force[3]" valueReference="47" description="force at virtual point &apos;elbow&apos; (frame iiwa_link_4, offset [0.0, 0.0, 0.0]), world axes (eqs. 12-13). Convention: the external force the environment applies to the robot; vp.elbow.sensor.negate = true flips it to the force the robot applies to the environment [3]" causality="input" variability="continuous">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="vp.elbow.x_d[1]" valueReference="48" description="desired position X_v^d along (0.0000, 1.0000, 0.0000), virtual point &apos;elbow&apos; (frame iiwa_link_4, offset [0.0, 0.0, 0.0]) (read when vp_trajectory = 1, inputs)" causality="input" variability="continuous">
@@ -742,6 +742,12 @@
     </ScalarVariable>
     <ScalarVariable name="jc_fade_damping" valueReference="217" description="joint damping D that replaces the faded sub-task near a rank loss of J_c: the sub-task sent is w τ_add − (1 − w) N D q̇ (≥ 0)" causality="parameter" variability="fixed">
       <Real unit="N.m.s/rad" min="0.0" start="2.0"/>
+    </ScalarVariable>
+    <ScalarVariable name="ee.sensor.negate" valueReference="218" description="flips the sign of ee.force and ee.moment: true reads them as the wrench the robot applies to the environment, false (default) as the external wrench the environment applies to the robot" causality="parameter" variability="fixed">
+      <Boolean start="false"/>
+    </ScalarVariable>
+    <ScalarVariable name="vp.elbow.sensor.negate" valueReference="219" description="flips the sign of vp.elbow.force: true reads it as the force the robot applies to the environment, false (default) as the external force the environment applies to the robot" causality="parameter" variability="fixed">
+      <Boolean start="false"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

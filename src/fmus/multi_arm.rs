@@ -657,9 +657,9 @@ impl Model for MultiArmImpedanceFmu {
                 .element_descriptions(per_joint("measured velocity"))
                 .add()?;
             let force = vars.real_vec(&name("ft.force"), 3).input().starts(&reading.as_slice()[..3]).unit("N")
-                .description("wrist sensor force: the force the flange applies to the object, sensor frame (MultiArmPlant's and MuJoCo's convention; sensor.negate flips it); starts at the reading that holds the object at rest at the home posture").add()?;
+                .description(&format!("wrist sensor force, sensor frame. Convention: the force the robot (flange) applies to the environment (object), as MultiArmPlant and MuJoCo report it; {pre}.sensor.negate = true flips it to the external force the environment applies to the robot; starts at the reading that holds the object at rest at the home posture")).add()?;
             let torque = vars.real_vec(&name("ft.torque"), 3).input().starts(&reading.as_slice()[3..]).unit("N.m")
-                .description("wrist sensor moment: the moment the flange applies to the object about the sensor origin, sensor frame; starts at the reading that holds the object at rest at the home posture").add()?;
+                .description(&format!("wrist sensor moment about the sensor origin, sensor frame. Convention: the moment the robot (flange) applies to the environment (object); {pre}.sensor.negate = true flips it to the external moment the environment applies to the robot; starts at the reading that holds the object at rest at the home posture")).add()?;
             let tau = vars
                 .real_vec(&name("tau"), n)
                 .output()
@@ -816,7 +816,7 @@ impl Model for MultiArmImpedanceFmu {
                 .parameter()
                 .fixed()
                 .start(a.sensor.negate)
-                .description("the wrist sensor reports the wrench the object applies to the flange (flip the sign)")
+                .description(&format!("flips the sign of {pre}.ft.force and {pre}.ft.torque: true reads them as the external wrench the environment applies to the robot, false (default) as the wrench the robot applies to the environment"))
                 .add()?;
             let torque_limits = vars
                 .real_vec(&name("torque_limits"), n)

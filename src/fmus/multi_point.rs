@@ -15,8 +15,11 @@
 //! setters: a rejected value leaves the old ones in force); fixed parameters `mode`,
 //! `ee_trajectory`, `circle.*`, `ee.centre` (polar task), `vp_trajectory`,
 //! `acceleration_source`, `acceleration_cutoff`, `control_period`, `tau_max`, `fault.*`,
-//! `null_space_damping`. Task-coordinate quantities carry the unit of their coordinate (m or
-//! rad), so mixed-unit vectors and matrices are declared element by element.
+//! `null_space_damping`, `ee.sensor.negate`, `vp.<name>.sensor.negate`. Force inputs are the
+//! external force on the robot (F_ext); `*.sensor.negate` reads them as the robot's force on
+//! its environment instead (MultiArmImpedance's default). Task-coordinate quantities carry the
+//! unit of their coordinate (m or rad), so mixed-unit vectors and matrices are declared element
+//! by element.
 //!
 //! Timing: the law runs at the ticks t_k = t0 + k·control_period of a [`SampledClock`], with the
 //! inputs set at the communication point (zero-order hold); outputs change only in fmi2DoStep.
@@ -316,6 +319,12 @@ fn parameter_message(e: &MultiPointError, rename: Option<&str>) -> String {
     }
 }
 
+/// A force input as the external force on the robot that the law takes; `negate`: the input is
+/// the robot's force on its environment (0 − x, so that a zero stays +0).
+fn external(negate: bool, x: f64) -> f64 {
+    if negate { 0.0 - x } else { x }
+}
+
 /// Is `s` an identifier of the structured naming convention?
 fn is_identifier(s: &str) -> bool {
     let mut c = s.chars();
@@ -383,6 +392,10 @@ pub struct MultiPointFmu {
     ddq: VarVec<f64>,
     ee_force: VarVec<f64>,
     ee_moment: VarVec<f64>,
+    /// `ee.sensor.negate`: the wrench input is the robot's wrench on its environment
+    ee_negate: Var<bool>,
+    /// `vp.<name>.sensor.negate`, one per point
+    vp_negate: Vec<Var<bool>>,
     /// desired X_d, Ẋ_d, Ẍ_d, task coordinates (l each)
     x_d: Vec<Var<f64>>,
     dx_d: Vec<Var<f64>>,
@@ -742,14 +755,14 @@ impl Model for MultiPointFmu {
             .input()
             .start(0.0)
             .unit("N")
-            .description("external force F_e on the end-effector point (eq. 2), world axes")
+            .description("force at the end-effector point, world axes. Convention: the external force F_e the environment applies to the robot (eq. 2); ee.sensor.negate = true flips it to the force the robot applies to the environment")
             .add()?;
         let ee_moment = vars
             .real_vec("ee.moment", 3)
             .input()
             .start(0.0)
             .unit("N.m")
-            .description("external moment on the end-effector frame, world axes (part of F_e in the pose task; with other tasks its effect on the end effector is cancelled in multi-point mode, eq. 13)")
+            .description("moment on the end-effector frame, world axes (part of F_e in the pose task; with other tasks its effect on the end effector is cancelled in multi-point mode, eq. 13). Convention: the external moment the environment applies to the robot; ee.sensor.negate = true flips it to the moment the robot applies to the environment")
             .add()?;
         let traj = |k: usize, what: &str, note: &str| -> Vec<Element> {
             coords
@@ -807,7 +820,7 @@ impl Model for MultiPointFmu {
                 .input()
                 .start(0.0)
                 .unit("N")
-                .description(&format!("external force on {on}, world axes (eqs. 12-13)"))
+                .description(&format!("force at {on}, world axes (eqs. 12-13). Convention: the external force the environment applies to the robot; {p}.sensor.negate = true flips it to the force the robot applies to the environment"))
                 .add()?;
             let vin = |name: &str, unit: &str, what: &str, vars: &mut VariableBuilder| {
                 vars.real_vec(&format!("{p}.{name}"), rows)
@@ -1157,6 +1170,25 @@ impl Model for MultiPointFmu {
             .unit("N.m.s/rad")
             .description("joint damping D that replaces the faded sub-task near a rank loss of J_c: the sub-task sent is w τ_add − (1 − w) N D q̇ (≥ 0)")
             .add()?;
+        let ee_negate = vars
+            .boolean("ee.sensor.negate")
+            .parameter()
+            .fixed()
+            .start(base.end_effector.sensor.negate)
+            .description("flips the sign of ee.force and ee.moment: true reads them as the wrench the robot applies to the environment, false (default) as the external wrench the environment applies to the robot")
+            .add()?;
+        let mut vp_negate = Vec::with_capacity(base.virtual_points.len());
+        for vp in &base.virtual_points {
+            let p = format!("vp.{}", vp.name);
+            vp_negate.push(
+                vars.boolean(&format!("{p}.sensor.negate"))
+                    .parameter()
+                    .fixed()
+                    .start(vp.sensor.negate)
+                    .description(&format!("flips the sign of {p}.force: true reads it as the force the robot applies to the environment, false (default) as the external force the environment applies to the robot"))
+                    .add()?,
+            );
+        }
 
         let inp = Inputs::new(&ctrl);
         let out = Outputs::new(&ctrl);
@@ -1166,6 +1198,8 @@ impl Model for MultiPointFmu {
             ddq,
             ee_force,
             ee_moment,
+            ee_negate,
+            vp_negate,
             x_d,
             dx_d,
             ddx_d,
@@ -1327,7 +1361,8 @@ impl Model for MultiPointFmu {
         inp.dq.as_mut_slice().copy_from_slice(values.slice(self.dq));
         inp.ddq.as_mut_slice().copy_from_slice(values.slice(self.ddq));
         let (f, mu) = (values.slice(self.ee_force), values.slice(self.ee_moment));
-        inp.ee_wrench = [f[0], f[1], f[2], mu[0], mu[1], mu[2]];
+        let neg = values.get(self.ee_negate);
+        inp.ee_wrench = [f[0], f[1], f[2], mu[0], mu[1], mu[2]].map(|x| external(neg, x));
         for (i, v) in self.x_d.iter().enumerate() {
             inp.x_d[i] = values.get(*v);
             inp.dx_d[i] = values.get(self.dx_d[i]);
@@ -1335,7 +1370,8 @@ impl Model for MultiPointFmu {
         }
         for (k, p) in self.points.iter().enumerate() {
             let f = values.slice(p.force);
-            inp.virtual_forces[k] = [f[0], f[1], f[2]];
+            let neg = values.get(self.vp_negate[k]);
+            inp.virtual_forces[k] = [f[0], f[1], f[2]].map(|x| external(neg, x));
             let rows = p.row..p.row + p.rows;
             inp.xv_d.as_mut_slice()[rows.clone()].copy_from_slice(values.slice(p.x_d));
             inp.dxv_d.as_mut_slice()[rows.clone()].copy_from_slice(values.slice(p.dx_d));

@@ -529,3 +529,64 @@ fn iiwa14_variables_carry_the_units_of_the_pose_task() {
     drive(&f, &res, 0, 3, 1e-3);
     assert_eq!(f.get_ints(&[res.vr("rank_class"), res.vr("jc_rank")]).1, vec![2, 7]);
 }
+
+/// Steps `n` periods with force inputs sign · (a varying F on ee.force, ee.moment and
+/// vp.joint3.force) and `*.sensor.negate` = `negate` set in initialization (None: the config's
+/// value); returns the outputs after every step.
+fn run_forces(res: &Resources, negate: Option<bool>, sign: f64, n: usize) -> Vec<f64> {
+    let f = Fmu::new(api(), res);
+    assert_eq!(f.setup(0.0, None), OK);
+    assert_eq!(f.enter(), OK);
+    if let Some(neg) = negate {
+        let flags = [res.vr("ee.sensor.negate"), res.vr("vp.joint3.sensor.negate")];
+        assert_eq!(f.set_bools(&flags, &[neg as i32; 2]), OK, "{:?}", f.errors());
+    }
+    assert_eq!(f.exit(), OK, "{:?}", f.errors());
+    let vrs: Vec<u32> = ["ee.force", "ee.moment", "vp.joint3.force"]
+        .iter()
+        .flat_map(|b| vec_vrs(res, b))
+        .collect();
+    assert_eq!(vrs.len(), 9);
+    let h = 1e-3;
+    let mut out = Vec::new();
+    for k in 0..n {
+        let t = k as f64 * h;
+        let x: Vec<f64> = (0..9)
+            .map(|i| sign * (1.0 + 0.3 * i as f64) * (7.0 * t + i as f64).sin())
+            .collect();
+        assert_eq!(f.set_reals(&vrs, &x), OK);
+        out.extend(drive(&f, res, k, 1, h));
+    }
+    assert!(out.iter().all(|x| x.is_finite()));
+    out
+}
+
+#[test]
+fn sensor_negate_reads_the_force_inputs_as_the_robots_force_on_its_environment() {
+    let res = planar();
+    for name in ["ee.sensor.negate", "vp.joint3.sensor.negate"] {
+        let v = res.table.by_name(name).unwrap();
+        assert_eq!(v.start, Some(Start::Boolean(false)), "{name}: default is the external force");
+    }
+    let n = 300;
+    let external = run_forces(&res, Some(false), 1.0, n);
+    assert!(bits_eq(&external, &run_forces(&res, None, 1.0, n)), "false is the default");
+    let flipped = run_forces(&res, Some(true), -1.0, n);
+    assert!(bits_eq(&external, &flipped), "negate with −F steps as the default with F");
+    let same_sign = run_forces(&res, Some(true), 1.0, n);
+    assert!(!bits_eq(&external, &same_sign), "negate with +F differs");
+    let tau = vec_vrs(&res, "tau").len();
+    assert!(external.iter().zip(&same_sign).filter(|(a, b)| a != b).count() > n * tau / 2);
+    // the config keys `[end_effector] sensor.negate` and `[[virtual_points]] sensor.negate`
+    let text = std::fs::read_to_string(repo().join("configs/MultiPointImpedance.toml")).unwrap();
+    let text = text
+        .replace("[task]", "sensor = { negate = true }\n\n[task]")
+        .replace("stiffness = { diag = [0.0, 500.0] } }", "stiffness = { diag = [0.0, 500.0] } }\nsensor = { negate = true }");
+    let urdf = std::fs::read(repo().join("models/planar3.urdf")).unwrap();
+    let keyed = Resources::custom("mp-planar-negate", &text, &[("models/planar3.urdf", &urdf)]);
+    for name in ["ee.sensor.negate", "vp.joint3.sensor.negate"] {
+        let v = keyed.table.by_name(name).unwrap();
+        assert_eq!(v.start, Some(Start::Boolean(true)), "{name}: start from the config");
+    }
+    assert!(bits_eq(&external, &run_forces(&keyed, None, -1.0, n)));
+}

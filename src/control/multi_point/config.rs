@@ -88,6 +88,18 @@ pub struct PointConfig {
     pub frame: String,
     #[serde(default)]
     pub offset: [f64; 3],
+    /// sign convention of this point's force input (read by the FMU, not the law)
+    #[serde(default)]
+    pub sensor: ForceInputConfig,
+}
+
+/// Sign convention of a force input: by default the external force on the robot (F_ext).
+#[derive(Debug, Clone, Copy, Default, Serialize, Deserialize, PartialEq, Eq)]
+#[serde(deny_unknown_fields)]
+pub struct ForceInputConfig {
+    /// the input is the force the robot applies to its environment (−F_ext)
+    #[serde(default)]
+    pub negate: bool,
 }
 
 /// A world direction: "x", "y", "z" or a vector (normalised on load).
@@ -164,6 +176,9 @@ pub struct VirtualPointConfig {
     pub directions: Vec<DirectionSpec>,
     /// M_v, B_v, K_v of eq. 14 for this point (rows x rows), PSD; M_v may be singular
     pub impedance: ImpedanceConfig,
+    /// sign convention of `vp.<name>.force` (read by the FMU, not the law)
+    #[serde(default)]
+    pub sensor: ForceInputConfig,
 }
 
 /// Conventional impedance control (eqs. 3-5 with τ_add = 0) or multi-point control (eq. 13).

@@ -118,9 +118,9 @@ mod state;
 pub mod task;
 
 pub use config::{
-    AccelerationSource, ControlMode, DirectionSpec, EndEffectorTrajectory, FaultConfig, ImpedanceConfig, LimitsConfig,
-    MatrixSpec, MultiPointConfig, MultiPointError, NumericsConfig, ObserverConfig, PointConfig, TaskConfig, TrajectoryConfig,
-    VirtualPointConfig, VirtualTrajectory,
+    AccelerationSource, ControlMode, DirectionSpec, EndEffectorTrajectory, FaultConfig, ForceInputConfig, ImpedanceConfig,
+    LimitsConfig, MatrixSpec, MultiPointConfig, MultiPointError, NumericsConfig, ObserverConfig, PointConfig, TaskConfig,
+    TrajectoryConfig, VirtualPointConfig, VirtualTrajectory,
 };
 pub use controller::{
     ControllerEvent, Events, FaultCode, FaultInfo, Impedance, Inputs, MAX_EVENTS, MultiPointController, Outputs,
