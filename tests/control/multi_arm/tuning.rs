@@ -59,7 +59,9 @@ fn doubling_the_object_stiffness_does_not_jump_the_torque() {
     println!(
         "K_pe x2: largest per-period torque change {jump0:.3} N.m immediate, {jump1:.4} N.m with tau = 50 ms (a = {a:.4}; before the change {base0:.2e}, {base1:.2e}); final z {z0:.6} m, {z1:.6} m"
     );
-    assert!(jump0 > 0.5, "the immediate change must be visible: {jump0}");
+    // README: 19.3 N.m immediate, 0.52 N.m filtered
+    assert!((jump0 - 19.25).abs() < 0.5, "{jump0}");
+    assert!((jump1 - 0.523).abs() < 0.03, "{jump1}");
     assert!(jump1 <= 2.0 * a * jump0 + base1, "{jump1} vs {}", a * jump0);
     assert!((z0 - z1).abs() < 1e-6, "{z0} {z1}");
     assert!((z0 - (BOX_START.z + 0.005)).abs() < 2e-4, "{z0}");
