@@ -187,11 +187,10 @@ def test_wrist_sensor_drops_to_zero(healthy, positional):
     rec, fig = check_sensor_fault("wrist sensor drops to zero", "zero", healthy, positional)
     # the error is what arm 1 really carries: seeing no load on arm 1, the object impedance takes
     # the missing wrench for an external one and yields, which shifts load onto arm 1, so at rest
-    # it carries more than its half share of the box weight (3 kg in the scene); the disturbance
-    # observer takes arm 1's unseen load for model error and supplies it, so the shift goes on
-    # until arm 1 carries about the whole weight (31.2 N of 29.4 N measured)
+    # it carries more than its half share of the box weight (3 kg in the scene), but not all (the
+    # disturbance observer ignores repeated readings, so it does not supply the unseen load)
     weight = 3.0 * 9.81
-    assert 0.5 * weight < fig["final_sensor_force_error_N"] < 1.15 * weight, fig
+    assert 0.5 * weight < fig["final_sensor_force_error_N"] < weight, fig
     report("wrist_sensor_zero", fig)
 
 

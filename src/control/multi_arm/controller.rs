@@ -1301,7 +1301,10 @@ impl MultiArmController {
             if a.observer.enabled() {
                 let raw = a.sensor.corrected(&inputs.arms[k].wrench);
                 a.wrench_raw_base = wrench_at_end_effector(&sensor_pose, &ee.pose.pos, &raw);
-                a.observed = true;
+                // a reading bit-identical to the last while the arm moved is not a measurement
+                // (a healthy sensor never repeats its bits): the observer does not learn from it,
+                // so a sensor that freezes or drops out is not taken for model error
+                a.observed = a.sensor.identical_count == 0;
             }
             a.wrench_world = rotate6(&b.rot, &a.wrench_base);
             self.wrenches[k] = a.wrench_world;
