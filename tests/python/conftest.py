@@ -1,6 +1,6 @@
 """Shared pytest fixtures: the repository root, the FMU folder build/fmus/, and the packager.
 
-FMUs missing from build/fmus/ are built once per session with
+FMUs missing from build/fmus/ are built once per pytest run with
 ``cargo run --release --bin fmu-package -- --all --out build/fmus`` (scripts/test runs the
 packager before pytest, so this only matters when pytest is run alone).
 """
