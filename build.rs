@@ -14,7 +14,9 @@ fn main() {
     let out_dir = PathBuf::from(std::env::var("OUT_DIR").unwrap());
     // OUT_DIR = <target>/<profile>/build/<pkg>-<hash>/out
     let Some(profile_dir) = out_dir.ancestors().nth(3) else {
-        println!("cargo:warning=cannot locate the profile directory from OUT_DIR; no C header generated");
+        println!(
+            "cargo:warning=cannot locate the profile directory from OUT_DIR; no C header generated"
+        );
         return;
     };
     let header = profile_dir.join("include").join("tandem_fmi2.h");

@@ -93,7 +93,9 @@ impl Case for MultiArmCase {
         let st = if self.diagnostics {
             self.s.controller.step(black_box(inp), &mut self.out)
         } else {
-            self.s.controller.step_command(black_box(inp), &mut self.out)
+            self.s
+                .controller
+                .step_command(black_box(inp), &mut self.out)
         };
         black_box((&self.out, st));
         self.i += 1;
@@ -134,7 +136,8 @@ impl Case for MultiPointCase {
     fn wrap(&mut self) {
         // the recorded task is not periodic (a circle, or a hold target): restart it
         self.i = 0;
-        self.s.controller = mp::MultiPointController::new(&self.s.config, &repo()).expect("controller builds");
+        self.s.controller =
+            mp::MultiPointController::new(&self.s.config, &repo()).expect("controller builds");
     }
     fn position(&self) -> usize {
         self.i
@@ -146,7 +149,10 @@ impl Case for MultiPointCase {
 
 /// Every case by name (constructed lazily: building one runs IK or a closed loop).
 fn case_names() -> Vec<String> {
-    let mut v: Vec<String> = MODES.iter().map(|m| format!("dual_iiwa14/{}", mode_name(*m))).collect();
+    let mut v: Vec<String> = MODES
+        .iter()
+        .map(|m| format!("dual_iiwa14/{}", mode_name(*m)))
+        .collect();
     v.push(DIAGNOSTICS_CASE.into());
     v.push("multi_point/planar3".into());
     v.push("multi_point/iiwa14".into());
@@ -181,7 +187,11 @@ fn make_case(name: &str) -> Box<dyn Case> {
             "chain12" => ArmKind::chain12(),
             _ => panic!("unknown arm kind {kind}"),
         };
-        return Box::new(MultiArmCase::new(multi_arm(Mode::Both, n.parse().unwrap(), &kind)));
+        return Box::new(MultiArmCase::new(multi_arm(
+            Mode::Both,
+            n.parse().unwrap(),
+            &kind,
+        )));
     }
     match name {
         "multi_point/planar3" => Box::new(MultiPointCase::new(planar_multi_point())),
@@ -223,7 +233,11 @@ fn table_run(c: &mut dyn Case) -> (f64, f64, f64) {
         per_call.push(t.elapsed().as_nanos() as f64 / ITERS as f64);
     }
     per_call.sort_by(f64::total_cmp);
-    (per_call[SAMPLES / 2], per_call[SAMPLES * 99 / 100], per_call[0])
+    (
+        per_call[SAMPLES / 2],
+        per_call[SAMPLES * 99 / 100],
+        per_call[0],
+    )
 }
 
 /// Each step timed alone over `steps` steps: sorted ns per step.
@@ -270,7 +284,11 @@ fn selected(args: &[String]) -> Vec<String> {
             if a.starts_with("scaling/") {
                 return vec![a.clone()];
             }
-            let m: Vec<String> = names.iter().filter(|n| n.contains(a.as_str())).cloned().collect();
+            let m: Vec<String> = names
+                .iter()
+                .filter(|n| n.contains(a.as_str()))
+                .cloned()
+                .collect();
             assert!(!m.is_empty(), "no case matches {a}; cases: {names:?}");
             m
         })
@@ -289,10 +307,15 @@ fn scaling_cases() -> Vec<String> {
 }
 
 fn main() {
-    let args: Vec<String> = std::env::args().skip(1).filter(|a| a != "--bench").collect();
+    let args: Vec<String> = std::env::args()
+        .skip(1)
+        .filter(|a| a != "--bench")
+        .collect();
     match args.first().map(String::as_str) {
         Some("--table") => {
-            println!("# tandem control steps, {SAMPLES} samples x {ITERS} steps, ns per step: case median p99 min");
+            println!(
+                "# tandem control steps, {SAMPLES} samples x {ITERS} steps, ns per step: case median p99 min"
+            );
             for name in selected(&args[1..]) {
                 let mut c = make_case(&name);
                 let (med, p99, min) = table_run(c.as_mut());
@@ -308,8 +331,14 @@ fn main() {
             let mut lanes = MultiArmCase::new(dual_iiwa(Mode::Both));
             off.s.controller.set_lane_pairs(false);
             pair.s.controller.set_lane_torque(false);
-            assert_eq!(lanes.s.controller.lane_pair_count(), 1, "the two iiwa14 arms form a pair");
-            println!("# dual_iiwa14/both, lane pairs off / pair (scalar torque) / lanes (lane torque)");
+            assert_eq!(
+                lanes.s.controller.lane_pair_count(),
+                1,
+                "the two iiwa14 arms form a pair"
+            );
+            println!(
+                "# dual_iiwa14/both, lane pairs off / pair (scalar torque) / lanes (lane torque)"
+            );
             println!("# {SAMPLES} samples x {ITERS} steps, ns per step");
             println!("# round off pair lanes off/lanes pair/lanes");
             let mut rows: [Vec<f64>; 5] = Default::default();

@@ -80,7 +80,13 @@ fn jdotqdot(b: &mut Bench) {
 }
 
 fn rnea_(b: &mut Bench) {
-    black_box(rnea(&b.model, &mut b.data, black_box(&Q), black_box(&V), black_box(&A)));
+    black_box(rnea(
+        &b.model,
+        &mut b.data,
+        black_box(&Q),
+        black_box(&V),
+        black_box(&A),
+    ));
 }
 
 fn crba_(b: &mut Bench) {
@@ -96,7 +102,12 @@ fn cholesky(b: &mut Bench) {
 }
 
 fn nle(b: &mut Bench) {
-    black_box(nonlinear_effects(&b.model, &mut b.data, black_box(&Q), black_box(&V)));
+    black_box(nonlinear_effects(
+        &b.model,
+        &mut b.data,
+        black_box(&Q),
+        black_box(&V),
+    ));
 }
 
 fn gravity_(b: &mut Bench) {
@@ -110,7 +121,16 @@ fn all_terms(b: &mut Bench) {
 }
 
 fn forward_dynamics_(b: &mut Bench) {
-    black_box(forward_dynamics(&b.model, &mut b.data, black_box(&Q), black_box(&V), black_box(&b.tau)).expect("M > 0"));
+    black_box(
+        forward_dynamics(
+            &b.model,
+            &mut b.data,
+            black_box(&Q),
+            black_box(&V),
+            black_box(&b.tau),
+        )
+        .expect("M > 0"),
+    );
 }
 
 /// what one controller step needs: FK + J + J̇q̇ + C q̇ + g + M (and g)
@@ -206,7 +226,10 @@ impl Pair {
         let q1 = [-0.4, 0.6, -0.2, 1.1, -0.7, -0.5, 0.9];
         let v1 = [-0.3, 0.2, -0.6, 0.4, -0.1, 0.5, -0.2];
         Pair {
-            arms: [FixedArm::new(&model).unwrap(), FixedArm::new(&model).unwrap()],
+            arms: [
+                FixedArm::new(&model).unwrap(),
+                FixedArm::new(&model).unwrap(),
+            ],
             pair: FixedArmPair::new(&model).unwrap(),
             body: frame.body.expect("flange on a moving body"),
             placement: frame.placement,
@@ -265,7 +288,9 @@ fn lanes(rounds: usize) {
             }
         }
     }
-    println!("# two iiwa14 passes (compute + factor + flange J, twist, J̇q̇), {SAMPLES} x {ITERS} calls, ns per call");
+    println!(
+        "# two iiwa14 passes (compute + factor + flange J, twist, J̇q̇), {SAMPLES} x {ITERS} calls, ns per call"
+    );
     println!("# round scalar_x2_median pair_median ratio");
     let mut ratios = Vec::new();
     let (mut a_all, mut b_all) = (Vec::new(), Vec::new());

@@ -9,10 +9,10 @@
 //! - [`fmi2`]: a generic FMI 2.0 co-simulation layer (C ABI, state machine, variable table,
 //!   model description, FMU state), into which the models of [`fmus`] plug.
 
-pub mod dynamics;
-pub mod linalg;
 pub mod control;
+pub mod dynamics;
 pub mod fmi2;
 pub mod fmus;
+pub mod linalg;
 pub mod plant;
 pub mod uri;

@@ -21,7 +21,13 @@ const STACK: usize = 16;
 /// `a` is read.
 pub fn cholesky_in_place(a: &mut DMatrix<f64>) -> Result<(), NotPositiveDefinite> {
     let n = a.nrows();
-    assert_eq!(n, a.ncols(), "Cholesky needs a square matrix, got {} x {}", n, a.ncols());
+    assert_eq!(
+        n,
+        a.ncols(),
+        "Cholesky needs a square matrix, got {} x {}",
+        n,
+        a.ncols()
+    );
     if n > STACK {
         return cholesky_crout(a);
     }
@@ -33,7 +39,13 @@ pub fn cholesky_in_place(a: &mut DMatrix<f64>) -> Result<(), NotPositiveDefinite
 /// `cholesky_in_place`, without first copying A).
 pub fn cholesky_into(a: &DMatrix<f64>, l: &mut DMatrix<f64>) -> Result<(), NotPositiveDefinite> {
     let n = a.nrows();
-    assert_eq!(n, a.ncols(), "Cholesky needs a square matrix, got {} x {}", n, a.ncols());
+    assert_eq!(
+        n,
+        a.ncols(),
+        "Cholesky needs a square matrix, got {} x {}",
+        n,
+        a.ncols()
+    );
     assert_eq!(l.shape(), (n, n), "the factor buffer must be {n} x {n}");
     if n > STACK {
         l.as_mut_slice().copy_from_slice(a.as_slice());
@@ -49,15 +61,42 @@ pub fn cholesky_into(a: &DMatrix<f64>, l: &mut DMatrix<f64>) -> Result<(), NotPo
 macro_rules! with_fixed_size {
     ($n:expr, $N:ident => $body:expr) => {
         match $n {
-            1 => { const $N: usize = 1; $body }
-            2 => { const $N: usize = 2; $body }
-            3 => { const $N: usize = 3; $body }
-            4 => { const $N: usize = 4; $body }
-            5 => { const $N: usize = 5; $body }
-            6 => { const $N: usize = 6; $body }
-            7 => { const $N: usize = 7; $body }
-            8 => { const $N: usize = 8; $body }
-            _ => { const $N: usize = 0; $body }
+            1 => {
+                const $N: usize = 1;
+                $body
+            }
+            2 => {
+                const $N: usize = 2;
+                $body
+            }
+            3 => {
+                const $N: usize = 3;
+                $body
+            }
+            4 => {
+                const $N: usize = 4;
+                $body
+            }
+            5 => {
+                const $N: usize = 5;
+                $body
+            }
+            6 => {
+                const $N: usize = 6;
+                $body
+            }
+            7 => {
+                const $N: usize = 7;
+                $body
+            }
+            8 => {
+                const $N: usize = 8;
+                $body
+            }
+            _ => {
+                const $N: usize = 0;
+                $body
+            }
         }
     };
 }
@@ -67,7 +106,11 @@ use with_fixed_size;
 /// idx = i + j n, read once before that entry of `s` is written.
 /// `FIXED` is n when known at compile time, 0 otherwise.
 #[inline(always)]
-fn ldl_to_cholesky<const FIXED: usize>(n: usize, s: &mut [f64], read: impl Fn(&[f64], usize) -> f64) -> Result<(), NotPositiveDefinite> {
+fn ldl_to_cholesky<const FIXED: usize>(
+    n: usize,
+    s: &mut [f64],
+    read: impl Fn(&[f64], usize) -> f64,
+) -> Result<(), NotPositiveDefinite> {
     let n = if FIXED > 0 { FIXED } else { n };
     let s = &mut s[..n * n];
     let mut pivot = [0.0; STACK];
@@ -142,7 +185,13 @@ fn cholesky_crout(a: &mut DMatrix<f64>) -> Result<(), NotPositiveDefinite> {
 /// substitutions chain multiplications rather than divisions.
 pub fn cholesky_solve_in_place(l: &DMatrix<f64>, b: &mut [f64]) {
     let n = l.nrows();
-    assert_eq!(n, b.len(), "right-hand side has {} entries, the factor {} rows", b.len(), n);
+    assert_eq!(
+        n,
+        b.len(),
+        "right-hand side has {} entries, the factor {} rows",
+        b.len(),
+        n
+    );
     let s = l.as_slice();
     if n <= STACK {
         let mut inv = [0.0; STACK];

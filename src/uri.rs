@@ -37,7 +37,9 @@ fn decode(s: &[u8], strict: bool) -> Result<Vec<u8>, String> {
             continue;
         }
         let hex = s.get(i + 1..i + 3);
-        let value = hex.and_then(|h| std::str::from_utf8(h).ok()).and_then(|h| u8::from_str_radix(h, 16).ok());
+        let value = hex
+            .and_then(|h| std::str::from_utf8(h).ok())
+            .and_then(|h| u8::from_str_radix(h, 16).ok());
         match (value, hex) {
             (Some(0), _) => return Err("percent-escape %00 (NUL) in path".into()),
             (Some(b), _) => {
@@ -49,7 +51,12 @@ fn decode(s: &[u8], strict: bool) -> Result<Vec<u8>, String> {
                 i += 1;
             }
             (None, None) => return Err("truncated percent-escape".into()),
-            (None, Some(h)) => return Err(format!("malformed percent-escape '%{}'", String::from_utf8_lossy(h))),
+            (None, Some(h)) => {
+                return Err(format!(
+                    "malformed percent-escape '%{}'",
+                    String::from_utf8_lossy(h)
+                ));
+            }
         }
     }
     Ok(out)
@@ -65,7 +72,10 @@ mod tests {
         assert!(percent_decode(b"%zz").unwrap_err().contains("malformed"));
         assert!(percent_decode(b"%2").unwrap_err().contains("truncated"));
         assert!(percent_decode(b"%00").unwrap_err().contains("NUL"));
-        assert_eq!(decoded_forms("%252e%252E/x%zz").unwrap(), ["%252e%252E/x%zz", "%2e%2E/x%zz", "../x%zz"]);
+        assert_eq!(
+            decoded_forms("%252e%252E/x%zz").unwrap(),
+            ["%252e%252E/x%zz", "%2e%2E/x%zz", "../x%zz"]
+        );
         assert_eq!(decoded_forms("plain/a.stl").unwrap(), ["plain/a.stl"]);
         assert!(decoded_forms("a%2500").unwrap_err().contains("NUL"));
     }

@@ -54,7 +54,8 @@ impl InnerLoopCase {
             .iter()
             .enumerate()
             .map(|(k, a)| {
-                let mut model = load_urdf_file(&root.join("models").join(&a.urdf)).expect("arm model");
+                let mut model =
+                    load_urdf_file(&root.join("models").join(&a.urdf)).expect("arm model");
                 let base = Pose::from_xyz_rpy(a.base_xyz, a.base_rpy);
                 model.gravity = base.rot.transpose() * g;
                 let placement = Pose::from_xyz_rpy([0.0; 3], a.grasp_rpy);
@@ -108,10 +109,22 @@ impl InnerLoopCase {
     #[inline]
     pub fn run(&mut self) {
         for (arm, (q, dq, a, h)) in self.arms.iter_mut().zip(&self.inputs[self.i]) {
-            let ee = arm.kernel.evaluate(&arm.inner, q, dq).expect("M positive definite");
+            let ee = arm
+                .kernel
+                .evaluate(&arm.inner, q, dq)
+                .expect("M positive definite");
             let mut report = InnerLoopReport::default();
             arm.kernel
-                .torque(&mut arm.inner, q, dq, a, &ee.bias, h, &mut arm.tau, &mut report)
+                .torque(
+                    &mut arm.inner,
+                    q,
+                    dq,
+                    a,
+                    &ee.bias,
+                    h,
+                    &mut arm.tau,
+                    &mut report,
+                )
                 .expect("inner-loop torque");
         }
         self.i += 1;
@@ -152,7 +165,11 @@ pub fn write(path: &std::path::Path, s: MultiArmScenario) {
     let _ = writeln!(out, "arms {}\nsteps {}", c.arms.len(), c.inputs.len());
     for (k, arm) in c.arms.iter().enumerate() {
         let ns = &arm.inner.null_space;
-        let _ = writeln!(out, "nv {}\nflange {}", arm.model.nv, s.config.arms[k].ee_frame);
+        let _ = writeln!(
+            out,
+            "nv {}\nflange {}",
+            arm.model.nv, s.config.arms[k].ee_frame
+        );
         line(&mut out, "gravity", arm.model.gravity.as_slice());
         let r = arm.control_rel_flange.rot;
         let mut pl: Vec<f64> = (0..9).map(|i| r[(i / 3, i % 3)]).collect();
@@ -164,7 +181,10 @@ pub fn write(path: &std::path::Path, s: MultiArmScenario) {
         line(
             &mut out,
             "singularity",
-            &[arm.inner.singularity.sigma_threshold, arm.inner.singularity.max_damping],
+            &[
+                arm.inner.singularity.sigma_threshold,
+                arm.inner.singularity.max_damping,
+            ],
         );
     }
     for i in 0..c.inputs.len() {

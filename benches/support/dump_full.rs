@@ -33,7 +33,15 @@ use tandem::dynamics::spatial::Mat3;
 
 /// [p; η; ε] of a motion's pose (7).
 fn pose7(m: &Motion) -> Vec<f64> {
-    vec![m.pos.x, m.pos.y, m.pos.z, m.quat.eta, m.quat.eps.x, m.quat.eps.y, m.quat.eps.z]
+    vec![
+        m.pos.x,
+        m.pos.y,
+        m.pos.z,
+        m.quat.eta,
+        m.quat.eps.x,
+        m.quat.eps.y,
+        m.quat.eps.z,
+    ]
 }
 
 fn line(out: &mut String, key: &str, v: &[f64]) {
@@ -56,7 +64,10 @@ pub fn write(path: &std::path::Path, mut s: MultiArmScenario, resources: &std::p
     assert_eq!(ctrl.steps(), 0, "the dump starts from a cold controller");
     assert_eq!(cfg.mode, Mode::Both, "the peers replicate mode both only");
     let p = ctrl.params().clone();
-    assert!(p.wrench_compensation, "the peers replicate wrench compensation on only");
+    assert!(
+        p.wrench_compensation,
+        "the peers replicate wrench compensation on only"
+    );
     assert!(
         cfg.sensing.internal_compensation.applies(cfg.mode),
         "the peers replicate h = h_k in eq. 8 (internal part compensated) only"
@@ -91,7 +102,10 @@ pub fn write(path: &std::path::Path, mut s: MultiArmScenario, resources: &std::p
     line(&mut out, "object_stiffness_p", &mat(&o.stiffness_p));
     line(&mut out, "object_damping_eps", &mat(&o.damping_eps));
     line(&mut out, "object_stiffness_eps", &mat(&o.stiffness_eps));
-    for (key, imp) in [("internal_p", &p.internal_p), ("internal_eps", &p.internal_eps)] {
+    for (key, imp) in [
+        ("internal_p", &p.internal_p),
+        ("internal_eps", &p.internal_eps),
+    ] {
         let mut v = mat(&imp.mass);
         v.extend(mat(&imp.damping));
         v.extend(mat(&imp.stiffness));
@@ -102,13 +116,22 @@ pub fn write(path: &std::path::Path, mut s: MultiArmScenario, resources: &std::p
     line(
         &mut out,
         "validity",
-        &[f.position_margin, f.velocity_factor, f.max_force, f.max_moment],
+        &[
+            f.position_margin,
+            f.velocity_factor,
+            f.max_force,
+            f.max_moment,
+        ],
     );
     for (k, a) in cfg.arms.iter().enumerate() {
         let ap = &p.arms[k];
         let _ = writeln!(out, "arm {k}\nurdf {}", resources.join(&a.urdf).display());
         let _ = writeln!(out, "ee_frame {}", a.ee_frame);
-        let _ = writeln!(out, "sensor_frame {}", a.sensor_frame.as_deref().unwrap_or(&a.ee_frame));
+        let _ = writeln!(
+            out,
+            "sensor_frame {}",
+            a.sensor_frame.as_deref().unwrap_or(&a.ee_frame)
+        );
         line(&mut out, "base_xyz", &a.base_xyz);
         line(&mut out, "base_rpy", &a.base_rpy);
         line(&mut out, "grasp_rpy", &a.grasp_rpy);

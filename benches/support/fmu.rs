@@ -108,7 +108,11 @@ impl DoStepCase {
             }
             "multi_point_planar3" | "multi_point_iiwa14" => {
                 let (cfg, urdf, s) = if name.ends_with("planar3") {
-                    ("MultiPointImpedance.toml", "models/planar3.urdf", planar_multi_point())
+                    (
+                        "MultiPointImpedance.toml",
+                        "models/planar3.urdf",
+                        planar_multi_point(),
+                    )
                 } else {
                     (
                         "MultiPointImpedance_iiwa14.toml",
@@ -166,7 +170,12 @@ impl super::Case for DoStepCase {
         let st = unsafe {
             (api.set_real)(c, self.inputs.as_ptr(), self.inputs.len(), v.as_ptr())
                 | (api.do_step)(c, self.t, self.h, 1)
-                | (api.get_real)(c, self.outputs.as_ptr(), self.outputs.len(), self.out.as_mut_ptr())
+                | (api.get_real)(
+                    c,
+                    self.outputs.as_ptr(),
+                    self.outputs.len(),
+                    self.out.as_mut_ptr(),
+                )
         };
         self.status |= st;
         std::hint::black_box(&self.out);

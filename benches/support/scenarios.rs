@@ -17,7 +17,9 @@
 use nalgebra::DVector;
 use std::path::{Path, PathBuf};
 use tandem::control::multi_arm::config::ArmConfig;
-use tandem::control::multi_arm::{Inputs, Mode, Motion, MultiArmConfig, MultiArmController, Quaternion};
+use tandem::control::multi_arm::{
+    Inputs, Mode, Motion, MultiArmConfig, MultiArmController, Quaternion,
+};
 use tandem::control::multi_point as mp;
 use tandem::dynamics::spatial::{Mat3, Pose, Vec3, Vec6};
 use tandem::dynamics::{Data, compute_all_terms, forward_dynamics, load_urdf_file};
@@ -83,7 +85,9 @@ impl ArmKind {
         ArmKind {
             urdf: "bench/models/chain12.urdf".into(),
             ee_frame: "tool".into(),
-            seed: vec![0.0, 0.4, 0.0, -0.5, 0.0, -0.5, 0.0, 0.5, 0.0, -0.6, 0.0, -0.4],
+            seed: vec![
+                0.0, 0.4, 0.0, -0.5, 0.0, -0.5, 0.0, 0.5, 0.0, -0.6, 0.0, -0.4,
+            ],
         }
     }
 }
@@ -100,14 +104,17 @@ fn rpy_of(r: &Mat3) -> [f64; 3] {
 /// (bases facing it, flange z axes pointing at its centre) in `mode`. For two iiwa14 this is the
 /// geometry of `configs/MultiArmImpedance.toml`.
 pub fn multi_arm_config(mode: Mode, n_arms: usize, kind: &ArmKind) -> MultiArmConfig {
-    let mut cfg = MultiArmConfig::from_file(&repo().join("configs/MultiArmImpedance.toml")).expect("config parses");
+    let mut cfg = MultiArmConfig::from_file(&repo().join("configs/MultiArmImpedance.toml"))
+        .expect("config parses");
     cfg.mode = mode;
     cfg.trajectory.use_builtin = false;
     // the peers implement eq. (8) without d̂: the step is timed and compared without the observer
     cfg.observer.bandwidth = 0.0;
     let template: ArmConfig = cfg.arms[0].clone();
     // flange orientation of an arm whose base faces the box along its own +x: z to the box, x down
-    let flange0 = Pose::from_xyz_rpy([0.0; 3], template.grasp_rpy).rot.transpose();
+    let flange0 = Pose::from_xyz_rpy([0.0; 3], template.grasp_rpy)
+        .rot
+        .transpose();
     cfg.arms = (0..n_arms)
         .map(|k| {
             // arm 0 at angle π (the origin for two arms), the others evenly around the box
@@ -125,7 +132,11 @@ pub fn multi_arm_config(mode: Mode, n_arms: usize, kind: &ArmKind) -> MultiArmCo
                 .into_owned();
             a.ee_frame = kind.ee_frame.clone();
             a.sensor_frame = Some(kind.ee_frame.clone());
-            a.base_xyz = [BOX_CENTRE[0] + BASE_RADIUS * c, BOX_CENTRE[1] + BASE_RADIUS * s, 0.0];
+            a.base_xyz = [
+                BOX_CENTRE[0] + BASE_RADIUS * c,
+                BOX_CENTRE[1] + BASE_RADIUS * s,
+                0.0,
+            ];
             a.base_rpy = [0.0, 0.0, yaw.rem_euclid(2.0 * std::f64::consts::PI)];
             a.grasp_rpy = rpy_of(&grasp);
             a.stick = [-STICK * c, -STICK * s, 0.0];
@@ -170,7 +181,12 @@ pub fn multi_arm(mode: Mode, n_arms: usize, kind: &ArmKind) -> MultiArmScenario 
             pos: box_centre - stick,
         };
         let target_base = base.inverse().compose(&target_world);
-        q_grasp.push(super::helpers::solve_ik(&model, flange, &target_base, &kind.seed));
+        q_grasp.push(super::helpers::solve_ik(
+            &model,
+            flange,
+            &target_base,
+            &kind.seed,
+        ));
     }
     let template = controller.new_inputs();
     let mut inputs = Vec::with_capacity(PERIOD_STEPS);
@@ -238,7 +254,8 @@ pub struct MultiPointScenario {
 /// torque held over the period; a joint-torque disturbance `disturbance(t)` keeps a hold task
 /// moving, in rad/s² times the joint's inertia) and records the inputs the controller saw.
 pub fn multi_point(config_name: &str, disturbance: f64) -> MultiPointScenario {
-    let cfg = mp::MultiPointConfig::from_file(&repo().join("configs").join(config_name)).expect("config parses");
+    let cfg = mp::MultiPointConfig::from_file(&repo().join("configs").join(config_name))
+        .expect("config parses");
     let mut ctrl = mp::MultiPointController::new(&cfg, &repo()).expect("controller builds");
     let model = ctrl.model().clone();
     let n = model.nv;
@@ -254,15 +271,16 @@ pub fn multi_point(config_name: &str, disturbance: f64) -> MultiPointScenario {
     // the disturbance is an acceleration: scaled by each joint's inertia at the start posture
     compute_all_terms(&model, &mut data, q.as_slice(), dq.as_slice());
     let scale: Vec<f64> = (0..n).map(|j| data.mass_matrix[(j, j)]).collect();
-    let accel = |q: &DVector<f64>, v: &DVector<f64>, tau: &DVector<f64>, t: f64, data: &mut Data| {
-        let mut tau = tau.clone();
-        for j in 0..n {
-            tau[j] += disturbance * scale[j] * (w * t + j as f64).sin();
-        }
-        forward_dynamics(&model, data, q.as_slice(), v.as_slice(), tau.as_slice())
-            .unwrap()
-            .clone()
-    };
+    let accel =
+        |q: &DVector<f64>, v: &DVector<f64>, tau: &DVector<f64>, t: f64, data: &mut Data| {
+            let mut tau = tau.clone();
+            for j in 0..n {
+                tau[j] += disturbance * scale[j] * (w * t + j as f64).sin();
+            }
+            forward_dynamics(&model, data, q.as_slice(), v.as_slice(), tau.as_slice())
+                .unwrap()
+                .clone()
+        };
     for i in 0..PERIOD_STEPS {
         let t = i as f64 * dt;
         inp.time = t;

@@ -6,10 +6,10 @@
 
 use std::collections::BTreeMap;
 
+use tandem::fmi2::Logger;
 use tandem::fmi2::model::{Experiment, StepOutcome};
 use tandem::fmi2::resources::build_from_cache;
 use tandem::fmi2::variables::{Causality, VarType};
-use tandem::fmi2::Logger;
 use tandem::fmus::REGISTRY;
 
 use crate::harness::kinds;
@@ -26,7 +26,9 @@ fn base_files() -> BTreeMap<String, Vec<u8>> {
 }
 
 pub fn run(data: &[u8]) {
-    let Ok(text) = std::str::from_utf8(data) else { return };
+    let Ok(text) = std::str::from_utf8(data) else {
+        return;
+    };
     let (config, urdf) = match text.find(URDF_SEPARATOR) {
         Some(i) => (&text[..i], Some(&text[i + URDF_SEPARATOR.len()..])),
         None => (text, None),
@@ -35,7 +37,9 @@ pub fn run(data: &[u8]) {
     if let Some(u) = urdf {
         files.insert("fuzz.urdf".into(), u.as_bytes().to_vec());
     }
-    let Ok(mut built) = build_from_cache(config, files, REGISTRY) else { return };
+    let Ok(mut built) = build_from_cache(config, files, REGISTRY) else {
+        return;
+    };
     let mut values = built.table.start_values.clone();
     let log = Logger::silent();
     let outs: Vec<usize> = built
@@ -48,7 +52,11 @@ pub fn run(data: &[u8]) {
     if built.model.calculate_initial_values(&mut values).is_err() {
         return;
     }
-    if built.model.exit_initialization(&mut values, &Experiment::default(), &log).is_err() {
+    if built
+        .model
+        .exit_initialization(&mut values, &Experiment::default(), &log)
+        .is_err()
+    {
         return;
     }
     let mut t = 0.0;

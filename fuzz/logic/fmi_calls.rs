@@ -36,7 +36,11 @@ struct Shadow<'k> {
 }
 
 fn check_status(call: Call, s: i32) {
-    assert!((OK..=ERROR).contains(&s), "{}: status {s} is not a defined one (or is fmi2Fatal)", call.name());
+    assert!(
+        (OK..=ERROR).contains(&s),
+        "{}: status {s} is not a defined one (or is fmi2Fatal)",
+        call.name()
+    );
 }
 
 impl Shadow<'_> {
@@ -44,7 +48,13 @@ impl Shadow<'_> {
     fn after(&mut self, call: Call, s: i32) {
         check_status(call, s);
         if !call.allowed_in(self.state) {
-            assert_eq!(s, ERROR, "{} in {} must be refused", call.name(), self.state.name());
+            assert_eq!(
+                s,
+                ERROR,
+                "{} in {} must be refused",
+                call.name(),
+                self.state.name()
+            );
         }
         if s == ERROR {
             self.state = State::Error;
@@ -69,7 +79,11 @@ impl Shadow<'_> {
         let s = unsafe { fmi2GetReal(self.c, self.reals_out.as_ptr(), y.len(), y.as_mut_ptr()) };
         assert_eq!(s, OK, "GetReal of the outputs after a successful DoStep");
         for (v, x) in self.reals_out.iter().zip(&y) {
-            assert!(x.is_finite(), "{}: output vr {v} = {x} after a successful DoStep", self.kind.config_file);
+            assert!(
+                x.is_finite(),
+                "{}: output vr {v} = {x} after a successful DoStep",
+                self.kind.config_file
+            );
         }
     }
 }
@@ -82,8 +96,18 @@ fn pick_vr(b: &mut Bytes, kind: &Kind, ty: VarType) -> u32 {
         1 => n + (b.u8() as u32),
         2 => b.u16() as u32 % n.max(1),
         _ => {
-            let of_type: Vec<u32> = kind.table.variables.iter().filter(|v| v.ty == ty).map(|v| v.vr).collect();
-            if of_type.is_empty() { 0 } else { of_type[b.u16() as usize % of_type.len()] }
+            let of_type: Vec<u32> = kind
+                .table
+                .variables
+                .iter()
+                .filter(|v| v.ty == ty)
+                .map(|v| v.vr)
+                .collect();
+            if of_type.is_empty() {
+                0
+            } else {
+                of_type[b.u16() as usize % of_type.len()]
+            }
         }
     }
 }
@@ -103,16 +127,38 @@ fn ptr_or_null<T>(v: &[T], null: bool) -> *const T {
 pub fn run(data: &[u8]) {
     let mut b = Bytes::new(data);
     // the probe model is left out: its "panic" mode is a deliberate panic
-    let all: Vec<&Kind> = kinds().iter().filter(|k| !k.config_text.contains("Fmi2Probe")).collect();
+    let all: Vec<&Kind> = kinds()
+        .iter()
+        .filter(|k| !k.config_text.contains("Fmi2Probe"))
+        .collect();
     let kind = all[b.u8() as usize % all.len()];
     let cb = callbacks();
     let name = CString::new("fuzz").unwrap();
-    let guid = CString::new(if b.u8() % 16 == 0 { "{wrong}" } else { kind.guid.as_str() }).unwrap();
+    let guid = CString::new(if b.u8() % 16 == 0 {
+        "{wrong}"
+    } else {
+        kind.guid.as_str()
+    })
+    .unwrap();
     let uri = CString::new(kind.uri.clone()).unwrap();
     let logging = b.bool() as i32;
-    let c = unsafe { fmi2Instantiate(name.as_ptr(), FMI2_CO_SIMULATION, guid.as_ptr(), uri.as_ptr(), &cb, 0, logging) };
+    let c = unsafe {
+        fmi2Instantiate(
+            name.as_ptr(),
+            FMI2_CO_SIMULATION,
+            guid.as_ptr(),
+            uri.as_ptr(),
+            &cb,
+            0,
+            logging,
+        )
+    };
     if c.is_null() {
-        assert!(guid.as_bytes() == b"{wrong}", "{}: instantiation failed", kind.config_file);
+        assert!(
+            guid.as_bytes() == b"{wrong}",
+            "{}: instantiation failed",
+            kind.config_file
+        );
         return;
     }
     let reals_out = kind
@@ -140,7 +186,8 @@ pub fn run(data: &[u8]) {
         unsafe {
             match op {
                 0 => {
-                    let (tol, start, stop) = (b.f64(), if b.bool() { 0.0 } else { b.f64() }, b.f64());
+                    let (tol, start, stop) =
+                        (b.f64(), if b.bool() { 0.0 } else { b.f64() }, b.f64());
                     let (td, sd) = (b.bool() as i32, b.bool() as i32);
                     let s = fmi2SetupExperiment(c, td, tol, start, sd, stop);
                     sh.after(Call::SetupExperiment, s);
@@ -148,7 +195,10 @@ pub fn run(data: &[u8]) {
                         sh.time = start;
                     }
                 }
-                1 => sh.after(Call::EnterInitializationMode, fmi2EnterInitializationMode(c)),
+                1 => sh.after(
+                    Call::EnterInitializationMode,
+                    fmi2EnterInitializationMode(c),
+                ),
                 2 => sh.after(Call::ExitInitializationMode, fmi2ExitInitializationMode(c)),
                 3 => sh.after(Call::Terminate, fmi2Terminate(c)),
                 4 => sh.after(Call::Reset, fmi2Reset(c)),
@@ -178,40 +228,97 @@ pub fn run(data: &[u8]) {
                 9 => {
                     let (vrs, null_vr, null_val) = pick_vrs(&mut b, kind, VarType::Real);
                     let mut out = vec![0.0; vrs.len()];
-                    let p = if null_val { std::ptr::null_mut() } else { out.as_mut_ptr() };
-                    sh.after(Call::GetReal, fmi2GetReal(c, ptr_or_null(&vrs, null_vr), vrs.len(), p));
+                    let p = if null_val {
+                        std::ptr::null_mut()
+                    } else {
+                        out.as_mut_ptr()
+                    };
+                    sh.after(
+                        Call::GetReal,
+                        fmi2GetReal(c, ptr_or_null(&vrs, null_vr), vrs.len(), p),
+                    );
                 }
                 10 | 11 => {
                     let (vrs, null_vr, null_val) = pick_vrs(&mut b, kind, VarType::Real);
                     let vals: Vec<f64> = (0..vrs.len()).map(|_| b.f64()).collect();
-                    sh.after(Call::SetReal, fmi2SetReal(c, ptr_or_null(&vrs, null_vr), vrs.len(), ptr_or_null(&vals, null_val)));
+                    sh.after(
+                        Call::SetReal,
+                        fmi2SetReal(
+                            c,
+                            ptr_or_null(&vrs, null_vr),
+                            vrs.len(),
+                            ptr_or_null(&vals, null_val),
+                        ),
+                    );
                 }
                 12 => {
                     let (vrs, null_vr, null_val) = pick_vrs(&mut b, kind, VarType::Integer);
                     let mut out = vec![0; vrs.len()];
-                    let p = if null_val { std::ptr::null_mut() } else { out.as_mut_ptr() };
-                    sh.after(Call::GetInteger, fmi2GetInteger(c, ptr_or_null(&vrs, null_vr), vrs.len(), p));
+                    let p = if null_val {
+                        std::ptr::null_mut()
+                    } else {
+                        out.as_mut_ptr()
+                    };
+                    sh.after(
+                        Call::GetInteger,
+                        fmi2GetInteger(c, ptr_or_null(&vrs, null_vr), vrs.len(), p),
+                    );
                 }
                 13 => {
                     let (vrs, null_vr, null_val) = pick_vrs(&mut b, kind, VarType::Integer);
-                    let vals: Vec<i32> = (0..vrs.len()).map(|_| if b.bool() { b.u8() as i32 % 4 } else { b.u32() as i32 }).collect();
-                    sh.after(Call::SetInteger, fmi2SetInteger(c, ptr_or_null(&vrs, null_vr), vrs.len(), ptr_or_null(&vals, null_val)));
+                    let vals: Vec<i32> = (0..vrs.len())
+                        .map(|_| {
+                            if b.bool() {
+                                b.u8() as i32 % 4
+                            } else {
+                                b.u32() as i32
+                            }
+                        })
+                        .collect();
+                    sh.after(
+                        Call::SetInteger,
+                        fmi2SetInteger(
+                            c,
+                            ptr_or_null(&vrs, null_vr),
+                            vrs.len(),
+                            ptr_or_null(&vals, null_val),
+                        ),
+                    );
                 }
                 14 => {
                     let (vrs, null_vr, null_val) = pick_vrs(&mut b, kind, VarType::Boolean);
                     let mut out = vec![0; vrs.len()];
-                    let p = if null_val { std::ptr::null_mut() } else { out.as_mut_ptr() };
-                    sh.after(Call::GetBoolean, fmi2GetBoolean(c, ptr_or_null(&vrs, null_vr), vrs.len(), p));
+                    let p = if null_val {
+                        std::ptr::null_mut()
+                    } else {
+                        out.as_mut_ptr()
+                    };
+                    sh.after(
+                        Call::GetBoolean,
+                        fmi2GetBoolean(c, ptr_or_null(&vrs, null_vr), vrs.len(), p),
+                    );
                 }
                 15 => {
                     let (vrs, null_vr, null_val) = pick_vrs(&mut b, kind, VarType::Boolean);
                     let vals: Vec<i32> = (0..vrs.len()).map(|_| b.u8() as i32 - 1).collect();
-                    sh.after(Call::SetBoolean, fmi2SetBoolean(c, ptr_or_null(&vrs, null_vr), vrs.len(), ptr_or_null(&vals, null_val)));
+                    sh.after(
+                        Call::SetBoolean,
+                        fmi2SetBoolean(
+                            c,
+                            ptr_or_null(&vrs, null_vr),
+                            vrs.len(),
+                            ptr_or_null(&vals, null_val),
+                        ),
+                    );
                 }
                 16 => {
                     let (vrs, null_vr, null_val) = pick_vrs(&mut b, kind, VarType::String);
                     let mut out = vec![std::ptr::null(); vrs.len()];
-                    let p = if null_val { std::ptr::null_mut() } else { out.as_mut_ptr() };
+                    let p = if null_val {
+                        std::ptr::null_mut()
+                    } else {
+                        out.as_mut_ptr()
+                    };
                     let s = fmi2GetString(c, ptr_or_null(&vrs, null_vr), vrs.len(), p);
                     sh.after(Call::GetString, s);
                     if s == OK {
@@ -226,19 +333,32 @@ pub fn run(data: &[u8]) {
                     let owned: Vec<CString> = (0..vrs.len())
                         .map(|_| {
                             let len = b.u8() as usize % 16;
-                            CString::new(b.take(len).iter().map(|&x| x.max(1)).collect::<Vec<u8>>()).unwrap()
+                            CString::new(b.take(len).iter().map(|&x| x.max(1)).collect::<Vec<u8>>())
+                                .unwrap()
                         })
                         .collect();
                     let mut ptrs: Vec<*const c_char> = owned.iter().map(|s| s.as_ptr()).collect();
                     if !ptrs.is_empty() && b.u8() % 8 == 0 {
                         ptrs[0] = std::ptr::null();
                     }
-                    sh.after(Call::SetString, fmi2SetString(c, ptr_or_null(&vrs, null_vr), vrs.len(), ptr_or_null(&ptrs, null_val)));
+                    sh.after(
+                        Call::SetString,
+                        fmi2SetString(
+                            c,
+                            ptr_or_null(&vrs, null_vr),
+                            vrs.len(),
+                            ptr_or_null(&ptrs, null_val),
+                        ),
+                    );
                 }
                 18 => {
                     // GetFMUstate: a new one, or overwrite a live one, or a wild pointer
                     let mut p: fmi2FMUstate = match b.u8() % 4 {
-                        0 => sh.saved.keys().next().map_or(std::ptr::null_mut(), |&k| k as fmi2FMUstate),
+                        0 => sh
+                            .saved
+                            .keys()
+                            .next()
+                            .map_or(std::ptr::null_mut(), |&k| k as fmi2FMUstate),
                         1 => (b.u32() as usize & !7) as fmi2FMUstate,
                         _ => std::ptr::null_mut(),
                     };
@@ -247,7 +367,10 @@ pub fn run(data: &[u8]) {
                     let known = before == 0 || sh.saved.contains_key(&before);
                     if !known {
                         check_status(Call::GetFMUstate, s);
-                        assert_eq!(s, ERROR, "GetFMUstate with a foreign *FMUstate must be refused");
+                        assert_eq!(
+                            s, ERROR,
+                            "GetFMUstate with a foreign *FMUstate must be refused"
+                        );
                         sh.state = State::Error;
                     } else {
                         let state_now = sh.state;
@@ -275,7 +398,10 @@ pub fn run(data: &[u8]) {
                             sh.state = st;
                             sh.time = t;
                         }
-                        None => assert_eq!(s, ERROR, "SetFMUstate of a pointer that is not a live state"),
+                        None => assert_eq!(
+                            s, ERROR,
+                            "SetFMUstate of a pointer that is not a live state"
+                        ),
                         _ => {}
                     }
                 }
@@ -308,12 +434,23 @@ pub fn run(data: &[u8]) {
                         sh.after(Call::SerializedFMUstateSize, s);
                         if s == OK {
                             let wrong = b.u8() % 4 == 0;
-                            let size = if wrong { n.saturating_sub(1 + b.u8() as usize % 8) } else { n };
+                            let size = if wrong {
+                                n.saturating_sub(1 + b.u8() as usize % 8)
+                            } else {
+                                n
+                            };
                             let mut buf = vec![0u8; size.max(1)];
-                            let s = fmi2SerializeFMUstate(c, k as fmi2FMUstate, buf.as_mut_ptr() as *mut fmi2Byte, size);
+                            let s = fmi2SerializeFMUstate(
+                                c,
+                                k as fmi2FMUstate,
+                                buf.as_mut_ptr() as *mut fmi2Byte,
+                                size,
+                            );
                             sh.after(Call::SerializeFMUstate, s);
                             if wrong && s != ERROR && size != n {
-                                panic!("SerializeFMUstate accepted size {size} for a state of {n} bytes");
+                                panic!(
+                                    "SerializeFMUstate accepted size {size} for a state of {n} bytes"
+                                );
                             }
                             if s == OK {
                                 let (st, t) = sh.saved[&k];
@@ -329,7 +466,12 @@ pub fn run(data: &[u8]) {
                         }
                         let mut p: fmi2FMUstate = std::ptr::null_mut();
                         let allowed = Call::DeSerializeFMUstate.allowed_in(sh.state);
-                        let s = fmi2DeSerializeFMUstate(c, bytes.as_ptr() as *const fmi2Byte, bytes.len(), &mut p);
+                        let s = fmi2DeSerializeFMUstate(
+                            c,
+                            bytes.as_ptr() as *const fmi2Byte,
+                            bytes.len(),
+                            &mut p,
+                        );
                         sh.after(Call::DeSerializeFMUstate, s);
                         if corrupt {
                             assert_eq!(s, ERROR, "a corrupted state was accepted");
@@ -343,13 +485,22 @@ pub fn run(data: &[u8]) {
                     let n = (b.u8() % 4) as usize;
                     let owned: Vec<CString> = (0..n)
                         .map(|_| {
-                            let pick = ["logEvents", "logAll", "logStatusWarning", "nonsense", "%s%n"];
+                            let pick = [
+                                "logEvents",
+                                "logAll",
+                                "logStatusWarning",
+                                "nonsense",
+                                "%s%n",
+                            ];
                             CString::new(pick[b.u8() as usize % pick.len()]).unwrap()
                         })
                         .collect();
                     let ptrs: Vec<*const c_char> = owned.iter().map(|s| s.as_ptr()).collect();
                     let null = b.u8() % 8 == 0 && n > 0;
-                    sh.after(Call::SetDebugLogging, fmi2SetDebugLogging(c, b.bool() as i32, n, ptr_or_null(&ptrs, null)));
+                    sh.after(
+                        Call::SetDebugLogging,
+                        fmi2SetDebugLogging(c, b.bool() as i32, n, ptr_or_null(&ptrs, null)),
+                    );
                 }
                 23 => {
                     let kind_s = (b.u8() % 6) as i32 - 1;
@@ -357,9 +508,18 @@ pub fn run(data: &[u8]) {
                     let s = match b.u8() % 5 {
                         0 => (Call::GetStatus, fmi2GetStatus(c, kind_s, &mut st)),
                         1 => (Call::GetRealStatus, fmi2GetRealStatus(c, kind_s, &mut r)),
-                        2 => (Call::GetIntegerStatus, fmi2GetIntegerStatus(c, kind_s, &mut i)),
-                        3 => (Call::GetBooleanStatus, fmi2GetBooleanStatus(c, kind_s, &mut bo)),
-                        _ => (Call::GetStringStatus, fmi2GetStringStatus(c, kind_s, &mut str_)),
+                        2 => (
+                            Call::GetIntegerStatus,
+                            fmi2GetIntegerStatus(c, kind_s, &mut i),
+                        ),
+                        3 => (
+                            Call::GetBooleanStatus,
+                            fmi2GetBooleanStatus(c, kind_s, &mut bo),
+                        ),
+                        _ => (
+                            Call::GetStringStatus,
+                            fmi2GetStringStatus(c, kind_s, &mut str_),
+                        ),
                     };
                     sh.after(s.0, s.1);
                 }
@@ -369,16 +529,36 @@ pub fn run(data: &[u8]) {
                         let (u, k, dv, mut out) = ([0u32], [0u32], [1.0], [0.0]);
                         sh.after(
                             Call::GetDirectionalDerivative,
-                            fmi2GetDirectionalDerivative(c, u.as_ptr(), 1, k.as_ptr(), 1, dv.as_ptr(), out.as_mut_ptr()),
+                            fmi2GetDirectionalDerivative(
+                                c,
+                                u.as_ptr(),
+                                1,
+                                k.as_ptr(),
+                                1,
+                                dv.as_ptr(),
+                                out.as_mut_ptr(),
+                            ),
                         );
                     }
                     2 => sh.after(
                         Call::SetRealInputDerivatives,
-                        fmi2SetRealInputDerivatives(c, [0u32].as_ptr(), 1, [1].as_ptr(), [0.0].as_ptr()),
+                        fmi2SetRealInputDerivatives(
+                            c,
+                            [0u32].as_ptr(),
+                            1,
+                            [1].as_ptr(),
+                            [0.0].as_ptr(),
+                        ),
                     ),
                     _ => sh.after(
                         Call::GetRealOutputDerivatives,
-                        fmi2GetRealOutputDerivatives(c, [0u32].as_ptr(), 1, [1].as_ptr(), [0.0].as_mut_ptr()),
+                        fmi2GetRealOutputDerivatives(
+                            c,
+                            [0u32].as_ptr(),
+                            1,
+                            [1].as_ptr(),
+                            [0.0].as_mut_ptr(),
+                        ),
                     ),
                 },
                 _ => {
@@ -388,7 +568,11 @@ pub fn run(data: &[u8]) {
                         crate::harness::free_instance(c);
                     }
                     let mut y = 0.0;
-                    assert_eq!(fmi2GetReal(c, [0u32].as_ptr(), 1, &mut y), ERROR, "a freed handle answers fmi2Error");
+                    assert_eq!(
+                        fmi2GetReal(c, [0u32].as_ptr(), 1, &mut y),
+                        ERROR,
+                        "a freed handle answers fmi2Error"
+                    );
                     assert_eq!(fmi2DoStep(c, 0.0, 1e-3, 0), ERROR);
                     freed = true;
                     break;

@@ -27,7 +27,17 @@ pub fn run(data: &[u8]) {
         CString::new(kind.guid.clone()).unwrap(),
         CString::new(kind.uri.clone()).unwrap(),
     );
-    let c = unsafe { fmi2Instantiate(name.as_ptr(), FMI2_CO_SIMULATION, guid.as_ptr(), uri.as_ptr(), &cb, 0, 0) };
+    let c = unsafe {
+        fmi2Instantiate(
+            name.as_ptr(),
+            FMI2_CO_SIMULATION,
+            guid.as_ptr(),
+            uri.as_ptr(),
+            &cb,
+            0,
+            0,
+        )
+    };
     assert!(!c.is_null(), "{}: instantiation failed", kind.config_file);
     let outs: Vec<u32> = kind
         .table
@@ -44,7 +54,11 @@ pub fn run(data: &[u8]) {
             assert_eq!(fmi2ExitInitializationMode(c), FMI2_OK);
             for k in 0..steps {
                 let s = fmi2DoStep(c, k as f64 * 1e-3, 1e-3, 1);
-                assert!(s == FMI2_OK || s == FMI2_WARNING, "{}: step {k}: {s}", kind.config_file);
+                assert!(
+                    s == FMI2_OK || s == FMI2_WARNING,
+                    "{}: step {k}: {s}",
+                    kind.config_file
+                );
             }
         }
         // the real state after `steps` steps
@@ -53,7 +67,10 @@ pub fn run(data: &[u8]) {
         let mut n = 0usize;
         assert_eq!(fmi2SerializedFMUstateSize(c, real, &mut n), FMI2_OK);
         let mut real_bytes = vec![0u8; n];
-        assert_eq!(fmi2SerializeFMUstate(c, real, real_bytes.as_mut_ptr() as *mut fmi2Byte, n), FMI2_OK);
+        assert_eq!(
+            fmi2SerializeFMUstate(c, real, real_bytes.as_mut_ptr() as *mut fmi2Byte, n),
+            FMI2_OK
+        );
         let buffer: Vec<u8> = match mode {
             0 => b.rest().to_vec(),
             1 => snapshot::seal(&identity, b.rest()),
@@ -74,8 +91,12 @@ pub fn run(data: &[u8]) {
             }
         };
         let mut st: fmi2FMUstate = std::ptr::null_mut();
-        let s = fmi2DeSerializeFMUstate(c, buffer.as_ptr() as *const fmi2Byte, buffer.len(), &mut st);
-        assert!(s == FMI2_OK || s == FMI2_ERROR, "DeSerializeFMUstate status {s}");
+        let s =
+            fmi2DeSerializeFMUstate(c, buffer.as_ptr() as *const fmi2Byte, buffer.len(), &mut st);
+        assert!(
+            s == FMI2_OK || s == FMI2_ERROR,
+            "DeSerializeFMUstate status {s}"
+        );
         if mode == 0 && buffer != real_bytes {
             // only a byte-exact state of this FMU passes the checksum (a raw fuzz buffer that
             // equals some other real state is possible in principle but never generated)
@@ -99,8 +120,15 @@ pub fn run(data: &[u8]) {
                     }
                     t += 1e-3;
                     let mut y = vec![0.0; outs.len()];
-                    assert_eq!(fmi2GetReal(c, outs.as_ptr(), outs.len(), y.as_mut_ptr()), FMI2_OK);
-                    assert!(y.iter().all(|x| x.is_finite()), "{}: non-finite output after a restored state", kind.config_file);
+                    assert_eq!(
+                        fmi2GetReal(c, outs.as_ptr(), outs.len(), y.as_mut_ptr()),
+                        FMI2_OK
+                    );
+                    assert!(
+                        y.iter().all(|x| x.is_finite()),
+                        "{}: non-finite output after a restored state",
+                        kind.config_file
+                    );
                 }
             }
         }

@@ -18,7 +18,11 @@ use tandem::fmus::REGISTRY;
 /// the fuzz crate).
 pub fn repo() -> PathBuf {
     let here = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
-    if here.join("configs").is_dir() { here } else { here.parent().unwrap().to_path_buf() }
+    if here.join("configs").is_dir() {
+        here
+    } else {
+        here.parent().unwrap().to_path_buf()
+    }
 }
 
 /// One packaged FMU, written to a resources folder once per process.
@@ -51,7 +55,8 @@ pub fn kinds() -> &'static [Kind] {
             if tandem::fmi2::model::parse_header(&text).is_err() {
                 continue;
             }
-            let built = build_from_dir(&text, &root, REGISTRY).unwrap_or_else(|e| panic!("{}: {e}", p.display()));
+            let built = build_from_dir(&text, &root, REGISTRY)
+                .unwrap_or_else(|e| panic!("{}: {e}", p.display()));
             let name = p.file_stem().unwrap().to_string_lossy().into_owned();
             let dir = base.join(&name).join("resources");
             for (rel, bytes) in &built.files {
@@ -81,7 +86,14 @@ pub static LOGGED: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsi
 /// The logger: checks that every string argument is a NUL-terminated string and counts the call.
 /// Defined with the six fixed arguments the FMU passes ("%s" and the text): on x86-64 System V a
 /// variadic call passes them in the same registers as this non-variadic definition reads them.
-extern "C" fn sink(_env: *mut c_void, name: *const c_char, status: c_int, cat: *const c_char, fmt: *const c_char, text: *const c_char) {
+extern "C" fn sink(
+    _env: *mut c_void,
+    name: *const c_char,
+    status: c_int,
+    cat: *const c_char,
+    fmt: *const c_char,
+    text: *const c_char,
+) {
     for p in [name, cat, fmt, text] {
         assert!(!p.is_null(), "the FMU passed a NULL string to the logger");
         // SAFETY: the FMU passes NUL-terminated strings; reading them is the check
@@ -102,7 +114,10 @@ static RETAINED: std::sync::Mutex<Vec<usize>> = std::sync::Mutex::new(Vec::new()
 pub fn free_instance(c: tandem::fmi2::ffi::fmi2Component) {
     // SAFETY: `c` came from fmi2Instantiate; a second free is detected by the layer
     unsafe { tandem::fmi2::exports::fmi2FreeInstance(c) };
-    RETAINED.lock().unwrap_or_else(|e| e.into_inner()).push(c as usize);
+    RETAINED
+        .lock()
+        .unwrap_or_else(|e| e.into_inner())
+        .push(c as usize);
 }
 
 pub fn callbacks() -> fmi2CallbackFunctions {

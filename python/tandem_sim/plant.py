@@ -132,6 +132,17 @@ class Plant:
             # sensors, sites and constraint forces at the state after integration
             mujoco.mj_forward(self.model, self.data)
 
+    def link_torques(self) -> np.ndarray:
+        """What a joint torque sensor between gear and link reads on every dof, N m (nv): the motor
+        torque less the joint's viscous and Coulomb friction (MuJoCo's actuator and passive forces and
+        the friction-loss rows of the constraint force; welds, contacts and applied forces act on the
+        links, and the sensor measures them)."""
+        d = self.data
+        tau = d.qfrc_actuator + d.qfrc_passive
+        rows = np.flatnonzero(d.efc_type[:d.nefc] == mujoco.mjtConstraint.mjCNSTR_FRICTION_DOF)
+        np.add.at(tau, d.efc_id[rows], d.efc_force[rows])
+        return tau
+
     def measure(self) -> dict:
         raise NotImplementedError
 

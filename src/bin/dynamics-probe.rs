@@ -47,7 +47,9 @@ struct Request {
 }
 
 fn rows(m: &nalgebra::DMatrix<f64>) -> Vec<Vec<f64>> {
-    (0..m.nrows()).map(|i| m.row(i).iter().copied().collect()).collect()
+    (0..m.nrows())
+        .map(|i| m.row(i).iter().copied().collect())
+        .collect()
 }
 
 fn fail(message: String) -> ! {
@@ -59,10 +61,18 @@ fn fail(message: String) -> ! {
 /// the `Model` (fixed links are merged), so they are read from the URDF that `model` was loaded
 /// from, which the defensive loader has accepted.
 fn describe(model: &Model, path: &std::path::Path, frame: usize) -> serde_json::Value {
-    let text = std::fs::read_to_string(path).unwrap_or_else(|e| fail(format!("{}: {e}", path.display())));
-    let robot = urdf_rs::read_from_string(&text).unwrap_or_else(|e| fail(format!("{}: {e}", path.display())));
+    let text =
+        std::fs::read_to_string(path).unwrap_or_else(|e| fail(format!("{}: {e}", path.display())));
+    let robot = urdf_rs::read_from_string(&text)
+        .unwrap_or_else(|e| fail(format!("{}: {e}", path.display())));
     let kind = |j: &urdf_rs::Joint| format!("{:?}", j.joint_type).to_lowercase();
-    let urdf_joint = |name: &str| robot.joints.iter().find(|j| j.name == name).expect("a model joint is a URDF joint");
+    let urdf_joint = |name: &str| {
+        robot
+            .joints
+            .iter()
+            .find(|j| j.name == name)
+            .expect("a model joint is a URDF joint")
+    };
     let joint_details: Vec<_> = model
         .joints
         .iter()
@@ -107,12 +117,17 @@ fn main() {
     if let Err(e) = std::io::stdin().read_to_string(&mut input) {
         fail(format!("cannot read stdin: {e}"));
     }
-    let req: Request = serde_json::from_str(&input).unwrap_or_else(|e| fail(format!("bad request JSON: {e}")));
+    let req: Request =
+        serde_json::from_str(&input).unwrap_or_else(|e| fail(format!("bad request JSON: {e}")));
     let path = std::path::Path::new(&req.urdf);
     let mut model = load_urdf_file(path).unwrap_or_else(|e| fail(e.to_string()));
     let frame = model.frame_id(&req.frame).unwrap_or_else(|e| {
         let known: Vec<&str> = model.frames.iter().map(|f| f.name.as_str()).collect();
-        fail(format!("{}: {e}; known frames: {}", path.display(), known.join(", ")))
+        fail(format!(
+            "{}: {e}; known frames: {}",
+            path.display(),
+            known.join(", ")
+        ))
     });
     if req.describe {
         println!("{}", describe(&model, path, frame));
@@ -127,12 +142,20 @@ fn main() {
     for (k, s) in req.states.iter().enumerate() {
         for (name, x) in [("q", &s.q), ("v", &s.v), ("a", &s.a)] {
             if x.len() != model.nv {
-                fail(format!("state {k}: '{name}' has {} entries, the model {} joints", x.len(), model.nv));
+                fail(format!(
+                    "state {k}: '{name}' has {} entries, the model {} joints",
+                    x.len(),
+                    model.nv
+                ));
             }
         }
-        let tau = rnea(&model, &mut data, &s.q, &s.v, &s.a).as_slice().to_vec();
+        let tau = rnea(&model, &mut data, &s.q, &s.v, &s.a)
+            .as_slice()
+            .to_vec();
         let m = rows(crba(&model, &mut data, &s.q));
-        let nle = nonlinear_effects(&model, &mut data, &s.q, &s.v).as_slice().to_vec();
+        let nle = nonlinear_effects(&model, &mut data, &s.q, &s.v)
+            .as_slice()
+            .to_vec();
         let g = gravity(&model, &mut data, &s.q).as_slice().to_vec();
         forward_kinematics(&model, &mut data, &s.q);
         forward_velocities(&model, &mut data, &s.v);
@@ -162,7 +185,10 @@ fn main() {
     // json! turns a non-finite number into null, which no result has otherwise
     for (k, state) in out.iter().enumerate() {
         if let Some(path) = null_at(state) {
-            fail(format!("state {k}: the result {} is not finite (JSON cannot carry it)", path.trim_start_matches('.')));
+            fail(format!(
+                "state {k}: the result {} is not finite (JSON cannot carry it)",
+                path.trim_start_matches('.')
+            ));
         }
     }
     println!("{}", serde_json::to_string(&out).expect("JSON"));
@@ -173,8 +199,13 @@ fn null_at(v: &serde_json::Value) -> Option<String> {
     use serde_json::Value;
     match v {
         Value::Null => Some(String::new()),
-        Value::Array(a) => a.iter().enumerate().find_map(|(i, x)| null_at(x).map(|p| format!("[{i}]{p}"))),
-        Value::Object(o) => o.iter().find_map(|(key, x)| null_at(x).map(|p| format!(".{key}{p}"))),
+        Value::Array(a) => a
+            .iter()
+            .enumerate()
+            .find_map(|(i, x)| null_at(x).map(|p| format!("[{i}]{p}"))),
+        Value::Object(o) => o
+            .iter()
+            .find_map(|(key, x)| null_at(x).map(|p| format!(".{key}{p}"))),
         _ => None,
     }
 }

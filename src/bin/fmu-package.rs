@@ -118,21 +118,34 @@ fn build_library() -> Result<(), String> {
 
 /// SOURCE_DATE_EPOCH (reproducible builds) if set, else the current time.
 fn generation_date() -> String {
-    let secs = std::env::var("SOURCE_DATE_EPOCH").ok().and_then(|s| s.trim().parse::<i64>().ok()).unwrap_or_else(|| {
-        std::time::SystemTime::now().duration_since(std::time::UNIX_EPOCH).map(|d| d.as_secs() as i64).unwrap_or(0)
-    });
+    let secs = std::env::var("SOURCE_DATE_EPOCH")
+        .ok()
+        .and_then(|s| s.trim().parse::<i64>().ok())
+        .unwrap_or_else(|| {
+            std::time::SystemTime::now()
+                .duration_since(std::time::UNIX_EPOCH)
+                .map(|d| d.as_secs() as i64)
+                .unwrap_or(0)
+        });
     iso8601_utc(secs)
 }
 
 /// Writes `dir/<id>.xml` unless it already holds a description with the same GUID (the GUID
 /// covers everything but the generation date, so the tracked copy changes only when the
 /// description's content does).
-fn write_description_copy(dir: &std::path::Path, id: &str, guid: &str, text: &str) -> Result<(), String> {
+fn write_description_copy(
+    dir: &std::path::Path,
+    id: &str,
+    guid: &str,
+    text: &str,
+) -> Result<(), String> {
     let path = dir.join(format!("{id}.xml"));
     if std::fs::read_to_string(&path).is_ok_and(|old| old.contains(&format!("guid=\"{guid}\""))) {
         return Ok(());
     }
-    std::fs::create_dir_all(dir).and_then(|_| std::fs::write(&path, text)).map_err(|e| format!("{}: {e}", path.display()))
+    std::fs::create_dir_all(dir)
+        .and_then(|_| std::fs::write(&path, text))
+        .map_err(|e| format!("{}: {e}", path.display()))
 }
 
 fn run() -> Result<(), String> {
@@ -153,9 +166,21 @@ fn run() -> Result<(), String> {
     let date = generation_date();
     let mut failures = Vec::new();
     for config in &args.configs {
-        match package(config, &args.resources_root, &lib, &args.out, Some(&date), REGISTRY) {
+        match package(
+            config,
+            &args.resources_root,
+            &lib,
+            &args.out,
+            Some(&date),
+            REGISTRY,
+        ) {
             Ok(p) => {
-                println!("{} -> {} (GUID {})", config.display(), p.fmu.display(), p.guid);
+                println!(
+                    "{} -> {} (GUID {})",
+                    config.display(),
+                    p.fmu.display(),
+                    p.guid
+                );
                 if let Some(dir) = &args.md_dir {
                     write_description_copy(dir, &p.identifier, &p.guid, &p.description)?;
                 }

@@ -4,8 +4,10 @@
 //!   (Caccavale & Villani);
 //! - [`multi_point`]: hierarchical impedance control of a redundant arm with virtual arms
 //!   (Tsuji, Jazidie, Kaneko & Nagamachi);
-//! - [`observer`]: the joint-space disturbance observer (d̂ of eq. 8) both controllers use.
+//! - [`observer`]: the joint-space disturbance observer (d̂ of eq. 8) both controllers use;
+//! - [`joint_torque`]: the end-effector wrench from measured joint torques (no wrist sensor).
 
+pub mod joint_torque;
 pub mod multi_arm;
 pub mod multi_point;
 pub mod observer;

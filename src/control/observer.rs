@@ -155,7 +155,10 @@ mod tests {
         assert_eq!(estimates[0], 0.0);
         // after one time constant (20 periods) 1 − 1/e of d, within the discretisation
         let at_tau = estimates[20];
-        assert!((at_tau / d - (1.0 - (-1.0f64).exp())).abs() < 0.02, "{at_tau}");
+        assert!(
+            (at_tau / d - (1.0 - (-1.0f64).exp())).abs() < 0.02,
+            "{at_tau}"
+        );
         assert!((estimates[199] - d).abs() < 1e-4 * d, "{}", estimates[199]);
     }
 
@@ -164,12 +167,16 @@ mod tests {
         let mut obs = DisturbanceObserver::new(2, 1000.0);
         let q = [0.1, 0.2];
         obs.record(&q, &[0.0, 0.0], &[100.0, 1.0]);
-        obs.update(1e-3, &[0.1, 0.2001], &[0.0, 0.0], &[5.0, 5.0], |x, y| y.copy_from_slice(x));
+        obs.update(1e-3, &[0.1, 0.2001], &[0.0, 0.0], &[5.0, 5.0], |x, y| {
+            y.copy_from_slice(x)
+        });
         assert_eq!(obs.estimate[0], 5.0);
         assert!(obs.estimate[1] > 0.5 && obs.estimate[1] < 1.0);
         let before = obs.estimate.clone();
         obs.record(&q, &[0.0, 0.0], &[1.0, 1.0]);
-        obs.update(1e-3, &q, &[f64::NAN, 0.0], &[5.0, 5.0], |x, y| y.copy_from_slice(x));
+        obs.update(1e-3, &q, &[f64::NAN, 0.0], &[5.0, 5.0], |x, y| {
+            y.copy_from_slice(x)
+        });
         assert_eq!(obs.estimate, before);
         // a non-finite balance is not recorded: the next update only restarts
         obs.record(&q, &[0.0, f64::INFINITY], &[1.0, 1.0]);
@@ -187,7 +194,9 @@ mod tests {
         }
         assert_eq!(obs.estimate[0], 0.0);
         // one ulp of motion is a new measurement
-        obs.update(1e-3, &[0.3f64.next_up()], &[0.0], &[50.0], |x, y| y.copy_from_slice(x));
+        obs.update(1e-3, &[0.3f64.next_up()], &[0.0], &[50.0], |x, y| {
+            y.copy_from_slice(x)
+        });
         assert!(obs.estimate[0] > 1.0);
     }
 

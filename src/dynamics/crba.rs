@@ -2,9 +2,11 @@
 
 use super::kinematics::{forward_kinematics, forward_velocities};
 use super::model::{CompositeInertia, Data, JointKind, Model};
-use super::rnea::{gravity_from_kinematics, rnea_pass, update_world_inertias, Forward, InertiaAxes, Output};
+use super::rnea::{
+    Forward, InertiaAxes, Output, gravity_from_kinematics, rnea_pass, update_world_inertias,
+};
 use super::spatial::{Mat3, Vec3};
-use crate::linalg::{cholesky_into, cholesky_solve_in_place, NotPositiveDefinite};
+use crate::linalg::{NotPositiveDefinite, cholesky_into, cholesky_solve_in_place};
 use nalgebra::{DMatrix, DVector};
 
 /// Motion subspace of joint i about the world origin: (ω, v₀) = (s, p × s) revolute, (0, s) prismatic.
@@ -48,13 +50,17 @@ pub(crate) fn crba_pass(model: &Model, data: &mut Data) {
         }
     }
     for (i, joint) in model.joints.iter().enumerate() {
-        data.subspace_lin[i] = motion_subspace(joint.kind, &data.axis_world[i], &data.body_pose[i].pos).1;
+        data.subspace_lin[i] =
+            motion_subspace(joint.kind, &data.axis_world[i], &data.body_pose[i].pos).1;
     }
     let m_out = &mut data.mass_matrix;
     for i in 0..model.nv {
         let ci = &data.composite[i];
         let kind = model.joints[i].kind;
-        let (w, v) = (angular_subspace(kind, &data.axis_world[i]), data.subspace_lin[i]);
+        let (w, v) = (
+            angular_subspace(kind, &data.axis_world[i]),
+            data.subspace_lin[i],
+        );
         let n = ci.inertia * w + ci.first_moment.cross(&v);
         let f = v * ci.mass - ci.first_moment.cross(&w);
         let mut j = Some(i);
@@ -67,7 +73,12 @@ pub(crate) fn crba_pass(model: &Model, data: &mut Data) {
         }
     }
     // Entries between bodies on different branches are zero.
-    if model.joints.iter().enumerate().any(|(i, j)| i > 0 && j.parent != Some(i - 1)) {
+    if model
+        .joints
+        .iter()
+        .enumerate()
+        .any(|(i, j)| i > 0 && j.parent != Some(i - 1))
+    {
         for i in 0..model.nv {
             for k in 0..i {
                 if !model.supports(k, i) {
@@ -95,7 +106,14 @@ pub fn compute_all_terms(model: &Model, data: &mut Data, q: &[f64], v: &[f64]) {
     forward_velocities(model, data, v);
     update_world_inertias(model, data);
     crba_pass(model, data);
-    rnea_pass(model, data, Forward::FromBias, true, InertiaAxes::World, Output::Nle);
+    rnea_pass(
+        model,
+        data,
+        Forward::FromBias,
+        true,
+        InertiaAxes::World,
+        Output::Nle,
+    );
     gravity_from_kinematics(model, data);
 }
 
@@ -106,13 +124,38 @@ pub fn factor_mass_matrix(data: &mut Data) -> Result<(), NotPositiveDefinite> {
 
 /// Forward dynamics q̈ = M(q)⁻¹ (τ − C(q, q̇) q̇ − g(q)) by CRBA and Cholesky, into `data.ddq`
 /// (also fills `data.mass_matrix`, `data.mass_chol`, `data.nle` and `data.omega`).
-pub fn forward_dynamics<'a>(model: &Model, data: &'a mut Data, q: &[f64], v: &[f64], tau: &[f64]) -> Result<&'a DVector<f64>, NotPositiveDefinite> {
-    assert_eq!(v.len(), model.nv, "v has {} entries, the model {} joints", v.len(), model.nv);
-    assert_eq!(tau.len(), model.nv, "tau has {} entries, the model {} joints", tau.len(), model.nv);
+pub fn forward_dynamics<'a>(
+    model: &Model,
+    data: &'a mut Data,
+    q: &[f64],
+    v: &[f64],
+    tau: &[f64],
+) -> Result<&'a DVector<f64>, NotPositiveDefinite> {
+    assert_eq!(
+        v.len(),
+        model.nv,
+        "v has {} entries, the model {} joints",
+        v.len(),
+        model.nv
+    );
+    assert_eq!(
+        tau.len(),
+        model.nv,
+        "tau has {} entries, the model {} joints",
+        tau.len(),
+        model.nv
+    );
     forward_kinematics(model, data, q);
     update_world_inertias(model, data);
     crba_pass(model, data);
-    rnea_pass(model, data, Forward::Recurse { v, a: None }, true, InertiaAxes::World, Output::Nle);
+    rnea_pass(
+        model,
+        data,
+        Forward::Recurse { v, a: None },
+        true,
+        InertiaAxes::World,
+        Output::Nle,
+    );
     factor_mass_matrix(data)?;
     for ((ddq, t), nle) in data.ddq.iter_mut().zip(tau).zip(data.nle.iter()) {
         *ddq = t - nle;

@@ -211,7 +211,10 @@ impl<const N: usize> FixedArm<N> {
     pub fn new(model: &Model) -> Result<Box<Self>, TooManyJoints> {
         let n = model.nv;
         if n > N || (N <= EXACT_MAX && n != N) {
-            return Err(TooManyJoints { joints: n, capacity: N });
+            return Err(TooManyJoints {
+                joints: n,
+                capacity: N,
+            });
         }
         let mut bodies = [Body::default(); N];
         for (i, (j, inertia)) in model.joints.iter().zip(&model.inertias).enumerate() {
@@ -332,7 +335,9 @@ impl<const N: usize> FixedArm<N> {
                 (
                     match &b.origin_kind {
                         OriginRotation::Identity => *r_p,
-                        OriginRotation::SignedPermutation(perm) => mul_signed_permutation(r_p, perm),
+                        OriginRotation::SignedPermutation(perm) => {
+                            mul_signed_permutation(r_p, perm)
+                        }
                         OriginRotation::General => r_p * b.origin.rot,
                     },
                     self.pos[p] + mul_sparse(r_p, &b.origin.pos),
@@ -374,7 +379,11 @@ impl<const N: usize> FixedArm<N> {
             let sq = s * v[i];
             let (vel, acc, w, al) = if root {
                 let z = Vec3::zeros();
-                if b.prismatic { (sq, z, z, z) } else { (z, z, sq, z) }
+                if b.prismatic {
+                    (sq, z, z, z)
+                } else {
+                    (z, z, sq, z)
+                }
             } else {
                 let (p_p, w_p, al_p) = (self.pos[p], self.omega[p], self.alpha_bias[p]);
                 let r = pos - p_p;
@@ -400,7 +409,9 @@ impl<const N: usize> FixedArm<N> {
             } else {
                 b.inertia * rot.transpose()
             };
-            let e = |x: usize, y: usize| rot[(x, 0)] * t[(0, y)] + rot[(x, 1)] * t[(1, y)] + rot[(x, 2)] * t[(2, y)];
+            let e = |x: usize, y: usize| {
+                rot[(x, 0)] * t[(0, y)] + rot[(x, 1)] * t[(1, y)] + rot[(x, 2)] * t[(2, y)]
+            };
             let (xx, xy, xz, yy, yz, zz) = (e(0, 0), e(0, 1), e(0, 2), e(1, 1), e(1, 2), e(2, 2));
             let i_w = Mat3::new(xx, xy, xz, xy, yy, yz, xz, yz, zz);
             let c = mul_sparse(&rot, &b.com);
@@ -414,7 +425,8 @@ impl<const N: usize> FixedArm<N> {
             let pc = pos + c;
             self.comp_mass[i] = b.mass;
             self.comp_first[i] = pc * b.mass;
-            self.comp_inertia[i] = i_w + (Mat3::identity() * pc.norm_squared() - pc * pc.transpose()) * b.mass;
+            self.comp_inertia[i] =
+                i_w + (Mat3::identity() * pc.norm_squared() - pc * pc.transpose()) * b.mass;
             self.subspace_lin[i] = if b.prismatic { s } else { pos.cross(&s) };
             self.rot[i] = rot;
             self.pos[i] = pos;
@@ -596,7 +608,14 @@ mod tests {
     #[test]
     fn signed_permutation_products_equal_the_full_products() {
         let a = Mat3::new(0.3, -1.7, 2.9, 4.1, 0.0, -0.6, -2.2, 5.3, 1.1);
-        let perms = [[0, 1, 2], [0, 2, 1], [1, 0, 2], [1, 2, 0], [2, 0, 1], [2, 1, 0]];
+        let perms = [
+            [0, 1, 2],
+            [0, 2, 1],
+            [1, 0, 2],
+            [1, 2, 0],
+            [2, 0, 1],
+            [2, 1, 0],
+        ];
         let mut count = 0;
         for p in perms {
             for signs in 0..8 {
@@ -621,7 +640,10 @@ mod tests {
         let h = std::f64::consts::FRAC_PI_2;
         let raw = crate::dynamics::spatial::rotation_from_rpy_unrounded(h, 0.0, 0.0);
         assert_eq!(OriginRotation::of(&raw), OriginRotation::General);
-        assert_eq!(OriginRotation::of(&(Mat3::identity() * 2.0)), OriginRotation::General);
+        assert_eq!(
+            OriginRotation::of(&(Mat3::identity() * 2.0)),
+            OriginRotation::General
+        );
     }
 
     /// The pivot test rejects what has no finite 1/√s as (1/s)·√s, and that reciprocal is within

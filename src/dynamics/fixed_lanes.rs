@@ -233,7 +233,9 @@ pub struct M3L {
 }
 
 impl M3L {
-    pub const ZERO: M3L = M3L { m: [[L2::ZERO; 3]; 3] };
+    pub const ZERO: M3L = M3L {
+        m: [[L2::ZERO; 3]; 3],
+    };
     pub const IDENTITY: M3L = M3L {
         m: [
             [L2([1.0; 2]), L2::ZERO, L2::ZERO],
@@ -485,7 +487,10 @@ impl<const N: usize> FixedArmPair<N> {
             origin_kind: OriginRotation::Identity,
             lanes: BodyLanes::of(&Vec3::zeros(), 1.0, 0.0, &Vec3::zeros(), &Mat3::zeros()),
         }; N];
-        for (b, (j, inertia)) in bodies.iter_mut().zip(model.joints.iter().zip(&model.inertias)) {
+        for (b, (j, inertia)) in bodies
+            .iter_mut()
+            .zip(model.joints.iter().zip(&model.inertias))
+        {
             let a = j.axis;
             let (axis_kind, sign) = match (a.x == 0.0, a.y == 0.0, a.z == 0.0) {
                 (false, true, true) => (AxisKind::X, a.x.signum()),
@@ -565,7 +570,8 @@ impl<const N: usize> FixedArmPair<N> {
         let a0 = V3L::splat(&-self.gravity);
         // sin and cos of every joint first, in packed arithmetic (bit-identical to
         // `FixedArm::compute`'s one at a time)
-        let sin_cos = super::trig::sin_cos_pairs::<N>(q0.try_into().unwrap(), q1.try_into().unwrap());
+        let sin_cos =
+            super::trig::sin_cos_pairs::<N>(q0.try_into().unwrap(), q1.try_into().unwrap());
         for i in 0..N {
             let b = &self.bodies[i];
             let bl = &b.lanes;
@@ -598,15 +604,27 @@ impl<const N: usize> FixedArmPair<N> {
                 let ss = sn * bl.sign;
                 match b.axis_kind {
                     AxisKind::Z => (
-                        M3L::from_columns(c0.scale(cs) + c1.scale(ss), c1.scale(cs) - c0.scale(ss), c2),
+                        M3L::from_columns(
+                            c0.scale(cs) + c1.scale(ss),
+                            c1.scale(cs) - c0.scale(ss),
+                            c2,
+                        ),
                         c2.scale(bl.sign),
                     ),
                     AxisKind::Y => (
-                        M3L::from_columns(c0.scale(cs) - c2.scale(ss), c1, c2.scale(cs) + c0.scale(ss)),
+                        M3L::from_columns(
+                            c0.scale(cs) - c2.scale(ss),
+                            c1,
+                            c2.scale(cs) + c0.scale(ss),
+                        ),
                         c1.scale(bl.sign),
                     ),
                     AxisKind::X => (
-                        M3L::from_columns(c0, c1.scale(cs) + c2.scale(ss), c2.scale(cs) - c1.scale(ss)),
+                        M3L::from_columns(
+                            c0,
+                            c1.scale(cs) + c2.scale(ss),
+                            c2.scale(cs) - c1.scale(ss),
+                        ),
                         c0.scale(bl.sign),
                     ),
                     AxisKind::General => {
@@ -623,7 +641,11 @@ impl<const N: usize> FixedArmPair<N> {
             let sq = s.scale(vi);
             let (vel, acc, w, al) = if root {
                 let z = V3L::ZERO;
-                if b.prismatic { (sq, z, z, z) } else { (z, z, sq, z) }
+                if b.prismatic {
+                    (sq, z, z, z)
+                } else {
+                    (z, z, sq, z)
+                }
             } else {
                 let (p_p, w_p, al_p) = (self.pos[p], self.omega[p], self.alpha_bias[p]);
                 let r = pos - p_p;
@@ -674,11 +696,14 @@ impl<const N: usize> FixedArmPair<N> {
                     *e = if b.diagonal {
                         rm[y][k] * bl.inertia[k][k]
                     } else {
-                        rm[y][0] * bl.inertia[k][0] + rm[y][1] * bl.inertia[k][1] + rm[y][2] * bl.inertia[k][2]
+                        rm[y][0] * bl.inertia[k][0]
+                            + rm[y][1] * bl.inertia[k][1]
+                            + rm[y][2] * bl.inertia[k][2]
                     };
                 }
             }
-            let e = |x: usize, y: usize| rm[x][0] * t[0][y] + rm[x][1] * t[1][y] + rm[x][2] * t[2][y];
+            let e =
+                |x: usize, y: usize| rm[x][0] * t[0][y] + rm[x][1] * t[1][y] + rm[x][2] * t[2][y];
             let (xx, xy, xz, yy, yz, zz) = (e(0, 0), e(0, 1), e(0, 2), e(1, 1), e(1, 2), e(2, 2));
             let i_w = M3L {
                 m: [[xx, xy, xz], [xy, yy, yz], [xz, yz, zz]],
@@ -706,7 +731,11 @@ impl<const N: usize> FixedArmPair<N> {
                 }
             }
             let (mut cm, mut ch) = (bl.mass, pc.scale(bl.mass));
-            let children = if self.chain { i + 1..(i + 2).min(N) } else { i + 1..N };
+            let children = if self.chain {
+                i + 1..(i + 2).min(N)
+            } else {
+                i + 1..N
+            };
             for c in children.rev() {
                 if self.bodies[c].parent != i {
                     continue;
@@ -861,7 +890,10 @@ impl<const N: usize> FixedArmPair<N> {
     pub fn point_bias_acceleration(&self, body: usize, point: &V3L) -> [V3L; 2] {
         let (w, al) = (self.omega[body], self.alpha_bias[body]);
         let r = *point - self.pos[body];
-        [self.acc_bias[body] + al.cross(&r) + w.cross(&w.cross(&r)), al]
+        [
+            self.acc_bias[body] + al.cross(&r) + w.cross(&w.cross(&r)),
+            al,
+        ]
     }
 }
 
@@ -878,8 +910,7 @@ pub fn same_dynamics(a: &Model, b: &Model) -> bool {
     a.nv == b.nv
         && a.gravity == b.gravity
         && a.inertias == b.inertias
-        && a.joints
-            .iter()
-            .zip(&b.joints)
-            .all(|(x, y)| x.kind == y.kind && x.parent == y.parent && x.origin == y.origin && x.axis == y.axis)
+        && a.joints.iter().zip(&b.joints).all(|(x, y)| {
+            x.kind == y.kind && x.parent == y.parent && x.origin == y.origin && x.axis == y.axis
+        })
 }

@@ -6,7 +6,13 @@ use nalgebra::DMatrix;
 
 /// J (6 x nv) of the point `point` (world coordinates) fixed on `body` (after `forward_kinematics`):
 /// column j is [sⱼ × (point − pⱼ); sⱼ] for a revolute ancestor, [sⱼ; 0] for a prismatic one, 0 otherwise.
-pub fn point_jacobian(model: &Model, data: &Data, body: Option<usize>, point: &Vec3, out: &mut DMatrix<f64>) {
+pub fn point_jacobian(
+    model: &Model,
+    data: &Data,
+    body: Option<usize>,
+    point: &Vec3,
+    out: &mut DMatrix<f64>,
+) {
     assert_eq!(out.shape(), (6, model.nv), "Jacobian buffer must be 6 x nv");
     out.fill(0.0);
     let mut next = body;
@@ -35,5 +41,11 @@ pub fn point_jacobian(model: &Model, data: &Data, body: Option<usize>, point: &V
 
 /// J (6 x nv) of a named frame's origin, world-aligned axes (Pinocchio's LOCAL_WORLD_ALIGNED).
 pub fn frame_jacobian(model: &Model, data: &Data, frame: usize, out: &mut DMatrix<f64>) {
-    point_jacobian(model, data, model.frames[frame].body, &data.frame_pose[frame].pos, out);
+    point_jacobian(
+        model,
+        data,
+        model.frames[frame].body,
+        &data.frame_pose[frame].pos,
+        out,
+    );
 }

@@ -1,14 +1,20 @@
 //! Forward kinematics: poses, velocities and velocity-product accelerations of every body.
 
 use super::model::{Data, Joint, JointKind, Model};
-use super::spatial::{rotation_about_axis, Mat3, Pose, Vec3, Vec6};
+use super::spatial::{Mat3, Pose, Vec3, Vec6, rotation_about_axis};
 
 /// Joint motion X_J(q): a rotation about the axis (revolute) or a translation along it (prismatic).
 #[inline]
 pub fn joint_motion(kind: JointKind, axis: &Vec3, q: f64) -> Pose {
     match kind {
-        JointKind::Revolute => Pose { rot: rotation_about_axis(axis, q), pos: Vec3::zeros() },
-        JointKind::Prismatic => Pose { rot: Pose::IDENTITY.rot, pos: axis * q },
+        JointKind::Revolute => Pose {
+            rot: rotation_about_axis(axis, q),
+            pos: Vec3::zeros(),
+        },
+        JointKind::Prismatic => Pose {
+            rot: Pose::IDENTITY.rot,
+            pos: axis * q,
+        },
     }
 }
 
@@ -21,17 +27,30 @@ pub fn joint_placement(joint: &Joint, q: f64) -> Pose {
     match joint.kind {
         JointKind::Revolute => {
             let (s, c) = super::trig::sin_cos(q);
-            let (r0, r1, r2) = (o.rot.column(0).into_owned(), o.rot.column(1).into_owned(), o.rot.column(2).into_owned());
+            let (r0, r1, r2) = (
+                o.rot.column(0).into_owned(),
+                o.rot.column(1).into_owned(),
+                o.rot.column(2).into_owned(),
+            );
             // R_o Rz(θ) = [c r0 + s r1, c r1 − s r0, r2], and cyclically for x and y
             let rot = match principal_axis(a) {
-                Some((Axis::X, sign)) => Mat3::from_columns(&[r0, r1 * c + r2 * (s * sign), r2 * c - r1 * (s * sign)]),
-                Some((Axis::Y, sign)) => Mat3::from_columns(&[r0 * c - r2 * (s * sign), r1, r2 * c + r0 * (s * sign)]),
-                Some((Axis::Z, sign)) => Mat3::from_columns(&[r0 * c + r1 * (s * sign), r1 * c - r0 * (s * sign), r2]),
+                Some((Axis::X, sign)) => {
+                    Mat3::from_columns(&[r0, r1 * c + r2 * (s * sign), r2 * c - r1 * (s * sign)])
+                }
+                Some((Axis::Y, sign)) => {
+                    Mat3::from_columns(&[r0 * c - r2 * (s * sign), r1, r2 * c + r0 * (s * sign)])
+                }
+                Some((Axis::Z, sign)) => {
+                    Mat3::from_columns(&[r0 * c + r1 * (s * sign), r1 * c - r0 * (s * sign), r2])
+                }
                 None => o.rot * rotation_about_axis(a, q),
             };
             Pose { rot, pos: o.pos }
         }
-        JointKind::Prismatic => Pose { rot: o.rot, pos: o.pos + o.rot * (a * q) },
+        JointKind::Prismatic => Pose {
+            rot: o.rot,
+            pos: o.pos + o.rot * (a * q),
+        },
     }
 }
 
@@ -55,7 +74,13 @@ fn principal_axis(a: &Vec3) -> Option<(Axis, f64)> {
 
 /// oMᵢ = oMλ(i) · originᵢ · X_J(qᵢ) for every body, world joint axes sᵢ = oRᵢ aᵢ, and frame poses.
 pub fn forward_kinematics(model: &Model, data: &mut Data, q: &[f64]) {
-    assert_eq!(q.len(), model.nv, "q has {} entries, the model {} joints", q.len(), model.nv);
+    assert_eq!(
+        q.len(),
+        model.nv,
+        "q has {} entries, the model {} joints",
+        q.len(),
+        model.nv
+    );
     assert!(
         data.body_pose.len() == model.nv && data.frame_pose.len() == model.frames.len(),
         "Data has {} bodies and {} frames, the model {} and {}: create it with Data::new(&model) after the last add_frame",
@@ -93,11 +118,29 @@ pub fn update_frame_poses(model: &Model, data: &mut Data) {
 /// ωᵢ = ωλ + sᵢ q̇ᵢ, vᵢ = vλ + ωλ × r, αᵢ = αλ + ωλ × sᵢ q̇ᵢ, aᵢ = aλ + αλ × r + ωλ × (ωλ × r)
 /// (prismatic: vᵢ += sᵢ q̇ᵢ, aᵢ += 2 ωλ × sᵢ q̇ᵢ, αᵢ = αλ), with r = pᵢ − pλ.
 pub fn forward_velocities(model: &Model, data: &mut Data, v: &[f64]) {
-    assert_eq!(v.len(), model.nv, "v has {} entries, the model {} joints", v.len(), model.nv);
+    assert_eq!(
+        v.len(),
+        model.nv,
+        "v has {} entries, the model {} joints",
+        v.len(),
+        model.nv
+    );
     for (i, joint) in model.joints.iter().enumerate() {
         let (w_p, v_p, al_p, a_p, p_p) = match joint.parent {
-            Some(p) => (data.omega[p], data.vel[p], data.alpha_bias[p], data.acc_bias[p], data.body_pose[p].pos),
-            None => (Vec3::zeros(), Vec3::zeros(), Vec3::zeros(), Vec3::zeros(), Vec3::zeros()),
+            Some(p) => (
+                data.omega[p],
+                data.vel[p],
+                data.alpha_bias[p],
+                data.acc_bias[p],
+                data.body_pose[p].pos,
+            ),
+            None => (
+                Vec3::zeros(),
+                Vec3::zeros(),
+                Vec3::zeros(),
+                Vec3::zeros(),
+                Vec3::zeros(),
+            ),
         };
         let r = data.body_pose[i].pos - p_p;
         let sq = data.axis_world[i] * v[i];

@@ -16,8 +16,8 @@ pub mod urdf;
 pub use crba::{compute_all_terms, crba, factor_mass_matrix, forward_dynamics};
 pub use jacobian::{frame_jacobian, point_jacobian};
 pub use kinematics::{
-    forward_kinematics, forward_velocities, frame_bias_acceleration, frame_velocity, point_bias_acceleration,
-    point_velocity, update_frame_poses,
+    forward_kinematics, forward_velocities, frame_bias_acceleration, frame_velocity,
+    point_bias_acceleration, point_velocity, update_frame_poses,
 };
 pub use model::{Data, Frame, Inertia, Joint, JointKind, JointLimits, Model, ModelError};
 pub use rnea::{gravity, nonlinear_effects, rnea};

@@ -13,7 +13,10 @@ use thiserror::Error;
 #[derive(Debug, Error, Clone, PartialEq)]
 pub enum ModelError {
     #[error("{file}: {error}")]
-    InFile { file: String, error: Box<ModelError> },
+    InFile {
+        file: String,
+        error: Box<ModelError>,
+    },
     #[error("URDF could not be parsed: {0}")]
     Parse(String),
     #[error("URDF rejected: {0}")]
@@ -21,24 +24,38 @@ pub enum ModelError {
     #[error("link '{link}' is part of a kinematic loop (it has more than one parent joint)")]
     KinematicLoop { link: String },
     #[error("joint '{joint}' refers to a missing {role} link '{link}'")]
-    MissingLink { joint: String, role: &'static str, link: String },
+    MissingLink {
+        joint: String,
+        role: &'static str,
+        link: String,
+    },
     #[error("the URDF has no root link (every link has a parent joint: the joints form a loop)")]
     NoRoot,
     #[error("the URDF defines no <link>")]
     NoLinks,
-    #[error("link '{link}' is not connected to the root link '{root}' (it hangs from a loop of joints detached from the tree)")]
+    #[error(
+        "link '{link}' is not connected to the root link '{root}' (it hangs from a loop of joints detached from the tree)"
+    )]
     Detached { link: String, root: String },
     #[error("the URDF has several root links: '{0}' and '{1}'")]
     SeveralRoots(String, String),
     #[error("link '{link}' has a negative mass {mass} kg")]
     NegativeMass { link: String, mass: f64 },
-    #[error("link '{link}' has an inertia that is not positive definite (eigenvalues {eigenvalues:?} kg.m2)")]
+    #[error(
+        "link '{link}' has an inertia that is not positive definite (eigenvalues {eigenvalues:?} kg.m2)"
+    )]
     InertiaNotPositiveDefinite { link: String, eigenvalues: [f64; 3] },
-    #[error("link '{link}' has an inertia that violates the triangle inequality (principal moments {moments:?} kg.m2)")]
+    #[error(
+        "link '{link}' has an inertia that violates the triangle inequality (principal moments {moments:?} kg.m2)"
+    )]
     InertiaTriangleInequality { link: String, moments: [f64; 3] },
-    #[error("joint '{joint}' has unsupported type '{kind}' (supported: revolute, continuous, prismatic, fixed)")]
+    #[error(
+        "joint '{joint}' has unsupported type '{kind}' (supported: revolute, continuous, prismatic, fixed)"
+    )]
     UnsupportedJointType { joint: String, kind: String },
-    #[error("joint '{joint}' mimics joint '{mimics}': mimic joints are not supported (tandem would treat it as an independent joint)")]
+    #[error(
+        "joint '{joint}' mimics joint '{mimics}': mimic joints are not supported (tandem would treat it as an independent joint)"
+    )]
     MimicJoint { joint: String, mimics: String },
     #[error("joint '{joint}' has a zero-length axis")]
     ZeroAxis { joint: String },
@@ -80,7 +97,12 @@ pub struct JointLimits {
 
 impl Default for JointLimits {
     fn default() -> Self {
-        Self { lower: f64::NEG_INFINITY, upper: f64::INFINITY, velocity: f64::INFINITY, effort: f64::INFINITY }
+        Self {
+            lower: f64::NEG_INFINITY,
+            upper: f64::INFINITY,
+            velocity: f64::INFINITY,
+            effort: f64::INFINITY,
+        }
     }
 }
 
@@ -110,7 +132,11 @@ pub struct Inertia {
 }
 
 impl Inertia {
-    pub const ZERO: Inertia = Inertia { mass: 0.0, com: Vec3::new(0.0, 0.0, 0.0), inertia: Mat3::new(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0) };
+    pub const ZERO: Inertia = Inertia {
+        mass: 0.0,
+        com: Vec3::new(0.0, 0.0, 0.0),
+        inertia: Mat3::new(0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0),
+    };
 
     /// Sum of two bodies rigidly joined, `other` given by its pose in this body's frame
     /// (parallel-axis theorem about the combined centre of mass).
@@ -118,14 +144,23 @@ impl Inertia {
         let m = self.mass + other.mass;
         let c_other = placement.transform_point(&other.com);
         // two massless bodies: no centre of mass, but their rotational inertias still add
-        let com = if m > 0.0 { (self.com * self.mass + c_other * other.mass) / m } else { self.com };
+        let com = if m > 0.0 {
+            (self.com * self.mass + c_other * other.mass) / m
+        } else {
+            self.com
+        };
         let shift = |mass: f64, c: &Vec3| {
             let d = c - com;
             (Mat3::identity() * d.dot(&d) - d * d.transpose()) * mass
         };
         let i_other = placement.rot * other.inertia * placement.rot.transpose();
-        let inertia = self.inertia + shift(self.mass, &self.com) + i_other + shift(other.mass, &c_other);
-        Inertia { mass: m, com, inertia: (inertia + inertia.transpose()) * 0.5 }
+        let inertia =
+            self.inertia + shift(self.mass, &self.com) + i_other + shift(other.mass, &c_other);
+        Inertia {
+            mass: m,
+            com,
+            inertia: (inertia + inertia.transpose()) * 0.5,
+        }
     }
 }
 
@@ -161,7 +196,12 @@ pub struct Model {
 
 impl Model {
     /// Builds a model from joints and inertias that are already in topological order.
-    pub fn new(name: &str, joints: Vec<Joint>, inertias: Vec<Inertia>, frames: Vec<Frame>) -> Result<Model, ModelError> {
+    pub fn new(
+        name: &str,
+        joints: Vec<Joint>,
+        inertias: Vec<Inertia>,
+        frames: Vec<Frame>,
+    ) -> Result<Model, ModelError> {
         assert_eq!(joints.len(), inertias.len(), "one inertia per joint");
         if joints.is_empty() {
             return Err(ModelError::NoJoints);
@@ -170,14 +210,27 @@ impl Model {
             return Err(ModelError::TooManyJoints(joints.len(), MAX_JOINTS));
         }
         for (i, j) in joints.iter().enumerate() {
-            assert!(j.parent.is_none_or(|p| p < i), "joints must be in topological order");
+            assert!(
+                j.parent.is_none_or(|p| p < i),
+                "joints must be in topological order"
+            );
         }
-        Ok(Model { name: name.to_string(), nv: joints.len(), joints, inertias, frames, gravity: Vec3::new(0.0, 0.0, -9.81) })
+        Ok(Model {
+            name: name.to_string(),
+            nv: joints.len(),
+            joints,
+            inertias,
+            frames,
+            gravity: Vec3::new(0.0, 0.0, -9.81),
+        })
     }
 
     /// Index of the frame called `name`.
     pub fn frame_id(&self, name: &str) -> Result<usize, ModelError> {
-        self.frames.iter().position(|f| f.name == name).ok_or_else(|| ModelError::UnknownFrame(name.to_string()))
+        self.frames
+            .iter()
+            .position(|f| f.name == name)
+            .ok_or_else(|| ModelError::UnknownFrame(name.to_string()))
     }
 
     /// Index of the movable joint called `name`.
@@ -186,12 +239,21 @@ impl Model {
     }
 
     /// Adds a frame at `placement` relative to the existing frame `relative_to`; returns its index.
-    pub fn add_frame(&mut self, name: &str, relative_to: &str, placement: Pose) -> Result<usize, ModelError> {
+    pub fn add_frame(
+        &mut self,
+        name: &str,
+        relative_to: &str,
+        placement: Pose,
+    ) -> Result<usize, ModelError> {
         if self.frames.iter().any(|f| f.name == name) {
             return Err(ModelError::DuplicateName(name.to_string()));
         }
         let base = &self.frames[self.frame_id(relative_to)?];
-        let frame = Frame { name: name.to_string(), body: base.body, placement: base.placement.compose(&placement) };
+        let frame = Frame {
+            name: name.to_string(),
+            body: base.body,
+            placement: base.placement.compose(&placement),
+        };
         self.frames.push(frame);
         Ok(self.frames.len() - 1)
     }

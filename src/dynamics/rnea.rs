@@ -29,11 +29,16 @@ fn rotate_inertia(r: &Mat3, inertia: &Mat3) -> Mat3 {
     let i = inertia;
     let t = if i[(0, 1)] == 0.0 && i[(0, 2)] == 0.0 && i[(1, 2)] == 0.0 {
         let rt = r.transpose();
-        Mat3::from_rows(&[rt.row(0) * i[(0, 0)], rt.row(1) * i[(1, 1)], rt.row(2) * i[(2, 2)]])
+        Mat3::from_rows(&[
+            rt.row(0) * i[(0, 0)],
+            rt.row(1) * i[(1, 1)],
+            rt.row(2) * i[(2, 2)],
+        ])
     } else {
         i * r.transpose()
     };
-    let e = |a: usize, b: usize| r[(a, 0)] * t[(0, b)] + r[(a, 1)] * t[(1, b)] + r[(a, 2)] * t[(2, b)];
+    let e =
+        |a: usize, b: usize| r[(a, 0)] * t[(0, b)] + r[(a, 1)] * t[(1, b)] + r[(a, 2)] * t[(2, b)];
     let (xx, xy, xz, yy, yz, zz) = (e(0, 0), e(0, 1), e(0, 2), e(1, 1), e(1, 2), e(2, 2));
     Mat3::new(xx, xy, xz, xy, yy, yz, xz, yz, zz)
 }
@@ -60,14 +65,30 @@ pub(crate) enum InertiaAxes {
 /// Newton-Euler passes on the current kinematics (FK and centre-of-mass offsets up to date), with
 /// a₀ = −g when `gravity`. Body wrench f = m a_c, n = I α + ω × I ω + c × f. Backward: τᵢ = sᵢ · nᵢ
 /// (sᵢ · fᵢ if prismatic), children add f and n + r × f to their parent. Writes into `out`.
-pub(crate) fn rnea_pass(model: &Model, data: &mut Data, forward: Forward, gravity: bool, axes: InertiaAxes, out: Output) {
-    let a0 = if gravity { -model.gravity } else { Vec3::zeros() };
+pub(crate) fn rnea_pass(
+    model: &Model,
+    data: &mut Data,
+    forward: Forward,
+    gravity: bool,
+    axes: InertiaAxes,
+    out: Output,
+) {
+    let a0 = if gravity {
+        -model.gravity
+    } else {
+        Vec3::zeros()
+    };
     for (i, joint) in model.joints.iter().enumerate() {
         let (w, alpha, acc) = match forward {
             Forward::FromBias => (data.omega[i], data.alpha_bias[i], data.acc_bias[i] + a0),
             Forward::Recurse { v, a } => {
                 let (w_p, al_p, a_p, p_p) = match joint.parent {
-                    Some(p) => (data.omega[p], data.alpha[p], data.acc[p], data.body_pose[p].pos),
+                    Some(p) => (
+                        data.omega[p],
+                        data.alpha[p],
+                        data.acc[p],
+                        data.body_pose[p].pos,
+                    ),
                     None => (Vec3::zeros(), Vec3::zeros(), a0, Vec3::zeros()),
                 };
                 let s = data.axis_world[i];
@@ -132,22 +153,65 @@ pub(crate) enum Output {
 }
 
 /// τ = M(q) q̈ + C(q, q̇) q̇ + g(q), into `data.tau` (also updates the poses and `data.omega`).
-pub fn rnea<'a>(model: &Model, data: &'a mut Data, q: &[f64], v: &[f64], a: &[f64]) -> &'a DVector<f64> {
-    assert_eq!(v.len(), model.nv, "v has {} entries, the model {} joints", v.len(), model.nv);
-    assert_eq!(a.len(), model.nv, "a has {} entries, the model {} joints", a.len(), model.nv);
+pub fn rnea<'a>(
+    model: &Model,
+    data: &'a mut Data,
+    q: &[f64],
+    v: &[f64],
+    a: &[f64],
+) -> &'a DVector<f64> {
+    assert_eq!(
+        v.len(),
+        model.nv,
+        "v has {} entries, the model {} joints",
+        v.len(),
+        model.nv
+    );
+    assert_eq!(
+        a.len(),
+        model.nv,
+        "a has {} entries, the model {} joints",
+        a.len(),
+        model.nv
+    );
     forward_kinematics(model, data, q);
     update_com_offsets(model, data);
-    rnea_pass(model, data, Forward::Recurse { v, a: Some(a) }, true, InertiaAxes::Body, Output::Tau);
+    rnea_pass(
+        model,
+        data,
+        Forward::Recurse { v, a: Some(a) },
+        true,
+        InertiaAxes::Body,
+        Output::Tau,
+    );
     &data.tau
 }
 
 /// Bias forces C(q, q̇) q̇ + g(q) = RNEA(q, q̇, 0), into `data.nle` (also updates the poses and
 /// `data.omega`).
-pub fn nonlinear_effects<'a>(model: &Model, data: &'a mut Data, q: &[f64], v: &[f64]) -> &'a DVector<f64> {
-    assert_eq!(v.len(), model.nv, "v has {} entries, the model {} joints", v.len(), model.nv);
+pub fn nonlinear_effects<'a>(
+    model: &Model,
+    data: &'a mut Data,
+    q: &[f64],
+    v: &[f64],
+) -> &'a DVector<f64> {
+    assert_eq!(
+        v.len(),
+        model.nv,
+        "v has {} entries, the model {} joints",
+        v.len(),
+        model.nv
+    );
     forward_kinematics(model, data, q);
     update_com_offsets(model, data);
-    rnea_pass(model, data, Forward::Recurse { v, a: None }, true, InertiaAxes::Body, Output::Nle);
+    rnea_pass(
+        model,
+        data,
+        Forward::Recurse { v, a: None },
+        true,
+        InertiaAxes::Body,
+        Output::Nle,
+    );
     &data.nle
 }
 

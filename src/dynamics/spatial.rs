@@ -115,14 +115,20 @@ impl Pose {
     /// Composition a ∘ b: (R_a R_b, R_a p_b + p_a).
     #[inline]
     pub fn compose(&self, other: &Pose) -> Pose {
-        Pose { rot: self.rot * other.rot, pos: self.rot * other.pos + self.pos }
+        Pose {
+            rot: self.rot * other.rot,
+            pos: self.rot * other.pos + self.pos,
+        }
     }
 
     /// Inverse (Rᵀ, −Rᵀ p).
     #[inline]
     pub fn inverse(&self) -> Pose {
         let rt = self.rot.transpose();
-        Pose { rot: rt, pos: -(rt * self.pos) }
+        Pose {
+            rot: rt,
+            pos: -(rt * self.pos),
+        }
     }
 
     /// Maps a point from child to parent coordinates: R x + p.
@@ -210,7 +216,11 @@ pub fn orthonormalize(r: &Mat3) -> Mat3 {
 pub fn rotation_log(r: &Mat3) -> Vec3 {
     let cos = ((r.trace() - 1.0) * 0.5).clamp(-1.0, 1.0);
     let angle = cos.acos();
-    let axial = Vec3::new(r[(2, 1)] - r[(1, 2)], r[(0, 2)] - r[(2, 0)], r[(1, 0)] - r[(0, 1)]);
+    let axial = Vec3::new(
+        r[(2, 1)] - r[(1, 2)],
+        r[(0, 2)] - r[(2, 0)],
+        r[(1, 0)] - r[(0, 1)],
+    );
     if angle < 1e-6 {
         // sin θ ≈ θ: axial = 2 sin θ u ≈ 2 θ u
         return axial * 0.5;
@@ -218,7 +228,9 @@ pub fn rotation_log(r: &Mat3) -> Vec3 {
     if angle > std::f64::consts::PI - 1e-6 {
         // R ≈ 2 u uᵀ − I: take the best-conditioned column of (R + I) / 2
         let b = (r + Mat3::identity()) * 0.5;
-        let k = (0..3).max_by(|&i, &j| b[(i, i)].total_cmp(&b[(j, j)])).unwrap_or(0);
+        let k = (0..3)
+            .max_by(|&i, &j| b[(i, i)].total_cmp(&b[(j, j)]))
+            .unwrap_or(0);
         let mut u = b.column(k).into_owned() / b[(k, k)].max(1e-300).sqrt();
         if u.dot(&axial) < 0.0 {
             u = -u;

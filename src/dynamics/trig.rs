@@ -177,9 +177,17 @@ mod tests {
         assert!(close(s, s_ref), "sin({x:e}) = {s:e}, libm {s_ref:e}");
         assert!(close(c, c_ref), "cos({x:e}) = {c:e}, libm {c_ref:e}");
         let [[sp, _], [cp, _]] = sin_cos_pairs(&[x], &[0.5])[0];
-        assert_eq!((sp.to_bits(), cp.to_bits()), (s.to_bits(), c.to_bits()), "pair at {x:e}");
+        assert_eq!(
+            (sp.to_bits(), cp.to_bits()),
+            (s.to_bits(), c.to_bits()),
+            "pair at {x:e}"
+        );
         let [[_, sp], [_, cp]] = sin_cos_pairs(&[0.5], &[x])[0];
-        assert_eq!((sp.to_bits(), cp.to_bits()), (s.to_bits(), c.to_bits()), "pairs at {x:e}");
+        assert_eq!(
+            (sp.to_bits(), cp.to_bits()),
+            (s.to_bits(), c.to_bits()),
+            "pairs at {x:e}"
+        );
     }
 
     #[test]
@@ -199,7 +207,9 @@ mod tests {
                 check(f64::from_bits(m.to_bits().saturating_sub(1)));
             }
         }
-        for x in [0.0, -0.0, 1e-310, 5e-324, 1e-8, 3.0e5, -5.2e5, 524_287.9, 524_288.0, 1e10] {
+        for x in [
+            0.0, -0.0, 1e-310, 5e-324, 1e-8, 3.0e5, -5.2e5, 524_287.9, 524_288.0, 1e10,
+        ] {
             check(x);
         }
         assert_eq!(sin_cos(-0.0).0.to_bits(), (-0.0f64).to_bits());

@@ -35,12 +35,18 @@ impl SampledClock {
     /// A clock whose first tick is at `t0`; `period` must be positive and finite.
     pub fn new(t0: f64, period: f64) -> Result<SampledClock, String> {
         if !(period.is_finite() && period > 0.0) {
-            return Err(format!("control period {period} s must be positive and finite"));
+            return Err(format!(
+                "control period {period} s must be positive and finite"
+            ));
         }
         if !t0.is_finite() {
             return Err(format!("start time {t0} s is not finite"));
         }
-        Ok(SampledClock { t0, period, next: 0 })
+        Ok(SampledClock {
+            t0,
+            period,
+            next: 0,
+        })
     }
 
     pub fn period(&self) -> f64 {
@@ -121,7 +127,9 @@ impl SampledClock {
         let period = r.f64()?;
         let next = r.u64()?;
         if next > MAX_TICK_INDEX {
-            return Err(format!("next tick index {next} of the saved clock exceeds 2^52"));
+            return Err(format!(
+                "next tick index {next} of the saved clock exceeds 2^52"
+            ));
         }
         *self = SampledClock::new(t0, period)?;
         self.next = next;
@@ -150,7 +158,9 @@ mod tests {
         let a = run(&mut fixed, &vec![1e-3; 1000]);
         assert_eq!(a, (0..1000).collect::<Vec<_>>());
         let mut odd = SampledClock::new(0.0, ts).unwrap();
-        let steps: Vec<f64> = (0..3000).map(|i| [0.3e-3, 0.25e-3, 0.45e-3, 2.7e-3][i % 4]).collect();
+        let steps: Vec<f64> = (0..3000)
+            .map(|i| [0.3e-3, 0.25e-3, 0.45e-3, 2.7e-3][i % 4])
+            .collect();
         let total: f64 = steps.iter().sum();
         let b = run(&mut odd, &steps);
         let expected = (total / ts - TICK_EPSILON).ceil() as u64;
@@ -175,12 +185,20 @@ mod tests {
         // exactly the maximum is run, one more tick is refused
         let h_max = MAX_TICKS_PER_STEP as f64 * 1e-3;
         let mut at_max = c;
-        assert_eq!(at_max.due(2e-3, h_max).map(|r| r.end - r.start), Ok(MAX_TICKS_PER_STEP));
+        assert_eq!(
+            at_max.due(2e-3, h_max).map(|r| r.end - r.start),
+            Ok(MAX_TICKS_PER_STEP)
+        );
         let e = c.due(2e-3, h_max + 1e-3).unwrap_err();
         assert!(e.contains("at most 1000000"), "{e}");
         assert_eq!(c.next_tick(), 2);
         // times whose tick index does not fit (the fuzzer's overflow: t = 1e300) are refused
-        for (t, h) in [(1e300, 1e-3), (2e-3, 1e300), (4.6e12, 1e-3), (f64::MAX, f64::MAX)] {
+        for (t, h) in [
+            (1e300, 1e-3),
+            (2e-3, 1e300),
+            (4.6e12, 1e-3),
+            (f64::MAX, f64::MAX),
+        ] {
             let e = c.due(t, h).unwrap_err();
             assert!(e.contains("out of the control clock's range"), "{e}");
             assert_eq!(c.next_tick(), 2);

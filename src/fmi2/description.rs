@@ -14,7 +14,11 @@ use super::snapshot::sha256;
 use super::variables::{Causality, Dependencies, Shape, Start, VarType, Variable, VariableTable};
 
 /// `generationTool` attribute.
-pub const GENERATION_TOOL: &str = concat!("tandem ", env!("CARGO_PKG_VERSION"), " (Rust FMI 2.0 layer)");
+pub const GENERATION_TOOL: &str = concat!(
+    "tandem ",
+    env!("CARGO_PKG_VERSION"),
+    " (Rust FMI 2.0 layer)"
+);
 
 /// Everything the description is generated from.
 pub struct DescriptionInput<'a> {
@@ -65,7 +69,11 @@ fn bound(v: &Variable, x: f64) -> String {
 
 /// The description text with the given GUID and optional generation date.
 pub fn render(input: &DescriptionInput<'_>, guid: &str, date: Option<&str>) -> String {
-    let DescriptionInput { header, info, table } = input;
+    let DescriptionInput {
+        header,
+        info,
+        table,
+    } = input;
     let mut x = String::new();
     let id = xml_escape(&header.identifier);
     x.push_str("<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n");
@@ -93,7 +101,11 @@ pub fn render(input: &DescriptionInput<'_>, guid: &str, date: Option<&str>) -> S
         x.push_str("  <UnitDefinitions>\n");
         const BASE: [&str; 8] = ["kg", "m", "s", "A", "K", "mol", "cd", "rad"];
         for u in units {
-            let _ = write!(x, "    <Unit name=\"{}\">\n      <BaseUnit", xml_escape(u.name));
+            let _ = write!(
+                x,
+                "    <Unit name=\"{}\">\n      <BaseUnit",
+                xml_escape(u.name)
+            );
             for (k, e) in BASE.iter().zip(u.base) {
                 if e != 0 {
                     let _ = write!(x, " {k}=\"{e}\"");
@@ -124,7 +136,11 @@ pub fn render(input: &DescriptionInput<'_>, guid: &str, date: Option<&str>) -> S
     x.push_str("  </LogCategories>\n");
 
     let de = info.default_experiment;
-    if de.start_time.is_some() || de.stop_time.is_some() || de.step_size.is_some() || de.tolerance.is_some() {
+    if de.start_time.is_some()
+        || de.stop_time.is_some()
+        || de.step_size.is_some()
+        || de.tolerance.is_some()
+    {
         x.push_str("  <DefaultExperiment");
         for (k, v) in [
             ("startTime", de.start_time),
@@ -196,11 +212,19 @@ pub fn render(input: &DescriptionInput<'_>, guid: &str, date: Option<&str>) -> S
         // depends directly on an input at the same communication point.
         x.push_str("    <Outputs>\n");
         for v in outputs {
-            let _ = writeln!(x, "      <Unknown index=\"{}\" dependencies=\"\"/>", v.vr + 1);
+            let _ = writeln!(
+                x,
+                "      <Unknown index=\"{}\" dependencies=\"\"/>",
+                v.vr + 1
+            );
         }
         x.push_str("    </Outputs>\n");
     }
-    let initial: Vec<&Variable> = table.variables.iter().filter(|v| v.is_initial_unknown()).collect();
+    let initial: Vec<&Variable> = table
+        .variables
+        .iter()
+        .filter(|v| v.is_initial_unknown())
+        .collect();
     if !initial.is_empty() {
         x.push_str("    <InitialUnknowns>\n");
         for v in initial {
@@ -260,7 +284,11 @@ pub fn iso8601_utc(secs: i64) -> String {
 /// documentation/index.html: inputs, outputs, parameters (with units, start values, bounds and
 /// descriptions) and the model's equations.
 pub fn documentation_html(input: &DescriptionInput<'_>, guid: &str) -> String {
-    let DescriptionInput { header, info, table } = input;
+    let DescriptionInput {
+        header,
+        info,
+        table,
+    } = input;
     let mut h = String::new();
     let title = xml_escape(&header.identifier);
     let _ = write!(
@@ -281,7 +309,10 @@ pub fn documentation_html(input: &DescriptionInput<'_>, guid: &str) -> String {
     let sections = [
         ("Inputs", vec![Causality::Input]),
         ("Outputs", vec![Causality::Output]),
-        ("Parameters", vec![Causality::Parameter, Causality::CalculatedParameter]),
+        (
+            "Parameters",
+            vec![Causality::Parameter, Causality::CalculatedParameter],
+        ),
         ("Other variables", vec![Causality::Local]),
     ];
     for (title, causalities) in sections {
@@ -374,6 +405,9 @@ mod tests {
             assert_eq!(xml_f64(x).parse::<f64>().unwrap(), x);
         }
         assert_eq!(xml_f64(f64::INFINITY), "INF");
-        assert_eq!(xml_escape("a<b & \"c\"\n"), "a&lt;b &amp; &quot;c&quot;&#10;");
+        assert_eq!(
+            xml_escape("a<b & \"c\"\n"),
+            "a&lt;b &amp; &quot;c&quot;&#10;"
+        );
     }
 }

@@ -168,7 +168,9 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
             // SAFETY: FMI contract.
             match unsafe { c_str(p) } {
                 Some(s) => names.push(s),
-                None => return inst.error(call, format_args!("categories[{i}] is NULL or not UTF-8")),
+                None => {
+                    return inst.error(call, format_args!("categories[{i}] is NULL or not UTF-8"));
+                }
             }
         }
         inst.set_debug_logging(loggingOn != 0, &names)
@@ -196,8 +198,8 @@ pub unsafe extern "C" fn fmi2Instantiate(
             return std::ptr::null_mut();
         }
         // SAFETY: NUL-terminated strings by FMI contract (NULL checked).
-        let resource =
-            (!fmuResourceLocation.is_null()).then(|| unsafe { CStr::from_ptr(fmuResourceLocation) }.to_bytes());
+        let resource = (!fmuResourceLocation.is_null())
+            .then(|| unsafe { CStr::from_ptr(fmuResourceLocation) }.to_bytes());
         let args = InstantiateArgs {
             // SAFETY: as above.
             instance_name: unsafe { c_str(instanceName) },
@@ -222,7 +224,9 @@ pub unsafe extern "C" fn fmi2Instantiate(
 pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
     let _ = catch_unwind(AssertUnwindSafe(|| {
         // SAFETY: see `handle`.
-        let Some(h) = (unsafe { handle(c) }) else { return };
+        let Some(h) = (unsafe { handle(c) }) else {
+            return;
+        };
         if let Some(inst) = h.inner.take() {
             if !Call::FreeInstance.allowed_in(inst.state) {
                 inst.log.error(format_args!(
@@ -263,7 +267,9 @@ pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2St
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
-    with(c, Call::ExitInitializationMode, |inst| inst.exit_initialization_mode())
+    with(c, Call::ExitInitializationMode, |inst| {
+        inst.exit_initialization_mode()
+    })
 }
 
 #[unsafe(no_mangle)]
@@ -442,7 +448,10 @@ pub unsafe extern "C" fn fmi2SetString(
 // -------------------------------------------------------------------- FMU state
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetFMUstate(
+    c: fmi2Component,
+    FMUstate: *mut fmi2FMUstate,
+) -> fmi2Status {
     let call = Call::GetFMUstate;
     with(c, call, |inst| {
         if FMUstate.is_null() {
@@ -462,11 +471,16 @@ pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, FMUstate: *mut fmi2FM
 
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, FMUstate: fmi2FMUstate) -> fmi2Status {
-    with(c, Call::SetFMUstate, |inst| inst.set_fmu_state(FMUstate as usize))
+    with(c, Call::SetFMUstate, |inst| {
+        inst.set_fmu_state(FMUstate as usize)
+    })
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, FMUstate: *mut fmi2FMUstate) -> fmi2Status {
+pub unsafe extern "C" fn fmi2FreeFMUstate(
+    c: fmi2Component,
+    FMUstate: *mut fmi2FMUstate,
+) -> fmi2Status {
     let call = Call::FreeFMUstate;
     with(c, call, |inst| {
         if FMUstate.is_null() {
@@ -514,7 +528,10 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
     with(c, call, |inst| {
         // SAFETY: FMI contract (buffer of `size` bytes).
         let Some(out) = (unsafe { slice_mut(serializedState as *mut u8, size) }) else {
-            return inst.error(call, format_args!("serializedState is NULL with size = {size}"));
+            return inst.error(
+                call,
+                format_args!("serializedState is NULL with size = {size}"),
+            );
         };
         inst.serialize(FMUstate as usize, out)
     })
@@ -534,7 +551,10 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
         }
         // SAFETY: FMI contract (buffer of `size` bytes).
         let Some(bytes) = (unsafe { slice(serializedState as *const u8, size) }) else {
-            return inst.error(call, format_args!("serializedState is NULL with size = {size}"));
+            return inst.error(
+                call,
+                format_args!("serializedState is NULL with size = {size}"),
+            );
         };
         let existing = unsafe { *FMUstate } as usize;
         match inst.deserialize(bytes, existing) {
@@ -559,7 +579,14 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
     dvKnown: *const fmi2Real,
     dvUnknown: *mut fmi2Real,
 ) -> fmi2Status {
-    let _ = (vUnknown_ref, nUnknown, vKnown_ref, nKnown, dvKnown, dvUnknown);
+    let _ = (
+        vUnknown_ref,
+        nUnknown,
+        vKnown_ref,
+        nKnown,
+        dvKnown,
+        dvUnknown,
+    );
     let call = Call::GetDirectionalDerivative;
     with(c, call, |inst| {
         inst.error(
@@ -598,7 +625,10 @@ pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
     let _ = (vr, nvr, order, value);
     let call = Call::GetRealOutputDerivatives;
     with(c, call, |inst| {
-        inst.error(call, format_args!("not supported (maxOutputDerivativeOrder=\"0\")"))
+        inst.error(
+            call,
+            format_args!("not supported (maxOutputDerivativeOrder=\"0\")"),
+        )
     })
 }
 
@@ -662,12 +692,20 @@ fn status_query<T>(
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Status) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetStatus(
+    c: fmi2Component,
+    s: fmi2StatusKind,
+    value: *mut fmi2Status,
+) -> fmi2Status {
     status_query(c, Call::GetStatus, s, value, |_| None)
 }
 
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2GetRealStatus(c: fmi2Component, s: fmi2StatusKind, value: *mut fmi2Real) -> fmi2Status {
+pub unsafe extern "C" fn fmi2GetRealStatus(
+    c: fmi2Component,
+    s: fmi2StatusKind,
+    value: *mut fmi2Real,
+) -> fmi2Status {
     status_query(c, Call::GetRealStatus, s, value, |a| match a {
         StatusAnswer::Real(x) => Some(x),
         _ => None,

@@ -58,9 +58,11 @@ pub type LoggerFn = unsafe extern "C" fn(
     message: fmi2String,
     ...
 );
-pub type fmi2CallbackAllocateMemory = Option<unsafe extern "C" fn(nobj: usize, size: usize) -> *mut c_void>;
+pub type fmi2CallbackAllocateMemory =
+    Option<unsafe extern "C" fn(nobj: usize, size: usize) -> *mut c_void>;
 pub type fmi2CallbackFreeMemory = Option<unsafe extern "C" fn(obj: *mut c_void)>;
-pub type fmi2StepFinished = Option<unsafe extern "C" fn(env: fmi2ComponentEnvironment, status: fmi2Status)>;
+pub type fmi2StepFinished =
+    Option<unsafe extern "C" fn(env: fmi2ComponentEnvironment, status: fmi2Status)>;
 
 /// `fmi2CallbackFunctions`; copied at instantiation (the importer's struct may go away).
 #[repr(C)]

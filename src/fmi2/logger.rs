@@ -56,7 +56,11 @@ pub const CATEGORIES: [(Category, &str, &str); 6] = [
 
 impl Category {
     pub fn name(self) -> &'static str {
-        CATEGORIES.iter().find(|c| c.0 == self).map(|c| c.1).unwrap_or("logAll")
+        CATEGORIES
+            .iter()
+            .find(|c| c.0 == self)
+            .map(|c| c.1)
+            .unwrap_or("logAll")
     }
     fn bit(self) -> u8 {
         1 << (self as u8)
@@ -112,7 +116,10 @@ impl Logger {
     }
 
     /// A logger that hands every enabled message to `f` (for unit tests of models).
-    pub fn to_closure(f: impl Fn(Status, Category, &str) + Send + 'static, all_enabled: bool) -> Logger {
+    pub fn to_closure(
+        f: impl Fn(Status, Category, &str) + Send + 'static,
+        all_enabled: bool,
+    ) -> Logger {
         Logger {
             sink: Sink::Rust(Box::new(f)),
             instance_name: CString::default(),
@@ -154,7 +161,13 @@ impl Logger {
         }
         for n in names {
             match CATEGORIES.iter().find(|c| c.1 == *n) {
-                Some(c) => mask |= if c.0 == Category::All { 0xff } else { c.0.bit() },
+                Some(c) => {
+                    mask |= if c.0 == Category::All {
+                        0xff
+                    } else {
+                        c.0.bit()
+                    }
+                }
                 None => unknown.push(n.to_string()),
             }
         }
@@ -225,7 +238,10 @@ mod tests {
     fn categories_filter_messages() {
         let seen = Arc::new(Mutex::new(Vec::new()));
         let s2 = seen.clone();
-        let mut log = Logger::to_closure(move |st, c, m| s2.lock().unwrap().push((st, c, m.to_string())), false);
+        let mut log = Logger::to_closure(
+            move |st, c, m| s2.lock().unwrap().push((st, c, m.to_string())),
+            false,
+        );
         log.event(format_args!("hidden"));
         log.error(format_args!("shown {}", 1));
         assert!(log.set_categories(true, &["logEvents", "nope"]) == vec!["nope".to_string()]);

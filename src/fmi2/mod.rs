@@ -89,9 +89,13 @@ pub mod variables;
 
 pub use clock::SampledClock;
 pub use logger::{Category, Logger};
-pub use model::{BuildContext, DefaultExperiment, Experiment, Model, ModelEntry, ModelInfo, StepOutcome};
+pub use model::{
+    BuildContext, DefaultExperiment, Experiment, Model, ModelEntry, ModelInfo, StepOutcome,
+};
 pub use snapshot::{StateReader, StateWriter};
-pub use variables::{Causality, Changes, Initial, Values, Var, VarVec, Variability, VariableBuilder, VariableTable};
+pub use variables::{
+    Causality, Changes, Initial, Values, Var, VarVec, Variability, VariableBuilder, VariableTable,
+};
 
 /// Status of an FMI call (fmi2Pending is never returned: no call is asynchronous).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]

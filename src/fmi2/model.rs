@@ -121,8 +121,12 @@ pub trait Model: Send {
 
     /// Validates all parameters (the message names the parameter, its value and the bound) and
     /// initialises the internal state for a run starting at `experiment.start_time`.
-    fn exit_initialization(&mut self, values: &mut Values, experiment: &Experiment, log: &Logger)
-    -> Result<(), String>;
+    fn exit_initialization(
+        &mut self,
+        values: &mut Values,
+        experiment: &Experiment,
+        log: &Logger,
+    ) -> Result<(), String>;
 
     /// Tunable parameters were set during stepping (their new values are in `values`; update
     /// calculated parameters here). On `Err` the layer restores the whole value store as it was
@@ -170,7 +174,11 @@ impl ModelEntry {
         }
     }
 
-    pub fn build(&self, ctx: &BuildContext<'_>, vars: &mut VariableBuilder) -> Result<Box<dyn Model>, String> {
+    pub fn build(
+        &self,
+        ctx: &BuildContext<'_>,
+        vars: &mut VariableBuilder,
+    ) -> Result<Box<dyn Model>, String> {
         (self.build)(ctx, vars)
     }
 }
@@ -191,7 +199,12 @@ pub fn parse_header(config_text: &str) -> Result<ConfigHeader, String> {
         .map_err(|e| format!("config.toml is not valid TOML: {e}"))?;
     let model = match table.get("model") {
         Some(toml::Value::String(s)) => s.clone(),
-        Some(v) => return Err(format!("config.toml: 'model' must be a string, found {}", v.type_str())),
+        Some(v) => {
+            return Err(format!(
+                "config.toml: 'model' must be a string, found {}",
+                v.type_str()
+            ));
+        }
         None => {
             return Err("config.toml has no top-level key 'model' (the model kind, e.g. model = \"GravityPD\")".into());
         }
@@ -210,7 +223,9 @@ pub fn parse_header(config_text: &str) -> Result<ConfigHeader, String> {
         .chars()
         .next()
         .is_some_and(|c| c.is_ascii_alphabetic() || c == '_')
-        && identifier.chars().all(|c| c.is_ascii_alphanumeric() || c == '_')
+        && identifier
+            .chars()
+            .all(|c| c.is_ascii_alphanumeric() || c == '_')
         && identifier.len() <= 64;
     if !ok {
         return Err(format!(
@@ -293,10 +308,14 @@ impl<'a> BuildContext<'a> {
             return Ok(b.clone());
         }
         let Source::Dir(root) = &self.source else {
-            return Err(format!("resource '{rel}' was not read when the instance was created"));
+            return Err(format!(
+                "resource '{rel}' was not read when the instance was created"
+            ));
         };
         if self.files.borrow().len() >= MAX_RESOURCE_FILES {
-            return Err(format!("more than {MAX_RESOURCE_FILES} resource files requested"));
+            return Err(format!(
+                "more than {MAX_RESOURCE_FILES} resource files requested"
+            ));
         }
         let path = root.join(&key);
         let real = path
@@ -308,9 +327,13 @@ impl<'a> BuildContext<'a> {
                 real.display()
             ));
         }
-        let meta = std::fs::metadata(&real).map_err(|e| format!("resource '{}': {e}", real.display()))?;
+        let meta =
+            std::fs::metadata(&real).map_err(|e| format!("resource '{}': {e}", real.display()))?;
         if !meta.is_file() {
-            return Err(format!("resource '{}' is not a regular file", real.display()));
+            return Err(format!(
+                "resource '{}' is not a regular file",
+                real.display()
+            ));
         }
         if meta.len() > MAX_RESOURCE_BYTES {
             return Err(format!(
@@ -319,7 +342,8 @@ impl<'a> BuildContext<'a> {
                 meta.len()
             ));
         }
-        let bytes = std::fs::read(&real).map_err(|e| format!("resource '{}': {e}", real.display()))?;
+        let bytes =
+            std::fs::read(&real).map_err(|e| format!("resource '{}': {e}", real.display()))?;
         self.files.borrow_mut().insert(key, bytes.clone());
         Ok(bytes)
     }
@@ -333,7 +357,9 @@ impl<'a> BuildContext<'a> {
 /// Checks a resources-relative path and returns it with '/' separators and no '.' parts.
 pub fn normalize_relative(rel: &str) -> Result<String, String> {
     if rel.is_empty() || rel.contains('\0') || rel.contains('\\') {
-        return Err(format!("resource path '{rel}' is empty or contains NUL or '\\'"));
+        return Err(format!(
+            "resource path '{rel}' is empty or contains NUL or '\\'"
+        ));
     }
     let mut parts = Vec::new();
     for c in Path::new(rel).components() {
@@ -343,7 +369,11 @@ pub fn normalize_relative(rel: &str) -> Result<String, String> {
                     .ok_or_else(|| format!("resource path '{rel}' is not UTF-8"))?,
             ),
             Component::CurDir => {}
-            Component::ParentDir => return Err(format!("resource path '{rel}' leaves the resources folder ('..')")),
+            Component::ParentDir => {
+                return Err(format!(
+                    "resource path '{rel}' leaves the resources folder ('..')"
+                ));
+            }
             Component::RootDir | Component::Prefix(_) => {
                 return Err(format!(
                     "resource path '{rel}' must be relative to the resources folder"
@@ -359,7 +389,9 @@ pub fn normalize_relative(rel: &str) -> Result<String, String> {
     for form in &forms[1..] {
         let leaves = form.starts_with(['/', '\\']) || form.split(['/', '\\']).any(|p| p == "..");
         if leaves {
-            return Err(format!("resource path '{rel}' leaves the resources folder once percent-decoded ('{form}')"));
+            return Err(format!(
+                "resource path '{rel}' leaves the resources folder once percent-decoded ('{form}')"
+            ));
         }
     }
     Ok(parts.join("/"))
@@ -379,7 +411,11 @@ mod tests {
                 identifier: "A".into()
             }
         );
-        assert!(parse_header("identifier = \"B\"").unwrap_err().contains("'model'"));
+        assert!(
+            parse_header("identifier = \"B\"")
+                .unwrap_err()
+                .contains("'model'")
+        );
         assert!(parse_header("model = 3").unwrap_err().contains("string"));
         assert!(
             parse_header("model = \"A\"\nidentifier = \"a b\"")
@@ -391,8 +427,22 @@ mod tests {
 
     #[test]
     fn relative_paths() {
-        assert_eq!(normalize_relative("./models//a.urdf").unwrap(), "models/a.urdf");
-        for bad in ["", "/etc/passwd", "../x", "a/../../x", "a\\b", ".", "%2e%2e/x", "%2Fetc/passwd", "a/%252e%252e/%252e%252e/x", "a%00b"] {
+        assert_eq!(
+            normalize_relative("./models//a.urdf").unwrap(),
+            "models/a.urdf"
+        );
+        for bad in [
+            "",
+            "/etc/passwd",
+            "../x",
+            "a/../../x",
+            "a\\b",
+            ".",
+            "%2e%2e/x",
+            "%2Fetc/passwd",
+            "a/%252e%252e/%252e%252e/x",
+            "a%00b",
+        ] {
             assert!(normalize_relative(bad).is_err(), "{bad} accepted");
         }
     }

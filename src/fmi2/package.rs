@@ -29,12 +29,14 @@ pub fn package(
     date: Option<&str>,
     registry: &[ModelEntry],
 ) -> Result<Packaged, String> {
-    let config_text = std::fs::read_to_string(config_path).map_err(|e| format!("{}: {e}", config_path.display()))?;
+    let config_text = std::fs::read_to_string(config_path)
+        .map_err(|e| format!("{}: {e}", config_path.display()))?;
     let built: Built = build_from_dir(&config_text, resources_root, registry)
         .map_err(|e| format!("{}: {e}", config_path.display()))?;
     let id = built.header.identifier.clone();
     let description = built.description(date);
-    let so = std::fs::read(library).map_err(|e| format!("cannot read the library {}: {e}", library.display()))?;
+    let so = std::fs::read(library)
+        .map_err(|e| format!("cannot read the library {}: {e}", library.display()))?;
     std::fs::create_dir_all(out_dir).map_err(|e| format!("{}: {e}", out_dir.display()))?;
     let fmu = out_dir.join(format!("{id}.fmu"));
     let tmp = out_dir.join(format!(".{id}.fmu.tmp"));
@@ -60,8 +62,13 @@ pub fn package(
         }
         add(&format!("resources/{rel}"), bytes, 0o644)?;
     }
-    add("documentation/index.html", built.documentation().as_bytes(), 0o644)?;
-    zip.finish().map_err(|e| format!("{}: {e}", tmp.display()))?;
+    add(
+        "documentation/index.html",
+        built.documentation().as_bytes(),
+        0o644,
+    )?;
+    zip.finish()
+        .map_err(|e| format!("{}: {e}", tmp.display()))?;
     std::fs::rename(&tmp, &fmu).map_err(|e| format!("{}: {e}", fmu.display()))?;
     Ok(Packaged {
         identifier: id,

@@ -252,7 +252,10 @@ impl Model for Probe {
         self.acc = 0.0;
         self.ticks = 0;
         self.rng = 12345;
-        log.event(format_args!("probe initialized, gain = {}", values.get(self.gain)));
+        log.event(format_args!(
+            "probe initialized, gain = {}",
+            values.get(self.gain)
+        ));
         Ok(())
     }
 

@@ -58,7 +58,8 @@ pub fn resource_dir_from_uri(uri: Option<&[u8]>) -> Result<PathBuf, String> {
             "fmuResourceLocation '{text}' does not contain an absolute path"
         ));
     }
-    let decoded = crate::uri::percent_decode(path_part).map_err(|e| format!("fmuResourceLocation '{text}': {e}"))?;
+    let decoded = crate::uri::percent_decode(path_part)
+        .map_err(|e| format!("fmuResourceLocation '{text}': {e}"))?;
     use std::os::unix::ffi::OsStringExt;
     Ok(PathBuf::from(std::ffi::OsString::from_vec(decoded)))
 }
@@ -70,7 +71,9 @@ pub fn read_config(dir: &Path) -> Result<String, String> {
     let real = path
         .canonicalize()
         .map_err(|e| format!("cannot read the configuration '{}': {e}", path.display()))?;
-    let root = dir.canonicalize().map_err(|e| format!("resources folder '{}': {e}", dir.display()))?;
+    let root = dir
+        .canonicalize()
+        .map_err(|e| format!("resources folder '{}': {e}", dir.display()))?;
     if !real.starts_with(&root) {
         return Err(format!(
             "'{}' resolves to '{}', outside the resources folder",
@@ -79,8 +82,8 @@ pub fn read_config(dir: &Path) -> Result<String, String> {
         ));
     }
     let path = real;
-    let meta =
-        std::fs::metadata(&path).map_err(|e| format!("cannot read the configuration '{}': {e}", path.display()))?;
+    let meta = std::fs::metadata(&path)
+        .map_err(|e| format!("cannot read the configuration '{}': {e}", path.display()))?;
     if !meta.is_file() {
         return Err(format!("'{}' is not a file", path.display()));
     }
@@ -91,7 +94,8 @@ pub fn read_config(dir: &Path) -> Result<String, String> {
             meta.len()
         ));
     }
-    let bytes = std::fs::read(&path).map_err(|e| format!("cannot read '{}': {e}", path.display()))?;
+    let bytes =
+        std::fs::read(&path).map_err(|e| format!("cannot read '{}': {e}", path.display()))?;
     String::from_utf8(bytes).map_err(|_| format!("'{}' is not UTF-8", path.display()))
 }
 
@@ -141,14 +145,20 @@ pub fn find_entry(header: &ConfigHeader, registry: &[ModelEntry]) -> Result<Mode
         })
 }
 
-fn build_with(config_text: &str, ctx: BuildContext<'_>, registry: &[ModelEntry]) -> Result<Built, String> {
+fn build_with(
+    config_text: &str,
+    ctx: BuildContext<'_>,
+    registry: &[ModelEntry],
+) -> Result<Built, String> {
     let header = parse_header(config_text)?;
     let entry = find_entry(&header, registry)?;
     let mut vars = VariableBuilder::new();
     let model = entry
         .build(&ctx, &mut vars)
         .map_err(|e| format!("model {}: {e}", header.model))?;
-    let table = vars.finish().map_err(|e| format!("model {}: {e}", header.model))?;
+    let table = vars
+        .finish()
+        .map_err(|e| format!("model {}: {e}", header.model))?;
     let info = model.info();
     let files = ctx.into_files();
     let mut built = Built {
@@ -165,7 +175,11 @@ fn build_with(config_text: &str, ctx: BuildContext<'_>, registry: &[ModelEntry])
 }
 
 /// Builds the model a configuration names, reading resource files from `dir`.
-pub fn build_from_dir(config_text: &str, dir: &Path, registry: &[ModelEntry]) -> Result<Built, String> {
+pub fn build_from_dir(
+    config_text: &str,
+    dir: &Path,
+    registry: &[ModelEntry],
+) -> Result<Built, String> {
     let ctx = BuildContext::from_dir(config_text, dir)?;
     build_with(config_text, ctx, registry)
 }
@@ -190,13 +204,23 @@ mod tests {
 
     #[test]
     fn uri_forms() {
-        assert_eq!(dir("file:///tmp/a%20b/resources").unwrap(), "/tmp/a b/resources");
-        assert_eq!(dir("file:///tmp/x/resources/").unwrap(), "/tmp/x/resources/");
+        assert_eq!(
+            dir("file:///tmp/a%20b/resources").unwrap(),
+            "/tmp/a b/resources"
+        );
+        assert_eq!(
+            dir("file:///tmp/x/resources/").unwrap(),
+            "/tmp/x/resources/"
+        );
         assert_eq!(dir("file:/tmp/x").unwrap(), "/tmp/x");
         assert_eq!(dir("FILE://localhost/tmp/x").unwrap(), "/tmp/x");
         assert_eq!(dir("/tmp/x").unwrap(), "/tmp/x");
         assert_eq!(dir("file:///tmp/%C3%A9").unwrap(), "/tmp/é");
-        assert!(dir("file://server/share").unwrap_err().contains("remote host"));
+        assert!(
+            dir("file://server/share")
+                .unwrap_err()
+                .contains("remote host")
+        );
         assert!(dir("http://x/y").unwrap_err().contains("scheme 'http'"));
         assert!(dir("file:relative/x").unwrap_err().contains("absolute"));
         assert!(dir("file:///tmp/%zz").unwrap_err().contains("malformed"));

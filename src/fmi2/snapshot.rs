@@ -162,7 +162,11 @@ impl<'a> StateReader<'a> {
     pub fn finite_f64s_into(&mut self, out: &mut [f64], what: &str) -> Result<(), String> {
         self.f64s_into(out)?;
         match out.iter().position(|x| !x.is_finite()) {
-            Some(i) => Err(format!("the saved {what}[{}] = {} is not finite", i + 1, out[i])),
+            Some(i) => Err(format!(
+                "the saved {what}[{}] = {} is not finite",
+                i + 1,
+                out[i]
+            )),
             None => Ok(()),
         }
     }
@@ -172,7 +176,8 @@ impl<'a> StateReader<'a> {
     }
     pub fn string(&mut self) -> Result<String, String> {
         let b = self.bytes()?;
-        String::from_utf8(b.to_vec()).map_err(|_| "FMU state corrupted: a string is not UTF-8".to_string())
+        String::from_utf8(b.to_vec())
+            .map_err(|_| "FMU state corrupted: a string is not UTF-8".to_string())
     }
     /// Fails unless every byte was read.
     pub fn finish(&self) -> Result<(), String> {
@@ -263,7 +268,11 @@ mod tests {
             bad[i] ^= 0x10;
             assert!(open(&id, &bad).is_err(), "flip at {i} accepted");
         }
-        assert!(open(&sha256(b"other"), &sealed).unwrap_err().contains("identity"));
+        assert!(
+            open(&sha256(b"other"), &sealed)
+                .unwrap_err()
+                .contains("identity")
+        );
     }
 
     #[test]

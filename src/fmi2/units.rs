@@ -22,7 +22,15 @@ const fn u(name: &'static str, kg: i8, m: i8, s: i8, rad: i8) -> UnitDef {
     }
 }
 
-const fn d(name: &'static str, kg: i8, m: i8, s: i8, rad: i8, display: &'static str, factor: f64) -> UnitDef {
+const fn d(
+    name: &'static str,
+    kg: i8,
+    m: i8,
+    s: i8,
+    rad: i8,
+    display: &'static str,
+    factor: f64,
+) -> UnitDef {
     UnitDef {
         name,
         base: [kg, m, s, 0, 0, 0, 0, rad],

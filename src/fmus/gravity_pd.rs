@@ -14,8 +14,8 @@ use serde::Deserialize;
 use crate::dynamics::{Data, JointKind, Model as Robot, gravity, parse_urdf};
 use crate::fmi2::variables::Initial;
 use crate::fmi2::{
-    BuildContext, Changes, DefaultExperiment, Experiment, Logger, Model, ModelInfo, SampledClock, StateReader, StateWriter,
-    StepOutcome, Values, Var, VarVec, VariableBuilder,
+    BuildContext, Changes, DefaultExperiment, Experiment, Logger, Model, ModelInfo, SampledClock,
+    StateReader, StateWriter, StepOutcome, Values, Var, VarVec, VariableBuilder,
 };
 
 #[derive(Deserialize)]
@@ -102,8 +102,15 @@ fn per_joint(name: &str, v: &[f64], n: usize) -> Result<(), String> {
             v.len()
         ));
     }
-    if let Some((i, x)) = v.iter().enumerate().find(|(_, x)| !(x.is_finite() && **x >= 0.0)) {
-        return Err(format!("config '{name}[{}]' = {x} must be finite and >= 0", i + 1));
+    if let Some((i, x)) = v
+        .iter()
+        .enumerate()
+        .find(|(_, x)| !(x.is_finite() && **x >= 0.0))
+    {
+        return Err(format!(
+            "config '{name}[{}]' = {x} must be finite and >= 0",
+            i + 1
+        ));
     }
     Ok(())
 }
@@ -113,8 +120,16 @@ impl GravityPd {
     /// infinite gain would turn a zero error into a NaN torque).
     fn check_finite(&self, values: &Values, params: &[(&str, VarVec<f64>)]) -> Result<(), String> {
         for (name, v) in params {
-            if let Some((i, x)) = values.slice(*v).iter().enumerate().find(|(_, x)| !x.is_finite()) {
-                return Err(format!("parameter '{name}[{}]' = {x} must be finite", i + 1));
+            if let Some((i, x)) = values
+                .slice(*v)
+                .iter()
+                .enumerate()
+                .find(|(_, x)| !x.is_finite())
+            {
+                return Err(format!(
+                    "parameter '{name}[{}]' = {x} must be finite",
+                    i + 1
+                ));
             }
         }
         Ok(())
@@ -135,7 +150,10 @@ impl Model for GravityPd {
         }
         let c = &cfg.control;
         if !(c.period.is_finite() && c.period > 0.0) {
-            return Err(format!("config 'control.period' = {} s must be positive", c.period));
+            return Err(format!(
+                "config 'control.period' = {} s must be positive",
+                c.period
+            ));
         }
         per_joint("control.kp", &c.kp, n)?;
         per_joint("control.kd", &c.kd, n)?;
@@ -231,7 +249,9 @@ impl Model for GravityPd {
             .output()
             .initial(Initial::Exact)
             .start(false)
-            .description("an input is not finite or a joint angle is absurd; the last torque is held")
+            .description(
+                "an input is not finite or a joint angle is absurd; the last torque is held",
+            )
             .add()?;
         let kp = vars
             .real_vec("Kp", n)
@@ -333,10 +353,16 @@ impl Model for GravityPd {
         experiment: &Experiment,
         log: &Logger,
     ) -> Result<(), String> {
-        self.check_finite(values, &[("Kp", self.kp), ("Kd", self.kd), ("tau_max", self.tau_max)])?;
+        self.check_finite(
+            values,
+            &[("Kp", self.kp), ("Kd", self.kd), ("tau_max", self.tau_max)],
+        )?;
         let g = values.slice(self.gravity_param);
         if let Some((i, x)) = g.iter().enumerate().find(|(_, x)| !x.is_finite()) {
-            return Err(format!("parameter 'gravity[{}]' = {x} must be finite", i + 1));
+            return Err(format!(
+                "parameter 'gravity[{}]' = {x} must be finite",
+                i + 1
+            ));
         }
         self.robot.gravity = crate::dynamics::Vec3::new(g[0], g[1], g[2]);
         self.clock = SampledClock::new(experiment.start_time, values.get(self.ts))
@@ -356,10 +382,18 @@ impl Model for GravityPd {
     }
 
     fn do_step(&mut self, values: &mut Values, t: f64, h: f64, log: &Logger) -> StepOutcome {
-        self.q_now.as_mut_slice().copy_from_slice(values.slice(self.q));
-        self.dq_now.as_mut_slice().copy_from_slice(values.slice(self.dq));
-        self.q_ref.as_mut_slice().copy_from_slice(values.slice(self.q_d));
-        self.dq_ref.as_mut_slice().copy_from_slice(values.slice(self.dq_d));
+        self.q_now
+            .as_mut_slice()
+            .copy_from_slice(values.slice(self.q));
+        self.dq_now
+            .as_mut_slice()
+            .copy_from_slice(values.slice(self.dq));
+        self.q_ref
+            .as_mut_slice()
+            .copy_from_slice(values.slice(self.q_d));
+        self.dq_ref
+            .as_mut_slice()
+            .copy_from_slice(values.slice(self.dq_d));
         let finite = [&self.q_now, &self.dq_now, &self.q_ref, &self.dq_ref]
             .iter()
             .all(|v| v.iter().all(|x| x.is_finite()));
@@ -401,7 +435,11 @@ impl Model for GravityPd {
         // gives the same torque; the last tick's torque is the output.
         for _ in ticks {
             gravity(&self.robot, &mut self.data, self.q_now.as_slice());
-            let (kp, kd, lim) = (values.slice(self.kp), values.slice(self.kd), values.slice(self.tau_max));
+            let (kp, kd, lim) = (
+                values.slice(self.kp),
+                values.slice(self.kd),
+                values.slice(self.tau_max),
+            );
             let mut saturated = 0;
             for i in 0..self.robot.nv {
                 let raw = self.data.gravity_torque[i]
@@ -413,7 +451,9 @@ impl Model for GravityPd {
             }
             values.set(self.saturated, saturated);
         }
-        values.slice_mut(self.tau).copy_from_slice(self.tau_now.as_slice());
+        values
+            .slice_mut(self.tau)
+            .copy_from_slice(self.tau_now.as_slice());
         values
             .slice_mut(self.tau_g)
             .copy_from_slice(self.data.gravity_torque.as_slice());
@@ -438,7 +478,15 @@ impl Model for GravityPd {
         self.clock.load(input)?;
         self.fault = input.bool()?;
         input.finite_f64s_into(self.tau_now.as_mut_slice(), "torque")?;
-        self.check_finite(values, &[("Kp", self.kp), ("Kd", self.kd), ("tau_max", self.tau_max), ("gravity", self.gravity_param)])?;
+        self.check_finite(
+            values,
+            &[
+                ("Kp", self.kp),
+                ("Kd", self.kd),
+                ("tau_max", self.tau_max),
+                ("gravity", self.gravity_param),
+            ],
+        )?;
         let g = values.slice(self.gravity_param);
         self.robot.gravity = crate::dynamics::Vec3::new(g[0], g[1], g[2]);
         Ok(())

@@ -31,14 +31,26 @@ fn check_model(rel: &str, frame: &str) {
     let mut data = Data::new(&model);
     let what = |alg: &str| format!("{alg} on {rel}");
 
-    assert_no_heap(&what("forward_kinematics"), || forward_kinematics(&model, &mut data, &q));
-    assert_no_heap(&what("forward_velocities"), || forward_velocities(&model, &mut data, &v));
-    assert_no_heap(&what("frame_jacobian"), || frame_jacobian(&model, &data, f, &mut jac));
+    assert_no_heap(&what("forward_kinematics"), || {
+        forward_kinematics(&model, &mut data, &q)
+    });
+    assert_no_heap(&what("forward_velocities"), || {
+        forward_velocities(&model, &mut data, &v)
+    });
+    assert_no_heap(&what("frame_jacobian"), || {
+        frame_jacobian(&model, &data, f, &mut jac)
+    });
     let body = model.frames[f].body;
     let point = data.frame_pose[f].pos;
-    assert_no_heap(&what("point_jacobian"), || point_jacobian(&model, &data, body, &point, &mut jac));
-    assert_no_heap(&what("frame_bias_acceleration"), || black_box(frame_bias_acceleration(&model, &data, f)));
-    assert_no_heap(&what("frame_velocity"), || black_box(frame_velocity(&model, &data, f)));
+    assert_no_heap(&what("point_jacobian"), || {
+        point_jacobian(&model, &data, body, &point, &mut jac)
+    });
+    assert_no_heap(&what("frame_bias_acceleration"), || {
+        black_box(frame_bias_acceleration(&model, &data, f))
+    });
+    assert_no_heap(&what("frame_velocity"), || {
+        black_box(frame_velocity(&model, &data, f))
+    });
     assert_no_heap(&what("rnea"), || {
         rnea(&model, &mut data, &q, &v, &a);
     });
@@ -51,11 +63,16 @@ fn check_model(rel: &str, frame: &str) {
     assert_no_heap(&what("gravity"), || {
         gravity(&model, &mut data, &q);
     });
-    assert_no_heap(&what("compute_all_terms"), || compute_all_terms(&model, &mut data, &q, &v));
-    assert_no_heap(&what("factor_mass_matrix + cholesky_solve_in_place"), || {
-        factor_mass_matrix(&mut data).unwrap();
-        cholesky_solve_in_place(&data.mass_chol, &mut rhs);
+    assert_no_heap(&what("compute_all_terms"), || {
+        compute_all_terms(&model, &mut data, &q, &v)
     });
+    assert_no_heap(
+        &what("factor_mass_matrix + cholesky_solve_in_place"),
+        || {
+            factor_mass_matrix(&mut data).unwrap();
+            cholesky_solve_in_place(&data.mass_chol, &mut rhs);
+        },
+    );
     let tau = data.tau.as_slice().to_vec();
     assert_no_heap(&what("forward_dynamics"), || {
         forward_dynamics(&model, &mut data, &q, &v, &tau).unwrap();
@@ -128,7 +145,13 @@ fn counts_are_per_thread() {
     let (inner_none, spawn_only) = count_heap_ops(|| spawn_and_allocate(0));
     let (inner_many, spawn_busy) = count_heap_ops(|| spawn_and_allocate(100));
     assert_eq!(inner_none.allocs, 0);
-    assert_eq!(inner_many.allocs, 100, "the other thread counts its own allocations");
+    assert_eq!(
+        inner_many.allocs, 100,
+        "the other thread counts its own allocations"
+    );
     // this thread pays for spawning only, not for the 100 allocations of the other thread
-    assert!(spawn_busy.allocs < spawn_only.allocs + 50, "{spawn_busy:?} vs {spawn_only:?}");
+    assert!(
+        spawn_busy.allocs < spawn_only.allocs + 50,
+        "{spawn_busy:?} vs {spawn_only:?}"
+    );
 }

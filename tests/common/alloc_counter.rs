@@ -71,7 +71,11 @@ unsafe impl GlobalAlloc for CountingAllocator {
 
 /// Heap operations of the current thread so far.
 pub fn heap_ops() -> HeapOps {
-    HeapOps { allocs: ALLOCS.with(Cell::get), reallocs: REALLOCS.with(Cell::get), frees: FREES.with(Cell::get) }
+    HeapOps {
+        allocs: ALLOCS.with(Cell::get),
+        reallocs: REALLOCS.with(Cell::get),
+        frees: FREES.with(Cell::get),
+    }
 }
 
 /// Runs `f` and returns its result with the heap operations it made on this thread.

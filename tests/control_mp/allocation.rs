@@ -8,8 +8,11 @@ use tandem::control::multi_point::*;
 #[test]
 fn step_is_allocation_free() {
     let mut cases: Vec<(String, MultiPointConfig)> = vec![];
-    for src in [AccelerationSource::Model, AccelerationSource::Input, AccelerationSource::Filtered { cutoff_hz: 50.0 }]
-    {
+    for src in [
+        AccelerationSource::Model,
+        AccelerationSource::Input,
+        AccelerationSource::Filtered { cutoff_hz: 50.0 },
+    ] {
         for mode in [ControlMode::MultiPoint, ControlMode::Conventional] {
             let mut c = config("MultiPointImpedance.toml");
             c.acceleration_source = src;

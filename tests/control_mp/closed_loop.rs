@@ -25,7 +25,9 @@ pub fn paper_run(cfg: &MultiPointConfig, steps: usize) -> PaperRun {
     let q0 = cfg.initial_posture.clone().unwrap();
     let mut sim = Sim::new(cfg, &q0);
     let (centre, radius) = match (&cfg.task, &cfg.trajectory.end_effector) {
-        (TaskConfig::Polar { centre }, EndEffectorTrajectory::PaperCircle { radius, .. }) => (*centre, *radius),
+        (TaskConfig::Polar { centre }, EndEffectorTrajectory::PaperCircle { radius, .. }) => {
+            (*centre, *radius)
+        }
         _ => panic!("paper configuration expected"),
     };
     let recs = sim.run(steps, &no_loads(1), &mut no_inputs());
@@ -36,7 +38,10 @@ pub fn paper_run(cfg: &MultiPointConfig, steps: usize) -> PaperRun {
     let mut stable = true;
     for r in &recs {
         let (xd, _, _) = paper_circle(r.t, radius, 2.0, 0.0, 0.0);
-        let target = [centre[0] + xd[1] * xd[0].cos(), centre[1] + xd[1] * xd[0].sin()];
+        let target = [
+            centre[0] + xd[1] * xd[0].cos(),
+            centre[1] + xd[1] * xd[0].sin(),
+        ];
         errs.push(((r.ee_pos.x - target[0]).powi(2) + (r.ee_pos.y - target[1]).powi(2)).sqrt());
         xmin = xmin.min(r.vp_pos[0].x);
         xmax = xmax.max(r.vp_pos[0].x);
@@ -54,12 +59,19 @@ pub fn paper_run(cfg: &MultiPointConfig, steps: usize) -> PaperRun {
         ee_err_rms: rms_of(errs.iter().copied()),
         vp_y_dev_max: max_of(recs.iter().map(|r| (r.vp_pos[0].y - y0).abs())),
         vp_x_range: xmax - xmin,
-        eq2_rel_max: max_of(recs.iter().map(|r| r.eq2_residual)) / max_of(recs.iter().map(|r| r.eq2_scale)).max(1e-300),
+        eq2_rel_max: max_of(recs.iter().map(|r| r.eq2_residual))
+            / max_of(recs.iter().map(|r| r.eq2_scale)).max(1e-300),
         eq18_rel_max: max_of(recs.iter().map(|r| r.eq18_residual))
             / max_of(recs.iter().map(|r| r.eq18_scale)).max(1e-300),
-        min_measure: recs.iter().map(|r| r.singularity_measure).fold(f64::INFINITY, f64::min),
+        min_measure: recs
+            .iter()
+            .map(|r| r.singularity_measure)
+            .fold(f64::INFINITY, f64::min),
         classes,
-        max_tau: max_of(recs.iter().flat_map(|r| r.tau.iter().map(|t| t.abs()).collect::<Vec<_>>())),
+        max_tau: max_of(
+            recs.iter()
+                .flat_map(|r| r.tau.iter().map(|t| t.abs()).collect::<Vec<_>>()),
+        ),
         stable,
     }
 }
@@ -75,21 +87,47 @@ fn paper_variant(mode: ControlMode, src: AccelerationSource) -> MultiPointConfig
 /// travels along x; conventional control lets it wander. Eq. 2 holds at every step in both.
 #[test]
 fn paper_section5_conventional_vs_multi_point() {
-    let conv = paper_run(&paper_variant(ControlMode::Conventional, AccelerationSource::Model), 3000);
-    let multi = paper_run(&paper_variant(ControlMode::MultiPoint, AccelerationSource::Model), 3000);
+    let conv = paper_run(
+        &paper_variant(ControlMode::Conventional, AccelerationSource::Model),
+        3000,
+    );
+    let multi = paper_run(
+        &paper_variant(ControlMode::MultiPoint, AccelerationSource::Model),
+        3000,
+    );
     eprintln!("conventional: {conv:?}\nmulti-point:  {multi:?}");
     assert!(conv.stable && multi.stable);
     // end-effector tracking: limited by the zero-order hold only (eq. 2 itself holds to 1e-12)
     assert!(conv.ee_err_max < 1.0e-3 && multi.ee_err_max < 1.0e-3);
     assert!(conv.eq2_rel_max < 1e-10 && multi.eq2_rel_max < 1e-10);
     // virtual point: held in y by the multi-point law, free in x
-    assert!(multi.vp_y_dev_max < 1.0e-4, "multi-point y deviation {}", multi.vp_y_dev_max);
-    assert!(conv.vp_y_dev_max > 0.1, "conventional y deviation {}", conv.vp_y_dev_max);
-    assert!(multi.vp_x_range > 0.4, "joint 3 travels along x: {}", multi.vp_x_range);
+    assert!(
+        multi.vp_y_dev_max < 1.0e-4,
+        "multi-point y deviation {}",
+        multi.vp_y_dev_max
+    );
+    assert!(
+        conv.vp_y_dev_max > 0.1,
+        "conventional y deviation {}",
+        conv.vp_y_dev_max
+    );
+    assert!(
+        multi.vp_x_range > 0.4,
+        "joint 3 travels along x: {}",
+        multi.vp_x_range
+    );
     assert_eq!(multi.classes, vec![RankClass::NonSingular]);
     assert_eq!(conv.classes, vec![RankClass::NoSubTask]);
-    assert!(multi.eq18_rel_max < 1e-10, "eq. 18 residual {}", multi.eq18_rel_max);
-    assert!(multi.min_measure > 1.0e-3, "away from the damped band: {}", multi.min_measure);
+    assert!(
+        multi.eq18_rel_max < 1e-10,
+        "eq. 18 residual {}",
+        multi.eq18_rel_max
+    );
+    assert!(
+        multi.min_measure > 1.0e-3,
+        "away from the damped band: {}",
+        multi.min_measure
+    );
     eprintln!(
         "ee error RMS: conventional {:.3e} m, multi-point {:.3e} m; max |τ| {:.1} / {:.1} N m (limit 200)",
         conv.ee_err_rms, multi.ee_err_rms, conv.max_tau, multi.max_tau
@@ -107,13 +145,30 @@ fn acceleration_source_effect_on_section5() {
     let runs: Vec<(&str, PaperRun)> = [
         ("model", AccelerationSource::Model),
         ("input (q̈ one period old)", AccelerationSource::Input),
-        ("filtered 400 Hz", AccelerationSource::Filtered { cutoff_hz: 400.0 }),
-        ("filtered 100 Hz", AccelerationSource::Filtered { cutoff_hz: 100.0 }),
-        ("filtered 200 Hz", AccelerationSource::Filtered { cutoff_hz: 200.0 }),
-        ("filtered 250 Hz", AccelerationSource::Filtered { cutoff_hz: 250.0 }),
+        (
+            "filtered 400 Hz",
+            AccelerationSource::Filtered { cutoff_hz: 400.0 },
+        ),
+        (
+            "filtered 100 Hz",
+            AccelerationSource::Filtered { cutoff_hz: 100.0 },
+        ),
+        (
+            "filtered 200 Hz",
+            AccelerationSource::Filtered { cutoff_hz: 200.0 },
+        ),
+        (
+            "filtered 250 Hz",
+            AccelerationSource::Filtered { cutoff_hz: 250.0 },
+        ),
     ]
     .into_iter()
-    .map(|(n, src)| (n, paper_run(&paper_variant(ControlMode::MultiPoint, src), 3000)))
+    .map(|(n, src)| {
+        (
+            n,
+            paper_run(&paper_variant(ControlMode::MultiPoint, src), 3000),
+        )
+    })
     .collect();
     for (n, r) in &runs {
         eprintln!(
@@ -121,15 +176,22 @@ fn acceleration_source_effect_on_section5() {
             r.vp_y_dev_max, r.ee_err_max, r.eq18_rel_max, r.eq2_rel_max, r.stable
         );
     }
-    let (model, input, f400, f100, f200, f250) =
-        (&runs[0].1, &runs[1].1, &runs[2].1, &runs[3].1, &runs[4].1, &runs[5].1);
+    let (model, input, f400, f100, f200, f250) = (
+        &runs[0].1, &runs[1].1, &runs[2].1, &runs[3].1, &runs[4].1, &runs[5].1,
+    );
     // measured stability limit of the filtered source between 200 and 250 Hz (module docs: the
     // one-mode continuous-time bound, with this arm's numbers ν = 0.036, b' = 3.6, k' = 90 in unit
     // null inertia, estimates ≈ 125 Hz; the discrete filter and hold lag more than T_f + Δt/2)
-    assert!(f250.stable && !f200.stable, "filtered source: 250 Hz stable, 200 Hz not");
+    assert!(
+        f250.stable && !f200.stable,
+        "filtered source: 250 Hz stable, 200 Hz not"
+    );
     assert!(model.stable && input.stable && f400.stable);
     assert!(model.eq18_rel_max < 1e-10);
-    assert!(input.eq18_rel_max > 1e-2, "delayed q̈ cannot realise eq. 18 exactly");
+    assert!(
+        input.eq18_rel_max > 1e-2,
+        "delayed q̈ cannot realise eq. 18 exactly"
+    );
     assert!(input.vp_y_dev_max > 10.0 * model.vp_y_dev_max && input.vp_y_dev_max < 1e-2);
     assert!(f400.vp_y_dev_max > input.vp_y_dev_max && f400.vp_y_dev_max < 0.05);
     assert!(!f100.stable, "100 Hz filtering: the predicted instability");
@@ -139,7 +201,14 @@ fn acceleration_source_effect_on_section5() {
 }
 
 /// Numerically integrated target response M ẍ + B ẋ + K x = F(t) (diagonal, per axis), fine RK4.
-fn target_response(m: f64, b: f64, k: f64, force: &dyn Fn(f64) -> f64, t_end: f64, dt: f64) -> Vec<f64> {
+fn target_response(
+    m: f64,
+    b: f64,
+    k: f64,
+    force: &dyn Fn(f64) -> f64,
+    t_end: f64,
+    dt: f64,
+) -> Vec<f64> {
     let sub = 20;
     let h = dt / sub as f64;
     let (mut x, mut v, mut t) = (0.0f64, 0.0f64, 0.0f64);
@@ -148,8 +217,14 @@ fn target_response(m: f64, b: f64, k: f64, force: &dyn Fn(f64) -> f64, t_end: f6
     while t < t_end - 1e-12 {
         for _ in 0..sub {
             let (k1x, k1v) = (v, acc(t, x, v));
-            let (k2x, k2v) = (v + 0.5 * h * k1v, acc(t + 0.5 * h, x + 0.5 * h * k1x, v + 0.5 * h * k1v));
-            let (k3x, k3v) = (v + 0.5 * h * k2v, acc(t + 0.5 * h, x + 0.5 * h * k2x, v + 0.5 * h * k2v));
+            let (k2x, k2v) = (
+                v + 0.5 * h * k1v,
+                acc(t + 0.5 * h, x + 0.5 * h * k1x, v + 0.5 * h * k1v),
+            );
+            let (k3x, k3v) = (
+                v + 0.5 * h * k2v,
+                acc(t + 0.5 * h, x + 0.5 * h * k2x, v + 0.5 * h * k2v),
+            );
             let (k4x, k4v) = (v + h * k3v, acc(t + h, x + h * k3x, v + h * k3v));
             x += h / 6.0 * (k1x + 2.0 * k2x + 2.0 * k3x + k4x);
             v += h / 6.0 * (k1v + 2.0 * k2v + 2.0 * k3v + k4v);
@@ -206,11 +281,16 @@ fn constant_end_effector_force_follows_eq2() {
             virtual_forces: vec![[0.0; 3]],
         };
         let recs = sim.run(steps, &loads, &mut no_inputs());
-        let tgt: Vec<Vec<f64>> =
-            (0..2).map(|a| target_response(me, be, ke, &|_t| f[a], steps as f64 * 1e-3, 1e-3)).collect();
+        let tgt: Vec<Vec<f64>> = (0..2)
+            .map(|a| target_response(me, be, ke, &|_t| f[a], steps as f64 * 1e-3, 1e-3))
+            .collect();
         let (rel, peak) = compare(&recs, &tgt);
-        let eq2 = max_of(recs.iter().map(|r| r.eq2_residual)) / max_of(recs.iter().map(|r| r.eq2_scale));
-        let y3 = max_of(recs.iter().map(|r| (r.vp_pos[0].y - recs[0].vp_pos[0].y).abs()));
+        let eq2 =
+            max_of(recs.iter().map(|r| r.eq2_residual)) / max_of(recs.iter().map(|r| r.eq2_scale));
+        let y3 = max_of(
+            recs.iter()
+                .map(|r| (r.vp_pos[0].y - recs[0].vp_pos[0].y).abs()),
+        );
         eprintln!(
             "cartesian {mode:?}: peak deviation {peak:.4} m, max error vs eq. 2 {:.2} % of peak, eq. 2 residual rel {eq2:.1e}, joint-3 y excursion {y3:.2e} m",
             rel * 100.0
@@ -236,7 +316,10 @@ fn constant_end_effector_force_follows_eq2() {
             // F_cart = J_pᵀ F_polar
             let fx = -dy / r2 * fp[0] + dx / r * fp[1];
             let fy = dx / r2 * fp[0] + dy / r * fp[1];
-            Loads { ee_wrench: [fx, fy, 0.0, 0.0, 0.0, 0.0], virtual_forces: vec![[0.0; 3]] }
+            Loads {
+                ee_wrench: [fx, fy, 0.0, 0.0, 0.0, 0.0],
+                virtual_forces: vec![[0.0; 3]],
+            }
         };
         let recs = sim.run(steps, &loads, &mut no_inputs());
         let imp = sim.ctrl.end_effector_impedance().clone();
@@ -258,7 +341,8 @@ fn constant_end_effector_force_follows_eq2() {
             let (r, _) = compare_axis(&recs, &tgt[a], a);
             rels[a] = r;
         }
-        let eq2 = max_of(recs.iter().map(|r| r.eq2_residual)) / max_of(recs.iter().map(|r| r.eq2_scale));
+        let eq2 =
+            max_of(recs.iter().map(|r| r.eq2_residual)) / max_of(recs.iter().map(|r| r.eq2_scale));
         eprintln!(
             "polar {mode:?}: max error vs eq. 2: φ {:.2} %, r {:.2} % of peak (peaks {:.4} rad, {:.4} m); eq. 2 residual rel {eq2:.1e}",
             rels[0] * 100.0,
@@ -271,12 +355,19 @@ fn constant_end_effector_force_follows_eq2() {
     }
 }
 
-fn plant_positions(plant: &mut Plant, q: &DVector<f64>) -> (tandem::dynamics::Vec3, Vec<tandem::dynamics::Vec3>) {
+fn plant_positions(
+    plant: &mut Plant,
+    q: &DVector<f64>,
+) -> (tandem::dynamics::Vec3, Vec<tandem::dynamics::Vec3>) {
     plant.positions(q)
 }
 
 fn compare_axis(recs: &[Record], tgt: &[f64], a: usize) -> (f64, f64) {
-    let err = max_of(recs.iter().enumerate().map(|(i, r)| (r.dx[a] - tgt[i]).abs()));
+    let err = max_of(
+        recs.iter()
+            .enumerate()
+            .map(|(i, r)| (r.dx[a] - tgt[i]).abs()),
+    );
     let peak = max_of(tgt.iter().map(|x| x.abs()));
     (err / peak, peak)
 }

@@ -16,7 +16,8 @@ pub fn repo() -> PathBuf {
 /// A shipped configuration with the disturbance observer off: these tests measure the law itself
 /// (eq. 2 exact on the model's plant), which d̂ of the sampling error would blur.
 pub fn config(name: &str) -> MultiPointConfig {
-    let mut cfg = MultiPointConfig::from_file(&repo().join("configs").join(name)).expect("config parses");
+    let mut cfg =
+        MultiPointConfig::from_file(&repo().join("configs").join(name)).expect("config parses");
     cfg.observer.bandwidth = 0.0;
     cfg
 }
@@ -46,10 +47,21 @@ impl Plant {
     pub fn new(ctrl: &MultiPointController) -> Plant {
         let cfg = ctrl.config();
         let model = ctrl.model().clone();
-        let f = |name: &str, o: [f64; 3]| (model.frame_id(name).unwrap(), Vec3::new(o[0], o[1], o[2]));
+        let f =
+            |name: &str, o: [f64; 3]| (model.frame_id(name).unwrap(), Vec3::new(o[0], o[1], o[2]));
         let ee = f(&cfg.end_effector.frame, cfg.end_effector.offset);
-        let points = cfg.virtual_points.iter().map(|v| f(&v.frame, v.offset)).collect();
-        Plant { data: Data::new(&model), j6: DMatrix::zeros(6, model.nv), model, ee, points }
+        let points = cfg
+            .virtual_points
+            .iter()
+            .map(|v| f(&v.frame, v.offset))
+            .collect();
+        Plant {
+            data: Data::new(&model),
+            j6: DMatrix::zeros(6, model.nv),
+            model,
+            ee,
+            points,
+        }
     }
 
     /// World position of a frame point (after forward kinematics).
@@ -62,7 +74,11 @@ impl Plant {
     pub fn positions(&mut self, q: &DVector<f64>) -> (Vec3, Vec<Vec3>) {
         forward_kinematics(&self.model, &mut self.data, q.as_slice());
         let e = self.point(self.ee.0, &self.ee.1).1;
-        let v = self.points.iter().map(|(f, o)| self.point(*f, o).1).collect();
+        let v = self
+            .points
+            .iter()
+            .map(|(f, o)| self.point(*f, o).1)
+            .collect();
         (e, v)
     }
 
@@ -97,9 +113,15 @@ impl Plant {
         loads: &dyn Fn(&DVector<f64>) -> Loads,
     ) -> DVector<f64> {
         let total = tau + self.load_torque(q, &loads(q));
-        forward_dynamics(&self.model, &mut self.data, q.as_slice(), dq.as_slice(), total.as_slice())
-            .expect("M positive definite")
-            .clone()
+        forward_dynamics(
+            &self.model,
+            &mut self.data,
+            q.as_slice(),
+            dq.as_slice(),
+            total.as_slice(),
+        )
+        .expect("M positive definite")
+        .clone()
     }
 
     /// One RK4 step of length dt with τ held.
@@ -224,7 +246,11 @@ impl Sim {
         let ee = self.ctrl.end_effector_impedance();
         let dxdd = &tm.jacobian * ddq + &tm.jdot_qdot - &tm.ddx_d;
         let dxd = &tm.x_dot - &tm.dx_d;
-        let (a, b, c) = (&ee.inertia * &dxdd, &ee.damping * &dxd, &ee.stiffness * &self.out.dx);
+        let (a, b, c) = (
+            &ee.inertia * &dxdd,
+            &ee.damping * &dxd,
+            &ee.stiffness * &self.out.dx,
+        );
         let eq2 = &a + &b + &c - &tm.f_task;
         let eq2_scale = a.norm() + b.norm() + c.norm() + tm.f_task.norm();
         // eq. 14 on the virtual rows
@@ -237,9 +263,13 @@ impl Sim {
             for (k, vp) in self.ctrl.virtual_points().iter().enumerate() {
                 let imp = self.ctrl.virtual_impedance(k).unwrap();
                 let rows = vp.row..vp.row + vp.rows;
-                let sl = |v: &DVector<f64>| DVector::from_iterator(vp.rows, rows.clone().map(|r| v[r]));
-                let (a, b, c) =
-                    (&imp.inertia * sl(&dxvdd), &imp.damping * sl(&dxvd), &imp.stiffness * sl(&self.out.dx_v));
+                let sl =
+                    |v: &DVector<f64>| DVector::from_iterator(vp.rows, rows.clone().map(|r| v[r]));
+                let (a, b, c) = (
+                    &imp.inertia * sl(&dxvdd),
+                    &imp.damping * sl(&dxvd),
+                    &imp.stiffness * sl(&self.out.dx_v),
+                );
                 let r = &a + &b + &c - sl(&tm.f_v);
                 eq14_scale += a.norm() + b.norm() + c.norm() + sl(&tm.f_v).norm();
                 for (i, row) in rows.enumerate() {
@@ -298,7 +328,10 @@ impl Sim {
 }
 
 pub fn no_loads(n_points: usize) -> impl Fn(&DVector<f64>) -> Loads {
-    move |_q: &DVector<f64>| Loads { ee_wrench: [0.0; 6], virtual_forces: vec![[0.0; 3]; n_points] }
+    move |_q: &DVector<f64>| Loads {
+        ee_wrench: [0.0; 6],
+        virtual_forces: vec![[0.0; 3]; n_points],
+    }
 }
 
 pub fn no_inputs() -> impl FnMut(f64, &mut Inputs) {
@@ -371,7 +404,14 @@ virtual_points = {{ kind = "hold" }}
 }
 
 /// A `[[virtual_points]]` table with diagonal impedances in the planar directions x, y.
-pub fn planar_point(name: &str, frame: &str, offset: [f64; 3], mv: f64, bv: f64, kv: f64) -> String {
+pub fn planar_point(
+    name: &str,
+    frame: &str,
+    offset: [f64; 3],
+    mv: f64,
+    bv: f64,
+    kv: f64,
+) -> String {
     format!(
         r#"[[virtual_points]]
 name = "{name}"

@@ -31,7 +31,12 @@ fn rel(a: &DVector<f64>, b: &DVector<f64>) -> f64 {
 
 /// Steps `fast` and `reference` on the same inputs and checks every output and the terms the
 /// fast paths produce.
-fn compare_step(fast: &mut MultiPointController, reference: &mut MultiPointController, inp: &Inputs, seen: &mut Seen) {
+fn compare_step(
+    fast: &mut MultiPointController,
+    reference: &mut MultiPointController,
+    inp: &Inputs,
+    seen: &mut Seen,
+) {
     let (mut of, mut or) = (Outputs::new(fast), Outputs::new(reference));
     fast.step(inp, &mut of);
     reference.step(inp, &mut or);
@@ -39,10 +44,22 @@ fn compare_step(fast: &mut MultiPointController, reference: &mut MultiPointContr
     assert_eq!(of.fault, or.fault, "step {k}");
     assert_eq!(of.fault, FaultCode::None, "step {k}");
     assert_eq!(of.rank_class, or.rank_class, "step {k}");
-    assert_eq!((of.jc_rank, of.jc_rows), (or.jc_rank, or.jc_rows), "step {k}");
-    assert_eq!(of.near_singular, or.near_singular, "step {k}: measure {}", or.singularity_measure);
+    assert_eq!(
+        (of.jc_rank, of.jc_rows),
+        (or.jc_rank, or.jc_rows),
+        "step {k}"
+    );
+    assert_eq!(
+        of.near_singular, or.near_singular,
+        "step {k}: measure {}",
+        or.singularity_measure
+    );
     assert_eq!(of.saturated, or.saturated, "step {k}");
-    assert_eq!(of.events.iter().collect::<Vec<_>>().len(), or.events.len(), "step {k}");
+    assert_eq!(
+        of.events.iter().collect::<Vec<_>>().len(),
+        or.events.len(),
+        "step {k}"
+    );
     let ds = (of.singularity_measure - or.singularity_measure).abs();
     assert!(
         ds <= 1e-12 * (1.0 + or.singularity_measure),
@@ -51,8 +68,17 @@ fn compare_step(fast: &mut MultiPointController, reference: &mut MultiPointContr
         or.singularity_measure
     );
     let d_tau = rel(&of.tau, &or.tau);
-    assert!(d_tau < 1e-9, "step {k}: τ {} vs {} (rel {d_tau:.1e})", of.tau, or.tau);
-    for (a, b, what) in [(&of.dx, &or.dx, "dx"), (&of.x_v, &or.x_v, "x_v"), (&of.dx_v, &or.dx_v, "dx_v")] {
+    assert!(
+        d_tau < 1e-9,
+        "step {k}: τ {} vs {} (rel {d_tau:.1e})",
+        of.tau,
+        or.tau
+    );
+    for (a, b, what) in [
+        (&of.dx, &or.dx, "dx"),
+        (&of.x_v, &or.x_v, "x_v"),
+        (&of.dx_v, &or.dx_v, "dx_v"),
+    ] {
         assert!(rel(a, b) < 1e-12, "step {k}: {what}");
     }
     let (tf, tr) = (fast.terms(), reference.terms());
@@ -64,13 +90,22 @@ fn compare_step(fast: &mut MultiPointController, reference: &mut MultiPointContr
     // singular values of J_c (warm-started sweeps against cold ones)
     let smax = tr.jc_singular_values.amax();
     let dsv = (&tf.jc_singular_values - &tr.jc_singular_values).amax();
-    assert!(dsv <= 1e-13 * smax, "step {k}: σ(J_c) {} vs {}", tf.jc_singular_values, tr.jc_singular_values);
+    assert!(
+        dsv <= 1e-13 * smax,
+        "step {k}: σ(J_c) {} vs {}",
+        tf.jc_singular_values,
+        tr.jc_singular_values
+    );
     // H's eigenvalues: the fast path lists them decreasing, Jacobi in its own order
     let mut nu_ref: Vec<f64> = tr.null_inertia_ratios.iter().copied().collect();
     nu_ref.sort_by(|a, b| b.total_cmp(a));
     let scale = 1.0 + nu_ref[0].abs();
     for (a, b) in tf.null_inertia_ratios.iter().zip(&nu_ref) {
-        assert!((a - b).abs() < 1e-12 * scale, "step {k}: ν {} vs {nu_ref:?}", tf.null_inertia_ratios);
+        assert!(
+            (a - b).abs() < 1e-12 * scale,
+            "step {k}: ν {} vs {nu_ref:?}",
+            tf.null_inertia_ratios
+        );
     }
     seen.steps += 1;
     if !seen.classes.contains(&or.rank_class) {
@@ -99,7 +134,12 @@ fn pair(cfg: &MultiPointConfig) -> (MultiPointController, MultiPointController) 
 }
 
 /// Closed loop driven by the reference controller's torque; the fast one sees the same inputs.
-fn closed_loop(cfg: &MultiPointConfig, q0: &[f64], steps: usize, loads: &dyn Fn(&DVector<f64>) -> Loads) -> Seen {
+fn closed_loop(
+    cfg: &MultiPointConfig,
+    q0: &[f64],
+    steps: usize,
+    loads: &dyn Fn(&DVector<f64>) -> Loads,
+) -> Seen {
     let mut sim = Sim::new(cfg, q0);
     sim.ctrl.use_reference_kernels(true);
     let (mut fast, mut reference) = pair(cfg);
@@ -136,8 +176,20 @@ fn sweep(cfg: &MultiPointConfig, qa: &[f64], qb: &[f64], steps: usize) -> Seen {
 }
 
 fn planar6(points: &[(&str, &str, [f64; 3])], extra: &str) -> MultiPointConfig {
-    let tables: Vec<String> = points.iter().map(|(n, f, o)| planar_point(n, f, *o, 0.3, 6.0, 60.0)).collect();
-    cartesian_config("models/planar6.urdf", "tip", "\"x\", \"y\"", 1.0, 10.0, 100.0, &tables, extra)
+    let tables: Vec<String> = points
+        .iter()
+        .map(|(n, f, o)| planar_point(n, f, *o, 0.3, 6.0, 60.0))
+        .collect();
+    cartesian_config(
+        "models/planar6.urdf",
+        "tip",
+        "\"x\", \"y\"",
+        1.0,
+        10.0,
+        100.0,
+        &tables,
+        extra,
+    )
 }
 
 /// The paper's arm on its circle (closed loop, model source), as in the benchmark.
@@ -145,7 +197,10 @@ fn planar6(points: &[(&str, &str, [f64; 3])], extra: &str) -> MultiPointConfig {
 fn fast_paths_match_reference_on_the_paper_circle() {
     let cfg = config("MultiPointImpedance.toml");
     let q0 = cfg.initial_posture.clone().unwrap();
-    assert!(controller(&cfg).uses_fixed_size_law(), "the paper's sizes (3, 2, 1 active row) have the fixed-size law");
+    assert!(
+        controller(&cfg).uses_fixed_size_law(),
+        "the paper's sizes (3, 2, 1 active row) have the fixed-size law"
+    );
     let seen = closed_loop(&cfg, &q0, 2000, &no_loads(1));
     eprintln!("paper circle: {seen:?}");
     assert_eq!(seen.steps, 2000);
@@ -157,9 +212,16 @@ fn fast_paths_match_reference_in_the_fig3_cases() {
     let q0 = [0.4, 0.5, -0.4, 0.6, -0.5, 0.4];
     let cases: [(Vec<(&str, &str, [f64; 3])>, RankClass); 4] = [
         (vec![("j3", "link3", [0.0; 3])], RankClass::Redundant),
-        (vec![("j3", "link3", [0.0; 3]), ("j5", "link5", [0.0; 3])], RankClass::NonSingular),
         (
-            vec![("j2", "link2", [0.0; 3]), ("j4", "link4", [0.0; 3]), ("j5", "link5", [0.0; 3])],
+            vec![("j3", "link3", [0.0; 3]), ("j5", "link5", [0.0; 3])],
+            RankClass::NonSingular,
+        ),
+        (
+            vec![
+                ("j2", "link2", [0.0; 3]),
+                ("j4", "link4", [0.0; 3]),
+                ("j5", "link5", [0.0; 3]),
+            ],
             RankClass::OverConstrained,
         ),
         (vec![("p6", "link6", [0.15, 0.0, 0.0])], RankClass::Singular),
@@ -169,9 +231,17 @@ fn fast_paths_match_reference_in_the_fig3_cases() {
         let loads = move |_q: &DVector<f64>| {
             let mut v = vec![[0.0; 3]; n];
             v[0] = [1.0, -0.6, 0.0];
-            Loads { ee_wrench: [0.5, 0.3, 0.0, 0.0, 0.0, 0.0], virtual_forces: v }
+            Loads {
+                ee_wrench: [0.5, 0.3, 0.0, 0.0, 0.0, 0.0],
+                virtual_forces: v,
+            }
         };
-        let seen = closed_loop(&planar6(&points, "null_space_damping = 0.3"), &q0, 400, &loads);
+        let seen = closed_loop(
+            &planar6(&points, "null_space_damping = 0.3"),
+            &q0,
+            400,
+            &loads,
+        );
         eprintln!("{class:?}: {seen:?}");
         assert_eq!(seen.classes, vec![class]);
     }
@@ -183,12 +253,24 @@ fn fast_paths_match_reference_in_the_fig3_cases() {
 fn fast_paths_match_reference_through_singular_postures() {
     // planar6, a joint-4 point: q5 = q6 = 0 half-way
     let cfg = planar6(&[("j4", "link4", [0.0; 3])], "null_space_damping = 0.3");
-    let seen = sweep(&cfg, &[0.4, 0.5, -0.4, 0.0, -0.3, 0.3], &[0.4, 0.5, -0.4, 0.0, 0.3, -0.3], 1001);
+    let seen = sweep(
+        &cfg,
+        &[0.4, 0.5, -0.4, 0.0, -0.3, 0.3],
+        &[0.4, 0.5, -0.4, 0.0, 0.3, -0.3],
+        1001,
+    );
     eprintln!("planar6 aligned links: {seen:?}");
-    assert!(seen.classes.contains(&RankClass::Singular) && seen.classes.contains(&RankClass::Redundant));
+    assert!(
+        seen.classes.contains(&RankClass::Singular) && seen.classes.contains(&RankClass::Redundant)
+    );
     // planar6 stretched (all joints 0 half-way): J itself singular
     let cfg = planar6(&[("j3", "link3", [0.0; 3]), ("j5", "link5", [0.0; 3])], "");
-    let seen = sweep(&cfg, &[0.3, -0.3, 0.2, -0.2, 0.3, -0.3], &[-0.3, 0.3, -0.2, 0.2, -0.3, 0.3], 1001);
+    let seen = sweep(
+        &cfg,
+        &[0.3, -0.3, 0.2, -0.2, 0.3, -0.3],
+        &[-0.3, 0.3, -0.2, 0.2, -0.3, 0.3],
+        1001,
+    );
     eprintln!("planar6 stretched: {seen:?}");
     assert!(seen.near > 0 && seen.far > 0, "{seen:?}");
     // the paper's arm stretched out (q2 = q3 = 0 half-way), polar task
@@ -200,7 +282,12 @@ fn fast_paths_match_reference_through_singular_postures() {
     assert!(seen.sv_ratio_low > 0 && seen.sv_ratio_high > 0, "{seen:?}");
     // the iiwa14 pose task through the straight arm (q2 = q4 = q6 = 0 half-way)
     let cfg = config("MultiPointImpedance_iiwa14.toml");
-    let seen = sweep(&cfg, &[0.2, 0.4, -0.1, -0.5, 0.2, 0.4, 0.1], &[0.3, -0.4, 0.1, 0.5, -0.2, -0.4, 0.2], 1001);
+    let seen = sweep(
+        &cfg,
+        &[0.2, 0.4, -0.1, -0.5, 0.2, 0.4, 0.1],
+        &[0.3, -0.4, 0.1, 0.5, -0.2, -0.4, 0.2],
+        1001,
+    );
     eprintln!("iiwa14 straight: {seen:?}");
     assert!(seen.near > 0 && seen.far > 0, "{seen:?}");
     // the iiwa14 with a position task (redundant: three uncovered null directions, damped)
@@ -214,10 +301,19 @@ fn fast_paths_match_reference_through_singular_postures() {
     };
     cfg.end_effector_impedance = ImpedanceConfig {
         inertia: MatrixSpec::Diagonal { diag: vec![2.0; 3] },
-        damping: MatrixSpec::Diagonal { diag: vec![60.0; 3] },
-        stiffness: MatrixSpec::Diagonal { diag: vec![600.0; 3] },
+        damping: MatrixSpec::Diagonal {
+            diag: vec![60.0; 3],
+        },
+        stiffness: MatrixSpec::Diagonal {
+            diag: vec![600.0; 3],
+        },
     };
-    let seen = sweep(&cfg, &[0.2, 0.4, -0.1, -0.5, 0.2, 0.4, 0.1], &[0.3, -0.4, 0.1, 0.5, -0.2, -0.4, 0.2], 1001);
+    let seen = sweep(
+        &cfg,
+        &[0.2, 0.4, -0.1, -0.5, 0.2, 0.4, 0.1],
+        &[0.3, -0.4, 0.1, 0.5, -0.2, -0.4, 0.2],
+        1001,
+    );
     eprintln!("iiwa14 position task: {seen:?}");
     assert!(seen.classes.contains(&RankClass::Redundant));
 }
@@ -226,7 +322,10 @@ fn fast_paths_match_reference_through_singular_postures() {
 #[test]
 fn fast_paths_match_reference_on_the_iiwa14_hold() {
     let cfg = config("MultiPointImpedance_iiwa14.toml");
-    assert!(controller(&cfg).uses_fixed_size_law(), "the iiwa14 sizes (7, 6, 1) have the fixed-size law");
+    assert!(
+        controller(&cfg).uses_fixed_size_law(),
+        "the iiwa14 sizes (7, 6, 1) have the fixed-size law"
+    );
     let q0 = cfg.initial_posture.clone().unwrap();
     // pushes at the flange and the elbow keep it moving (without them it rests at g(q))
     let loads = |q: &DVector<f64>| Loads {
@@ -235,7 +334,10 @@ fn fast_paths_match_reference_on_the_iiwa14_hold() {
     };
     let seen = closed_loop(&cfg, &q0, 1000, &loads);
     eprintln!("iiwa14 hold: {seen:?}");
-    assert!(seen.max_tau_rel > 0.0, "the two paths are different computations");
+    assert!(
+        seen.max_tau_rel > 0.0,
+        "the two paths are different computations"
+    );
     assert_eq!(seen.classes, vec![RankClass::NonSingular]);
 }
 
@@ -283,7 +385,10 @@ fn fast_paths_match_reference_after_impedance_changes() {
     }
     eprintln!("impedance changes: {seen:?}");
     assert!(seen.near > 0 && seen.far > 0, "{seen:?}");
-    assert!(seen.classes.contains(&RankClass::OverConstrained), "{seen:?}");
+    assert!(
+        seen.classes.contains(&RankClass::OverConstrained),
+        "{seen:?}"
+    );
 }
 
 /// The stack-array pipeline's input-trajectory branches (end effector and virtual rows from the
@@ -330,7 +435,10 @@ fn fast_paths_match_reference_with_input_trajectories() {
     }
     eprintln!("input trajectories: {seen:?}");
     assert!(seen.near > 0 && seen.far > 0, "{seen:?}");
-    assert!(seen.max_tau_rel > 0.0, "the two paths are different computations (no saturation)");
+    assert!(
+        seen.max_tau_rel > 0.0,
+        "the two paths are different computations (no saturation)"
+    );
 }
 
 /// Faults on the pipeline's configuration: bad inputs mid-run give the same fault, message,

@@ -9,8 +9,20 @@ use tandem::control::multi_point::*;
 const Q0: [f64; 6] = [0.4, 0.5, -0.4, 0.6, -0.5, 0.4];
 
 fn case(points: &[(&str, &str, [f64; 3])]) -> MultiPointConfig {
-    let tables: Vec<String> = points.iter().map(|(n, f, o)| planar_point(n, f, *o, 0.3, 6.0, 60.0)).collect();
-    cartesian_config("models/planar6.urdf", "tip", "\"x\", \"y\"", 1.0, 10.0, 100.0, &tables, "")
+    let tables: Vec<String> = points
+        .iter()
+        .map(|(n, f, o)| planar_point(n, f, *o, 0.3, 6.0, 60.0))
+        .collect();
+    cartesian_config(
+        "models/planar6.urdf",
+        "tip",
+        "\"x\", \"y\"",
+        1.0,
+        10.0,
+        100.0,
+        &tables,
+        "",
+    )
 }
 
 struct CaseResult {
@@ -28,7 +40,10 @@ fn run_case(cfg: &MultiPointConfig, n_points: usize) -> CaseResult {
     let loads = move |_q: &DVector<f64>| {
         let mut v = vec![[0.0; 3]; n_points];
         v[0] = [1.0, -0.6, 0.0];
-        Loads { ee_wrench: [0.5, 0.3, 0.0, 0.0, 0.0, 0.0], virtual_forces: v }
+        Loads {
+            ee_wrench: [0.5, 0.3, 0.0, 0.0, 0.0, 0.0],
+            virtual_forces: v,
+        }
     };
     let recs = sim.run(600, &loads, &mut no_inputs());
     let mut classes = vec![];
@@ -55,14 +70,22 @@ fn run_case(cfg: &MultiPointConfig, n_points: usize) -> CaseResult {
         eq14: rel(&|r| (r.eq14_residual, r.eq14_scale)),
         eq18: rel(&|r| (r.eq18_residual, r.eq18_scale)),
         theorem1_full_column_rank: full,
-        stable: recs.iter().all(|r| !r.saturated && r.fault == FaultCode::None) && sim.dq.amax() < 1.0,
+        stable: recs
+            .iter()
+            .all(|r| !r.saturated && r.fault == FaultCode::None)
+            && sim.dq.amax() < 1.0,
     }
 }
 
 #[test]
 fn fig3_four_cases() {
     let cases: [(&str, Vec<(&str, &str, [f64; 3])>, RankClass, bool); 4] = [
-        ("(a) redundant: joint 3", vec![("j3", "link3", [0.0; 3])], RankClass::Redundant, true),
+        (
+            "(a) redundant: joint 3",
+            vec![("j3", "link3", [0.0; 3])],
+            RankClass::Redundant,
+            true,
+        ),
         (
             "(b) non-singular: joints 3, 5",
             vec![("j3", "link3", [0.0; 3]), ("j5", "link5", [0.0; 3])],
@@ -71,7 +94,11 @@ fn fig3_four_cases() {
         ),
         (
             "(c) over-constrained: joints 2, 4, 5",
-            vec![("j2", "link2", [0.0; 3]), ("j4", "link4", [0.0; 3]), ("j5", "link5", [0.0; 3])],
+            vec![
+                ("j2", "link2", [0.0; 3]),
+                ("j4", "link4", [0.0; 3]),
+                ("j5", "link5", [0.0; 3]),
+            ],
             RankClass::OverConstrained,
             false,
         ),
@@ -97,9 +124,17 @@ fn fig3_four_cases() {
         // Theorem 1: full column rank of N J_vᵀ iff J_c full row rank
         assert_eq!(r.theorem1_full_column_rank, exact, "{name}");
         if exact {
-            assert!(r.eq14 < 1e-9, "{name}: virtual impedance should be exact, residual {}", r.eq14);
+            assert!(
+                r.eq14 < 1e-9,
+                "{name}: virtual impedance should be exact, residual {}",
+                r.eq14
+            );
         } else {
-            assert!(r.eq14 > 1e-3, "{name}: virtual impedance cannot be exact, residual {}", r.eq14);
+            assert!(
+                r.eq14 > 1e-3,
+                "{name}: virtual impedance cannot be exact, residual {}",
+                r.eq14
+            );
         }
     }
 }
@@ -115,26 +150,53 @@ fn rank_class_changes_are_reported() {
     let mut out = Outputs::new(&ctrl);
     inp.q.copy_from_slice(&Q0);
     let mut seen = vec![];
-    let step = |ctrl: &mut MultiPointController, inp: &Inputs, out: &mut Outputs, seen: &mut Vec<ControllerEvent>| {
+    let step = |ctrl: &mut MultiPointController,
+                inp: &Inputs,
+                out: &mut Outputs,
+                seen: &mut Vec<ControllerEvent>| {
         ctrl.step(inp, out);
         seen.extend(out.events.iter().copied());
         out.rank_class
     };
-    assert_eq!(step(&mut ctrl, &inp, &mut out, &mut seen), RankClass::NonSingular);
-    assert_eq!(step(&mut ctrl, &inp, &mut out, &mut seen), RankClass::NonSingular);
+    assert_eq!(
+        step(&mut ctrl, &inp, &mut out, &mut seen),
+        RankClass::NonSingular
+    );
+    assert_eq!(
+        step(&mut ctrl, &inp, &mut out, &mut seen),
+        RankClass::NonSingular
+    );
     let old = ctrl.virtual_impedance(1).unwrap().clone();
-    let zero =
-        Impedance { inertia: DMatrix::zeros(2, 2), damping: DMatrix::zeros(2, 2), stiffness: DMatrix::zeros(2, 2) };
+    let zero = Impedance {
+        inertia: DMatrix::zeros(2, 2),
+        damping: DMatrix::zeros(2, 2),
+        stiffness: DMatrix::zeros(2, 2),
+    };
     ctrl.set_virtual_impedance(1, &zero).unwrap();
-    assert_eq!(step(&mut ctrl, &inp, &mut out, &mut seen), RankClass::Redundant);
-    assert_eq!(step(&mut ctrl, &inp, &mut out, &mut seen), RankClass::Redundant);
+    assert_eq!(
+        step(&mut ctrl, &inp, &mut out, &mut seen),
+        RankClass::Redundant
+    );
+    assert_eq!(
+        step(&mut ctrl, &inp, &mut out, &mut seen),
+        RankClass::Redundant
+    );
     ctrl.set_virtual_impedance(1, &old).unwrap();
-    assert_eq!(step(&mut ctrl, &inp, &mut out, &mut seen), RankClass::NonSingular);
+    assert_eq!(
+        step(&mut ctrl, &inp, &mut out, &mut seen),
+        RankClass::NonSingular
+    );
     assert_eq!(
         seen,
         vec![
-            ControllerEvent::RankClassChanged { from: RankClass::NonSingular, to: RankClass::Redundant },
-            ControllerEvent::RankClassChanged { from: RankClass::Redundant, to: RankClass::NonSingular },
+            ControllerEvent::RankClassChanged {
+                from: RankClass::NonSingular,
+                to: RankClass::Redundant
+            },
+            ControllerEvent::RankClassChanged {
+                from: RankClass::Redundant,
+                to: RankClass::NonSingular
+            },
         ]
     );
     // links 4, 5, 6 aligned (q5 = q6 = 0): the tip's velocity along that line equals joint 4's, so the rows of a
@@ -157,9 +219,9 @@ fn rank_class_changes_are_reported() {
     inp.q.copy_from_slice(&[0.4, 0.5, -0.4, 0.0, 0.3, 0.0]);
     ctrl.step(&inp, &mut out);
     assert_eq!(out.rank_class, RankClass::Redundant);
-    assert!(
-        out.events
-            .iter()
-            .any(|e| *e == ControllerEvent::RankClassChanged { from: RankClass::Singular, to: RankClass::Redundant })
-    );
+    assert!(out.events.iter().any(|e| *e
+        == ControllerEvent::RankClassChanged {
+            from: RankClass::Singular,
+            to: RankClass::Redundant
+        }));
 }

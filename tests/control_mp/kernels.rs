@@ -31,7 +31,9 @@ fn symmetric_cases(rng: &mut Rng) -> Vec<DMatrix<f64>> {
                     let d = DMatrix::from_diagonal(&DVector::from_fn(n, |i, _| (1 + i / 2) as f64));
                     &q * d * q.transpose()
                 }
-                _ => DMatrix::from_diagonal(&DVector::from_fn(n, |i, _| if i % 2 == 0 { 1e-9 } else { 3.0 })),
+                _ => DMatrix::from_diagonal(&DVector::from_fn(n, |i, _| {
+                    if i % 2 == 0 { 1e-9 } else { 3.0 }
+                })),
             });
         }
     }
@@ -55,9 +57,15 @@ fn eigen_kernels_match_nalgebra() {
         assert!(resid <= 1e-13 * scale, "Jacobi n={n}: |AV − VΛ| {resid}");
         // eigenvalues only
         let (mut w, mut e, mut off) = (a.clone(), DVector::zeros(n), DVector::zeros(n));
-        assert!(symmetric_eigenvalues(&mut w, n, &mut e, &mut off), "QL converges, n={n}");
+        assert!(
+            symmetric_eigenvalues(&mut w, n, &mut e, &mut off),
+            "QL converges, n={n}"
+        );
         for (x, y) in sorted(e.iter().copied()).iter().zip(&reference) {
-            assert!((x - y).abs() <= 1e-13 * scale, "eigenvalues n={n}: {x} vs {y}\n{a}");
+            assert!(
+                (x - y).abs() <= 1e-13 * scale,
+                "eigenvalues n={n}: {x} vs {y}\n{a}"
+            );
         }
     }
 }
@@ -128,7 +136,9 @@ fn warm_singular_values_match_nalgebra() {
         let starts = [
             DMatrix::identity(big, big),
             {
-                let q = DMatrix::from_fn(k, k, |_, _| rng.uniform(-1.0, 1.0)).qr().q();
+                let q = DMatrix::from_fn(k, k, |_, _| rng.uniform(-1.0, 1.0))
+                    .qr()
+                    .q();
                 let mut v = DMatrix::identity(big, big);
                 v.view_mut((0, 0), (k, k)).copy_from(&q);
                 v
@@ -146,7 +156,10 @@ fn warm_singular_values_match_nalgebra() {
                     let r0 = a.row(0).into_owned();
                     a.row_mut(1).copy_from(&r0);
                 }
-                assert_eq!(singular_values_warm(&a, rows, cols, &mut w, &mut v, &mut sv), k);
+                assert_eq!(
+                    singular_values_warm(&a, rows, cols, &mut w, &mut v, &mut sv),
+                    k
+                );
                 let reference = sorted(a.clone().svd(false, false).singular_values.iter().copied());
                 for i in 0..k {
                     assert!(

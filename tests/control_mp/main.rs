@@ -1,6 +1,11 @@
 //! Integration tests of the multi-point impedance controller (src/control/multi_point).
 
-#![allow(clippy::needless_range_loop, clippy::too_many_arguments, clippy::type_complexity, clippy::useless_format)]
+#![allow(
+    clippy::needless_range_loop,
+    clippy::too_many_arguments,
+    clippy::type_complexity,
+    clippy::useless_format
+)]
 
 mod alloc;
 mod common;
@@ -8,8 +13,8 @@ mod common;
 mod allocation;
 mod closed_loop;
 mod fast_paths;
-mod kernels;
 mod fig3;
+mod kernels;
 mod projector;
 mod robustness;
 mod spatial;

@@ -43,9 +43,20 @@ fn randomise(ctrl: &MultiPointController, rng: &mut Rng, inp: &mut Inputs) {
         inp.ee_wrench[k] = rng.uniform(-5.0, 5.0);
     }
     for f in inp.virtual_forces.iter_mut() {
-        *f = [rng.uniform(-5.0, 5.0), rng.uniform(-5.0, 5.0), rng.uniform(-5.0, 5.0)];
+        *f = [
+            rng.uniform(-5.0, 5.0),
+            rng.uniform(-5.0, 5.0),
+            rng.uniform(-5.0, 5.0),
+        ];
     }
-    for v in [&mut inp.x_d, &mut inp.dx_d, &mut inp.ddx_d, &mut inp.xv_d, &mut inp.dxv_d, &mut inp.ddxv_d] {
+    for v in [
+        &mut inp.x_d,
+        &mut inp.dx_d,
+        &mut inp.ddx_d,
+        &mut inp.xv_d,
+        &mut inp.dxv_d,
+        &mut inp.ddxv_d,
+    ] {
         for x in v.iter_mut() {
             *x = rng.uniform(-0.3, 0.3);
         }
@@ -57,9 +68,11 @@ fn randomise(ctrl: &MultiPointController, rng: &mut Rng, inp: &mut Inputs) {
 fn null_space_torque_does_not_reach_the_end_effector() {
     let mut rng = Rng(0x9e37_79b9_7f4a_7c15);
     for (name, base) in configs() {
-        for src in
-            [AccelerationSource::Model, AccelerationSource::Input, AccelerationSource::Filtered { cutoff_hz: 50.0 }]
-        {
+        for src in [
+            AccelerationSource::Model,
+            AccelerationSource::Input,
+            AccelerationSource::Filtered { cutoff_hz: 50.0 },
+        ] {
             let mut cfg = base.clone();
             cfg.acceleration_source = src;
             let mut ctrl = controller(&cfg);
@@ -81,22 +94,35 @@ fn null_space_torque_does_not_reach_the_end_effector() {
                 // ‖I − AΛ‖ ≈ ε cond(A) bounds what any implementation can reach: normalise by it
                 let a = &jm * t.jacobian.transpose();
                 let cond = a.norm() * a.clone().try_inverse().unwrap().norm();
-                let rel = (&jm * &t.tau_add).norm() / (jm.norm() * t.subtask_torque.norm()).max(1e-300) / cond;
+                let rel = (&jm * &t.tau_add).norm()
+                    / (jm.norm() * t.subtask_torque.norm()).max(1e-300)
+                    / cond;
                 worst_add = worst_add.max(rel);
                 // every measured load except the task-direction end-effector force (the virtual
                 // forces in full, the wrench outside the task), plus the cancellation torque:
                 // no task acceleration
-                let loads = Loads { ee_wrench: inp.ee_wrench, virtual_forces: inp.virtual_forces.clone() };
+                let loads = Loads {
+                    ee_wrench: inp.ee_wrench,
+                    virtual_forces: inp.virtual_forces.clone(),
+                };
                 let tv = plant.load_torque(&inp.q, &loads) - t.jacobian.transpose() * &t.f_task;
-                let rel_c = (&jm * (&t.tau_cancel + &tv)).norm() / (jm.norm() * tv.norm()).max(1e-300) / cond;
+                let rel_c = (&jm * (&t.tau_cancel + &tv)).norm()
+                    / (jm.norm() * tv.norm()).max(1e-300)
+                    / cond;
                 worst_cancel = worst_cancel.max(rel_c);
             }
             eprintln!(
                 "{name} {src:?}: {used} states, max |J M⁻¹ τ_add| rel/cond(A) {worst_add:.2e}, max |J M⁻¹ (τ_cancel + τ_v)| rel/cond(A) {worst_cancel:.2e}"
             );
             assert!(used >= 150, "{name}: only {used} non-singular states");
-            assert!(worst_add < 1e-14, "{name}: J M⁻¹ τ_add relative {worst_add}");
-            assert!(worst_cancel < 1e-14, "{name}: cancellation relative {worst_cancel}");
+            assert!(
+                worst_add < 1e-14,
+                "{name}: J M⁻¹ τ_add relative {worst_add}"
+            );
+            assert!(
+                worst_cancel < 1e-14,
+                "{name}: cancellation relative {worst_cancel}"
+            );
         }
     }
 }
@@ -127,7 +153,9 @@ fn lambda_and_generalised_inverse() {
                 (&t.lambda * &a - DMatrix::identity(l, l)).norm() / cond,
                 (&t.lambda - &lam_ref).norm() / lam_ref.norm() / cond,
                 (&t.jacobian * &t.jbar - DMatrix::identity(l, l)).norm() / cond,
-                (&t.projector * t.jacobian.transpose()).norm() / (t.jacobian.norm() * t.projector.norm()) / cond,
+                (&t.projector * t.jacobian.transpose()).norm()
+                    / (t.jacobian.norm() * t.projector.norm())
+                    / cond,
                 (&t.projector * &t.projector - &t.projector).norm() / t.projector.norm() / cond,
             ];
             let _ = m;
@@ -155,19 +183,28 @@ fn near_singular_damping_keeps_torque_bounded() {
     let mut ctrl = controller(&cfg);
     let mut inp = Inputs::new(&ctrl);
     let mut out = Outputs::new(&ctrl);
-    let (mut measures, mut taus, mut exact, mut flags, mut events) = (vec![], vec![], vec![], vec![], 0);
+    let (mut measures, mut taus, mut exact, mut flags, mut events) =
+        (vec![], vec![], vec![], vec![], 0);
     // stretch the arm: q2 = q3 = ε → the tip Jacobian loses rank as ε → 0; the target sits
     // 1 cm (radially) and 0.02 rad away from the actual tip, moving at 0.1 rad/s
     for eps in [0.5f64, 0.1, 0.03, 0.01, 1e-3, 1e-5, 0.0] {
         inp.q.copy_from_slice(&[0.2, eps, eps]);
         inp.dq.fill(0.0);
         ctrl.step(&inp, &mut out);
-        events += out.events.iter().filter(|e| matches!(e, ControllerEvent::NearSingularEntered { .. })).count();
+        events += out
+            .events
+            .iter()
+            .filter(|e| matches!(e, ControllerEvent::NearSingularEntered { .. }))
+            .count();
         inp.x_d[0] = out.x[0] + 0.02;
         inp.x_d[1] = out.x[1] - 0.01;
         inp.dx_d[0] = 0.1;
         ctrl.step(&inp, &mut out);
-        events += out.events.iter().filter(|e| matches!(e, ControllerEvent::NearSingularEntered { .. })).count();
+        events += out
+            .events
+            .iter()
+            .filter(|e| matches!(e, ControllerEvent::NearSingularEntered { .. }))
+            .count();
         measures.push(out.singularity_measure);
         taus.push(ctrl.terms().tau_unclamped.amax());
         flags.push(out.near_singular);
@@ -179,18 +216,28 @@ fn near_singular_damping_keeps_torque_bounded() {
         exact.push(a.try_inverse().map(|lam| {
             let ee = ctrl.end_effector_impedance();
             let me_inv = ee.inertia.clone().try_inverse().unwrap();
-            let acc =
-                &t.ddx_d - &me_inv * (&ee.damping * (&t.x_dot - &t.dx_d) + &ee.stiffness * &out.dx) - &t.jdot_qdot;
+            let acc = &t.ddx_d
+                - &me_inv * (&ee.damping * (&t.x_dot - &t.dx_d) + &ee.stiffness * &out.dx)
+                - &t.jdot_qdot;
             (t.jacobian.transpose() * (lam * acc)).amax()
         }));
     }
     eprintln!(
         "measure {measures:?}\nnear_singular {flags:?}\nmax |τ_e| damped {taus:.3?}\nmax |τ_e| exact Λ {exact:?}"
     );
-    assert!(!flags[0] && flags[6], "flag off far from, on at the singularity");
+    assert!(
+        !flags[0] && flags[6],
+        "flag off far from, on at the singularity"
+    );
     assert_eq!(events, 1, "entering the damped band is reported once");
-    assert!(taus.iter().all(|t| *t < 250.0), "damped torques stay bounded: {taus:?}");
-    assert!(exact[5].unwrap() > 1000.0 * taus[5], "the exact inverse would have blown up");
+    assert!(
+        taus.iter().all(|t| *t < 250.0),
+        "damped torques stay bounded: {taus:?}"
+    );
+    assert!(
+        exact[5].unwrap() > 1000.0 * taus[5],
+        "the exact inverse would have blown up"
+    );
 }
 
 /// The polar map's Jacobian, J̇_p Ẋ and force map against finite differences; the controller's
@@ -225,7 +272,10 @@ fn polar_coordinates_against_finite_differences() {
         // d/dt (J_p(p + v t) v) at t = 0
         let jv = |t: f64| {
             let m = polar_map(c, [p[0] + v[0] * t, p[1] + v[1] * t], v, 1e-3);
-            [m.jac[0][0] * v[0] + m.jac[0][1] * v[1], m.jac[1][0] * v[0] + m.jac[1][1] * v[1]]
+            [
+                m.jac[0][0] * v[0] + m.jac[0][1] * v[1],
+                m.jac[1][0] * v[0] + m.jac[1][1] * v[1],
+            ]
         };
         let (a, b) = (jv(h), jv(-h));
         for r in 0..2 {
@@ -234,12 +284,22 @@ fn polar_coordinates_against_finite_differences() {
         }
         // power: F_cartᵀ Ẋ = F_polarᵀ (J_p Ẋ)
         let fc = [rng.uniform(-3.0, 3.0), rng.uniform(-3.0, 3.0)];
-        let fp = [pm.inv_t[0][0] * fc[0] + pm.inv_t[0][1] * fc[1], pm.inv_t[1][0] * fc[0] + pm.inv_t[1][1] * fc[1]];
+        let fp = [
+            pm.inv_t[0][0] * fc[0] + pm.inv_t[0][1] * fc[1],
+            pm.inv_t[1][0] * fc[0] + pm.inv_t[1][1] * fc[1],
+        ];
         let xp = jv(0.0);
-        worst[2] = worst[2].max((fc[0] * v[0] + fc[1] * v[1] - (fp[0] * xp[0] + fp[1] * xp[1])).abs());
+        worst[2] =
+            worst[2].max((fc[0] * v[0] + fc[1] * v[1] - (fp[0] * xp[0] + fp[1] * xp[1])).abs());
     }
-    eprintln!("polar map: J_p {:.1e}, J̇_p Ẋ {:.1e}, power {:.1e}", worst[0], worst[1], worst[2]);
-    assert!(worst[0] < 1e-7 && worst[1] < 1e-6 && worst[2] < 1e-12, "{worst:?}");
+    eprintln!(
+        "polar map: J_p {:.1e}, J̇_p Ẋ {:.1e}, power {:.1e}",
+        worst[0], worst[1], worst[2]
+    );
+    assert!(
+        worst[0] < 1e-7 && worst[1] < 1e-6 && worst[2] < 1e-12,
+        "{worst:?}"
+    );
 
     // the controller's task Jacobian and J̇q̇ (polar, planar3)
     let mut cfg = config("MultiPointImpedance.toml");
@@ -253,7 +313,11 @@ fn polar_coordinates_against_finite_differences() {
         inp.q.copy_from(q);
         inp.dq.copy_from(dqv);
         ctrl.step(&inp, &mut out);
-        (out.x.clone(), ctrl.terms().jacobian.clone(), ctrl.terms().jdot_qdot.clone())
+        (
+            out.x.clone(),
+            ctrl.terms().jacobian.clone(),
+            ctrl.terms().jdot_qdot.clone(),
+        )
     };
     let (_, j0, jdqd0) = x_at(&q0, &dq);
     let h = 1e-6;
@@ -270,6 +334,9 @@ fn polar_coordinates_against_finite_differences() {
     let (_, jb, _) = x_at(&(&q0 - &dq * h), &dq);
     let fd_jdqd = (ja * &dq - jb * &dq) / (2.0 * h);
     let err_jd = (fd_jdqd - &jdqd0).amax();
-    eprintln!("controller: J_task vs FD {err_j:.1e}, J̇_task q̇ vs FD {err_jd:.1e} (|J̇q̇| = {:.2})", jdqd0.amax());
+    eprintln!(
+        "controller: J_task vs FD {err_j:.1e}, J̇_task q̇ vs FD {err_jd:.1e} (|J̇q̇| = {:.2})",
+        jdqd0.amax()
+    );
     assert!(err_j < 1e-7 && err_jd < 1e-6 * (1.0 + jdqd0.amax()));
 }

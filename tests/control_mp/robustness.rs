@@ -11,7 +11,11 @@ fn expect_rejected(cfg: &MultiPointConfig, parameter: &str, bound_words: &str) {
             let msg = e.to_string();
             eprintln!("rejected: {msg}");
             match &e {
-                MultiPointError::Parameter { parameter: p, value, bound } => {
+                MultiPointError::Parameter {
+                    parameter: p,
+                    value,
+                    bound,
+                } => {
                     assert!(p.contains(parameter), "{msg}");
                     assert!(!value.is_empty(), "{msg}");
                     assert!(bound.contains(bound_words), "{msg}");
@@ -36,25 +40,49 @@ fn invalid_parameters_are_rejected_with_name_value_and_bound() {
     c.end_effector_impedance.stiffness = MatrixSpec::Rows(vec![vec![32.25, 1.0], vec![0.0, 5.0]]);
     expect_rejected(&c, "end_effector_impedance.stiffness", "symmetric");
     let mut c = base.clone();
-    c.end_effector_impedance.damping = MatrixSpec::Diagonal { diag: vec![1.25, -2.0] };
-    expect_rejected(&c, "end_effector_impedance.damping", "positive semi-definite");
+    c.end_effector_impedance.damping = MatrixSpec::Diagonal {
+        diag: vec![1.25, -2.0],
+    };
+    expect_rejected(
+        &c,
+        "end_effector_impedance.damping",
+        "positive semi-definite",
+    );
     let mut c = base.clone();
-    c.end_effector_impedance.inertia = MatrixSpec::Diagonal { diag: vec![13.5e-3, 0.0] };
+    c.end_effector_impedance.inertia = MatrixSpec::Diagonal {
+        diag: vec![13.5e-3, 0.0],
+    };
     expect_rejected(&c, "end_effector_impedance.inertia", "positive definite");
     let mut c = base.clone();
-    c.end_effector_impedance.inertia = MatrixSpec::Diagonal { diag: vec![13.5e-3, 0.2, 1.0] };
+    c.end_effector_impedance.inertia = MatrixSpec::Diagonal {
+        diag: vec![13.5e-3, 0.2, 1.0],
+    };
     expect_rejected(&c, "end_effector_impedance.inertia", "2 diagonal entries");
     let mut c = base.clone();
-    c.virtual_points[0].impedance.inertia = MatrixSpec::Diagonal { diag: vec![0.0, -0.2] };
-    expect_rejected(&c, "virtual_points[0] (joint3).impedance.inertia", "positive semi-definite");
+    c.virtual_points[0].impedance.inertia = MatrixSpec::Diagonal {
+        diag: vec![0.0, -0.2],
+    };
+    expect_rejected(
+        &c,
+        "virtual_points[0] (joint3).impedance.inertia",
+        "positive semi-definite",
+    );
     let mut c = base.clone();
-    c.virtual_points[0].impedance.stiffness = MatrixSpec::Rows(vec![vec![1.0, 3.0], vec![3.0, 1.0]]);
-    expect_rejected(&c, "virtual_points[0] (joint3).impedance.stiffness", "positive semi-definite");
+    c.virtual_points[0].impedance.stiffness =
+        MatrixSpec::Rows(vec![vec![1.0, 3.0], vec![3.0, 1.0]]);
+    expect_rejected(
+        &c,
+        "virtual_points[0] (joint3).impedance.stiffness",
+        "positive semi-definite",
+    );
     let mut c = base.clone();
     c.virtual_points[0].frame = "no_such_link".into();
     expect_rejected(&c, "virtual_points[0] (joint3).frame", "frame");
     let mut c = base.clone();
-    c.virtual_points[0].directions = vec![DirectionSpec::Axis("x".into()), DirectionSpec::Vector([1.0, 1.0, 0.0])];
+    c.virtual_points[0].directions = vec![
+        DirectionSpec::Axis("x".into()),
+        DirectionSpec::Vector([1.0, 1.0, 0.0]),
+    ];
     expect_rejected(&c, "directions[1]", "orthogonal");
     let mut c = base.clone();
     c.acceleration_source = AccelerationSource::Filtered { cutoff_hz: 600.0 };
@@ -66,11 +94,18 @@ fn invalid_parameters_are_rejected_with_name_value_and_bound() {
     c.urdf = "../../etc/passwd".into();
     expect_rejected(&c, "urdf", "inside the resources folder");
     let mut c = base.clone();
-    c.task =
-        TaskConfig::Cartesian { directions: vec![DirectionSpec::Axis("x".into()), DirectionSpec::Axis("y".into())] };
+    c.task = TaskConfig::Cartesian {
+        directions: vec![
+            DirectionSpec::Axis("x".into()),
+            DirectionSpec::Axis("y".into()),
+        ],
+    };
     expect_rejected(&c, "trajectory.end_effector.kind", "polar");
     // unknown keys and malformed TOML
-    assert!(matches!(MultiPointConfig::from_toml_str("urdf = 3"), Err(MultiPointError::Toml(_))));
+    assert!(matches!(
+        MultiPointConfig::from_toml_str("urdf = 3"),
+        Err(MultiPointError::Toml(_))
+    ));
     let text = std::fs::read_to_string(repo().join("configs/MultiPointImpedance.toml")).unwrap();
     assert!(MultiPointConfig::from_toml_str(&format!("{text}\nstifness = 3\n")).is_err());
     // both shipped configurations are valid
@@ -98,10 +133,20 @@ fn rejected_tunables_keep_the_old_values() {
     assert!(e.to_string().contains("end_effector_impedance.stiffness"));
     let mut bad = good.clone();
     bad.inertia[(1, 1)] = -0.2;
-    assert!(a.set_end_effector_impedance(&bad).unwrap_err().to_string().contains("positive definite"));
+    assert!(
+        a.set_end_effector_impedance(&bad)
+            .unwrap_err()
+            .to_string()
+            .contains("positive definite")
+    );
     let mut badv = a.virtual_impedance(0).unwrap().clone();
     badv.damping[(1, 1)] = f64::NAN;
-    assert!(a.set_virtual_impedance(0, &badv).unwrap_err().to_string().contains("finite"));
+    assert!(
+        a.set_virtual_impedance(0, &badv)
+            .unwrap_err()
+            .to_string()
+            .contains("finite")
+    );
     assert!(a.set_virtual_impedance(3, &badv).is_err());
     assert_eq!(a.end_effector_impedance(), &good);
     for k in 0..50 {
@@ -144,13 +189,22 @@ fn fault_policy_hold_ramp_recover() {
         ctrl.step(&inp, &mut out);
         events.extend(out.events.iter().copied());
         assert!(out.tau.iter().all(|t| t.is_finite()));
-        assert!(out.tau.iter().zip(ctrl.torque_limits().iter()).all(|(t, l)| t.abs() <= *l));
+        assert!(
+            out.tau
+                .iter()
+                .zip(ctrl.torque_limits().iter())
+                .all(|(t, l)| t.abs() <= *l)
+        );
         assert_eq!(out.fault, FaultCode::NonFiniteInput);
         taus.push(out.tau.clone());
     }
     assert_eq!(
         events,
-        vec![ControllerEvent::FaultRaised(FaultInfo { code: FaultCode::NonFiniteInput, input: "q", index: 3 })]
+        vec![ControllerEvent::FaultRaised(FaultInfo {
+            code: FaultCode::NonFiniteInput,
+            input: "q",
+            index: 3
+        })]
     );
     for k in 0..5 {
         assert_eq!(taus[k], held, "hold period {k}");
@@ -171,14 +225,21 @@ fn fault_policy_hold_ramp_recover() {
     inp.q.copy_from(&q_valid);
     ctrl.step(&inp, &mut out);
     assert_eq!(out.fault, FaultCode::None);
-    assert_eq!(out.events.iter().copied().collect::<Vec<_>>(), vec![ControllerEvent::FaultCleared]);
+    assert_eq!(
+        out.events.iter().copied().collect::<Vec<_>>(),
+        vec![ControllerEvent::FaultCleared]
+    );
     // absurd q: far beyond the URDF limit (current q is finite, so g is taken there)
     inp.q[1] = 3.5;
     ctrl.step(&inp, &mut out);
     assert_eq!(out.fault, FaultCode::JointPositionOutOfRange);
     assert!(matches!(
         out.events.iter().next(),
-        Some(ControllerEvent::FaultRaised(FaultInfo { input: "q", index: 1, .. }))
+        Some(ControllerEvent::FaultRaised(FaultInfo {
+            input: "q",
+            index: 1,
+            ..
+        }))
     ));
     inp.q.copy_from(&q_valid);
     ctrl.step(&inp, &mut out);
@@ -238,7 +299,13 @@ fn non_finite_detection_reads_only_used_inputs_in_order() {
     let (tau_unread, fault_unread, _) = step(&unread);
     assert_eq!(fault_unread, FaultCode::None);
     assert_eq!(tau_unread.as_slice(), tau_clean.as_slice());
-    let nonfinite = |input, index| Some(FaultInfo { code: FaultCode::NonFiniteInput, input, index });
+    let nonfinite = |input, index| {
+        Some(FaultInfo {
+            code: FaultCode::NonFiniteInput,
+            input,
+            index,
+        })
+    };
     let mut bad = unread.clone();
     bad.virtual_forces[0][2] = f64::NAN;
     assert_eq!(step(&bad).2, nonfinite("virtual_forces", 2));
@@ -256,7 +323,11 @@ fn non_finite_detection_reads_only_used_inputs_in_order() {
     range.q[0] = 50.0;
     assert_eq!(
         step(&range).2,
-        Some(FaultInfo { code: FaultCode::JointPositionOutOfRange, input: "q", index: 0 })
+        Some(FaultInfo {
+            code: FaultCode::JointPositionOutOfRange,
+            input: "q",
+            index: 0
+        })
     );
 }
 
@@ -264,8 +335,11 @@ fn non_finite_detection_reads_only_used_inputs_in_order() {
 /// bit-identically (every source, with the filter and the hold targets in the state).
 #[test]
 fn save_load_continuation_is_bit_identical() {
-    for src in [AccelerationSource::Model, AccelerationSource::Filtered { cutoff_hz: 200.0 }, AccelerationSource::Input]
-    {
+    for src in [
+        AccelerationSource::Model,
+        AccelerationSource::Filtered { cutoff_hz: 200.0 },
+        AccelerationSource::Input,
+    ] {
         let mut cfg = config("MultiPointImpedance.toml");
         cfg.acceleration_source = src;
         let q0 = cfg.initial_posture.clone().unwrap();
@@ -282,7 +356,12 @@ fn save_load_continuation_is_bit_identical() {
             sim.step(&loads, &mut no_inputs());
             restored.step(&sim.inp, &mut out_r);
             assert_eq!(
-                sim.out.tau.as_slice().iter().map(|x| x.to_bits()).collect::<Vec<_>>(),
+                sim.out
+                    .tau
+                    .as_slice()
+                    .iter()
+                    .map(|x| x.to_bits())
+                    .collect::<Vec<_>>(),
                 out_r.tau.iter().map(|x| x.to_bits()).collect::<Vec<_>>(),
                 "{src:?}"
             );
@@ -391,7 +470,11 @@ fn non_finite_detection_covers_the_inputs_the_configuration_reads() {
     for (input, index, spoil) in cases {
         let mut bad = clean.clone();
         spoil(&mut bad);
-        let expected = FaultInfo { code: FaultCode::NonFiniteInput, input, index };
+        let expected = FaultInfo {
+            code: FaultCode::NonFiniteInput,
+            input,
+            index,
+        };
         assert_eq!(step(&bad), Some(expected), "{input}");
     }
 }

@@ -37,12 +37,19 @@ fn iiwa_config(pose: bool) -> MultiPointConfig {
     let mut cfg = config("MultiPointImpedance_iiwa14.toml");
     if !pose {
         cfg.task = TaskConfig::Cartesian {
-            directions: ["x", "y", "z"].iter().map(|a| DirectionSpec::Axis(a.to_string())).collect(),
+            directions: ["x", "y", "z"]
+                .iter()
+                .map(|a| DirectionSpec::Axis(a.to_string()))
+                .collect(),
         };
         cfg.end_effector_impedance = ImpedanceConfig {
             inertia: MatrixSpec::Diagonal { diag: vec![2.0; 3] },
-            damping: MatrixSpec::Diagonal { diag: vec![60.0; 3] },
-            stiffness: MatrixSpec::Diagonal { diag: vec![600.0; 3] },
+            damping: MatrixSpec::Diagonal {
+                diag: vec![60.0; 3],
+            },
+            stiffness: MatrixSpec::Diagonal {
+                diag: vec![600.0; 3],
+            },
         };
     }
     cfg
@@ -60,8 +67,14 @@ fn run(mode: ControlMode, pose: bool) -> SpatialRun {
     let rot0 = rotation_log(&sim.plant.ee_rotation(&DVector::from_vec(q0.clone())));
     let l = sim.ctrl.task_dimension();
     let elbow_y0 = vp0[0].y;
-    let loads = |_q: &DVector<f64>| Loads { ee_wrench: [0.0; 6], virtual_forces: vec![[0.0; 3]] };
-    let push = |_q: &DVector<f64>| Loads { ee_wrench: [0.0; 6], virtual_forces: vec![[0.0, 10.0, 0.0]] };
+    let loads = |_q: &DVector<f64>| Loads {
+        ee_wrench: [0.0; 6],
+        virtual_forces: vec![[0.0; 3]],
+    };
+    let push = |_q: &DVector<f64>| Loads {
+        ee_wrench: [0.0; 6],
+        virtual_forces: vec![[0.0, 10.0, 0.0]],
+    };
     let mut traj = move |t: f64, inp: &mut Inputs| {
         let (s, ds, dds) = quintic(t, 1.5);
         let x = [x0.x, x0.y + 0.15 * s, x0.z, rot0.x, rot0.y, rot0.z];
@@ -81,8 +94,10 @@ fn run(mode: ControlMode, pose: bool) -> SpatialRun {
             classes.push(r.rank_class);
         }
     }
-    let rel =
-        |rs: &[Record]| max_of(rs.iter().map(|r| r.eq2_residual)) / max_of(rs.iter().map(|r| r.eq2_scale)).max(1e-300);
+    let rel = |rs: &[Record]| {
+        max_of(rs.iter().map(|r| r.eq2_residual))
+            / max_of(rs.iter().map(|r| r.eq2_scale)).max(1e-300)
+    };
     SpatialRun {
         elbow_dev_motion: max_of(motion.iter().map(|r| (r.vp_pos[0].y - elbow_y0).abs())),
         elbow_dev_push: max_of(pushed.iter().map(|r| (r.vp_pos[0].y - elbow_y0).abs())),
@@ -94,15 +109,24 @@ fn run(mode: ControlMode, pose: bool) -> SpatialRun {
         dx_motion: motion.iter().map(|r| r.dx.clone()).collect(),
         eq14_motion: max_of(motion.iter().map(|r| r.eq14_residual))
             / max_of(motion.iter().map(|r| r.eq14_scale)).max(1e-300),
-        ok: all.iter().all(|r| !r.saturated && r.fault == FaultCode::None),
+        ok: all
+            .iter()
+            .all(|r| !r.saturated && r.fault == FaultCode::None),
         finite: all.iter().all(|r| r.tau.iter().all(|t| t.is_finite())),
     }
 }
 
 #[test]
 fn iiwa14_elbow_held_in_plane() {
-    for (pose, class) in [(true, RankClass::NonSingular), (false, RankClass::Redundant)] {
-        let task = if pose { "pose (l = 6)" } else { "position (l = 3)" };
+    for (pose, class) in [
+        (true, RankClass::NonSingular),
+        (false, RankClass::Redundant),
+    ] {
+        let task = if pose {
+            "pose (l = 6)"
+        } else {
+            "position (l = 3)"
+        };
         let conv = run(ControlMode::Conventional, pose);
         let multi = run(ControlMode::MultiPoint, pose);
         for (n, r) in [("conventional", &conv), ("multi-point", &multi)] {
@@ -120,7 +144,12 @@ fn iiwa14_elbow_held_in_plane() {
                 r.ok
             );
         }
-        let dx_diff = max_of(conv.dx_motion.iter().zip(&multi.dx_motion).map(|(a, b)| (a - b).norm()));
+        let dx_diff = max_of(
+            conv.dx_motion
+                .iter()
+                .zip(&multi.dx_motion)
+                .map(|(a, b)| (a - b).norm()),
+        );
         eprintln!(
             "{task}: flange deviation, conventional vs multi-point, during the motion: max difference {dx_diff:.2e}"
         );
@@ -132,13 +161,20 @@ fn iiwa14_elbow_held_in_plane() {
         assert!(multi.elbow_dev_motion < 1e-4, "{}", multi.elbow_dev_motion);
         assert!(conv.elbow_dev_motion > 100.0 * multi.elbow_dev_motion);
         // the pushed elbow yields like its 300 N/m spring (10/300 = 0.033 m)
-        assert!(multi.elbow_dev_push > 0.01 && multi.elbow_dev_push < 0.05, "{}", multi.elbow_dev_push);
+        assert!(
+            multi.elbow_dev_push > 0.01 && multi.elbow_dev_push < 0.05,
+            "{}",
+            multi.elbow_dev_push
+        );
         // end-effector impedance unchanged: eq. 2 exact during motion in both modes, and during
         // the push only with the cancellation term of eq. 13
         // (pose: J M⁻¹ Jᵀ mixes kg and kg m², its conditioning costs a digit: 1e-9)
         assert!(multi.eq2_motion < 1e-9 && conv.eq2_motion < 1e-9);
         assert!(multi.eq2_push < 1e-9, "{}", multi.eq2_push);
-        assert!(conv.eq2_push > 1e-3, "without cancellation the elbow force reaches the flange");
+        assert!(
+            conv.eq2_push > 1e-3,
+            "without cancellation the elbow force reaches the flange"
+        );
         assert!(multi.ee_dev_push < 1e-4, "{}", multi.ee_dev_push);
         // same end-effector error in both modes (same eq. 2, same initial state)
         assert!(dx_diff < 1e-5, "{dx_diff}");
@@ -154,12 +190,21 @@ fn rotation_log_exp() {
     let mut rng = Rng(3);
     let mut worst = 0.0f64;
     for _ in 0..2000 {
-        let v = tandem::dynamics::Vec3::new(rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0), rng.uniform(-1.0, 1.0));
+        let v = tandem::dynamics::Vec3::new(
+            rng.uniform(-1.0, 1.0),
+            rng.uniform(-1.0, 1.0),
+            rng.uniform(-1.0, 1.0),
+        );
         let v = v.normalize() * rng.uniform(0.0, std::f64::consts::PI - 1e-9);
         worst = worst.max((rotation_log(&rotation_exp(&v)) - v).norm());
     }
     // near π, near 0, and exactly the identity
-    for th in [std::f64::consts::PI - 1e-4, std::f64::consts::PI - 1e-8, 1e-7, 0.0] {
+    for th in [
+        std::f64::consts::PI - 1e-4,
+        std::f64::consts::PI - 1e-8,
+        1e-7,
+        0.0,
+    ] {
         let v = tandem::dynamics::Vec3::new(0.3, -0.5, 0.8).normalize() * th;
         worst = worst.max((rotation_log(&rotation_exp(&v)) - v).norm());
     }

@@ -4,7 +4,8 @@ use crate::support::*;
 use nalgebra::{DMatrix, DVector};
 use tandem::dynamics::*;
 use tandem::linalg::{
-    NotPositiveDefinite, cholesky_in_place, cholesky_into, cholesky_solve_columns_in_place, cholesky_solve_in_place,
+    NotPositiveDefinite, cholesky_in_place, cholesky_into, cholesky_solve_columns_in_place,
+    cholesky_solve_in_place,
 };
 
 #[test]
@@ -21,7 +22,12 @@ fn mass_matrix_columns_are_rnea_differences() {
             let g = rnea(&model, &mut data, &q, &zero, &zero).clone();
             for i in 0..model.nv {
                 let col = rnea(&model, &mut data, &q, &zero, &unit(model.nv, i)).clone() - &g;
-                assert_close(m.column(i).as_slice(), col.as_slice(), 1e-13, &format!("{name} column {i} of M"));
+                assert_close(
+                    m.column(i).as_slice(),
+                    col.as_slice(),
+                    1e-13,
+                    &format!("{name} column {i} of M"),
+                );
             }
         }
     }
@@ -60,7 +66,8 @@ fn kinetic_energy_from_mass_matrix_equals_the_sum_over_bodies() {
                 let r = data.body_pose[i].rot;
                 let w = data.omega[i];
                 let vc = data.vel[i] + w.cross(&(r * b.com));
-                sum += 0.5 * b.mass * vc.norm_squared() + 0.5 * w.dot(&(r * b.inertia * r.transpose() * w));
+                sum += 0.5 * b.mass * vc.norm_squared()
+                    + 0.5 * w.dot(&(r * b.inertia * r.transpose() * w));
             }
             assert_close(&[from_m], &[sum], 1e-13, &format!("{name} kinetic energy"));
         }
@@ -81,7 +88,10 @@ fn bodies_on_different_branches_do_not_couple() {
                 assert_eq!(m[(id(b), id(a))], 0.0, "M[{b}, {a}]");
             }
         }
-        assert!(m[(id("j_root"), id("j_poke"))].abs() > 0.0 && m[(id("j_slide"), id("j_spin"))].abs() > 0.0);
+        assert!(
+            m[(id("j_root"), id("j_poke"))].abs() > 0.0
+                && m[(id("j_slide"), id("j_spin"))].abs() > 0.0
+        );
     }
 }
 
@@ -96,16 +106,34 @@ fn cholesky_factor_reproduces_m_and_solves() {
             crba(&model, &mut data, &q);
             factor_mass_matrix(&mut data).unwrap();
             let l = data.mass_chol.clone();
-            assert!((0..model.nv).all(|i| (i + 1..model.nv).all(|j| l[(i, j)] == 0.0)), "L is lower triangular");
-            assert_close(flat(&(&l * l.transpose())), flat(&data.mass_matrix), 1e-14, "L Lᵀ = M");
+            assert!(
+                (0..model.nv).all(|i| (i + 1..model.nv).all(|j| l[(i, j)] == 0.0)),
+                "L is lower triangular"
+            );
+            assert_close(
+                flat(&(&l * l.transpose())),
+                flat(&data.mass_matrix),
+                1e-14,
+                "L Lᵀ = M",
+            );
             let b = rng.vec(model.nv, -10.0, 10.0);
             let mut x = b.clone();
             cholesky_solve_in_place(&data.mass_chol, &mut x);
-            assert_close((&data.mass_matrix * dvec(&x)).as_slice(), &b, 1e-12, "M x = b");
+            assert_close(
+                (&data.mass_matrix * dvec(&x)).as_slice(),
+                &b,
+                1e-12,
+                "M x = b",
+            );
             let mut inv = DMatrix::identity(model.nv, model.nv);
             cholesky_solve_columns_in_place(&data.mass_chol, &mut inv);
             let ident = DMatrix::<f64>::identity(model.nv, model.nv);
-            assert_close(flat(&(&data.mass_matrix * inv)), flat(&ident), 1e-11, "M M⁻¹ = I");
+            assert_close(
+                flat(&(&data.mass_matrix * inv)),
+                flat(&ident),
+                1e-11,
+                "M M⁻¹ = I",
+            );
         }
     }
 }
@@ -117,7 +145,10 @@ fn cholesky_reports_the_failing_pivot() {
     assert_eq!(err.pivot, 1);
     assert!(err.to_string().contains("pivot 1"), "{err}");
     let mut nan = DMatrix::from_element(2, 2, f64::NAN);
-    assert!(matches!(cholesky_in_place(&mut nan), Err(NotPositiveDefinite { pivot: 0, .. })));
+    assert!(matches!(
+        cholesky_in_place(&mut nan),
+        Err(NotPositiveDefinite { pivot: 0, .. })
+    ));
     let mut neg = DMatrix::from_diagonal(&DVector::from_vec(vec![1.0, -1.0]));
     assert!(cholesky_in_place(&mut neg).is_err());
 }
@@ -131,16 +162,31 @@ fn cholesky_of_every_size_path() {
         let m = &b * b.transpose() + DMatrix::identity(n, n) * 0.5;
         let mut l = m.clone();
         cholesky_in_place(&mut l).unwrap();
-        assert_close(flat(&(&l * l.transpose())), flat(&m), 1e-13, &format!("L Lᵀ = M, n = {n}"));
+        assert_close(
+            flat(&(&l * l.transpose())),
+            flat(&m),
+            1e-13,
+            &format!("L Lᵀ = M, n = {n}"),
+        );
         let expected = m.clone().cholesky().unwrap().l();
-        assert_close(flat(&l), flat(&expected), 1e-12, &format!("same factor as nalgebra, n = {n}"));
+        assert_close(
+            flat(&l),
+            flat(&expected),
+            1e-12,
+            &format!("same factor as nalgebra, n = {n}"),
+        );
         let mut into = DMatrix::from_element(n, n, f64::NAN);
         cholesky_into(&m, &mut into).unwrap();
         assert_eq!(into, l, "out-of-place factor, n = {n}");
         let rhs = rng.vec(n, -1.0, 1.0);
         let mut x = rhs.clone();
         cholesky_solve_in_place(&l, &mut x);
-        assert_close((&m * dvec(&x)).as_slice(), &rhs, 1e-12, &format!("M x = b, n = {n}"));
+        assert_close(
+            (&m * dvec(&x)).as_slice(),
+            &rhs,
+            1e-12,
+            &format!("M x = b, n = {n}"),
+        );
         // only the lower triangle is read
         let mut lower_only = m.clone();
         for j in 0..n {

@@ -35,7 +35,13 @@ fn compare<const N: usize>(model: &Model, frame: usize, seed: u64) -> (f64, f64)
             e(arm.alpha_bias[i].as_slice(), data.alpha_bias[i].as_slice());
             e(arm.acc_bias[i].as_slice(), data.acc_bias[i].as_slice());
             let row: Vec<f64> = (0..n)
-                .map(|j| if j <= i { arm.mass[i][j] } else { arm.mass[j][i] })
+                .map(|j| {
+                    if j <= i {
+                        arm.mass[i][j]
+                    } else {
+                        arm.mass[j][i]
+                    }
+                })
                 .collect();
             let row_ref: Vec<f64> = (0..n).map(|j| data.mass_matrix[(i, j)]).collect();
             e(&row, &row_ref);
@@ -63,10 +69,14 @@ fn compare<const N: usize>(model: &Model, frame: usize, seed: u64) -> (f64, f64)
         let mut llt = vec![0.0; n * n];
         for i in 0..n {
             for j in 0..n {
-                llt[i * n + j] = (0..=i.min(j)).map(|k| arm.chol[i][k] * arm.chol[j][k]).sum();
+                llt[i * n + j] = (0..=i.min(j))
+                    .map(|k| arm.chol[i][k] * arm.chol[j][k])
+                    .sum();
             }
         }
-        let m: Vec<f64> = (0..n * n).map(|k| data.mass_matrix[(k / n, k % n)]).collect();
+        let m: Vec<f64> = (0..n * n)
+            .map(|k| data.mass_matrix[(k / n, k % n)])
+            .collect();
         e(&llt, &m);
         let x: Vec<f64> = (0..n).map(|i| (i as f64 * 0.7).sin() + 0.3).collect();
         let mut b: Vec<f64> = (0..n)

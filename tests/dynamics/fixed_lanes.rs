@@ -20,7 +20,10 @@ fn lane_of(x: &[L2], k: usize) -> Vec<f64> {
 /// Worst `err` of every output over `STATES` pairs of different random states.
 fn compare<const N: usize>(model: &Model, frame: usize, seed: u64) -> f64 {
     let mut pair = FixedArmPair::<N>::new(model).expect("exact size");
-    let mut arms = [FixedArm::<N>::new(model).unwrap(), FixedArm::<N>::new(model).unwrap()];
+    let mut arms = [
+        FixedArm::<N>::new(model).unwrap(),
+        FixedArm::<N>::new(model).unwrap(),
+    ];
     let body = model.frames[frame].body.expect("frame on a moving body");
     let placement = model.frames[frame].placement;
     let mut rng = Rng::new(seed);
@@ -49,8 +52,14 @@ fn compare<const N: usize>(model: &Model, frame: usize, seed: u64) -> f64 {
                 e(pair.axis[i].lane(k).as_slice(), arm.axis[i].as_slice());
                 e(pair.omega[i].lane(k).as_slice(), arm.omega[i].as_slice());
                 e(pair.vel[i].lane(k).as_slice(), arm.vel[i].as_slice());
-                e(pair.alpha_bias[i].lane(k).as_slice(), arm.alpha_bias[i].as_slice());
-                e(pair.acc_bias[i].lane(k).as_slice(), arm.acc_bias[i].as_slice());
+                e(
+                    pair.alpha_bias[i].lane(k).as_slice(),
+                    arm.alpha_bias[i].as_slice(),
+                );
+                e(
+                    pair.acc_bias[i].lane(k).as_slice(),
+                    arm.acc_bias[i].as_slice(),
+                );
                 e(&lane_of(&pair.mass[i][..=i], k), &arm.mass[i][..=i]);
                 e(&lane_of(&pair.chol[i][..=i], k), &arm.chol[i][..=i]);
             }
@@ -137,7 +146,11 @@ fn lane_pair_reports_a_failing_pivot_per_lane() {
                 || (got.value.is_nan() && expected.value.is_nan()),
             "lane {bad}: {got:?} vs {expected:?}"
         );
-        assert!(status[good].is_ok(), "lane {good} must not fail: {:?}", status[good]);
+        assert!(
+            status[good].is_ok(),
+            "lane {good} must not fail: {:?}",
+            status[good]
+        );
         arm.compute(&q[good], &v[good]);
         arm.factor().unwrap();
         for i in 0..7 {

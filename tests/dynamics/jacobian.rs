@@ -26,7 +26,12 @@ fn frame_jacobian_matches_central_differences_of_forward_kinematics() {
                     fd.fixed_view_mut::<3, 1>(0, i).copy_from(&lin);
                     fd.fixed_view_mut::<3, 1>(3, i).copy_from(&ang);
                 }
-                assert_close(flat(&jac), flat(&fd), 1e-8, &format!("{name} J of frame {}", model.frames[f].name));
+                assert_close(
+                    flat(&jac),
+                    flat(&fd),
+                    1e-8,
+                    &format!("{name} J of frame {}", model.frames[f].name),
+                );
             }
         }
     }
@@ -44,7 +49,12 @@ fn jacobian_maps_joint_velocities_to_the_frame_twist() {
             let jac = jacobian_at(&model, &mut data, f, &q);
             forward_velocities(&model, &mut data, &v);
             let twist = frame_velocity(&model, &data, f);
-            assert_close((jac * dvec(&v)).as_slice(), twist.as_slice(), 1e-14, &format!("{name} J q̇"));
+            assert_close(
+                (jac * dvec(&v)).as_slice(),
+                twist.as_slice(),
+                1e-14,
+                &format!("{name} J q̇"),
+            );
         }
     }
 }
@@ -61,13 +71,19 @@ fn bias_acceleration_matches_the_derivative_of_the_jacobian_along_the_velocity()
             let (q, v, _) = rng.state(&model);
             forward_kinematics(&model, &mut data, &q);
             forward_velocities(&model, &mut data, &v);
-            let biases: Vec<Vec6> =
-                (0..model.frames.len()).map(|f| frame_bias_acceleration(&model, &data, f)).collect();
+            let biases: Vec<Vec6> = (0..model.frames.len())
+                .map(|f| frame_bias_acceleration(&model, &data, f))
+                .collect();
             for (f, bias) in biases.iter().enumerate() {
                 let plus = jacobian_at(&model, &mut data, f, &step(&q, &v, h));
                 let minus = jacobian_at(&model, &mut data, f, &step(&q, &v, -h));
                 let fd = (plus - minus) / (2.0 * h) * dvec(&v);
-                assert_close(bias.as_slice(), fd.as_slice(), 1e-8, &format!("{name} J̇q̇ of {}", model.frames[f].name));
+                assert_close(
+                    bias.as_slice(),
+                    fd.as_slice(),
+                    1e-8,
+                    &format!("{name} J̇q̇ of {}", model.frames[f].name),
+                );
             }
         }
     }
@@ -90,8 +106,16 @@ fn point_jacobian_is_the_frame_jacobian_shifted_to_the_point() {
         let r = point - data.frame_pose[f].pos;
         for i in 0..model.nv {
             let col = jf.column(i);
-            let shifted = tandem::dynamics::spatial::shift_twist(&Vec6::from_iterator(col.iter().copied()), &r);
-            assert_close(jp.column(i).as_slice(), shifted.as_slice(), 1e-15, "shifted column");
+            let shifted = tandem::dynamics::spatial::shift_twist(
+                &Vec6::from_iterator(col.iter().copied()),
+                &r,
+            );
+            assert_close(
+                jp.column(i).as_slice(),
+                shifted.as_slice(),
+                1e-15,
+                "shifted column",
+            );
         }
     }
 }
@@ -102,12 +126,21 @@ fn columns_of_joints_that_do_not_carry_the_frame_are_zero() {
     let mut data = Data::new(&model);
     let q = Rng::new(14).q(&model);
     let joint = |n: &str| model.joint_id(n).unwrap();
-    for (frame, unrelated) in [("tool", ["j_elbow", "j_poke"]), ("sensor", ["j_slide", "j_spin"])] {
+    for (frame, unrelated) in [
+        ("tool", ["j_elbow", "j_poke"]),
+        ("sensor", ["j_slide", "j_spin"]),
+    ] {
         let jac = jacobian_at(&model, &mut data, model.frame_id(frame).unwrap(), &q);
         for j in unrelated {
-            assert!(jac.column(joint(j)).iter().all(|&x| x == 0.0), "{frame}: column of {j} must be 0");
+            assert!(
+                jac.column(joint(j)).iter().all(|&x| x == 0.0),
+                "{frame}: column of {j} must be 0"
+            );
         }
-        assert!(jac.column(joint("j_root")).norm() > 0.1, "{frame}: the root joint moves it");
+        assert!(
+            jac.column(joint("j_root")).norm() > 0.1,
+            "{frame}: the root joint moves it"
+        );
     }
     // prismatic columns have no angular part and are the world axis
     let jac = jacobian_at(&model, &mut data, model.frame_id("tool").unwrap(), &q);

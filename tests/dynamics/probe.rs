@@ -23,10 +23,19 @@ fn probe(name: &str, request: &str) -> (i32, String, String) {
         .stderr(Stdio::piped())
         .spawn()
         .unwrap();
-    child.stdin.take().unwrap().write_all(request.as_bytes()).unwrap();
+    child
+        .stdin
+        .take()
+        .unwrap()
+        .write_all(request.as_bytes())
+        .unwrap();
     let out = child.wait_with_output().unwrap();
     let _ = std::fs::remove_dir_all(&dir);
-    (out.status.code().unwrap_or(-1), String::from_utf8_lossy(&out.stdout).into_owned(), String::from_utf8_lossy(&out.stderr).into_owned())
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
 }
 
 /// 17-digit inputs come back bit for bit (without round-trip parsing about a quarter of them
@@ -39,22 +48,37 @@ fn probe_reads_17_digit_states_exactly() {
             x ^= x << 13;
             x ^= x >> 7;
             x ^= x << 17;
-            let v = (1.0 + (x >> 11) as f64 / (1u64 << 53) as f64) * 10f64.powi((x % 40) as i32 - 20);
+            let v =
+                (1.0 + (x >> 11) as f64 / (1u64 << 53) as f64) * 10f64.powi((x % 40) as i32 - 20);
             format!("{:.16e}", if x & 1 == 0 { v } else { -v })
         })
         .collect();
-    let states: Vec<String> = values.iter().map(|v| format!(r#"{{"q": [{v}], "v": [0], "a": [0]}}"#)).collect();
-    let request = format!(r#"{{"urdf": "URDF", "frame": "l1", "gravity": [0, 0, 0], "states": [{}]}}"#, states.join(","));
+    let states: Vec<String> = values
+        .iter()
+        .map(|v| format!(r#"{{"q": [{v}], "v": [0], "a": [0]}}"#))
+        .collect();
+    let request = format!(
+        r#"{{"urdf": "URDF", "frame": "l1", "gravity": [0, 0, 0], "states": [{}]}}"#,
+        states.join(",")
+    );
     let (code, out, err) = probe("roundtrip", &request);
     assert_eq!(code, 0, "{err}");
     let results: serde_json::Value = serde_json::from_str(&out).unwrap();
     let moved: Vec<&String> = values
         .iter()
         .zip(results.as_array().unwrap())
-        .filter(|(v, r)| r["position"][0].as_f64().unwrap().to_bits() != v.parse::<f64>().unwrap().to_bits())
+        .filter(|(v, r)| {
+            r["position"][0].as_f64().unwrap().to_bits() != v.parse::<f64>().unwrap().to_bits()
+        })
         .map(|(v, _)| v)
         .collect();
-    assert!(moved.is_empty(), "{} of {} inputs moved, e.g. {:?}", moved.len(), values.len(), &moved[..moved.len().min(3)]);
+    assert!(
+        moved.is_empty(),
+        "{} of {} inputs moved, e.g. {:?}",
+        moved.len(),
+        values.len(),
+        &moved[..moved.len().min(3)]
+    );
 }
 
 /// A result that overflows (10 kg under a gravity of 1e308 m/s2) is refused with exit status 2
@@ -65,5 +89,8 @@ fn probe_refuses_to_print_non_finite_results() {
     let (code, out, err) = probe("overflow", request);
     assert_eq!(code, 2, "stdout: {out}");
     assert!(out.is_empty(), "{out}");
-    assert!(err.contains("state 0: the result") && err.contains("is not finite"), "{err}");
+    assert!(
+        err.contains("state 0: the result") && err.contains("is not finite"),
+        "{err}"
+    );
 }

@@ -13,7 +13,8 @@ fn kinetic_energy(model: &Model, data: &mut Data, q: &[f64], v: &[f64]) -> f64 {
         let r = data.body_pose[i].rot;
         let w = data.omega[i];
         let v_com = data.vel[i] + w.cross(&(r * body.com));
-        t += 0.5 * body.mass * v_com.norm_squared() + 0.5 * w.dot(&(r * body.inertia * r.transpose() * w));
+        t += 0.5 * body.mass * v_com.norm_squared()
+            + 0.5 * w.dot(&(r * body.inertia * r.transpose() * w));
     }
     t
 }
@@ -22,7 +23,12 @@ fn kinetic_energy(model: &Model, data: &mut Data, q: &[f64], v: &[f64]) -> f64 {
 fn potential_energy(model: &Model, data: &mut Data, q: &[f64]) -> f64 {
     forward_kinematics(model, data, q);
     let g = model.gravity;
-    model.inertias.iter().enumerate().map(|(i, b)| -b.mass * g.dot(&data.body_pose[i].transform_point(&b.com))).sum()
+    model
+        .inertias
+        .iter()
+        .enumerate()
+        .map(|(i, b)| -b.mass * g.dot(&data.body_pose[i].transform_point(&b.com)))
+        .sum()
 }
 
 /// ∂M/∂q_k for every k by central differences of CRBA.
@@ -31,7 +37,8 @@ fn mass_derivatives(model: &Model, data: &mut Data, q: &[f64]) -> Vec<DMatrix<f6
     (0..model.nv)
         .map(|k| {
             let e = unit(model.nv, k);
-            (mass_at(model, data, &step(q, &e, h)) - mass_at(model, data, &step(q, &e, -h))) / (2.0 * h)
+            (mass_at(model, data, &step(q, &e, h)) - mass_at(model, data, &step(q, &e, -h)))
+                / (2.0 * h)
         })
         .collect()
 }
@@ -47,7 +54,12 @@ fn rnea_equals_mass_matrix_times_acceleration_plus_bias() {
             let tau = rnea(&model, &mut data, &q, &v, &a).clone();
             let m = mass_at(&model, &mut data, &q);
             let nle = nonlinear_effects(&model, &mut data, &q, &v).clone();
-            assert_close(tau.as_slice(), (m * dvec(&a) + nle).as_slice(), 1e-13, &format!("{name} RNEA = M q̈ + h"));
+            assert_close(
+                tau.as_slice(),
+                (m * dvec(&a) + nle).as_slice(),
+                1e-13,
+                &format!("{name} RNEA = M q̈ + h"),
+            );
         }
     }
 }
@@ -75,7 +87,12 @@ fn gravity_and_bias_are_rnea_with_zero_arguments() {
                 "g = h(q, 0)",
             );
             let nle = nonlinear_effects(&model, &mut data, &q, &v).clone();
-            assert_close(nle.as_slice(), rnea(&model, &mut data, &q, &v, &zero).as_slice(), 1e-14, "h = RNEA(q, v, 0)");
+            assert_close(
+                nle.as_slice(),
+                rnea(&model, &mut data, &q, &v, &zero).as_slice(),
+                1e-14,
+                "h = RNEA(q, v, 0)",
+            );
         }
     }
 }
@@ -117,16 +134,30 @@ fn coriolis_from_christoffel_symbols_matches_the_bias_and_mdot_minus_2c_is_skew(
             let (q, v, _) = rng.state(&model);
             let dm = mass_derivatives(&model, &mut data, &q);
             let c = DMatrix::<f64>::from_fn(n, n, |i, j| {
-                (0..n).map(|k| 0.5 * (dm[k][(i, j)] + dm[j][(i, k)] - dm[i][(j, k)]) * v[k]).sum()
+                (0..n)
+                    .map(|k| 0.5 * (dm[k][(i, j)] + dm[j][(i, k)] - dm[i][(j, k)]) * v[k])
+                    .sum()
             });
             let mdot = (0..n).fold(DMatrix::<f64>::zeros(n, n), |acc, k| acc + &dm[k] * v[k]);
-            let coriolis =
-                nonlinear_effects(&model, &mut data, &q, &v).clone() - gravity(&model, &mut data, &q).clone();
-            assert_close((&c * dvec(&v)).as_slice(), coriolis.as_slice(), 1e-8, &format!("{name} C q̇ = h − g"));
+            let coriolis = nonlinear_effects(&model, &mut data, &q, &v).clone()
+                - gravity(&model, &mut data, &q).clone();
+            assert_close(
+                (&c * dvec(&v)).as_slice(),
+                coriolis.as_slice(),
+                1e-8,
+                &format!("{name} C q̇ = h − g"),
+            );
             let n_mat = mdot - 2.0 * c;
             let sym = (&n_mat + n_mat.transpose()) * 0.5;
-            assert!(sym.amax() < 1e-8, "{name}: Ṁ − 2C has a symmetric part of {:e}", sym.amax());
-            assert!(n_mat.amax() > 1e-6, "{name}: Ṁ − 2C vanishes, the skew test would be trivial");
+            assert!(
+                sym.amax() < 1e-8,
+                "{name}: Ṁ − 2C has a symmetric part of {:e}",
+                sym.amax()
+            );
+            assert!(
+                n_mat.amax() > 1e-6,
+                "{name}: Ṁ − 2C vanishes, the skew test would be trivial"
+            );
         }
     }
 }
@@ -146,15 +177,24 @@ fn power_balance_along_the_forward_dynamics() {
             // light wrist joints and a finite difference dominated by truncation)
             let (q, v, a) = rng.state(&model);
             let tau = rnea(&model, &mut data, &q, &v, &a).clone();
-            let qdd = forward_dynamics(&model, &mut data, &q, &v, tau.as_slice()).unwrap().clone();
+            let qdd = forward_dynamics(&model, &mut data, &q, &v, tau.as_slice())
+                .unwrap()
+                .clone();
             let at = |d: &mut Data, t: f64| {
-                let qt: Vec<f64> = (0..model.nv).map(|i| q[i] + t * v[i] + 0.5 * t * t * qdd[i]).collect();
+                let qt: Vec<f64> = (0..model.nv)
+                    .map(|i| q[i] + t * v[i] + 0.5 * t * t * qdd[i])
+                    .collect();
                 kinetic_energy(&model, d, &qt, &step(&v, qdd.as_slice(), t))
             };
             let dt_kinetic = (at(&mut data, h) - at(&mut data, -h)) / (2.0 * h);
             let g = gravity(&model, &mut data, &q).clone();
             let power: f64 = (0..model.nv).map(|i| v[i] * (tau[i] - g[i])).sum();
-            assert_close(&[dt_kinetic], &[power], 1e-7, &format!("{name} dT/dt = q̇ᵀ(τ − g)"));
+            assert_close(
+                &[dt_kinetic],
+                &[power],
+                1e-7,
+                &format!("{name} dT/dt = q̇ᵀ(τ − g)"),
+            );
         }
     }
 }
@@ -168,10 +208,22 @@ fn forward_dynamics_inverts_rnea() {
         for _ in 0..STATES {
             let (q, v, a) = rng.state(&model);
             let tau = rnea(&model, &mut data, &q, &v, &a).clone();
-            let qdd = forward_dynamics(&model, &mut data, &q, &v, tau.as_slice()).unwrap().clone();
-            assert_close(qdd.as_slice(), &a, 1e-10, &format!("{name} FD(RNEA(a)) = a"));
+            let qdd = forward_dynamics(&model, &mut data, &q, &v, tau.as_slice())
+                .unwrap()
+                .clone();
+            assert_close(
+                qdd.as_slice(),
+                &a,
+                1e-10,
+                &format!("{name} FD(RNEA(a)) = a"),
+            );
             let tau2 = rnea(&model, &mut data, &q, &v, qdd.as_slice()).clone();
-            assert_close(tau2.as_slice(), tau.as_slice(), 1e-11, &format!("{name} RNEA(FD(τ)) = τ"));
+            assert_close(
+                tau2.as_slice(),
+                tau.as_slice(),
+                1e-11,
+                &format!("{name} RNEA(FD(τ)) = τ"),
+            );
         }
     }
 }
@@ -192,7 +244,12 @@ fn cartpole_matches_its_closed_form() {
         let g = gravity(&model, &mut data, &q).clone();
         assert_close(g.as_slice(), &[0.0, m2 * g0 * l * s], 1e-14, "cart-pole g");
         let nle = nonlinear_effects(&model, &mut data, &q, &v).clone();
-        assert_close(nle.as_slice(), &[m2 * l * s * v[1] * v[1], m2 * g0 * l * s], 1e-14, "cart-pole C q̇ + g");
+        assert_close(
+            nle.as_slice(),
+            &[m2 * l * s * v[1] * v[1], m2 * g0 * l * s],
+            1e-14,
+            "cart-pole C q̇ + g",
+        );
     }
 }
 
@@ -208,8 +265,18 @@ fn vertical_prismatic_joint_holds_the_weight_it_carries() {
     let model = parse_urdf(urdf).unwrap();
     let mut data = Data::new(&model);
     for z in [0.0, 0.5] {
-        assert_close(gravity(&model, &mut data, &[z]).as_slice(), &[4.0 * 9.81], 1e-14, "lift g");
-        assert_close(flat(&mass_at(&model, &mut data, &[z])), &[4.0], 1e-14, "lift M");
+        assert_close(
+            gravity(&model, &mut data, &[z]).as_slice(),
+            &[4.0 * 9.81],
+            1e-14,
+            "lift g",
+        );
+        assert_close(
+            flat(&mass_at(&model, &mut data, &[z])),
+            &[4.0],
+            1e-14,
+            "lift M",
+        );
         assert_close(
             nonlinear_effects(&model, &mut data, &[z], &[3.0]).as_slice(),
             &[4.0 * 9.81],
@@ -227,13 +294,22 @@ fn gravity_vector_is_configurable() {
     let g_default = gravity(&model, &mut data, &q).clone();
     model.gravity = Vec3::new(0.0, 0.0, -2.0 * 9.81);
     let g_double = gravity(&model, &mut data, &q).clone();
-    assert_close(g_double.as_slice(), (2.0 * &g_default).as_slice(), 1e-14, "g is linear in the gravity vector");
+    assert_close(
+        g_double.as_slice(),
+        (2.0 * &g_default).as_slice(),
+        1e-14,
+        "g is linear in the gravity vector",
+    );
     model.gravity = Vec3::zeros();
     assert!(gravity(&model, &mut data, &q).iter().all(|&x| x == 0.0));
     let v = vec![0.3; 7];
     let nle = nonlinear_effects(&model, &mut data, &q, &v).clone();
     let zero = vec![0.0; 7];
-    assert!(nonlinear_effects(&model, &mut data, &q, &zero).iter().all(|&x| x == 0.0));
+    assert!(
+        nonlinear_effects(&model, &mut data, &q, &zero)
+            .iter()
+            .all(|&x| x == 0.0)
+    );
     assert!(nle.norm() > 1e-3, "Coriolis terms remain without gravity");
     // planar3 moves in the horizontal plane: no gravity torque with gravity along −z
     let planar = load("planar3");
@@ -252,9 +328,24 @@ fn compute_all_terms_agrees_with_the_separate_algorithms() {
         for _ in 0..STATES {
             let (q, v, _) = rng.state(&model);
             compute_all_terms(&model, &mut all, &q, &v);
-            assert_close(flat(&all.mass_matrix), flat(&mass_at(&model, &mut data, &q)), 1e-15, "M");
-            assert_close(all.nle.as_slice(), nonlinear_effects(&model, &mut data, &q, &v).as_slice(), 1e-15, "h");
-            assert_close(all.gravity_torque.as_slice(), gravity(&model, &mut data, &q).as_slice(), 1e-15, "g");
+            assert_close(
+                flat(&all.mass_matrix),
+                flat(&mass_at(&model, &mut data, &q)),
+                1e-15,
+                "M",
+            );
+            assert_close(
+                all.nle.as_slice(),
+                nonlinear_effects(&model, &mut data, &q, &v).as_slice(),
+                1e-15,
+                "h",
+            );
+            assert_close(
+                all.gravity_torque.as_slice(),
+                gravity(&model, &mut data, &q).as_slice(),
+                1e-15,
+                "g",
+            );
             forward_kinematics(&model, &mut data, &q);
             forward_velocities(&model, &mut data, &v);
             for (a, b) in all.frame_pose.iter().zip(&data.frame_pose) {

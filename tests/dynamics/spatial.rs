@@ -13,15 +13,20 @@ fn vec6(r: f64) -> impl Strategy<Value = Vec6> {
 }
 
 fn unit3() -> impl Strategy<Value = Vec3> {
-    vec3(1.0).prop_filter("not too short", |v| v.norm() > 0.1).prop_map(|v| v.normalize())
+    vec3(1.0)
+        .prop_filter("not too short", |v| v.norm() > 0.1)
+        .prop_map(|v| v.normalize())
 }
 
 fn pose() -> impl Strategy<Value = Pose> {
-    (vec3(std::f64::consts::PI), vec3(2.0)).prop_map(|(rpy, p)| Pose::new(rotation_from_rpy(rpy.x, rpy.y, rpy.z), p))
+    (vec3(std::f64::consts::PI), vec3(2.0))
+        .prop_map(|(rpy, p)| Pose::new(rotation_from_rpy(rpy.x, rpy.y, rpy.z), p))
 }
 
 fn close(a: &[f64], b: &[f64], tol: f64) -> bool {
-    a.iter().zip(b).all(|(x, y)| (x - y).abs() <= tol * (1.0 + y.abs()))
+    a.iter()
+        .zip(b)
+        .all(|(x, y)| (x - y).abs() <= tol * (1.0 + y.abs()))
 }
 
 proptest! {
@@ -178,7 +183,8 @@ fn rpy_quarter_turns_are_exact_signed_permutations() {
             for y in angles {
                 let m = rotation_from_rpy(r, p, y);
                 assert!(
-                    m.iter().all(|x| (*x == 0.0 && x.is_sign_positive()) || x.abs() == 1.0),
+                    m.iter()
+                        .all(|x| (*x == 0.0 && x.is_sign_positive()) || x.abs() == 1.0),
                     "{m}"
                 );
                 for i in 0..3 {
@@ -207,9 +213,14 @@ fn rpy_off_quarter_turns_is_not_rounded() {
         (h, 0.0, 1e-10),
         (h, h, 1e-11),
     ] {
-        let (m, raw) = (rotation_from_rpy(r, p, y), rotation_from_rpy_unrounded(r, p, y));
+        let (m, raw) = (
+            rotation_from_rpy(r, p, y),
+            rotation_from_rpy_unrounded(r, p, y),
+        );
         assert!(
-            m.iter().zip(raw.iter()).all(|(a, b)| a.to_bits() == b.to_bits()),
+            m.iter()
+                .zip(raw.iter())
+                .all(|(a, b)| a.to_bits() == b.to_bits()),
             "({r}, {p}, {y})"
         );
     }

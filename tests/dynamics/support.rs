@@ -13,7 +13,11 @@ pub fn repo_path(rel: &str) -> PathBuf {
 /// A shipped model (`models/<name>.urdf`) or a test model (`tests/dynamics/urdf/<name>.urdf`).
 pub fn load(name: &str) -> Model {
     let shipped = repo_path(&format!("models/{name}.urdf"));
-    let path = if shipped.exists() { shipped } else { repo_path(&format!("tests/dynamics/urdf/{name}.urdf")) };
+    let path = if shipped.exists() {
+        shipped
+    } else {
+        repo_path(&format!("tests/dynamics/urdf/{name}.urdf"))
+    };
     load_urdf_file(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
 }
 
@@ -61,9 +65,21 @@ impl Rng {
             .joints
             .iter()
             .map(|j| {
-                let inf = if j.kind == JointKind::Revolute { std::f64::consts::PI } else { 0.5 };
-                let lo = if j.limits.lower.is_finite() { j.limits.lower } else { -inf };
-                let hi = if j.limits.upper.is_finite() { j.limits.upper } else { inf };
+                let inf = if j.kind == JointKind::Revolute {
+                    std::f64::consts::PI
+                } else {
+                    0.5
+                };
+                let lo = if j.limits.lower.is_finite() {
+                    j.limits.lower
+                } else {
+                    -inf
+                };
+                let hi = if j.limits.upper.is_finite() {
+                    j.limits.upper
+                } else {
+                    inf
+                };
                 self.uniform(lo, hi)
             })
             .collect()
@@ -72,19 +88,34 @@ impl Rng {
     /// A random (q, q̇, q̈) with |q̇| < 2 and |q̈| < 5.
     pub fn state(&mut self, model: &Model) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
         let q = self.q(model);
-        (q, self.vec(model.nv, -2.0, 2.0), self.vec(model.nv, -5.0, 5.0))
+        (
+            q,
+            self.vec(model.nv, -2.0, 2.0),
+            self.vec(model.nv, -5.0, 5.0),
+        )
     }
 }
 
 /// log(R): the rotation vector θ a with R = exp(S(θ a)), from θ = atan2(|w|, (tr R − 1)/2) and
 /// w = vee(R − Rᵀ)/2 = sin θ a, accurate for small angles (unlike acos of the trace). θ < π assumed.
 pub fn rotation_log(r: &Mat3) -> Vec3 {
-    let w = Vec3::new(r[(2, 1)] - r[(1, 2)], r[(0, 2)] - r[(2, 0)], r[(1, 0)] - r[(0, 1)]) * 0.5;
+    let w = Vec3::new(
+        r[(2, 1)] - r[(1, 2)],
+        r[(0, 2)] - r[(2, 0)],
+        r[(1, 0)] - r[(0, 1)],
+    ) * 0.5;
     let s = w.norm();
     let c = (r.trace() - 1.0) * 0.5;
     let theta = s.atan2(c);
-    assert!(theta < 3.0, "rotation_log: angle {theta} too close to π for this helper");
-    if s < 1e-300 { Vec3::zeros() } else { w * (theta / s) }
+    assert!(
+        theta < 3.0,
+        "rotation_log: angle {theta} too close to π for this helper"
+    );
+    if s < 1e-300 {
+        Vec3::zeros()
+    } else {
+        w * (theta / s)
+    }
 }
 
 /// q + t d.
@@ -102,16 +133,27 @@ pub fn unit(n: usize, i: usize) -> Vec<f64> {
 /// ‖a − b‖∞ / max(‖b‖∞, 1): relative for large values, absolute for small ones.
 pub fn err(a: &[f64], b: &[f64]) -> f64 {
     assert_eq!(a.len(), b.len());
-    let diff = a.iter().zip(b).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max);
+    let diff = a
+        .iter()
+        .zip(b)
+        .map(|(x, y)| (x - y).abs())
+        .fold(0.0, f64::max);
     let scale = b.iter().map(|y| y.abs()).fold(1.0, f64::max);
-    if diff.is_nan() { f64::INFINITY } else { diff / scale }
+    if diff.is_nan() {
+        f64::INFINITY
+    } else {
+        diff / scale
+    }
 }
 
 /// Asserts `err(a, b) <= tol`, naming what was compared.
 #[track_caller]
 pub fn assert_close(a: &[f64], b: &[f64], tol: f64, what: &str) {
     let e = err(a, b);
-    assert!(e <= tol, "{what}: error {e:.3e} above {tol:.1e}\n  got      {a:?}\n  expected {b:?}");
+    assert!(
+        e <= tol,
+        "{what}: error {e:.3e} above {tol:.1e}\n  got      {a:?}\n  expected {b:?}"
+    );
 }
 
 pub fn dvec(v: &[f64]) -> DVector<f64> {

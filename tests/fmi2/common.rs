@@ -225,7 +225,11 @@ impl Callbacks {
             stepFinished: None,
             componentEnvironment: &*sink as *const Sink as *mut c_void,
         };
-        Callbacks { sink, store, functions }
+        Callbacks {
+            sink,
+            store,
+            functions,
+        }
     }
     pub fn lines(&self) -> Vec<LogLine> {
         self.store.lines.lock().unwrap().clone()
@@ -264,7 +268,8 @@ impl Resources {
             std::fs::create_dir_all(p.parent().unwrap()).unwrap();
             std::fs::write(p, bytes).unwrap();
         }
-        let built = build_from_dir(config, &dir, REGISTRY).unwrap_or_else(|e| panic!("config does not build: {e}"));
+        let built = build_from_dir(config, &dir, REGISTRY)
+            .unwrap_or_else(|e| panic!("config does not build: {e}"));
         Resources {
             uri: file_uri(&dir),
             guid: built.guid.clone(),
@@ -322,7 +327,17 @@ impl<'a> Fmu<'a> {
         let cb = Callbacks::new();
         let (n, g, u) = (name.map(cstr), guid.map(cstr), uri.map(cstr));
         let p = |s: &Option<CString>| s.as_ref().map_or(std::ptr::null(), |s| s.as_ptr());
-        let c = unsafe { (api.instantiate)(p(&n), fmu_type, p(&g), p(&u), &cb.functions, 0, logging_on as i32) };
+        let c = unsafe {
+            (api.instantiate)(
+                p(&n),
+                fmu_type,
+                p(&g),
+                p(&u),
+                &cb.functions,
+                0,
+                logging_on as i32,
+            )
+        };
         let lines = cb.lines();
         if c.is_null() {
             (None, lines)
@@ -366,11 +381,23 @@ impl<'a> Fmu<'a> {
             .collect()
     }
     pub fn last_text(&self) -> String {
-        self.lines().last().map(|l| l.text.clone()).unwrap_or_default()
+        self.lines()
+            .last()
+            .map(|l| l.text.clone())
+            .unwrap_or_default()
     }
 
     pub fn setup(&self, start: f64, stop: Option<f64>) -> i32 {
-        unsafe { (self.api.setup_experiment)(self.c, 0, 0.0, start, stop.is_some() as i32, stop.unwrap_or(0.0)) }
+        unsafe {
+            (self.api.setup_experiment)(
+                self.c,
+                0,
+                0.0,
+                start,
+                stop.is_some() as i32,
+                stop.unwrap_or(0.0),
+            )
+        }
     }
     pub fn enter(&self) -> i32 {
         unsafe { (self.api.enter_initialization_mode)(self.c) }
@@ -473,7 +500,14 @@ impl<'a> Fmu<'a> {
     }
     pub fn deserialize(&self, bytes: &[u8]) -> (i32, fmi2FMUstate) {
         let mut s: fmi2FMUstate = std::ptr::null_mut();
-        let st = unsafe { (self.api.deserialize)(self.c, bytes.as_ptr() as *const fmi2Byte, bytes.len(), &mut s) };
+        let st = unsafe {
+            (self.api.deserialize)(
+                self.c,
+                bytes.as_ptr() as *const fmi2Byte,
+                bytes.len(),
+                &mut s,
+            )
+        };
         (st, s)
     }
 
@@ -506,7 +540,12 @@ pub fn probe_input(t: f64, i: usize) -> f64 {
 /// Runs the probe from `t0` for `n` steps of `h`, setting u at every communication point;
 /// returns y and acc after every step.
 pub fn run_probe(f: &Fmu, res: &Resources, t0: f64, n: usize, h: f64) -> Vec<f64> {
-    let nu = res.table.variables.iter().filter(|v| v.name.starts_with("u[")).count();
+    let nu = res
+        .table
+        .variables
+        .iter()
+        .filter(|v| v.name.starts_with("u["))
+        .count();
     let u: Vec<u32> = (1..=nu).map(|i| res.vr(&format!("u[{i}]"))).collect();
     let mut out_vrs: Vec<u32> = (1..=nu).map(|i| res.vr(&format!("y[{i}]"))).collect();
     out_vrs.push(res.vr("acc"));
@@ -525,7 +564,11 @@ pub fn run_probe(f: &Fmu, res: &Resources, t0: f64, n: usize, h: f64) -> Vec<f64
 /// Runs GravityPD from `t0` for `n` steps of `h` with a joint trajectory; returns τ after every
 /// step.
 pub fn run_gravity_pd(f: &Fmu, res: &Resources, t0: f64, n: usize, h: f64) -> Vec<f64> {
-    let vec = |name: &str| (1..=7).map(|i| res.vr(&format!("{name}[{i}]"))).collect::<Vec<u32>>();
+    let vec = |name: &str| {
+        (1..=7)
+            .map(|i| res.vr(&format!("{name}[{i}]")))
+            .collect::<Vec<u32>>()
+    };
     let (q, dq, qd, tau) = (vec("q"), vec("dq"), vec("q_d"), vec("tau"));
     let mut out = Vec::new();
     let mut t = t0;

@@ -23,15 +23,26 @@ fn description_lists_the_table_in_value_reference_order() {
     let config = std::fs::read_to_string(res.dir.join("config.toml")).unwrap();
     let built = build_from_dir(&config, &res.dir, REGISTRY).unwrap();
     let xml = built.description(Some("2024-01-01T00:00:00Z"));
-    let vars: Vec<String> = xml.split("<ScalarVariable").skip(1).map(String::from).collect();
+    let vars: Vec<String> = xml
+        .split("<ScalarVariable")
+        .skip(1)
+        .map(String::from)
+        .collect();
     assert_eq!(vars.len(), built.table.variables.len());
     for (i, (tag, v)) in vars.iter().zip(&built.table.variables).enumerate() {
         assert_eq!(attr(tag, "valueReference"), Some(i.to_string().as_str()));
         assert_eq!(attr(tag, "name"), Some(v.name.as_str()));
         assert_eq!(attr(tag, "causality"), Some(v.causality.name()));
-        assert!(attr(tag, "description").is_some_and(|d| !d.is_empty()), "{}", v.name);
+        assert!(
+            attr(tag, "description").is_some_and(|d| !d.is_empty()),
+            "{}",
+            v.name
+        );
         if let Some(u) = v.unit {
-            assert!(xml.contains(&format!("<Unit name=\"{u}\">")), "unit {u} declared");
+            assert!(
+                xml.contains(&format!("<Unit name=\"{u}\">")),
+                "unit {u} declared"
+            );
         }
     }
     // ModelStructure: one Outputs entry per output, indices = vr + 1
@@ -74,7 +85,11 @@ fn guid_is_deterministic_and_tracks_the_configuration() {
     // the date is not part of the GUID
     let config = std::fs::read_to_string(a.dir.join("config.toml")).unwrap();
     let built = build_from_dir(&config, &a.dir, REGISTRY).unwrap();
-    assert!(built.description(Some("2001-01-01T00:00:00Z")).contains(&a.guid));
+    assert!(
+        built
+            .description(Some("2001-01-01T00:00:00Z"))
+            .contains(&a.guid)
+    );
     assert!(built.description(None).contains(&a.guid));
 }
 

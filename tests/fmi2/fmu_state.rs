@@ -18,7 +18,10 @@ fn get_set_round_trip_continues_bit_identically() {
     let first = run_probe(&f, &res, t1, 50, 1e-3);
     assert_eq!(f.set_state(s), OK, "{:?}", f.errors());
     let second = run_probe(&f, &res, t1, 50, 1e-3);
-    assert!(bits_eq(&first, &second), "continuation after SetFMUstate differs");
+    assert!(
+        bits_eq(&first, &second),
+        "continuation after SetFMUstate differs"
+    );
     assert!((t1 - t).abs() < 1e-15);
     // overwriting an existing state in place keeps the pointer
     let mut same = s;
@@ -93,12 +96,18 @@ fn truncated_corrupted_and_foreign_buffers_are_rejected() {
     for i in 0..bytes.len() {
         let mut bad = bytes.clone();
         bad[i] ^= 0x01;
-        assert_eq!(f.deserialize(&bad).0, ERROR, "bit flip at byte {i} accepted");
+        assert_eq!(
+            f.deserialize(&bad).0,
+            ERROR,
+            "bit flip at byte {i} accepted"
+        );
     }
     let mut longer = bytes.clone();
     longer.push(0);
     assert_eq!(f.deserialize(&longer).0, ERROR);
-    let garbage: Vec<u8> = (0..4096u32).map(|i| (i.wrapping_mul(2654435761) >> 13) as u8).collect();
+    let garbage: Vec<u8> = (0..4096u32)
+        .map(|i| (i.wrapping_mul(2654435761) >> 13) as u8)
+        .collect();
     assert_eq!(f.deserialize(&garbage).0, ERROR);
     // a state of another configuration (n = 3) is foreign
     let other = Resources::probe(3);
@@ -121,7 +130,10 @@ fn truncated_corrupted_and_foreign_buffers_are_rejected() {
     assert_eq!(f.step(5e-3, 1e-3), OK, "stepping resumes after restoring");
     // NULL buffer with size > 0
     let mut s: fmi2FMUstate = std::ptr::null_mut();
-    assert_eq!(unsafe { (f.api.deserialize)(f.c, std::ptr::null(), 10, &mut s) }, ERROR);
+    assert_eq!(
+        unsafe { (f.api.deserialize)(f.c, std::ptr::null(), 10, &mut s) },
+        ERROR
+    );
 }
 
 #[test]
@@ -132,7 +144,10 @@ fn stale_and_foreign_state_pointers_are_rejected() {
     let mut s = f.get_state();
     let keep = s;
     assert_eq!(g.set_state(keep), ERROR, "a state of another instance");
-    assert!(g.last_text().contains("not a live FMU state of this instance"));
+    assert!(
+        g.last_text()
+            .contains("not a live FMU state of this instance")
+    );
     assert_eq!(f.free_state(&mut s), OK);
     let mut again = keep;
     assert_eq!(f.free_state(&mut again), ERROR, "freed twice");

@@ -24,7 +24,10 @@ fn official_headers() -> PathBuf {
     pythons.push("python3".into());
     for py in &pythons {
         let Ok(out) = Command::new(py)
-            .args(["-c", "import fmpy, os; print(os.path.dirname(fmpy.__file__))"])
+            .args([
+                "-c",
+                "import fmpy, os; print(os.path.dirname(fmpy.__file__))",
+            ])
             .output()
         else {
             continue;
@@ -85,7 +88,8 @@ fn compile(name: &str, source: &str, include: &Path, link: bool) -> (bool, Strin
 
 #[test]
 fn header_compiles_together_with_the_official_fmi2functions_h() {
-    let src = "#include \"fmi2Functions.h\"\n#include \"tandem_fmi2.h\"\nint main(void) { return 0; }\n";
+    let src =
+        "#include \"fmi2Functions.h\"\n#include \"tandem_fmi2.h\"\nint main(void) { return 0; }\n";
     let (ok, log) = compile("together", src, &header_dir(), false);
     assert!(ok, "conflicting declarations:\n{log}");
 }
@@ -93,7 +97,8 @@ fn header_compiles_together_with_the_official_fmi2functions_h() {
 /// Each export assigned to the official `fmi2XxxTYPE*`: an incompatible signature is an error
 /// under -Werror. The program is linked against libtandem.so, so every symbol must exist.
 fn pointer_program() -> String {
-    let mut s = String::from("#include <stdio.h>\n#include <string.h>\n#include \"tandem_fmi2.h\"\n");
+    let mut s =
+        String::from("#include <stdio.h>\n#include <string.h>\n#include \"tandem_fmi2.h\"\n");
     for sym in SYMBOLS {
         s.push_str(&format!("static {sym}TYPE *const p_{sym} = {sym};\n"));
     }
@@ -140,7 +145,8 @@ fn the_check_fails_for_a_wrong_signature() {
     let (ok, log) = compile("broken", &pointer_program(), &dir, false);
     assert!(!ok, "a wrong signature compiled");
     assert!(log.contains("fmi2DoStep"), "{log}");
-    let together = "#include \"fmi2Functions.h\"\n#include \"tandem_fmi2.h\"\nint main(void) { return 0; }\n";
+    let together =
+        "#include \"fmi2Functions.h\"\n#include \"tandem_fmi2.h\"\nint main(void) { return 0; }\n";
     let (ok, log) = compile("broken-together", together, &dir, false);
     assert!(!ok && log.contains("conflicting types"), "{log}");
 }

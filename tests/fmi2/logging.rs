@@ -29,7 +29,10 @@ fn percent_signs_in_messages_are_passed_literally() {
     // a '%' in a user-supplied string (an unknown log category) as well
     let cat = cstr("%s%s%n%x");
     let cats = [cat.as_ptr()];
-    assert_eq!(unsafe { (f.api.set_debug_logging)(f.c, 1, 1, cats.as_ptr()) }, WARNING);
+    assert_eq!(
+        unsafe { (f.api.set_debug_logging)(f.c, 1, 1, cats.as_ptr()) },
+        WARNING
+    );
     assert!(f.last_text().contains("\"%s%s%n%x\""), "{}", f.last_text());
 }
 
@@ -80,7 +83,10 @@ fn categories_follow_set_debug_logging() {
         false,
     );
     let f = f.unwrap();
-    assert!(lines.is_empty(), "loggingOn = false: no event messages, got {lines:?}");
+    assert!(
+        lines.is_empty(),
+        "loggingOn = false: no event messages, got {lines:?}"
+    );
     f.init(0.0);
     assert!(f.lines().is_empty());
     // errors are always logged
@@ -91,7 +97,10 @@ fn categories_follow_set_debug_logging() {
     assert!(f.lines().len() == 1, "Reset's event message is filtered");
     let ev = cstr("logEvents");
     let cats: [*const c_char; 1] = [ev.as_ptr()];
-    assert_eq!(unsafe { (f.api.set_debug_logging)(f.c, 1, 1, cats.as_ptr()) }, OK);
+    assert_eq!(
+        unsafe { (f.api.set_debug_logging)(f.c, 1, 1, cats.as_ptr()) },
+        OK
+    );
     f.init(0.0);
     assert!(
         f.lines()
@@ -105,11 +114,17 @@ fn categories_follow_set_debug_logging() {
     assert_eq!(f.step(0.0, 1e-3), WARNING);
     assert!(!f.lines().iter().any(|l| l.status == WARNING));
     // all on
-    assert_eq!(unsafe { (f.api.set_debug_logging)(f.c, 1, 0, std::ptr::null()) }, OK);
+    assert_eq!(
+        unsafe { (f.api.set_debug_logging)(f.c, 1, 0, std::ptr::null()) },
+        OK
+    );
     assert_eq!(f.step(1e-3, 1e-3), WARNING);
     assert!(f.lines().iter().any(|l| l.status == WARNING));
     // NULL categories with nCategories > 0
-    assert_eq!(unsafe { (f.api.set_debug_logging)(f.c, 1, 2, std::ptr::null()) }, ERROR);
+    assert_eq!(
+        unsafe { (f.api.set_debug_logging)(f.c, 1, 2, std::ptr::null()) },
+        ERROR
+    );
 }
 
 #[test]
@@ -137,11 +152,19 @@ fn a_non_finite_output_is_never_delivered() {
     f.init(0.0);
     assert_eq!(f.set_ints(&[res.vr("mode")], &[MODE_NAN_OUTPUT]), OK);
     assert_eq!(f.step(0.0, 1e-3), ERROR);
-    assert!(f.last_text().contains("non-finite output 'y[1]'"), "{}", f.last_text());
+    assert!(
+        f.last_text().contains("non-finite output 'y[1]'"),
+        "{}",
+        f.last_text()
+    );
     let y = f.reals(&[res.vr("y[1]"), res.vr("y[2]")]);
     assert!(
         y.iter().all(|x| x.is_finite()),
         "the outputs keep their previous values: {y:?}"
     );
-    assert_eq!(y, vec![0.0, 0.0], "the start values, since no step succeeded");
+    assert_eq!(
+        y,
+        vec![0.0, 0.0],
+        "the start values, since no step succeeded"
+    );
 }

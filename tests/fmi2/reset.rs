@@ -7,7 +7,11 @@ fn scenario_probe(f: &Fmu, res: &Resources) -> Vec<f64> {
     assert_eq!(f.set_reals(&[res.vr("offset[2]")], &[0.75]), OK);
     f.init(0.25);
     let mut out = run_probe(f, res, 0.25, 30, 1e-3);
-    assert_eq!(f.set_reals(&[res.vr("gain")], &[3.0]), OK, "tunable during stepping");
+    assert_eq!(
+        f.set_reals(&[res.vr("gain")], &[3.0]),
+        OK,
+        "tunable during stepping"
+    );
     let t = (0..30).fold(0.25, |t, _| t + 1e-3);
     out.extend(run_probe(f, res, t, 30, 0.7e-3));
     out
@@ -57,7 +61,10 @@ fn reset_restores_start_values_and_needs_no_resource_files() {
     assert_eq!(f.setup(0.0, None), OK);
     assert_eq!(f.enter(), OK);
     assert_eq!(f.reals(&[res.vr("gain")]), vec![1.0]);
-    assert_eq!(f.get_strings(&[res.vr("label")]).1, vec!["probe".to_string()]);
+    assert_eq!(
+        f.get_strings(&[res.vr("label")]).1,
+        vec!["probe".to_string()]
+    );
     assert_eq!(
         f.get_strings(&[res.vr("note")]).1,
         vec!["hello from a resource".to_string()]
@@ -77,5 +84,8 @@ fn gravity_pd_reset_equals_fresh() {
     run_gravity_pd(&f, &res, 0.0, 20, 1e-3);
     assert_eq!(f.reset(), OK);
     f.init(0.0);
-    assert!(bits_eq(&run_gravity_pd(&f, &res, 0.0, 50, 1e-3), &reference));
+    assert!(bits_eq(
+        &run_gravity_pd(&f, &res, 0.0, 50, 1e-3),
+        &reference
+    ));
 }

@@ -5,7 +5,14 @@ use tandem::fmi2::ffi::*;
 use crate::common::*;
 
 fn try_uri(res: &Resources, uri: Option<&str>) -> (bool, Vec<LogLine>) {
-    let (f, lines) = Fmu::try_new(api(), Some("r"), FMI2_CO_SIMULATION, Some(&res.guid), uri, false);
+    let (f, lines) = Fmu::try_new(
+        api(),
+        Some("r"),
+        FMI2_CO_SIMULATION,
+        Some(&res.guid),
+        uri,
+        false,
+    );
     (f.is_some(), lines)
 }
 
@@ -40,7 +47,10 @@ fn resource_uri_forms() {
     }
     let plain = dir.to_str().unwrap().to_string();
     let encoded = file_uri(&dir);
-    assert!(encoded.contains("%20") && encoded.contains("%C3%A9"), "{encoded}");
+    assert!(
+        encoded.contains("%20") && encoded.contains("%C3%A9"),
+        "{encoded}"
+    );
     let forms = [
         encoded.clone(),
         format!("{encoded}/"),
@@ -56,15 +66,28 @@ fn resource_uri_forms() {
     let bad: [(Option<&str>, &str); 6] = [
         (None, "fmuResourceLocation is NULL"),
         (Some(""), "fmuResourceLocation is empty"),
-        (Some("http://example.com/resources"), "scheme 'http' is not supported"),
-        (Some("file://otherhost/tmp/resources"), "remote host 'otherhost'"),
+        (
+            Some("http://example.com/resources"),
+            "scheme 'http' is not supported",
+        ),
+        (
+            Some("file://otherhost/tmp/resources"),
+            "remote host 'otherhost'",
+        ),
         (Some("file:///tmp/%ZZ"), "malformed percent-escape"),
-        (Some("relative/path"), "neither a file: URI nor an absolute path"),
+        (
+            Some("relative/path"),
+            "neither a file: URI nor an absolute path",
+        ),
     ];
     for (uri, msg) in bad {
         let (ok, lines) = try_uri(&res0, uri);
         assert!(!ok, "{uri:?} accepted");
-        assert!(error_text(&lines).contains(msg), "{uri:?}: {}", error_text(&lines));
+        assert!(
+            error_text(&lines).contains(msg),
+            "{uri:?}: {}",
+            error_text(&lines)
+        );
         assert!(error_text(&lines).starts_with("fmi2Instantiate: "));
     }
     let missing = format!("{encoded}/nowhere");
@@ -137,7 +160,10 @@ fn bad_configurations_are_named() {
         ),
         (
             gravity.clone(),
-            vec![("models/iiwa14.urdf", b"<robot name=\"x\"><link name=\"a\"/>")],
+            vec![(
+                "models/iiwa14.urdf",
+                b"<robot name=\"x\"><link name=\"a\"/>",
+            )],
             "models/iiwa14.urdf",
         ),
         (
@@ -145,7 +171,11 @@ fn bad_configurations_are_named() {
             vec![("models/iiwa14.urdf", &urdf)],
             "'control.kp' has 6 entries but the robot has 7 joints",
         ),
-        (gravity.clone(), vec![("models/iiwa14.urdf", &urdf)], "does not match"),
+        (
+            gravity.clone(),
+            vec![("models/iiwa14.urdf", &urdf)],
+            "does not match",
+        ),
     ];
     for (config, files, msg) in cases {
         let (ok, text) = instantiate_config(&config, &files);
@@ -180,10 +210,28 @@ fn guid_type_and_name_are_checked() {
         false,
     );
     assert!(f.is_none());
-    assert!(error_text(&lines).contains("does not match"), "{}", error_text(&lines));
-    let (f, lines) = Fmu::try_new(api(), Some("r"), FMI2_CO_SIMULATION, None, Some(&res.uri), false);
+    assert!(
+        error_text(&lines).contains("does not match"),
+        "{}",
+        error_text(&lines)
+    );
+    let (f, lines) = Fmu::try_new(
+        api(),
+        Some("r"),
+        FMI2_CO_SIMULATION,
+        None,
+        Some(&res.uri),
+        false,
+    );
     assert!(f.is_none() && error_text(&lines).contains("fmuGUID is NULL"));
-    let (f, lines) = Fmu::try_new(api(), None, FMI2_CO_SIMULATION, Some(&res.guid), Some(&res.uri), false);
+    let (f, lines) = Fmu::try_new(
+        api(),
+        None,
+        FMI2_CO_SIMULATION,
+        Some(&res.guid),
+        Some(&res.uri),
+        false,
+    );
     assert!(f.is_none() && error_text(&lines).contains("instanceName is NULL"));
     let (f, _) = Fmu::try_new(
         api(),

@@ -58,7 +58,12 @@ fn drive<'a>(res: &'a Resources, target: State) -> Cell<'a> {
         _ => {}
     }
     fmu.clear_lines();
-    Cell { fmu, saved, bytes, res }
+    Cell {
+        fmu,
+        saved,
+        bytes,
+        res,
+    }
 }
 
 /// Calls `call` with valid arguments; returns the status (FreeInstance: the status of a GetReal
@@ -72,7 +77,9 @@ fn invoke(cell: &mut Cell<'_>, call: Call) -> i32 {
     let u1 = [res.vr("u[1]")];
     unsafe {
         match call {
-            Call::GetTypesPlatform | Call::GetVersion | Call::Instantiate => unreachable!("instance-less"),
+            Call::GetTypesPlatform | Call::GetVersion | Call::Instantiate => {
+                unreachable!("instance-less")
+            }
             Call::SetDebugLogging => (a.set_debug_logging)(c, 1, 0, std::ptr::null()),
             Call::FreeInstance => {
                 cell.fmu.free();
@@ -112,7 +119,15 @@ fn invoke(cell: &mut Cell<'_>, call: Call) -> i32 {
             Call::DeSerializeFMUstate => f.deserialize(&cell.bytes).0,
             Call::GetDirectionalDerivative => {
                 let (known, mut out) = ([1.0], [0.0]);
-                (a.get_directional_derivative)(c, y1.as_ptr(), 1, u1.as_ptr(), 1, known.as_ptr(), out.as_mut_ptr())
+                (a.get_directional_derivative)(
+                    c,
+                    y1.as_ptr(),
+                    1,
+                    u1.as_ptr(),
+                    1,
+                    known.as_ptr(),
+                    out.as_mut_ptr(),
+                )
             }
             Call::SetRealInputDerivatives => {
                 (a.set_real_input_derivatives)(c, u1.as_ptr(), 1, [1].as_ptr(), [0.0].as_ptr())
@@ -219,7 +234,10 @@ fn every_function_in_every_state() {
     let mut cells = 0;
     for state in REACHABLE {
         for call in Call::all() {
-            if matches!(call, Call::GetTypesPlatform | Call::GetVersion | Call::Instantiate) {
+            if matches!(
+                call,
+                Call::GetTypesPlatform | Call::GetVersion | Call::Instantiate
+            ) {
                 continue;
             }
             let mut cell = drive(&res, state);
@@ -261,13 +279,23 @@ fn every_function_in_every_state() {
                 }
             }
             if let Some(&(_, _, want)) = key.iter().find(|(c, s, _)| *c == call && *s == state) {
-                assert_eq!(status, want, "hand-written cell {} in {}", call.name(), state.name());
+                assert_eq!(
+                    status,
+                    want,
+                    "hand-written cell {} in {}",
+                    call.name(),
+                    state.name()
+                );
                 checked_key += 1;
             }
             cells += 1;
         }
     }
-    assert_eq!(checked_key, key.len(), "every hand-written cell was exercised");
+    assert_eq!(
+        checked_key,
+        key.len(),
+        "every hand-written cell was exercised"
+    );
     assert_eq!(cells, 31 * REACHABLE.len());
 }
 
@@ -276,10 +304,17 @@ fn instance_less_functions() {
     let a = api();
     unsafe {
         assert_eq!(
-            std::ffi::CStr::from_ptr((a.get_types_platform)()).to_str().unwrap(),
+            std::ffi::CStr::from_ptr((a.get_types_platform)())
+                .to_str()
+                .unwrap(),
             "default"
         );
-        assert_eq!(std::ffi::CStr::from_ptr((a.get_version)()).to_str().unwrap(), "2.0");
+        assert_eq!(
+            std::ffi::CStr::from_ptr((a.get_version)())
+                .to_str()
+                .unwrap(),
+            "2.0"
+        );
     }
 }
 
@@ -306,10 +341,9 @@ fn an_error_moves_the_instance_to_the_error_state() {
     assert_eq!(f.step(0.0, 1e-3), OK);
     // an illegal call ...
     assert_eq!(f.setup(0.0, None), ERROR);
-    assert!(
-        f.last_text()
-            .contains("fmi2SetupExperiment: Illegal call sequence (the instance is in state StepComplete)")
-    );
+    assert!(f.last_text().contains(
+        "fmi2SetupExperiment: Illegal call sequence (the instance is in state StepComplete)"
+    ));
     // ... leaves only the Error-state calls
     assert_eq!(f.step(1e-3, 1e-3), ERROR);
     assert!(
@@ -336,7 +370,10 @@ fn discard_reports_the_last_successful_time() {
     for k in 0..3 {
         assert_eq!(f.step(k as f64 * 1e-3, 1e-3), OK);
     }
-    assert_eq!(f.set_ints(&[res.vr("mode")], &[tandem::fmi2::probe::MODE_DISCARD]), OK);
+    assert_eq!(
+        f.set_ints(&[res.vr("mode")], &[tandem::fmi2::probe::MODE_DISCARD]),
+        OK
+    );
     assert_eq!(f.step(3e-3, 1e-3), DISCARD);
     let line = f
         .lines()
@@ -347,9 +384,19 @@ fn discard_reports_the_last_successful_time() {
     let mut t = f64::NAN;
     let mut terminated = -1;
     unsafe {
-        assert_eq!((f.api.get_real_status)(f.c, FMI2_LAST_SUCCESSFUL_TIME, &mut t), OK);
-        assert_eq!((f.api.get_boolean_status)(f.c, FMI2_TERMINATED, &mut terminated), OK);
-        assert_eq!((f.api.get_real_status)(f.c, 42, &mut t), ERROR, "unknown status kind");
+        assert_eq!(
+            (f.api.get_real_status)(f.c, FMI2_LAST_SUCCESSFUL_TIME, &mut t),
+            OK
+        );
+        assert_eq!(
+            (f.api.get_boolean_status)(f.c, FMI2_TERMINATED, &mut terminated),
+            OK
+        );
+        assert_eq!(
+            (f.api.get_real_status)(f.c, 42, &mut t),
+            ERROR,
+            "unknown status kind"
+        );
     }
     assert_eq!(t, 3e-3);
     assert_eq!(terminated, 0);

@@ -58,7 +58,10 @@ fn undamped_plant_conserves_energy() {
     let scale = plant.arms.iter().map(|a| a.v.norm()).fold(0.0, f64::max);
     assert!(scale > 0.5, "the system should be moving, |v| = {scale}");
     eprintln!("energy {e0} J, worst drift {worst} J, max joint speed {scale} rad/s");
-    assert!(worst < 0.02 * e0.abs().max(10.0), "energy drift {worst} J from {e0} J");
+    assert!(
+        worst < 0.02 * e0.abs().max(10.0),
+        "energy drift {worst} J from {e0} J"
+    );
 }
 
 /// With damping in the grasp and zero torques the energy never grows (passivity).
@@ -70,7 +73,10 @@ fn damped_plant_dissipates_energy() {
     for _ in 0..500 {
         plant.step(&zero, 1e-3).unwrap();
         let e = plant.energy();
-        assert!(e <= last + 1e-6 * last.abs().max(1.0), "energy grew from {last} to {e}");
+        assert!(
+            e <= last + 1e-6 * last.abs().max(1.0),
+            "energy grew from {last} to {e}"
+        );
         last = e;
     }
 }
@@ -105,15 +111,28 @@ fn plate_settles_at_force_over_stiffness() {
             .iter()
             .flat_map(|a| {
                 let mut d = tandem::dynamics::Data::new(&a.model);
-                tandem::dynamics::gravity(&a.model, &mut d, a.q.as_slice()).iter().copied().collect::<Vec<_>>()
+                tandem::dynamics::gravity(&a.model, &mut d, a.q.as_slice())
+                    .iter()
+                    .copied()
+                    .collect::<Vec<_>>()
             })
             .collect();
         plant.step(&taus, 1e-3).unwrap();
     }
     let weight = 2.0 * 9.81;
     let expected = weight / 5000.0;
-    assert!((plant.plate_x - expected).abs() < 0.01 * expected, "plate x {} vs {}", plant.plate_x, expected);
-    assert!((plant.contact_force - weight).abs() < 0.01 * weight, "contact {} vs {}", plant.contact_force, weight);
+    assert!(
+        (plant.plate_x - expected).abs() < 0.01 * expected,
+        "plate x {} vs {}",
+        plant.plate_x,
+        expected
+    );
+    assert!(
+        (plant.contact_force - weight).abs() < 0.01 * weight,
+        "contact {} vs {}",
+        plant.contact_force,
+        weight
+    );
 }
 
 /// A step a few ulps longer or shorter than 1 ms (libcosim passes h = t_{k+1} − t_k from integer
@@ -129,7 +148,11 @@ fn step_count_is_robust_to_rounding_of_the_step_size() {
     let (mut a, mut b, mut c, mut eleven) = (new(1e-4), new(1e-4), new(1e-4), new(0.95e-4));
     let start = a.arms[0].q.clone();
     let zero = [0.0; 14];
-    let (h, up, down) = (1e-3, 1e-3 * (1.0 + 4.0 * f64::EPSILON), 1e-3 * (1.0 - 4.0 * f64::EPSILON));
+    let (h, up, down) = (
+        1e-3,
+        1e-3 * (1.0 + 4.0 * f64::EPSILON),
+        1e-3 * (1.0 - 4.0 * f64::EPSILON),
+    );
     assert!(up > h && down < h);
     for _ in 0..100 {
         a.step(&zero, h).unwrap();
@@ -138,13 +161,25 @@ fn step_count_is_robust_to_rounding_of_the_step_size() {
         eleven.step(&zero, h).unwrap();
     }
     let diff = |x: &MultiArmPlant, y: &MultiArmPlant| {
-        x.arms.iter().zip(&y.arms).map(|(p, q)| (&p.q - &q.q).abs().max()).fold(0.0, f64::max)
+        x.arms
+            .iter()
+            .zip(&y.arms)
+            .map(|(p, q)| (&p.q - &q.q).abs().max())
+            .fold(0.0, f64::max)
     };
     let travel = (&a.arms[0].q - &start).abs().max();
     let (d_up, d_down, d_sub) = (diff(&a, &b), diff(&a, &c), diff(&a, &eleven));
-    eprintln!("travel {travel:.3e} rad; steps 4 ulp long/short: {d_up:.1e}, {d_down:.1e} rad; 11 substeps: {d_sub:.1e} rad");
-    assert!(travel > 1e-3, "the arms must move (they fall under gravity)");
-    assert!(d_sub > 1e-9, "an extra substep must be visible at this tolerance");
+    eprintln!(
+        "travel {travel:.3e} rad; steps 4 ulp long/short: {d_up:.1e}, {d_down:.1e} rad; 11 substeps: {d_sub:.1e} rad"
+    );
+    assert!(
+        travel > 1e-3,
+        "the arms must move (they fall under gravity)"
+    );
+    assert!(
+        d_sub > 1e-9,
+        "an extra substep must be visible at this tolerance"
+    );
     assert!(d_up < 1e-12 && d_down < 1e-12);
 }
 
@@ -155,30 +190,55 @@ fn step_count_is_robust_to_rounding_of_the_step_size() {
 fn preloaded_plant_rests_under_the_holding_torques() {
     let extra = "preload = true";
     let mut plant = MultiArmPlant::new(&config(extra, 200.0), models()).unwrap();
-    let tau: Vec<f64> = plant.arms.iter().flat_map(|a| a.holding_torque.iter().copied()).collect();
+    let tau: Vec<f64> = plant
+        .arms
+        .iter()
+        .flat_map(|a| a.holding_torque.iter().copied())
+        .collect();
     let p0 = plant.object.pos;
-    let q0: Vec<f64> = plant.arms.iter().flat_map(|a| a.q.iter().copied()).collect();
+    let q0: Vec<f64> = plant
+        .arms
+        .iter()
+        .flat_map(|a| a.q.iter().copied())
+        .collect();
     for _ in 0..500 {
         plant.step(&tau, 1e-3).unwrap();
     }
-    let q: Vec<f64> = plant.arms.iter().flat_map(|a| a.q.iter().copied()).collect();
-    let dq = q.iter().zip(&q0).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
+    let q: Vec<f64> = plant
+        .arms
+        .iter()
+        .flat_map(|a| a.q.iter().copied())
+        .collect();
+    let dq = q
+        .iter()
+        .zip(&q0)
+        .map(|(a, b)| (a - b).abs())
+        .fold(0.0, f64::max);
     let dp = (plant.object.pos - p0).norm();
     eprintln!("after 0.5 s at rest: object moved {dp:e} m, joints {dq:e} rad");
-    assert!(dp < 1e-9 && dq < 1e-9, "object moved {dp} m, joints {dq} rad");
+    assert!(
+        dp < 1e-9 && dq < 1e-9,
+        "object moved {dp} m, joints {dq} rad"
+    );
     // Σ_k (flange on object) = −m g, read through each sensor (flange frame) and rotated to the world
     let mut total = tandem::dynamics::spatial::Vec3::zeros();
     for (k, arm) in plant.arms.iter().enumerate() {
         total += plant.sensor_pose(k).rot * arm.sensor_wrench.fixed_rows::<3>(0);
     }
-    assert!((total - tandem::dynamics::spatial::Vec3::new(0.0, 0.0, 2.0 * 9.81)).norm() < 1e-9, "sum of readings {total}");
+    assert!(
+        (total - tandem::dynamics::spatial::Vec3::new(0.0, 0.0, 2.0 * 9.81)).norm() < 1e-9,
+        "sum of readings {total}"
+    );
     // without preload the same torques let the object sag by about m g / (2 k) before it settles
     let mut slack = MultiArmPlant::new(&config("", 200.0), models()).unwrap();
     for _ in 0..500 {
         slack.step(&tau, 1e-3).unwrap();
     }
     let sag = p0.z - slack.object.pos.z;
-    assert!(sag > 0.2 * 2.0 * 9.81 / (2.0 * 2e4), "unpreloaded sag {sag} m");
+    assert!(
+        sag > 0.2 * 2.0 * 9.81 / (2.0 * 2e4),
+        "unpreloaded sag {sag} m"
+    );
 }
 
 /// A sensor frame on another link reads the flange wrench moved there; `sensor_negate` flips it.
@@ -203,5 +263,8 @@ fn sensor_frame_and_negation() {
     assert!((f_s - f_w).norm() < 1e-12 * f_w.norm().max(1.0));
     let expected = m_w + (fl.pos - s7.pos).cross(&f_w);
     assert!((m_s - expected).norm() < 1e-9, "{m_s} vs {expected}");
-    assert!(f_w.norm() > 5.0, "the preloaded sensor should read about half the weight, {f_w}");
+    assert!(
+        f_w.norm() > 5.0,
+        "the preloaded sensor should read about half the weight, {f_w}"
+    );
 }

@@ -46,7 +46,7 @@ def test_cell_verifies(verified):
     assert verified["passed"] and not failed, failed
     names = {s["name"] for s in verified["scenarios"]}
     assert names == {"free_space", "grasp_error", "contact", "external_wrench", "large_rotation", "mass_error",
-                     "perturbed_plant"}
+                     "perturbed_plant", "joint_torque_sensing"}
     # the perturbed plant with the observer off is reported beside the checks: finite and nonzero
     baseline = _scenario(verified, "perturbed_plant")["baseline"]
     assert all(np.isfinite(v) and v > 0 for k, v in baseline.items() if k != "status_bits"), baseline
@@ -57,6 +57,22 @@ def test_cell_verifies(verified):
         assert checks["steady internal force, observer on"] < 3e-4, checks  # 1.1e-4 N
         assert abs(checks["steady contact force, observer on"] - 22.7375) < 2e-3, checks
         assert 12.0 < baseline["peak_position_error_mm"] < 13.2, baseline  # 12.6 mm
+    # joint-torque sensing, wrist sensors removed: eq. 22 within 0.1 % (exact plant) and 5 % (perturbed)
+    for figure, tol in (("steady contact force, exact plant", 0.001), ("steady contact force, perturbed plant", 0.05)):
+        c = _check(verified, "joint_torque_sensing", figure)
+        assert c["tolerance"] == tol and c["relative"] and c["error"] <= tol, c
+    jt = _scenario(verified, "joint_torque_sensing")
+    assert jt["baseline"]["ripple_exact_N"] < 1e-3, jt["baseline"]
+    if verified["cell"] == "dual_iiwa14":  # docs/robustness.md's figures
+        c = _check(verified, "joint_torque_sensing", "steady contact force, perturbed plant")
+        assert abs(c["value"] - 23.010) < 0.05, c
+        assert 4.0 < jt["baseline"]["ripple_perturbed_N"] < 5.2, jt["baseline"]  # 4.6 N
+    if verified["cell"] == "dual_ur5e":
+        assert jt["baseline"]["ripple_perturbed_N"] < 0.1, jt["baseline"]  # 0.045 N
+    if verified["cell"] == "triple_iiwa14":  # the tare matters: +0.0 % with it, −5.2 % without
+        c = _check(verified, "joint_torque_sensing", "steady contact force, perturbed plant")
+        assert c["error"] < 1e-3, c
+        assert abs(jt["baseline"]["steady_contact_force_no_tare_N"] - 35.60) < 0.1, jt["baseline"]
     # the acceptance tolerances, read back from the report (each check compares MuJoCo with its prediction)
     for figure, tol in (("final position error", 0.01), ("final orientation error", 0.01)):
         c = _check(verified, "free_space", figure)

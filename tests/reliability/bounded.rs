@@ -36,15 +36,30 @@ fn plant_step_beyond_the_substep_bound_is_refused_quickly_and_changes_nothing() 
         assert_eq!(status, ERROR, "DoStep(h = {h})");
         assert!(took < 1.0, "DoStep(h = {h}) took {took} s");
         let text = f.last_text();
-        assert!(text.contains(&format!("at most {MAX_SUBSTEPS_PER_STEP} are run in one step")), "{text}");
+        assert!(
+            text.contains(&format!(
+                "at most {MAX_SUBSTEPS_PER_STEP} are run in one step"
+            )),
+            "{text}"
+        );
         assert!(text.contains("the plant did not advance"), "{text}");
-        assert!(bits_eq(&f.reals(&outs), &before_outputs), "outputs changed by a refused step");
-        assert_eq!(model_state(&payload(&res, &serialized(&f))), before_state, "plant state changed by a refused step");
+        assert!(
+            bits_eq(&f.reals(&outs), &before_outputs),
+            "outputs changed by a refused step"
+        );
+        assert_eq!(
+            model_state(&payload(&res, &serialized(&f))),
+            before_state,
+            "plant state changed by a refused step"
+        );
         eprintln!("DoStep(h = {h:e} s) refused in {took:.1e} s");
         assert_eq!(f.set_state(saved), OK, "{:?}", f.errors());
         let rest = drive(&f, &res, 5, 5);
         let all: Vec<f64> = first.into_iter().chain(rest).collect();
-        assert!(bits_eq(&all, &expected), "continuation after the refused step differs");
+        assert!(
+            bits_eq(&all, &expected),
+            "continuation after the refused step differs"
+        );
     }
 }
 
@@ -65,7 +80,10 @@ fn non_finite_outputs_at_the_end_of_initialization_are_refused() {
         assert_eq!(f.enter(), OK);
         if f.set_reals(&[res.vr(name)], &[value]) != OK {
             // refused where it is set: nothing non-finite can follow
-            eprintln!("{config}: {name} = {value} refused by the set call: {:?}", f.errors());
+            eprintln!(
+                "{config}: {name} = {value} refused by the set call: {:?}",
+                f.errors()
+            );
             continue;
         }
         assert_eq!(f.exit(), ERROR, "{config}: {name} = {value}");
@@ -79,7 +97,10 @@ fn non_finite_outputs_at_the_end_of_initialization_are_refused() {
             .filter(|(_, y)| !y.is_finite())
             .map(|(&vr, _)| res.table.by_vr(vr).unwrap().name.as_str())
             .collect();
-        assert!(bad.is_empty(), "{config}: non-finite outputs after the refused initialization: {bad:?}");
+        assert!(
+            bad.is_empty(),
+            "{config}: non-finite outputs after the refused initialization: {bad:?}"
+        );
         eprintln!("{config}: {text}");
     }
 }

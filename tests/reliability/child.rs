@@ -46,7 +46,9 @@ pub struct Limits {
 pub fn ensure_strace() -> PathBuf {
     let find = || {
         std::env::var_os("PATH").and_then(|p| {
-            std::env::split_paths(&p).map(|d| d.join("strace")).find(|p| p.is_file())
+            std::env::split_paths(&p)
+                .map(|d| d.join("strace"))
+                .find(|p| p.is_file())
         })
     };
     if let Some(p) = find() {
@@ -67,8 +69,12 @@ pub fn ensure_strace() -> PathBuf {
             .unwrap_or(false)
     };
     let ok = apt(&["install", "-y", "-qq", "--no-install-recommends", "strace"])
-        || (apt(&["update", "-qq"]) && apt(&["install", "-y", "-qq", "--no-install-recommends", "strace"]));
-    assert!(ok, "cannot install strace (apt-get install strace failed: run as root or install it)");
+        || (apt(&["update", "-qq"])
+            && apt(&["install", "-y", "-qq", "--no-install-recommends", "strace"]));
+    assert!(
+        ok,
+        "cannot install strace (apt-get install strace failed: run as root or install it)"
+    );
     find().expect("strace installed but not on PATH")
 }
 
@@ -128,7 +134,9 @@ pub fn run_child(env: &[(&str, String)], limits: Limits) -> ChildRun {
         stdout,
         stderr,
         result,
-        trace: limits.strace.then(|| std::fs::read_to_string(&trace_file).unwrap_or_default()),
+        trace: limits
+            .strace
+            .then(|| std::fs::read_to_string(&trace_file).unwrap_or_default()),
     }
 }
 
@@ -136,7 +144,10 @@ pub fn run_child(env: &[(&str, String)], limits: Limits) -> ChildRun {
 pub fn proc_status_kb(key: &str) -> u64 {
     let s = std::fs::read_to_string("/proc/self/status").unwrap();
     s.lines()
-        .find_map(|l| l.strip_prefix(key).and_then(|r| r.trim_start_matches(':').trim().split_whitespace().next()))
+        .find_map(|l| {
+            l.strip_prefix(key)
+                .and_then(|r| r.trim_start_matches(':').trim().split_whitespace().next())
+        })
         .and_then(|v| v.parse().ok())
         .unwrap_or_else(|| panic!("{key} not in /proc/self/status"))
 }
@@ -146,8 +157,12 @@ pub fn syscalls(trace: &str) -> Vec<(String, String, String)> {
     let mut out = Vec::new();
     for line in trace.lines() {
         // "<pid> name(args) = result" (strace -f -o)
-        let rest = line.trim_start_matches(|c: char| c.is_ascii_digit()).trim_start();
-        let Some(paren) = rest.find('(') else { continue };
+        let rest = line
+            .trim_start_matches(|c: char| c.is_ascii_digit())
+            .trim_start();
+        let Some(paren) = rest.find('(') else {
+            continue;
+        };
         let name = &rest[..paren];
         if name.is_empty() || !name.chars().all(|c| c.is_ascii_alphanumeric() || c == '_') {
             continue;
@@ -166,8 +181,14 @@ pub fn syscalls(trace: &str) -> Vec<(String, String, String)> {
 /// The syscalls between the begin and end markers.
 pub fn between_markers(trace: &str) -> Vec<(String, String, String)> {
     let all = syscalls(trace);
-    let b = all.iter().position(|s| s.1 == MARK_BEGIN).expect("begin marker in the trace");
-    let e = all.iter().rposition(|s| s.1 == MARK_END).expect("end marker in the trace");
+    let b = all
+        .iter()
+        .position(|s| s.1 == MARK_BEGIN)
+        .expect("begin marker in the trace");
+    let e = all
+        .iter()
+        .rposition(|s| s.1 == MARK_END)
+        .expect("end marker in the trace");
     all[b + 1..e].to_vec()
 }
 
@@ -184,14 +205,27 @@ fn child_entry_point() {
     }
     let uri = std::env::var("TANDEM_CHILD_URI").unwrap();
     let guid = std::env::var("TANDEM_CHILD_GUID").unwrap();
-    let steps: usize = std::env::var("TANDEM_CHILD_STEPS").ok().and_then(|s| s.parse().ok()).unwrap_or(0);
+    let steps: usize = std::env::var("TANDEM_CHILD_STEPS")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(0);
     let a = api();
     let cb = Callbacks::new();
     let (name, g, u) = (cstr("child"), cstr(&guid), cstr(&uri));
     let rss0 = proc_status_kb("VmRSS");
     let _ = std::fs::metadata(MARK_BEGIN);
     let t0 = Instant::now();
-    let c = unsafe { (a.instantiate)(name.as_ptr(), FMI2_CO_SIMULATION, g.as_ptr(), u.as_ptr(), &cb.functions, 0, 0) };
+    let c = unsafe {
+        (a.instantiate)(
+            name.as_ptr(),
+            FMI2_CO_SIMULATION,
+            g.as_ptr(),
+            u.as_ptr(),
+            &cb.functions,
+            0,
+            0,
+        )
+    };
     let seconds = t0.elapsed().as_secs_f64();
     let _ = std::fs::metadata(MARK_END);
     let hwm = proc_status_kb("VmHWM");

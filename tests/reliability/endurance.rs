@@ -24,7 +24,11 @@ fn run_instance(res: &Resources, i: usize, n: usize) -> Vec<f64> {
         let vals = d.at(k + 37 * i).to_vec();
         assert_eq!(f.set_reals(&d.inputs, &vals), OK);
         let s = f.step(k as f64 * 1e-3, 1e-3);
-        assert!(s == OK || s == WARNING, "instance {i} step {k}: {s} {:?}", f.errors());
+        assert!(
+            s == OK || s == WARNING,
+            "instance {i} step {k}: {s} {:?}",
+            f.errors()
+        );
         out.extend(all_outputs(&f, res));
     }
     out
@@ -40,14 +44,25 @@ fn eight_instances_in_parallel_threads_equal_sequential_runs_for_every_controlle
         let t_seq = t0.elapsed().as_secs_f64();
         let t0 = Instant::now();
         let parallel: Vec<Vec<f64>> = std::thread::scope(|s| {
-            let hs: Vec<_> = (0..8).map(|i| { let r = &res; s.spawn(move || run_instance(r, i, N)) }).collect();
+            let hs: Vec<_> = (0..8)
+                .map(|i| {
+                    let r = &res;
+                    s.spawn(move || run_instance(r, i, N))
+                })
+                .collect();
             hs.into_iter().map(|h| h.join().unwrap()).collect()
         });
         let t_par = t0.elapsed().as_secs_f64();
         for i in 0..8 {
-            assert!(bits_eq(&sequential[i], &parallel[i]), "{config}: instance {i} differs between threads and sequence");
+            assert!(
+                bits_eq(&sequential[i], &parallel[i]),
+                "{config}: instance {i} differs between threads and sequence"
+            );
         }
-        assert!(!bits_eq(&sequential[0], &sequential[1]), "{config}: the instances see different inputs");
+        assert!(
+            !bits_eq(&sequential[0], &sequential[1]),
+            "{config}: the instances see different inputs"
+        );
         eprintln!(
             "{config}: 8 instances x {N} steps bit-identical in 8 threads and in sequence ({} values each; {t_seq:.2} s sequential, {t_par:.2} s parallel)",
             sequential[0].len()
@@ -60,14 +75,26 @@ fn eight_instances_in_parallel_threads_equal_sequential_runs_for_every_controlle
 /// each), reads VmRSS again; prints the figures.
 pub fn endurance_child() {
     let dir = PathBuf::from(std::env::var("TANDEM_CHILD_DIR").unwrap());
-    let steps: usize = std::env::var("TANDEM_CHILD_STEPS").unwrap().parse().unwrap();
+    let steps: usize = std::env::var("TANDEM_CHILD_STEPS")
+        .unwrap()
+        .parse()
+        .unwrap();
     let config = std::fs::read_to_string(dir.join("config.toml")).unwrap();
     let built = build_from_dir(&config, &dir, REGISTRY).unwrap();
-    let res = Resources { uri: file_uri(&dir), guid: built.guid.clone(), table: built.table, dir };
+    let res = Resources {
+        uri: file_uri(&dir),
+        guid: built.guid.clone(),
+        table: built.table,
+        dir,
+    };
     let f = Fmu::new(api(), &res);
     f.init(0.0);
     let mut d = Driver::new(&res);
-    let outs = vrs_of(&res, tandem::fmi2::variables::Causality::Output, tandem::fmi2::variables::VarType::Real);
+    let outs = vrs_of(
+        &res,
+        tandem::fmi2::variables::Causality::Output,
+        tandem::fmi2::variables::VarType::Real,
+    );
     let mut y = vec![0.0; outs.len()];
     let a = f.api;
     let mut run = |k0: usize, n: usize| {
@@ -80,9 +107,15 @@ pub fn endurance_child() {
                 let s = (a.do_step)(f.c, k as f64 * 1e-3, 1e-3, 1);
                 assert!(s == OK || s == WARNING, "step {k}: {s}");
                 worst = worst.max(s);
-                assert_eq!((a.get_real)(f.c, outs.as_ptr(), outs.len(), y.as_mut_ptr()), OK);
+                assert_eq!(
+                    (a.get_real)(f.c, outs.as_ptr(), outs.len(), y.as_mut_ptr()),
+                    OK
+                );
             }
-            assert!(y.iter().all(|x| x.is_finite()), "step {k}: non-finite output");
+            assert!(
+                y.iter().all(|x| x.is_finite()),
+                "step {k}: non-finite output"
+            );
         }
         worst
     };
@@ -115,10 +148,22 @@ fn a_million_steps_keep_the_resident_memory_constant() {
                 ("TANDEM_CHILD_DIR", res.dir.to_string_lossy().into_owned()),
                 ("TANDEM_CHILD_STEPS", STEPS.to_string()),
             ],
-            Limits { address_space_mib: 2048, timeout_s: 300, strace: false },
+            Limits {
+                address_space_mib: 2048,
+                timeout_s: 300,
+                strace: false,
+            },
         );
-        let r = run.result.unwrap_or_else(|| panic!("{config}: endurance child failed: {} {}", run.stdout, run.stderr));
-        let (before, after) = (r["rss_before_kb"].as_u64().unwrap(), r["rss_after_kb"].as_u64().unwrap());
+        let r = run.result.unwrap_or_else(|| {
+            panic!(
+                "{config}: endurance child failed: {} {}",
+                run.stdout, run.stderr
+            )
+        });
+        let (before, after) = (
+            r["rss_before_kb"].as_u64().unwrap(),
+            r["rss_after_kb"].as_u64().unwrap(),
+        );
         let us = r["seconds"].as_f64().unwrap() / STEPS as f64 * 1e6;
         let line = format!(
             "{config}: VmRSS {before} kB before, {after} kB after 1e6 steps (diff {} kB), {us:.2} µs per step (SetReal + DoStep + GetReal)",

@@ -49,17 +49,34 @@ fn running(res: &Resources) -> (Fmu<'static>, Vec<u8>, Vec<f64>) {
 /// A refused state: fmi2Error naming the cause; the values and the model state are those before;
 /// restoring a genuine state then continues bit-identically.
 #[track_caller]
-fn assert_refused(f: &Fmu, res: &Resources, status: i32, cause: &str, good: &[u8], expected: &[f64]) {
+fn assert_refused(
+    f: &Fmu,
+    res: &Resources,
+    status: i32,
+    cause: &str,
+    good: &[u8],
+    expected: &[f64],
+) {
     assert_eq!(status, ERROR, "{cause}");
     let text = f.last_text();
-    assert!(text.contains("the saved state is refused") || text.contains("rejected the saved state"), "{text}");
+    assert!(
+        text.contains("the saved state is refused") || text.contains("rejected the saved state"),
+        "{text}"
+    );
     assert!(text.contains(cause), "'{cause}' not in: {text}");
     let before = payload(res, good);
-    assert_eq!(payload(res, &serialized(f))[1..], before[1..], "{cause}: the instance changed");
+    assert_eq!(
+        payload(res, &serialized(f))[1..],
+        before[1..],
+        "{cause}: the instance changed"
+    );
     let (st, s) = f.deserialize(good);
     assert_eq!(st, OK, "{:?}", f.errors());
     assert_eq!(f.set_state(s), OK, "{:?}", f.errors());
-    assert!(bits_eq(&drive(f, res, 3, 3), expected), "{cause}: continuation differs");
+    assert!(
+        bits_eq(&drive(f, res, 3, 3), expected),
+        "{cause}: continuation differs"
+    );
 }
 
 #[test]
@@ -67,23 +84,92 @@ fn forged_times_tolerance_outputs_and_parameters_are_refused() {
     let res = packaged("GravityPD.toml");
     let tau1 = res.table.by_name("tau[1]").unwrap().index as usize;
     let kp1 = res.table.by_name("Kp[1]").unwrap().index as usize;
-    assert_eq!(res.table.by_name("Kp[1]").unwrap().causality, Causality::Parameter);
+    assert_eq!(
+        res.table.by_name("Kp[1]").unwrap().causality,
+        Causality::Parameter
+    );
     let real_at = |i: usize| REALS + 8 * i;
     let cases: Vec<(&str, Edit)> = vec![
-        ("time = NaN s is not a finite time", Box::new(|p| { put(p, TIME, f64::NAN); put(p, LAST, f64::NAN) })),
-        ("time = inf s is not a finite time", Box::new(|p| { put(p, TIME, f64::INFINITY); put(p, LAST, f64::INFINITY) })),
-        ("time = -1 s is not a finite time at or after startTime", Box::new(|p| { put(p, TIME, -1.0); put(p, LAST, -1.0) })),
-        ("lastSuccessfulTime = NaN s differs", Box::new(|p| put(p, LAST, f64::NAN))),
-        ("lastSuccessfulTime = 7 s differs", Box::new(|p| put(p, LAST, 7.0))),
-        ("startTime = inf is not finite", Box::new(|p| put(p, START, f64::INFINITY))),
-        ("stopTime = NaN s is before startTime", Box::new(|p| { p[STOP] = 1; put(p, STOP + 1, f64::NAN) })),
-        ("stopTime = -1 s is before startTime", Box::new(|p| { p[STOP] = 1; put(p, STOP + 1, -1.0) })),
-        ("is beyond stopTime = 0.001 s", Box::new(|p| { p[STOP] = 1; put(p, STOP + 1, 1e-3) })),
-        ("tolerance = -1 must be positive", Box::new(|p| { p[TOL] = 1; put(p, TOL + 1, -1.0) })),
-        ("tolerance = NaN must be positive", Box::new(|p| { p[TOL] = 1; put(p, TOL + 1, f64::NAN) })),
-        ("the non-finite output 'tau[1]' = NaN", Box::new(move |p| put(p, real_at(tau1), f64::NAN))),
-        ("the non-finite output 'tau[1]' = -inf", Box::new(move |p| put(p, real_at(tau1), f64::NEG_INFINITY))),
-        ("parameter 'Kp[1]' = -1 is below its minimum 0", Box::new(move |p| put(p, real_at(kp1), -1.0))),
+        (
+            "time = NaN s is not a finite time",
+            Box::new(|p| {
+                put(p, TIME, f64::NAN);
+                put(p, LAST, f64::NAN)
+            }),
+        ),
+        (
+            "time = inf s is not a finite time",
+            Box::new(|p| {
+                put(p, TIME, f64::INFINITY);
+                put(p, LAST, f64::INFINITY)
+            }),
+        ),
+        (
+            "time = -1 s is not a finite time at or after startTime",
+            Box::new(|p| {
+                put(p, TIME, -1.0);
+                put(p, LAST, -1.0)
+            }),
+        ),
+        (
+            "lastSuccessfulTime = NaN s differs",
+            Box::new(|p| put(p, LAST, f64::NAN)),
+        ),
+        (
+            "lastSuccessfulTime = 7 s differs",
+            Box::new(|p| put(p, LAST, 7.0)),
+        ),
+        (
+            "startTime = inf is not finite",
+            Box::new(|p| put(p, START, f64::INFINITY)),
+        ),
+        (
+            "stopTime = NaN s is before startTime",
+            Box::new(|p| {
+                p[STOP] = 1;
+                put(p, STOP + 1, f64::NAN)
+            }),
+        ),
+        (
+            "stopTime = -1 s is before startTime",
+            Box::new(|p| {
+                p[STOP] = 1;
+                put(p, STOP + 1, -1.0)
+            }),
+        ),
+        (
+            "is beyond stopTime = 0.001 s",
+            Box::new(|p| {
+                p[STOP] = 1;
+                put(p, STOP + 1, 1e-3)
+            }),
+        ),
+        (
+            "tolerance = -1 must be positive",
+            Box::new(|p| {
+                p[TOL] = 1;
+                put(p, TOL + 1, -1.0)
+            }),
+        ),
+        (
+            "tolerance = NaN must be positive",
+            Box::new(|p| {
+                p[TOL] = 1;
+                put(p, TOL + 1, f64::NAN)
+            }),
+        ),
+        (
+            "the non-finite output 'tau[1]' = NaN",
+            Box::new(move |p| put(p, real_at(tau1), f64::NAN)),
+        ),
+        (
+            "the non-finite output 'tau[1]' = -inf",
+            Box::new(move |p| put(p, real_at(tau1), f64::NEG_INFINITY)),
+        ),
+        (
+            "parameter 'Kp[1]' = -1 is below its minimum 0",
+            Box::new(move |p| put(p, real_at(kp1), -1.0)),
+        ),
     ];
     for (cause, edit) in &cases {
         let (f, good, expected) = running(&res);
@@ -99,8 +185,18 @@ fn forged_times_tolerance_outputs_and_parameters_are_refused() {
         put(p, at, f64::NAN)
     });
     let (st, s) = f.deserialize(&bad);
-    assert_eq!(st, OK, "the model's bytes are checked when the state is set");
-    assert_refused(&f, &res, f.set_state(s), "the saved torque[1] = NaN is not finite", &good, &expected);
+    assert_eq!(
+        st, OK,
+        "the model's bytes are checked when the state is set"
+    );
+    assert_refused(
+        &f,
+        &res,
+        f.set_state(s),
+        "the saved torque[1] = NaN is not finite",
+        &good,
+        &expected,
+    );
 }
 
 #[test]
@@ -114,18 +210,30 @@ fn forged_plant_states_are_refused() {
     let nv = vec_vrs(&res, "arm1.q").len();
     let arm = 2 * (8 + 8 * nv);
     let cases: [(&str, Edit); 3] = [
-        ("the saved arm1.q[1] = NaN is not finite", Box::new(|p| { let at = model_offset(p) + 8; put(p, at, f64::NAN) })),
-        ("the saved object velocity[2] = inf is not finite", Box::new(move |p| {
-            let at = model_offset(p) + 2 * arm + (8 + 24) + (8 + 72) + 8 + 8;
-            put(p, at, f64::INFINITY)
-        })),
-        ("the saved object rotation is not a rotation", Box::new(move |p| {
-            let at = model_offset(p) + 2 * arm + (8 + 24) + 8;
-            for i in 0..9 {
-                let x = f64::from_le_bytes(p[at + 8 * i..at + 8 * i + 8].try_into().unwrap());
-                put(p, at + 8 * i, 2.0 * x)
-            }
-        })),
+        (
+            "the saved arm1.q[1] = NaN is not finite",
+            Box::new(|p| {
+                let at = model_offset(p) + 8;
+                put(p, at, f64::NAN)
+            }),
+        ),
+        (
+            "the saved object velocity[2] = inf is not finite",
+            Box::new(move |p| {
+                let at = model_offset(p) + 2 * arm + (8 + 24) + (8 + 72) + 8 + 8;
+                put(p, at, f64::INFINITY)
+            }),
+        ),
+        (
+            "the saved object rotation is not a rotation",
+            Box::new(move |p| {
+                let at = model_offset(p) + 2 * arm + (8 + 24) + 8;
+                for i in 0..9 {
+                    let x = f64::from_le_bytes(p[at + 8 * i..at + 8 * i + 8].try_into().unwrap());
+                    put(p, at + 8 * i, 2.0 * x)
+                }
+            }),
+        ),
     ];
     for (cause, edit) in &cases {
         let f = Fmu::new(api(), &res);

@@ -12,8 +12,13 @@ fn inputs(target: &str) -> Vec<(PathBuf, Vec<u8>)> {
     let mut out = Vec::new();
     for dir in ["fuzz/seeds", "fuzz/regressions"] {
         let d = repo().join(dir).join(target);
-        let Ok(entries) = std::fs::read_dir(&d) else { continue };
-        let mut files: Vec<PathBuf> = entries.map(|e| e.unwrap().path()).filter(|p| p.is_file()).collect();
+        let Ok(entries) = std::fs::read_dir(&d) else {
+            continue;
+        };
+        let mut files: Vec<PathBuf> = entries
+            .map(|e| e.unwrap().path())
+            .filter(|p| p.is_file())
+            .collect();
         files.sort();
         for f in files {
             let bytes = std::fs::read(&f).unwrap();
@@ -61,26 +66,41 @@ fn run_one(target: &str, what: &str, f: fn(&[u8]), bytes: &[u8]) {
     let before = PANICS.with(|p| p.get());
     f(bytes);
     let after = PANICS.with(|p| p.get());
-    assert_eq!(after, before, "{target}: {what} panicked inside the FMU (caught by the layer, a crash under libFuzzer)");
+    assert_eq!(
+        after, before,
+        "{target}: {what} panicked inside the FMU (caught by the layer, a crash under libFuzzer)"
+    );
 }
 
 fn run_all(target: &str, f: fn(&[u8]), random: usize, max_len: usize, min_files: usize) {
     count_panics();
     let files = inputs(target);
-    assert!(files.len() >= min_files, "{target}: {} seed/regression files, expected at least {min_files}", files.len());
+    assert!(
+        files.len() >= min_files,
+        "{target}: {} seed/regression files, expected at least {min_files}",
+        files.len()
+    );
     for (path, bytes) in &files {
         eprintln!("{target}: {}", path.display());
         run_one(target, &path.display().to_string(), f, bytes);
     }
-    for (i, bytes) in pseudo_random(random, max_len, 0x9e37_79b9_7f4a_7c15 ^ target.len() as u64).iter().enumerate() {
+    for (i, bytes) in pseudo_random(random, max_len, 0x9e37_79b9_7f4a_7c15 ^ target.len() as u64)
+        .iter()
+        .enumerate()
+    {
         run_one(target, &format!("pseudo-random input {i}"), f, bytes);
     }
-    eprintln!("{target}: {} files and {random} pseudo-random inputs ran without a failure", files.len());
+    eprintln!(
+        "{target}: {} files and {random} pseudo-random inputs ran without a failure",
+        files.len()
+    );
 }
 
 fn urdf_loader(bytes: &[u8]) {
     use tandem::dynamics::{Data, compute_all_terms, parse_urdf};
-    let Ok(text) = std::str::from_utf8(bytes) else { return };
+    let Ok(text) = std::str::from_utf8(bytes) else {
+        return;
+    };
     if let Ok(model) = parse_urdf(text) {
         let mut data = Data::new(&model);
         let q = vec![0.1; model.nv];

@@ -61,7 +61,11 @@ fn multi_point_safe(res: &Resources, q_valid: &[f64], q: &[f64], dq: &[f64]) -> 
         .unwrap();
     let model = parse_urdf(&std::fs::read_to_string(urdf).unwrap()).unwrap();
     let mut data = Data::new(&model);
-    let q_safe = if q.iter().all(|x| x.is_finite()) { q } else { q_valid };
+    let q_safe = if q.iter().all(|x| x.is_finite()) {
+        q
+    } else {
+        q_valid
+    };
     gravity(&model, &mut data, q_safe);
     let d = start_real(res, "fault.joint_damping");
     (0..model.nv)
@@ -83,7 +87,8 @@ fn multi_arm_flag(f: &Fmu, res: &Resources) -> bool {
 /// q̇_i this step's when finite and plausible, else 0; clamped to the torque limits. Both arms
 /// have their bases turned about the world z axis only, so gravity is the same in their frames.
 fn multi_arm_safe(res: &Resources, q_valid: &[f64], q: &[f64], dq: &[f64]) -> Vec<f64> {
-    let model = parse_urdf(&std::fs::read_to_string(res.dir.join("models/iiwa14.urdf")).unwrap()).unwrap();
+    let model =
+        parse_urdf(&std::fs::read_to_string(res.dir.join("models/iiwa14.urdf")).unwrap()).unwrap();
     let mut data = Data::new(&model);
     let n = model.nv;
     let (d_safe, margin, vfactor, h) = (
@@ -96,10 +101,15 @@ fn multi_arm_safe(res: &Resources, q_valid: &[f64], q: &[f64], dq: &[f64]) -> Ve
     for arm in 0..2 {
         let r = arm * n..(arm + 1) * n;
         let (qn, dqn) = (&q[r.clone()], &dq[r.clone()]);
-        let plausible = |i: usize| dqn[i].is_finite() && dqn[i].abs() <= vfactor * model.joints[i].limits.velocity;
+        let plausible = |i: usize| {
+            dqn[i].is_finite() && dqn[i].abs() <= vfactor * model.joints[i].limits.velocity
+        };
         let valid = (0..n).all(|i| {
             let l = &model.joints[i].limits;
-            qn[i].is_finite() && qn[i] >= l.lower - margin && qn[i] <= l.upper + margin && plausible(i)
+            qn[i].is_finite()
+                && qn[i] >= l.lower - margin
+                && qn[i] <= l.upper + margin
+                && plausible(i)
         });
         let q_at = if valid { qn } else { &q_valid[r] };
         compute_all_terms(&model, &mut data, q_at, &vec![0.0; n]);
@@ -172,7 +182,10 @@ fn specs() -> Vec<Spec> {
 fn every_controller_fmu_has_a_fault_spec() {
     let have: Vec<&str> = specs().iter().map(|s| s.config).collect();
     for c in controller_configs() {
-        assert!(have.contains(&c.as_str()), "{c} has no fault spec in tests/reliability/nonfinite.rs");
+        assert!(
+            have.contains(&c.as_str()),
+            "{c} has no fault spec in tests/reliability/nonfinite.rs"
+        );
     }
 }
 
@@ -197,17 +210,27 @@ fn run_case(spec: &Spec, what: &str, input: &str, bad: f64, ints: &[(&str, i32)]
     }
     assert_eq!(f.exit(), OK, "{:?}", f.errors());
     let tau = tau_vrs(spec, &res);
-    let all = |bases: &[&str]| -> Vec<u32> { bases.iter().flat_map(|b| vec_vrs(&res, b)).collect() };
+    let all =
+        |bases: &[&str]| -> Vec<u32> { bases.iter().flat_map(|b| vec_vrs(&res, b)).collect() };
     let (qv, dqv) = (all(spec.q), all(spec.dq));
     let bad_vr = res.vr(input);
     let mut d = Driver::new(&res);
     let mut k = 0;
     for _ in 0..20 {
         let s = d.step(&f, k, 1e-3);
-        assert!(s == OK || s == WARNING, "{}: valid step {k}: {s} {:?}", spec.config, f.errors());
+        assert!(
+            s == OK || s == WARNING,
+            "{}: valid step {k}: {s} {:?}",
+            spec.config,
+            f.errors()
+        );
         k += 1;
     }
-    assert!(!(spec.flagged)(&f, &res), "{} {what}: fault flagged before the fault", spec.config);
+    assert!(
+        !(spec.flagged)(&f, &res),
+        "{} {what}: fault flagged before the fault",
+        spec.config
+    );
     let held = f.reals(&tau);
     let q_valid = f.reals(&qv);
     f.clear_lines();
@@ -216,7 +239,11 @@ fn run_case(spec: &Spec, what: &str, input: &str, bad: f64, ints: &[(&str, i32)]
     let bad_step = |f: &Fmu, d: &mut Driver, k: usize| {
         let vals = d.at(k).to_vec();
         assert_eq!(f.set_reals(&d.inputs, &vals), OK);
-        assert_eq!(f.set_reals(&[bad_vr], &[bad]), OK, "the layer accepts any input value");
+        assert_eq!(
+            f.set_reals(&[bad_vr], &[bad]),
+            OK,
+            "the layer accepts any input value"
+        );
         f.step(k as f64 * 1e-3, 1e-3)
     };
     let n_bad = spec.settle_periods.max(20) + 10;
@@ -225,10 +252,19 @@ fn run_case(spec: &Spec, what: &str, input: &str, bad: f64, ints: &[(&str, i32)]
         statuses.push(bad_step(&f, &mut d, k));
         k += 1;
         let t = f.reals(&tau);
-        assert!(t.iter().all(|x| x.is_finite()), "{label}: non-finite torque {t:?}");
-        assert!((spec.flagged)(&f, &res), "{label}: fault not flagged at fault step {j}");
+        assert!(
+            t.iter().all(|x| x.is_finite()),
+            "{label}: non-finite torque {t:?}"
+        );
+        assert!(
+            (spec.flagged)(&f, &res),
+            "{label}: fault not flagged at fault step {j}"
+        );
         if spec.hold_periods.is_none_or(|n| j < n) {
-            assert!(bits_eq(&t, &held), "{label}: torque not held at fault step {j}");
+            assert!(
+                bits_eq(&t, &held),
+                "{label}: torque not held at fault step {j}"
+            );
         }
     }
     assert_eq!(statuses[0], WARNING, "{label}: first fault step");
@@ -237,14 +273,26 @@ fn run_case(spec: &Spec, what: &str, input: &str, bad: f64, ints: &[(&str, i32)]
         "{label}: later fault steps must not warn again: {statuses:?}"
     );
     let fault_lines = lines_with(&f, spec.fault_log);
-    assert_eq!(fault_lines.len(), 1, "{label}: the fault is logged once: {:?}", f.lines());
+    assert_eq!(
+        fault_lines.len(),
+        1,
+        "{label}: the fault is logged once: {:?}",
+        f.lines()
+    );
     assert_eq!(fault_lines[0].status, WARNING);
     if let Some(safe) = spec.safe {
         let (q_now, dq_now) = (f.reals(&qv), f.reals(&dqv));
         let want = safe(&res, &q_valid, &q_now, &dq_now);
         let got = f.reals(&tau);
-        let err = got.iter().zip(&want).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
-        assert!(err < 1e-9, "{label}: torque {got:?} is not the safe torque {want:?}");
+        let err = got
+            .iter()
+            .zip(&want)
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0, f64::max);
+        assert!(
+            err < 1e-9,
+            "{label}: torque {got:?} is not the safe torque {want:?}"
+        );
     }
     // valid again
     f.clear_lines();
@@ -252,7 +300,11 @@ fn run_case(spec: &Spec, what: &str, input: &str, bad: f64, ints: &[(&str, i32)]
     for j in 0..spec.recovery_periods + 60 {
         let s = d.step(&f, k, 1e-3);
         k += 1;
-        assert!(s == OK || s == WARNING, "{label}: recovery step {j}: {s} {:?}", f.errors());
+        assert!(
+            s == OK || s == WARNING,
+            "{label}: recovery step {j}: {s} {:?}",
+            f.errors()
+        );
         assert!(f.reals(&tau).iter().all(|x| x.is_finite()));
         if cleared_at.is_none() && !(spec.flagged)(&f, &res) {
             cleared_at = Some(j + 1);
@@ -263,29 +315,71 @@ fn run_case(spec: &Spec, what: &str, input: &str, bad: f64, ints: &[(&str, i32)]
         Some(spec.recovery_periods),
         "{label}: the flag clears after the documented number of valid periods"
     );
-    assert!(!(spec.flagged)(&f, &res), "{label}: flag set again after recovery");
-    assert_eq!(lines_with(&f, spec.recover_log).len(), 1, "{label}: recovery logged once: {:?}", f.lines());
+    assert!(
+        !(spec.flagged)(&f, &res),
+        "{label}: flag set again after recovery"
+    );
+    assert_eq!(
+        lines_with(&f, spec.recover_log).len(),
+        1,
+        "{label}: recovery logged once: {:?}",
+        f.lines()
+    );
     eprintln!(
         "{label}: fmi2Warning once, held {:?} periods, flag cleared after {} valid periods",
-        spec.hold_periods,
-        spec.recovery_periods
+        spec.hold_periods, spec.recovery_periods
     );
 }
 
 fn cases(spec: &Spec) -> Vec<(String, String, f64, Vec<(&'static str, i32)>)> {
     let mut c = vec![
-        ("NaN joint angle".to_string(), format!("{}[1]", spec.q[0]), f64::NAN, vec![]),
-        ("+Inf joint angle".to_string(), format!("{}[2]", spec.q[0]), f64::INFINITY, vec![]),
-        ("NaN joint velocity".to_string(), format!("{}[3]", spec.dq[0]), f64::NAN, vec![]),
-        ("-Inf joint velocity".to_string(), format!("{}[1]", spec.dq[0]), f64::NEG_INFINITY, vec![]),
-        ("joint angle far outside its limits".to_string(), format!("{}[1]", spec.q[0]), 100.0, vec![]),
+        (
+            "NaN joint angle".to_string(),
+            format!("{}[1]", spec.q[0]),
+            f64::NAN,
+            vec![],
+        ),
+        (
+            "+Inf joint angle".to_string(),
+            format!("{}[2]", spec.q[0]),
+            f64::INFINITY,
+            vec![],
+        ),
+        (
+            "NaN joint velocity".to_string(),
+            format!("{}[3]", spec.dq[0]),
+            f64::NAN,
+            vec![],
+        ),
+        (
+            "-Inf joint velocity".to_string(),
+            format!("{}[1]", spec.dq[0]),
+            f64::NEG_INFINITY,
+            vec![],
+        ),
+        (
+            "joint angle far outside its limits".to_string(),
+            format!("{}[1]", spec.q[0]),
+            100.0,
+            vec![],
+        ),
     ];
     if let Some(w) = spec.wrench {
         c.push(("NaN wrench".into(), format!("{w}[1]"), f64::NAN, vec![]));
-        c.push(("+Inf wrench".into(), format!("{w}[3]"), f64::INFINITY, vec![]));
+        c.push((
+            "+Inf wrench".into(),
+            format!("{w}[3]"),
+            f64::INFINITY,
+            vec![],
+        ));
     }
     if let Some((t, ints)) = spec.trajectory {
-        c.push(("NaN desired trajectory".into(), format!("{t}[1]"), f64::NAN, ints.to_vec()));
+        c.push((
+            "NaN desired trajectory".into(),
+            format!("{t}[1]"),
+            f64::NAN,
+            ints.to_vec(),
+        ));
     }
     c
 }
@@ -325,9 +419,16 @@ fn multi_arm_non_finite_and_absurd_inputs() {
 #[test]
 fn plant_non_finite_torque_is_discarded_and_changes_nothing() {
     let res = packaged("MultiArmPlant.toml");
-    let taus: Vec<u32> = ["arm1.tau", "arm2.tau"].iter().flat_map(|b| vec_vrs(&res, b)).collect();
+    let taus: Vec<u32> = ["arm1.tau", "arm2.tau"]
+        .iter()
+        .flat_map(|b| vec_vrs(&res, b))
+        .collect();
     let outs = vrs_of(&res, Causality::Output, VarType::Real);
-    let torque = |k: usize| -> Vec<f64> { (0..taus.len()).map(|i| 2.0 * ((k + i) as f64 * 0.1).sin()).collect() };
+    let torque = |k: usize| -> Vec<f64> {
+        (0..taus.len())
+            .map(|i| 2.0 * ((k + i) as f64 * 0.1).sin())
+            .collect()
+    };
     let run = |f: &Fmu, k0: usize, n: usize| -> Vec<f64> {
         let mut out = Vec::new();
         for k in k0..k0 + n {
@@ -340,7 +441,11 @@ fn plant_non_finite_torque_is_discarded_and_changes_nothing() {
     let reference = Fmu::new(api(), &res);
     reference.init(0.0);
     let expected = run(&reference, 0, 40);
-    for (element, bad) in [(0usize, f64::NAN), (5, f64::INFINITY), (13, f64::NEG_INFINITY)] {
+    for (element, bad) in [
+        (0usize, f64::NAN),
+        (5, f64::INFINITY),
+        (13, f64::NEG_INFINITY),
+    ] {
         let f = Fmu::new(api(), &res);
         f.init(0.0);
         let first = run(&f, 0, 20);
@@ -350,18 +455,48 @@ fn plant_non_finite_torque_is_discarded_and_changes_nothing() {
         let mut tau = torque(20);
         tau[element] = bad;
         assert_eq!(f.set_reals(&taus, &tau), OK);
-        assert_eq!(f.step(20e-3, 1e-3), DISCARD, "non-finite torque {bad} at element {}", element + 1);
-        let line = f.lines().into_iter().find(|l| l.status == DISCARD).expect("the discard is logged");
-        assert!(line.text.contains("is not finite; the plant did not advance"), "{}", line.text);
-        assert!(bits_eq(&f.reals(&outs), &before_outputs), "outputs changed by a discarded step");
-        assert_eq!(model_state(&payload(&res, &serialized(&f))), before_state, "plant state changed by a discarded step");
+        assert_eq!(
+            f.step(20e-3, 1e-3),
+            DISCARD,
+            "non-finite torque {bad} at element {}",
+            element + 1
+        );
+        let line = f
+            .lines()
+            .into_iter()
+            .find(|l| l.status == DISCARD)
+            .expect("the discard is logged");
+        assert!(
+            line.text
+                .contains("is not finite; the plant did not advance"),
+            "{}",
+            line.text
+        );
+        assert!(
+            bits_eq(&f.reals(&outs), &before_outputs),
+            "outputs changed by a discarded step"
+        );
+        assert_eq!(
+            model_state(&payload(&res, &serialized(&f))),
+            before_state,
+            "plant state changed by a discarded step"
+        );
         let mut t = f64::NAN;
-        assert_eq!(unsafe { (f.api.get_real_status)(f.c, FMI2_LAST_SUCCESSFUL_TIME, &mut t) }, OK);
-        assert_eq!(t, 20e-3, "lastSuccessfulTime is the start of the discarded step");
+        assert_eq!(
+            unsafe { (f.api.get_real_status)(f.c, FMI2_LAST_SUCCESSFUL_TIME, &mut t) },
+            OK
+        );
+        assert_eq!(
+            t, 20e-3,
+            "lastSuccessfulTime is the start of the discarded step"
+        );
         // the importer retries from the saved state with a finite torque
         assert_eq!(f.set_state(saved), OK, "{:?}", f.errors());
         let rest = run(&f, 20, 20);
         let all: Vec<f64> = first.into_iter().chain(rest).collect();
-        assert!(bits_eq(&all, &expected), "continuation after the discarded step differs");
+        assert!(
+            bits_eq(&all, &expected),
+            "continuation after the discarded step differs"
+        );
     }
 }

@@ -23,7 +23,10 @@ pub fn packaged_configs() -> Vec<(String, String)> {
         }
         let text = std::fs::read_to_string(&p).unwrap();
         if let Ok(h) = tandem::fmi2::model::parse_header(&text) {
-            out.push((p.file_name().unwrap().to_string_lossy().into_owned(), h.identifier));
+            out.push((
+                p.file_name().unwrap().to_string_lossy().into_owned(),
+                h.identifier,
+            ));
         }
     }
     out.sort();
@@ -35,9 +38,13 @@ pub fn packaged_configs() -> Vec<(String, String)> {
 /// into a fresh resources folder.
 pub fn packaged(file: &str) -> Resources {
     let config = std::fs::read_to_string(repo().join("configs").join(file)).unwrap();
-    let built = build_from_dir(&config, &repo(), REGISTRY).unwrap_or_else(|e| panic!("{file}: {e}"));
+    let built =
+        build_from_dir(&config, &repo(), REGISTRY).unwrap_or_else(|e| panic!("{file}: {e}"));
     let files: Vec<(String, Vec<u8>)> = built.files.into_iter().collect();
-    let refs: Vec<(&str, &[u8])> = files.iter().map(|(k, v)| (k.as_str(), v.as_slice())).collect();
+    let refs: Vec<(&str, &[u8])> = files
+        .iter()
+        .map(|(k, v)| (k.as_str(), v.as_slice()))
+        .collect();
     Resources::custom(&file.replace(".toml", ""), &config, &refs)
 }
 
@@ -58,7 +65,12 @@ pub fn vec_vrs(res: &Resources, base: &str) -> Vec<u32> {
 }
 
 pub fn start_real(res: &Resources, name: &str) -> f64 {
-    match &res.table.by_name(name).unwrap_or_else(|| panic!("no variable {name}")).start {
+    match &res
+        .table
+        .by_name(name)
+        .unwrap_or_else(|| panic!("no variable {name}"))
+        .start
+    {
         Some(Start::Real(x)) => *x,
         s => panic!("{name}: start {s:?}"),
     }
@@ -77,8 +89,18 @@ pub fn vrs_of(res: &Resources, causality: Causality, ty: VarType) -> Vec<u32> {
 /// Every Real, Integer and Boolean output (Integer/Boolean as f64).
 pub fn all_outputs(f: &Fmu, res: &Resources) -> Vec<f64> {
     let mut out = f.reals(&vrs_of(res, Causality::Output, VarType::Real));
-    out.extend(f.get_ints(&vrs_of(res, Causality::Output, VarType::Integer)).1.iter().map(|&x| x as f64));
-    out.extend(f.get_bools(&vrs_of(res, Causality::Output, VarType::Boolean)).1.iter().map(|&x| x as f64));
+    out.extend(
+        f.get_ints(&vrs_of(res, Causality::Output, VarType::Integer))
+            .1
+            .iter()
+            .map(|&x| x as f64),
+    );
+    out.extend(
+        f.get_bools(&vrs_of(res, Causality::Output, VarType::Boolean))
+            .1
+            .iter()
+            .map(|&x| x as f64),
+    );
     out
 }
 
@@ -100,7 +122,11 @@ impl Driver {
                 _ => 0.0,
             })
             .collect();
-        Driver { values: start.clone(), inputs, start }
+        Driver {
+            values: start.clone(),
+            inputs,
+            start,
+        }
     }
 
     /// Input values at step k (h = 1 ms).
@@ -127,7 +153,11 @@ pub fn drive(f: &Fmu, res: &Resources, k0: usize, n: usize) -> Vec<f64> {
     let mut out = Vec::new();
     for k in k0..k0 + n {
         let s = d.step(f, k, 1e-3);
-        assert!(s == OK || s == WARNING, "step {k}: status {s}: {:?}", f.errors());
+        assert!(
+            s == OK || s == WARNING,
+            "step {k}: status {s}: {:?}",
+            f.errors()
+        );
         out.extend(all_outputs(f, res));
     }
     out
@@ -178,7 +208,11 @@ pub fn model_state(payload: &[u8]) -> Vec<u8> {
 
 /// A sealed state equal to `bytes` but with the machine state replaced (e.g. a state saved in
 /// Error made resumable as StepComplete), resealed with this FMU's identity.
-pub fn with_machine_state(res: &Resources, bytes: &[u8], state: tandem::fmi2::state_machine::State) -> Vec<u8> {
+pub fn with_machine_state(
+    res: &Resources,
+    bytes: &[u8],
+    state: tandem::fmi2::state_machine::State,
+) -> Vec<u8> {
     let mut p = payload(res, bytes);
     p[0] = state as u8;
     snapshot::seal(&identity(res), &p)
@@ -191,7 +225,10 @@ pub fn scratch_dir(name: &str) -> PathBuf {
 
 /// Texts of every logged message that contains `needle`.
 pub fn lines_with(f: &Fmu, needle: &str) -> Vec<LogLine> {
-    f.lines().into_iter().filter(|l| l.text.contains(needle)).collect()
+    f.lines()
+        .into_iter()
+        .filter(|l| l.text.contains(needle))
+        .collect()
 }
 
 #[test]

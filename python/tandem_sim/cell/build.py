@@ -188,7 +188,8 @@ def controller_config(h: Home) -> dict:
         arms.append({"urdf": f"models/{arm.urdf.name}", "ee_frame": arm.flange, "sensor_frame": arm.sensor,
                      "base_xyz": arm.base_xyz, "base_rpy": arm.base_rpy,
                      "grasp_rpy": rpy_from_rotation(g.rotation.T), "stick": g.stick,
-                     "sensor": {"bias": [0.0] * 6, "negate": arm.convention == "object_on_flange"}, "q0": q0})
+                     "sensor": {"bias": [0.0] * 6, "negate": arm.convention == "object_on_flange",
+                                "source": arm.sensing}, "q0": q0})
     doc = {
         "model": "MultiArmImpedance", "identifier": f"MultiArmImpedance_{cell.name}",
         "control_period": cell.control_period, "mode": cell.mode, "gravity": cell.gravity,
@@ -205,7 +206,9 @@ def controller_config(h: Home) -> dict:
         "internal_impedance": {"mass_p": 10.0, "damping_p": 600.0, "stiffness_p": 500.0, "mass_eps": 0.5,
                                "damping_eps": 20.0, "stiffness_eps": 20.0},
         "limits": {"torque_rate": 20000.0},
-        "sensing": {"cutoff_hz": 50.0, "wrench_compensation": True, "internal_compensation": "with_internal_impedance"},
+        # the joint-torque arms' external-torque observer at K_W T = 0.2, as d̂'s (docs/cells.md)
+        "sensing": {"cutoff_hz": 50.0, "wrench_compensation": True, "internal_compensation": "with_internal_impedance",
+                    "joint_torque_bandwidth": 0.2 / cell.control_period},
         # eq. 8's d̂ at K_O T = 0.2 (200 rad/s at 1 ms): fast enough to cancel joint friction
         "observer": {"bandwidth": 0.2 / cell.control_period},
         "trajectory": {"use_builtin": False, "start_time": 0.5, "start": "measured", "relative": True,

@@ -28,6 +28,8 @@ class CellPlant(Plant):
         # MuJoCo's sensors read the wrench the flange applies to the object; a cell whose sensors
         # report the opposite gets the negated reading, as its real sensor would give it
         self.sign = [-1.0 if s else 1.0 for s in negate]
+        # False: the arms have no wrist sensors, their readings are NaN (joint-torque sensing)
+        self.wrist = True
         self.uadr = [[a for a in range(model.nu) if model.actuator(a).name.startswith(f"arm{k + 1}_")] for k in range(n)]
         joints = [[model.actuator_trnid[a, 0] for a in row] for row in self.uadr]
         self.qadr = [np.array([model.jnt_qposadr[j] for j in row]) for row in joints]
@@ -53,9 +55,15 @@ class CellPlant(Plant):
 
     def reading(self, k: int) -> np.ndarray:
         """Arm k's wrist reading [f; μ], sensor frame, moment about the sensor origin, cell convention (6)."""
+        if not self.wrist:
+            return np.full(6, np.nan)
         f, t = self._sensor_adr[k]
         sd = self.data.sensordata
         return self.sign[k] * np.concatenate([sd[f:f + 3], sd[t:t + 3]])
+
+    def joint_torque(self, k: int) -> np.ndarray:
+        """Arm k's link-side joint torques, N m (n): what its joint torque sensors read (`link_torques`)."""
+        return self.link_torques()[self.vadr[k]]
 
     def sensor_rotation(self, k: int) -> np.ndarray:
         return self.data.site_xmat[self._sensor_site[k]].reshape(3, 3).copy()
@@ -111,7 +119,7 @@ class CellPlant(Plant):
         for k in range(self.n_arms):
             r = self.reading(k)
             out.update({f"arm{k + 1}.q": self.q(k), f"arm{k + 1}.dq": self.dq(k), f"arm{k + 1}.ft.force": r[:3],
-                        f"arm{k + 1}.ft.torque": r[3:]})
+                        f"arm{k + 1}.ft.torque": r[3:], f"arm{k + 1}.joint_torque": self.joint_torque(k)})
         return out
 
 
@@ -141,7 +149,7 @@ def run(plant: CellPlant, fmu: Fmu, duration: float, dt: float, *, outputs: Sequ
     """Co-simulates for `duration` s; returns per-step series (t, object pose, plate force, torques,
     status, the FMU `outputs`, and every `frame_every`-th qpos as "frames")."""
     n = plant.n_arms
-    inputs = [f"arm{k + 1}.{s}" for k in range(n) for s in ("q", "dq", "ft.force", "ft.torque")]
+    inputs = [f"arm{k + 1}.{s}" for k in range(n) for s in ("q", "dq", "ft.force", "ft.torque", "joint_torque")]
     taus = [f"arm{k + 1}.tau" for k in range(n)]
     fmu.bind(inputs, taus + ["status"] + list(outputs))
     steps = int(round(duration / dt))

@@ -20,6 +20,8 @@ from ..urdf import rotation_from_rpy
 
 # the wrench conventions a wrist sensor may have; the controller's own is "flange_on_object"
 CONVENTIONS = ("flange_on_object", "object_on_flange")
+# where an arm's wrench comes from: its wrist sensor, or its joint torque sensors (no wrist sensor)
+SENSING = ("wrist_ft", "joint_torque")
 MODES = ("positional", "object_impedance", "internal_impedance", "both")
 FACES = {"+x": (1, 0, 0), "-x": (-1, 0, 0), "+y": (0, 1, 0), "-y": (0, -1, 0), "+z": (0, 0, 1), "-z": (0, 0, -1)}
 
@@ -43,6 +45,8 @@ class ArmSpec:
     # base pose in the world: xyz (m), roll-pitch-yaw (rad)
     base_xyz: np.ndarray
     base_rpy: np.ndarray
+    # one of SENSING
+    sensing: str = "wrist_ft"
     # grasp: the face ("+x", ...), a standoff along its normal (m) and a roll about the approach (rad),
     # or an explicit flange pose in the object frame
     face: str | None = None
@@ -181,7 +185,7 @@ def _object(path: Path, t: dict) -> ObjectSpec:
 
 def _arm(path: Path, k: int, t: dict) -> ArmSpec:
     w = f"arms[{k}]."
-    _known(path, t, {"urdf", "flange", "sensor", "wrench", "base_xyz", "base_rpy", "grasp", "q_preferred"}, w)
+    _known(path, t, {"urdf", "flange", "sensor", "wrench", "sensing", "base_xyz", "base_rpy", "grasp", "q_preferred"}, w)
     if "urdf" not in t:
         raise _err(path, w + "urdf", "missing: the arm's URDF file")
     urdf = (path.parent / t["urdf"]).resolve()
@@ -195,7 +199,11 @@ def _arm(path: Path, k: int, t: dict) -> ArmSpec:
                    "(the wrench the flange applies to the object, or the object to the flange, as the sensor reports it)")
     base_xyz = _vec(path, t, "base_xyz", 3, w, default=[0.0, 0.0, 0.0])
     base_rpy = _vec(path, t, "base_rpy", 3, w, default=[0.0, 0.0, 0.0])
-    arm = ArmSpec(f"arm{k + 1}", urdf, t["flange"], t.get("sensor", t["flange"]), convention, base_xyz, base_rpy)
+    sensing = t.get("sensing", "wrist_ft")
+    if sensing not in SENSING:
+        raise _err(path, w + "sensing", f"{sensing!r} is not a sensing source: use one of {', '.join(SENSING)}")
+    arm = ArmSpec(f"arm{k + 1}", urdf, t["flange"], t.get("sensor", t["flange"]), convention, base_xyz, base_rpy,
+                  sensing=sensing)
     g = t.get("grasp", {})
     if not isinstance(g, dict):
         raise _err(path, w + "grasp", "expected a table, e.g. { face = \"-x\" }")

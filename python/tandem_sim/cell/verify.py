@@ -21,6 +21,9 @@ Each scenario compares a MuJoCo measurement with an analytic prediction and a st
   unchanged, the disturbance observer on: holding home, the static pose error within 0.05 mm and
   0.01°, the steady internal force within 1 N; the contact force within 2 % of eq. 22; the same
   runs with the observer off reported beside them.
+- joint_torque_sensing (cells with a surface): the wrist sensors removed, every arm's wrench from its
+  joint torques; the contact force within 0.1 % of eq. 22 on the exact plant, within 5 % on the
+  perturbed one (its ripple reported).
 Every scenario also fails on a non-OK FMI status, a fault bit, or saturated torques.
 """
 
@@ -400,11 +403,13 @@ PERTURBED_INTERNAL_N = 1.0
 PERTURBED_CONTACT_REL = 0.02
 
 
-def _contact_run(c: Context, perturb: bool, params: dict | None = None) -> tuple[float, float, dict]:
-    """The contact push (see `contact`): (steady plate force, eq. 22 in series with the surface, record)."""
+def _contact_run(c: Context, perturb: bool, params: dict | None = None, wrist: bool = True) -> tuple[float, float, dict]:
+    """The contact push (see `contact`): (steady plate force, eq. 22 in series with the surface, record);
+    `wrist` False removes the wrist sensors (NaN readings)."""
     surf = c.h.geo.surface
     depth = 0.02
     p = c.plant(surface=True)
+    p.wrist = wrist
     if perturb:
         p.perturb(seed=PERTURB_SEED)
     push = surf.normal * (c.cell.surface.gap + depth)
@@ -467,9 +472,46 @@ def perturbed_plant(c: Context) -> Scenario:
     return s
 
 
+# joint-torque sensing: the contact force against eq. 22 on the exact and on the perturbed plant
+JOINT_TORQUE_EXACT_REL = 0.001
+JOINT_TORQUE_PERTURBED_REL = 0.05
+
+
+def joint_torque_sensing(c: Context) -> Scenario:
+    """Every arm's wrench from its joint torque sensors (`armK.sensing.source` = 1: the external-torque
+    observer and J^T's damped least-squares inverse), the wrist sensors removed (their inputs NaN).
+    The contact push: on the exact plant the steady force within 0.1 % of eq. 22 in series with the
+    surface, on the perturbed plant of `perturbed_plant` within 5 %. Joint torques cannot tell a
+    link-mass error from a wrench: the ripple it leaves with friction is reported, not judged."""
+    s = Scenario("joint_torque_sensing")
+    jt = {f"arm{k + 1}.sensing.source": 1 for k in range(c.n)}
+    fig, ax = plt.subplots(figsize=(7, 3.5))
+    for perturb, tol in ((False, JOINT_TORQUE_EXACT_REL), (True, JOINT_TORQUE_PERTURBED_REL)):
+        label = "perturbed plant" if perturb else "exact plant"
+        steady, pred, rec = _contact_run(c, perturb, jt, wrist=False)
+        force = -rec["plate_force"]
+        s.check(f"steady contact force, {label}", steady, pred, tol, relative=True, unit=" N")
+        s.health(rec, f"push, {label}")
+        ripple = float(np.ptp(force[-500:]))
+        s.baseline[f"ripple_{'perturbed' if perturb else 'exact'}_N"] = ripple
+        s.notes.append(f"{label}: steady {steady:.4f} N against eq. 22's {pred:.4f} N, ripple of the last 0.5 s {ripple:.3f} N")
+        ax.plot(rec["t"], force, label=f"MuJoCo plate force, {label}")
+        if perturb:
+            ax.axhline(pred, color="k", ls="--", lw=1, label="eq. 22 in series with the surface")
+            # what the tare of the link-model error does: the same push without it, reported
+            off, _, _ = _contact_run(c, True, {**jt, "sensing.joint_torque_tare": False}, wrist=False)
+            s.baseline["steady_contact_force_no_tare_N"] = off
+            s.notes.append(f"perturbed plant without the tare: steady {off:.4f} N ({(off / pred - 1) * 100:+.2f} %)")
+    ax.set(xlabel="t (s)", ylabel="N", title=f"joint-torque sensing, no wrist sensors ({c.cell.name})")
+    ax.legend(fontsize=7)
+    ax.grid(alpha=0.3)
+    s.plot = c.save(fig, "joint_torque_sensing")
+    return s
+
+
 SCENARIOS = {"free_space": free_space, "grasp_error": grasp_error, "contact": contact,
              "external_wrench": external_wrench, "large_rotation": large_rotation, "mass_error": mass_error,
-             "perturbed_plant": perturbed_plant}
+             "perturbed_plant": perturbed_plant, "joint_torque_sensing": joint_torque_sensing}
 
 
 def write_report(c: Context, results: list[dict]) -> dict:
@@ -502,7 +544,7 @@ def verify(cell_path: str | Path, only: list[str] | None = None) -> dict:
     for name, fn in SCENARIOS.items():
         if only and name not in only:
             continue
-        if name == "contact" and c.h.geo.surface is None:
+        if name in ("contact", "joint_torque_sensing") and c.h.geo.surface is None:
             continue
         results.append(fn(c).result())
     return write_report(c, results)

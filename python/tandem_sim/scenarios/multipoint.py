@@ -261,15 +261,17 @@ JOINT3 = Point(site="link3")
 def planar_run(mode: int, *, duration: float = 3.0, dt: float = 1e-3, source: int = 0, cutoff: float | None = None,
                trajectory: int = 2, loads: Sequence[Load] = (), shadow: bool = False, integrator: str | None = None,
                name: str = "mp", observer: float = 0.0, params: dict | None = None, q0=None,
-               perturb: int | float | None = None) -> dict:
+               perturb: int | float | None = None, joint_torque: bool = False) -> dict:
     """The planar3 FMU (polar task about ee.centre, virtual point at joint 3) on MuJoCo.
 
     `observer`: observer.bandwidth (rad/s; 0 here so that the law's own figures are measured),
     `params`: further FMU parameters, `q0`: start posture (default the FMU's q start),
     `perturb`: the plant's link masses and inertias times factors U(0.9, 1.1) of this seed (int) or
-    all times this factor (float); the FMU's URDF is unchanged."""
+    all times this factor (float); the FMU's URDF is unchanged. `joint_torque`: the end-effector
+    force from the joint torques (ee.sensing.source = 1, MuJoCo's link-side torques on the
+    joint_torque input, ee.force NaN: no wrist sensor)."""
     params = {"mode": mode, "acceleration_source": source, "control_period": dt, "ee_trajectory": trajectory,
-              "observer.bandwidth": observer, **(params or {})}
+              "observer.bandwidth": observer, **({"ee.sensing.source": 1} if joint_torque else {}), **(params or {})}
     if cutoff is not None:
         params["acceleration_cutoff"] = cutoff
     fmu = make_fmu(PLANAR_FMU, name, params)
@@ -284,8 +286,10 @@ def planar_run(mode: int, *, duration: float = 3.0, dt: float = 1e-3, source: in
         factors = plant.perturb_links(perturb) if perturb is not None else {}
     plant.set_q(fmu.start("q") if q0 is None else q0)
     try:
+        sensors = (lambda t: {"joint_torque": plant.link_torques()[plant.vadr], "ee.force": np.full(3, np.nan)}) \
+            if joint_torque else None
         rec = closed_loop(plant, fmu, duration, points=[JOINT3], loads=loads, ddq_input=(source == 1), shadow=twin,
-                          ee=EE)
+                          ee=EE, extra_inputs=sensors)
         rec["messages"] = list(fmu.messages)
         rec["link_factors"] = factors
         rec["centre"] = fmu.start("ee.centre")
@@ -591,6 +595,25 @@ def external_force(force_world=(0.4, 0.2, 0.0), duration: float = 1.5) -> dict:
     out["mode_gap_rel"] = (np.abs(runs["conventional"] - runs["multi_point"]).max(0) /
                            np.abs(runs["conventional"]).max(0)).tolist()
     out["force_world_N"] = f.tolist()
+    return out
+
+
+def external_force_joint_torque(force_world=(0.4, 0.2, 0.0), duration: float = 1.5) -> dict:
+    """`external_force` (multi-point mode) with the force estimated from the joint torques instead
+    of measured: dX at the end against F/K of eq. 2 and against the run with the force measured."""
+    f = np.asarray(force_world, float)
+    out = {}
+    for sensed, name in ((False, "measured"), (True, "joint_torque")):
+        load = Load(Point(site="tip"), "ee.force", lambda t: f)
+        rec = planar_run(1, duration=duration, trajectory=1, loads=[load], name=f"jt{int(sensed)}", joint_torque=sensed)
+        pol = ee_polar(rec)
+        f_task = polar_force(pol["p"], np.tile(f[:2], (len(pol["p"]), 1)), rec["centre"])
+        dx = pol["x"] - pol["x"][0]
+        out[name] = {"final_deviation": dx[-1].tolist(), "steady_state_F_over_K": (f_task[-1] / np.diag(rec["Ke"])).tolist(),
+                     "faults": sorted({int(x) for x in rec["out:fault"]}), "status_bits": int(np.bitwise_or.reduce(
+                         rec["out:status"].astype(int)))}
+    m, j = np.array(out["measured"]["final_deviation"]), np.array(out["joint_torque"]["final_deviation"])
+    out["gap_rel"] = (np.abs(j - m) / np.abs(m)).tolist()
     return out
 
 

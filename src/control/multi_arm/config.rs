@@ -13,6 +13,7 @@ use super::impedance::{DisplacementLimits, Impedance3, ObjectImpedanceParams};
 use super::inner_loop::{InnerLoopGains, SingularityParams};
 use super::orientation::{Quaternion, stiffness_from_principal};
 use super::safety::FaultPolicy;
+use crate::control::joint_torque::WrenchSource;
 use crate::dynamics::spatial::{Mat3, Vec3, Vec6};
 use nalgebra::{DVector, SymmetricEigen};
 use serde::{Deserialize, Serialize};
@@ -101,7 +102,10 @@ pub enum Matrix3Spec {
     Scalar(f64),
     Diagonal([f64; 3]),
     Full([[f64; 3]; 3]),
-    Principal { principal: [f64; 3], axes: [[f64; 3]; 3] },
+    Principal {
+        principal: [f64; 3],
+        axes: [[f64; 3]; 3],
+    },
 }
 
 impl Matrix3Spec {
@@ -208,6 +212,10 @@ pub struct SensorConfig {
     /// the sensor reports the wrench the object applies to the flange
     #[serde(default)]
     pub negate: bool,
+    /// where the arm's wrench comes from: `wrist_ft` (this sensor) or `joint_torque` (the arm's
+    /// joint torque sensors, `control::joint_torque`; bias, cutoff and negate then do not apply)
+    #[serde(default)]
+    pub source: WrenchSource,
 }
 
 /// One arm: model, frames, base pose, grasp.
@@ -449,6 +457,13 @@ pub struct SensingConfig {
     /// which part of h eq. (8) compensates (see `InternalCompensation`)
     #[serde(default)]
     pub internal_compensation: InternalCompensation,
+    /// bandwidth K_W of the external-torque observer of the `joint_torque` arms, rad/s (> 0)
+    #[serde(default = "default_joint_torque_bandwidth")]
+    pub joint_torque_bandwidth: f64,
+    /// a `joint_torque` arm takes its first reading as the wrench that holds the object at rest
+    /// (a tare of the link-model error at the start posture)
+    #[serde(default = "yes")]
+    pub joint_torque_tare: bool,
 }
 
 fn yes() -> bool {
@@ -461,6 +476,8 @@ impl Default for SensingConfig {
             cutoff_hz: 0.0,
             wrench_compensation: true,
             internal_compensation: InternalCompensation::Always,
+            joint_torque_bandwidth: DEFAULT_JOINT_TORQUE_BANDWIDTH,
+            joint_torque_tare: true,
         }
     }
 }
@@ -534,6 +551,16 @@ pub struct ObserverConfig {
 pub const DEFAULT_OBSERVER_BANDWIDTH: f64 = 200.0;
 /// Largest K_O accepted, rad/s.
 pub const MAX_OBSERVER_BANDWIDTH: f64 = 1000.0;
+
+/// K_W of the default, K_W T = 0.2 at the shipped 1 ms period, as K_O. On MuJoCo's cells pushing
+/// a 5000 N/m plate with links ±10 % and joint friction, the stick-slip ripple the link-mass error
+/// leaves on the iiwa pair falls with K_W: 8.2 N peak to peak at 50 rad/s, 5.7 at 100, 4.6 at 200,
+/// 4.1 at 400 (the UR5e pair: 0.05 N at all four).
+pub const DEFAULT_JOINT_TORQUE_BANDWIDTH: f64 = 200.0;
+
+fn default_joint_torque_bandwidth() -> f64 {
+    DEFAULT_JOINT_TORQUE_BANDWIDTH
+}
 
 fn default_observer_bandwidth() -> f64 {
     DEFAULT_OBSERVER_BANDWIDTH
@@ -747,7 +774,9 @@ impl MultiArmConfig {
                 text.len()
             )));
         }
-        let mut table: toml::Table = text.parse().map_err(|e: toml::de::Error| ConfigError::Parse(e.to_string()))?;
+        let mut table: toml::Table = text
+            .parse()
+            .map_err(|e: toml::de::Error| ConfigError::Parse(e.to_string()))?;
         for key in crate::fmi2::model::HEADER_KEYS {
             table.remove(key);
         }
@@ -758,7 +787,8 @@ impl MultiArmConfig {
 
     /// Reads and parses a TOML file (size checked before reading).
     pub fn from_file(path: &Path) -> Result<Self, ConfigError> {
-        let meta = std::fs::metadata(path).map_err(|e| ConfigError::Parse(format!("{}: {e}", path.display())))?;
+        let meta = std::fs::metadata(path)
+            .map_err(|e| ConfigError::Parse(format!("{}: {e}", path.display())))?;
         if meta.len() > MAX_CONFIG_BYTES as u64 {
             return Err(ConfigError::Parse(format!(
                 "{}: {} bytes, more than the {MAX_CONFIG_BYTES} allowed",
@@ -766,7 +796,8 @@ impl MultiArmConfig {
                 meta.len()
             )));
         }
-        let text = std::fs::read_to_string(path).map_err(|e| ConfigError::Parse(format!("{}: {e}", path.display())))?;
+        let text = std::fs::read_to_string(path)
+            .map_err(|e| ConfigError::Parse(format!("{}: {e}", path.display())))?;
         Self::from_toml_str(&text)
     }
 
@@ -786,7 +817,11 @@ impl MultiArmConfig {
             check_finite3(&format!("arms[{k}].grasp_rpy"), &a.grasp_rpy)?;
             check_finite3(&format!("arms[{k}].stick"), &a.stick)?;
             if a.sensor.bias.iter().any(|x| !x.is_finite()) {
-                return Err(invalid(format!("arms[{k}].sensor.bias"), a.sensor.bias, "finite"));
+                return Err(invalid(
+                    format!("arms[{k}].sensor.bias"),
+                    a.sensor.bias,
+                    "finite",
+                ));
             }
             if let Some(c) = a.sensor.cutoff_hz {
                 if c.is_nan() {
@@ -800,14 +835,21 @@ impl MultiArmConfig {
         }
         if let Some(s) = &self.load_shares {
             if s.len() != n {
-                return Err(invalid("load_shares", s, format!("{n} entries (one per arm)")));
+                return Err(invalid(
+                    "load_shares",
+                    s,
+                    format!("{n} entries (one per arm)"),
+                ));
             }
             for (k, x) in s.iter().enumerate() {
                 check_positive(&format!("load_shares[{k}]"), *x)?;
             }
         }
         check_positive("object.mass", self.object.mass)?;
-        check_spd("object.inertia", &self.object.inertia.to_matrix("object.inertia")?)?;
+        check_spd(
+            "object.inertia",
+            &self.object.inertia.to_matrix("object.inertia")?,
+        )?;
         let il = &self.inner_loop;
         for (name, m) in [
             ("inner_loop.kp_pos", &il.kp_pos),
@@ -819,14 +861,25 @@ impl MultiArmConfig {
         }
         check_nonnegative("null_space.stiffness", self.null_space.stiffness)?;
         check_nonnegative("null_space.damping", self.null_space.damping)?;
-        check_positive("singularity.sigma_threshold", self.singularity.sigma_threshold)?;
+        check_positive(
+            "singularity.sigma_threshold",
+            self.singularity.sigma_threshold,
+        )?;
         check_positive("singularity.max_damping", self.singularity.max_damping)?;
         let oi = &self.object_impedance;
         if !(oi.alpha_p.is_finite() && oi.alpha_p > 1.0) {
-            return Err(invalid("object_impedance.alpha_p", oi.alpha_p, "finite and > 1"));
+            return Err(invalid(
+                "object_impedance.alpha_p",
+                oi.alpha_p,
+                "finite and > 1",
+            ));
         }
         if !(oi.alpha_eps.is_finite() && oi.alpha_eps > 1.0) {
-            return Err(invalid("object_impedance.alpha_eps", oi.alpha_eps, "finite and > 1"));
+            return Err(invalid(
+                "object_impedance.alpha_eps",
+                oi.alpha_eps,
+                "finite and > 1",
+            ));
         }
         for (name, m) in [
             ("object_impedance.damping_p", &oi.damping_p),
@@ -852,6 +905,14 @@ impl MultiArmConfig {
                 "limits.torque_rate",
                 self.limits.torque_rate,
                 "> 0 (inf = no rate limit)",
+            ));
+        }
+        let k_w = self.sensing.joint_torque_bandwidth;
+        if !(k_w > 0.0 && k_w <= MAX_OBSERVER_BANDWIDTH) {
+            return Err(invalid(
+                "sensing.joint_torque_bandwidth",
+                k_w,
+                format!("in (0, {MAX_OBSERVER_BANDWIDTH}] rad/s"),
             ));
         }
         if self.sensing.cutoff_hz.is_nan() {
@@ -916,7 +977,11 @@ pub fn check_resource_path(name: &str, path: &str) -> Result<(), ConfigError> {
 pub fn validate_policy(p: &FaultPolicy) -> Result<(), ConfigError> {
     check_nonnegative("fault.ramp_time", p.ramp_time)?;
     if p.recovery_periods < 1 {
-        return Err(invalid("fault.recovery_periods", p.recovery_periods, ">= 1"));
+        return Err(invalid(
+            "fault.recovery_periods",
+            p.recovery_periods,
+            ">= 1",
+        ));
     }
     check_nonnegative("fault.safe_damping", p.safe_damping)?;
     check_positive("fault.position_margin", p.position_margin)?;
@@ -977,16 +1042,27 @@ impl MultiArmParams {
         check_spd("inner_loop.kv_pos", &g.kv_pos)?;
         check_spd("inner_loop.kp_ori", &g.kp_ori)?;
         check_spd("inner_loop.kv_ori", &g.kv_ori)?;
-        check_positive("singularity.sigma_threshold", self.singularity.sigma_threshold)?;
+        check_positive(
+            "singularity.sigma_threshold",
+            self.singularity.sigma_threshold,
+        )?;
         check_positive("singularity.max_damping", self.singularity.max_damping)?;
         let o = &self.object;
         check_positive("object.mass", o.mass)?;
         check_spd("object.inertia", &o.inertia)?;
         if !(o.alpha_p.is_finite() && o.alpha_p > 1.0) {
-            return Err(invalid("object_impedance.alpha_p", o.alpha_p, "finite and > 1"));
+            return Err(invalid(
+                "object_impedance.alpha_p",
+                o.alpha_p,
+                "finite and > 1",
+            ));
         }
         if !(o.alpha_eps.is_finite() && o.alpha_eps > 1.0) {
-            return Err(invalid("object_impedance.alpha_eps", o.alpha_eps, "finite and > 1"));
+            return Err(invalid(
+                "object_impedance.alpha_eps",
+                o.alpha_eps,
+                "finite and > 1",
+            ));
         }
         check_spd("object_impedance.damping_p", &o.damping_p)?;
         check_spd("object_impedance.stiffness_p", &o.stiffness_p)?;
@@ -997,7 +1073,10 @@ impl MultiArmParams {
         check_spd("internal_impedance.stiffness_p", &self.internal_p.stiffness)?;
         check_spd("internal_impedance.mass_eps", &self.internal_eps.mass)?;
         check_spd("internal_impedance.damping_eps", &self.internal_eps.damping)?;
-        check_spd("internal_impedance.stiffness_eps", &self.internal_eps.stiffness)?;
+        check_spd(
+            "internal_impedance.stiffness_eps",
+            &self.internal_eps.stiffness,
+        )?;
         if !(self.observer_bandwidth >= 0.0 && self.observer_bandwidth <= MAX_OBSERVER_BANDWIDTH) {
             return Err(invalid(
                 "observer.bandwidth",
@@ -1032,7 +1111,11 @@ impl MultiArmParams {
         }
         validate_policy(&self.fault)?;
         if self.arms.len() != dofs.len() {
-            return Err(invalid("arms", self.arms.len(), format!("{} arms", dofs.len())));
+            return Err(invalid(
+                "arms",
+                self.arms.len(),
+                format!("{} arms", dofs.len()),
+            ));
         }
         for (k, (a, &n)) in self.arms.iter().zip(dofs).enumerate() {
             let vecs = [
@@ -1059,10 +1142,17 @@ impl MultiArmParams {
                         "> 0 (inf = no limit)",
                     ));
                 }
-                check_nonnegative(&format!("arms[{k}].null_stiffness[{i}]"), a.null_stiffness[i])?;
+                check_nonnegative(
+                    &format!("arms[{k}].null_stiffness[{i}]"),
+                    a.null_stiffness[i],
+                )?;
                 check_nonnegative(&format!("arms[{k}].null_damping[{i}]"), a.null_damping[i])?;
                 if !a.posture[i].is_finite() {
-                    return Err(invalid(format!("arms[{k}].posture[{i}]"), a.posture[i], "finite"));
+                    return Err(invalid(
+                        format!("arms[{k}].posture[{i}]"),
+                        a.posture[i],
+                        "finite",
+                    ));
                 }
             }
             if a.sensor.bias.iter().any(|x| !x.is_finite()) {
@@ -1097,7 +1187,12 @@ impl MultiArmParams {
         m(out, &o.inertia);
         out.push(o.alpha_p);
         out.push(o.alpha_eps);
-        for x in [&o.damping_p, &o.stiffness_p, &o.damping_eps, &o.stiffness_eps] {
+        for x in [
+            &o.damping_p,
+            &o.stiffness_p,
+            &o.damping_eps,
+            &o.stiffness_eps,
+        ] {
             m(out, x);
         }
         for i in [&self.internal_p, &self.internal_eps] {
@@ -1124,7 +1219,12 @@ impl MultiArmParams {
             f.frozen_periods as f64,
         ]);
         for a in &self.arms {
-            for v in [&a.torque_limits, &a.null_stiffness, &a.null_damping, &a.posture] {
+            for v in [
+                &a.torque_limits,
+                &a.null_stiffness,
+                &a.null_damping,
+                &a.posture,
+            ] {
                 out.extend(v.iter());
             }
             out.extend(a.sensor.bias.iter());
@@ -1135,7 +1235,16 @@ impl MultiArmParams {
 
     /// Number of values `flatten` writes for these arm sizes.
     pub fn flat_len(dofs: &[usize]) -> usize {
-        4 * 9 + 2 + 1 + 9 + 2 + 4 * 9 + 6 * 9 + 8 + 9 + dofs.iter().map(|n| 4 * n + 8).sum::<usize>()
+        4 * 9
+            + 2
+            + 1
+            + 9
+            + 2
+            + 4 * 9
+            + 6 * 9
+            + 8
+            + 9
+            + dofs.iter().map(|n| 4 * n + 8).sum::<usize>()
     }
 
     /// The inverse of `flatten` into `self` (whose arm sizes give the layout); no validation.
@@ -1222,7 +1331,10 @@ impl MultiArmParams {
 /// Start pose of the built-in trajectory, `None` for "measured".
 pub fn start_pose(spec: &StartSpec) -> Option<(Vec3, Quaternion)> {
     match spec {
-        StartSpec::Pose { xyz, rpy } => Some((Vec3::new(xyz[0], xyz[1], xyz[2]), Quaternion::from_rpy(*rpy))),
+        StartSpec::Pose { xyz, rpy } => Some((
+            Vec3::new(xyz[0], xyz[1], xyz[2]),
+            Quaternion::from_rpy(*rpy),
+        )),
         StartSpec::Keyword(_) => None,
     }
 }

@@ -137,7 +137,9 @@ impl FtSensor {
 pub fn state_fingerprint(q: &[f64], dq: &[f64]) -> u64 {
     let mut h: u64 = 0xcbf2_9ce4_8422_2325;
     for x in q.iter().chain(dq) {
-        h = (h ^ x.to_bits()).wrapping_mul(0x0000_0100_0000_01b3).rotate_left(29);
+        h = (h ^ x.to_bits())
+            .wrapping_mul(0x0000_0100_0000_01b3)
+            .rotate_left(29);
     }
     h
 }

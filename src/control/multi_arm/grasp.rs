@@ -67,7 +67,10 @@ impl Grasp {
         }
         for (k, s) in sticks_object.iter().enumerate() {
             if s.iter().any(|x| !x.is_finite()) {
-                return Err(format!("arms[{k}].stick = {:?} has a non-finite entry", s.as_slice()));
+                return Err(format!(
+                    "arms[{k}].stick = {:?} has a non-finite entry",
+                    s.as_slice()
+                ));
             }
         }
         let shares = match shares {
@@ -81,7 +84,9 @@ impl Grasp {
                 }
                 for (k, x) in s.iter().enumerate() {
                     if !(x.is_finite() && *x > 0.0) {
-                        return Err(format!("grasp.load_shares[{k}] = {x}, must be finite and > 0"));
+                        return Err(format!(
+                            "grasp.load_shares[{k}] = {x}, must be finite and > 0"
+                        ));
                     }
                 }
                 let sum: f64 = s.iter().sum();
@@ -132,7 +137,12 @@ impl Grasp {
     /// and the centroid c = Σ λ_k o_k.
     pub fn update(&mut self, r_e: &Mat3) {
         let mut c = Vec3::zeros();
-        for ((o, s), l) in self.offsets_world.iter_mut().zip(&self.sticks_object).zip(&self.shares) {
+        for ((o, s), l) in self
+            .offsets_world
+            .iter_mut()
+            .zip(&self.sticks_object)
+            .zip(&self.shares)
+        {
             *o = -(r_e * s);
             c += *o * *l;
         }
@@ -227,10 +237,12 @@ impl Grasp {
         for k in 0..self.num_arms() {
             let r = 6 * k;
             let l = self.shares[k];
-            wp.view_mut((r, 0), (3, 3)).copy_from(&(Mat3::identity() * l));
+            wp.view_mut((r, 0), (3, 3))
+                .copy_from(&(Mat3::identity() * l));
             wp.view_mut((r + 3, 0), (3, 3))
                 .copy_from(&(-skew(&self.centroid_world) * l));
-            wp.view_mut((r + 3, 3), (3, 3)).copy_from(&(Mat3::identity() * l));
+            wp.view_mut((r + 3, 3), (3, 3))
+                .copy_from(&(Mat3::identity() * l));
         }
     }
 
@@ -248,7 +260,8 @@ impl Grasp {
         for k in 1..n {
             let c = 6 * (k - 1);
             v.view_mut((0, c), (6, 6)).copy_from(&t1);
-            v.view_mut((6 * k, c), (6, 6)).copy_from(&(-t(&self.offsets_world[k])));
+            v.view_mut((6 * k, c), (6, 6))
+                .copy_from(&(-t(&self.offsets_world[k])));
         }
     }
 
@@ -299,7 +312,13 @@ impl Grasp {
     /// `object_from_arm` with R_k = R_b ᵇR_k from the base rotation R_b and the orientation ᵇR_k
     /// in the base frame: o_k = −R_b (ᵇR_k ᵉs_k), two matrix-vector products instead of R_b ᵇR_k.
     #[inline]
-    pub fn object_from_arm_in_base(&self, k: usize, arm: &Motion, r_base: &Mat3, r_k_base: &Mat3) -> Motion {
+    pub fn object_from_arm_in_base(
+        &self,
+        k: usize,
+        arm: &Motion,
+        r_base: &Mat3,
+        r_k_base: &Mat3,
+    ) -> Motion {
         Self::object_from_offset(arm, &-(r_base * (r_k_base * self.sticks_object[k])))
     }
 

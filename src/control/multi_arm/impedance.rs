@@ -84,7 +84,8 @@ impl ZohDiscretisation {
     pub fn new(imp: &Impedance3, dt: f64) -> Option<Self> {
         let m_inv = imp.mass.try_inverse()?;
         let mut aug = SMatrix::<f64, 9, 9>::zeros();
-        aug.fixed_view_mut::<3, 3>(0, 3).copy_from(&(Mat3::identity() * dt));
+        aug.fixed_view_mut::<3, 3>(0, 3)
+            .copy_from(&(Mat3::identity() * dt));
         aug.fixed_view_mut::<3, 3>(3, 0)
             .copy_from(&(-(m_inv * imp.stiffness) * dt));
         aug.fixed_view_mut::<3, 3>(3, 3)
@@ -337,7 +338,12 @@ pub struct SixDofImpedance {
 /// The bits of Q, the key of the elastic-moment cache.
 #[inline]
 fn quat_bits(q: &Quaternion) -> [u64; 4] {
-    [q.eta.to_bits(), q.eps.x.to_bits(), q.eps.y.to_bits(), q.eps.z.to_bits()]
+    [
+        q.eta.to_bits(),
+        q.eps.x.to_bits(),
+        q.eps.y.to_bits(),
+        q.eps.z.to_bits(),
+    ]
 }
 
 impl SixDofImpedance {
@@ -357,7 +363,12 @@ impl SixDofImpedance {
     }
 
     /// New parameters, keeping the state.
-    pub fn set_params(&mut self, translational: Impedance3, rotational: Impedance3, dt: f64) -> Option<()> {
+    pub fn set_params(
+        &mut self,
+        translational: Impedance3,
+        rotational: Impedance3,
+        dt: f64,
+    ) -> Option<()> {
         let zoh_t = ZohDiscretisation::new(&translational, dt)?;
         let zoh_r = ZohDiscretisation::new(&rotational, dt)?;
         *self = Self {
@@ -585,19 +596,30 @@ impl ObjectImpedance {
             (desired.lin_acc, desired.ang_acc)
         };
         let u_p = f_e + gravity * p.mass - lin_acc * p.mass;
-        let r_r = self.imp.reference_orientation(&desired.quat).to_rotation_matrix();
+        let r_r = self
+            .imp
+            .reference_orientation(&desired.quat)
+            .to_rotation_matrix();
         let rt = r_r.transpose();
         let dw = self.imp.state.dw;
         let omega_r = rt * desired.ang_vel - dw;
         let j = &p.inertia;
-        let u_eps =
-            rt * mu_e - j * (rt * ang_acc) - omega_r.cross(&(j * omega_r)) - j * omega_r.cross(&dw) * p.alpha_eps;
+        let u_eps = rt * mu_e
+            - j * (rt * ang_acc)
+            - omega_r.cross(&(j * omega_r))
+            - j * omega_r.cross(&dw) * p.alpha_eps;
         (u_p, u_eps)
     }
 
     /// One period of eqs. (20)-(21) (or, with `advance = false`, only the accelerations at the
     /// current state); returns the object reference Σ_er (eq. 24) and R_er.
-    pub fn update(&mut self, desired: &Motion, h_e: &Vec6, gravity: &Vec3, advance: bool) -> (Motion, Mat3) {
+    pub fn update(
+        &mut self,
+        desired: &Motion,
+        h_e: &Vec6,
+        gravity: &Vec3,
+        advance: bool,
+    ) -> (Motion, Mat3) {
         let (u_p, u_eps) = self.inputs(desired, h_e, gravity);
         if advance {
             self.imp.advance(&u_p, &u_eps);
@@ -633,7 +655,10 @@ impl InternalImpedance {
     pub fn update(&mut self, desired: &Motion, h_internal: &Vec6, advance: bool) -> (Motion, Mat3) {
         let f = Vec3::new(h_internal[0], h_internal[1], h_internal[2]);
         let mu = Vec3::new(h_internal[3], h_internal[4], h_internal[5]);
-        let r_r = self.imp.reference_orientation(&desired.quat).to_rotation_matrix();
+        let r_r = self
+            .imp
+            .reference_orientation(&desired.quat)
+            .to_rotation_matrix();
         let mu_r = r_r.transpose() * mu;
         if advance {
             self.imp.advance(&f, &mu_r);

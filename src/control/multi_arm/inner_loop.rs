@@ -204,7 +204,11 @@ impl InnerLoop {
     /// a_ε = ω̇_r + k_Vε (ω_r − ω) + k_Pε R_k ᵏε_{kr,k}, Q_{kr,k} = Q_k⁻¹ * Q_kr (eq. 11);
     /// the error quaternion takes the short way on every call (η ≥ 0: |ϑ| ≤ π, no sign memory),
     /// so a_ε is the same after any history and under Q_k → −Q_k or Q_kr → −Q_kr, bitwise.
-    pub fn resolved_acceleration(&mut self, ee: &EndEffectorState, reference: &Motion) -> (Vec6, InnerLoopReport) {
+    pub fn resolved_acceleration(
+        &mut self,
+        ee: &EndEffectorState,
+        reference: &Motion,
+    ) -> (Vec6, InnerLoopReport) {
         let q_err = ee.quat.relative_to_self(&reference.quat).short_way();
         self.quat_memory = ee.quat;
         self.memory_valid = true;
@@ -302,7 +306,8 @@ impl InnerLoop {
             Some(c) => c,
             None => {
                 report.damping = self.singularity.max_damping.max(damping);
-                Cholesky::new(lambda_inv + Matrix6::identity() * report.damping).ok_or(InnerLoopFailure)?
+                Cholesky::new(lambda_inv + Matrix6::identity() * report.damping)
+                    .ok_or(InnerLoopFailure)?
             }
         };
         // posture torque τ₀ and its task-space image J M⁻¹ τ₀ = Yᵀ (L⁻¹ τ₀)

@@ -7,6 +7,7 @@
 
 use super::inner_loop::{EndEffectorState, InnerLoop, InnerLoopFailure, InnerLoopReport};
 use super::orientation::Quaternion;
+use crate::control::joint_torque::wrench_from_joint_torque;
 use crate::dynamics::Model;
 use crate::dynamics::fixed::{EXACT_MAX, FixedArm, NotPositiveDefinite, mul_sparse, pivot_ok};
 use crate::dynamics::fixed_lanes::{FixedArmPair, L2, V3L, lane6, same_dynamics};
@@ -158,7 +159,11 @@ impl<const N: usize> Kernel<N> {
     }
 
     /// All terms, Cholesky of M, and Σ_k's pose, J, twist and J̇q̇ (arm base frame).
-    fn evaluate(&mut self, q: &[f64], dq: &[f64]) -> Result<(Pose, Vec6, Vec6), NotPositiveDefinite> {
+    fn evaluate(
+        &mut self,
+        q: &[f64],
+        dq: &[f64],
+    ) -> Result<(Pose, Vec6, Vec6), NotPositiveDefinite> {
         self.arm.compute(q, dq);
         self.arm.factor()?;
         let pose = self.control.pose(&self.arm);
@@ -197,6 +202,18 @@ impl<const N: usize> Kernel<N> {
                 s -= self.jac[r][i] * wrench[r];
             }
             out[i] = s;
+        }
+    }
+
+    /// h = (J Jᵀ + λ² I)⁻¹ J τ at the last `evaluate` (`control::joint_torque`), (6).
+    fn wrench_from_joint_torque(&self, tau: &[f64]) -> Option<Vec6> {
+        wrench_from_joint_torque(&self.jac, self.nv(), tau).map(Vec6::from)
+    }
+
+    /// out = Jᵀ h at the last `evaluate`, (n).
+    fn jacobian_transpose_times(&self, h: &Vec6, out: &mut [f64]) {
+        for i in 0..self.nv() {
+            out[i] = (0..6).map(|r| self.jac[r][i] * h[r]).sum();
         }
     }
 
@@ -444,7 +461,10 @@ impl ArmKernel {
         q: &[f64],
         dq: &[f64],
     ) -> Result<EndEffectorState, NotPositiveDefinite> {
-        Ok(end_effector(inner, dispatch!(self, k => k.evaluate(q, dq))?))
+        Ok(end_effector(
+            inner,
+            dispatch!(self, k => k.evaluate(q, dq))?,
+        ))
     }
 
     /// Pose of the sensor frame at the last `evaluate`, arm base frame.
@@ -479,6 +499,17 @@ impl ArmKernel {
     /// out = τ − (C q̇ + g) − Jᵀ h at the last `evaluate`, h at Σ_k's origin, arm base frame, (n).
     pub fn balance(&self, tau: &[f64], wrench: &Vec6, out: &mut [f64]) {
         dispatch!(self, k => k.balance(tau, wrench, out))
+    }
+
+    /// h = (J Jᵀ + λ² I)⁻¹ J τ at the last `evaluate`, h at Σ_k's origin, arm base frame; `None`
+    /// for a non-finite J.
+    pub fn wrench_from_joint_torque(&self, tau: &[f64]) -> Option<Vec6> {
+        dispatch!(self, k => k.wrench_from_joint_torque(tau))
+    }
+
+    /// out = Jᵀ h at the last `evaluate`, h at Σ_k's origin, arm base frame, (n).
+    pub fn jacobian_transpose_times(&self, h: &Vec6, out: &mut [f64]) {
+        dispatch!(self, k => k.jacobian_transpose_times(h, out))
     }
 
     /// See [`Kernel::torque`].
@@ -563,7 +594,10 @@ pub struct PairTorqueInputs<'a> {
 
 /// Result of a pair's torque: arm a's, then arm b's (`None`: not run, because arm a failed with
 /// an error or a non-finite torque, where the one-arm-at-a-time controller stops).
-pub type PairTorqueResult = (Result<(), InnerLoopFailure>, Option<Result<(), InnerLoopFailure>>);
+pub type PairTorqueResult = (
+    Result<(), InnerLoopFailure>,
+    Option<Result<(), InnerLoopFailure>>,
+);
 
 /// Two arms of one model (exact size N) evaluated in the two SIMD lanes of a [`FixedArmPair`].
 #[derive(Clone, Debug)]
@@ -645,7 +679,12 @@ impl<const N: usize> PairKernel<N> {
         let [ra, rb] = report;
         if self.pending {
             self.pending = false;
-            match self.torque_lanes([&mut *ia, &mut *ib], x, [&mut *ta, &mut *tb], [&mut *ra, &mut *rb]) {
+            match self.torque_lanes(
+                [&mut *ia, &mut *ib],
+                x,
+                [&mut *ta, &mut *tb],
+                [&mut *ra, &mut *rb],
+            ) {
                 Some(true) => return (Ok(()), Some(Ok(()))),
                 Some(false) => return (Ok(()), None),
                 None => {
@@ -656,13 +695,31 @@ impl<const N: usize> PairKernel<N> {
                 }
             }
         }
-        let r0 = ka.torque(ia, x.q[0], x.dq[0], x.acc[0], x.bias[0], x.wrench[0], ta, ra);
+        let r0 = ka.torque(
+            ia,
+            x.q[0],
+            x.dq[0],
+            x.acc[0],
+            x.bias[0],
+            x.wrench[0],
+            ta,
+            ra,
+        );
         if r0.is_err() || ta.iter().any(|v| !v.is_finite()) {
             return (r0, None);
         }
         (
             r0,
-            Some(kb.torque(ib, x.q[1], x.dq[1], x.acc[1], x.bias[1], x.wrench[1], tb, rb)),
+            Some(kb.torque(
+                ib,
+                x.q[1],
+                x.dq[1],
+                x.acc[1],
+                x.bias[1],
+                x.wrench[1],
+                tb,
+                rb,
+            )),
         )
     }
 
@@ -896,9 +953,15 @@ impl LanePair {
         let (t, o) = (lane_torque, observer);
         let [ea, eb] = ee;
         let [s0, s1] = match (self, kernels) {
-            (LanePair::J6(p), [ArmKernel::J6(a), ArmKernel::J6(b)]) => p.evaluate([a, b], q, dq, t, o),
-            (LanePair::J7(p), [ArmKernel::J7(a), ArmKernel::J7(b)]) => p.evaluate([a, b], q, dq, t, o),
-            (LanePair::J8(p), [ArmKernel::J8(a), ArmKernel::J8(b)]) => p.evaluate([a, b], q, dq, t, o),
+            (LanePair::J6(p), [ArmKernel::J6(a), ArmKernel::J6(b)]) => {
+                p.evaluate([a, b], q, dq, t, o)
+            }
+            (LanePair::J7(p), [ArmKernel::J7(a), ArmKernel::J7(b)]) => {
+                p.evaluate([a, b], q, dq, t, o)
+            }
+            (LanePair::J8(p), [ArmKernel::J8(a), ArmKernel::J8(b)]) => {
+                p.evaluate([a, b], q, dq, t, o)
+            }
             // not the pair's kernels: one at a time
             (_, [a, b]) => {
                 return [
@@ -937,18 +1000,42 @@ impl LanePair {
         report: [&mut InnerLoopReport; 2],
     ) -> PairTorqueResult {
         match (self, kernels) {
-            (LanePair::J6(p), [ArmKernel::J6(a), ArmKernel::J6(b)]) => p.torque([a, b], inner, x, tau, report),
-            (LanePair::J7(p), [ArmKernel::J7(a), ArmKernel::J7(b)]) => p.torque([a, b], inner, x, tau, report),
-            (LanePair::J8(p), [ArmKernel::J8(a), ArmKernel::J8(b)]) => p.torque([a, b], inner, x, tau, report),
+            (LanePair::J6(p), [ArmKernel::J6(a), ArmKernel::J6(b)]) => {
+                p.torque([a, b], inner, x, tau, report)
+            }
+            (LanePair::J7(p), [ArmKernel::J7(a), ArmKernel::J7(b)]) => {
+                p.torque([a, b], inner, x, tau, report)
+            }
+            (LanePair::J8(p), [ArmKernel::J8(a), ArmKernel::J8(b)]) => {
+                p.torque([a, b], inner, x, tau, report)
+            }
             (_, [a, b]) => {
                 let ([ia, ib], [ta, tb], [ra, rb]) = (inner, tau, report);
-                let r0 = a.torque(ia, x.q[0], x.dq[0], x.acc[0], x.bias[0], x.wrench[0], ta, ra);
+                let r0 = a.torque(
+                    ia,
+                    x.q[0],
+                    x.dq[0],
+                    x.acc[0],
+                    x.bias[0],
+                    x.wrench[0],
+                    ta,
+                    ra,
+                );
                 if r0.is_err() || ta.iter().any(|v| !v.is_finite()) {
                     return (r0, None);
                 }
                 (
                     r0,
-                    Some(b.torque(ib, x.q[1], x.dq[1], x.acc[1], x.bias[1], x.wrench[1], tb, rb)),
+                    Some(b.torque(
+                        ib,
+                        x.q[1],
+                        x.dq[1],
+                        x.acc[1],
+                        x.bias[1],
+                        x.wrench[1],
+                        tb,
+                        rb,
+                    )),
                 )
             }
         }
@@ -957,7 +1044,11 @@ impl LanePair {
 
 /// `end_effector` written into `out`.
 #[inline(always)]
-fn end_effector_into(inner: &InnerLoop, (pose, twist, bias): (Pose, Vec6, Vec6), out: &mut EndEffectorState) {
+fn end_effector_into(
+    inner: &InnerLoop,
+    (pose, twist, bias): (Pose, Vec6, Vec6),
+    out: &mut EndEffectorState,
+) {
     let mut quat = Quaternion::from_rotation_matrix(&pose.rot);
     if inner.memory_valid {
         quat = quat.aligned_with(&inner.quat_memory);

@@ -31,7 +31,9 @@ pub mod safety;
 pub mod trajectory;
 pub mod tuning;
 
-pub use config::{ConfigError, InternalCompensation, Matrix3Spec, Mode, MultiArmConfig, MultiArmParams};
+pub use config::{
+    ConfigError, InternalCompensation, Matrix3Spec, Mode, MultiArmConfig, MultiArmParams,
+};
 pub use controller::{ArmInputs, ArmOutputs, Inputs, MultiArmController, Outputs, StepStatus};
 pub use motion::Motion;
 pub use operating_point::{ArmAtRest, OperatingPoint, operating_point};

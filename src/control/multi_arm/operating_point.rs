@@ -41,9 +41,17 @@ pub struct OperatingPoint {
 
 /// The operating point at joint positions `q[k]` of the arms of `config` (`models[k]` parsed from
 /// `config.arms[k].urdf`). Fails on a wrong number of joint values or a frame the model lacks.
-pub fn operating_point(config: &MultiArmConfig, models: &[Model], q: &[Vec<f64>]) -> Result<OperatingPoint, ConfigError> {
+pub fn operating_point(
+    config: &MultiArmConfig,
+    models: &[Model],
+    q: &[Vec<f64>],
+) -> Result<OperatingPoint, ConfigError> {
     if models.len() != config.arms.len() || q.len() != config.arms.len() {
-        return Err(invalid("arms", q.len(), format!("one model and one posture per arm ({})", config.arms.len())));
+        return Err(invalid(
+            "arms",
+            q.len(),
+            format!("one model and one posture per arm ({})", config.arms.len()),
+        ));
     }
     let g_world = Vec3::from(config.gravity);
     let mut sticks = Vec::with_capacity(models.len());
@@ -51,7 +59,11 @@ pub fn operating_point(config: &MultiArmConfig, models: &[Model], q: &[Vec<f64>]
     let mut frames = Vec::with_capacity(models.len());
     for (k, ((a, model), qk)) in config.arms.iter().zip(models).zip(q).enumerate() {
         if qk.len() != model.nv || qk.iter().any(|x| !x.is_finite()) {
-            return Err(invalid(format!("arms[{k}].q0"), qk, format!("{} finite entries (one per joint)", model.nv)));
+            return Err(invalid(
+                format!("arms[{k}].q0"),
+                qk,
+                format!("{} finite entries (one per joint)", model.nv),
+            ));
         }
         let frame = |name: &str, what: &str| {
             model.frame_id(name).map_err(|e| ConfigError::Model {
@@ -61,7 +73,10 @@ pub fn operating_point(config: &MultiArmConfig, models: &[Model], q: &[Vec<f64>]
             })
         };
         let ee = frame(&a.ee_frame, "ee_frame")?;
-        let sensor = frame(a.sensor_frame.as_deref().unwrap_or(&a.ee_frame), "sensor_frame")?;
+        let sensor = frame(
+            a.sensor_frame.as_deref().unwrap_or(&a.ee_frame),
+            "sensor_frame",
+        )?;
         let base = Pose::from_xyz_rpy(a.base_xyz, a.base_rpy);
         let mut model = model.clone();
         model.gravity = base.rot.transpose() * g_world;
@@ -72,12 +87,19 @@ pub fn operating_point(config: &MultiArmConfig, models: &[Model], q: &[Vec<f64>]
         let mut jac = DMatrix::zeros(6, model.nv);
         frame_jacobian(&model, &data, ee, &mut jac);
         let tau_g = gravity(&model, &mut data, qk).clone();
-        let control_world = base.compose(&ee_base).compose(&Pose::from_xyz_rpy([0.0; 3], a.grasp_rpy));
+        let control_world = base
+            .compose(&ee_base)
+            .compose(&Pose::from_xyz_rpy([0.0; 3], a.grasp_rpy));
         sticks.push(Vec3::from(a.stick));
         frames.push((base, control_world, sensor_base, ee_base.pos, jac, tau_g));
     }
-    let mut grasp = Grasp::new(&sticks, config.load_shares.as_deref())
-        .map_err(|m| invalid("arms[*].stick", config.arms.iter().map(|a| a.stick).collect::<Vec<_>>(), m))?;
+    let mut grasp = Grasp::new(&sticks, config.load_shares.as_deref()).map_err(|m| {
+        invalid(
+            "arms[*].stick",
+            config.arms.iter().map(|a| a.stick).collect::<Vec<_>>(),
+            m,
+        )
+    })?;
     let r_e: Mat3 = frames[0].1.rot;
     grasp.update(&r_e);
     let object_position = frames
@@ -88,7 +110,10 @@ pub fn operating_point(config: &MultiArmConfig, models: &[Model], q: &[Vec<f64>]
         / frames.len() as f64;
     let weight = -g_world * config.object.mass;
     let mut wrenches = vec![Vec6::zeros(); frames.len()];
-    grasp.motion_wrenches(&Vec6::new(weight.x, weight.y, weight.z, 0.0, 0.0, 0.0), &mut wrenches);
+    grasp.motion_wrenches(
+        &Vec6::new(weight.x, weight.y, weight.z, 0.0, 0.0, 0.0),
+        &mut wrenches,
+    );
     let arms = frames
         .iter()
         .zip(&wrenches)
@@ -96,7 +121,11 @@ pub fn operating_point(config: &MultiArmConfig, models: &[Model], q: &[Vec<f64>]
         .map(|(((base, _, sensor, ee_pos, jac, tau_g), h_world), a)| {
             let h_base = rotate6(&base.rot.transpose(), h_world);
             let at_sensor = wrench_at_sensor(sensor, ee_pos, &h_base);
-            let signed = if a.sensor.negate { -at_sensor } else { at_sensor };
+            let signed = if a.sensor.negate {
+                -at_sensor
+            } else {
+                at_sensor
+            };
             ArmAtRest {
                 wrench_world: *h_world,
                 reading: signed + Vec6::from_column_slice(&a.sensor.bias),
@@ -104,5 +133,9 @@ pub fn operating_point(config: &MultiArmConfig, models: &[Model], q: &[Vec<f64>]
             }
         })
         .collect();
-    Ok(OperatingPoint { object_position, object_quaternion: Quaternion::from_rotation_matrix(&r_e), arms })
+    Ok(OperatingPoint {
+        object_position,
+        object_quaternion: Quaternion::from_rotation_matrix(&r_e),
+        arms,
+    })
 }

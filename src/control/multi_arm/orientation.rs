@@ -40,7 +40,10 @@ impl Quaternion {
     /// Rotation by `angle` about the unit vector `axis` (eq. 29).
     pub fn from_axis_angle(axis: &Vec3, angle: f64) -> Self {
         let (s, c) = (0.5 * angle).sin_cos();
-        Self { eta: c, eps: axis * s }
+        Self {
+            eta: c,
+            eps: axis * s,
+        }
     }
 
     /// Exponential map: the rotation by |φ| about φ/|φ|, exact for every φ (3).
@@ -189,7 +192,11 @@ impl Quaternion {
     /// ±Q with η ≥ 0 (the representation of eq. 29 with ϑ ∈ [−π, π]).
     #[inline]
     pub fn with_positive_scalar(&self) -> Quaternion {
-        if self.eta < 0.0 { self.negated() } else { *self }
+        if self.eta < 0.0 {
+            self.negated()
+        } else {
+            *self
+        }
     }
 
     /// The short-way representative of ±Q: η > 0, or at η = ±0 (ϑ = π) the one whose first
@@ -200,7 +207,13 @@ impl Quaternion {
             self.eta < 0.0
         } else {
             let e = &self.eps;
-            let first = if e.x != 0.0 { e.x } else if e.y != 0.0 { e.y } else { e.z };
+            let first = if e.x != 0.0 {
+                e.x
+            } else if e.y != 0.0 {
+                e.y
+            } else {
+                e.z
+            };
             first < 0.0
         };
         if flip { self.negated() } else { *self }
@@ -237,22 +250,38 @@ impl Quaternion {
             // tr R ≥ every Rᵢᵢ implies tr R ≥ 0: the pivot 1 + tr R is at least 1
             Quaternion {
                 eta: 1.0 + tr,
-                eps: Vec3::new(r[(2, 1)] - r[(1, 2)], r[(0, 2)] - r[(2, 0)], r[(1, 0)] - r[(0, 1)]),
+                eps: Vec3::new(
+                    r[(2, 1)] - r[(1, 2)],
+                    r[(0, 2)] - r[(2, 0)],
+                    r[(1, 0)] - r[(0, 1)],
+                ),
             }
         } else if r[(0, 0)] >= r[(1, 1)] && r[(0, 0)] >= r[(2, 2)] {
             Quaternion {
                 eta: r[(2, 1)] - r[(1, 2)],
-                eps: Vec3::new(1.0 + 2.0 * r[(0, 0)] - tr, r[(0, 1)] + r[(1, 0)], r[(0, 2)] + r[(2, 0)]),
+                eps: Vec3::new(
+                    1.0 + 2.0 * r[(0, 0)] - tr,
+                    r[(0, 1)] + r[(1, 0)],
+                    r[(0, 2)] + r[(2, 0)],
+                ),
             }
         } else if r[(1, 1)] >= r[(2, 2)] {
             Quaternion {
                 eta: r[(0, 2)] - r[(2, 0)],
-                eps: Vec3::new(r[(0, 1)] + r[(1, 0)], 1.0 + 2.0 * r[(1, 1)] - tr, r[(1, 2)] + r[(2, 1)]),
+                eps: Vec3::new(
+                    r[(0, 1)] + r[(1, 0)],
+                    1.0 + 2.0 * r[(1, 1)] - tr,
+                    r[(1, 2)] + r[(2, 1)],
+                ),
             }
         } else {
             Quaternion {
                 eta: r[(1, 0)] - r[(0, 1)],
-                eps: Vec3::new(r[(0, 2)] + r[(2, 0)], r[(1, 2)] + r[(2, 1)], 1.0 + 2.0 * r[(2, 2)] - tr),
+                eps: Vec3::new(
+                    r[(0, 2)] + r[(2, 0)],
+                    r[(1, 2)] + r[(2, 1)],
+                    1.0 + 2.0 * r[(2, 2)] - tr,
+                ),
             }
         };
         q.normalized().with_positive_scalar()
@@ -270,7 +299,9 @@ impl Quaternion {
     /// integrated exactly), renormalised.
     #[inline]
     pub fn integrate_world(&self, omega: &Vec3, dt: f64) -> Quaternion {
-        Quaternion::from_rotation_vector(&(omega * dt)).mul(self).normalized()
+        Quaternion::from_rotation_vector(&(omega * dt))
+            .mul(self)
+            .normalized()
     }
 
     /// Q(t + dt) for a constant angular velocity ᵇω in the body frame: Q * exp(ᵇω dt), renormalised.
@@ -345,6 +376,7 @@ pub fn stiffness_from_principal(values: &[f64; 3], axes: &Mat3) -> Result<Mat3, 
             "principal axes are not orthonormal: max |UᵀU − I| = {dev:.3e} > {AXES_ORTHONORMAL_TOLERANCE:e}"
         ));
     }
-    let k = axes * Mat3::from_diagonal(&Vec3::new(values[0], values[1], values[2])) * axes.transpose();
+    let k =
+        axes * Mat3::from_diagonal(&Vec3::new(values[0], values[1], values[2])) * axes.transpose();
     Ok((k + k.transpose()) * 0.5)
 }

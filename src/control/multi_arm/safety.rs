@@ -60,8 +60,12 @@ pub mod status {
     pub const IMPEDANCE_LIMITED: u32 = 1 << 12;
 
     /// Bits that are faults (they trigger the fault policy); the others are warnings.
-    pub const FAULT_CAUSES: u32 =
-        NONFINITE_STATE | STATE_OUT_OF_RANGE | INVALID_WRENCH | INVALID_TRAJECTORY | NUMERICAL | BAD_INPUT_SHAPE;
+    pub const FAULT_CAUSES: u32 = NONFINITE_STATE
+        | STATE_OUT_OF_RANGE
+        | INVALID_WRENCH
+        | INVALID_TRAJECTORY
+        | NUMERICAL
+        | BAD_INPUT_SHAPE;
     /// Bits that are warnings (reported, the control law keeps running).
     pub const WARNINGS: u32 = NEAR_SINGULAR | TORQUE_SATURATED | SENSOR_FROZEN | IMPEDANCE_LIMITED;
 }
@@ -271,7 +275,13 @@ impl TorqueLimits {
     /// `out`, which holds that previous output on entry when `has_previous` (each element is read
     /// before it is overwritten; without one the rate limit is skipped). Non-finite entries become
     /// the previous value (or 0).
-    pub fn apply_into(&self, cmd: &[f64], out: &mut [f64], has_previous: bool, dt: f64) -> LimitReport {
+    pub fn apply_into(
+        &self,
+        cmd: &[f64],
+        out: &mut [f64],
+        has_previous: bool,
+        dt: f64,
+    ) -> LimitReport {
         let n = cmd.len();
         let (limits, out) = (&self.limits.as_slice()[..n], &mut out[..n]);
         let mut saturated = None;

@@ -44,8 +44,16 @@ pub struct QuinticSegment {
 
 impl QuinticSegment {
     /// The shortest rotation from `start_quat` to `goal_quat` (the goal's sign is irrelevant).
-    pub fn new(start_pos: Vec3, start_quat: Quaternion, goal_pos: Vec3, goal_quat: Quaternion, duration: f64) -> Self {
-        let rel = start_quat.relative_to_self(&goal_quat).with_positive_scalar();
+    pub fn new(
+        start_pos: Vec3,
+        start_quat: Quaternion,
+        goal_pos: Vec3,
+        goal_quat: Quaternion,
+        duration: f64,
+    ) -> Self {
+        let rel = start_quat
+            .relative_to_self(&goal_quat)
+            .with_positive_scalar();
         let phi = rel.to_rotation_vector();
         let angle = phi.norm();
         let axis_start = if angle > 0.0 { phi / angle } else { Vec3::x() };
@@ -87,9 +95,10 @@ impl QuinticSegment {
         let dp = self.goal_pos - self.start_pos;
         Motion {
             pos: self.start_pos + dp * s,
-            quat: self
-                .start_quat
-                .mul(&Quaternion::from_axis_angle(&self.axis_start, s * self.angle)),
+            quat: self.start_quat.mul(&Quaternion::from_axis_angle(
+                &self.axis_start,
+                s * self.angle,
+            )),
             lin_vel: dp * ds,
             ang_vel: self.axis_world * (ds * self.angle),
             lin_acc: dp * dds,
@@ -140,7 +149,10 @@ impl PiecewiseTrajectory {
             start_time,
             waypoints: waypoints.to_vec(),
             relative,
-            segments: vec![QuinticSegment::new(start_pos, start_quat, start_pos, start_quat, 1.0); n],
+            segments: vec![
+                QuinticSegment::new(start_pos, start_quat, start_pos, start_quat, 1.0);
+                n
+            ],
             offsets: vec![0.0; n],
             start_pos,
             start_quat,

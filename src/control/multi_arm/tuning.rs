@@ -11,7 +11,11 @@ use super::config::MultiArmParams;
 use crate::dynamics::spatial::Mat3;
 
 /// Calls `f(x, x*)` on every continuous tunable of `cur` and its target in `target`.
-fn each_continuous(cur: &mut MultiArmParams, target: &MultiArmParams, mut f: impl FnMut(&mut f64, f64)) {
+fn each_continuous(
+    cur: &mut MultiArmParams,
+    target: &MultiArmParams,
+    mut f: impl FnMut(&mut f64, f64),
+) {
     let mut mat = |a: &mut Mat3, b: &Mat3| {
         for (x, y) in a.iter_mut().zip(b.iter()) {
             f(x, *y);
@@ -27,7 +31,10 @@ fn each_continuous(cur: &mut MultiArmParams, target: &MultiArmParams, mut f: imp
     mat(&mut o.stiffness_p, &t.stiffness_p);
     mat(&mut o.damping_eps, &t.damping_eps);
     mat(&mut o.stiffness_eps, &t.stiffness_eps);
-    for (i, t) in [(&mut cur.internal_p, &target.internal_p), (&mut cur.internal_eps, &target.internal_eps)] {
+    for (i, t) in [
+        (&mut cur.internal_p, &target.internal_p),
+        (&mut cur.internal_eps, &target.internal_eps),
+    ] {
         mat(&mut i.mass, &t.mass);
         mat(&mut i.damping, &t.damping);
         mat(&mut i.stiffness, &t.stiffness);
@@ -77,10 +84,15 @@ mod tests {
     #[test]
     fn blend_converges_and_ends_exactly_at_the_target() {
         let cfg = crate::control::multi_arm::config::MultiArmConfig::from_file(
-            &std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("configs/MultiArmImpedance.toml"),
+            &std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+                .join("configs/MultiArmImpedance.toml"),
         )
         .unwrap();
-        let ctrl = crate::control::multi_arm::MultiArmController::new(&cfg, std::path::Path::new(env!("CARGO_MANIFEST_DIR"))).unwrap();
+        let ctrl = crate::control::multi_arm::MultiArmController::new(
+            &cfg,
+            std::path::Path::new(env!("CARGO_MANIFEST_DIR")),
+        )
+        .unwrap();
         let start = ctrl.params().clone();
         let mut target = start.clone();
         target.object.stiffness_p *= 2.0;

@@ -75,7 +75,12 @@ pub struct ActuationState {
 
 impl ActuationState {
     pub fn new(m: usize, bandwidth: f64) -> Self {
-        Self { observer: DisturbanceObserver::new(m, bandwidth), subtask: Latch::default(), unmet: Latch::default(), rank_loss: Latch::default() }
+        Self {
+            observer: DisturbanceObserver::new(m, bandwidth),
+            subtask: Latch::default(),
+            unmet: Latch::default(),
+            rank_loss: Latch::default(),
+        }
     }
 }
 
@@ -97,7 +102,11 @@ pub(crate) fn fade(sigma_min: f64, sigma0: f64) -> f64 {
         return 1.0;
     }
     let x = (sigma_min / sigma0).clamp(0.0, 1.0);
-    if x.is_nan() { 0.0 } else { x * x * (3.0 - 2.0 * x) }
+    if x.is_nan() {
+        0.0
+    } else {
+        x * x * (3.0 - 2.0 * x)
+    }
 }
 
 /// Largest s ∈ [0, 1] with |aᵢ + s bᵢ| ≤ limᵢ for all i, or None when some |aᵢ| > limᵢ.
@@ -120,7 +129,14 @@ pub(crate) fn subtask_scale(a: &[f64], b: &[f64], lim: &[f64]) -> Option<f64> {
 /// The torque of one valid period into `out.tau` (and d̂, s w, the flags, the events); `q`, `dq`
 /// are this period's q and q̇. Writes `t.tau_unclamped` (τ_task + w τ_add), `t.subtask_sent` (s w τ_add)
 /// and `t.observed_balance`.
-pub(crate) fn send(t: &mut Terms, st: &mut RunState, out: &mut Outputs, q: &[f64], dq: &[f64], lim: &Limits) {
+pub(crate) fn send(
+    t: &mut Terms,
+    st: &mut RunState,
+    out: &mut Outputs,
+    q: &[f64],
+    dq: &[f64],
+    lim: &Limits,
+) {
     let m = dq.len();
     let a = &mut st.actuation;
     let mass = &t.mass_matrix;
@@ -135,7 +151,11 @@ pub(crate) fn send(t: &mut Terms, st: &mut RunState, out: &mut Outputs, q: &[f64
     } else {
         f64::INFINITY
     };
-    let w = if lim.subtask { fade(sigma_min, lim.sigma0) } else { 1.0 };
+    let w = if lim.subtask {
+        fade(sigma_min, lim.sigma0)
+    } else {
+        1.0
+    };
     let tau = out.tau.as_mut_slice();
     let sub = t.subtask_sent.as_mut_slice();
     for i in 0..m {
@@ -159,15 +179,24 @@ pub(crate) fn send(t: &mut Terms, st: &mut RunState, out: &mut Outputs, q: &[f64
     a.observer.record(q, dq, t.observed_balance.as_slice());
     out.saturated = sat;
     out.subtask_scale = s * w;
-    out.disturbance.as_mut_slice().copy_from_slice(a.observer.estimate.as_slice());
+    out.disturbance
+        .as_mut_slice()
+        .copy_from_slice(a.observer.estimate.as_slice());
     if let Some(on) = a.subtask.update(lim.subtask && s * w < 1.0) {
-        out.events.push(ControllerEvent::SubtaskReduced { entered: on, scale: s * w });
+        out.events.push(ControllerEvent::SubtaskReduced {
+            entered: on,
+            scale: s * w,
+        });
     }
     if let Some(on) = a.unmet.update(scale.is_none()) {
-        out.events.push(ControllerEvent::EffectorUnmet { entered: on });
+        out.events
+            .push(ControllerEvent::EffectorUnmet { entered: on });
     }
     if let Some(on) = a.rank_loss.update(lim.subtask && sigma_min < lim.sigma0) {
-        out.events.push(ControllerEvent::JcRankLoss { entered: on, sigma_min });
+        out.events.push(ControllerEvent::JcRankLoss {
+            entered: on,
+            sigma_min,
+        });
     }
     out.status = status_bits(out, a);
 }
@@ -199,7 +228,10 @@ mod tests {
         // joint 0 binds at s = 0.5, joint 1 at s = 0.25 (from below)
         let s = subtask_scale(&[1.0, -1.0], &[2.0, -12.0], &[2.0, 4.0]).unwrap();
         assert!((s - 0.25).abs() < 1e-15, "{s}");
-        assert_eq!(subtask_scale(&[1.0, 0.0], &[0.5, 0.0], &[2.0, 1.0]), Some(1.0));
+        assert_eq!(
+            subtask_scale(&[1.0, 0.0], &[0.5, 0.0], &[2.0, 1.0]),
+            Some(1.0)
+        );
         // the task alone exceeds joint 1's limit
         assert_eq!(subtask_scale(&[1.0, 5.0], &[0.0, 0.0], &[2.0, 4.0]), None);
     }

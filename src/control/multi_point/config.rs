@@ -13,7 +13,11 @@ use crate::dynamics::ModelError;
 pub enum MultiPointError {
     /// A parameter outside its bound; `bound` says what was required.
     #[error("parameter `{parameter}` = {value} rejected: {bound}")]
-    Parameter { parameter: String, value: String, bound: String },
+    Parameter {
+        parameter: String,
+        value: String,
+        bound: String,
+    },
     #[error("cannot read `{path}`: {message}")]
     Io { path: String, message: String },
     #[error("configuration is not valid: {0}")]
@@ -25,8 +29,16 @@ pub enum MultiPointError {
 }
 
 impl MultiPointError {
-    pub(crate) fn param(parameter: impl Into<String>, value: impl std::fmt::Debug, bound: impl Into<String>) -> Self {
-        MultiPointError::Parameter { parameter: parameter.into(), value: format!("{value:?}"), bound: bound.into() }
+    pub(crate) fn param(
+        parameter: impl Into<String>,
+        value: impl std::fmt::Debug,
+        bound: impl Into<String>,
+    ) -> Self {
+        MultiPointError::Parameter {
+            parameter: parameter.into(),
+            value: format!("{value:?}"),
+            bound: bound.into(),
+        }
     }
 }
 
@@ -137,13 +149,23 @@ impl MatrixSpec {
         match self {
             MatrixSpec::Diagonal { diag } => {
                 if diag.len() != n {
-                    return Err(MultiPointError::param(name, diag, format!("needs {n} diagonal entries")));
+                    return Err(MultiPointError::param(
+                        name,
+                        diag,
+                        format!("needs {n} diagonal entries"),
+                    ));
                 }
-                Ok(DMatrix::from_diagonal(&nalgebra::DVector::from_column_slice(diag)))
+                Ok(DMatrix::from_diagonal(
+                    &nalgebra::DVector::from_column_slice(diag),
+                ))
             }
             MatrixSpec::Rows(rows) => {
                 if rows.len() != n || rows.iter().any(|r| r.len() != n) {
-                    return Err(MultiPointError::param(name, rows, format!("needs {n} rows of {n} entries")));
+                    return Err(MultiPointError::param(
+                        name,
+                        rows,
+                        format!("needs {n} rows of {n} entries"),
+                    ));
                 }
                 Ok(DMatrix::from_fn(n, n, |i, j| rows[i][j]))
             }
@@ -151,7 +173,11 @@ impl MatrixSpec {
     }
 
     pub fn from_matrix(m: &DMatrix<f64>) -> MatrixSpec {
-        MatrixSpec::Rows((0..m.nrows()).map(|i| (0..m.ncols()).map(|j| m[(i, j)]).collect()).collect())
+        MatrixSpec::Rows(
+            (0..m.nrows())
+                .map(|i| (0..m.ncols()).map(|j| m[(i, j)]).collect())
+                .collect(),
+        )
     }
 }
 
@@ -312,7 +338,11 @@ fn default_fault_damping() -> f64 {
 
 impl Default for FaultConfig {
     fn default() -> Self {
-        Self { hold_periods: default_hold(), ramp_periods: default_ramp(), joint_damping: default_fault_damping() }
+        Self {
+            hold_periods: default_hold(),
+            ramp_periods: default_ramp(),
+            joint_damping: default_fault_damping(),
+        }
     }
 }
 
@@ -386,17 +416,24 @@ impl MultiPointConfig {
                 text.len()
             )));
         }
-        let mut table: toml::Table = text.parse().map_err(|e: toml::de::Error| MultiPointError::Toml(e.to_string()))?;
+        let mut table: toml::Table = text
+            .parse()
+            .map_err(|e: toml::de::Error| MultiPointError::Toml(e.to_string()))?;
         // the FMU header keys of the shipped configurations (read by the FMI layer, not here)
         for key in FMU_HEADER_KEYS {
             table.remove(key);
         }
-        toml::Value::Table(table).try_into().map_err(|e: toml::de::Error| MultiPointError::Toml(e.to_string()))
+        toml::Value::Table(table)
+            .try_into()
+            .map_err(|e: toml::de::Error| MultiPointError::Toml(e.to_string()))
     }
 
     /// Reads and parses a TOML file (size-checked before it is read).
     pub fn from_file(path: &Path) -> Result<Self, MultiPointError> {
-        let io = |e: std::io::Error| MultiPointError::Io { path: path.display().to_string(), message: e.to_string() };
+        let io = |e: std::io::Error| MultiPointError::Io {
+            path: path.display().to_string(),
+            message: e.to_string(),
+        };
         let meta = std::fs::metadata(path).map_err(io)?;
         if meta.len() > MAX_CONFIG_BYTES {
             return Err(MultiPointError::Toml(format!(
@@ -415,7 +452,9 @@ impl MultiPointConfig {
     /// The URDF path inside `resources`, refusing absolute paths and `..`.
     pub fn urdf_path(&self, resources: &Path) -> Result<PathBuf, MultiPointError> {
         let rel = Path::new(&self.urdf);
-        let escapes = rel.components().any(|c| !matches!(c, Component::Normal(_) | Component::CurDir));
+        let escapes = rel
+            .components()
+            .any(|c| !matches!(c, Component::Normal(_) | Component::CurDir));
         if self.urdf.is_empty() || escapes {
             return Err(MultiPointError::param(
                 "urdf",
@@ -437,7 +476,9 @@ impl MultiPointConfig {
                 return Err(MultiPointError::param(
                     "acceleration_source.cutoff_hz",
                     cutoff_hz,
-                    format!("must be below the Nyquist frequency 1/(2 control_period) = {nyquist} Hz"),
+                    format!(
+                        "must be below the Nyquist frequency 1/(2 control_period) = {nyquist} Hz"
+                    ),
                 ));
             }
         }
@@ -448,11 +489,25 @@ impl MultiPointConfig {
         finite_all("end_effector.offset", &self.end_effector.offset)?;
         let imp = &self.end_effector_impedance;
         let me = imp.inertia.to_matrix(l, "end_effector_impedance.inertia")?;
-        check_symmetric_definite("end_effector_impedance.inertia", &me, Definiteness::Positive)?;
+        check_symmetric_definite(
+            "end_effector_impedance.inertia",
+            &me,
+            Definiteness::Positive,
+        )?;
         let be = imp.damping.to_matrix(l, "end_effector_impedance.damping")?;
-        check_symmetric_definite("end_effector_impedance.damping", &be, Definiteness::SemiPositive)?;
-        let ke = imp.stiffness.to_matrix(l, "end_effector_impedance.stiffness")?;
-        check_symmetric_definite("end_effector_impedance.stiffness", &ke, Definiteness::SemiPositive)?;
+        check_symmetric_definite(
+            "end_effector_impedance.damping",
+            &be,
+            Definiteness::SemiPositive,
+        )?;
+        let ke = imp
+            .stiffness
+            .to_matrix(l, "end_effector_impedance.stiffness")?;
+        check_symmetric_definite(
+            "end_effector_impedance.stiffness",
+            &ke,
+            Definiteness::SemiPositive,
+        )?;
         if self.virtual_points.len() > MAX_VIRTUAL_POINTS {
             return Err(MultiPointError::param(
                 "virtual_points",
@@ -465,15 +520,40 @@ impl MultiPointConfig {
             finite_all(&format!("{p}.offset"), &vp.offset)?;
             let dirs = directions(&vp.directions, &format!("{p}.directions"))?;
             let n = dirs.len();
-            let mv = vp.impedance.inertia.to_matrix(n, &format!("{p}.impedance.inertia"))?;
-            check_symmetric_definite(&format!("{p}.impedance.inertia"), &mv, Definiteness::SemiPositive)?;
-            let bv = vp.impedance.damping.to_matrix(n, &format!("{p}.impedance.damping"))?;
-            check_symmetric_definite(&format!("{p}.impedance.damping"), &bv, Definiteness::SemiPositive)?;
-            let kv = vp.impedance.stiffness.to_matrix(n, &format!("{p}.impedance.stiffness"))?;
-            check_symmetric_definite(&format!("{p}.impedance.stiffness"), &kv, Definiteness::SemiPositive)?;
+            let mv = vp
+                .impedance
+                .inertia
+                .to_matrix(n, &format!("{p}.impedance.inertia"))?;
+            check_symmetric_definite(
+                &format!("{p}.impedance.inertia"),
+                &mv,
+                Definiteness::SemiPositive,
+            )?;
+            let bv = vp
+                .impedance
+                .damping
+                .to_matrix(n, &format!("{p}.impedance.damping"))?;
+            check_symmetric_definite(
+                &format!("{p}.impedance.damping"),
+                &bv,
+                Definiteness::SemiPositive,
+            )?;
+            let kv = vp
+                .impedance
+                .stiffness
+                .to_matrix(n, &format!("{p}.impedance.stiffness"))?;
+            check_symmetric_definite(
+                &format!("{p}.impedance.stiffness"),
+                &kv,
+                Definiteness::SemiPositive,
+            )?;
         }
-        if let EndEffectorTrajectory::PaperCircle { radius, duration, start_angle, start_time } =
-            &self.trajectory.end_effector
+        if let EndEffectorTrajectory::PaperCircle {
+            radius,
+            duration,
+            start_angle,
+            start_time,
+        } = &self.trajectory.end_effector
         {
             if !matches!(self.task, TaskConfig::Polar { .. }) {
                 return Err(MultiPointError::param(
@@ -492,7 +572,10 @@ impl MultiPointConfig {
                 positive_finite(&format!("limits.torque[{i}]"), v)?;
             }
         }
-        non_negative_finite("limits.joint_position_margin", self.limits.joint_position_margin)?;
+        non_negative_finite(
+            "limits.joint_position_margin",
+            self.limits.joint_position_margin,
+        )?;
         if self.limits.joint_velocity_factor.is_nan()
             || self.limits.joint_velocity_factor < 1.0
             || self.limits.joint_velocity_factor.is_infinite()
@@ -506,7 +589,10 @@ impl MultiPointConfig {
         non_negative_finite("fault.joint_damping", self.fault.joint_damping)?;
         non_negative_finite("null_space_damping", self.null_space_damping)?;
         let nm = &self.numerics;
-        if nm.max_inertia_ratio.is_nan() || nm.max_inertia_ratio <= 1.0 || !nm.max_inertia_ratio.is_finite() {
+        if nm.max_inertia_ratio.is_nan()
+            || nm.max_inertia_ratio <= 1.0
+            || !nm.max_inertia_ratio.is_finite()
+        {
             return Err(MultiPointError::param(
                 "numerics.max_inertia_ratio",
                 nm.max_inertia_ratio,
@@ -514,9 +600,16 @@ impl MultiPointConfig {
             ));
         }
         if nm.rank_tolerance.is_nan() || nm.rank_tolerance <= 0.0 || nm.rank_tolerance >= 1.0 {
-            return Err(MultiPointError::param("numerics.rank_tolerance", nm.rank_tolerance, "must be in (0, 1)"));
+            return Err(MultiPointError::param(
+                "numerics.rank_tolerance",
+                nm.rank_tolerance,
+                "must be in (0, 1)",
+            ));
         }
-        if nm.min_null_inertia_ratio.is_nan() || nm.min_null_inertia_ratio <= 0.0 || nm.min_null_inertia_ratio >= 1.0 {
+        if nm.min_null_inertia_ratio.is_nan()
+            || nm.min_null_inertia_ratio <= 0.0
+            || nm.min_null_inertia_ratio >= 1.0
+        {
             return Err(MultiPointError::param(
                 "numerics.min_null_inertia_ratio",
                 nm.min_null_inertia_ratio,
@@ -524,7 +617,10 @@ impl MultiPointConfig {
             ));
         }
         positive_finite("numerics.min_polar_radius", nm.min_polar_radius)?;
-        if nm.jc_sigma_threshold.is_nan() || nm.jc_sigma_threshold < 0.0 || nm.jc_sigma_threshold >= 1.0 {
+        if nm.jc_sigma_threshold.is_nan()
+            || nm.jc_sigma_threshold < 0.0
+            || nm.jc_sigma_threshold >= 1.0
+        {
             return Err(MultiPointError::param(
                 "numerics.jc_sigma_threshold",
                 nm.jc_sigma_threshold,
@@ -550,21 +646,37 @@ impl MultiPointConfig {
 }
 
 fn positive_finite(name: &str, v: f64) -> Result<(), MultiPointError> {
-    if v > 0.0 && v.is_finite() { Ok(()) } else { Err(MultiPointError::param(name, v, "must be finite and > 0")) }
+    if v > 0.0 && v.is_finite() {
+        Ok(())
+    } else {
+        Err(MultiPointError::param(name, v, "must be finite and > 0"))
+    }
 }
 
 fn non_negative_finite(name: &str, v: f64) -> Result<(), MultiPointError> {
-    if v >= 0.0 && v.is_finite() { Ok(()) } else { Err(MultiPointError::param(name, v, "must be finite and ≥ 0")) }
+    if v >= 0.0 && v.is_finite() {
+        Ok(())
+    } else {
+        Err(MultiPointError::param(name, v, "must be finite and ≥ 0"))
+    }
 }
 
 fn finite_all(name: &str, v: &[f64]) -> Result<(), MultiPointError> {
-    if v.iter().all(|x| x.is_finite()) { Ok(()) } else { Err(MultiPointError::param(name, v, "must be finite")) }
+    if v.iter().all(|x| x.is_finite()) {
+        Ok(())
+    } else {
+        Err(MultiPointError::param(name, v, "must be finite"))
+    }
 }
 
 /// Unit world directions from their specs; 1 to 3 of them, pairwise orthogonal (|cos| ≤ 1e-9).
 pub fn directions(specs: &[DirectionSpec], name: &str) -> Result<Vec<[f64; 3]>, MultiPointError> {
     if specs.is_empty() || specs.len() > 3 {
-        return Err(MultiPointError::param(name, specs, "needs 1 to 3 directions"));
+        return Err(MultiPointError::param(
+            name,
+            specs,
+            "needs 1 to 3 directions",
+        ));
     }
     let mut out: Vec<[f64; 3]> = Vec::with_capacity(specs.len());
     for (i, s) in specs.iter().enumerate() {
@@ -585,7 +697,11 @@ pub fn directions(specs: &[DirectionSpec], name: &str) -> Result<Vec<[f64; 3]>, 
         };
         let n = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
         if n.is_nan() || n <= 1e-9 || !n.is_finite() {
-            return Err(MultiPointError::param(format!("{name}[{i}]"), v, "must be a finite non-zero vector"));
+            return Err(MultiPointError::param(
+                format!("{name}[{i}]"),
+                v,
+                "must be a finite non-zero vector",
+            ));
         }
         let u = [v[0] / n, v[1] / n, v[2] / n];
         for (j, w) in out.iter().enumerate() {
@@ -612,17 +728,35 @@ pub enum Definiteness {
 
 /// Finite, symmetric (|A − Aᵀ| ≤ 1e-9 max|A|) and positive (semi-)definite: the smallest
 /// eigenvalue > 1e-12 max|A| (PD) or ≥ −1e-12 max|A| (PSD).
-pub fn check_symmetric_definite(name: &str, a: &DMatrix<f64>, want: Definiteness) -> Result<(), MultiPointError> {
+pub fn check_symmetric_definite(
+    name: &str,
+    a: &DMatrix<f64>,
+    want: Definiteness,
+) -> Result<(), MultiPointError> {
     let rows = || MatrixSpec::from_matrix(a);
     if a.iter().any(|x| !x.is_finite()) {
-        return Err(MultiPointError::param(name, rows(), "entries must be finite"));
+        return Err(MultiPointError::param(
+            name,
+            rows(),
+            "entries must be finite",
+        ));
     }
     let scale = a.iter().fold(0.0f64, |s, x| s.max(x.abs()));
-    let asym = (a - a.transpose()).iter().fold(0.0f64, |s, x| s.max(x.abs()));
+    let asym = (a - a.transpose())
+        .iter()
+        .fold(0.0f64, |s, x| s.max(x.abs()));
     if asym > 1e-9 * scale {
-        return Err(MultiPointError::param(name, rows(), format!("must be symmetric (largest |A − Aᵀ| entry {asym})")));
+        return Err(MultiPointError::param(
+            name,
+            rows(),
+            format!("must be symmetric (largest |A − Aᵀ| entry {asym})"),
+        ));
     }
-    let min_eig = if a.nrows() == 0 { 0.0 } else { SymmetricEigen::new(a.clone()).eigenvalues.min() };
+    let min_eig = if a.nrows() == 0 {
+        0.0
+    } else {
+        SymmetricEigen::new(a.clone()).eigenvalues.min()
+    };
     match want {
         Definiteness::Positive if min_eig.is_nan() || min_eig <= 1e-12 * scale || scale == 0.0 => {
             Err(MultiPointError::param(
@@ -646,8 +780,11 @@ mod tests {
 
     #[test]
     fn fmu_header_keys_are_skipped_and_other_unknown_keys_rejected() {
-        let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/configs/MultiPointImpedance.toml"))
-            .expect("shipped configuration");
+        let text = std::fs::read_to_string(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/configs/MultiPointImpedance.toml"
+        ))
+        .expect("shipped configuration");
         assert!(text.contains("model = \"MultiPointImpedance\""));
         let cfg = MultiPointConfig::from_toml_str(&text).expect("the FMU configuration parses");
         let with_id = format!("identifier = \"Other\"\n{text}");

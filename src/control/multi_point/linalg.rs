@@ -9,7 +9,12 @@ const MAX_SWEEPS: usize = 60;
 
 /// Cyclic Jacobi: A = V diag(λ) Vᵀ for the symmetric top-left n×n block of `a` (destroyed);
 /// eigenvalues into `eig[..n]`, eigenvectors into the columns of `v[..n, ..n]`. Unsorted.
-pub fn symmetric_eigen(a: &mut DMatrix<f64>, n: usize, v: &mut DMatrix<f64>, eig: &mut DVector<f64>) {
+pub fn symmetric_eigen(
+    a: &mut DMatrix<f64>,
+    n: usize,
+    v: &mut DMatrix<f64>,
+    eig: &mut DVector<f64>,
+) {
     for i in 0..n {
         for j in 0..n {
             v[(i, j)] = if i == j { 1.0 } else { 0.0 };
@@ -82,9 +87,16 @@ pub fn singular_values(
     sv: &mut DVector<f64>,
 ) -> usize {
     // W = A if rows ≥ cols, else Aᵀ: tall, k columns to orthogonalise in an r-dimensional space
-    let (r, k) = if rows >= cols { (rows, cols) } else { (cols, rows) };
+    let (r, k) = if rows >= cols {
+        (rows, cols)
+    } else {
+        (cols, rows)
+    };
     let ld = w.nrows();
-    assert!(ld >= r && w.ncols() >= k && sv.len() >= k, "singular_values: work too small");
+    assert!(
+        ld >= r && w.ncols() >= k && sv.len() >= k,
+        "singular_values: work too small"
+    );
     {
         let ws = w.as_mut_slice();
         for j in 0..k {
@@ -93,7 +105,14 @@ pub fn singular_values(
             }
         }
     }
-    hestenes_sweeps(&mut w.as_mut_slice()[..k * ld], ld, r, k, None, sv.as_mut_slice());
+    hestenes_sweeps(
+        &mut w.as_mut_slice()[..k * ld],
+        ld,
+        r,
+        k,
+        None,
+        sv.as_mut_slice(),
+    );
     k
 }
 
@@ -129,7 +148,11 @@ fn hestenes_sweeps(
                 }
                 rotated = true;
                 let zeta = (beta - alpha) / (2.0 * gamma);
-                let t = if zeta == 0.0 { 1.0 } else { zeta.signum() / (zeta.abs() + (1.0 + zeta * zeta).sqrt()) };
+                let t = if zeta == 0.0 {
+                    1.0
+                } else {
+                    zeta.signum() / (zeta.abs() + (1.0 + zeta * zeta).sqrt())
+                };
                 let c = 1.0 / (1.0 + t * t).sqrt();
                 let s = c * t;
                 for (x, y) in wp.iter_mut().zip(wq.iter_mut()) {
@@ -239,7 +262,12 @@ pub fn spd_sqrt_and_inverse(m: &DMatrix<f64>) -> (DMatrix<f64>, DMatrix<f64>) {
 /// order; `off` (≥ n) is work. n ≤ 2 in closed form (one Jacobi rotation), larger n by Householder
 /// tridiagonalisation and implicit QL. About a fifth of the cost of `symmetric_eigen`; false if QL
 /// did not converge (the caller then falls back to Jacobi).
-pub fn symmetric_eigenvalues(a: &mut DMatrix<f64>, n: usize, eig: &mut DVector<f64>, off: &mut DVector<f64>) -> bool {
+pub fn symmetric_eigenvalues(
+    a: &mut DMatrix<f64>,
+    n: usize,
+    eig: &mut DVector<f64>,
+    off: &mut DVector<f64>,
+) -> bool {
     match n {
         0 => return true,
         1 => {
@@ -254,7 +282,11 @@ pub fn symmetric_eigenvalues(a: &mut DMatrix<f64>, n: usize, eig: &mut DVector<f
             } else {
                 // the rotation of `symmetric_eigen`: t = tan θ, smaller root of t² + 2ζt − 1 = 0
                 let zeta = (aqq - app) / (2.0 * apq);
-                let t = if zeta == 0.0 { 1.0 } else { zeta.signum() / (zeta.abs() + (1.0 + zeta * zeta).sqrt()) };
+                let t = if zeta == 0.0 {
+                    1.0
+                } else {
+                    zeta.signum() / (zeta.abs() + (1.0 + zeta * zeta).sqrt())
+                };
                 eig[0] = app - t * apq;
                 eig[1] = aqq + t * apq;
             }
@@ -416,9 +448,16 @@ pub fn singular_values_warm(
     v: &mut DMatrix<f64>,
     sv: &mut DVector<f64>,
 ) -> usize {
-    let (r, k) = if rows >= cols { (rows, cols) } else { (cols, rows) };
+    let (r, k) = if rows >= cols {
+        (rows, cols)
+    } else {
+        (cols, rows)
+    };
     let (ld, ldv) = (w.nrows(), v.nrows());
-    assert!(ld >= r && w.ncols() >= k && ldv >= k && v.ncols() >= k && sv.len() >= k, "work too small");
+    assert!(
+        ld >= r && w.ncols() >= k && ldv >= k && v.ncols() >= k && sv.len() >= k,
+        "work too small"
+    );
     {
         let vs = v.as_mut_slice();
         let mut ok = true;

@@ -10,7 +10,9 @@
 #![allow(clippy::needless_range_loop)]
 
 use super::config::{EndEffectorTrajectory, MultiPointConfig, VirtualTrajectory};
-use super::controller::{FaultCode, FaultInfo, Inputs, Outputs, PointRef, RunState, Task, Terms, VirtualPoint};
+use super::controller::{
+    FaultCode, FaultInfo, Inputs, Outputs, PointRef, RunState, Task, Terms, VirtualPoint,
+};
 use super::small::{LawIn, SV_CAP, SmallLaw};
 use super::task::{paper_circle, polar_map, rotation_exp, rotation_log, unwrap_near};
 use crate::dynamics::fixed::FixedArm;
@@ -41,11 +43,21 @@ struct PointState<const M: usize> {
 /// a point on the base. On a revolute chain column j ≤ b of J is [sⱼ × (p − pⱼ); sⱼ] (the columns
 /// of `FixedArm::point_jacobian`, in a loop of compile-time length), 0 beyond.
 #[inline(always)]
-fn point_state<const M: usize>(arm: &FixedArm<M>, model: &Model, pt: &PointRef, revolute_chain: bool) -> PointState<M> {
+fn point_state<const M: usize>(
+    arm: &FixedArm<M>,
+    model: &Model,
+    pt: &PointRef,
+    revolute_chain: bool,
+) -> PointState<M> {
     let mut jac = [[0.0; M]; 6];
     let Some(body) = pt.body else {
         let fp = model.frames[pt.frame].placement;
-        return PointState { pos: fp.pos + fp.rot * pt.offset, twist: [0.0; 6], bias: [0.0; 6], jac };
+        return PointState {
+            pos: fp.pos + fp.rot * pt.offset,
+            twist: [0.0; 6],
+            bias: [0.0; 6],
+            jac,
+        };
     };
     let pos = arm.pos[body] + arm.rot[body] * pt.body_offset;
     if revolute_chain {
@@ -62,7 +74,12 @@ fn point_state<const M: usize>(arm: &FixedArm<M>, model: &Model, pt: &PointRef, 
     }
     let v = arm.point_velocity(body, &pos);
     let a = arm.point_bias_acceleration(body, &pos);
-    PointState { pos, twist: [v[0], v[1], v[2], v[3], v[4], v[5]], bias: [a[0], a[1], a[2], a[3], a[4], a[5]], jac }
+    PointState {
+        pos,
+        twist: [v[0], v[1], v[2], v[3], v[4], v[5]],
+        bias: [a[0], a[1], a[2], a[3], a[4], a[5]],
+        jac,
+    }
 }
 
 /// World rotation of the frame of `pt` (body rotation ∘ placement, or the base placement).
@@ -93,10 +110,18 @@ pub(crate) fn step<const M: usize, const L: usize, const R: usize>(
     // g(q) only on the fault path (`MultiPointController::fault_step` computes it)
     arm.compute_without_gravity(q, dq);
     if arm.factor().is_err() {
-        return Err(FaultInfo { code: FaultCode::NumericalFailure, input: "mass matrix", index: 0 });
+        return Err(FaultInfo {
+            code: FaultCode::NumericalFailure,
+            input: "mass matrix",
+            index: 0,
+        });
     }
     let num = &c.config.numerics;
-    let mut x = LawIn::<M, L, R>::zeroed(1.0 / num.max_inertia_ratio, num.min_null_inertia_ratio, c.config.null_space_damping);
+    let mut x = LawIn::<M, L, R>::zeroed(
+        1.0 / num.max_inertia_ratio,
+        num.min_null_inertia_ratio,
+        c.config.null_space_damping,
+    );
     for i in 0..M {
         for j in 0..=i {
             let mij = arm.mass[i][j];
@@ -200,8 +225,14 @@ pub(crate) fn step<const M: usize, const L: usize, const R: usize>(
             }
             x_d.copy_from_slice(&st.ee_hold.as_slice()[..L]);
         }
-        EndEffectorTrajectory::PaperCircle { radius, duration, start_angle, start_time } => {
-            let (xc, dxc, ddxc) = paper_circle(inp.time, *radius, *duration, *start_angle, *start_time);
+        EndEffectorTrajectory::PaperCircle {
+            radius,
+            duration,
+            start_angle,
+            start_time,
+        } => {
+            let (xc, dxc, ddxc) =
+                paper_circle(inp.time, *radius, *duration, *start_angle, *start_time);
             let n = 2.min(L);
             x_d[..n].copy_from_slice(&xc[..n]);
             x.dx_d[..n].copy_from_slice(&dxc[..n]);
@@ -223,9 +254,17 @@ pub(crate) fn step<const M: usize, const L: usize, const R: usize>(
     // ---- virtual points: J_v, J̇_v q̇, X_v, Ẋ_v, F_v (eq. 10) of every row into the outputs and
     // diagnostics, the active rows (compacted, in row order) into the law; g_ext += Σ J_ptᵀ f
     let (ox, odx) = (out.x_v.as_mut_slice(), out.dx_v.as_mut_slice());
-    let (t_jv, t_jvdq, t_xv_dot, t_fv) =
-        (&mut t.jv, t.jv_dot_qdot.as_mut_slice(), t.xv_dot.as_mut_slice(), t.f_v.as_mut_slice());
-    let (t_xv_d, t_dxv_d, t_ddxv_d) = (t.xv_d.as_mut_slice(), t.dxv_d.as_mut_slice(), t.ddxv_d.as_mut_slice());
+    let (t_jv, t_jvdq, t_xv_dot, t_fv) = (
+        &mut t.jv,
+        t.jv_dot_qdot.as_mut_slice(),
+        t.xv_dot.as_mut_slice(),
+        t.f_v.as_mut_slice(),
+    );
+    let (t_xv_d, t_dxv_d, t_ddxv_d) = (
+        t.xv_d.as_mut_slice(),
+        t.dxv_d.as_mut_slice(),
+        t.ddxv_d.as_mut_slice(),
+    );
     let hold = c.config.trajectory.virtual_points == VirtualTrajectory::Hold;
     let xv_hold = st.xv_hold.as_mut_slice();
     let mut a = 0;
@@ -337,8 +376,11 @@ pub(crate) fn initial_phi_reference(traj: &EndEffectorTrajectory, inp: &Inputs) 
     match traj {
         EndEffectorTrajectory::Input => inp.x_d[0],
         EndEffectorTrajectory::Hold => 0.0,
-        EndEffectorTrajectory::PaperCircle { radius, duration, start_angle, start_time } => {
-            paper_circle(inp.time, *radius, *duration, *start_angle, *start_time).0[0]
-        }
+        EndEffectorTrajectory::PaperCircle {
+            radius,
+            duration,
+            start_angle,
+            start_time,
+        } => paper_circle(inp.time, *radius, *duration, *start_angle, *start_time).0[0],
     }
 }

@@ -86,7 +86,12 @@ impl<const M: usize, const L: usize, const R: usize> SmallLaw<M, L, R> {
         s
     }
 
-    pub fn set_end_effector(&mut self, ee: &Impedance, me_sqrt: &DMatrix<f64>, me_inv: &DMatrix<f64>) {
+    pub fn set_end_effector(
+        &mut self,
+        ee: &Impedance,
+        me_sqrt: &DMatrix<f64>,
+        me_inv: &DMatrix<f64>,
+    ) {
         self.me_sqrt = load(me_sqrt);
         self.me_inv = load(me_inv);
         self.be = load(&ee.damping);
@@ -95,8 +100,15 @@ impl<const M: usize, const L: usize, const R: usize> SmallLaw<M, L, R> {
 
     /// The blocks of the active rows (`active`: per virtual row), compacted in row order; an
     /// inactive row's row and column are zero in M_v, B_v, K_v (symmetric) and in M_v^½.
-    pub fn set_virtual(&mut self, points: &[VirtualPoint], imps: &[Impedance], mv_sqrt: &[DMatrix<f64>], active: &[bool]) {
-        (self.mv, self.bv, self.kv, self.mv_sqrt) = ([[0.0; R]; R], [[0.0; R]; R], [[0.0; R]; R], [[0.0; R]; R]);
+    pub fn set_virtual(
+        &mut self,
+        points: &[VirtualPoint],
+        imps: &[Impedance],
+        mv_sqrt: &[DMatrix<f64>],
+        active: &[bool],
+    ) {
+        (self.mv, self.bv, self.kv, self.mv_sqrt) =
+            ([[0.0; R]; R], [[0.0; R]; R], [[0.0; R]; R], [[0.0; R]; R]);
         let mut base = 0;
         for ((vp, imp), sq) in points.iter().zip(imps).zip(mv_sqrt) {
             let rows_of = || (0..vp.rows).filter(|&a| active[vp.row + a]);
@@ -138,7 +150,11 @@ impl<const M: usize, const L: usize, const R: usize> SmallLaw<M, L, R> {
             x.dx_d[r] = t.dx_d[r];
             x.ddx_d[r] = t.ddx_d[r];
         }
-        for (a, r) in (0..inp.active.len()).filter(|&r| inp.active[r]).take(R).enumerate() {
+        for (a, r) in (0..inp.active.len())
+            .filter(|&r| inp.active[r])
+            .take(R)
+            .enumerate()
+        {
             for j in 0..M {
                 x.jv[a][j] = t.jv[(r, j)];
             }
@@ -743,7 +759,11 @@ fn low_rank_apply<const M: usize, const R: usize>(
 
 /// Cyclic Jacobi (as `linalg::symmetric_eigen`): A = V diag(λ) Vᵀ, A destroyed, eigenvectors in
 /// the columns of V (v[i][k]: component i of vector k). Unsorted.
-fn symmetric_eigen<const N: usize>(a: &mut [[f64; N]; N], v: &mut [[f64; N]; N], eig: &mut [f64; N]) {
+fn symmetric_eigen<const N: usize>(
+    a: &mut [[f64; N]; N],
+    v: &mut [[f64; N]; N],
+    eig: &mut [f64; N],
+) {
     for i in 0..N {
         for j in 0..N {
             v[i][j] = if i == j { 1.0 } else { 0.0 };
@@ -814,7 +834,11 @@ fn symmetric_eigenvalues<const N: usize>(a0: &[[f64; N]; N], eig: &mut [f64; N])
                 eig[1] = aqq;
             } else {
                 let zeta = (aqq - app) / (2.0 * apq);
-                let t = if zeta == 0.0 { 1.0 } else { zeta.signum() / (zeta.abs() + (1.0 + zeta * zeta).sqrt()) };
+                let t = if zeta == 0.0 {
+                    1.0
+                } else {
+                    zeta.signum() / (zeta.abs() + (1.0 + zeta * zeta).sqrt())
+                };
                 eig[0] = app - t * apq;
                 eig[1] = aqq + t * apq;
             }
@@ -948,7 +972,11 @@ pub(crate) fn singular_values_warm_small(
     rot: &mut DMatrix<f64>,
     sv: &mut DVector<f64>,
 ) -> usize {
-    let (r, k) = if rows >= cols { (rows, cols) } else { (cols, rows) };
+    let (r, k) = if rows >= cols {
+        (rows, cols)
+    } else {
+        (cols, rows)
+    };
     assert!(r <= SV_CAP && k <= SV_CAP && rot.nrows() >= k && rot.ncols() >= k && sv.len() >= k);
     let tall = rows >= cols;
     let gram = match (r, k) {
@@ -971,7 +999,18 @@ pub(crate) fn singular_values_warm_small(
             }
         };
     }
-    shapes!((2, 2), (3, 2), (3, 3), (4, 3), (6, 3), (6, 4), (6, 6), (7, 4), (7, 6), (7, 7))
+    shapes!(
+        (2, 2),
+        (3, 2),
+        (3, 3),
+        (4, 3),
+        (6, 3),
+        (6, 4),
+        (6, 6),
+        (7, 4),
+        (7, 6),
+        (7, 7)
+    )
 }
 
 /// Smallest λ_min/λ_max of the Gram matrix for which `gram_singular_values` answers: σ_min ≥
@@ -1044,7 +1083,8 @@ fn gram_singular_values_dyn<const K: usize>(
         if p2 > 0.0 {
             let p = (p2 / 6.0).sqrt();
             // det(G − qI)
-            let det = b00 * (b11 * b22 - a12 * a12) - a01 * (a01 * b22 - a12 * a02) + a02 * (a01 * a12 - b11 * a02);
+            let det = b00 * (b11 * b22 - a12 * a12) - a01 * (a01 * b22 - a12 * a02)
+                + a02 * (a01 * a12 - b11 * a02);
             let r = (det / (2.0 * p * p * p)).clamp(-1.0, 1.0);
             let (sn, cs) = crate::dynamics::trig::sin_cos(r.acos() / 3.0);
             // cos(φ + 2π/3) = −cos φ / 2 − (√3/2) sin φ
@@ -1086,7 +1126,11 @@ fn jacobi_rotation(alpha: f64, beta: f64, gamma: f64) -> (f64, f64, f64) {
         return (c, c * t, t);
     }
     let zeta = diff / (2.0 * gamma);
-    let t = if zeta == 0.0 { 1.0 } else { zeta.signum() / (zeta.abs() + (1.0 + zeta * zeta).sqrt()) };
+    let t = if zeta == 0.0 {
+        1.0
+    } else {
+        zeta.signum() / (zeta.abs() + (1.0 + zeta * zeta).sqrt())
+    };
     let c = 1.0 / (1.0 + t * t).sqrt();
     (c, c * t, t)
 }
@@ -1095,7 +1139,11 @@ fn jacobi_rotation(alpha: f64, beta: f64, gamma: f64) -> (f64, f64, f64) {
 /// form 3/2 − x/2, whose error (3/8)(x − 1)² is below 2⁻⁵⁷.
 #[inline(always)]
 fn inv_sqrt_near_one(x: f64) -> f64 {
-    if (x - 1.0).abs() <= 3.725_290_298_461_914e-9 { 1.5 - 0.5 * x } else { 1.0 / x.sqrt() }
+    if (x - 1.0).abs() <= 3.725_290_298_461_914e-9 {
+        1.5 - 0.5 * x
+    } else {
+        1.0 / x.sqrt()
+    }
 }
 
 /// `singular_values_warm_small` for an R x K (tall) or K x R (wide, `!tall`) matrix, R ≥ K.
@@ -1212,7 +1260,11 @@ fn singular_values_warm_dyn(
     rot: &mut DMatrix<f64>,
     sv: &mut DVector<f64>,
 ) -> usize {
-    let (r, k) = if rows >= cols { (rows, cols) } else { (cols, rows) };
+    let (r, k) = if rows >= cols {
+        (rows, cols)
+    } else {
+        (cols, rows)
+    };
     assert!(r <= SV_CAP && k <= SV_CAP && rot.nrows() >= k && rot.ncols() >= k && sv.len() >= k);
     // v[j][x]: component x of column j
     let mut v = [[0.0; SV_CAP]; SV_CAP];
@@ -1360,7 +1412,9 @@ impl SmallKernel {
     ) -> Self {
         macro_rules! mk {
             ($v:ident) => {
-                SmallKernel::$v(Box::new(SmallLaw::new(ee, me_sqrt, me_inv, points, imps, mv_sqrt, active)))
+                SmallKernel::$v(Box::new(SmallLaw::new(
+                    ee, me_sqrt, me_inv, points, imps, mv_sqrt, active,
+                )))
             };
         }
         match sizes {
@@ -1377,17 +1431,30 @@ impl SmallKernel {
         !matches!(self, SmallKernel::None)
     }
 
-    pub fn set_end_effector(&mut self, ee: &Impedance, me_sqrt: &DMatrix<f64>, me_inv: &DMatrix<f64>) {
+    pub fn set_end_effector(
+        &mut self,
+        ee: &Impedance,
+        me_sqrt: &DMatrix<f64>,
+        me_inv: &DMatrix<f64>,
+    ) {
         each_small!(self, law => law.set_end_effector(ee, me_sqrt, me_inv), ())
     }
 
-    pub fn set_virtual(&mut self, points: &[VirtualPoint], imps: &[Impedance], mv_sqrt: &[DMatrix<f64>], active: &[bool]) {
+    pub fn set_virtual(
+        &mut self,
+        points: &[VirtualPoint],
+        imps: &[Impedance],
+        mv_sqrt: &[DMatrix<f64>],
+        active: &[bool],
+    ) {
         each_small!(self, law => law.set_virtual(points, imps, mv_sqrt, active), ())
     }
 
     /// (m, l, n_r) the law is built for (n_r: active virtual rows).
     pub fn sizes(&self) -> Option<(usize, usize, usize)> {
-        fn of<const M: usize, const L: usize, const R: usize>(_: &SmallLaw<M, L, R>) -> (usize, usize, usize) {
+        fn of<const M: usize, const L: usize, const R: usize>(
+            _: &SmallLaw<M, L, R>,
+        ) -> (usize, usize, usize) {
             (M, L, R)
         }
         each_small!(self, law => Some(of(law)), None)

@@ -35,7 +35,10 @@ pub fn polar_map(centre: [f64; 2], p: [f64; 2], v: [f64; 2], r_min: f64) -> Pola
         phi_wrapped: dy.atan2(dx),
         r: r_true,
         jac: [[-dy * inv_r2, dx * inv_r2], [dx * inv_r, dy * inv_r]],
-        jdot_xdot: [-2.0 * cross * dot * (inv_r2 * inv_r2), cross * cross * (inv_r2 * inv_r)],
+        jdot_xdot: [
+            -2.0 * cross * dot * (inv_r2 * inv_r2),
+            cross * cross * (inv_r2 * inv_r),
+        ],
         // F_polar = J_p⁻ᵀ F_cart = [d × F (moment about the centre); d·F / r (radial force)]
         inv_t: [[-dy, dx], [dx * inv_r, dy * inv_r]],
     }
@@ -77,7 +80,11 @@ pub fn rotation_log(r: &Mat3) -> Vec3 {
     let cos = ((r.trace() - 1.0) * 0.5).clamp(-1.0, 1.0);
     let theta = cos.acos();
     // R − Rᵀ = 2 sin θ [a]×
-    let w = Vec3::new(r[(2, 1)] - r[(1, 2)], r[(0, 2)] - r[(2, 0)], r[(1, 0)] - r[(0, 1)]);
+    let w = Vec3::new(
+        r[(2, 1)] - r[(1, 2)],
+        r[(0, 2)] - r[(2, 0)],
+        r[(1, 0)] - r[(0, 1)],
+    );
     if theta < 1e-5 {
         // θ/(2 sin θ) = 1/2 + θ²/12 + …
         return w * (0.5 + theta * theta / 12.0);
@@ -89,7 +96,13 @@ pub fn rotation_log(r: &Mat3) -> Vec3 {
     }
     // near π: R + Rᵀ = 2(cos θ I + (1 − cos θ) a aᵀ); largest diagonal gives the best-conditioned axis
     let one_minus = 1.0 - cos;
-    let k = (0..3).max_by(|&i, &j| r[(i, i)].partial_cmp(&r[(j, j)]).unwrap_or(std::cmp::Ordering::Equal)).unwrap_or(0);
+    let k = (0..3)
+        .max_by(|&i, &j| {
+            r[(i, i)]
+                .partial_cmp(&r[(j, j)])
+                .unwrap_or(std::cmp::Ordering::Equal)
+        })
+        .unwrap_or(0);
     let mut a = Vec3::zeros();
     a[k] = ((r[(k, k)] - cos) / one_minus).max(0.0).sqrt();
     for i in 0..3 {
@@ -99,7 +112,11 @@ pub fn rotation_log(r: &Mat3) -> Vec3 {
     }
     let a = a.normalize();
     // the sign of the axis follows sin θ a = w/2
-    if a.dot(&w) < 0.0 { -a * theta } else { a * theta }
+    if a.dot(&w) < 0.0 {
+        -a * theta
+    } else {
+        a * theta
+    }
 }
 
 /// R = exp([v]×), v = θ a a rotation vector: the dynamics' exponential map (Rodrigues).

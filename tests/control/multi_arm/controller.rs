@@ -4,7 +4,8 @@ use super::helpers::{default_config, models_dir};
 use super::plant::{Plant, default_guesses};
 use tandem::control::multi_arm::config::WaypointConfig;
 use tandem::control::multi_arm::{
-    ConfigError, FaultPhase, Matrix3Spec, Mode, MultiArmConfig, MultiArmController, StepStatus, status,
+    ConfigError, FaultPhase, Matrix3Spec, Mode, MultiArmConfig, MultiArmController, StepStatus,
+    status,
 };
 use tandem::dynamics::spatial::Vec3;
 
@@ -33,7 +34,12 @@ pub struct Run {
 }
 
 /// Runs the controller against the plant for `seconds`; `each` may perturb the plant per step.
-pub fn run(cfg: &MultiArmConfig, plant: &mut Plant, seconds: f64, mut each: impl FnMut(usize, &mut Plant)) -> Run {
+pub fn run(
+    cfg: &MultiArmConfig,
+    plant: &mut Plant,
+    seconds: f64,
+    mut each: impl FnMut(usize, &mut Plant),
+) -> Run {
     let mut ctrl = MultiArmController::new(cfg, &models_dir()).unwrap();
     let mut inputs = ctrl.new_inputs();
     let mut out = ctrl.new_outputs();
@@ -74,7 +80,11 @@ pub fn run(cfg: &MultiArmConfig, plant: &mut Plant, seconds: f64, mut each: impl
     }
     let d = out.object_desired;
     r.final_pos_error = (plant.pos - d.pos).norm();
-    r.final_angle_error_deg = plant.box_quat().relative_to_self(&d.quat).angle().to_degrees();
+    r.final_angle_error_deg = plant
+        .box_quat()
+        .relative_to_self(&d.quat)
+        .angle()
+        .to_degrees();
     r.final_measured_pos_error = out.object_pos_error.norm();
     r.final_measured_angle_deg = out.object_angle_error.to_degrees();
     let f0 = Vec3::new(
@@ -117,7 +127,10 @@ fn step_response(m: f64, d: f64, k: f64, f: f64, t: f64) -> f64 {
     let z = d / (2.0 * (k * m).sqrt());
     if z < 1.0 {
         let wd = wn * (1.0 - z * z).sqrt();
-        f / k * (1.0 - (-z * wn * t).exp() * ((wd * t).cos() + z / (1.0 - z * z).sqrt() * (wd * t).sin()))
+        f / k
+            * (1.0
+                - (-z * wn * t).exp()
+                    * ((wd * t).cos() + z / (1.0 - z * z).sqrt() * (wd * t).sin()))
     } else {
         let s = (z * z - 1.0).sqrt();
         let (r1, r2) = (-wn * (z - s), -wn * (z + s));
@@ -141,17 +154,32 @@ fn default_configuration_loads() {
     let g = ctrl.grasp();
     assert!((g.stick_object(0) - Vec3::new(0.15, 0.0, 0.0)).norm() == 0.0);
     // integers and every matrix spelling are accepted
-    let text = std::fs::read_to_string(super::helpers::repo_dir().join("tests/control/multi_arm/test_plant.toml")).unwrap();
+    let text = std::fs::read_to_string(
+        super::helpers::repo_dir().join("tests/control/multi_arm/test_plant.toml"),
+    )
+    .unwrap();
     let text = text
         .replace("kp_pos = 900.0 ", "kp_pos = 900 ")
-        .replace("stiffness_p = 1500.0 ", "stiffness_p = [[1500, 0, 0], [0, 1500, 0], [0, 0, 1500]] ")
+        .replace(
+            "stiffness_p = 1500.0 ",
+            "stiffness_p = [[1500, 0, 0], [0, 1500, 0], [0, 0, 1500]] ",
+        )
         .replace("damping_p = 150.0 ", "damping_p = [150, 150.0, 150] ");
     let c2 = MultiArmConfig::from_toml_str(&text).unwrap();
     assert_eq!(c2.inner_loop.kp_pos, Matrix3Spec::Scalar(900.0));
-    assert!(matches!(c2.object_impedance.stiffness_p, Matrix3Spec::Full(_)));
-    assert!(matches!(c2.object_impedance.damping_p, Matrix3Spec::Diagonal(_)));
+    assert!(matches!(
+        c2.object_impedance.stiffness_p,
+        Matrix3Spec::Full(_)
+    ));
+    assert!(matches!(
+        c2.object_impedance.damping_p,
+        Matrix3Spec::Diagonal(_)
+    ));
     let c2 = MultiArmController::new(&c2, &models_dir()).unwrap();
-    assert_eq!(c2.params().object.stiffness_p, ctrl.params().object.stiffness_p);
+    assert_eq!(
+        c2.params().object.stiffness_p,
+        ctrl.params().object.stiffness_p
+    );
     assert_eq!(c2.params().object.damping_p, ctrl.params().object.damping_p);
 }
 
@@ -185,7 +213,12 @@ fn closed_loop_free_space_all_modes() {
             r.final_measured_pos_error < 1e-6 && r.final_measured_angle_deg < 1e-3,
             "{mode:?}: {r:?}"
         );
-        assert_eq!(r.statuses, vec![StepStatus::Ok], "{mode:?}: status bits {}", r.status_bits);
+        assert_eq!(
+            r.statuses,
+            vec![StepStatus::Ok],
+            "{mode:?}: status bits {}",
+            r.status_bits
+        );
     }
 }
 
@@ -206,7 +239,8 @@ fn grasp_geometry_error_positional_vs_internal_impedance() {
                 cfg.sensing.wrench_compensation = comp;
                 cfg.trajectory.waypoints.clear();
                 set_gains(&mut cfg, wn);
-                let mut plant = Plant::from_config(&cfg, Some(&sticks), BOX_START, &default_guesses());
+                let mut plant =
+                    Plant::from_config(&cfg, Some(&sticks), BOX_START, &default_guesses());
                 let r = run(&cfg, &mut plant, 2.0, |_, _| {});
                 table.push(format!("compensation {comp:5}, {mode:?}, wn {wn}: internal force peak {:.2} N, steady {:.2} N (plant squeeze {:.2} N)", r.peak_internal, r.final_internal, r.final_squeeze));
                 assert!(r.peak_tau.is_finite());
@@ -218,7 +252,11 @@ fn grasp_geometry_error_positional_vs_internal_impedance() {
     let f = |comp, pos, wn| figures[&(comp, pos, wn)].final_internal;
     // internal impedance: K_pI (3000 N/m) times 2.5 mm less the grasp-spring share, both gains
     for wn in [30, 60] {
-        assert!((f(true, false, wn) - 7.39).abs() < 0.1, "{}", f(true, false, wn));
+        assert!(
+            (f(true, false, wn) - 7.39).abs() < 0.1,
+            "{}",
+            f(true, false, wn)
+        );
     }
     assert!(
         f(true, true, 30) > 400.0 && f(true, true, 60) > 400.0,
@@ -260,7 +298,9 @@ fn external_wrench_follows_the_object_impedance() {
             // the grasp springs add f / (2 k_spring) in series
             let dz = -(p.pos.z - z0) - f / (2.0 * p.k_lin) * (1.0 - (-t * 200.0).exp());
             worst = worst.max((dz - step_response(alpha * m, d, k, f, t)).abs() / (f / k));
-            worst_r = worst_r.max(((yaw(p) - yaw0) - step_response(alpha_e * jz, de, ke, mu, t)).abs() / (mu / ke));
+            worst_r = worst_r.max(
+                ((yaw(p) - yaw0) - step_response(alpha_e * jz, de, ke, mu, t)).abs() / (mu / ke),
+            );
             steady = -(p.pos.z - z0);
             steady_r = yaw(p) - yaw0;
         }
@@ -312,7 +352,10 @@ fn step_allocates_nothing() {
             plant.advance(&taus, cfg.control_period);
         }
         assert_eq!(phases.len(), 5, "all five phases visited");
-        assert_eq!(allocations, 0, "{mode:?}: step allocated {allocations} times");
+        assert_eq!(
+            allocations, 0,
+            "{mode:?}: step allocated {allocations} times"
+        );
     }
 }
 
@@ -339,18 +382,30 @@ fn step_command_and_diagnostics_compose_to_step() {
         }
         let s_full = full.step(&inputs, &mut o_full);
         let before = o_lean.clone();
-        let (s_lean, a) = crate::common::count_allocations(|| lean.step_command(&inputs, &mut o_lean));
+        let (s_lean, a) =
+            crate::common::count_allocations(|| lean.step_command(&inputs, &mut o_lean));
         allocations += a;
         assert_eq!(s_lean, s_full, "step {n}");
-        assert_eq!((o_lean.status, o_lean.phase), (o_full.status, o_full.phase), "step {n}");
+        assert_eq!(
+            (o_lean.status, o_lean.phase),
+            (o_full.status, o_full.phase),
+            "step {n}"
+        );
         for (k, (l, f)) in o_lean.arms.iter().zip(&o_full.arms).enumerate() {
             assert_eq!(
                 (&l.tau, l.saturated, l.rate_limited, l.sensor_frozen),
                 (&f.tau, f.saturated, f.rate_limited, f.sensor_frozen),
                 "arm {k}, step {n}"
             );
-            assert_eq!(l.measured, before.arms[k].measured, "step_command left arm {k}'s diagnostics, step {n}");
-            assert_eq!(l.sigma_min.to_bits(), before.arms[k].sigma_min.to_bits(), "step {n}");
+            assert_eq!(
+                l.measured, before.arms[k].measured,
+                "step_command left arm {k}'s diagnostics, step {n}"
+            );
+            assert_eq!(
+                l.sigma_min.to_bits(),
+                before.arms[k].sigma_min.to_bits(),
+                "step {n}"
+            );
         }
         assert_eq!(o_lean.object_reference, before.object_reference, "step {n}");
         if n % 3 == 0 {
@@ -364,7 +419,10 @@ fn step_command_and_diagnostics_compose_to_step() {
         let taus: Vec<&[f64]> = o_full.arms.iter().map(|a| &a.tau[..]).collect();
         plant.advance(&taus, cfg.control_period);
     }
-    assert!(phases.len() >= 4, "the run passes a fault and its recovery: phases {phases:?}");
+    assert!(
+        phases.len() >= 4,
+        "the run passes a fault and its recovery: phases {phases:?}"
+    );
     assert_eq!(allocations, 0, "step_command allocated {allocations} times");
 }
 
@@ -476,10 +534,17 @@ fn invalid_parameters_are_rejected_with_a_message() {
     c.object_impedance.alpha_eps = 0.5;
     expect_invalid(&c, "object_impedance.alpha_eps", "0.5", "> 1");
     let mut c = base.clone();
-    c.object_impedance.stiffness_p = Matrix3Spec::Full([[1000.0, 0.0, 0.0], [0.0, -10.0, 0.0], [0.0, 0.0, 1000.0]]);
-    expect_invalid(&c, "object_impedance.stiffness_p", "-10", "positive definite");
+    c.object_impedance.stiffness_p =
+        Matrix3Spec::Full([[1000.0, 0.0, 0.0], [0.0, -10.0, 0.0], [0.0, 0.0, 1000.0]]);
+    expect_invalid(
+        &c,
+        "object_impedance.stiffness_p",
+        "-10",
+        "positive definite",
+    );
     let mut c = base.clone();
-    c.internal_impedance.damping_p = Matrix3Spec::Full([[100.0, 5.0, 0.0], [0.0, 100.0, 0.0], [0.0, 0.0, 100.0]]);
+    c.internal_impedance.damping_p =
+        Matrix3Spec::Full([[100.0, 5.0, 0.0], [0.0, 100.0, 0.0], [0.0, 0.0, 100.0]]);
     expect_invalid(&c, "internal_impedance.damping_p", "5", "symmetric");
     let mut c = base.clone();
     c.object_impedance.stiffness_eps = Matrix3Spec::Principal {
@@ -504,7 +569,12 @@ fn invalid_parameters_are_rejected_with_a_message() {
     expect_invalid(&c, "arms", "1", "between 2 and");
     let mut c = base.clone();
     c.arms[1].urdf = "../models/iiwa14.urdf".into();
-    expect_invalid(&c, "arms[1].urdf", "../models", "inside the resources directory");
+    expect_invalid(
+        &c,
+        "arms[1].urdf",
+        "../models",
+        "inside the resources directory",
+    );
     let mut c = base.clone();
     c.arms[0].ee_frame = "no_such_frame".into();
     expect_invalid(&c, "arms[0].ee_frame", "no_such_frame", "does not exist");
@@ -529,9 +599,11 @@ fn invalid_parameters_are_rejected_with_a_message() {
         .to_string();
     assert!(e.contains("mode") || e.contains("sideways"), "{e}");
     let e = MultiArmConfig::from_toml_str(
-        &std::fs::read_to_string(super::helpers::repo_dir().join("tests/control/multi_arm/test_plant.toml"))
-            .unwrap()
-            .replace("alpha_p = 1.5", "alpha_p = 1.5\nalpha_q = 2.0"),
+        &std::fs::read_to_string(
+            super::helpers::repo_dir().join("tests/control/multi_arm/test_plant.toml"),
+        )
+        .unwrap()
+        .replace("alpha_p = 1.5", "alpha_p = 1.5\nalpha_q = 2.0"),
     )
     .unwrap_err()
     .to_string();
@@ -640,7 +712,11 @@ fn torque_and_rate_limits_are_enforced() {
         }
         if ctrl.log_messages().contains("saturated") {
             messages += 1;
-            assert!(ctrl.log_messages().contains("arm 0"), "{}", ctrl.log_messages());
+            assert!(
+                ctrl.log_messages().contains("arm 0"),
+                "{}",
+                ctrl.log_messages()
+            );
         }
         prev = Some(tau.clone());
         let _ = n;
@@ -654,7 +730,10 @@ fn torque_and_rate_limits_are_enforced() {
     assert!(saturated > 0 && peak <= limit);
     assert_eq!(messages, 1);
     assert!(max_step <= 20.0 + 1e-9);
-    assert!(out.object_pos_error.norm() < 1e-5, "still tracks after saturating");
+    assert!(
+        out.object_pos_error.norm() < 1e-5,
+        "still tracks after saturating"
+    );
 }
 
 /// `from_models` (models parsed elsewhere, e.g. by the FMU's resource reader) builds the same
@@ -663,7 +742,9 @@ fn torque_and_rate_limits_are_enforced() {
 fn from_models_matches_new() {
     let cfg = lift_config(Mode::Both);
     let text = std::fs::read_to_string(models_dir().join("iiwa14.urdf")).unwrap();
-    let models: Vec<_> = (0..2).map(|_| tandem::dynamics::parse_urdf(&text).unwrap()).collect();
+    let models: Vec<_> = (0..2)
+        .map(|_| tandem::dynamics::parse_urdf(&text).unwrap())
+        .collect();
     let mut a = MultiArmController::new(&cfg, &models_dir()).unwrap();
     let mut b = MultiArmController::from_models(&cfg, models.clone()).unwrap();
     let mut plant = Plant::from_config(&cfg, None, BOX_START, &default_guesses());
@@ -678,8 +759,13 @@ fn from_models_matches_new() {
         let taus: Vec<&[f64]> = oa.arms.iter().map(|x| &x.tau[..]).collect();
         plant.advance(&taus, cfg.control_period);
     }
-    let e = MultiArmController::from_models(&cfg, models[..1].to_vec()).unwrap_err().to_string();
-    assert!(e.contains("arms") && e.contains("one parsed model per configured arm (2)"), "{e}");
+    let e = MultiArmController::from_models(&cfg, models[..1].to_vec())
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("arms") && e.contains("one parsed model per configured arm (2)"),
+        "{e}"
+    );
 }
 
 /// The shipped FMU configuration (with the FMU header keys `model` and `identifier`, URDF paths
@@ -698,8 +784,12 @@ fn the_shipped_fmu_configuration_is_a_controller_configuration() {
         tandem::control::multi_arm::InternalCompensation::WithInternalImpedance
     );
     // the header keys are the only extra keys tolerated
-    let text = std::fs::read_to_string(&path).unwrap().replace("identifier = ", "identifyer = ");
-    let e = MultiArmConfig::from_toml_str(&text).unwrap_err().to_string();
+    let text = std::fs::read_to_string(&path)
+        .unwrap()
+        .replace("identifier = ", "identifyer = ");
+    let e = MultiArmConfig::from_toml_str(&text)
+        .unwrap_err()
+        .to_string();
     assert!(e.contains("identifyer"), "{e}");
 }
 
@@ -725,19 +815,28 @@ fn internal_compensation_bounds_the_positional_internal_force() {
     let never30 = run_case(Mode::Positional, Ic::Never, 30.0).final_internal;
     let never60 = run_case(Mode::Positional, Ic::Never, 60.0).final_internal;
     let auto30 = run_case(Mode::Positional, Ic::WithInternalImpedance, 30.0).final_internal;
-    let imp_auto = run_case(Mode::InternalImpedance, Ic::WithInternalImpedance, 30.0).final_internal;
+    let imp_auto =
+        run_case(Mode::InternalImpedance, Ic::WithInternalImpedance, 30.0).final_internal;
     let imp_always = run_case(Mode::InternalImpedance, Ic::Always, 30.0).final_internal;
     println!(
         "positional, 5 mm stick error: internal force {always:.1} N (always), {never30:.2} N / {never60:.2} N (never, wn 30 / 60), {auto30:.2} N (with_internal_impedance); internal impedance {imp_auto:.3} N / {imp_always:.3} N"
     );
     assert!(always > 400.0, "{always}");
-    assert!(never30 < always / 10.0 && never60 > 3.0 * never30, "{never30} {never60}");
+    assert!(
+        never30 < always / 10.0 && never60 > 3.0 * never30,
+        "{never30} {never60}"
+    );
     assert_eq!(auto30, never30);
     assert_eq!(imp_auto, imp_always);
     let e = MultiArmConfig::from_toml_str(
-        &std::fs::read_to_string(super::helpers::repo_dir().join("tests/control/multi_arm/test_plant.toml"))
-            .unwrap()
-            .replace("wrench_compensation = true", "wrench_compensation = true\ninternal_compensation = \"sometimes\""),
+        &std::fs::read_to_string(
+            super::helpers::repo_dir().join("tests/control/multi_arm/test_plant.toml"),
+        )
+        .unwrap()
+        .replace(
+            "wrench_compensation = true",
+            "wrench_compensation = true\ninternal_compensation = \"sometimes\"",
+        ),
     )
     .unwrap_err()
     .to_string();
@@ -746,7 +845,9 @@ fn internal_compensation_bounds_the_positional_internal_force() {
 
 /// One controller three ways: lane pairs with the torque in lanes (the default), every arm
 /// alone, and lane pairs with the torques one arm at a time.
-fn three_ways(cfg: &MultiArmConfig) -> (MultiArmController, MultiArmController, MultiArmController) {
+fn three_ways(
+    cfg: &MultiArmConfig,
+) -> (MultiArmController, MultiArmController, MultiArmController) {
     let on = MultiArmController::new(cfg, &models_dir()).unwrap();
     let mut off = on.clone();
     off.set_lane_pairs(false);
@@ -760,13 +861,19 @@ fn three_ways(cfg: &MultiArmConfig) -> (MultiArmController, MultiArmController, 
 /// invalid (that step evaluates the other arm alone).
 #[test]
 fn lane_pairs_give_the_same_outputs_as_single_arms() {
-    for mode in [Mode::Both, Mode::Positional, Mode::ObjectImpedance, Mode::InternalImpedance] {
+    for mode in [
+        Mode::Both,
+        Mode::Positional,
+        Mode::ObjectImpedance,
+        Mode::InternalImpedance,
+    ] {
         let cfg = lift_config(mode);
         let (mut on, mut off, mut scalar_torque) = three_ways(&cfg);
         assert_eq!(on.lane_pair_count(), 1);
         assert_eq!(off.lane_pair_count(), 0);
         let mut plant = Plant::from_config(&cfg, None, BOX_START, &default_guesses());
-        let (mut inputs, mut o_on, mut o_off) = (on.new_inputs(), on.new_outputs(), off.new_outputs());
+        let (mut inputs, mut o_on, mut o_off) =
+            (on.new_inputs(), on.new_outputs(), off.new_outputs());
         let mut o_st = on.new_outputs();
         for n in 0..400 {
             plant.write_inputs(&mut inputs);
@@ -824,7 +931,11 @@ fn lane_pair_first_arm_failure_matches_single_arms() {
         for k in 0..2 {
             let reference = off.internal_impedance_state(k);
             let scalar = scalar_torque.internal_impedance_state(k);
-            assert_eq!(on.internal_impedance_state(k), reference, "arm {k}, step {n}");
+            assert_eq!(
+                on.internal_impedance_state(k),
+                reference,
+                "arm {k}, step {n}"
+            );
             assert_eq!(scalar, reference, "arm {k}, step {n}");
         }
         if (300..310).contains(&n) && o_on.status & status::NUMERICAL != 0 {
@@ -837,7 +948,10 @@ fn lane_pair_first_arm_failure_matches_single_arms() {
         }
         recovered |= n > 310 && o_on.phase == FaultPhase::Normal;
         let taus: Vec<&[f64]> = o_on.arms.iter().map(|x| &x.tau[..]).collect();
-        assert!(taus.iter().all(|t| t.iter().all(|x| x.is_finite())), "step {n}");
+        assert!(
+            taus.iter().all(|t| t.iter().all(|x| x.is_finite())),
+            "step {n}"
+        );
         plant.advance(&taus, cfg.control_period);
     }
     // the failure path ran, the controller came back to normal control
@@ -878,9 +992,15 @@ fn lane_torque_matches_single_arms_through_singular_postures() {
         let s_st = scalar_torque.step(&inputs, &mut o_st);
         assert_eq!((s_on, &o_on), (s_off, &o_off), "step {n}");
         assert_eq!((s_st, &o_st), (s_off, &o_off), "step {n}");
-        let damped = [o_on.arms[0].dls_damping > 0.0, o_on.arms[1].dls_damping > 0.0];
+        let damped = [
+            o_on.arms[0].dls_damping > 0.0,
+            o_on.arms[1].dls_damping > 0.0,
+        ];
         one_damped += usize::from(damped[0] != damped[1]);
         both_damped += usize::from(damped[0] && damped[1]);
     }
-    assert!(one_damped > 10 && both_damped > 5, "one arm damped {one_damped} steps, both {both_damped}");
+    assert!(
+        one_damped > 10 && both_damped > 5,
+        "one arm damped {one_damped} steps, both {both_damped}"
+    );
 }

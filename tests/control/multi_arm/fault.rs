@@ -97,7 +97,9 @@ fn nan_joint_position_hold_ramp_safe_recover() {
         );
         let st = h.step(|i| i.arms[0].q[3] = f64::NAN);
         assert_eq!(st, StepStatus::Fault);
-        assert!(h.out.status & status::FAULT_ACTIVE != 0 && h.out.status & status::NONFINITE_STATE != 0);
+        assert!(
+            h.out.status & status::FAULT_ACTIVE != 0 && h.out.status & status::NONFINITE_STATE != 0
+        );
         if !h.ctrl.log_messages().is_empty() {
             messages.push((k, h.ctrl.log_messages().to_string()));
         }
@@ -127,7 +129,11 @@ fn nan_joint_position_hold_ramp_safe_recover() {
     }
     assert_eq!(messages.len(), 1, "{messages:?}");
     assert_eq!(messages[0].0, 0);
-    assert!(messages[0].1.contains("arm 0: q[3] = NaN"), "{}", messages[0].1);
+    assert!(
+        messages[0].1.contains("arm 0: q[3] = NaN"),
+        "{}",
+        messages[0].1
+    );
     println!("fault message: {}", messages[0].1);
     // recovery: 10 valid periods in Safe, then a 0.1 s blend, then Normal
     let mut recovered_at = None;
@@ -167,9 +173,12 @@ fn nan_joint_position_hold_ramp_safe_recover() {
 fn each_invalid_input_kind_is_reported() {
     type Corrupt = fn(&mut Inputs);
     let cases: [(&str, u32, &str, Corrupt); 6] = [
-        ("inf velocity", status::NONFINITE_STATE, "dq[2] = inf", |i| {
-            i.arms[1].dq[2] = f64::INFINITY
-        }),
+        (
+            "inf velocity",
+            status::NONFINITE_STATE,
+            "dq[2] = inf",
+            |i| i.arms[1].dq[2] = f64::INFINITY,
+        ),
         (
             "angle far outside limits",
             status::STATE_OUT_OF_RANGE,
@@ -199,7 +208,11 @@ fn each_invalid_input_kind_is_reported() {
         }
         let st = h.step(corrupt);
         assert_eq!(st, StepStatus::Fault, "{name}");
-        assert!(h.out.status & bit != 0, "{name}: status 0x{:x}", h.out.status);
+        assert!(
+            h.out.status & bit != 0,
+            "{name}: status 0x{:x}",
+            h.out.status
+        );
         assert!(
             h.ctrl.log_messages().contains(text),
             "{name}: {}",
@@ -244,7 +257,8 @@ fn external_trajectory_faults_and_normalisation() {
         inputs.use_builtin_trajectory = false;
         inputs.desired = builtin.out.object_desired;
         let q = inputs.desired.quat;
-        inputs.desired.quat = tandem::control::multi_arm::Quaternion::new(-1.3 * q.eta, q.eps * -1.3);
+        inputs.desired.quat =
+            tandem::control::multi_arm::Quaternion::new(-1.3 * q.eta, q.eps * -1.3);
         assert_eq!(external.step(&inputs, &mut out), StepStatus::Ok);
         for (a, b) in out.arms.iter().zip(&builtin.out.arms) {
             worst = worst.max(super::helpers::max_abs_diff(&a.tau, &b.tau));
@@ -260,13 +274,16 @@ fn external_trajectory_faults_and_normalisation() {
     assert_eq!(external.step(&inputs, &mut out), StepStatus::Fault);
     assert!(out.status & status::INVALID_TRAJECTORY != 0);
     assert!(
-        external.log_messages().contains("desired object trajectory"),
+        external
+            .log_messages()
+            .contains("desired object trajectory"),
         "{}",
         external.log_messages()
     );
     let mut external = MultiArmController::new(&ext_cfg, &models_dir()).unwrap();
     inputs.desired = builtin.out.object_desired;
-    inputs.desired.quat = tandem::control::multi_arm::Quaternion::new(0.1, tandem::dynamics::spatial::Vec3::zeros());
+    inputs.desired.quat =
+        tandem::control::multi_arm::Quaternion::new(0.1, tandem::dynamics::spatial::Vec3::zeros());
     assert_eq!(external.step(&inputs, &mut out), StepStatus::Fault);
     assert!(
         external.log_messages().contains("norm 0.1"),

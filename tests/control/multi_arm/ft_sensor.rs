@@ -2,7 +2,9 @@
 //! the wrench to the end-effector point in the base frame.
 
 use super::helpers::Rng;
-use tandem::control::multi_arm::ft_sensor::{FtSensor, FtSensorParams, filter_gain, state_fingerprint, wrench_at_end_effector};
+use tandem::control::multi_arm::ft_sensor::{
+    FtSensor, FtSensorParams, filter_gain, state_fingerprint, wrench_at_end_effector,
+};
 use tandem::dynamics::spatial::{Pose, Vec3, Vec6, shift_wrench};
 
 /// The discrete filter's step response equals the continuous 1 − e^{−2π f_c t} at every sample.
@@ -41,7 +43,11 @@ fn low_pass_filter_is_exact_at_the_samples() {
         dt,
     );
     pass.filter(&Vec6::zeros());
-    assert_eq!(pass.filter(&(u + bias)), -u, "negate flips the sign after the bias");
+    assert_eq!(
+        pass.filter(&(u + bias)),
+        -u,
+        "negate flips the sign after the bias"
+    );
 }
 
 #[test]
@@ -72,17 +78,30 @@ fn frozen_counter_holds_while_the_joint_state_is_held() {
     }
     assert_eq!(s.identical_count, 0, "held inputs are not a frozen sensor");
     for i in 0..10 {
-        s.observe_raw(&w, state_fingerprint(&[0.3 + 1e-6 * (i + 1) as f64, -0.4], &[0.0, 0.0]));
+        s.observe_raw(
+            &w,
+            state_fingerprint(&[0.3 + 1e-6 * (i + 1) as f64, -0.4], &[0.0, 0.0]),
+        );
     }
     assert_eq!(s.identical_count, 10);
     let last = state_fingerprint(&[0.3 + 1e-5, -0.4], &[0.0, 0.0]);
     for _ in 0..100 {
         s.observe_raw(&w, last);
     }
-    assert_eq!(s.identical_count, 10, "a held state neither counts nor resets");
+    assert_eq!(
+        s.identical_count, 10,
+        "a held state neither counts nor resets"
+    );
     // one ulp of one velocity is a change of state
-    assert_ne!(state_fingerprint(&[0.1], &[0.0]), state_fingerprint(&[0.1], &[f64::from_bits(1)]));
-    assert_ne!(state_fingerprint(&[0.1, 0.2], &[]), state_fingerprint(&[0.2, 0.1], &[]), "order matters");
+    assert_ne!(
+        state_fingerprint(&[0.1], &[0.0]),
+        state_fingerprint(&[0.1], &[f64::from_bits(1)])
+    );
+    assert_ne!(
+        state_fingerprint(&[0.1, 0.2], &[]),
+        state_fingerprint(&[0.2, 0.1], &[]),
+        "order matters"
+    );
 }
 
 /// f = R_s ˢf, μ = R_s ˢμ + (p_s − p_ee) × f: the same as moving the base-frame wrench with

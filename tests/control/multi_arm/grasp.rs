@@ -48,7 +48,9 @@ fn pseudo_inverse_and_null_space_properties() {
             let e = [
                 (&w * &wp - &i6).abs().max(),
                 (&w * &v).abs().max(),
-                (&vp * &v - DMatrix::identity(6 * (n - 1), 6 * (n - 1))).abs().max(),
+                (&vp * &v - DMatrix::identity(6 * (n - 1), 6 * (n - 1)))
+                    .abs()
+                    .max(),
                 (&wp * &w + &v * &vp - &i6n).abs().max(),
                 0.0,
                 0.0,
@@ -85,7 +87,9 @@ fn pseudo_inverse_and_null_space_properties() {
             }
             // the fast forms agree with the dense matrices for a random h
             let h: Vec<Vec6> = (0..n)
-                .map(|_| Vec6::from_iterator(rng.vec3(30.0).iter().chain(rng.vec3(5.0).iter()).copied()))
+                .map(|_| {
+                    Vec6::from_iterator(rng.vec3(30.0).iter().chain(rng.vec3(5.0).iter()).copied())
+                })
                 .collect();
             let hs = stack(&h);
             let he_dense = &w * &hs;
@@ -120,7 +124,11 @@ fn load_distribution_is_non_squeezing_and_moore_penrose_is_not() {
     let moment = Vec6::new(0.0, 0.0, 0.0, 0.0, 0.0, 4.0);
     g.motion_wrenches(&moment, &mut h_m);
     for h in &h_m {
-        assert_eq!(h.fixed_rows::<3>(0).norm(), 0.0, "no grasp force from a pure moment");
+        assert_eq!(
+            h.fixed_rows::<3>(0).norm(),
+            0.0,
+            "no grasp force from a pure moment"
+        );
         assert!((h[5] - 2.0).abs() < 1e-15);
     }
     let force = Vec6::new(0.0, 0.0, 19.62, 0.0, 0.0, 0.0);
@@ -150,7 +158,11 @@ fn load_distribution_is_non_squeezing_and_moore_penrose_is_not() {
     for (k, h) in h3.iter().enumerate() {
         let share = ga.share(k);
         assert!((h.fixed_rows::<3>(0) - force.fixed_rows::<3>(0) * share).norm() < 1e-14);
-        assert!((h.fixed_rows::<3>(3) - (-c.cross(&force.fixed_rows::<3>(0).into_owned())) * share).norm() < 1e-14);
+        assert!(
+            (h.fixed_rows::<3>(3) - (-c.cross(&force.fixed_rows::<3>(0).into_owned())) * share)
+                .norm()
+                < 1e-14
+        );
     }
     assert!((ga.object_wrench(&h3) - force).norm() < 1e-13);
     // Moore–Penrose W⁺ = Wᵀ(WWᵀ)⁻¹ for the same pure moment
@@ -196,7 +208,11 @@ fn load_distribution_is_non_squeezing_and_moore_penrose_is_not() {
 
 #[test]
 fn grasp_rejects_bad_sticks_and_shares() {
-    assert!(Grasp::new(&[Vec3::zeros()], None).unwrap_err().contains("must be >= 2"));
+    assert!(
+        Grasp::new(&[Vec3::zeros()], None)
+            .unwrap_err()
+            .contains("must be >= 2")
+    );
     let e = Grasp::new(&[Vec3::zeros(), Vec3::new(f64::NAN, 0.0, 0.0)], None).unwrap_err();
     assert!(e.contains("arms[1].stick"), "{e}");
     let e = Grasp::new(&[Vec3::zeros(), Vec3::x()], Some(&[1.0, -1.0])).unwrap_err();
@@ -256,5 +272,8 @@ fn closed_chain_mapping_against_finite_differences() {
         worst[0], worst[1], worst[2], worst[3]
     );
     assert!(worst[0] < 1e-8 && worst[2] < 1e-8 && worst[3] < 1e-7);
-    assert!(worst[1] < 2e-4, "second difference is roundoff-limited at h = 1e-5");
+    assert!(
+        worst[1] < 2e-4,
+        "second difference is roundoff-limited at h = 1e-5"
+    );
 }

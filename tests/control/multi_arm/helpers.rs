@@ -79,7 +79,8 @@ pub fn load_iiwa6() -> Model {
 
 /// The project's default configuration file.
 pub fn default_config() -> MultiArmConfig {
-    MultiArmConfig::from_file(&repo_dir().join("tests/control/multi_arm/test_plant.toml")).expect("default configuration parses")
+    MultiArmConfig::from_file(&repo_dir().join("tests/control/multi_arm/test_plant.toml"))
+        .expect("default configuration parses")
 }
 
 /// Joint angles that put `frame` at `target` (world = model base), by damped least squares from
@@ -122,5 +123,8 @@ pub fn solve_ik(model: &Model, frame: usize, target: &Pose, q0: &[f64]) -> Vec<f
 
 /// Max-abs difference of two slices.
 pub fn max_abs_diff(a: &[f64], b: &[f64]) -> f64 {
-    a.iter().zip(b).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max)
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| (x - y).abs())
+        .fold(0.0, f64::max)
 }

@@ -3,7 +3,8 @@
 
 use super::helpers::Rng;
 use tandem::control::multi_arm::impedance::{
-    DisplacementLimits, Impedance3, ObjectImpedance, ObjectImpedanceParams, SixDofImpedance, ZohDiscretisation,
+    DisplacementLimits, Impedance3, ObjectImpedance, ObjectImpedanceParams, SixDofImpedance,
+    ZohDiscretisation,
 };
 use tandem::control::multi_arm::motion::Motion;
 use tandem::control::multi_arm::orientation::{Quaternion, stiffness_from_principal};
@@ -18,7 +19,8 @@ fn step_response(m: f64, d: f64, k: f64, u: f64, t: f64) -> f64 {
         xs * (1.0 - (1.0 + wn * t) * (-wn * t).exp())
     } else if z < 1.0 {
         let wd = wn * (1.0 - z * z).sqrt();
-        xs * (1.0 - (-z * wn * t).exp() * ((wd * t).cos() + z / (1.0 - z * z).sqrt() * (wd * t).sin()))
+        xs * (1.0
+            - (-z * wn * t).exp() * ((wd * t).cos() + z / (1.0 - z * z).sqrt() * (wd * t).sin()))
     } else {
         let s = (z * z - 1.0).sqrt();
         let (r1, r2) = (-wn * (z - s), -wn * (z + s));
@@ -34,7 +36,11 @@ fn diag(a: f64, b: f64, c: f64) -> Mat3 {
 /// underdamped, an overdamped and a critically damped axis; exact to roundoff.
 #[test]
 fn translational_step_response_is_exact() {
-    let (m, d, k) = (diag(2.0, 1.0, 0.5), diag(8.0, 300.0, 20.0), diag(2000.0, 500.0, 200.0));
+    let (m, d, k) = (
+        diag(2.0, 1.0, 0.5),
+        diag(8.0, 300.0, 20.0),
+        diag(2000.0, 500.0, 200.0),
+    );
     let dt = 1e-3;
     let rot = Impedance3 {
         mass: Mat3::identity(),
@@ -80,7 +86,11 @@ fn translational_coupled_matrices_against_rk4() {
     let mut rng = Rng(26);
     let spd = |rng: &mut Rng, lo: f64, hi: f64| {
         stiffness_from_principal(
-            &[rng.uniform(lo, hi), rng.uniform(lo, hi), rng.uniform(lo, hi)],
+            &[
+                rng.uniform(lo, hi),
+                rng.uniform(lo, hi),
+                rng.uniform(lo, hi),
+            ],
             &rng.rotation(),
         )
         .unwrap()
@@ -206,7 +216,10 @@ fn rotational_step_response_small_and_large_angles() {
             let zeta = di[i] / (2.0 * (gammas[i] * mi[i]).sqrt());
             report.push(format!("axis {i} (zeta {zeta:.2}), theta_ss {:.1} deg: vs linear {worst_lin:.1e}, vs RK4 {worst_nl:.1e}, off-axis {off_axis:.0e}", theta_ss.to_degrees()));
             // roundoff seeds off-axis motion that the circulatory part of K'ε can amplify slowly
-            assert!(off_axis < 1e-6, "axis {i}: leaves the eigen-axis by {off_axis}");
+            assert!(
+                off_axis < 1e-6,
+                "axis {i}: leaves the eigen-axis by {off_axis}"
+            );
             if theta_ss < 0.01 {
                 assert!(worst_lin < tol, "small angle, axis {i}: {worst_lin}");
             }
@@ -241,7 +254,10 @@ fn object_impedance_folds_into_eqs_22_23() {
     let g = Vec3::new(0.0, 0.0, -9.81);
     let dt = 1e-4;
     let mut obj = ObjectImpedance::new(p, dt).unwrap();
-    let desired = Motion::at_rest(Vec3::new(0.6, 0.0, 0.5), Quaternion::from_rpy([0.2, 0.1, -0.3]));
+    let desired = Motion::at_rest(
+        Vec3::new(0.6, 0.0, 0.5),
+        Quaternion::from_rpy([0.2, 0.1, -0.3]),
+    );
     let f_env = Vec3::new(10.0, -5.0, 8.0);
     let r_d = desired.quat.to_rotation_matrix();
     // environment moment about the object x axis (an eigen-axis of J, D, K here), small angle
@@ -256,7 +272,9 @@ fn object_impedance_folds_into_eqs_22_23() {
         let w_b = r_r.transpose() * reference.ang_vel;
         let dw_b = r_r.transpose() * reference.ang_acc;
         let f_e = reference.lin_acc * p.mass - g * p.mass + f_env;
-        let mu_e_body = p.inertia * dw_b + w_b.cross(&(p.inertia * w_b)) + r_r.transpose() * (r_d * mu_env_body);
+        let mu_e_body = p.inertia * dw_b
+            + w_b.cross(&(p.inertia * w_b))
+            + r_r.transpose() * (r_d * mu_env_body);
         let mu_e = r_r * mu_e_body;
         let h_e = Vec6::new(f_e.x, f_e.y, f_e.z, mu_e.x, mu_e.y, mu_e.z);
         reference = obj.update(&desired, &h_e, &g, true).0;
@@ -310,7 +328,11 @@ fn object_impedance_tracks_a_free_rotation_without_displacement() {
     let q0 = Quaternion::from_rpy([0.4, -0.2, 0.1]);
     let desired_at = |t: f64| {
         // θ(t) = 2 sin(1.5 t) about a fixed world axis, p(t) on a circle
-        let (th, dth, ddth) = (2.0 * (1.5 * t).sin(), 3.0 * (1.5 * t).cos(), -4.5 * (1.5 * t).sin());
+        let (th, dth, ddth) = (
+            2.0 * (1.5 * t).sin(),
+            3.0 * (1.5 * t).cos(),
+            -4.5 * (1.5 * t).sin(),
+        );
         Motion {
             pos: Vec3::new(0.6 + 0.1 * t.cos(), 0.1 * t.sin(), 0.5),
             quat: Quaternion::from_axis_angle(&axis, th).mul(&q0),
@@ -332,7 +354,12 @@ fn object_impedance_tracks_a_free_rotation_without_displacement() {
         let mu_e = r_r * (p.inertia * dw_b + w_b.cross(&(p.inertia * w_b)));
         let d = desired_at(t);
         reference = obj
-            .update(&d, &Vec6::new(f_e.x, f_e.y, f_e.z, mu_e.x, mu_e.y, mu_e.z), &g, true)
+            .update(
+                &d,
+                &Vec6::new(f_e.x, f_e.y, f_e.z, mu_e.x, mu_e.y, mu_e.z),
+                &g,
+                true,
+            )
             .0;
         worst_p = worst_p.max((d.pos - reference.pos).norm());
         worst_r = worst_r.max(reference.quat.relative_to_self(&d.quat).angle());
@@ -378,7 +405,9 @@ fn rotational_large_skew_rotation_against_rk4() {
             minv * (mu - d * w - tandem::control::multi_arm::orientation::elastic_moment(q, &k)),
         )
     };
-    let add = |q: &Quaternion, dq: &Quaternion, h: f64| Quaternion::new(q.eta + dq.eta * h, q.eps + dq.eps * h);
+    let add = |q: &Quaternion, dq: &Quaternion, h: f64| {
+        Quaternion::new(q.eta + dq.eta * h, q.eps + dq.eps * h)
+    };
     let (mut q, mut w) = (Quaternion::IDENTITY, Vec3::zeros());
     let hf = 1e-5;
     let mut worst = 0.0f64;
@@ -432,7 +461,10 @@ fn zoh_per_axis_products_equal_the_full_products() {
         assert_eq!(axis.forced(&fa, &u), full.forced(&ff, &u));
         assert_eq!(axis.forced_position(&fa, &u), full.forced_position(&ff, &u));
         assert_eq!(axis.step(&x, &dx, &u), full.step(&x, &dx, &u));
-        assert_eq!(axis.acceleration(&x, &dx, &u), full.acceleration(&x, &dx, &u));
+        assert_eq!(
+            axis.acceleration(&x, &dx, &u),
+            full.acceleration(&x, &dx, &u)
+        );
         assert_eq!(
             axis.acceleration_with_spring(&dx, &s, &u),
             full.acceleration_with_spring(&dx, &s, &u)
@@ -474,7 +506,11 @@ fn displacement_limits_bound_the_reference() {
         }
         imp
     };
-    assert!((free.state.dp.norm() - 0.2).abs() < 1e-4 && !free.limited, "{:?}", free.state.dp);
+    assert!(
+        (free.state.dp.norm() - 0.2).abs() < 1e-4 && !free.limited,
+        "{:?}",
+        free.state.dp
+    );
     for flipped in [false, true] {
         let mut imp = SixDofImpedance::new(t, r, 1e-3).unwrap();
         imp.limits = limits;
@@ -493,8 +529,15 @@ fn displacement_limits_bound_the_reference() {
         assert!(acted && imp.limited, "flipped {flipped}");
         assert!((s.dp.norm() - 0.1).abs() < 1e-12, "{:?}", s.dp);
         // the displacement stays along the input's direction
-        assert!((s.dp.normalize() - u_p.normalize()).norm() < 1e-9, "{:?}", s.dp);
+        assert!(
+            (s.dp.normalize() - u_p.normalize()).norm() < 1e-9,
+            "{:?}",
+            s.dp
+        );
         assert!((angle - 0.5).abs() < 1e-12, "flipped {flipped}: {angle}");
-        assert!(peak_v <= 0.3 + 1e-12 && peak_w <= 1.5 + 1e-12, "{peak_v} {peak_w}");
+        assert!(
+            peak_v <= 0.3 + 1e-12 && peak_w <= 1.5 + 1e-12,
+            "{peak_v} {peak_w}"
+        );
     }
 }

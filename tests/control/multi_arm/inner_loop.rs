@@ -5,7 +5,8 @@
 use super::helpers::{Rng, load_iiwa, load_iiwa6};
 use nalgebra::{DMatrix, DVector};
 use tandem::control::multi_arm::inner_loop::{
-    EndEffectorState, InnerLoop, InnerLoopGains, InnerLoopReport, NullSpaceParams, SingularityParams,
+    EndEffectorState, InnerLoop, InnerLoopGains, InnerLoopReport, NullSpaceParams,
+    SingularityParams,
 };
 use tandem::control::multi_arm::motion::Motion;
 use tandem::control::multi_arm::orientation::Quaternion;
@@ -53,7 +54,9 @@ fn torque(
     let ee = inner.read_end_effector(model, data);
     let mut tau = DVector::zeros(model.nv);
     let mut rep = InnerLoopReport::default();
-    inner.torque(data, q, dq, a, &ee.bias, h, &mut tau, &mut rep).unwrap();
+    inner
+        .torque(data, q, dq, a, &ee.bias, h, &mut tau, &mut rep)
+        .unwrap();
     (tau, rep)
 }
 
@@ -80,8 +83,20 @@ fn task_acceleration_and_null_space_property() {
     for _ in 0..100 {
         let (q, dq) = random_state(&mut rng, &model);
         let posture: Vec<f64> = (0..7).map(|_| rng.uniform(-1.0, 1.0)).collect();
-        let mut with_null = InnerLoop::new(&model, frame, gains(30.0), null_space(7, 50.0, 8.0, &posture), exact());
-        let mut without = InnerLoop::new(&model, frame, gains(30.0), null_space(7, 0.0, 0.0, &posture), exact());
+        let mut with_null = InnerLoop::new(
+            &model,
+            frame,
+            gains(30.0),
+            null_space(7, 50.0, 8.0, &posture),
+            exact(),
+        );
+        let mut without = InnerLoop::new(
+            &model,
+            frame,
+            gains(30.0),
+            null_space(7, 0.0, 0.0, &posture),
+            exact(),
+        );
         let a = Vec6::from_iterator(rng.vec3(2.0).iter().chain(rng.vec3(3.0).iter()).copied());
         let h = Vec6::from_iterator(rng.vec3(20.0).iter().chain(rng.vec3(2.0).iter()).copied());
         let (tau, rep) = torque(&model, &mut data, &mut with_null, &q, &dq, &a, &h);
@@ -99,7 +114,8 @@ fn task_acceleration_and_null_space_property() {
         compute_all_terms(&model, &mut data, &q, &dq);
         let bias = tandem::dynamics::frame_bias_acceleration(&model, &data, frame);
         let achieved = &jac * &ddq + DVector::from_column_slice(bias.as_slice());
-        worst_task = worst_task.max((achieved - DVector::from_column_slice(a.as_slice())).amax() / a.amax());
+        worst_task =
+            worst_task.max((achieved - DVector::from_column_slice(a.as_slice())).amax() / a.amax());
         // null space: τ_n = τ − τ(K₀ = D₀ = 0) = (I − Jᵀ J̄ᵀ) τ₀
         let tau_n = &tau - &tau0;
         factor_mass_matrix(&mut data).unwrap();
@@ -107,11 +123,15 @@ fn task_acceleration_and_null_space_property() {
         tandem::linalg::cholesky_solve_in_place(&data.mass_chol, minv_tn.as_mut_slice());
         let leak = (&jac * minv_tn).amax();
         // scale: the task acceleration the raw posture torque τ₀ would cause, |J M⁻¹ τ₀|
-        let mut minv_t0 = DVector::from_iterator(7, (0..7).map(|i| 50.0 * (posture[i] - q[i]) - 8.0 * dq[i]));
+        let mut minv_t0 =
+            DVector::from_iterator(7, (0..7).map(|i| 50.0 * (posture[i] - q[i]) - 8.0 * dq[i]));
         tandem::linalg::cholesky_solve_in_place(&data.mass_chol, minv_t0.as_mut_slice());
         let scale = (&jac * minv_t0).amax();
         worst_null = worst_null.max(leak / scale);
-        assert!(tau_n.amax() > 1e-3, "the posture torque is not trivially zero");
+        assert!(
+            tau_n.amax() > 1e-3,
+            "the posture torque is not trivially zero"
+        );
     }
     println!(
         "{tested} random iiwa14 states: max |J q̈ + J̇q̇ − a|/|a| = {worst_task:.2e}, max |J M⁻¹ τ_n|/|J M⁻¹ τ₀| = {worst_null:.2e}"
@@ -167,9 +187,23 @@ fn damped_least_squares_near_singularity() {
     let frame = model.frame_id("iiwa_link_ee").unwrap();
     let mut data = Data::new(&model);
     let sp = SingularityParams::default();
-    let mut inner = InnerLoop::new(&model, frame, gains(30.0), null_space(7, 10.0, 2.0, &[0.0; 7]), sp);
+    let mut inner = InnerLoop::new(
+        &model,
+        frame,
+        gains(30.0),
+        null_space(7, 10.0, 2.0, &[0.0; 7]),
+        sp,
+    );
     let a = Vec6::new(0.5, 0.2, -0.3, 0.1, 0.0, 0.2);
-    let (tau, rep) = torque(&model, &mut data, &mut inner, &[0.0; 7], &[0.0; 7], &a, &Vec6::zeros());
+    let (tau, rep) = torque(
+        &model,
+        &mut data,
+        &mut inner,
+        &[0.0; 7],
+        &[0.0; 7],
+        &a,
+        &Vec6::zeros(),
+    );
     assert!(rep.near_singular && rep.manipulability < 1e-12 && rep.sigma_min < 1e-6);
     assert!((rep.damping - sp.max_damping).abs() < 1e-12);
     assert!(tau.iter().all(|x| x.is_finite()));
@@ -187,7 +221,15 @@ fn damped_least_squares_near_singularity() {
     for i in 0..=200 {
         let q4 = -1.2 * i as f64 / 200.0;
         let q = [0.0, 0.4, 0.0, q4, 0.0, 0.6, 0.0];
-        let (tau, rep) = torque(&model, &mut data, &mut inner, &q, &[0.0; 7], &a, &Vec6::zeros());
+        let (tau, rep) = torque(
+            &model,
+            &mut data,
+            &mut inner,
+            &q,
+            &[0.0; 7],
+            &a,
+            &Vec6::zeros(),
+        );
         assert!(tau.iter().all(|x| x.is_finite()));
         let svd = inner.jacobian.clone().singular_values();
         let smin = svd.iter().copied().fold(f64::INFINITY, f64::min);
@@ -205,7 +247,9 @@ fn damped_least_squares_near_singularity() {
         }
         prev_damping = rep.damping;
     }
-    println!("elbow sweep: warm-started σ_min estimate vs SVD, max relative error {worst_sigma:.1e}");
+    println!(
+        "elbow sweep: warm-started σ_min estimate vs SVD, max relative error {worst_sigma:.1e}"
+    );
     assert!(crossed, "the sweep leaves the damped region");
     assert!(worst_sigma < 1e-3);
 }
@@ -254,7 +298,16 @@ fn closed_loop_single_arm_tracking() {
         rep.pos_error = r.pos_error;
         rep.ori_error = r.ori_error;
         inner
-            .torque(&data, &q, &dq, &a, &ee.bias, &Vec6::zeros(), &mut tau, &mut rep)
+            .torque(
+                &data,
+                &q,
+                &dq,
+                &a,
+                &ee.bias,
+                &Vec6::zeros(),
+                &mut tau,
+                &mut rep,
+            )
             .unwrap();
         max_ep = max_ep.max(rep.pos_error.norm());
         max_eo = max_eo.max(2.0 * rep.ori_error.norm());
@@ -319,9 +372,18 @@ fn orientation_error_takes_the_short_way_past_180_degrees() {
             twist: Vec6::zeros(),
             bias: Vec6::zeros(),
         };
-        let fresh_loop = || InnerLoop::new(&model, frame, g, null_space(7, 0.0, 0.0, &[0.0; 7]), exact());
+        let fresh_loop = || {
+            InnerLoop::new(
+                &model,
+                frame,
+                g,
+                null_space(7, 0.0, 0.0, &[0.0; 7]),
+                exact(),
+            )
+        };
         let goal = 200f64.to_radians();
-        let (a_fresh, rep_fresh) = fresh_loop().resolved_acceleration(&ee, &turned_reference(&q_m, goal, 1));
+        let (a_fresh, rep_fresh) =
+            fresh_loop().resolved_acceleration(&ee, &turned_reference(&q_m, goal, 1));
         let mut inner = fresh_loop();
         let steps = 1000;
         for n in 0..=steps {
@@ -333,10 +395,16 @@ fn orientation_error_takes_the_short_way_past_180_degrees() {
         assert_eq!(rep_fresh.ori_error, rep_hist.ori_error);
         // short way: R_k ε = sin(−160°/2) z; with zero rates a_ε = ω̇_r + k_Vε ω_r + k_Pε R_k ε
         let e_o = rep_fresh.ori_error;
-        assert!((e_o - Vec3::z() * (-80f64.to_radians()).sin()).norm() < 1e-12, "{e_o:?}");
+        assert!(
+            (e_o - Vec3::z() * (-80f64.to_radians()).sin()).norm() < 1e-12,
+            "{e_o:?}"
+        );
         let reference = turned_reference(&q_m, goal, 1);
         let a_rate = reference.ang_acc + g.kv_ori * reference.ang_vel;
-        assert!(a_fresh[5] - a_rate.z < 0.0 && (a_fresh[5] - a_rate.z + 1800.0 * 80f64.to_radians().sin()).abs() < 1e-9);
+        assert!(
+            a_fresh[5] - a_rate.z < 0.0
+                && (a_fresh[5] - a_rate.z + 1800.0 * 80f64.to_radians().sin()).abs() < 1e-9
+        );
     }
 }
 
@@ -349,7 +417,15 @@ fn quaternion_sign_flips_give_bit_identical_torques() {
     let mut data = Data::new(&model);
     let mut rng = Rng(181);
     let posture = [0.1, 0.4, -0.2, -1.2, 0.3, 0.8, 0.0];
-    let new_loop = || InnerLoop::new(&model, frame, gains(30.0), null_space(7, 20.0, 3.0, &posture), exact());
+    let new_loop = || {
+        InnerLoop::new(
+            &model,
+            frame,
+            gains(30.0),
+            null_space(7, 20.0, 3.0, &posture),
+            exact(),
+        )
+    };
     let mut loops = [new_loop(), new_loop(), new_loop(), new_loop()];
     let mut flips = 0;
     for n in 0..200 {
@@ -385,12 +461,17 @@ fn quaternion_sign_flips_give_bit_identical_torques() {
             let (a, _) = inner.resolved_acceleration(&ee, &r);
             let mut tau = DVector::zeros(7);
             let mut rep = InnerLoopReport::default();
-            inner.torque(&data, &q, &dq, &a, &ee.bias, &h, &mut tau, &mut rep).unwrap();
+            inner
+                .torque(&data, &q, &dq, &a, &ee.bias, &h, &mut tau, &mut rep)
+                .unwrap();
             out.push((a, tau));
         }
         for (i, o) in out.iter().enumerate().skip(1) {
             let bits = |(a, t): &(Vec6, DVector<f64>)| {
-                a.iter().chain(t.iter()).map(|x| x.to_bits()).collect::<Vec<_>>()
+                a.iter()
+                    .chain(t.iter())
+                    .map(|x| x.to_bits())
+                    .collect::<Vec<_>>()
             };
             assert_eq!(bits(o), bits(&out[0]), "period {n}, loop {i}");
         }

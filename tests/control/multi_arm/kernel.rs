@@ -16,7 +16,11 @@ use tandem::dynamics::{Data, Model, compute_all_terms, factor_mass_matrix, load_
 
 /// Worst |a − b| / max(1, max |b|).
 fn rel(a: &[f64], b: &[f64]) -> f64 {
-    let d = a.iter().zip(b).map(|(x, y)| (x - y).abs()).fold(0.0, f64::max);
+    let d = a
+        .iter()
+        .zip(b)
+        .map(|(x, y)| (x - y).abs())
+        .fold(0.0, f64::max);
     d / b.iter().map(|y| y.abs()).fold(1.0, f64::max)
 }
 
@@ -66,14 +70,18 @@ fn compare(mut model: Model, flange: &str, seed: u64, threshold: f64) -> f64 {
     for step in 0..200 {
         let t = step as f64 * 1e-2;
         let q: Vec<f64> = (0..n).map(|i| q0[i] + 0.4 * (freq[i] * t).sin()).collect();
-        let dq: Vec<f64> = (0..n).map(|i| 0.4 * freq[i] * (freq[i] * t).cos()).collect();
+        let dq: Vec<f64> = (0..n)
+            .map(|i| 0.4 * freq[i] * (freq[i] * t).cos())
+            .collect();
         let a = Vec6::from_fn(|_, _| rng.uniform(-3.0, 3.0));
         let h = Vec6::from_fn(|_, _| rng.uniform(-10.0, 10.0));
 
         compute_all_terms(&model, &mut data, &q, &dq);
         factor_mass_matrix(&mut data).expect("M positive definite");
         let ee_ref = inner_ref.read_end_effector(&model, &data);
-        let ee_fix = kernel.evaluate(&inner_fix, &q, &dq).expect("M positive definite");
+        let ee_fix = kernel
+            .evaluate(&inner_fix, &q, &dq)
+            .expect("M positive definite");
         let mut e = |a: &[f64], b: &[f64]| worst = worst.max(rel(a, b));
         e(ee_fix.pose.rot.as_slice(), ee_ref.pose.rot.as_slice());
         e(ee_fix.pose.pos.as_slice(), ee_ref.pose.pos.as_slice());
@@ -99,7 +107,16 @@ fn compare(mut model: Model, flange: &str, seed: u64, threshold: f64) -> f64 {
         let _ = inner_fix.resolved_acceleration(&ee_fix, &reference);
         let (mut rep_ref, mut rep_fix) = (InnerLoopReport::default(), InnerLoopReport::default());
         inner_ref
-            .torque(&data, &q, &dq, &a, &ee_ref.bias, &h, &mut tau_ref, &mut rep_ref)
+            .torque(
+                &data,
+                &q,
+                &dq,
+                &a,
+                &ee_ref.bias,
+                &h,
+                &mut tau_ref,
+                &mut rep_ref,
+            )
             .expect("reference torque");
         kernel
             .torque(
@@ -125,13 +142,17 @@ fn compare(mut model: Model, flange: &str, seed: u64, threshold: f64) -> f64 {
         assert_eq!(rep_fix.near_singular, rep_ref.near_singular);
         max_tau = max_tau.max(tau_ref.amax());
     }
-    assert!(max_tau > 1.0, "the comparison saw non-trivial torques ({max_tau} N.m)");
+    assert!(
+        max_tau > 1.0,
+        "the comparison saw non-trivial torques ({max_tau} N.m)"
+    );
     worst
 }
 
 #[test]
 fn kernel_matches_the_dynamic_path() {
-    let chain12 = load_urdf_file(&repo_dir().join("bench/models/chain12.urdf")).expect("chain12 loads");
+    let chain12 =
+        load_urdf_file(&repo_dir().join("bench/models/chain12.urdf")).expect("chain12 loads");
     assert_eq!(chain12.nv, 12);
     let cases: [(&str, Model, &str); 3] = [
         ("iiwa14", load_iiwa(), "iiwa_link_ee"),
@@ -142,7 +163,9 @@ fn kernel_matches_the_dynamic_path() {
         // without and with the singularity damping active (threshold above every σ_min seen)
         for threshold in [1e-3, 10.0] {
             let worst = compare(model.clone(), flange, 5, threshold);
-            println!("{name} (σ threshold {threshold}): kernel vs dynamic path, worst relative difference {worst:.1e}");
+            println!(
+                "{name} (σ threshold {threshold}): kernel vs dynamic path, worst relative difference {worst:.1e}"
+            );
             assert!(worst < 1e-12, "{name}, threshold {threshold}: {worst:e}");
         }
     }

@@ -9,6 +9,7 @@ mod grasp;
 mod helpers;
 mod impedance;
 mod inner_loop;
+mod joint_torque;
 mod kernel;
 mod observer;
 mod operating_point;

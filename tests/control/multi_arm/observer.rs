@@ -50,11 +50,20 @@ fn observer_removes_link_and_friction_error() {
         on.final_angle_error_deg
     );
     // measured: off 2.02e-4 m / 0.081°, on 4.90e-5 m / 3.1e-4°
-    assert!(off.final_pos_error > 1.5e-4 && off.final_angle_error_deg > 0.05, "{off:?}");
-    assert!((on.final_pos_error - exact.final_pos_error).abs() < 1e-6, "{on:?} vs {exact:?}");
+    assert!(
+        off.final_pos_error > 1.5e-4 && off.final_angle_error_deg > 0.05,
+        "{off:?}"
+    );
+    assert!(
+        (on.final_pos_error - exact.final_pos_error).abs() < 1e-6,
+        "{on:?} vs {exact:?}"
+    );
     assert!(on.final_angle_error_deg < 1e-3, "{on:?}");
     // on the exact model the observer changes nothing that matters
-    assert!((exact_on.final_pos_error - exact.final_pos_error).abs() < 2e-6, "{exact_on:?}");
+    assert!(
+        (exact_on.final_pos_error - exact.final_pos_error).abs() < 2e-6,
+        "{exact_on:?}"
+    );
     for r in [&on, &exact_on] {
         assert_eq!(r.statuses, vec![StepStatus::Ok]);
     }

@@ -41,7 +41,9 @@ fn eq18_elastic_moment_about_eigen_axes_at_large_angles() {
             }
         }
     }
-    println!("eq. 18: max |K'eps - gamma sin(theta) u| / gamma = {worst:.2e} over 20 random K, 9 angles up to 3 rad");
+    println!(
+        "eq. 18: max |K'eps - gamma sin(theta) u| / gamma = {worst:.2e} over 20 random K, 9 angles up to 3 rad"
+    );
 }
 
 /// Eq. (16) against finite differences. K' = 2(ηI + S(ε))K is the secant stiffness of the
@@ -58,7 +60,11 @@ fn eq16_equivalent_stiffness_against_finite_differences() {
     let (mut worst_grad, mut worst_tangent) = (0.0f64, 0.0f64);
     for _ in 0..50 {
         let k = stiffness_from_principal(
-            &[rng.uniform(1.0, 9.0), rng.uniform(10.0, 90.0), rng.uniform(100.0, 900.0)],
+            &[
+                rng.uniform(1.0, 9.0),
+                rng.uniform(10.0, 90.0),
+                rng.uniform(100.0, 900.0),
+            ],
             &rng.rotation(),
         )
         .unwrap();
@@ -82,10 +88,13 @@ fn eq16_equivalent_stiffness_against_finite_differences() {
                 elastic_moment(&Quaternion::from_rotation_vector(&Vec3::ith(i, -h)), &k),
             );
             let column = (up - down) / (2.0 * (0.5 * h).sin());
-            worst_tangent = worst_tangent.max((column - id_k.column(i)).norm() / id_k.column(i).norm());
+            worst_tangent =
+                worst_tangent.max((column - id_k.column(i)).norm() / id_k.column(i).norm());
         }
     }
-    println!("eq. 16 vs central differences: moment vs potential gradient {worst_grad:.1e}, tangent at identity {worst_tangent:.1e} (relative)");
+    println!(
+        "eq. 16 vs central differences: moment vs potential gradient {worst_grad:.1e}, tangent at identity {worst_tangent:.1e} (relative)"
+    );
     assert!(worst_grad < 1e-6 && worst_tangent < 1e-6);
 }
 
@@ -134,16 +143,25 @@ fn quaternion_product_algebra() {
         worst_assoc = worst_assoc.max(d);
         assert!(d < 1e-15 * 8.0);
         // R(a*b) = R(a) R(b): the product composes rotations
-        assert!(max_abs(&(a.mul(&b).to_rotation_matrix() - a.to_rotation_matrix() * b.to_rotation_matrix())) < 1e-14);
+        assert!(
+            max_abs(
+                &(a.mul(&b).to_rotation_matrix() - a.to_rotation_matrix() * b.to_rotation_matrix())
+            ) < 1e-14
+        );
         // inverse
         let i = a.mul(&a.inverse());
         assert!((i.eta - 1.0).abs() < 1e-15 && i.eps.norm() < 1e-15);
         // eqs. (34)-(35): Q21 = Q1^-1 * Q2, and it describes R1ᵀ R2 (eq. 33)
         let q21 = a.relative_to_self(&b);
         let via_product = a.inverse().mul(&b);
-        assert!((q21.eta - via_product.eta).abs() < 1e-15 && (q21.eps - via_product.eps).norm() < 1e-15);
         assert!(
-            max_abs(&(q21.to_rotation_matrix() - a.to_rotation_matrix().transpose() * b.to_rotation_matrix())) < 1e-14
+            (q21.eta - via_product.eta).abs() < 1e-15 && (q21.eps - via_product.eps).norm() < 1e-15
+        );
+        assert!(
+            max_abs(
+                &(q21.to_rotation_matrix()
+                    - a.to_rotation_matrix().transpose() * b.to_rotation_matrix())
+            ) < 1e-14
         );
         // ¹ε₂₁ = ²ε₂₁: the vector part is the same in both frames (it is the rotation axis)
         assert!((q21.to_rotation_matrix() * q21.eps - q21.eps).norm() < 1e-15);
@@ -159,7 +177,10 @@ fn rotation_matrix_round_trip() {
     for i in 0..2000 {
         let q = if i % 4 == 0 {
             // near 180°
-            Quaternion::from_axis_angle(&rng.unit_vec3(), std::f64::consts::PI - rng.uniform(0.0, 1e-6))
+            Quaternion::from_axis_angle(
+                &rng.unit_vec3(),
+                std::f64::consts::PI - rng.uniform(0.0, 1e-6),
+            )
         } else {
             rng.quaternion()
         };
@@ -216,7 +237,13 @@ fn propagation_rule_matches_the_derivative() {
 /// integrated by RK4 from Ṙ = S(ω(t)) R with a time-varying ω(t).
 #[test]
 fn propagation_against_numerically_integrated_rotation() {
-    let omega = |t: f64| Vec3::new(1.5 * (2.0 * t).sin(), 0.8 + 0.5 * t.cos(), -1.2 * (0.7 * t).cos());
+    let omega = |t: f64| {
+        Vec3::new(
+            1.5 * (2.0 * t).sin(),
+            0.8 + 0.5 * t.cos(),
+            -1.2 * (0.7 * t).cos(),
+        )
+    };
     let q0 = Quaternion::from_rpy([0.3, -0.4, 1.1]);
     let t_end = 5.0;
     // reference: RK4 on R with a fine step
@@ -279,8 +306,14 @@ fn sign_continuity_through_180_degrees() {
         );
         prev = q;
     }
-    assert_eq!(flips_raw, 1, "the raw extraction flips once, at 180 degrees");
-    assert!(prev.eta < 0.0, "past 180 degrees the continuous quaternion has η < 0");
+    assert_eq!(
+        flips_raw, 1,
+        "the raw extraction flips once, at 180 degrees"
+    );
+    assert!(
+        prev.eta < 0.0,
+        "past 180 degrees the continuous quaternion has η < 0"
+    );
 }
 
 #[test]
@@ -327,9 +360,17 @@ fn small_angle_logarithm_series_matches_atan2() {
         } else {
             rng.uniform(0.0, 0.25)
         };
-        let scale = if i % 3 == 0 { rng.uniform(0.5, 2.0) } else { 1.0 };
+        let scale = if i % 3 == 0 {
+            rng.uniform(0.5, 2.0)
+        } else {
+            1.0
+        };
         // η < 0 only where |ε| ≥ 1e-8 (below, the logarithm keeps its η → −1 limit 2ε/η)
-        let sign = if i % 5 == 0 && theta > 1e-6 { -1.0 } else { 1.0 };
+        let sign = if i % 5 == 0 && theta > 1e-6 {
+            -1.0
+        } else {
+            1.0
+        };
         let q0 = Quaternion::from_axis_angle(&rng.unit_vec3(), theta);
         let q = Quaternion::new(q0.eta * scale * sign, q0.eps * scale * sign);
         let s = q.eps.norm();
@@ -345,7 +386,9 @@ fn small_angle_logarithm_series_matches_atan2() {
         worst_a = worst_a.max(da);
         assert!(da <= 4.0 * ulp, "theta {theta}: angle off by {da:e}");
     }
-    println!("atan series: worst {worst_t:.1e} (atan(x)/x), {worst_v:.1e} (log), {worst_a:.1e} (angle), relative");
+    println!(
+        "atan series: worst {worst_t:.1e} (atan(x)/x), {worst_v:.1e} (log), {worst_a:.1e} (angle), relative"
+    );
 }
 
 /// `renormalized` (one Newton step for 1/|Q| within 1e-8 of unit norm) agrees with `normalized`
@@ -362,7 +405,11 @@ fn renormalized_agrees_with_normalized() {
             let (a, b) = (p.renormalized(), p.normalized());
             let err = (a.eta - b.eta).abs().max((a.eps - b.eps).abs().max());
             worst = worst.max(err);
-            assert!((a.norm() - 1.0).abs() < 4e-16, "|Q| = {} after renormalising", a.norm());
+            assert!(
+                (a.norm() - 1.0).abs() < 4e-16,
+                "|Q| = {} after renormalising",
+                a.norm()
+            );
         }
         // far from unit norm: the exact quotient
         let p = Quaternion::new(q.eta * 1.5, q.eps * 1.5);
@@ -372,7 +419,10 @@ fn renormalized_agrees_with_normalized() {
         worst <= 3.0 * f64::EPSILON,
         "largest difference from normalized {worst:e}"
     );
-    assert_eq!(Quaternion::new(0.0, Vec3::zeros()).renormalized(), Quaternion::IDENTITY);
+    assert_eq!(
+        Quaternion::new(0.0, Vec3::zeros()).renormalized(),
+        Quaternion::IDENTITY
+    );
     assert_eq!(
         Quaternion::new(f64::NAN, Vec3::zeros()).renormalized(),
         Quaternion::IDENTITY

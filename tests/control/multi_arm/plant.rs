@@ -9,8 +9,8 @@ use tandem::control::multi_arm::orientation::Quaternion;
 use tandem::control::multi_arm::{Inputs, MultiArmConfig};
 use tandem::dynamics::spatial::{Mat3, Pose, Vec3, Vec6};
 use tandem::dynamics::{
-    Data, Model, forward_dynamics, forward_kinematics, forward_velocities, frame_jacobian, frame_velocity,
-    load_urdf_file,
+    Data, Model, forward_dynamics, forward_kinematics, forward_velocities, frame_jacobian,
+    frame_velocity, load_urdf_file,
 };
 
 pub struct Arm {
@@ -30,6 +30,9 @@ pub struct Arm {
     pub sensor: Vec6,
     /// viscous joint friction the controller does not model, N.m.s/rad (n, or empty for none)
     pub viscous: Vec<f64>,
+    /// link-side joint torque a joint torque sensor reads: the torque held less the friction,
+    /// N.m (n; 0 before the first `advance`, as a plant that has received no command)
+    pub joint_torque: Vec<f64>,
 }
 
 pub struct Plant {
@@ -70,7 +73,8 @@ impl Plant {
         for (k, a) in cfg.arms.iter().enumerate() {
             let mut model = load_urdf_file(&models_dir().join(&a.urdf)).unwrap();
             let base = Pose::from_xyz_rpy(a.base_xyz, a.base_rpy);
-            model.gravity = base.rot.transpose() * Vec3::new(cfg.gravity[0], cfg.gravity[1], cfg.gravity[2]);
+            model.gravity =
+                base.rot.transpose() * Vec3::new(cfg.gravity[0], cfg.gravity[1], cfg.gravity[2]);
             let flange = model.frame_id(&a.ee_frame).unwrap();
             let stick = true_sticks.map_or(Vec3::new(a.stick[0], a.stick[1], a.stick[2]), |s| s[k]);
             let grasp = Pose::from_xyz_rpy([0.0; 3], a.grasp_rpy).rot;
@@ -99,11 +103,14 @@ impl Plant {
                 wrench: Vec6::zeros(),
                 sensor: Vec6::zeros(),
                 viscous: Vec::new(),
+                joint_torque: vec![0.0; n],
                 model,
             });
         }
         let inertia = match &cfg.object.inertia {
-            tandem::control::multi_arm::Matrix3Spec::Diagonal(d) => Mat3::from_diagonal(&Vec3::new(d[0], d[1], d[2])),
+            tandem::control::multi_arm::Matrix3Spec::Diagonal(d) => {
+                Mat3::from_diagonal(&Vec3::new(d[0], d[1], d[2]))
+            }
             _ => panic!("test plant expects a diagonal inertia"),
         };
         let mut plant = Plant {
@@ -144,7 +151,8 @@ impl Plant {
             let v_att = self.vel + self.omega.cross(&r_att);
             let e = fp.pos - p_att;
             let de = v_f - v_att;
-            let phi = Quaternion::from_rotation_matrix(&(fp.rot * rot_att.transpose())).to_rotation_vector();
+            let phi = Quaternion::from_rotation_matrix(&(fp.rot * rot_att.transpose()))
+                .to_rotation_vector();
             let f = e * self.k_lin + de * self.d_lin;
             let m = phi * self.k_rot + (w_f - self.omega) * self.d_rot;
             a.wrench = Vec6::new(f.x, f.y, f.z, m.x, m.y, m.z);
@@ -159,7 +167,8 @@ impl Plant {
         let n = (duration / self.dt).round() as usize;
         for _ in 0..n {
             self.update_coupling();
-            let (mut f_box, mut m_box) = (self.mass * self.gravity + self.ext_force, self.ext_moment);
+            let (mut f_box, mut m_box) =
+                (self.mass * self.gravity + self.ext_force, self.ext_moment);
             for (a, tau) in self.arms.iter_mut().zip(torques) {
                 let f = Vec3::new(a.wrench[0], a.wrench[1], a.wrench[2]);
                 let m = Vec3::new(a.wrench[3], a.wrench[4], a.wrench[5]);
@@ -178,7 +187,9 @@ impl Plant {
                     }
                     a.applied[i] = tau[i] - s - a.viscous.get(i).map_or(0.0, |d| d * a.dq[i]);
                 }
-                let ddq = forward_dynamics(&a.model, &mut a.data, &a.q, &a.dq, a.applied.as_slice()).unwrap();
+                let ddq =
+                    forward_dynamics(&a.model, &mut a.data, &a.q, &a.dq, a.applied.as_slice())
+                        .unwrap();
                 for i in 0..a.model.nv {
                     a.dq[i] += ddq[i] * self.dt;
                     a.q[i] += a.dq[i] * self.dt;
@@ -196,6 +207,11 @@ impl Plant {
             self.time += self.dt;
         }
         self.update_coupling();
+        for (a, tau) in self.arms.iter_mut().zip(torques) {
+            for i in 0..a.model.nv {
+                a.joint_torque[i] = tau[i] - a.viscous.get(i).map_or(0.0, |d| d * a.dq[i]);
+            }
+        }
     }
 
     /// Writes joint states, sensor readings and the time into the controller inputs.
@@ -205,6 +221,7 @@ impl Plant {
             i.q.copy_from_slice(&a.q);
             i.dq.copy_from_slice(&a.dq);
             i.wrench = a.sensor;
+            i.joint_torque.copy_from_slice(&a.joint_torque);
         }
     }
 

@@ -2,7 +2,9 @@
 //! sign continuity across segments through 180°.
 
 use tandem::control::multi_arm::orientation::Quaternion;
-use tandem::control::multi_arm::trajectory::{PiecewiseTrajectory, QuinticSegment, Waypoint, quintic};
+use tandem::control::multi_arm::trajectory::{
+    PiecewiseTrajectory, QuinticSegment, Waypoint, quintic,
+};
 use tandem::dynamics::spatial::Vec3;
 
 #[test]
@@ -74,11 +76,17 @@ fn piecewise_trajectory_through_180_degrees_never_flips() {
             70f64.to_radians() * ((t - 0.5).floor() + quintic((t - 0.5).fract()).0).min(3.0)
         };
         if t < 3.5 {
-            assert!((angle - expected).abs() < 1e-9, "t = {t}: {angle} vs {expected}");
+            assert!(
+                (angle - expected).abs() < 1e-9,
+                "t = {t}: {angle} vs {expected}"
+            );
         }
     }
     let end = traj.evaluate(10.0);
-    assert!(end.quat.eta < 0.0, "210° has η < 0 on the continuous branch");
+    assert!(
+        end.quat.eta < 0.0,
+        "210° has η < 0 on the continuous branch"
+    );
     // relative waypoints restart from a new pose without allocation-relevant changes
     let mut rel = PiecewiseTrajectory::new(
         0.0,

@@ -31,9 +31,17 @@ fn double_stiffness(tau_f: f64) -> (f64, f64, f64) {
             ctrl.apply_params(&p).unwrap();
         }
         ctrl.step(&inputs, &mut out);
-        let tau: Vec<f64> = out.arms.iter().flat_map(|a| a.tau.iter().copied()).collect();
+        let tau: Vec<f64> = out
+            .arms
+            .iter()
+            .flat_map(|a| a.tau.iter().copied())
+            .collect();
         if let Some(p) = &prev {
-            let d = tau.iter().zip(p).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
+            let d = tau
+                .iter()
+                .zip(p)
+                .map(|(a, b)| (a - b).abs())
+                .fold(0.0, f64::max);
             if (1400..1500).contains(&n) {
                 before = before.max(d);
             } else if (1500..2000).contains(&n) {
