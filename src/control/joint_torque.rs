@@ -215,10 +215,10 @@ impl JointTorqueWrench {
     }
 }
 
-/// h = (J Jᵀ + λ² I)⁻¹ J τ for J given by rows `jac[r][i]` (6 x n); `None` if J Jᵀ + λ² I is not
+/// h = (J Jᵀ + λ² I)⁻¹ J τ for J (6 x n) given by `jac(r, i)`; `None` if J Jᵀ + λ² I is not
 /// positive definite (a non-finite J).
-pub fn wrench_from_joint_torque<const N: usize>(
-    jac: &[[f64; N]; 6],
+pub fn wrench_from_joint_torque(
+    jac: impl Fn(usize, usize) -> f64,
     n: usize,
     tau: &[f64],
 ) -> Option<[f64; 6]> {
@@ -228,13 +228,13 @@ pub fn wrench_from_joint_torque<const N: usize>(
         for c in 0..=r {
             let mut s = 0.0;
             for i in 0..n {
-                s += jac[r][i] * jac[c][i];
+                s += jac(r, i) * jac(c, i);
             }
             a[r][c] = s;
             a[c][r] = s;
         }
         a[r][r] += WRENCH_DAMPING;
-        rhs[r] = (0..n).map(|i| jac[r][i] * tau[i]).sum();
+        rhs[r] = (0..n).map(|i| jac(r, i) * tau[i]).sum();
     }
     solve_spd6(&a, &rhs)
 }
@@ -290,7 +290,7 @@ mod tests {
         let tau: Vec<f64> = (0..6)
             .map(|i| (0..6).map(|r| jac[r][i] * h[r]).sum())
             .collect();
-        let back = wrench_from_joint_torque(&jac, 6, &tau).unwrap();
+        let back = wrench_from_joint_torque(|r, i| jac[r][i], 6, &tau).unwrap();
         for r in 0..6 {
             assert!((back[r] - h[r]).abs() < 1e-4, "{back:?}");
         }
@@ -306,7 +306,8 @@ mod tests {
         // column 6 = column 0: τ = (1, 0, ..., 0, −1) is in the null space of J
         jac[0][6] = 1.0;
         let back =
-            wrench_from_joint_torque(&jac, 7, &[1.0, 0.0, 0.0, 0.0, 0.0, 0.0, -1.0]).unwrap();
+            wrench_from_joint_torque(|r, i| jac[r][i], 7, &[1.0, 0.0, 0.0, 0.0, 0.0, 0.0, -1.0])
+                .unwrap();
         assert!(back.iter().all(|x| x.abs() < 1e-9), "{back:?}");
     }
 

@@ -7,7 +7,7 @@
 //! the control period.
 //!
 //! Variables (m joints, l task coordinates, one block per virtual point `vp.<name>`):
-//! inputs `q`, `dq`, `ddq`, `ee.force`, `ee.moment`, `ee.x_d`, `ee.dx_d`, `ee.ddx_d`,
+//! inputs `q`, `dq`, `ddq`, `ee.force`, `ee.moment`, `joint_torque`, `ee.x_d`, `ee.dx_d`, `ee.ddx_d`,
 //! `vp.<name>.force`, `vp.<name>.x_d`, `.dx_d`, `.ddx_d`; outputs `tau`, `ee.x`, `ee.dx`,
 //! `vp.<name>.x`, `vp.<name>.dx`, `rank_class`, `jc_rank`, `near_singular`,
 //! `singularity_measure`, `fault`, `saturated`; tunable parameters `ee.inertia`, `ee.damping`,
@@ -15,7 +15,8 @@
 //! setters: a rejected value leaves the old ones in force); fixed parameters `mode`,
 //! `ee_trajectory`, `circle.*`, `ee.centre` (polar task), `vp_trajectory`,
 //! `acceleration_source`, `acceleration_cutoff`, `control_period`, `tau_max`, `fault.*`,
-//! `null_space_damping`, `ee.sensor.negate`, `vp.<name>.sensor.negate`. Force inputs are the
+//! `null_space_damping`, `ee.sensor.negate`, `vp.<name>.sensor.negate`, `ee.sensing.source`,
+//! `sensing.joint_torque_bandwidth`, `sensing.joint_torque_tare`. Force inputs are the
 //! external force on the robot (F_ext); `*.sensor.negate` reads them as the robot's force on
 //! its environment instead (MultiArmImpedance's default). Task-coordinate quantities carry the
 //! unit of their coordinate (m or rad), so mixed-unit vectors and matrices are declared element
@@ -26,6 +27,7 @@
 
 use nalgebra::DMatrix;
 
+use crate::control::joint_torque::WrenchSource;
 use crate::control::multi_point::config::{Definiteness, check_symmetric_definite};
 use crate::control::multi_point::{
     AccelerationSource, ControlMode, ControllerEvent, EXIT_PERIODS, EndEffectorTrajectory,
@@ -399,6 +401,12 @@ pub struct MultiPointFmu {
     ddq: VarVec<f64>,
     ee_force: VarVec<f64>,
     ee_moment: VarVec<f64>,
+    /// `joint_torque`: measured link-side joint torques (read with ee.sensing.source = 1)
+    joint_torque: VarVec<f64>,
+    /// `ee.sensing.source`, `sensing.joint_torque_bandwidth`, `sensing.joint_torque_tare`
+    ee_source: Var<i32>,
+    joint_torque_bandwidth: Var<f64>,
+    joint_torque_tare: Var<bool>,
     /// `ee.sensor.negate`: the wrench input is the robot's wrench on its environment
     ee_negate: Var<bool>,
     /// `vp.<name>.sensor.negate`, one per point
@@ -573,6 +581,18 @@ impl MultiPointFmu {
             ));
         }
         cfg.observer.bandwidth = k_o;
+        let source = v.get(self.ee_source);
+        cfg.end_effector.sensor.source = WrenchSource::from_index(source).ok_or_else(|| {
+            format!("parameter 'ee.sensing.source' = {source} rejected: must be 0 (wrist_ft) or 1 (joint_torque)")
+        })?;
+        let k_w = v.get(self.joint_torque_bandwidth);
+        if !(k_w > 0.0 && k_w <= MAX_OBSERVER_BANDWIDTH) {
+            return Err(format!(
+                "parameter 'sensing.joint_torque_bandwidth' = {k_w} rejected: must be in (0, {MAX_OBSERVER_BANDWIDTH}] rad/s"
+            ));
+        }
+        cfg.sensing.joint_torque_bandwidth = k_w;
+        cfg.sensing.joint_torque_tare = v.get(self.joint_torque_tare);
         let s0 = v.get(self.jc_sigma_threshold);
         if !(s0 >= 0.0 && s0 < 1.0) {
             return Err(format!(
@@ -784,6 +804,15 @@ impl Model for MultiPointFmu {
             .start(0.0)
             .unit("N.m")
             .description("moment on the end-effector frame, world axes (part of F_e in the pose task; with other tasks its effect on the end effector is cancelled in multi-point mode, eq. 13). Convention: the external moment the environment applies to the robot; ee.sensor.negate = true flips it to the moment the robot applies to the environment")
+            .add()?;
+        let joint_torque = vars
+            .real_vec("joint_torque", m)
+            .input()
+            .start(0.0)
+            .unit("N.m")
+            .element_descriptions(joint(
+                "measured link-side joint torque (a joint torque sensor: motor torque minus gear friction), read only with ee.sensing.source = 1",
+            ))
             .add()?;
         let traj = |k: usize, what: &str, note: &str| -> Vec<Element> {
             coords
@@ -1222,6 +1251,32 @@ impl Model for MultiPointFmu {
             .unit("N.m.s/rad")
             .description("joint damping D that replaces the faded sub-task near a rank loss of J_c: the sub-task sent is w τ_add − (1 − w) N D q̇ (≥ 0)")
             .add()?;
+        let ee_source = vars
+            .integer("ee.sensing.source")
+            .parameter()
+            .fixed()
+            .start(base.end_effector.sensor.source.index())
+            .min(0.0)
+            .max(1.0)
+            .description("where F_e comes from: 0 the inputs ee.force and ee.moment, 1 the joint torque sensors (input joint_torque, through an external-torque observer and J_e^T's damped least-squares inverse; ee.force and ee.moment are then ignored, the vp forces still read)")
+            .add()?;
+        let joint_torque_bandwidth = vars
+            .real("sensing.joint_torque_bandwidth")
+            .parameter()
+            .fixed()
+            .start(base.sensing.joint_torque_bandwidth)
+            .min(1e-3)
+            .max(MAX_OBSERVER_BANDWIDTH)
+            .unit("rad/s")
+            .description("bandwidth K_W of the external-torque observer of ee.sensing.source = 1")
+            .add()?;
+        let joint_torque_tare = vars
+            .boolean("sensing.joint_torque_tare")
+            .parameter()
+            .fixed()
+            .start(base.sensing.joint_torque_tare)
+            .description("with ee.sensing.source = 1 the first 10/K_W are taken as contact-free: the link-model error is tared then")
+            .add()?;
         let ee_negate = vars
             .boolean("ee.sensor.negate")
             .parameter()
@@ -1250,6 +1305,10 @@ impl Model for MultiPointFmu {
             ddq,
             ee_force,
             ee_moment,
+            joint_torque,
+            ee_source,
+            joint_torque_bandwidth,
+            joint_torque_tare,
             ee_negate,
             vp_negate,
             x_d,
@@ -1419,6 +1478,9 @@ impl Model for MultiPointFmu {
         let (f, mu) = (values.slice(self.ee_force), values.slice(self.ee_moment));
         let neg = values.get(self.ee_negate);
         inp.ee_wrench = [f[0], f[1], f[2], mu[0], mu[1], mu[2]].map(|x| external(neg, x));
+        inp.joint_torque
+            .as_mut_slice()
+            .copy_from_slice(values.slice(self.joint_torque));
         for (i, v) in self.x_d.iter().enumerate() {
             inp.x_d[i] = values.get(*v);
             inp.dx_d[i] = values.get(self.dx_d[i]);

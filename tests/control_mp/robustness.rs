@@ -478,3 +478,37 @@ fn non_finite_detection_covers_the_inputs_the_configuration_reads() {
         assert_eq!(step(&bad), Some(expected), "{input}");
     }
 }
+
+/// With the end-effector force from the joint torques (the plant's τ_J: the torque held, no
+/// friction), save_state at step 500 and a fresh controller loading it continue bit-identically:
+/// the external-torque observer and its tare travel with the state.
+#[test]
+fn joint_torque_source_continues_bit_identically_from_a_state() {
+    let mut cfg = config("MultiPointImpedance.toml");
+    cfg.end_effector.sensor.source = tandem::control::joint_torque::WrenchSource::JointTorque;
+    let q0 = cfg.initial_posture.clone().unwrap();
+    let mut sim = Sim::new(&cfg, &q0);
+    let loads = no_loads(1);
+    let mut step = |sim: &mut Sim| {
+        let held = sim.out.tau.clone();
+        sim.step(&loads, &mut |_, inp: &mut Inputs| {
+            inp.joint_torque.copy_from(&held);
+            inp.ee_wrench = [f64::NAN; 6];
+        })
+    };
+    for _ in 0..500 {
+        let r = step(&mut sim);
+        assert_eq!(r.fault, FaultCode::None);
+    }
+    let mut bytes = Vec::new();
+    sim.ctrl.save_state(&mut bytes);
+    let mut restored = controller(&cfg);
+    restored.load_state(&bytes).unwrap();
+    let mut out_r = Outputs::new(&restored);
+    for _ in 0..300 {
+        step(&mut sim);
+        restored.step(&sim.inp, &mut out_r);
+        let bits = |v: &DVector<f64>| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+        assert_eq!(bits(&sim.out.tau), bits(&out_r.tau));
+    }
+}

@@ -125,6 +125,21 @@ def test_external_force_follows_the_target_impedance(fmus):
     assert r["multi_point"]["joint3_y_dev_max_m"] < 1e-2 * r["conventional"]["joint3_y_dev_max_m"]
 
 
+def test_joint_torque_sensing_replaces_the_force_input(fmus):
+    """The end-effector force from the joint torques (ee.sensing.source = 1: ee.force NaN, MuJoCo's
+    link-side torques on joint_torque) gives the response of the measured force: the same push from
+    0.1 s, dX at 1.5 s within 0.1 % of the measured run's (measured 0.014 %, 0.049 %), and both
+    F/K of eq. 2 within 1 % (r, critically damped at 5 rad/s, has 0.75 % left)."""
+    r = mp.external_force_joint_torque()
+    mp.write_summary("external_force_joint_torque", r)
+    print(f"\n{r}")
+    for name in ("measured", "joint_torque"):
+        x = r[name]
+        assert x["faults"] == [0] and x["status_bits"] == 0, (name, x)
+        np.testing.assert_allclose(x["final_deviation"], x["steady_state_F_over_K"], rtol=1e-2)
+    assert max(r["gap_rel"]) < 1e-3, r["gap_rel"]
+
+
 def test_acceleration_sources(fmus):
     """q̈ of eq. 16 from the model (solves the algebraic loop), from MuJoCo's acceleration of the
     previous step (the ddq input), or by filtered differentiation of q̇: the model source realises

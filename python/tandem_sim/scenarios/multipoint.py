@@ -600,11 +600,12 @@ def external_force(force_world=(0.4, 0.2, 0.0), duration: float = 1.5) -> dict:
 
 def external_force_joint_torque(force_world=(0.4, 0.2, 0.0), duration: float = 1.5) -> dict:
     """`external_force` (multi-point mode) with the force estimated from the joint torques instead
-    of measured: dX at the end against F/K of eq. 2 and against the run with the force measured."""
+    of measured: dX at the end against F/K of eq. 2 and against the run with the force measured.
+    The force starts at 0.1 s, after the tare window (10/K_W = 50 ms) in which the arm is free."""
     f = np.asarray(force_world, float)
     out = {}
     for sensed, name in ((False, "measured"), (True, "joint_torque")):
-        load = Load(Point(site="tip"), "ee.force", lambda t: f)
+        load = Load(Point(site="tip"), "ee.force", lambda t: f if t >= 0.1 else np.zeros(3))
         rec = planar_run(1, duration=duration, trajectory=1, loads=[load], name=f"jt{int(sensed)}", joint_torque=sensed)
         pol = ee_polar(rec)
         f_task = polar_force(pol["p"], np.tile(f[:2], (len(pol["p"]), 1)), rec["centre"])

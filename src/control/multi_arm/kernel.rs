@@ -207,7 +207,7 @@ impl<const N: usize> Kernel<N> {
 
     /// h = (J Jᵀ + λ² I)⁻¹ J τ at the last `evaluate` (`control::joint_torque`), (6).
     fn wrench_from_joint_torque(&self, tau: &[f64]) -> Option<Vec6> {
-        wrench_from_joint_torque(&self.jac, self.nv(), tau).map(Vec6::from)
+        wrench_from_joint_torque(|r, i| self.jac[r][i], self.nv(), tau).map(Vec6::from)
     }
 
     /// out = Jᵀ h at the last `evaluate`, (n).

@@ -2,6 +2,9 @@
 //! J_c, and the torque limits taken from the sub-task before the end effector.
 //!
 //! τ = τ_task + s w τ_add, with τ_task = τ_effector + τ_comp + τ_cancel + d̂:
+//! - with the `joint_torque` source d̂ is the torque sent less τ_J (the friction the link-side
+//!   sensors do not see) and τ̂_ext's part no end-effector wrench explains is added
+//!   ([`crate::control::joint_torque`]);
 //! - d̂ comes from the shared [`DisturbanceObserver`] on the model's balance
 //!   M q̈ + n + Jᵀh = τ − d (n = C q̇ + g). The inputs are forces *on* the robot (F_e, F_v), so
 //!   Jᵀh = −(J_eᵀ F_e + Σ J_ptᵀ F_pt) = −τ_ext: the observer sees model error and friction, not the
@@ -18,6 +21,7 @@
 //! that a condition that flickers gives one entry and one exit line.
 
 use super::controller::{ControllerEvent, Outputs, RunState, Terms};
+use crate::control::joint_torque::JointTorqueWrench;
 use crate::control::observer::DisturbanceObserver;
 
 /// `Outputs::status` bit: Λ is damped near a singularity of J (`near_singular`).
@@ -68,15 +72,18 @@ impl Latch {
 #[derive(Clone, Debug, PartialEq)]
 pub struct ActuationState {
     pub observer: DisturbanceObserver,
+    /// τ̂_ext of the `joint_torque` source (unused with a measured force)
+    pub joint_torque: JointTorqueWrench,
     pub subtask: Latch,
     pub unmet: Latch,
     pub rank_loss: Latch,
 }
 
 impl ActuationState {
-    pub fn new(m: usize, bandwidth: f64) -> Self {
+    pub fn new(m: usize, bandwidth: f64, joint_torque: JointTorqueWrench) -> Self {
         Self {
             observer: DisturbanceObserver::new(m, bandwidth),
+            joint_torque,
             subtask: Latch::default(),
             unmet: Latch::default(),
             rank_loss: Latch::default(),
@@ -94,6 +101,9 @@ pub(crate) struct Limits<'a> {
     pub subtask: bool,
     /// joint damping D that replaces the faded sub-task, N.m.s/rad
     pub fade_damping: f64,
+    /// τ_J of the `joint_torque` source, N.m (m): d̂ is then the torque sent less τ_J (the
+    /// friction), and τ̂_ext's part no end-effector wrench explains is added
+    pub joint_torque: Option<&'a [f64]>,
 }
 
 /// w(σ_min / σ₀) of the module docs.
@@ -140,12 +150,19 @@ pub(crate) fn send(
     let m = dq.len();
     let a = &mut st.actuation;
     let mass = &t.mass_matrix;
-    a.observer.update(lim.period, q, dq, lim.torque, |x, y| {
-        for (i, yi) in y.iter_mut().enumerate() {
-            *yi = (0..m).map(|j| mass[(i, j)] * x[j]).sum();
-        }
-    });
+    match lim.joint_torque {
+        Some(tau_j) => a.observer.update(lim.period, q, dq, lim.torque, |_, y| {
+            y.copy_from_slice(tau_j)
+        }),
+        None => a.observer.update(lim.period, q, dq, lim.torque, |x, y| {
+            for (i, yi) in y.iter_mut().enumerate() {
+                *yi = (0..m).map(|j| mass[(i, j)] * x[j]).sum();
+            }
+        }),
+    }
     let d = a.observer.estimate.as_slice();
+    let residual = a.joint_torque.residual.as_slice();
+    let sensed = lim.joint_torque.is_some();
     let sigma_min = if lim.subtask && out.jc_rows > 0 {
         t.jc_singular_values[out.jc_rows.min(m) - 1]
     } else {
@@ -160,6 +177,9 @@ pub(crate) fn send(
     let sub = t.subtask_sent.as_mut_slice();
     for i in 0..m {
         tau[i] = t.tau_effector[i] + t.tau_comp[i] + t.tau_cancel[i] + d[i];
+        if sensed {
+            tau[i] += residual[i];
+        }
         // what the sub-task gives up becomes null-space damping −N D q̇ (the null space stays damped)
         let damp: f64 = (0..m).map(|j| t.projector[(i, j)] * dq[j]).sum();
         sub[i] = w * t.tau_add[i] - (1.0 - w) * lim.fade_damping * damp;
@@ -174,7 +194,11 @@ pub(crate) fn send(
         let c = v.clamp(-lim.torque[i], lim.torque[i]);
         sat |= c != v;
         tau[i] = c;
-        t.observed_balance[i] = c - t.tau_comp[i] + t.tau_external[i];
+        t.observed_balance[i] = if sensed {
+            c
+        } else {
+            c - t.tau_comp[i] + t.tau_external[i]
+        };
     }
     a.observer.record(q, dq, t.observed_balance.as_slice());
     out.saturated = sat;

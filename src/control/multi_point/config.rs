@@ -6,6 +6,7 @@ use serde::{Deserialize, Serialize};
 use std::path::{Component, Path, PathBuf};
 use thiserror::Error;
 
+use crate::control::joint_torque::WrenchSource;
 use crate::dynamics::ModelError;
 
 /// Why a configuration, a tunable or a saved state was refused.
@@ -88,6 +89,9 @@ pub struct MultiPointConfig {
     /// eq. 8's d̂: the joint-space disturbance observer added to the torque
     #[serde(default)]
     pub observer: ObserverConfig,
+    /// the end-effector force from joint torques (`end_effector.sensor.source = "joint_torque"`)
+    #[serde(default)]
+    pub sensing: SensingConfig,
     /// start posture for the plant the controller is meant for, rad (nv); informational
     #[serde(default)]
     pub initial_posture: Option<Vec<f64>>,
@@ -112,6 +116,39 @@ pub struct ForceInputConfig {
     /// the input is the force the robot applies to its environment (−F_ext)
     #[serde(default)]
     pub negate: bool,
+    /// where the force comes from: `wrist_ft` (the input) or `joint_torque` (the arm's joint
+    /// torque sensors, `control::joint_torque`; the end effector only)
+    #[serde(default)]
+    pub source: WrenchSource,
+}
+
+/// The external-torque observer of the `joint_torque` source (`control::joint_torque`).
+#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
+#[serde(deny_unknown_fields)]
+pub struct SensingConfig {
+    /// bandwidth K_W, rad/s (> 0)
+    #[serde(default = "default_joint_torque_bandwidth")]
+    pub joint_torque_bandwidth: f64,
+    /// the first 10/K_W are taken as contact-free: the link-model error then is tared
+    #[serde(default = "yes")]
+    pub joint_torque_tare: bool,
+}
+
+fn default_joint_torque_bandwidth() -> f64 {
+    200.0
+}
+
+fn yes() -> bool {
+    true
+}
+
+impl Default for SensingConfig {
+    fn default() -> Self {
+        Self {
+            joint_torque_bandwidth: default_joint_torque_bandwidth(),
+            joint_torque_tare: true,
+        }
+    }
 }
 
 /// A world direction: "x", "y", "z" or a vector (normalised on load).
@@ -629,6 +666,19 @@ impl MultiPointConfig {
         }
         non_negative_finite("observer.bandwidth", self.observer.bandwidth)?;
         non_negative_finite("numerics.jc_fade_damping", nm.jc_fade_damping)?;
+        positive_finite(
+            "sensing.joint_torque_bandwidth",
+            self.sensing.joint_torque_bandwidth,
+        )?;
+        for (k, vp) in self.virtual_points.iter().enumerate() {
+            if vp.sensor.source != WrenchSource::WristFt {
+                return Err(MultiPointError::param(
+                    format!("virtual_points[{k}].sensor.source"),
+                    "joint_torque",
+                    "must be wrist_ft: joint torques give one wrench, the end effector's",
+                ));
+            }
+        }
         if let Some(q) = &self.initial_posture {
             finite_all("initial_posture", q)?;
         }

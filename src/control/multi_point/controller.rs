@@ -20,8 +20,10 @@ use super::linalg::{
     symmetric_eigen, symmetric_eigenvalues,
 };
 use super::pipeline;
+use super::sensing::JointTorqueStage;
 use super::small::{SV_CAP, SmallInputs, SmallKernel, singular_values_warm_small};
 use super::task::{paper_circle, polar_map, rotation_exp, rotation_log, unwrap_near};
+use crate::control::joint_torque::{JointTorqueWrench, WrenchSource};
 use crate::dynamics::{Data, JointKind, Model, Vec3, gravity, load_urdf_file};
 use crate::linalg::{cholesky_in_place, cholesky_solve_columns_in_place};
 
@@ -156,6 +158,9 @@ pub struct Inputs {
     pub ee_wrench: [f64; 6],
     /// external force on each virtual point, world frame, N (n_points x 3)
     pub virtual_forces: Vec<[f64; 3]>,
+    /// measured link-side joint torques τ_J, N.m (m); read (in place of `ee_wrench`) when
+    /// end_effector.sensor.source = joint_torque
+    pub joint_torque: DVector<f64>,
     /// desired X_d, Ẋ_d, Ẍ_d in task coordinates (l): Cartesian rows, (φ, r) polar, or
     /// [p; rotation vector] with [ṗ; ω], [p̈; ω̇] for the pose task; read when
     /// trajectory.end_effector = input
@@ -179,6 +184,7 @@ impl Inputs {
             ddq: DVector::zeros(m),
             ee_wrench: [0.0; 6],
             virtual_forces: vec![[0.0; 3]; c.virtual_points().len()],
+            joint_torque: DVector::zeros(m),
             x_d: DVector::zeros(l),
             dx_d: DVector::zeros(l),
             ddx_d: DVector::zeros(l),
@@ -429,7 +435,7 @@ pub(crate) struct RunState {
     /// row count of J_c it belongs to
     pub jc_rotation: DMatrix<f64>,
     pub jc_rotation_rows: usize,
-    /// d̂ and the latched torque-allocation conditions
+    /// d̂, τ̂_ext and the latched torque-allocation conditions
     pub actuation: ActuationState,
 }
 
@@ -465,6 +471,8 @@ pub struct MultiPointController {
     /// every joint revolute, parent of joint i is joint i − 1 (the pipeline's point Jacobians)
     revolute_chain: bool,
     torque_limit: DVector<f64>,
+    /// F_e from the joint torques (end_effector.sensor.source = joint_torque)
+    joint_torque_stage: Option<Box<JointTorqueStage>>,
     q_lower: DVector<f64>,
     q_upper: DVector<f64>,
     v_limit: DVector<f64>,
@@ -705,7 +713,16 @@ impl MultiPointController {
             near_singular: false,
             jc_rotation: DMatrix::identity(big, big),
             jc_rotation_rows: 0,
-            actuation: ActuationState::new(m, config.observer.bandwidth),
+            actuation: ActuationState::new(
+                m,
+                config.observer.bandwidth,
+                JointTorqueWrench::new(
+                    m,
+                    config.sensing.joint_torque_bandwidth,
+                    config.sensing.joint_torque_tare,
+                    config.control_period,
+                ),
+            ),
         };
         let model_revolute_chain = model
             .joints
@@ -732,6 +749,7 @@ impl MultiPointController {
             active_rows: vec![false; n_rows],
             revolute_chain: model_revolute_chain,
             torque_limit,
+            joint_torque_stage: None,
             q_lower,
             q_upper,
             v_limit,
@@ -741,6 +759,10 @@ impl MultiPointController {
         };
         c.update_active_rows();
         c.rebuild_small_kernel();
+        if config.end_effector.sensor.source == WrenchSource::JointTorque {
+            let stage = JointTorqueStage::new(&c.model, Inputs::new(&c), &c.torque_limit);
+            c.joint_torque_stage = Some(Box::new(stage));
+        }
         Ok(c)
     }
 
@@ -889,7 +911,20 @@ impl MultiPointController {
         out.events.clear();
         let result = match self.check_inputs(inp) {
             Some(f) => Err(f),
-            None => self.control_law(inp, out),
+            None => match self.joint_torque_stage.take() {
+                Some(mut stage) => {
+                    let (period, jt) = (
+                        self.config.control_period,
+                        &mut self.st.actuation.joint_torque,
+                    );
+                    let r = stage
+                        .sense(&self.model, &self.ee, period, inp, jt)
+                        .and_then(|()| self.control_law(&stage.inputs, out));
+                    self.joint_torque_stage = Some(stage);
+                    r
+                }
+                None => self.control_law(inp, out),
+            },
         };
         match result {
             Ok(()) => {
@@ -906,6 +941,10 @@ impl MultiPointController {
                     sigma0: self.config.numerics.jc_sigma_threshold,
                     subtask: out.rank_class != RankClass::NoSubTask,
                     fade_damping: self.config.numerics.jc_fade_damping,
+                    joint_torque: self
+                        .joint_torque_stage
+                        .as_ref()
+                        .map(|_| inp.joint_torque.as_slice()),
                 };
                 actuation::send(
                     &mut self.terms,
@@ -939,6 +978,7 @@ impl MultiPointController {
             && inp.dq.len() == m
             && inp.ddq.len() == m
             && inp.virtual_forces.len() == self.points.len()
+            && inp.joint_torque.len() == m
             && inp.x_d.len() == l
             && inp.dx_d.len() == l
             && inp.ddx_d.len() == l
@@ -987,7 +1027,7 @@ impl MultiPointController {
     #[inline(never)]
     fn input_size_fault(&self, inp: &Inputs) -> FaultInfo {
         let (m, l, nr) = (self.model.nv, self.l, self.n_rows);
-        let sizes: [(&'static str, usize, usize); 10] = [
+        let sizes: [(&'static str, usize, usize); 11] = [
             ("q", inp.q.len(), m),
             ("dq", inp.dq.len(), m),
             ("ddq", inp.ddq.len(), m),
@@ -1002,6 +1042,7 @@ impl MultiPointController {
             ("xv_d", inp.xv_d.len(), nr),
             ("dxv_d", inp.dxv_d.len(), nr),
             ("ddxv_d", inp.ddxv_d.len(), nr),
+            ("joint_torque", inp.joint_torque.len(), m),
         ];
         let (input, got, _) = sizes
             .iter()
@@ -1038,7 +1079,10 @@ impl MultiPointController {
         }
         let r = nf("q", inp.q.as_slice())
             .or_else(|| nf("dq", inp.dq.as_slice()))
-            .or_else(|| nf("ee_wrench", &inp.ee_wrench));
+            .or_else(|| match self.joint_torque_stage {
+                Some(_) => nf("joint_torque", inp.joint_torque.as_slice()),
+                None => nf("ee_wrench", &inp.ee_wrench),
+            });
         if r.is_some() {
             return r;
         }
@@ -1090,7 +1134,11 @@ impl MultiPointController {
         let mut acc = (inp.time * 0.0).abs().to_bits();
         acc = fold(acc, inp.q.as_slice());
         acc = fold(acc, inp.dq.as_slice());
-        acc = fold(acc, &inp.ee_wrench);
+        acc = if self.joint_torque_stage.is_some() {
+            fold(acc, inp.joint_torque.as_slice())
+        } else {
+            fold(acc, &inp.ee_wrench)
+        };
         if c.mode == ControlMode::MultiPoint {
             for f in &inp.virtual_forces {
                 acc = fold(acc, f);
@@ -1172,6 +1220,7 @@ impl MultiPointController {
         out.near_singular = self.st.near_singular;
         // the safe torque carries no d̂; the estimate is kept for the resumption
         self.st.actuation.observer.interrupt();
+        self.st.actuation.joint_torque.interrupt();
         out.disturbance
             .copy_from(&self.st.actuation.observer.estimate);
         out.subtask_scale = 0.0;

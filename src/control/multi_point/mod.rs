@@ -113,6 +113,7 @@ pub mod controller;
 mod kernel;
 pub mod linalg;
 mod pipeline;
+mod sensing;
 mod small;
 mod state;
 pub mod task;

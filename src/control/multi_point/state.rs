@@ -6,10 +6,10 @@ use nalgebra::{DMatrix, DVector};
 use super::config::MultiPointError;
 use super::controller::{FaultCode, Impedance, MultiPointController, RankClass, RunState};
 
-const MAGIC: &[u8; 8] = b"TNDMMPI3";
+const MAGIC: &[u8; 8] = b"TNDMMPI4";
 
 /// Input names a saved fault may refer to (kept as `&'static str` in the running state).
-const FAULT_INPUTS: [&str; 14] = [
+const FAULT_INPUTS: [&str; 15] = [
     "",
     "time",
     "q",
@@ -24,6 +24,7 @@ const FAULT_INPUTS: [&str; 14] = [
     "dxv_d",
     "ddxv_d",
     "mass matrix",
+    "joint_torque",
 ];
 const FAULT_STAGES: [&str; 1] = ["torque"];
 
@@ -136,7 +137,9 @@ impl MultiPointController {
                 | (st.actuation.observer.primed as u64) << 5
                 | (st.actuation.subtask.on as u64) << 6
                 | (st.actuation.unmet.on as u64) << 7
-                | (st.actuation.rank_loss.on as u64) << 8,
+                | (st.actuation.rank_loss.on as u64) << 8
+                | (st.actuation.joint_torque.observer.primed as u64) << 9
+                | (st.actuation.joint_torque.seeded as u64) << 10,
         );
         w.u64(st.steps);
         w.vec(&st.ee_hold);
@@ -161,6 +164,20 @@ impl MultiPointController {
         for l in [&a.subtask, &a.unmet, &a.rank_loss] {
             w.u64(l.clear as u64);
         }
+        let j = &a.joint_torque;
+        for v in [
+            &j.observer.estimate,
+            &j.observer.position_prev,
+            &j.observer.velocity_prev,
+            &j.observer.balance_prev,
+            &j.tare,
+            &j.external,
+            &j.residual,
+            &j.expected,
+        ] {
+            w.vec(v);
+        }
+        w.u64(j.periods);
         for imp in std::iter::once(&self.ee_imp).chain(self.vp_imp.iter()) {
             w.mat(&imp.inertia);
             w.mat(&imp.damping);
@@ -199,7 +216,7 @@ impl MultiPointController {
         }
         let mut st: RunState = self.st.clone();
         let flags = r.u64()?;
-        if flags >> 9 != 0 {
+        if flags >> 11 != 0 {
             return Err(MultiPointError::State(format!("flags {flags:#x} unknown")));
         }
         st.initialized = flags & 1 != 0;
@@ -211,6 +228,8 @@ impl MultiPointController {
         st.actuation.subtask.on = flags & 64 != 0;
         st.actuation.unmet.on = flags & 128 != 0;
         st.actuation.rank_loss.on = flags & 256 != 0;
+        st.actuation.joint_torque.observer.primed = flags & 512 != 0;
+        st.actuation.joint_torque.seeded = flags & 1024 != 0;
         st.steps = r.u64()?;
         r.vec(&mut st.ee_hold)?;
         r.vec(&mut st.xv_hold)?;
@@ -236,6 +255,20 @@ impl MultiPointController {
             l.clear = u32::try_from(r.u64()?)
                 .map_err(|_| MultiPointError::State("latch count too large".into()))?;
         }
+        let j = &mut a.joint_torque;
+        for v in [
+            &mut j.observer.estimate,
+            &mut j.observer.position_prev,
+            &mut j.observer.velocity_prev,
+            &mut j.observer.balance_prev,
+            &mut j.tare,
+            &mut j.external,
+            &mut j.residual,
+            &mut j.expected,
+        ] {
+            r.vec(v)?;
+        }
+        j.periods = r.u64()?;
         let mut ee = self.ee_imp.clone();
         r.mat(&mut ee.inertia)?;
         r.mat(&mut ee.damping)?;
@@ -268,6 +301,19 @@ impl MultiPointController {
             &a.velocity_prev,
             &a.balance_prev,
         ])
+        .chain({
+            let j = &st.actuation.joint_torque;
+            [
+                &j.observer.estimate,
+                &j.observer.position_prev,
+                &j.observer.velocity_prev,
+                &j.observer.balance_prev,
+            ]
+        })
+        .chain({
+            let j = &st.actuation.joint_torque;
+            [&j.tare, &j.external, &j.residual, &j.expected]
+        })
         .all(|v| v.iter().all(|x| x.is_finite()))
             && st.phi_prev.is_finite()
             && st.jc_rotation.iter().all(|x| x.is_finite());
