@@ -6,6 +6,7 @@
 //!   (Tsuji, Jazidie, Kaneko & Nagamachi);
 //! - [`observer`]: the joint-space disturbance observer (d̂ of eq. 8) both controllers use.
 
+pub mod envelope;
 pub mod multi_arm;
 pub mod multi_point;
 pub mod observer;

@@ -3,8 +3,9 @@
 //!
 //! At each control tick t_k = t0 + k·Ts, with the inputs held since the last communication point:
 //!   τ = clamp(g(q) + Kp (q_d − q) + Kd (q̇_d − q̇), −τ_max, τ_max)
-//! If an input is not finite, or a measured joint angle is more than [`POSITION_MARGIN`] outside
-//! its URDF limits (a sensor or wiring fault), the last torque is held, `input_fault` is set, and
+//! If an input is not finite, a measured or desired joint angle is more than [`POSITION_MARGIN`]
+//! outside its URDF limits (a sensor or wiring fault, a target beyond any meaning), or a measured
+//! or desired rate above [`VELOCITY_FACTOR`] × the velocity limit, the last torque is held, `input_fault` is set, and
 //! the step returns fmi2Warning once (when the fault appears); valid inputs clear the fault at the
 //! next control tick (logged once).
 
@@ -14,8 +15,8 @@ use serde::Deserialize;
 use crate::dynamics::{Data, JointKind, Model as Robot, gravity, parse_urdf};
 use crate::fmi2::variables::Initial;
 use crate::fmi2::{
-    BuildContext, Changes, DefaultExperiment, Experiment, Logger, Model, ModelInfo, SampledClock, StateReader, StateWriter,
-    StepOutcome, Values, Var, VarVec, VariableBuilder,
+    BuildContext, Changes, DefaultExperiment, Experiment, Logger, Model, ModelInfo, SampledClock,
+    StateReader, StateWriter, StepOutcome, Values, Var, VarVec, VariableBuilder,
 };
 
 #[derive(Deserialize)]
@@ -58,6 +59,45 @@ struct ExperimentConfig {
 
 /// A measured joint angle further than this outside its URDF limits is absurd, rad.
 pub const POSITION_MARGIN: f64 = 0.5;
+/// A measured or desired rate above this multiple of the URDF velocity limit is absurd.
+pub const VELOCITY_FACTOR: f64 = 5.0;
+
+/// The first input beyond its physical bound: (name, 0-based joint, value, bound text).
+fn first_absurd(
+    robot: &Robot,
+    inputs: [(&'static str, &[f64]); 4],
+) -> Option<(&'static str, usize, f64, String)> {
+    let [q, dq, q_d, dq_d] = inputs;
+    for (name, v) in [q, q_d] {
+        for (i, (&x, j)) in v.iter().zip(&robot.joints).enumerate() {
+            let l = &j.limits;
+            if x < l.lower - POSITION_MARGIN || x > l.upper + POSITION_MARGIN {
+                let b = format!(
+                    "more than {POSITION_MARGIN} rad outside the limits [{}, {}] of joint '{}'",
+                    l.lower, l.upper, j.name
+                );
+                return Some((name, i, x, b));
+            }
+        }
+    }
+    for (name, v) in [dq, dq_d] {
+        for (i, (&x, j)) in v.iter().zip(&robot.joints).enumerate() {
+            let vmax = VELOCITY_FACTOR * crate::control::envelope::joint_speed(j.limits.velocity);
+            if x.abs() > vmax {
+                return Some((
+                    name,
+                    i,
+                    x,
+                    format!(
+                        "beyond {VELOCITY_FACTOR} x the velocity limit of joint '{}' ({vmax} rad/s)",
+                        j.name
+                    ),
+                ));
+            }
+        }
+    }
+    None
+}
 
 /// The GravityPD model: handles into the value store plus the preallocated workspace.
 pub struct GravityPd {
@@ -102,8 +142,15 @@ fn per_joint(name: &str, v: &[f64], n: usize) -> Result<(), String> {
             v.len()
         ));
     }
-    if let Some((i, x)) = v.iter().enumerate().find(|(_, x)| !(x.is_finite() && **x >= 0.0)) {
-        return Err(format!("config '{name}[{}]' = {x} must be finite and >= 0", i + 1));
+    if let Some((i, x)) = v
+        .iter()
+        .enumerate()
+        .find(|(_, x)| !(x.is_finite() && **x >= 0.0))
+    {
+        return Err(format!(
+            "config '{name}[{}]' = {x} must be finite and >= 0",
+            i + 1
+        ));
     }
     Ok(())
 }
@@ -113,8 +160,16 @@ impl GravityPd {
     /// infinite gain would turn a zero error into a NaN torque).
     fn check_finite(&self, values: &Values, params: &[(&str, VarVec<f64>)]) -> Result<(), String> {
         for (name, v) in params {
-            if let Some((i, x)) = values.slice(*v).iter().enumerate().find(|(_, x)| !x.is_finite()) {
-                return Err(format!("parameter '{name}[{}]' = {x} must be finite", i + 1));
+            if let Some((i, x)) = values
+                .slice(*v)
+                .iter()
+                .enumerate()
+                .find(|(_, x)| !x.is_finite())
+            {
+                return Err(format!(
+                    "parameter '{name}[{}]' = {x} must be finite",
+                    i + 1
+                ));
             }
         }
         Ok(())
@@ -135,7 +190,10 @@ impl Model for GravityPd {
         }
         let c = &cfg.control;
         if !(c.period.is_finite() && c.period > 0.0) {
-            return Err(format!("config 'control.period' = {} s must be positive", c.period));
+            return Err(format!(
+                "config 'control.period' = {} s must be positive",
+                c.period
+            ));
         }
         per_joint("control.kp", &c.kp, n)?;
         per_joint("control.kd", &c.kd, n)?;
@@ -231,7 +289,9 @@ impl Model for GravityPd {
             .output()
             .initial(Initial::Exact)
             .start(false)
-            .description("an input is not finite or a joint angle is absurd; the last torque is held")
+            .description(
+                "an input is not finite or a joint angle is absurd; the last torque is held",
+            )
             .add()?;
         let kp = vars
             .real_vec("Kp", n)
@@ -333,10 +393,16 @@ impl Model for GravityPd {
         experiment: &Experiment,
         log: &Logger,
     ) -> Result<(), String> {
-        self.check_finite(values, &[("Kp", self.kp), ("Kd", self.kd), ("tau_max", self.tau_max)])?;
+        self.check_finite(
+            values,
+            &[("Kp", self.kp), ("Kd", self.kd), ("tau_max", self.tau_max)],
+        )?;
         let g = values.slice(self.gravity_param);
         if let Some((i, x)) = g.iter().enumerate().find(|(_, x)| !x.is_finite()) {
-            return Err(format!("parameter 'gravity[{}]' = {x} must be finite", i + 1));
+            return Err(format!(
+                "parameter 'gravity[{}]' = {x} must be finite",
+                i + 1
+            ));
         }
         self.robot.gravity = crate::dynamics::Vec3::new(g[0], g[1], g[2]);
         self.clock = SampledClock::new(experiment.start_time, values.get(self.ts))
@@ -356,10 +422,18 @@ impl Model for GravityPd {
     }
 
     fn do_step(&mut self, values: &mut Values, t: f64, h: f64, log: &Logger) -> StepOutcome {
-        self.q_now.as_mut_slice().copy_from_slice(values.slice(self.q));
-        self.dq_now.as_mut_slice().copy_from_slice(values.slice(self.dq));
-        self.q_ref.as_mut_slice().copy_from_slice(values.slice(self.q_d));
-        self.dq_ref.as_mut_slice().copy_from_slice(values.slice(self.dq_d));
+        self.q_now
+            .as_mut_slice()
+            .copy_from_slice(values.slice(self.q));
+        self.dq_now
+            .as_mut_slice()
+            .copy_from_slice(values.slice(self.dq));
+        self.q_ref
+            .as_mut_slice()
+            .copy_from_slice(values.slice(self.q_d));
+        self.dq_ref
+            .as_mut_slice()
+            .copy_from_slice(values.slice(self.dq_d));
         let finite = [&self.q_now, &self.dq_now, &self.q_ref, &self.dq_ref]
             .iter()
             .all(|v| v.iter().all(|x| x.is_finite()));
@@ -371,22 +445,25 @@ impl Model for GravityPd {
         if ticks.is_empty() {
             return outcome;
         }
-        let absurd = (0..self.robot.nv).find(|&i| {
-            let l = &self.robot.joints[i].limits;
-            self.q_now[i] < l.lower - POSITION_MARGIN || self.q_now[i] > l.upper + POSITION_MARGIN
-        });
+        let absurd = if finite {
+            let inputs = [
+                ("q", self.q_now.as_slice()),
+                ("dq", self.dq_now.as_slice()),
+                ("q_d", self.q_ref.as_slice()),
+                ("dq_d", self.dq_ref.as_slice()),
+            ];
+            first_absurd(&self.robot, inputs)
+        } else {
+            None
+        };
         if !finite || absurd.is_some() {
             if !self.fault {
                 self.fault = true;
-                outcome = StepOutcome::Warning(match absurd.filter(|_| finite) {
+                outcome = StepOutcome::Warning(match absurd {
                     None => "a joint-state input is not finite; holding the last torque".into(),
-                    Some(i) => format!(
-                        "q[{}] = {} rad is more than {POSITION_MARGIN} rad outside the limits [{}, {}] of joint '{}'; holding the last torque",
-                        i + 1,
-                        self.q_now[i],
-                        self.robot.joints[i].limits.lower,
-                        self.robot.joints[i].limits.upper,
-                        self.robot.joints[i].name
+                    Some((name, i, x, bound)) => format!(
+                        "{name}[{}] = {x} is {bound}; holding the last torque",
+                        i + 1
                     ),
                 });
             }
@@ -401,7 +478,11 @@ impl Model for GravityPd {
         // gives the same torque; the last tick's torque is the output.
         for _ in ticks {
             gravity(&self.robot, &mut self.data, self.q_now.as_slice());
-            let (kp, kd, lim) = (values.slice(self.kp), values.slice(self.kd), values.slice(self.tau_max));
+            let (kp, kd, lim) = (
+                values.slice(self.kp),
+                values.slice(self.kd),
+                values.slice(self.tau_max),
+            );
             let mut saturated = 0;
             for i in 0..self.robot.nv {
                 let raw = self.data.gravity_torque[i]
@@ -413,17 +494,25 @@ impl Model for GravityPd {
             }
             values.set(self.saturated, saturated);
         }
-        values.slice_mut(self.tau).copy_from_slice(self.tau_now.as_slice());
+        values
+            .slice_mut(self.tau)
+            .copy_from_slice(self.tau_now.as_slice());
         values
             .slice_mut(self.tau_g)
             .copy_from_slice(self.data.gravity_torque.as_slice());
-        let err2: f64 = self
-            .q_ref
-            .iter()
-            .zip(self.q_now.iter())
-            .map(|(d, q)| (d - q) * (d - q))
-            .sum();
-        values.set(self.error_norm, err2.sqrt());
+        // scaled, so that no |q_d − q| the checks let through overflows the square
+        let diff = || self.q_ref.iter().zip(self.q_now.iter()).map(|(d, q)| d - q);
+        let scale = diff().fold(0.0f64, |m, x| m.max(x.abs()));
+        let e = if scale > 0.0 {
+            scale
+                * diff()
+                    .map(|x| (x / scale) * (x / scale))
+                    .sum::<f64>()
+                    .sqrt()
+        } else {
+            0.0
+        };
+        values.set(self.error_norm, e);
         values.set(self.input_fault, false);
         outcome
     }
@@ -438,7 +527,15 @@ impl Model for GravityPd {
         self.clock.load(input)?;
         self.fault = input.bool()?;
         input.finite_f64s_into(self.tau_now.as_mut_slice(), "torque")?;
-        self.check_finite(values, &[("Kp", self.kp), ("Kd", self.kd), ("tau_max", self.tau_max), ("gravity", self.gravity_param)])?;
+        self.check_finite(
+            values,
+            &[
+                ("Kp", self.kp),
+                ("Kd", self.kd),
+                ("tau_max", self.tau_max),
+                ("gravity", self.gravity_param),
+            ],
+        )?;
         let g = values.slice(self.gravity_param);
         self.robot.gravity = crate::dynamics::Vec3::new(g[0], g[1], g[2]);
         Ok(())

@@ -31,21 +31,22 @@
 
 use crate::control::multi_arm::config::{MAX_OBSERVER_BANDWIDTH, StartSpec, WaypointConfig};
 use crate::control::multi_arm::orientation::stiffness_from_principal;
-use crate::control::multi_arm::{OperatingPoint, operating_point};
 use crate::control::multi_arm::{
-    Inputs, InternalCompensation, Matrix3Spec, Mode, MultiArmConfig, MultiArmController, MultiArmParams, Outputs,
-    Quaternion, StepStatus,
+    Inputs, InternalCompensation, Matrix3Spec, Mode, MultiArmConfig, MultiArmController,
+    MultiArmParams, Outputs, Quaternion, StepStatus,
 };
+use crate::control::multi_arm::{OperatingPoint, operating_point};
 use crate::dynamics::spatial::{Mat3, Vec3, Vec6};
 use crate::dynamics::{Model as Robot, parse_urdf};
 use crate::fmi2::variables::Initial;
 use crate::fmi2::{
-    BuildContext, Changes, DefaultExperiment, Experiment, Logger, Model, ModelInfo, SampledClock, StateReader,
-    StateWriter, StepOutcome, Values, Var, VarVec, VariableBuilder,
+    BuildContext, Changes, DefaultExperiment, Experiment, Logger, Model, ModelInfo, SampledClock,
+    StateReader, StateWriter, StepOutcome, Values, Var, VarVec, VariableBuilder,
 };
 use nalgebra::SymmetricEigen;
 
-const TUNABLE: &str = "tunable: a value the controller rejects leaves every parameter as it was (fmi2Error)";
+const TUNABLE: &str =
+    "tunable: a value the controller rejects leaves every parameter as it was (fmi2Error)";
 
 /// Handles of one principal-axes stiffness (eq. 17).
 #[derive(Clone, Copy)]
@@ -238,7 +239,10 @@ fn principal_of(spec: &Matrix3Spec, k: &Mat3) -> ([f64; 3], [f64; 9]) {
             a[3 * i + c] = eig.eigenvectors[(c, i)];
         }
     }
-    ([eig.eigenvalues[0], eig.eigenvalues[1], eig.eigenvalues[2]], a)
+    (
+        [eig.eigenvalues[0], eig.eigenvalues[1], eig.eigenvalues[2]],
+        a,
+    )
 }
 
 /// Rewrites the controller's TOML parameter paths into the FMU's variable names:
@@ -262,7 +266,10 @@ pub fn fmi_names(message: &str) -> String {
         };
         let after = &rest[prefix.len()..];
         let digits = after.bytes().take_while(u8::is_ascii_digit).count();
-        match (after[..digits].parse::<usize>(), after[digits..].starts_with(']')) {
+        match (
+            after[..digits].parse::<usize>(),
+            after[digits..].starts_with(']'),
+        ) {
             (Ok(k), true) => {
                 out.push_str(&format!("{name}{}{suffix}", k + 1));
                 rest = &after[digits + 1..];
@@ -320,7 +327,10 @@ impl MultiArmImpedanceFmu {
             } else {
                 Some(v.slice(av.posture).to_vec())
             };
-            let (bf, bm) = (v.slice(av.sensor_bias_force), v.slice(av.sensor_bias_torque));
+            let (bf, bm) = (
+                v.slice(av.sensor_bias_force),
+                v.slice(av.sensor_bias_torque),
+            );
             a.sensor.bias = [bf[0], bf[1], bf[2], bm[0], bm[1], bm[2]];
             a.sensor.cutoff_hz = Some(v.get(av.sensor_cutoff));
             a.sensor.negate = v.get(av.sensor_negate);
@@ -364,13 +374,15 @@ impl MultiArmImpedanceFmu {
         c.limits.parameter_time_constant = v.get(g.parameter_time_constant);
         c.observer.bandwidth = v.get(g.observer_bandwidth);
         let il = &mut c.impedance_limits;
-        [il.position, il.velocity, il.angle, il.angular_velocity] = g.impedance_limits.map(|x| v.get(x));
+        [il.position, il.velocity, il.angle, il.angular_velocity] =
+            g.impedance_limits.map(|x| v.get(x));
         c.sensing.wrench_compensation = v.get(g.wrench_compensation);
         let ic = v.get(g.internal_compensation);
         c.sensing.internal_compensation = InternalCompensation::from_index(u8::try_from(ic).unwrap_or(u8::MAX))
             .ok_or_else(|| format!("parameter `sensing.internal_compensation` = {ic} is invalid: must be 0 (always), 1 (never) or 2 (with the internal impedance)"))?;
         let count = |name: &str, x: i32| {
-            u32::try_from(x).map_err(|_| format!("parameter `{name}` = {x} is invalid: must be >= 0"))
+            u32::try_from(x)
+                .map_err(|_| format!("parameter `{name}` = {x} is invalid: must be >= 0"))
         };
         let f = &mut c.fault;
         f.hold_periods = count("fault.hold_periods", v.get(g.fault_hold))?;
@@ -409,7 +421,8 @@ impl MultiArmImpedanceFmu {
     /// A controller built from the parameter values (validates all of them).
     fn rebuild(&self, v: &Values) -> Result<MultiArmController, String> {
         let cfg = self.configured(v)?;
-        MultiArmController::from_models(&cfg, self.robots.clone()).map_err(|e| fmi_names(&e.to_string()))
+        MultiArmController::from_models(&cfg, self.robots.clone())
+            .map_err(|e| fmi_names(&e.to_string()))
     }
 
     /// The controller's tunables in force with the tunable parameter values written into them.
@@ -452,7 +465,8 @@ impl MultiArmImpedanceFmu {
         p.parameter_time_constant = v.get(g.parameter_time_constant);
         p.observer_bandwidth = v.get(g.observer_bandwidth);
         let il = &mut p.impedance_limits;
-        [il.position, il.velocity, il.angle, il.angular_velocity] = g.impedance_limits.map(|x| v.get(x));
+        [il.position, il.velocity, il.angle, il.angular_velocity] =
+            g.impedance_limits.map(|x| v.get(x));
         p.wrench_compensation = v.get(g.wrench_compensation);
         for (a, av) in p.arms.iter_mut().zip(&self.arms) {
             a.torque_limits.copy_from_slice(v.slice(av.torque_limits));
@@ -496,9 +510,11 @@ impl MultiArmImpedanceFmu {
 
     /// Writes the controller's outputs of the last tick into the value store.
     fn write_outputs(&self, v: &mut Values) {
-        let put3 = |v: &mut Values, x: VarVec<f64>, y: &Vec3| v.slice_mut(x).copy_from_slice(y.as_slice());
+        let put3 =
+            |v: &mut Values, x: VarVec<f64>, y: &Vec3| v.slice_mut(x).copy_from_slice(y.as_slice());
         let putq = |v: &mut Values, x: VarVec<f64>, q: &Quaternion| {
-            v.slice_mut(x).copy_from_slice(&[q.eta, q.eps.x, q.eps.y, q.eps.z])
+            v.slice_mut(x)
+                .copy_from_slice(&[q.eta, q.eps.x, q.eps.y, q.eps.z])
         };
         let o = &self.outputs;
         for (a, av) in o.arms.iter().zip(&self.arms) {
@@ -507,8 +523,10 @@ impl MultiArmImpedanceFmu {
             putq(v, av.quaternion, &a.measured.quat);
             put3(v, av.ref_position, &a.reference.pos);
             putq(v, av.ref_quaternion, &a.reference.quat);
-            v.slice_mut(av.wrench_force).copy_from_slice(&a.wrench.as_slice()[..3]);
-            v.slice_mut(av.wrench_torque).copy_from_slice(&a.wrench.as_slice()[3..]);
+            v.slice_mut(av.wrench_force)
+                .copy_from_slice(&a.wrench.as_slice()[..3]);
+            v.slice_mut(av.wrench_torque)
+                .copy_from_slice(&a.wrench.as_slice()[3..]);
             v.slice_mut(av.internal_force)
                 .copy_from_slice(&a.internal_wrench.as_slice()[..3]);
             v.slice_mut(av.internal_torque)
@@ -547,10 +565,21 @@ impl MultiArmImpedanceFmu {
 }
 
 /// The home postures `arms[k].q0` and the operating point there, if every arm has one.
-fn nominal_operating_point(config: &MultiArmConfig, robots: &[Robot]) -> Result<Option<(Vec<Vec<f64>>, OperatingPoint)>, String> {
-    let Some(q0) = config.arms.iter().map(|a| a.q0.clone()).collect::<Option<Vec<_>>>() else {
+fn nominal_operating_point(
+    config: &MultiArmConfig,
+    robots: &[Robot],
+) -> Result<Option<(Vec<Vec<f64>>, OperatingPoint)>, String> {
+    let Some(q0) = config
+        .arms
+        .iter()
+        .map(|a| a.q0.clone())
+        .collect::<Option<Vec<_>>>()
+    else {
         if let Some(k) = config.arms.iter().position(|a| a.q0.is_some()) {
-            return Err(format!("config.toml: arm{} has q0 but not every arm does (give every arm a home posture, or none)", k + 1));
+            return Err(format!(
+                "config.toml: arm{} has q0 but not every arm does (give every arm a home posture, or none)",
+                k + 1
+            ));
         }
         return Ok(None);
     };
@@ -582,7 +611,8 @@ impl Model for MultiArmImpedanceFmu {
             let text = ctx.read_text(&a.urdf)?;
             robots.push(parse_urdf(&text).map_err(|e| format!("{}: {e}", a.urdf))?);
         }
-        let ctrl = MultiArmController::from_models(&config, robots.clone()).map_err(|e| fmi_names(&e.to_string()))?;
+        let ctrl = MultiArmController::from_models(&config, robots.clone())
+            .map_err(|e| fmi_names(&e.to_string()))?;
         let p = ctrl.params().clone();
         let n_arms = ctrl.num_arms();
         // start values: the operating point at the home postures, else every joint at 0 and no load
@@ -647,7 +677,9 @@ impl Model for MultiArmImpedanceFmu {
                 .input()
                 .starts(&q0)
                 .unit("rad")
-                .element_descriptions(per_joint("measured angle (starts at the home posture arms[k].q0)"))
+                .element_descriptions(per_joint(
+                    "measured angle (starts at the home posture arms[k].q0)",
+                ))
                 .add()?;
             let dq = vars
                 .real_vec(&name("dq"), n)
@@ -704,7 +736,12 @@ impl Model for MultiArmImpedanceFmu {
                 "N.m",
                 "h_k: moment about the end-effector point, world",
             )?;
-            let internal_force = out3(vars, "internal.force", "N", "f_Ik: internal part of h_k (eq. 6), world")?;
+            let internal_force = out3(
+                vars,
+                "internal.force",
+                "N",
+                "f_Ik: internal part of h_k (eq. 6), world",
+            )?;
             let internal_torque = out3(
                 vars,
                 "internal.torque",
@@ -747,7 +784,11 @@ impl Model for MultiArmImpedanceFmu {
                 "near_singular",
                 "sigma_min below singularity.sigma_threshold: damped least squares active",
             )?;
-            let saturated = outb(vars, "saturated", "a torque limit clipped the command at the last tick")?;
+            let saturated = outb(
+                vars,
+                "saturated",
+                "a torque limit clipped the command at the last tick",
+            )?;
             let rate_limited = outb(
                 vars,
                 "rate_limited",
@@ -760,16 +801,23 @@ impl Model for MultiArmImpedanceFmu {
             )?;
 
             // ------------------------------------------------------------ per-arm parameters
-            let fixed3 = |vars: &mut VariableBuilder, s: &str, x: &[f64; 3], unit: &str, d: &str| {
-                vars.real_vec(&name(s), 3)
-                    .parameter()
-                    .fixed()
-                    .starts(x)
-                    .unit(unit)
-                    .description(d)
-                    .add()
-            };
-            let base_xyz = fixed3(vars, "base_xyz", &a.base_xyz, "m", "base position in the world")?;
+            let fixed3 =
+                |vars: &mut VariableBuilder, s: &str, x: &[f64; 3], unit: &str, d: &str| {
+                    vars.real_vec(&name(s), 3)
+                        .parameter()
+                        .fixed()
+                        .starts(x)
+                        .unit(unit)
+                        .description(d)
+                        .add()
+                };
+            let base_xyz = fixed3(
+                vars,
+                "base_xyz",
+                &a.base_xyz,
+                "m",
+                "base position in the world",
+            )?;
             let base_rpy = fixed3(
                 vars,
                 "base_rpy",
@@ -791,7 +839,10 @@ impl Model for MultiArmImpedanceFmu {
                 "m",
                 "virtual stick: from the end-effector point to the object origin, object frame (eqs. 4, 7)",
             )?;
-            let share = config.load_shares.as_ref().map_or(1.0 / n_arms as f64, |s| s[k]);
+            let share = config
+                .load_shares
+                .as_ref()
+                .map_or(1.0 / n_arms as f64, |s| s[k]);
             let load_share = vars.real(&name("load_share")).parameter().fixed().start(share).min(0.0).unit("1")
                 .description("share lambda_k of the object wrench this arm carries in W-dagger (eq. 5; shares are normalised, > 0)").add()?;
             let posture_from_initial = vars
@@ -809,7 +860,9 @@ impl Model for MultiArmImpedanceFmu {
                 .fixed()
                 .starts(p.arms[k].posture.as_slice())
                 .unit("rad")
-                .element_descriptions(per_joint("null-space rest angle (used unless posture_from_initial)"))
+                .element_descriptions(per_joint(
+                    "null-space rest angle (used unless posture_from_initial)",
+                ))
                 .add()?;
             let sensor_negate = vars
                 .boolean(&name("sensor.negate"))
@@ -834,7 +887,9 @@ impl Model for MultiArmImpedanceFmu {
                 .tunable()
                 .starts(p.arms[k].null_stiffness.as_slice())
                 .unit("N.m/rad")
-                .element_descriptions(per_joint(&format!("null-space posture stiffness (>= 0) - {TUNABLE}")))
+                .element_descriptions(per_joint(&format!(
+                    "null-space posture stiffness (>= 0) - {TUNABLE}"
+                )))
                 .add()?;
             let null_damping = vars
                 .real_vec(&name("null_damping"), n)
@@ -842,7 +897,9 @@ impl Model for MultiArmImpedanceFmu {
                 .tunable()
                 .starts(p.arms[k].null_damping.as_slice())
                 .unit("N.m.s/rad")
-                .element_descriptions(per_joint(&format!("null-space joint damping (>= 0) - {TUNABLE}")))
+                .element_descriptions(per_joint(&format!(
+                    "null-space joint damping (>= 0) - {TUNABLE}"
+                )))
                 .add()?;
             let bias = p.arms[k].sensor.bias;
             let sensor_bias_force = vars
@@ -919,7 +976,12 @@ impl Model for MultiArmImpedanceFmu {
 
         // ------------------------------------------------------------ desired trajectory inputs
         let in3 = |vars: &mut VariableBuilder, s: &str, unit: &str, d: &str| {
-            vars.real_vec(s, 3).input().start(0.0).unit(unit).description(d).add()
+            vars.real_vec(s, 3)
+                .input()
+                .start(0.0)
+                .unit(unit)
+                .description(d)
+                .add()
         };
         let (home_position, home_quaternion) = match &home {
             Some((_, op)) => {
@@ -932,8 +994,18 @@ impl Model for MultiArmImpedanceFmu {
             .description("desired object position p_ed, world (used unless trajectory.use_builtin); starts at the object's home position").add()?;
         let d_quaternion = vars.real_vec("desired.quaternion", 4).input().starts(&home_quaternion).unit("1")
             .description("desired object orientation Q_ed (w, x, y, z), world; normalised by the controller, either sign (norm must be in [0.5, 2]); starts at the object's home orientation").add()?;
-        let d_velocity = in3(vars, "desired.velocity", "m/s", "desired object linear velocity, world")?;
-        let d_omega = in3(vars, "desired.omega", "rad/s", "desired object angular velocity, world")?;
+        let d_velocity = in3(
+            vars,
+            "desired.velocity",
+            "m/s",
+            "desired object linear velocity, world",
+        )?;
+        let d_omega = in3(
+            vars,
+            "desired.omega",
+            "rad/s",
+            "desired object angular velocity, world",
+        )?;
         let d_acceleration = in3(
             vars,
             "desired.acceleration",
@@ -1029,7 +1101,12 @@ impl Model for MultiArmImpedanceFmu {
             "m",
             "p_ed - p_e (desired minus measured), world",
         )?;
-        let o_orientation_error = out3(vars, "object.orientation_error", "1", "R_e eps_{ed,e}, world")?;
+        let o_orientation_error = out3(
+            vars,
+            "object.orientation_error",
+            "1",
+            "R_e eps_{ed,e}, world",
+        )?;
         let o_angle_error = vars
             .real("object.angle_error")
             .output()
@@ -1039,7 +1116,7 @@ impl Model for MultiArmImpedanceFmu {
             .description("rotation angle between the desired and the measured object frames")
             .add()?;
         let status = vars.integer("status").output().discrete().initial(Initial::Calculated)
-            .description("status bits: 1 fault active, 2 non-finite joint state, 4 joint state out of range, 8 invalid wrench, 16 invalid trajectory, 32 near singular, 64 torque saturated, 128 rate limited, 256 sensor frozen, 512 numerical failure, 1024 recovering, 2048 bad input shape, 4096 an impedance displacement at impedance_limits").add()?;
+            .description("status bits: 1 fault active, 2 non-finite joint state, 4 joint state out of range, 8 invalid wrench, 16 invalid trajectory, 32 near singular, 64 torque saturated, 128 rate limited, 256 sensor frozen, 512 numerical failure, 1024 recovering, 2048 bad input shape, 4096 an impedance displacement at impedance_limits, 8192 a numerical failure recurred on resuming: safe torque latched until reset").add()?;
         let fault_phase = vars.integer("fault_phase").output().discrete().initial(Initial::Calculated)
             .description("fault policy phase: 0 normal, 1 hold the last torque, 2 ramp to the safe torque, 3 safe torque (gravity compensation and damping), 4 recovering").add()?;
 
@@ -1233,7 +1310,9 @@ impl Model for MultiArmImpedanceFmu {
                 .tunable()
                 .starts(&row_major(m))
                 .unit(unit)
-                .description(&format!("{d} (3x3, symmetric positive definite) - {TUNABLE}"))
+                .description(&format!(
+                    "{d} (3x3, symmetric positive definite) - {TUNABLE}"
+                ))
                 .add()
         };
         let scalar = |vars: &mut VariableBuilder, s: &str, x: f64, unit: &str, d: &str| {
@@ -1275,7 +1354,13 @@ impl Model for MultiArmImpedanceFmu {
                 .add()?;
             Ok(Principal { values, axes })
         };
-        let object_mass = scalar(vars, "object.mass", p.object.mass, "kg", "object mass m_e (> 0)")?;
+        let object_mass = scalar(
+            vars,
+            "object.mass",
+            p.object.mass,
+            "kg",
+            "object mass m_e (> 0)",
+        )?;
         let object_inertia = mat(
             vars,
             "object.inertia",
@@ -1457,14 +1542,21 @@ impl Model for MultiArmImpedanceFmu {
             impedance_limit("position", il.position, "m", "|delta p|")?,
             impedance_limit("velocity", il.velocity, "m/s", "|d/dt delta p|")?,
             impedance_limit("angle", il.angle, "rad", "rotation angle")?,
-            impedance_limit("angular_velocity", il.angular_velocity, "rad/s", "|delta omega|")?,
+            impedance_limit(
+                "angular_velocity",
+                il.angular_velocity,
+                "rad/s",
+                "|delta omega|",
+            )?,
         ];
         let wrench_compensation = vars
             .boolean("sensing.wrench_compensation")
             .parameter()
             .tunable()
             .start(p.wrench_compensation)
-            .description(&format!("add J^T h (the measured wrench) in eq. 8 - {TUNABLE}"))
+            .description(&format!(
+                "add J^T h (the measured wrench) in eq. 8 - {TUNABLE}"
+            ))
             .add()?;
         let internal_compensation = vars.integer("sensing.internal_compensation").parameter().fixed()
             .start(config.sensing.internal_compensation.index() as i32).min(0.0).max(2.0)
@@ -1630,7 +1722,9 @@ impl Model for MultiArmImpedanceFmu {
 
     fn tunables_changed(&mut self, values: &mut Values, _changed: &Changes) -> Result<(), String> {
         let p = self.tunables(values)?;
-        self.ctrl.apply_params(&p).map_err(|e| fmi_names(&e.to_string()))
+        self.ctrl
+            .apply_params(&p)
+            .map_err(|e| fmi_names(&e.to_string()))
     }
 
     fn do_step(&mut self, values: &mut Values, _t: f64, h: f64, log: &Logger) -> StepOutcome {

@@ -28,15 +28,15 @@ use nalgebra::DMatrix;
 
 use crate::control::multi_point::config::{Definiteness, check_symmetric_definite};
 use crate::control::multi_point::{
-    AccelerationSource, ControlMode, ControllerEvent, EndEffectorTrajectory, Impedance, ImpedanceConfig, Inputs,
-    EXIT_PERIODS, MatrixSpec, MultiPointConfig, MultiPointController, MultiPointError, Outputs, TaskConfig,
-    VirtualTrajectory,
+    AccelerationSource, ControlMode, ControllerEvent, EXIT_PERIODS, EndEffectorTrajectory,
+    Impedance, ImpedanceConfig, Inputs, MatrixSpec, MultiPointConfig, MultiPointController,
+    MultiPointError, Outputs, TaskConfig, VirtualTrajectory,
 };
 use crate::dynamics::{Model as Robot, parse_urdf};
 use crate::fmi2::variables::Changes;
 use crate::fmi2::{
-    BuildContext, DefaultExperiment, Experiment, Initial, Logger, Model, ModelInfo, SampledClock, StateReader,
-    StateWriter, StepOutcome, Values, Var, VarVec, VariableBuilder,
+    BuildContext, DefaultExperiment, Experiment, Initial, Logger, Model, ModelInfo, SampledClock,
+    StateReader, StateWriter, StepOutcome, Values, Var, VarVec, VariableBuilder,
 };
 
 /// Largest observer bandwidth accepted, rad/s (K_O Δt must stay well below 1 at any usable period).
@@ -236,7 +236,11 @@ impl ImpedanceVars {
 
     /// The matrix of `part` from the value store.
     fn matrix(&self, values: &Values, part: usize) -> DMatrix<f64> {
-        DMatrix::from_row_iterator(self.n, self.n, self.parts[part].iter().map(|&v| values.get(v)))
+        DMatrix::from_row_iterator(
+            self.n,
+            self.n,
+            self.parts[part].iter().map(|&v| values.get(v)),
+        )
     }
 
     fn impedance(&self, values: &Values) -> Impedance {
@@ -328,15 +332,18 @@ fn external(negate: bool, x: f64) -> f64 {
 /// Is `s` an identifier of the structured naming convention?
 fn is_identifier(s: &str) -> bool {
     let mut c = s.chars();
-    c.next().is_some_and(|c| c.is_ascii_alphabetic() || c == '_') && c.all(|c| c.is_ascii_alphanumeric() || c == '_')
+    c.next()
+        .is_some_and(|c| c.is_ascii_alphabetic() || c == '_')
+        && c.all(|c| c.is_ascii_alphanumeric() || c == '_')
 }
 
 /// The task coordinates of the end effector: kind and a label for descriptions.
 fn task_coordinates(cfg: &MultiPointConfig) -> Result<Vec<(Coord, String)>, String> {
     Ok(match &cfg.task {
         TaskConfig::Cartesian { directions } => {
-            let dirs = crate::control::multi_point::config::directions(directions, "task.directions")
-                .map_err(|e| e.to_string())?;
+            let dirs =
+                crate::control::multi_point::config::directions(directions, "task.directions")
+                    .map_err(|e| e.to_string())?;
             dirs.iter()
                 .map(|d| {
                     (
@@ -489,10 +496,13 @@ impl MultiPointFmu {
             (0, _) => EndEffectorTrajectory::Input,
             (1, _) => EndEffectorTrajectory::Hold,
             (2, Some([r, d, a, s])) => {
-                let (radius, duration, start_angle, start_time) = (v.get(*r), v.get(*d), v.get(*a), v.get(*s));
+                let (radius, duration, start_angle, start_time) =
+                    (v.get(*r), v.get(*d), v.get(*a), v.get(*s));
                 for (name, x) in [("circle.radius", radius), ("circle.duration", duration)] {
                     if !(x.is_finite() && x > 0.0) {
-                        return Err(format!("parameter '{name}' = {x} rejected: must be finite and > 0"));
+                        return Err(format!(
+                            "parameter '{name}' = {x} rejected: must be finite and > 0"
+                        ));
                     }
                 }
                 EndEffectorTrajectory::PaperCircle {
@@ -527,7 +537,11 @@ impl MultiPointFmu {
             *centre = [s[0], s[1]];
         }
         let lim = v.slice(self.tau_max);
-        if let Some((i, x)) = lim.iter().enumerate().find(|(_, x)| !(x.is_finite() && **x > 0.0)) {
+        if let Some((i, x)) = lim
+            .iter()
+            .enumerate()
+            .find(|(_, x)| !(x.is_finite() && **x > 0.0))
+        {
             return Err(format!(
                 "parameter 'tau_max[{}]' = {x} rejected: must be finite and > 0",
                 i + 1
@@ -545,7 +559,9 @@ impl MultiPointFmu {
         ] {
             let x = v.get(var);
             if !(x.is_finite() && x >= 0.0) {
-                return Err(format!("parameter '{name}' = {x} rejected: must be finite and ≥ 0"));
+                return Err(format!(
+                    "parameter '{name}' = {x} rejected: must be finite and ≥ 0"
+                ));
             }
         }
         cfg.fault.joint_damping = v.get(self.fault_damping);
@@ -559,12 +575,16 @@ impl MultiPointFmu {
         cfg.observer.bandwidth = k_o;
         let s0 = v.get(self.jc_sigma_threshold);
         if !(s0 >= 0.0 && s0 < 1.0) {
-            return Err(format!("parameter 'jc_sigma_threshold' = {s0} rejected: must be in [0, 1) (0 = no fade)"));
+            return Err(format!(
+                "parameter 'jc_sigma_threshold' = {s0} rejected: must be in [0, 1) (0 = no fade)"
+            ));
         }
         cfg.numerics.jc_sigma_threshold = s0;
         let dj = v.get(self.jc_fade_damping);
         if !(dj.is_finite() && dj >= 0.0) {
-            return Err(format!("parameter 'jc_fade_damping' = {dj} rejected: must be finite and ≥ 0"));
+            return Err(format!(
+                "parameter 'jc_fade_damping' = {dj} rejected: must be finite and ≥ 0"
+            ));
         }
         cfg.numerics.jc_fade_damping = dj;
         self.ee_imp.validate(v, Definiteness::Positive)?;
@@ -691,7 +711,7 @@ Faults (fault output, once in the log, fmi2Warning on the step it appears): NaN/
 q beyond the URDF limits, q̇ far beyond the velocity limits: the last valid torque is held for
 fault.hold_periods, then ramped over fault.ramp_periods to g(q) − fault.joint_damping q̇; the
 torque is always finite and within ±tau_max. Codes: 0 none, 1 non-finite input, 2 joint
-position out of range, 3 joint velocity out of range, 4 numerical failure, 5 input size.
+position out of range, 3 joint velocity out of range, 4 numerical failure, 5 input size, 6 a finite input beyond its physical bound.
 Timing: the law runs at t_k = t0 + k·control_period with the inputs of the communication point;
 outputs change only in fmi2DoStep (no direct feedthrough).
 Run time: the impedance matrices (ee.*, vp.<name>.*) are tunable; each change is validated
@@ -706,7 +726,8 @@ impl Model for MultiPointFmu {
         let base: MultiPointConfig = ctx.config()?;
         let text = ctx.read_text(&base.urdf)?;
         let robot = parse_urdf(&text).map_err(|e| format!("{}: {e}", base.urdf))?;
-        let ctrl = MultiPointController::with_model(&base, robot.clone()).map_err(|e| e.to_string())?;
+        let ctrl =
+            MultiPointController::with_model(&base, robot.clone()).map_err(|e| e.to_string())?;
         for vp in &base.virtual_points {
             if !is_identifier(&vp.name) {
                 return Err(format!(
@@ -800,17 +821,27 @@ impl Model for MultiPointFmu {
 
         // ---- virtual points: inputs and outputs
         let mut points = Vec::new();
-        for (k, (vp, cfgp)) in ctrl.virtual_points().iter().zip(&base.virtual_points).enumerate() {
+        for (k, (vp, cfgp)) in ctrl
+            .virtual_points()
+            .iter()
+            .zip(&base.virtual_points)
+            .enumerate()
+        {
             let p = format!("vp.{}", vp.name);
             let rows = vp.rows;
-            let dirs = crate::control::multi_point::config::directions(&cfgp.directions, "directions")
-                .map_err(|e| e.to_string())?;
+            let dirs =
+                crate::control::multi_point::config::directions(&cfgp.directions, "directions")
+                    .map_err(|e| e.to_string())?;
             let row_text: Vec<String> = dirs
                 .iter()
                 .map(|d| format!("along ({:.4}, {:.4}, {:.4})", d[0], d[1], d[2]))
                 .collect();
-            let per_row =
-                |what: &str, note: &str| row_text.iter().map(|r| format!("{what} {r}{note}")).collect::<Vec<_>>();
+            let per_row = |what: &str, note: &str| {
+                row_text
+                    .iter()
+                    .map(|r| format!("{what} {r}{note}"))
+                    .collect::<Vec<_>>()
+            };
             let on = format!(
                 "virtual point '{}' (frame {}, offset {:?})",
                 vp.name, cfgp.frame, cfgp.offset
@@ -827,7 +858,10 @@ impl Model for MultiPointFmu {
                     .input()
                     .start(0.0)
                     .unit(unit)
-                    .element_descriptions(per_row(what, &format!(", {on} (read when vp_trajectory = 1, inputs)")))
+                    .element_descriptions(per_row(
+                        what,
+                        &format!(", {on} (read when vp_trajectory = 1, inputs)"),
+                    ))
                     .add()
             };
             let x_d = vin("x_d", "m", "desired position X_v^d", vars)?;
@@ -845,7 +879,10 @@ impl Model for MultiPointFmu {
             };
             let x = vout("x", "world coordinate X_v", vars)?;
             let dx = vout("dx", "deviation dX_v = X_v − X_v^d", vars)?;
-            let vcoords: Vec<(Coord, String)> = row_text.iter().map(|r| (Coord::Length, r.clone())).collect();
+            let vcoords: Vec<(Coord, String)> = row_text
+                .iter()
+                .map(|r| (Coord::Length, r.clone()))
+                .collect();
             let imp = ImpedanceVars::declare(
                 vars,
                 &p,
@@ -874,7 +911,9 @@ impl Model for MultiPointFmu {
             .initial(Initial::Exact)
             .start(0.0)
             .unit("N.m")
-            .element_descriptions(joint("commanded torque τ (eq. 13; 0 before the first step)"))
+            .element_descriptions(joint(
+                "commanded torque τ (eq. 13; 0 before the first step)",
+            ))
             .add()?;
         let outs = |k: usize, what: &str, note: &str| -> Vec<Element> {
             coords
@@ -914,14 +953,18 @@ impl Model for MultiPointFmu {
             .output()
             .initial(Initial::Exact)
             .start(0)
-            .description("numerical rank of the row-normalised J_c (active virtual rows and the task rows)")
+            .description(
+                "numerical rank of the row-normalised J_c (active virtual rows and the task rows)",
+            )
             .add()?;
         let near_singular = vars
             .boolean("near_singular")
             .output()
             .initial(Initial::Exact)
             .start(false)
-            .description("Λ is damped along at least one direction (end-effector impedance relaxed there)")
+            .description(
+                "Λ is damped along at least one direction (end-effector impedance relaxed there)",
+            )
             .add()?;
         let singularity_measure = vars
             .real("singularity_measure")
@@ -939,7 +982,7 @@ impl Model for MultiPointFmu {
             .output()
             .initial(Initial::Exact)
             .start(0)
-            .description("active fault: 0 none, 1 non-finite input, 2 joint position out of range, 3 joint velocity out of range, 4 numerical failure, 5 input size")
+            .description("active fault: 0 none, 1 non-finite input, 2 joint position out of range, 3 joint velocity out of range, 4 numerical failure, 5 input size, 6 input beyond its physical bound")
             .add()?;
         let saturated = vars
             .boolean("saturated")
@@ -979,7 +1022,13 @@ impl Model for MultiPointFmu {
             .add()?;
 
         // ---- parameters
-        let ee_imp = ImpedanceVars::declare(vars, "ee", "the end effector", &coords, ctrl.end_effector_impedance())?;
+        let ee_imp = ImpedanceVars::declare(
+            vars,
+            "ee",
+            "the end effector",
+            &coords,
+            ctrl.end_effector_impedance(),
+        )?;
         let mode = vars
             .integer("mode")
             .parameter()
@@ -1013,15 +1062,16 @@ impl Model for MultiPointFmu {
                 } => (radius, duration, start_angle, start_time),
                 _ => (0.25, 2.0, 0.0, 0.0),
             };
-            let param = |name: &str, unit: &str, start: f64, text: &str, vars: &mut VariableBuilder| {
-                vars.real(name)
-                    .parameter()
-                    .fixed()
-                    .start(start)
-                    .unit(unit)
-                    .description(text)
-                    .add()
-            };
+            let param =
+                |name: &str, unit: &str, start: f64, text: &str, vars: &mut VariableBuilder| {
+                    vars.real(name)
+                        .parameter()
+                        .fixed()
+                        .start(start)
+                        .unit(unit)
+                        .description(text)
+                        .add()
+                };
             let circle = [
                 param("circle.radius", "m", r, "built-in circle: r_d (> 0)", vars)?,
                 param(
@@ -1129,7 +1179,9 @@ impl Model for MultiPointFmu {
             .start(base.fault.joint_damping)
             .min(0.0)
             .unit("N.m.s/rad")
-            .description("fault policy: joint damping D of the safe torque (stable while D Δt / I < 2)")
+            .description(
+                "fault policy: joint damping D of the safe torque (stable while D Δt / I < 2)",
+            )
             .add()?;
         let null_space_damping = vars
             .real("null_space_damping")
@@ -1247,7 +1299,9 @@ impl Model for MultiPointFmu {
         let cfg = &self.base;
         let stop = match cfg.trajectory.end_effector {
             EndEffectorTrajectory::PaperCircle {
-                duration, start_time, ..
+                duration,
+                start_time,
+                ..
             } => start_time.max(0.0) + duration + 1.0,
             _ => 3.0,
         };
@@ -1359,7 +1413,9 @@ impl Model for MultiPointFmu {
         let inp = &mut self.inp;
         inp.q.as_mut_slice().copy_from_slice(values.slice(self.q));
         inp.dq.as_mut_slice().copy_from_slice(values.slice(self.dq));
-        inp.ddq.as_mut_slice().copy_from_slice(values.slice(self.ddq));
+        inp.ddq
+            .as_mut_slice()
+            .copy_from_slice(values.slice(self.ddq));
         let (f, mu) = (values.slice(self.ee_force), values.slice(self.ee_moment));
         let neg = values.get(self.ee_negate);
         inp.ee_wrench = [f[0], f[1], f[2], mu[0], mu[1], mu[2]].map(|x| external(neg, x));
@@ -1387,15 +1443,21 @@ impl Model for MultiPointFmu {
             }
         }
         let out = &self.out;
-        values.slice_mut(self.tau).copy_from_slice(out.tau.as_slice());
+        values
+            .slice_mut(self.tau)
+            .copy_from_slice(out.tau.as_slice());
         for (i, v) in self.ee_x.iter().enumerate() {
             values.set(*v, out.x[i]);
             values.set(self.ee_dx[i], out.dx[i]);
         }
         for p in &self.points {
             let rows = p.row..p.row + p.rows;
-            values.slice_mut(p.x).copy_from_slice(&out.x_v.as_slice()[rows.clone()]);
-            values.slice_mut(p.dx).copy_from_slice(&out.dx_v.as_slice()[rows]);
+            values
+                .slice_mut(p.x)
+                .copy_from_slice(&out.x_v.as_slice()[rows.clone()]);
+            values
+                .slice_mut(p.dx)
+                .copy_from_slice(&out.dx_v.as_slice()[rows]);
         }
         values.set(self.rank_class, out.rank_class as i32);
         values.set(self.jc_rank, out.jc_rank as i32);
@@ -1403,7 +1465,9 @@ impl Model for MultiPointFmu {
         values.set(self.singularity_measure, out.singularity_measure);
         values.set(self.fault, out.fault as i32);
         values.set(self.saturated, out.saturated);
-        values.slice_mut(self.disturbance).copy_from_slice(out.disturbance.as_slice());
+        values
+            .slice_mut(self.disturbance)
+            .copy_from_slice(out.disturbance.as_slice());
         values.set(self.subtask_scale, out.subtask_scale);
         values.set(self.status, out.status as i32);
         match warning {

@@ -29,4 +29,5 @@ mod hostile;
 mod misuse;
 mod nonfinite;
 mod params;
+mod persistent;
 mod support;

@@ -16,19 +16,30 @@
 //!    the internal impedance (eqs. 26-27) displaces it by h_Ik to Σ_kr (eq. 28), else Σ_kr = Σ_kd;
 //! 8. inner loop (eqs. 8-11) in the arm's base frame, then torque and torque-rate limits.
 
-use super::config::{ArmParams, ConfigError, Mode, MultiArmConfig, MultiArmParams, start_pose, vec6};
-use super::ft_sensor::{FtSensor, FtSensorParams, state_fingerprint, wrench_at_end_effector, wrench_at_sensor};
+use super::config::{
+    ArmParams, ConfigError, Mode, MultiArmConfig, MultiArmParams, start_pose, vec6,
+};
+use super::ft_sensor::{
+    FtSensor, FtSensorParams, state_fingerprint, wrench_at_end_effector, wrench_at_sensor,
+};
 use super::grasp::Grasp;
-use super::impedance::{Impedance3, ImpedanceState, InternalImpedance, ObjectImpedance, ObjectImpedanceParams};
+use super::impedance::{
+    Impedance3, ImpedanceState, InternalImpedance, ObjectImpedance, ObjectImpedanceParams,
+};
 use super::inner_loop::{
-    EndEffectorState, InnerLoop, InnerLoopFailure, InnerLoopGains, InnerLoopReport, NullSpaceParams, SingularityParams,
+    EndEffectorState, InnerLoop, InnerLoopFailure, InnerLoopGains, InnerLoopReport,
+    NullSpaceParams, SingularityParams,
 };
 use super::kernel::{ArmKernel, LanePair, PairTorqueInputs};
 use super::motion::Motion;
 use super::orientation::Quaternion;
-use super::safety::{FaultEvent, FaultPhase, FaultPolicy, FaultState, MessageBuffer, TorqueLimits, status};
+use super::safety::{
+    FaultEvent, FaultPhase, FaultPolicy, FaultState, MessageBuffer, TorqueLimits, desired_beyond,
+    status,
+};
 use super::trajectory::{PiecewiseTrajectory, Waypoint};
 use super::tuning;
+use crate::control::envelope::Envelope;
 use crate::control::observer::DisturbanceObserver;
 use crate::dynamics::fixed::NotPositiveDefinite;
 use crate::dynamics::spatial::{Mat3, Pose, Vec3, Vec6, rotate6};
@@ -167,6 +178,9 @@ struct Arm {
     q_min: Vec<f64>,
     q_max: Vec<f64>,
     dq_max: Vec<f64>,
+    /// |stick| (m) and the envelope of meaningful desired object motions (`envelope`)
+    stick: f64,
+    envelope: Envelope,
     /// null-space posture is taken from the first valid state
     posture_from_initial: bool,
     posture_captured: bool,
@@ -252,12 +266,13 @@ type ReferenceState = (ImpedanceState, Vec6, Motion, Quaternion, bool);
 
 impl Arm {
     /// q ∈ [lower − margin, upper + margin], |q̇| ≤ factor · vmax: the bounds of `validate_inputs`.
-    fn set_input_bounds(&mut self, policy: &FaultPolicy) {
+    fn set_input_bounds(&mut self, policy: &FaultPolicy, dt: f64) {
         for i in 0..self.lower.len() {
             self.q_min[i] = self.lower[i] - policy.position_margin;
             self.q_max[i] = self.upper[i] + policy.position_margin;
             self.dq_max[i] = policy.velocity_factor * self.vmax[i];
         }
+        self.envelope = Envelope::new(&self.model, self.stick, policy.velocity_factor, dt);
     }
 
     fn reference_state(&self) -> ReferenceState {
@@ -311,7 +326,10 @@ impl MultiArmController {
             return Err(super::config::invalid(
                 "arms",
                 models.len(),
-                format!("one parsed model per configured arm ({})", config.arms.len()),
+                format!(
+                    "one parsed model per configured arm ({})",
+                    config.arms.len()
+                ),
             ));
         }
         let dt = config.control_period;
@@ -335,7 +353,9 @@ impl MultiArmController {
             damping_p: oi.damping_p.to_matrix("object_impedance.damping_p")?,
             stiffness_p: oi.stiffness_p.to_matrix("object_impedance.stiffness_p")?,
             damping_eps: oi.damping_eps.to_matrix("object_impedance.damping_eps")?,
-            stiffness_eps: oi.stiffness_eps.to_matrix("object_impedance.stiffness_eps")?,
+            stiffness_eps: oi
+                .stiffness_eps
+                .to_matrix("object_impedance.stiffness_eps")?,
         };
         let ii = &config.internal_impedance;
         let internal_p = Impedance3 {
@@ -346,7 +366,9 @@ impl MultiArmController {
         let internal_eps = Impedance3 {
             mass: ii.mass_eps.to_matrix("internal_impedance.mass_eps")?,
             damping: ii.damping_eps.to_matrix("internal_impedance.damping_eps")?,
-            stiffness: ii.stiffness_eps.to_matrix("internal_impedance.stiffness_eps")?,
+            stiffness: ii
+                .stiffness_eps
+                .to_matrix("internal_impedance.stiffness_eps")?,
         };
 
         let mut parsed = models;
@@ -363,11 +385,12 @@ impl MultiArmController {
             }
             let base = Pose::from_xyz_rpy(a.base_xyz, a.base_rpy);
             model.gravity = base.rot.transpose() * g_world;
-            let frame_err = |name: &str, value: &str, e: crate::dynamics::ModelError| ConfigError::Model {
-                parameter: format!("arms[{k}].{name}"),
-                value: value.to_string(),
-                message: e.to_string(),
-            };
+            let frame_err =
+                |name: &str, value: &str, e: crate::dynamics::ModelError| ConfigError::Model {
+                    parameter: format!("arms[{k}].{name}"),
+                    value: value.to_string(),
+                    message: e.to_string(),
+                };
             model
                 .frame_id(&a.ee_frame)
                 .map_err(|e| frame_err("ee_frame", &a.ee_frame, e))?;
@@ -379,19 +402,22 @@ impl MultiArmController {
             model
                 .add_frame(&format!("tandem_control_frame_{k}"), &a.ee_frame, grasp_rot)
                 .map_err(|e| frame_err("ee_frame", &a.ee_frame, e))?;
-            let per_joint =
-                |name: &str, v: &Option<Vec<f64>>, default: DVector<f64>| -> Result<DVector<f64>, ConfigError> {
-                    match v {
-                        None => Ok(default),
-                        Some(v) if v.len() == n => Ok(DVector::from_column_slice(v)),
-                        Some(v) => Err(super::config::invalid(
-                            format!("arms[{k}].{name}"),
-                            v,
-                            format!("{n} entries (one per joint)"),
-                        )),
-                    }
-                };
-            let torque_limits = per_joint("torque_limits", &a.torque_limits, model.effort_limits())?;
+            let per_joint = |name: &str,
+                             v: &Option<Vec<f64>>,
+                             default: DVector<f64>|
+             -> Result<DVector<f64>, ConfigError> {
+                match v {
+                    None => Ok(default),
+                    Some(v) if v.len() == n => Ok(DVector::from_column_slice(v)),
+                    Some(v) => Err(super::config::invalid(
+                        format!("arms[{k}].{name}"),
+                        v,
+                        format!("{n} entries (one per joint)"),
+                    )),
+                }
+            };
+            let torque_limits =
+                per_joint("torque_limits", &a.torque_limits, model.effort_limits())?;
             let null_stiffness = per_joint(
                 "null_stiffness",
                 &a.null_stiffness,
@@ -439,13 +465,22 @@ impl MultiArmController {
             .iter()
             .map(|a| Vec3::new(a.stick[0], a.stick[1], a.stick[2]))
             .collect();
-        let grasp = Grasp::new(&sticks, config.load_shares.as_deref()).map_err(|m| ConfigError::Invalid {
-            parameter: "arms[*].stick".into(),
-            value: format!("{:?}", config.arms.iter().map(|a| a.stick).collect::<Vec<_>>()),
-            bound: m,
+        let grasp = Grasp::new(&sticks, config.load_shares.as_deref()).map_err(|m| {
+            ConfigError::Invalid {
+                parameter: "arms[*].stick".into(),
+                value: format!(
+                    "{:?}",
+                    config.arms.iter().map(|a| a.stick).collect::<Vec<_>>()
+                ),
+                bound: m,
+            }
         })?;
         let mut object_imp = ObjectImpedance::new(params.object, dt).ok_or_else(|| {
-            super::config::invalid("object_impedance", "(α − 1) m_e, J_e", "an invertible reference mass")
+            super::config::invalid(
+                "object_impedance",
+                "(α − 1) m_e, J_e",
+                "an invertible reference mass",
+            )
         })?;
         object_imp.imp.limits = params.impedance_limits;
 
@@ -475,13 +510,19 @@ impl MultiArmController {
                 params.singularity,
             );
             let mut internal = InternalImpedance::new(params.internal_p, params.internal_eps, dt)
-                .ok_or_else(|| super::config::invalid("internal_impedance", "M_pI, M_εI", "invertible"))?;
+                .ok_or_else(|| {
+                super::config::invalid("internal_impedance", "M_pI, M_εI", "invertible")
+            })?;
             internal.imp.limits = params.impedance_limits;
             let lower = model.joints.iter().map(|j| j.limits.lower).collect();
             let upper = model.joints.iter().map(|j| j.limits.upper).collect();
             let vmax = model.joints.iter().map(|j| j.limits.velocity).collect();
             let kernel = ArmKernel::new(&model, control_frame, sensor_frame).ok_or_else(|| {
-                super::config::invalid(format!("arms[{k}].ee_frame"), &a.ee_frame, "a frame on a moving link")
+                super::config::invalid(
+                    format!("arms[{k}].ee_frame"),
+                    &a.ee_frame,
+                    "a frame on a moving link",
+                )
             })?;
             arms.push(Arm {
                 kernel,
@@ -502,6 +543,8 @@ impl MultiArmController {
                 q_min: vec![0.0; n],
                 q_max: vec![0.0; n],
                 dq_max: vec![0.0; n],
+                stick: sticks[k].norm(),
+                envelope: Envelope::new(&model, sticks[k].norm(), params.fault.velocity_factor, dt),
                 lower,
                 upper,
                 vmax,
@@ -531,7 +574,7 @@ impl MultiArmController {
             });
         }
         for a in arms.iter_mut() {
-            a.set_input_bounds(&params.fault);
+            a.set_input_bounds(&params.fault, dt);
         }
         let t = &config.trajectory;
         let waypoints: Vec<Waypoint> = t
@@ -543,8 +586,10 @@ impl MultiArmController {
                 duration: w.duration,
             })
             .collect();
-        let (start_p, start_q) = start_pose(&t.start).unwrap_or((Vec3::zeros(), Quaternion::IDENTITY));
-        let trajectory = PiecewiseTrajectory::new(t.start_time, start_p, start_q, &waypoints, t.relative);
+        let (start_p, start_q) =
+            start_pose(&t.start).unwrap_or((Vec3::zeros(), Quaternion::IDENTITY));
+        let trajectory =
+            PiecewiseTrajectory::new(t.start_time, start_p, start_q, &waypoints, t.relative);
         let n_arms = arms.len();
         let mut lane_pairs = Vec::new();
         let mut k = 0;
@@ -609,7 +654,11 @@ impl MultiArmController {
 
     /// Number of arm pairs evaluated together in SIMD lanes.
     pub fn lane_pair_count(&self) -> usize {
-        if self.use_lane_pairs { self.lane_pairs.len() } else { 0 }
+        if self.use_lane_pairs {
+            self.lane_pairs.len()
+        } else {
+            0
+        }
     }
 
     /// Reads `config_file` (TOML) and builds the controller with models from `resources_dir`.
@@ -753,10 +802,15 @@ impl MultiArmController {
         let dofs: Vec<usize> = self.arms.iter().map(|a| a.model.nv).collect();
         params.validate(&dofs)?;
         ObjectImpedance::new(params.object, self.dt).ok_or_else(|| {
-            super::config::invalid("object_impedance", "(α − 1) m_e, J_e", "an invertible reference mass")
+            super::config::invalid(
+                "object_impedance",
+                "(α − 1) m_e, J_e",
+                "an invertible reference mass",
+            )
         })?;
-        InternalImpedance::new(params.internal_p, params.internal_eps, self.dt)
-            .ok_or_else(|| super::config::invalid("internal_impedance", "M_pI, M_εI", "invertible"))?;
+        InternalImpedance::new(params.internal_p, params.internal_eps, self.dt).ok_or_else(
+            || super::config::invalid("internal_impedance", "M_pI, M_εI", "invertible"),
+        )?;
         let now = tuning::with_continuous_of(params, &self.params);
         self.apply_now(&now)?;
         self.blending = now != *params;
@@ -788,14 +842,20 @@ impl MultiArmController {
         let dt = self.dt;
         let mut object_imp = self.object_imp.clone();
         object_imp.set_params(params.object, dt).ok_or_else(|| {
-            super::config::invalid("object_impedance", "(α − 1) m_e, J_e", "an invertible reference mass")
+            super::config::invalid(
+                "object_impedance",
+                "(α − 1) m_e, J_e",
+                "an invertible reference mass",
+            )
         })?;
         let mut internals = Vec::with_capacity(self.arms.len());
         for a in &self.arms {
             let mut i = a.internal.clone();
             i.imp
                 .set_params(params.internal_p, params.internal_eps, dt)
-                .ok_or_else(|| super::config::invalid("internal_impedance", "M_pI, M_εI", "invertible"))?;
+                .ok_or_else(|| {
+                    super::config::invalid("internal_impedance", "M_pI, M_εI", "invertible")
+                })?;
             internals.push(i);
         }
         self.object_imp = object_imp;
@@ -811,7 +871,7 @@ impl MultiArmController {
             a.limits.limits.copy_from(&p.torque_limits);
             a.limits.rate = params.torque_rate;
             a.sensor.set_params(p.sensor, dt);
-            a.set_input_bounds(&params.fault);
+            a.set_input_bounds(&params.fault, dt);
             a.observer.bandwidth = params.observer_bandwidth;
             if !a.observer.enabled() {
                 a.observer.reset();
@@ -824,7 +884,8 @@ impl MultiArmController {
     /// Back to the state right after construction (parameters as configured).
     pub fn reset(&mut self) {
         let p = self.initial_params.clone();
-        self.apply_params(&p).expect("the initial parameters were validated");
+        self.apply_params(&p)
+            .expect("the initial parameters were validated");
         self.object_imp.reset();
         for a in self.arms.iter_mut() {
             a.internal.imp.reset();
@@ -861,7 +922,8 @@ impl MultiArmController {
             a.saturated = false;
             a.rate_limited = false;
         }
-        let (p0, q0) = start_pose(&self.config.trajectory.start).unwrap_or((Vec3::zeros(), Quaternion::IDENTITY));
+        let (p0, q0) = start_pose(&self.config.trajectory.start)
+            .unwrap_or((Vec3::zeros(), Quaternion::IDENTITY));
         self.trajectory.restart_from(p0, q0);
         self.trajectory_started = false;
         self.fault = FaultState::default();
@@ -946,7 +1008,10 @@ impl MultiArmController {
                     a.state_valid = false;
                     a.observer.interrupt();
                     if cause == 0 {
-                        let _ = write!(self.detail, "arm {k}: the mass matrix is not positive definite");
+                        let _ = write!(
+                            self.detail,
+                            "arm {k}: the mass matrix is not positive definite"
+                        );
                     }
                     cause |= status::NUMERICAL;
                     continue;
@@ -956,10 +1021,17 @@ impl MultiArmController {
             // d < 2 M_ii / h; the safe torque keeps d ≤ ½ M_ii / h
             let kernel = &a.kernel;
             a.observer
-                .update(dt, q, dq, a.limits.limits.as_slice(), |x, y| kernel.mass_times(x, y));
-            a.gravity_lv.as_mut_slice().copy_from_slice(a.kernel.gravity_torque());
-            a.kernel
-                .capped_mass_diagonal(policy.safe_damping, half_over_dt, a.damping_lv.as_mut_slice());
+                .update(dt, q, dq, a.limits.limits.as_slice(), |x, y| {
+                    kernel.mass_times(x, y)
+                });
+            a.gravity_lv
+                .as_mut_slice()
+                .copy_from_slice(a.kernel.gravity_torque());
+            a.kernel.capped_mass_diagonal(
+                policy.safe_damping,
+                half_over_dt,
+                a.damping_lv.as_mut_slice(),
+            );
             if a.posture_from_initial && !a.posture_captured {
                 a.inner.null_space.posture.copy_from_slice(q);
                 self.params.arms[k].posture.copy_from_slice(q);
@@ -971,12 +1043,6 @@ impl MultiArmController {
         match event {
             FaultEvent::Entered => self.on_fault_entered(cause),
             FaultEvent::Recovered => {
-                self.messages.new_line();
-                let _ = write!(
-                    self.messages,
-                    "multi-arm controller: inputs valid for {} periods, resuming control (blending over {} s)",
-                    policy.recovery_periods, policy.ramp_time
-                );
                 for a in self.arms.iter_mut() {
                     a.tau_from.copy_from(&a.tau_out);
                 }
@@ -986,12 +1052,31 @@ impl MultiArmController {
         }
 
         let mut warnings = 0u32;
-        if matches!(self.fault.phase, FaultPhase::Normal | FaultPhase::Recovering) {
+        if matches!(
+            self.fault.phase,
+            FaultPhase::Normal | FaultPhase::Recovering
+        ) {
             match self.control(inputs) {
-                Ok(w) => warnings |= w,
+                Ok(w) => {
+                    warnings |= w;
+                    // logged only once the control law has run again (a failed retry is silent)
+                    if event == FaultEvent::Recovered {
+                        self.messages.new_line();
+                        let _ = write!(
+                            self.messages,
+                            "multi-arm controller: inputs valid for {} periods, resuming control (blending over {} s)",
+                            policy.recovery_periods, policy.ramp_time
+                        );
+                    }
+                }
                 Err(c) => {
-                    self.fault.trip(c, &policy);
-                    self.on_fault_entered(c);
+                    if self.fault.trip(c, &policy) {
+                        self.on_fault_entered(c);
+                    } else {
+                        for a in self.arms.iter_mut() {
+                            a.tau_hold.copy_from(&a.tau_out);
+                        }
+                    }
                 }
             }
         }
@@ -1020,9 +1105,9 @@ impl MultiArmController {
                 }
                 FaultPhase::Safe => &a.tau_safe,
             };
-            let rep = a
-                .limits
-                .apply_into(cmd.as_slice(), a.tau_out.as_mut_slice(), a.has_output, dt);
+            let rep =
+                a.limits
+                    .apply_into(cmd.as_slice(), a.tau_out.as_mut_slice(), a.has_output, dt);
             a.has_output = true;
             a.saturated = rep.saturated_joint.is_some();
             a.rate_limited = rep.rate_limited;
@@ -1036,8 +1121,11 @@ impl MultiArmController {
         // the observer's balance of this period, with the torque actually sent
         for (k, a) in self.arms.iter_mut().enumerate() {
             if a.observed && a.observer.enabled() {
-                a.kernel
-                    .balance(a.tau_out.as_slice(), &a.wrench_raw_base, a.balance.as_mut_slice());
+                a.kernel.balance(
+                    a.tau_out.as_slice(),
+                    &a.wrench_raw_base,
+                    a.balance.as_mut_slice(),
+                );
                 a.observer
                     .record(&inputs.arms[k].q, &inputs.arms[k].dq, a.balance.as_slice());
             } else {
@@ -1069,16 +1157,26 @@ impl MultiArmController {
     fn safe_torques(&mut self, inputs: &Inputs) {
         let policy = self.params.fault;
         for (k, a) in self.arms.iter_mut().enumerate() {
-            let (g, d, vmax) = (a.gravity_lv.as_slice(), a.damping_lv.as_slice(), &a.vmax[..]);
+            let (g, d, vmax) = (
+                a.gravity_lv.as_slice(),
+                a.damping_lv.as_slice(),
+                &a.vmax[..],
+            );
             if a.state_valid {
                 // validated: every q̇ᵢ is finite and plausible
                 let dq = &inputs.arms[k].dq;
-                for (((t, &g), &d), &v) in a.tau_safe.as_mut_slice().iter_mut().zip(g).zip(d).zip(dq) {
+                for (((t, &g), &d), &v) in
+                    a.tau_safe.as_mut_slice().iter_mut().zip(g).zip(d).zip(dq)
+                {
                     *t = g - d * v;
                 }
                 continue;
             }
-            let dq = inputs.arms.get(k).map(|i| &i.dq[..]).filter(|d| d.len() == a.model.nv);
+            let dq = inputs
+                .arms
+                .get(k)
+                .map(|i| &i.dq[..])
+                .filter(|d| d.len() == a.model.nv);
             for (i, t) in a.tau_safe.as_mut_slice().iter_mut().enumerate() {
                 let v = dq.map_or(0.0, |d| d[i]);
                 let v = if v.is_finite() && v.abs() <= policy.velocity_factor * vmax[i] {
@@ -1143,8 +1241,15 @@ impl MultiArmController {
             // names the offending element (and decides) only if it finds something
             let (q_min, q_max, dq_max) = (&a.q_min[..n], &a.q_max[..n], &a.dq_max[..n]);
             let mut all_inside = true;
-            for (((&q, &v), (&lo, &hi)), &vm) in inp.q.iter().zip(&inp.dq).zip(q_min.iter().zip(q_max)).zip(dq_max) {
-                all_inside &= q.is_finite() & (q >= lo) & (q <= hi) & v.is_finite() & (v.abs() <= vm);
+            for (((&q, &v), (&lo, &hi)), &vm) in inp
+                .q
+                .iter()
+                .zip(&inp.dq)
+                .zip(q_min.iter().zip(q_max))
+                .zip(dq_max)
+            {
+                all_inside &=
+                    q.is_finite() & (q >= lo) & (q <= hi) & v.is_finite() & (v.abs() <= vm);
             }
             let mut ok = true;
             if !all_inside {
@@ -1156,7 +1261,9 @@ impl MultiArmController {
                             format_args!("arm {k}: q[{i}] = {q} (non-finite joint position)"),
                         );
                         ok = false;
-                    } else if q < lower[i] - policy.position_margin || q > upper[i] + policy.position_margin {
+                    } else if q < lower[i] - policy.position_margin
+                        || q > upper[i] + policy.position_margin
+                    {
                         note(
                             &mut cause,
                             status::STATE_OUT_OF_RANGE,
@@ -1188,7 +1295,8 @@ impl MultiArmController {
                 }
             }
             a.state_valid = ok;
-            a.sensor.observe_raw(&inp.wrench, state_fingerprint(&inp.q, &inp.dq));
+            a.sensor
+                .observe_raw(&inp.wrench, state_fingerprint(&inp.q, &inp.dq));
             if wrench_used {
                 let w = &inp.wrench;
                 let f2 = w[0] * w[0] + w[1] * w[1] + w[2] * w[2];
@@ -1206,7 +1314,9 @@ impl MultiArmController {
                 } else {
                     // the square roots only near or past a bound: √x > b needs x > b²(1 − 2⁻⁵⁰)
                     // (or an overflowed x, where b² may overflow too)
-                    let near = |x2: f64, b: f64| x2 > b * b * (1.0 - f64::EPSILON * 4.0) || x2 == f64::INFINITY;
+                    let near = |x2: f64, b: f64| {
+                        x2 > b * b * (1.0 - f64::EPSILON * 4.0) || x2 == f64::INFINITY
+                    };
                     let (f, m) = if near(f2, policy.max_force) || near(m2, policy.max_moment) {
                         (f2.sqrt(), m2.sqrt())
                     } else {
@@ -1249,6 +1359,16 @@ impl MultiArmController {
                         status::INVALID_TRAJECTORY,
                         format_args!("the desired quaternion has norm {nq}, outside [0.5, 2]"),
                     );
+                } else if let Some((what, x, bound)) =
+                    desired_beyond(d, self.arms.iter().map(|a| (&a.base.pos, &a.envelope)))
+                {
+                    note(
+                        &mut cause,
+                        status::INVALID_TRAJECTORY,
+                        format_args!(
+                            "the desired object {what} = {x} exceeds its physical bound {bound}"
+                        ),
+                    );
                 }
             }
         }
@@ -1266,6 +1386,12 @@ impl MultiArmController {
             p.ramp_time,
             p.safe_damping
         );
+        if cause & status::NUMERICAL != 0 {
+            let _ = write!(
+                self.messages,
+                "; control is retried once, a recurrence latches the safe torque until reset"
+            );
+        }
         for a in self.arms.iter_mut() {
             a.tau_hold.copy_from(&a.tau_out);
         }
@@ -1308,7 +1434,9 @@ impl MultiArmController {
             }
             a.wrench_world = rotate6(&b.rot, &a.wrench_base);
             self.wrenches[k] = a.wrench_world;
-            let obj = self.grasp.object_from_arm_in_base(k, &a.ee_world, &b.rot, &ee.pose.rot);
+            let obj = self
+                .grasp
+                .object_from_arm_in_base(k, &a.ee_world, &b.rot, &ee.pose.rot);
             let qk = match quat_ref {
                 Some(r) => obj.quat.aligned_with(&r),
                 None => {
@@ -1347,7 +1475,9 @@ impl MultiArmController {
             ..Default::default()
         };
         self.grasp.update(&r_e);
-        self.object_wrench = self.grasp.internal_wrenches(&self.wrenches, &mut self.internal);
+        self.object_wrench = self
+            .grasp
+            .internal_wrenches(&self.wrenches, &mut self.internal);
 
         // desired object motion
         let mut desired = if inputs.use_builtin_trajectory {
@@ -1377,7 +1507,9 @@ impl MultiArmController {
         self.restart_impedances = false;
         if restart && self.mode.uses_object_impedance() {
             self.object_imp.reset();
-            self.object_imp.imp.start_at(&desired, &self.object_measured);
+            self.object_imp
+                .imp
+                .start_at(&desired, &self.object_measured);
         }
         let advance = self.control_started && !restart;
         let (obj_ref, r_er) = if self.mode.uses_object_impedance() {
@@ -1389,7 +1521,10 @@ impl MultiArmController {
         self.object_reference = obj_ref;
         if self.mode.uses_object_impedance() && self.object_imp.imp.limited {
             warnings |= status::IMPEDANCE_LIMITED;
-            self.warn_once(status::IMPEDANCE_LIMITED, "the object impedance's displacement reached impedance_limits");
+            self.warn_once(
+                status::IMPEDANCE_LIMITED,
+                "the object impedance's displacement reached impedance_limits",
+            );
         }
 
         // arm by arm; a lane pair's two torques together (arm k + 1's reference is computed before
@@ -1405,9 +1540,16 @@ impl MultiArmController {
                 let (acc, mut report, h) = self.arm_reference(k, &obj_ref, &r_er, restart, advance);
                 let (q, dq) = (&inputs.arms[k].q[..], &inputs.arms[k].dq[..]);
                 let a = &mut self.arms[k];
-                let r = a
-                    .kernel
-                    .torque(&mut a.inner, q, dq, &acc, &a.ee.bias, &h, &mut a.tau_ctrl, &mut report);
+                let r = a.kernel.torque(
+                    &mut a.inner,
+                    q,
+                    dq,
+                    &acc,
+                    &a.ee.bias,
+                    &h,
+                    &mut a.tau_ctrl,
+                    &mut report,
+                );
                 self.arm_torque_done(k, r, report, &mut warnings)?;
                 k += 1;
                 continue;
@@ -1437,13 +1579,21 @@ impl MultiArmController {
                 return Err(c);
             }
             // r1 is None only after a failure of arm k (returned above)
-            self.arm_torque_done(k + 1, r1.unwrap_or(Err(InnerLoopFailure)), rep1, &mut warnings)?;
+            self.arm_torque_done(
+                k + 1,
+                r1.unwrap_or(Err(InnerLoopFailure)),
+                rep1,
+                &mut warnings,
+            )?;
             k += 2;
         }
         if self.mode.uses_internal_impedance() {
             if self.arms.iter().any(|a| a.internal.imp.limited) {
                 warnings |= status::IMPEDANCE_LIMITED;
-                self.warn_once(status::IMPEDANCE_LIMITED, "an internal impedance's displacement reached impedance_limits");
+                self.warn_once(
+                    status::IMPEDANCE_LIMITED,
+                    "an internal impedance's displacement reached impedance_limits",
+                );
             }
         }
         self.control_started = true;
@@ -1478,7 +1628,9 @@ impl MultiArmController {
             if restart {
                 a.internal.imp.start_at(&arm_desired, &a.ee_world);
             }
-            a.internal.update(&arm_desired, &self.internal[k], advance).0
+            a.internal
+                .update(&arm_desired, &self.internal[k], advance)
+                .0
         } else {
             arm_desired
         };
@@ -1515,7 +1667,10 @@ impl MultiArmController {
             a.tau_ctrl += &a.observer.estimate;
         }
         if a.tau_ctrl.as_slice().iter().any(|x| !x.is_finite()) {
-            let _ = write!(self.detail, "arm {k}: the control law produced a non-finite torque");
+            let _ = write!(
+                self.detail,
+                "arm {k}: the control law produced a non-finite torque"
+            );
             return Err(status::NUMERICAL);
         }
         a.report = report;
@@ -1553,7 +1708,8 @@ impl MultiArmController {
             if !a.sensor.initialised {
                 let h_base = rotate6(&a.base.rot.transpose(), h_world);
                 let sensor_pose = a.kernel.sensor_pose();
-                a.sensor.seed(&wrench_at_sensor(&sensor_pose, &a.ee.pose.pos, &h_base));
+                a.sensor
+                    .seed(&wrench_at_sensor(&sensor_pose, &a.ee.pose.pos, &h_base));
             }
         }
     }
@@ -1599,22 +1755,36 @@ impl MultiArmController {
             o.reference = a.reference_world;
             o.wrench = a.wrench_world;
             o.internal_wrench = a.internal_world;
-            o.internal_force_norm = Vec3::new(a.internal_world[0], a.internal_world[1], a.internal_world[2]).norm();
-            o.internal_moment_norm = Vec3::new(a.internal_world[3], a.internal_world[4], a.internal_world[5]).norm();
+            o.internal_force_norm = Vec3::new(
+                a.internal_world[0],
+                a.internal_world[1],
+                a.internal_world[2],
+            )
+            .norm();
+            o.internal_moment_norm = Vec3::new(
+                a.internal_world[3],
+                a.internal_world[4],
+                a.internal_world[5],
+            )
+            .norm();
             o.pos_error = a.base.rot * a.report.pos_error;
             o.ori_error = a.base.rot * a.report.ori_error;
             o.manipulability = a.report.manipulability;
             o.sigma_min = a.report.sigma_min;
             o.dls_damping = a.report.damping;
             o.near_singular = a.report.near_singular;
-            o.disturbance.copy_from_slice(a.observer.estimate.as_slice());
+            o.disturbance
+                .copy_from_slice(a.observer.estimate.as_slice());
         }
         out.object_measured = self.object_measured;
         out.object_desired = self.object_desired;
         out.object_reference = self.object_reference;
         out.object_wrench = self.object_wrench;
         out.object_pos_error = self.object_desired.pos - self.object_measured.pos;
-        let q_err = self.object_measured.quat.relative_to_self(&self.object_desired.quat);
+        let q_err = self
+            .object_measured
+            .quat
+            .relative_to_self(&self.object_desired.quat);
         out.object_ori_error = self.object_measured.quat.to_rotation_matrix() * q_err.eps;
         out.object_angle_error = q_err.angle();
     }
@@ -1650,7 +1820,11 @@ impl MultiArmController {
         w.vec3(&self.object_imp.prev_lin_acc);
         w.vec3(&self.object_imp.prev_ang_acc);
         w.bool(self.object_imp.has_prev);
-        for m in [&self.object_measured, &self.object_desired, &self.object_reference] {
+        for m in [
+            &self.object_measured,
+            &self.object_desired,
+            &self.object_reference,
+        ] {
             w.motion(m);
         }
         w.vec6(&self.object_wrench);
@@ -1699,7 +1873,12 @@ impl MultiArmController {
             w.vec6(&self.wrenches[k]);
             w.vec6(&self.internal[k]);
             let o = &a.observer;
-            for v in [&o.estimate, &o.position_prev, &o.velocity_prev, &o.balance_prev] {
+            for v in [
+                &o.estimate,
+                &o.position_prev,
+                &o.velocity_prev,
+                &o.balance_prev,
+            ] {
                 for x in v.iter() {
                     w.f64(*x);
                 }
@@ -1733,17 +1912,26 @@ impl MultiArmController {
         }
         let n_arms = r.u32()? as usize;
         if n_arms != self.arms.len() {
-            return Err(format!("state has {n_arms} arms, the controller {}", self.arms.len()));
+            return Err(format!(
+                "state has {n_arms} arms, the controller {}",
+                self.arms.len()
+            ));
         }
         for (k, a) in self.arms.iter().enumerate() {
             let n = r.u32()? as usize;
             if n != a.model.nv {
-                return Err(format!("state arm {k} has {n} joints, the controller {}", a.model.nv));
+                return Err(format!(
+                    "state arm {k} has {n} joints, the controller {}",
+                    a.model.nv
+                ));
             }
         }
         let mode = r.u8()?;
         if mode != self.mode.index() {
-            return Err(format!("state mode {mode}, the controller {}", self.mode.index()));
+            return Err(format!(
+                "state mode {mode}, the controller {}",
+                self.mode.index()
+            ));
         }
         // parse everything into a copy, then commit
         let mut next = self.clone();
@@ -1815,7 +2003,12 @@ impl MultiArmController {
             next.wrenches[k] = r.vec6()?;
             next.internal[k] = r.vec6()?;
             let o = &mut a.observer;
-            for v in [&mut o.estimate, &mut o.position_prev, &mut o.velocity_prev, &mut o.balance_prev] {
+            for v in [
+                &mut o.estimate,
+                &mut o.position_prev,
+                &mut o.velocity_prev,
+                &mut o.balance_prev,
+            ] {
                 for x in v.iter_mut() {
                     *x = r.f64()?;
                 }
@@ -1926,7 +2119,10 @@ struct StateReader<'a> {
 impl StateReader<'_> {
     fn bytes(&mut self, n: usize) -> Result<&[u8], String> {
         if self.pos + n > self.bytes.len() {
-            return Err(format!("state truncated at byte {} (needs {n} more)", self.pos));
+            return Err(format!(
+                "state truncated at byte {} (needs {n} more)",
+                self.pos
+            ));
         }
         let s = &self.bytes[self.pos..self.pos + n];
         self.pos += n;
@@ -1943,10 +2139,14 @@ impl StateReader<'_> {
         }
     }
     fn u32(&mut self) -> Result<u32, String> {
-        Ok(u32::from_le_bytes(self.bytes(4)?.try_into().expect("4 bytes")))
+        Ok(u32::from_le_bytes(
+            self.bytes(4)?.try_into().expect("4 bytes"),
+        ))
     }
     fn u64(&mut self) -> Result<u64, String> {
-        Ok(u64::from_le_bytes(self.bytes(8)?.try_into().expect("8 bytes")))
+        Ok(u64::from_le_bytes(
+            self.bytes(8)?.try_into().expect("8 bytes"),
+        ))
     }
     fn f64(&mut self) -> Result<f64, String> {
         Ok(f64::from_bits(self.u64()?))

@@ -4,7 +4,7 @@
 //! invalid (NaN/Inf in q, q̇, a wrench, the time or the desired trajectory; a joint angle more
 //! than `position_margin` outside its limits; |q̇| above `velocity_factor` × the velocity limit; a
 //! force or moment above `max_force`/`max_moment`; a desired quaternion of norm outside
-//! [0.5, 2]) puts the controller in fault for *all* arms (they hold one object together):
+//! [0.5, 2]; a desired object motion beyond the arms' envelope, `desired_beyond`) puts the controller in fault for *all* arms (they hold one object together):
 //! 1. **Hold**: the last torque output before the fault is held for `hold_periods` periods;
 //! 2. **Ramp**: the torque moves linearly over `ramp_time` to the safe torque;
 //! 3. **Safe**: τ_safe = g(q) − d ⊙ q̇: gravity compensation of the arm (not of the object) at the
@@ -22,9 +22,16 @@
 //! desired motion with their own dynamics (bumpless transfer; in positional mode only the blend
 //! softens the return). Torque limits and the rate limit apply in every phase, and a non-finite
 //! torque is never output.
+//! A numerical failure the input checks did not foresee gets one retry: if it recurs while
+//! blending back, the episode goes on without a new log line (ramp from the present torque to
+//! the safe torque) and is latched (status bit `LATCHED`): no further recovery until reset, so
+//! a persistent failure converges to the safe torque instead of cycling hold-ramp-resume.
 //! Each fault entry and each recovery produces one log message; warnings (near singular,
 //! saturated, sensor frozen) are logged once per arm for the lifetime of the controller.
 
+use super::motion::Motion;
+use crate::control::envelope::{Envelope, norm};
+use crate::dynamics::spatial::Vec3;
 use core::fmt;
 use nalgebra::DVector;
 
@@ -58,10 +65,16 @@ pub mod status {
     pub const BAD_INPUT_SHAPE: u32 = 1 << 11;
     /// an impedance's displacement or its rate reached its bound (`impedance_limits`)
     pub const IMPEDANCE_LIMITED: u32 = 1 << 12;
+    /// a numerical failure recurred when control resumed: the safe torque stays until reset
+    pub const LATCHED: u32 = 1 << 13;
 
     /// Bits that are faults (they trigger the fault policy); the others are warnings.
-    pub const FAULT_CAUSES: u32 =
-        NONFINITE_STATE | STATE_OUT_OF_RANGE | INVALID_WRENCH | INVALID_TRAJECTORY | NUMERICAL | BAD_INPUT_SHAPE;
+    pub const FAULT_CAUSES: u32 = NONFINITE_STATE
+        | STATE_OUT_OF_RANGE
+        | INVALID_WRENCH
+        | INVALID_TRAJECTORY
+        | NUMERICAL
+        | BAD_INPUT_SHAPE;
     /// Bits that are warnings (reported, the control law keeps running).
     pub const WARNINGS: u32 = NEAR_SINGULAR | TORQUE_SATURATED | SENSOR_FROZEN | IMPEDANCE_LIMITED;
 }
@@ -190,7 +203,8 @@ impl FaultState {
                 if !valid {
                     self.cause |= cause;
                 }
-                if self.valid_streak >= policy.recovery_periods.max(1) as u64 {
+                let latched = self.cause & status::LATCHED != 0;
+                if !latched && self.valid_streak >= policy.recovery_periods.max(1) as u64 {
                     self.phase = FaultPhase::Recovering;
                     self.periods = 0;
                     return FaultEvent::Recovered;
@@ -210,9 +224,18 @@ impl FaultState {
     }
 
     /// Forces a fault from the control law itself (e.g. a numerical failure found after `update`).
-    pub fn trip(&mut self, cause: u32, policy: &FaultPolicy) {
+    /// Returns true for a new episode (log it); false when the failure recurred while blending
+    /// back from one: the episode goes on, ramping from the present torque, latched.
+    pub fn trip(&mut self, cause: u32, policy: &FaultPolicy) -> bool {
         self.valid_streak = 0;
+        if self.phase == FaultPhase::Recovering {
+            self.cause |= cause | status::LATCHED;
+            self.phase = FaultPhase::Ramp;
+            self.periods = 1;
+            return false;
+        }
         self.enter(policy, cause);
+        true
     }
 
     fn enter(&mut self, policy: &FaultPolicy, cause: u32) {
@@ -237,6 +260,38 @@ impl FaultState {
             _ => 0.0,
         }
     }
+}
+
+/// The first part of a finite desired object motion beyond the arms' envelopes, as (name, value,
+/// bound): the position farther from an arm's base than its envelope, a speed or acceleration
+/// above the smallest arm's bound (the object moves with every arm). `arms`: base position and
+/// envelope (reach including the grasp stick) of each arm.
+pub fn desired_beyond<'a>(
+    d: &Motion,
+    arms: impl Iterator<Item = (&'a Vec3, &'a Envelope)>,
+) -> Option<(&'static str, f64, f64)> {
+    let mut lowest: Option<Envelope> = None;
+    for (base, e) in arms {
+        let r = norm((d.pos - base).as_slice());
+        if !(r <= e.position) {
+            return Some(("|position - arm base|", r, e.position));
+        }
+        let l = lowest.get_or_insert(*e);
+        l.speed = l.speed.min(e.speed);
+        l.angular_speed = l.angular_speed.min(e.angular_speed);
+        l.acceleration = l.acceleration.min(e.acceleration);
+        l.angular_acceleration = l.angular_acceleration.min(e.angular_acceleration);
+    }
+    let e = lowest?;
+    [
+        ("|velocity|", &d.lin_vel, e.speed),
+        ("|omega|", &d.ang_vel, e.angular_speed),
+        ("|acceleration|", &d.lin_acc, e.acceleration),
+        ("|angular_acceleration|", &d.ang_acc, e.angular_acceleration),
+    ]
+    .into_iter()
+    .map(|(name, v, bound)| (name, norm(v.as_slice()), bound))
+    .find(|&(_, x, bound)| !(x <= bound))
 }
 
 /// Number of periods of a ramp of `time` seconds (at least 1).
@@ -271,7 +326,13 @@ impl TorqueLimits {
     /// `out`, which holds that previous output on entry when `has_previous` (each element is read
     /// before it is overwritten; without one the rate limit is skipped). Non-finite entries become
     /// the previous value (or 0).
-    pub fn apply_into(&self, cmd: &[f64], out: &mut [f64], has_previous: bool, dt: f64) -> LimitReport {
+    pub fn apply_into(
+        &self,
+        cmd: &[f64],
+        out: &mut [f64],
+        has_previous: bool,
+        dt: f64,
+    ) -> LimitReport {
         let n = cmd.len();
         let (limits, out) = (&self.limits.as_slice()[..n], &mut out[..n]);
         let mut saturated = None;

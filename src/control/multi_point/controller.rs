@@ -8,19 +8,21 @@ use std::path::Path;
 
 use nalgebra::{DMatrix, DVector};
 
-use super::config::{
-    AccelerationSource, ControlMode, Definiteness, EndEffectorTrajectory, MultiPointConfig, MultiPointError,
-    TaskConfig, VirtualTrajectory, check_symmetric_definite, directions,
-};
-use super::linalg::{
-    backward_substitute_transposed, damped_reciprocal, damped_reciprocal_over, forward_substitute, psd_sqrt,
-    singular_values, singular_values_warm, spd_sqrt_and_inverse, spectral_apply, symmetric_eigen, symmetric_eigenvalues,
-};
-use super::task::{paper_circle, polar_map, rotation_exp, rotation_log, unwrap_near};
-use super::kernel::{DynamicsKernel, PointKinematics};
 use super::actuation::{self, ActuationState};
+use super::bounds::InputBounds;
+use super::config::{
+    AccelerationSource, ControlMode, Definiteness, EndEffectorTrajectory, MultiPointConfig,
+    MultiPointError, TaskConfig, VirtualTrajectory, check_symmetric_definite, directions,
+};
+use super::kernel::{DynamicsKernel, PointKinematics};
+use super::linalg::{
+    backward_substitute_transposed, damped_reciprocal, damped_reciprocal_over, forward_substitute,
+    psd_sqrt, singular_values, singular_values_warm, spd_sqrt_and_inverse, spectral_apply,
+    symmetric_eigen, symmetric_eigenvalues,
+};
 use super::pipeline;
 use super::small::{SV_CAP, SmallInputs, SmallKernel, singular_values_warm_small};
+use super::task::{paper_circle, polar_map, rotation_exp, rotation_log, unwrap_near};
 use crate::dynamics::{Data, JointKind, Model, Vec3, gravity, load_urdf_file};
 use crate::linalg::{cholesky_in_place, cholesky_solve_columns_in_place};
 
@@ -55,6 +57,8 @@ pub enum FaultCode {
     NumericalFailure = 4,
     /// an input vector of the wrong length (inputs not made by `Inputs::new` for this controller)
     InputSize = 5,
+    /// a finite input beyond its physical bound (`bounds`: wrench, q̈, desired coordinates)
+    InputBeyondBound = 6,
 }
 
 /// Which input (or stage) a fault points at.
@@ -111,7 +115,10 @@ pub struct Events {
 
 impl Default for Events {
     fn default() -> Self {
-        Self { items: [None; MAX_EVENTS], len: 0 }
+        Self {
+            items: [None; MAX_EVENTS],
+            len: 0,
+        }
     }
 }
 
@@ -464,6 +471,8 @@ pub struct MultiPointController {
     q_lower: DVector<f64>,
     q_upper: DVector<f64>,
     v_limit: DVector<f64>,
+    /// physical bounds of the other finite inputs
+    bounds: InputBounds,
     terms: Terms,
     s: Scratch,
     pub(crate) st: RunState,
@@ -481,16 +490,30 @@ impl MultiPointController {
     pub fn with_model(config: &MultiPointConfig, model: Model) -> Result<Self, MultiPointError> {
         config.validate()?;
         let m = model.nv;
-        let resolve = |pc_frame: &str, offset: [f64; 3], name: &str| -> Result<PointRef, MultiPointError> {
-            let frame = model.frame_id(pc_frame).map_err(|_| {
-                MultiPointError::param(name, pc_frame, format!("must name a frame of robot '{}'", model.name))
-            })?;
-            let offset = Vec3::new(offset[0], offset[1], offset[2]);
-            let pl = model.frames[frame].placement;
-            let body_offset = pl.pos + pl.rot * offset;
-            Ok(PointRef { frame, body: model.frames[frame].body, offset, body_offset })
-        };
-        let ee = resolve(&config.end_effector.frame, config.end_effector.offset, "end_effector.frame")?;
+        let resolve =
+            |pc_frame: &str, offset: [f64; 3], name: &str| -> Result<PointRef, MultiPointError> {
+                let frame = model.frame_id(pc_frame).map_err(|_| {
+                    MultiPointError::param(
+                        name,
+                        pc_frame,
+                        format!("must name a frame of robot '{}'", model.name),
+                    )
+                })?;
+                let offset = Vec3::new(offset[0], offset[1], offset[2]);
+                let pl = model.frames[frame].placement;
+                let body_offset = pl.pos + pl.rot * offset;
+                Ok(PointRef {
+                    frame,
+                    body: model.frames[frame].body,
+                    offset,
+                    body_offset,
+                })
+            };
+        let ee = resolve(
+            &config.end_effector.frame,
+            config.end_effector.offset,
+            "end_effector.frame",
+        )?;
         if ee.body.is_none() {
             return Err(MultiPointError::param(
                 "end_effector.frame",
@@ -500,14 +523,21 @@ impl MultiPointController {
         }
         let task = match &config.task {
             TaskConfig::Cartesian { directions: d } => Task::Cartesian {
-                dirs: directions(d, "task.directions")?.iter().map(|v| Vec3::new(v[0], v[1], v[2])).collect(),
+                dirs: directions(d, "task.directions")?
+                    .iter()
+                    .map(|v| Vec3::new(v[0], v[1], v[2]))
+                    .collect(),
             },
             TaskConfig::Polar { centre } => Task::Polar { centre: *centre },
             TaskConfig::Pose => Task::Pose,
         };
         let l = config.task_dimension()?;
         if l > m {
-            return Err(MultiPointError::param("task", l, format!("task dimension must not exceed the {m} joints")));
+            return Err(MultiPointError::param(
+                "task",
+                l,
+                format!("task dimension must not exceed the {m} joints"),
+            ));
         }
         let ee_imp = impedance_of(&config.end_effector_impedance, l)?;
         let (me_sqrt, me_inv) = spd_sqrt_and_inverse(&ee_imp.inertia);
@@ -515,17 +545,34 @@ impl MultiPointController {
         let mut vp_imp = Vec::new();
         let mut row = 0;
         for (i, vp) in config.virtual_points.iter().enumerate() {
-            let point = resolve(&vp.frame, vp.offset, &format!("virtual_points[{i}] ({}).frame", vp.name))?;
-            let dirs: Vec<Vec3> = directions(&vp.directions, "")?.iter().map(|v| Vec3::new(v[0], v[1], v[2])).collect();
+            let point = resolve(
+                &vp.frame,
+                vp.offset,
+                &format!("virtual_points[{i}] ({}).frame", vp.name),
+            )?;
+            let dirs: Vec<Vec3> = directions(&vp.directions, "")?
+                .iter()
+                .map(|v| Vec3::new(v[0], v[1], v[2]))
+                .collect();
             let rows = dirs.len();
             vp_imp.push(impedance_of(&vp.impedance, rows)?);
-            points.push(VirtualPoint { name: vp.name.clone(), point, dirs, row, rows });
+            points.push(VirtualPoint {
+                name: vp.name.clone(),
+                point,
+                dirs,
+                row,
+                rows,
+            });
             row += rows;
         }
         let n_rows = row;
         if let Some(t) = &config.limits.torque {
             if t.len() != m {
-                return Err(MultiPointError::param("limits.torque", t, format!("needs {m} entries (one per joint)")));
+                return Err(MultiPointError::param(
+                    "limits.torque",
+                    t,
+                    format!("needs {m} entries (one per joint)"),
+                ));
             }
         }
         let torque_limit = match &config.limits.torque {
@@ -535,7 +582,10 @@ impl MultiPointController {
         for (i, &t) in torque_limit.iter().enumerate() {
             if !(t > 0.0 && t.is_finite()) {
                 return Err(MultiPointError::param(
-                    format!("limits.torque[{i}] (URDF effort of {})", model.joints[i].name),
+                    format!(
+                        "limits.torque[{i}] (URDF effort of {})",
+                        model.joints[i].name
+                    ),
                     t,
                     "must be finite and > 0; set limits.torque",
                 ));
@@ -543,15 +593,24 @@ impl MultiPointController {
         }
         if let Some(q0) = &config.initial_posture {
             if q0.len() != m {
-                return Err(MultiPointError::param("initial_posture", q0, format!("needs {m} entries")));
+                return Err(MultiPointError::param(
+                    "initial_posture",
+                    q0,
+                    format!("needs {m} entries"),
+                ));
             }
         }
         let margin = config.limits.joint_position_margin;
-        let q_lower = DVector::from_iterator(m, model.joints.iter().map(|j| j.limits.lower - margin));
-        let q_upper = DVector::from_iterator(m, model.joints.iter().map(|j| j.limits.upper + margin));
+        let q_lower =
+            DVector::from_iterator(m, model.joints.iter().map(|j| j.limits.lower - margin));
+        let q_upper =
+            DVector::from_iterator(m, model.joints.iter().map(|j| j.limits.upper + margin));
         let v_limit = DVector::from_iterator(
             m,
-            model.joints.iter().map(|j| j.limits.velocity * config.limits.joint_velocity_factor),
+            model
+                .joints
+                .iter()
+                .map(|j| j.limits.velocity * config.limits.joint_velocity_factor),
         );
         let nc = l + n_rows;
         let big = nc.max(m);
@@ -658,6 +717,7 @@ impl MultiPointController {
             .iter()
             .enumerate()
             .all(|(i, j)| j.kind == JointKind::Revolute && j.parent == i.checked_sub(1));
+        let bounds = InputBounds::new(&model, &task, l, config);
         let mut c = MultiPointController {
             config: config.clone(),
             data: Data::new(&model),
@@ -681,6 +741,7 @@ impl MultiPointController {
             q_lower,
             q_upper,
             v_limit,
+            bounds,
             terms,
             s,
             st,
@@ -753,17 +814,27 @@ impl MultiPointController {
 
     /// Replaces M_e, B_e, K_e after the same checks as at setup; on rejection the old values stay.
     pub fn set_end_effector_impedance(&mut self, imp: &Impedance) -> Result<(), MultiPointError> {
-        check_impedance(imp, self.l, "end_effector_impedance", Definiteness::Positive)?;
+        check_impedance(
+            imp,
+            self.l,
+            "end_effector_impedance",
+            Definiteness::Positive,
+        )?;
         let (sq, inv) = spd_sqrt_and_inverse(&imp.inertia);
         self.ee_imp = imp.clone();
         self.me_sqrt = sq;
         self.me_inv = inv;
-        self.small.set_end_effector(&self.ee_imp, &self.me_sqrt, &self.me_inv);
+        self.small
+            .set_end_effector(&self.ee_imp, &self.me_sqrt, &self.me_inv);
         Ok(())
     }
 
     /// Replaces M_v, B_v, K_v of one virtual point after validation; on rejection the old values stay.
-    pub fn set_virtual_impedance(&mut self, point: usize, imp: &Impedance) -> Result<(), MultiPointError> {
+    pub fn set_virtual_impedance(
+        &mut self,
+        point: usize,
+        imp: &Impedance,
+    ) -> Result<(), MultiPointError> {
         let Some(vp) = self.points.get(point) else {
             return Err(MultiPointError::param(
                 "virtual point index",
@@ -782,7 +853,8 @@ impl MultiPointController {
         self.update_active_rows();
         let n_active = self.active_rows.iter().filter(|&&a| a).count();
         if self.small.sizes().map(|s| s.2) == Some(n_active) {
-            self.small.set_virtual(&self.points, &self.vp_imp, &self.mv_sqrt, &self.active_rows);
+            self.small
+                .set_virtual(&self.points, &self.vp_imp, &self.mv_sqrt, &self.active_rows);
         } else {
             self.rebuild_small_kernel();
         }
@@ -808,8 +880,11 @@ impl MultiPointController {
     fn update_active_rows(&mut self) {
         for (vp, imp) in self.points.iter().zip(&self.vp_imp) {
             for r in 0..vp.rows {
-                let nz = (0..vp.rows)
-                    .any(|c| imp.inertia[(r, c)] != 0.0 || imp.damping[(r, c)] != 0.0 || imp.stiffness[(r, c)] != 0.0);
+                let nz = (0..vp.rows).any(|c| {
+                    imp.inertia[(r, c)] != 0.0
+                        || imp.damping[(r, c)] != 0.0
+                        || imp.stiffness[(r, c)] != 0.0
+                });
                 self.active_rows[vp.row + r] = nz;
             }
         }
@@ -839,9 +914,22 @@ impl MultiPointController {
                     subtask: out.rank_class != RankClass::NoSubTask,
                     fade_damping: self.config.numerics.jc_fade_damping,
                 };
-                actuation::send(&mut self.terms, &mut self.st, out, inp.q.as_slice(), inp.dq.as_slice(), &limits);
-                self.st.last_tau.as_mut_slice().copy_from_slice(out.tau.as_slice());
-                self.st.last_q.as_mut_slice().copy_from_slice(inp.q.as_slice());
+                actuation::send(
+                    &mut self.terms,
+                    &mut self.st,
+                    out,
+                    inp.q.as_slice(),
+                    inp.dq.as_slice(),
+                    &limits,
+                );
+                self.st
+                    .last_tau
+                    .as_mut_slice()
+                    .copy_from_slice(out.tau.as_slice());
+                self.st
+                    .last_q
+                    .as_mut_slice()
+                    .copy_from_slice(inp.q.as_slice());
                 self.st.have_last = true;
                 self.st.initialized = true;
             }
@@ -875,17 +963,30 @@ impl MultiPointController {
             }
         }
         // slice iterators (nalgebra's own iterators handle strides and are slower)
-        let limits = self.q_lower.as_slice().iter().zip(self.q_upper.as_slice()).zip(self.v_limit.as_slice());
+        let limits = self
+            .q_lower
+            .as_slice()
+            .iter()
+            .zip(self.q_upper.as_slice())
+            .zip(self.v_limit.as_slice());
         let states = inp.q.as_slice().iter().zip(inp.dq.as_slice());
         for (i, ((q, dq), ((lo, hi), vmax))) in states.zip(limits).enumerate() {
             if q < lo || q > hi {
-                return Some(FaultInfo { code: FaultCode::JointPositionOutOfRange, input: "q", index: i });
+                return Some(FaultInfo {
+                    code: FaultCode::JointPositionOutOfRange,
+                    input: "q",
+                    index: i,
+                });
             }
             if dq.abs() > *vmax {
-                return Some(FaultInfo { code: FaultCode::JointVelocityOutOfRange, input: "dq", index: i });
+                return Some(FaultInfo {
+                    code: FaultCode::JointVelocityOutOfRange,
+                    input: "dq",
+                    index: i,
+                });
             }
         }
-        None
+        self.bounds.first_beyond(inp, &self.config)
     }
 
     /// The first input of the wrong length (`check_inputs` found one).
@@ -897,7 +998,11 @@ impl MultiPointController {
             ("q", inp.q.len(), m),
             ("dq", inp.dq.len(), m),
             ("ddq", inp.ddq.len(), m),
-            ("virtual_forces", inp.virtual_forces.len(), self.points.len()),
+            (
+                "virtual_forces",
+                inp.virtual_forces.len(),
+                self.points.len(),
+            ),
             ("x_d", inp.x_d.len(), l),
             ("dx_d", inp.dx_d.len(), l),
             ("ddx_d", inp.ddx_d.len(), l),
@@ -905,8 +1010,16 @@ impl MultiPointController {
             ("dxv_d", inp.dxv_d.len(), nr),
             ("ddxv_d", inp.ddxv_d.len(), nr),
         ];
-        let (input, got, _) = sizes.iter().copied().find(|(_, got, want)| got != want).unwrap_or(("q", m, m));
-        FaultInfo { code: FaultCode::InputSize, input, index: got }
+        let (input, got, _) = sizes
+            .iter()
+            .copied()
+            .find(|(_, got, want)| got != want)
+            .unwrap_or(("q", m, m));
+        FaultInfo {
+            code: FaultCode::InputSize,
+            input,
+            index: got,
+        }
     }
 
     /// First non-finite input the configuration reads (time, q, q̇, wrench, virtual forces, then
@@ -915,14 +1028,20 @@ impl MultiPointController {
     #[inline(never)]
     fn first_non_finite(&self, inp: &Inputs) -> Option<FaultInfo> {
         let nf = |input: &'static str, v: &[f64]| {
-            v.iter().position(|x| !x.is_finite()).map(|index| FaultInfo {
-                code: FaultCode::NonFiniteInput,
-                input,
-                index,
-            })
+            v.iter()
+                .position(|x| !x.is_finite())
+                .map(|index| FaultInfo {
+                    code: FaultCode::NonFiniteInput,
+                    input,
+                    index,
+                })
         };
         if !inp.time.is_finite() {
-            return Some(FaultInfo { code: FaultCode::NonFiniteInput, input: "time", index: 0 });
+            return Some(FaultInfo {
+                code: FaultCode::NonFiniteInput,
+                input: "time",
+                index: 0,
+            });
         }
         let r = nf("q", inp.q.as_slice())
             .or_else(|| nf("dq", inp.dq.as_slice()))
@@ -1039,7 +1158,11 @@ impl MultiPointController {
                 Some(v) if v.is_finite() && inp.dq.len() == m => *v,
                 _ => 0.0,
             };
-            let held = if self.st.have_last { self.st.last_tau[i] } else { 0.0 };
+            let held = if self.st.have_last {
+                self.st.last_tau[i]
+            } else {
+                0.0
+            };
             let safe = self.data.gravity_torque[i] - fc.joint_damping * dq;
             let mut t = (1.0 - alpha) * held + alpha * safe;
             if !t.is_finite() {
@@ -1056,7 +1179,8 @@ impl MultiPointController {
         out.near_singular = self.st.near_singular;
         // the safe torque carries no d̂; the estimate is kept for the resumption
         self.st.actuation.observer.interrupt();
-        out.disturbance.copy_from(&self.st.actuation.observer.estimate);
+        out.disturbance
+            .copy_from(&self.st.actuation.observer.estimate);
         out.subtask_scale = 0.0;
         out.status = actuation::status_bits(out, &self.st.actuation);
         self.st.fault_periods = self.st.fault_periods.saturating_add(1);
@@ -1071,14 +1195,21 @@ impl MultiPointController {
         let m = self.model.nv;
         let l = self.l;
         let nr = self.n_rows;
-        let numerical = |stage: &'static str| FaultInfo { code: FaultCode::NumericalFailure, input: stage, index: 0 };
+        let numerical = |stage: &'static str| FaultInfo {
+            code: FaultCode::NumericalFailure,
+            input: stage,
+            index: 0,
+        };
         let multi = self.config.mode == ControlMode::MultiPoint && nr > 0;
         let model = &self.model;
         let data = &mut self.data;
         let (s, t, st) = (&mut self.s, &mut self.terms, &mut self.st);
         let generic = self.reference_kernels;
 
-        if !self.kernel.compute(model, data, inp.q.as_slice(), inp.dq.as_slice(), generic) {
+        if !self
+            .kernel
+            .compute(model, data, inp.q.as_slice(), inp.dq.as_slice(), generic)
+        {
             return Err(numerical("mass matrix"));
         }
         t.mass_matrix.copy_from(&data.mass_matrix);
@@ -1102,7 +1233,8 @@ impl MultiPointController {
                     t.x_dot[r] = d[0] * v6[0] + d[1] * v6[1] + d[2] * v6[2];
                     t.jdot_qdot[r] = d[0] * a6[0] + d[1] * a6[1] + d[2] * a6[2];
                     for j in 0..m {
-                        t.jacobian[(r, j)] = d[0] * s.j6[(0, j)] + d[1] * s.j6[(1, j)] + d[2] * s.j6[(2, j)];
+                        t.jacobian[(r, j)] =
+                            d[0] * s.j6[(0, j)] + d[1] * s.j6[(1, j)] + d[2] * s.j6[(2, j)];
                     }
                     t.f_task[r] = d.dot(&f);
                     f_sel += d * t.f_task[r];
@@ -1112,9 +1244,17 @@ impl MultiPointController {
                 unselected[2] = w[2] - f_sel[2];
             }
             Task::Polar { centre } => {
-                let pm = polar_map(*centre, [p[0], p[1]], [v6[0], v6[1]], self.config.numerics.min_polar_radius);
-                let reference =
-                    if st.phi_valid { st.phi_prev } else { Self::initial_phi_reference(&self.config.trajectory.end_effector, inp) };
+                let pm = polar_map(
+                    *centre,
+                    [p[0], p[1]],
+                    [v6[0], v6[1]],
+                    self.config.numerics.min_polar_radius,
+                );
+                let reference = if st.phi_valid {
+                    st.phi_prev
+                } else {
+                    Self::initial_phi_reference(&self.config.trajectory.end_effector, inp)
+                };
                 let phi = unwrap_near(pm.phi_wrapped, reference);
                 st.phi_prev = phi;
                 st.phi_valid = true;
@@ -1171,8 +1311,14 @@ impl MultiPointController {
                 t.dx_d.fill(0.0);
                 t.ddx_d.fill(0.0);
             }
-            EndEffectorTrajectory::PaperCircle { radius, duration, start_angle, start_time } => {
-                let (x, dx, ddx) = paper_circle(inp.time, *radius, *duration, *start_angle, *start_time);
+            EndEffectorTrajectory::PaperCircle {
+                radius,
+                duration,
+                start_angle,
+                start_time,
+            } => {
+                let (x, dx, ddx) =
+                    paper_circle(inp.time, *radius, *duration, *start_angle, *start_time);
                 for r in 0..2 {
                     t.x_d[r] = x[r];
                     t.dx_d[r] = dx[r];
@@ -1199,8 +1345,16 @@ impl MultiPointController {
             && self.config.acceleration_source == AccelerationSource::Model
             && self.small.is_some();
         if !small {
-            let mu_min =
-                lambda_and_projector(&data.mass_chol, &self.me_sqrt, mu0, self.reference_kernels, t, s, m, l);
+            let mu_min = lambda_and_projector(
+                &data.mass_chol,
+                &self.me_sqrt,
+                mu0,
+                self.reference_kernels,
+                t,
+                s,
+                m,
+                l,
+            );
             near_singular_events(st, out, mu_min, mu0);
             effector_torque(&self.ee_imp, &self.me_inv, &out.dx, t, s, m, l);
         }
@@ -1251,20 +1405,45 @@ impl MultiPointController {
         let (t, st) = (&mut self.terms, &mut self.st);
         let mut jc = [[0.0; SV_CAP]; SV_CAP];
         let r = match (&mut self.kernel, &self.small) {
-            (DynamicsKernel::Arm3(a), SmallKernel::P3x2x2(law)) => pipeline::step(a, law, &setup, inp, out, t, st, &mut jc),
-            (DynamicsKernel::Arm3(a), SmallKernel::P3x2x1(law)) => pipeline::step(a, law, &setup, inp, out, t, st, &mut jc),
-            (DynamicsKernel::Arm6(a), SmallKernel::P6x2x2(law)) => pipeline::step(a, law, &setup, inp, out, t, st, &mut jc),
-            (DynamicsKernel::Arm7(a), SmallKernel::P7x6x1(law)) => pipeline::step(a, law, &setup, inp, out, t, st, &mut jc),
-            (DynamicsKernel::Arm7(a), SmallKernel::P7x3x1(law)) => pipeline::step(a, law, &setup, inp, out, t, st, &mut jc),
+            (DynamicsKernel::Arm3(a), SmallKernel::P3x2x2(law)) => {
+                pipeline::step(a, law, &setup, inp, out, t, st, &mut jc)
+            }
+            (DynamicsKernel::Arm3(a), SmallKernel::P3x2x1(law)) => {
+                pipeline::step(a, law, &setup, inp, out, t, st, &mut jc)
+            }
+            (DynamicsKernel::Arm6(a), SmallKernel::P6x2x2(law)) => {
+                pipeline::step(a, law, &setup, inp, out, t, st, &mut jc)
+            }
+            (DynamicsKernel::Arm7(a), SmallKernel::P7x6x1(law)) => {
+                pipeline::step(a, law, &setup, inp, out, t, st, &mut jc)
+            }
+            (DynamicsKernel::Arm7(a), SmallKernel::P7x3x1(law)) => {
+                pipeline::step(a, law, &setup, inp, out, t, st, &mut jc)
+            }
             _ => return None,
         };
         let (mu_min, rows, n_active) = match r {
             Ok(v) => v,
             Err(f) => return Some(Err(f)),
         };
-        near_singular_events(&mut self.st, out, mu_min, 1.0 / self.config.numerics.max_inertia_ratio);
-        if self.terms.tau_unclamped.as_slice().iter().any(|x| !x.is_finite()) {
-            return Some(Err(FaultInfo { code: FaultCode::NumericalFailure, input: "torque", index: 0 }));
+        near_singular_events(
+            &mut self.st,
+            out,
+            mu_min,
+            1.0 / self.config.numerics.max_inertia_ratio,
+        );
+        if self
+            .terms
+            .tau_unclamped
+            .as_slice()
+            .iter()
+            .any(|x| !x.is_finite())
+        {
+            return Some(Err(FaultInfo {
+                code: FaultCode::NumericalFailure,
+                input: "torque",
+                index: 0,
+            }));
         }
         self.classify_rows(&jc, rows, n_active, out);
         Some(Ok(()))
@@ -1274,7 +1453,13 @@ impl MultiPointController {
     /// cancellation and eq. 16's τ_add = N(−J_vᵀ(M_v dẌ_v + B_v dẊ_v + K_v dX_v) + M q̈).
     /// With `small` (multi-point, model source, sizes of `self.small`) the fixed-size law computes
     /// eqs. 4, 6-9, 13 and 16 and its min eig(Ā) is returned.
-    fn virtual_point_terms(&mut self, inp: &Inputs, out: &mut Outputs, multi: bool, small: bool) -> Option<f64> {
+    fn virtual_point_terms(
+        &mut self,
+        inp: &Inputs,
+        out: &mut Outputs,
+        multi: bool,
+        small: bool,
+    ) -> Option<f64> {
         let m = self.model.nv;
         let l = self.l;
         let nr = self.n_rows;
@@ -1367,7 +1552,8 @@ impl MultiPointController {
                     st.filter_valid = true;
                 }
                 for j in 0..m {
-                    st.acc_filt[j] = (tc * st.acc_filt[j] + (inp.dq[j] - st.dq_prev[j])) / (tc + dt);
+                    st.acc_filt[j] =
+                        (tc * st.acc_filt[j] + (inp.dq[j] - st.dq_prev[j])) / (tc + dt);
                 }
                 st.dq_prev.copy_from(&inp.dq);
                 t.acc_used.copy_from(&st.acc_filt);
@@ -1416,7 +1602,11 @@ impl MultiPointController {
         // eq. 16: τ_add = (I − JᵀJ̄ᵀ)(−J_vᵀ r_v + M q̈) plus the optional null-space damping:
         // −N D q̇ (input, filtered), or −L P̃_u L⁻¹ D q̇ on the uncovered directions only (model)
         let model_source = self.config.acceleration_source == AccelerationSource::Model;
-        let joint_damping = if model_source { 0.0 } else { self.config.null_space_damping };
+        let joint_damping = if model_source {
+            0.0
+        } else {
+            self.config.null_space_damping
+        };
         for j in 0..m {
             let mut acc = -joint_damping * inp.dq[j];
             for r in 0..nr {
@@ -1500,13 +1690,26 @@ impl MultiPointController {
                 self.st.jc_rotation.fill_with_identity();
                 self.st.jc_rotation_rows = rows;
             }
-            singular_values_warm(&s.jc, rows, m, &mut s.jc_work, &mut self.st.jc_rotation, &mut s.sv)
+            singular_values_warm(
+                &s.jc,
+                rows,
+                m,
+                &mut s.jc_work,
+                &mut self.st.jc_rotation,
+                &mut s.sv,
+            )
         };
         self.rank_class_from(k, rows, n_active, out);
     }
 
     /// Theorem 1 on a row-normalised J_c already on the stack (`rows` x m, warm-started sweeps).
-    fn classify_rows(&mut self, jc: &[[f64; SV_CAP]; SV_CAP], rows: usize, n_active: usize, out: &mut Outputs) {
+    fn classify_rows(
+        &mut self,
+        jc: &[[f64; SV_CAP]; SV_CAP],
+        rows: usize,
+        n_active: usize,
+        out: &mut Outputs,
+    ) {
         let m = self.model.nv;
         if self.st.jc_rotation_rows != rows {
             self.st.jc_rotation.fill_with_identity();
@@ -1539,7 +1742,10 @@ impl MultiPointController {
             RankClass::OverConstrained
         };
         if class != self.st.rank_class && self.st.initialized {
-            out.events.push(ControllerEvent::RankClassChanged { from: self.st.rank_class, to: class });
+            out.events.push(ControllerEvent::RankClassChanged {
+                from: self.st.rank_class,
+                to: class,
+            });
         }
         self.st.rank_class = class;
         out.rank_class = class;
@@ -1894,7 +2100,9 @@ fn model_acceleration(
             for (vp, imp) in points.iter().zip(imps) {
                 for a in 0..vp.rows {
                     for b in 0..vp.rows {
-                        acc += s.g_mat[(i, vp.row + a)] * imp.inertia[(a, b)] * s.g_mat[(j, vp.row + b)];
+                        acc += s.g_mat[(i, vp.row + a)]
+                            * imp.inertia[(a, b)]
+                            * s.g_mat[(j, vp.row + b)];
                     }
                 }
             }
@@ -2134,7 +2342,10 @@ fn low_rank_apply(s: &mut Scratch, m: usize, nr: usize, g: impl Fn(f64) -> f64, 
     }
 }
 
-fn impedance_of(c: &super::config::ImpedanceConfig, n: usize) -> Result<Impedance, MultiPointError> {
+fn impedance_of(
+    c: &super::config::ImpedanceConfig,
+    n: usize,
+) -> Result<Impedance, MultiPointError> {
     Ok(Impedance {
         inertia: c.inertia.to_matrix(n, "inertia")?,
         damping: c.damping.to_matrix(n, "damping")?,
@@ -2143,13 +2354,34 @@ fn impedance_of(c: &super::config::ImpedanceConfig, n: usize) -> Result<Impedanc
 }
 
 /// Sizes, symmetry and definiteness of a runtime impedance.
-fn check_impedance(imp: &Impedance, n: usize, name: &str, inertia: Definiteness) -> Result<(), MultiPointError> {
-    for (mat, part) in [(&imp.inertia, "inertia"), (&imp.damping, "damping"), (&imp.stiffness, "stiffness")] {
+fn check_impedance(
+    imp: &Impedance,
+    n: usize,
+    name: &str,
+    inertia: Definiteness,
+) -> Result<(), MultiPointError> {
+    for (mat, part) in [
+        (&imp.inertia, "inertia"),
+        (&imp.damping, "damping"),
+        (&imp.stiffness, "stiffness"),
+    ] {
         if mat.shape() != (n, n) {
-            return Err(MultiPointError::param(format!("{name}.{part}"), mat.shape(), format!("must be {n} x {n}")));
+            return Err(MultiPointError::param(
+                format!("{name}.{part}"),
+                mat.shape(),
+                format!("must be {n} x {n}"),
+            ));
         }
     }
     check_symmetric_definite(&format!("{name}.inertia"), &imp.inertia, inertia)?;
-    check_symmetric_definite(&format!("{name}.damping"), &imp.damping, Definiteness::SemiPositive)?;
-    check_symmetric_definite(&format!("{name}.stiffness"), &imp.stiffness, Definiteness::SemiPositive)
+    check_symmetric_definite(
+        &format!("{name}.damping"),
+        &imp.damping,
+        Definiteness::SemiPositive,
+    )?;
+    check_symmetric_definite(
+        &format!("{name}.stiffness"),
+        &imp.stiffness,
+        Definiteness::SemiPositive,
+    )
 }

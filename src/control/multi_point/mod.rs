@@ -108,26 +108,28 @@
 //! ```
 
 pub mod actuation;
+mod bounds;
 pub mod config;
 pub mod controller;
 mod kernel;
-mod pipeline;
 pub mod linalg;
+mod pipeline;
 mod small;
 mod state;
 pub mod task;
 
+pub use actuation::{
+    ActuationState, EXIT_PERIODS, Latch, STATUS_EFFECTOR_UNMET, STATUS_FAULT, STATUS_JC_RANK_LOSS,
+    STATUS_NEAR_SINGULAR, STATUS_SATURATED, STATUS_SUBTASK_REDUCED,
+};
 pub use config::{
-    AccelerationSource, ControlMode, DirectionSpec, EndEffectorTrajectory, FaultConfig, ForceInputConfig, ImpedanceConfig,
-    LimitsConfig, MatrixSpec, MultiPointConfig, MultiPointError, NumericsConfig, ObserverConfig, PointConfig, TaskConfig,
-    TrajectoryConfig, VirtualPointConfig, VirtualTrajectory,
+    AccelerationSource, ControlMode, DirectionSpec, EndEffectorTrajectory, FaultConfig,
+    ForceInputConfig, ImpedanceConfig, LimitsConfig, MatrixSpec, MultiPointConfig, MultiPointError,
+    NumericsConfig, ObserverConfig, PointConfig, TaskConfig, TrajectoryConfig, VirtualPointConfig,
+    VirtualTrajectory,
 };
 pub use controller::{
-    ControllerEvent, Events, FaultCode, FaultInfo, Impedance, Inputs, MAX_EVENTS, MultiPointController, Outputs,
-    RankClass, Terms, VirtualPoint,
-};
-pub use actuation::{
-    ActuationState, EXIT_PERIODS, Latch, STATUS_EFFECTOR_UNMET, STATUS_FAULT, STATUS_JC_RANK_LOSS, STATUS_NEAR_SINGULAR,
-    STATUS_SATURATED, STATUS_SUBTASK_REDUCED,
+    ControllerEvent, Events, FaultCode, FaultInfo, Impedance, Inputs, MAX_EVENTS,
+    MultiPointController, Outputs, RankClass, Terms, VirtualPoint,
 };
 pub use task::{PolarMap, paper_circle, polar_map, rotation_exp, rotation_log, unwrap_near};

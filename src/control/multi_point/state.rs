@@ -95,12 +95,17 @@ fn fault_from(v: u64) -> Result<FaultCode, MultiPointError> {
         3 => FaultCode::JointVelocityOutOfRange,
         4 => FaultCode::NumericalFailure,
         5 => FaultCode::InputSize,
+        6 => FaultCode::InputBeyondBound,
         _ => return Err(MultiPointError::State(format!("fault code {v} unknown"))),
     })
 }
 
 fn name_index(name: &str) -> u64 {
-    FAULT_INPUTS.iter().chain(FAULT_STAGES.iter()).position(|n| *n == name).unwrap_or(0) as u64
+    FAULT_INPUTS
+        .iter()
+        .chain(FAULT_STAGES.iter())
+        .position(|n| *n == name)
+        .unwrap_or(0) as u64
 }
 
 fn name_from(i: u64) -> Result<&'static str, MultiPointError> {
@@ -168,14 +173,29 @@ impl MultiPointController {
     /// Checks the header, sizes and the impedances; on any error nothing changes.
     pub fn load_state(&mut self, bytes: &[u8]) -> Result<(), MultiPointError> {
         if bytes.len() < MAGIC.len() || &bytes[..MAGIC.len()] != MAGIC {
-            return Err(MultiPointError::State("not a multi-point controller state (bad header)".into()));
+            return Err(MultiPointError::State(
+                "not a multi-point controller state (bad header)".into(),
+            ));
         }
-        let mut r = Reader { bytes, pos: MAGIC.len() };
-        let dims = [self.nv(), self.task_dimension(), self.virtual_rows(), self.virtual_points().len()];
-        for (what, &want) in ["joints", "task dimension", "virtual rows", "virtual points"].iter().zip(&dims) {
+        let mut r = Reader {
+            bytes,
+            pos: MAGIC.len(),
+        };
+        let dims = [
+            self.nv(),
+            self.task_dimension(),
+            self.virtual_rows(),
+            self.virtual_points().len(),
+        ];
+        for (what, &want) in ["joints", "task dimension", "virtual rows", "virtual points"]
+            .iter()
+            .zip(&dims)
+        {
             let got = r.u64()?;
             if got != want as u64 {
-                return Err(MultiPointError::State(format!("{what}: state has {got}, controller {want}")));
+                return Err(MultiPointError::State(format!(
+                    "{what}: state has {got}, controller {want}"
+                )));
             }
         }
         let mut st: RunState = self.st.clone();
@@ -203,8 +223,8 @@ impl MultiPointController {
         st.fault = fault_from(r.u64()?)?;
         st.fault_input = name_from(r.u64()?)?;
         st.fault_index = r.u64()? as usize;
-        st.fault_periods =
-            u32::try_from(r.u64()?).map_err(|_| MultiPointError::State("fault period count too large".into()))?;
+        st.fault_periods = u32::try_from(r.u64()?)
+            .map_err(|_| MultiPointError::State("fault period count too large".into()))?;
         st.rank_class = rank_from(r.u64()?)?;
         st.jc_rotation_rows = r.u64()? as usize;
         r.mat(&mut st.jc_rotation)?;
@@ -214,7 +234,8 @@ impl MultiPointController {
         r.vec(&mut a.observer.velocity_prev)?;
         r.vec(&mut a.observer.balance_prev)?;
         for l in [&mut a.subtask, &mut a.unmet, &mut a.rank_loss] {
-            l.clear = u32::try_from(r.u64()?).map_err(|_| MultiPointError::State("latch count too large".into()))?;
+            l.clear = u32::try_from(r.u64()?)
+                .map_err(|_| MultiPointError::State("latch count too large".into()))?;
         }
         let mut ee = self.ee_imp.clone();
         r.mat(&mut ee.inertia)?;
@@ -227,17 +248,34 @@ impl MultiPointController {
             r.mat(&mut imp.stiffness)?;
         }
         if r.pos != bytes.len() {
-            return Err(MultiPointError::State(format!("{} trailing bytes", bytes.len() - r.pos)));
+            return Err(MultiPointError::State(format!(
+                "{} trailing bytes",
+                bytes.len() - r.pos
+            )));
         }
         let a = &st.actuation.observer;
-        let finite = [&st.ee_hold, &st.xv_hold, &st.dq_prev, &st.acc_filt, &st.last_tau, &st.last_q]
-            .into_iter()
-            .chain([&a.estimate, &a.position_prev, &a.velocity_prev, &a.balance_prev])
-            .all(|v| v.iter().all(|x| x.is_finite()))
+        let finite = [
+            &st.ee_hold,
+            &st.xv_hold,
+            &st.dq_prev,
+            &st.acc_filt,
+            &st.last_tau,
+            &st.last_q,
+        ]
+        .into_iter()
+        .chain([
+            &a.estimate,
+            &a.position_prev,
+            &a.velocity_prev,
+            &a.balance_prev,
+        ])
+        .all(|v| v.iter().all(|x| x.is_finite()))
             && st.phi_prev.is_finite()
             && st.jc_rotation.iter().all(|x| x.is_finite());
         if !finite {
-            return Err(MultiPointError::State("non-finite value in the saved state".into()));
+            return Err(MultiPointError::State(
+                "non-finite value in the saved state".into(),
+            ));
         }
         // impedances go through the runtime setters' validation; roll back on failure
         let (old_ee, old_vp) = (self.ee_imp.clone(), self.vp_imp.clone());
@@ -248,9 +286,11 @@ impl MultiPointController {
             Ok(())
         });
         if let Err(e) = applied {
-            self.set_end_effector_impedance(&old_ee).expect("previous impedance was valid");
+            self.set_end_effector_impedance(&old_ee)
+                .expect("previous impedance was valid");
             for (i, imp) in old_vp.iter().enumerate() {
-                self.set_virtual_impedance(i, imp).expect("previous impedance was valid");
+                self.set_virtual_impedance(i, imp)
+                    .expect("previous impedance was valid");
             }
             return Err(e);
         }

@@ -1,7 +1,9 @@
-//! Torque and torque-rate limits (`safety::TorqueLimits`).
+//! Torque and torque-rate limits (`safety::TorqueLimits`); the fault state machine.
 
 use nalgebra::DVector;
-use tandem::control::multi_arm::safety::TorqueLimits;
+use tandem::control::multi_arm::safety::{
+    FaultEvent, FaultPhase, FaultPolicy, FaultState, TorqueLimits, status,
+};
 
 fn limits() -> TorqueLimits {
     TorqueLimits {
@@ -52,4 +54,61 @@ fn rate_limits_from_the_previous_output() {
     let r = off.apply_into(&[10.0, -20.0, -5.0, 1.0], &mut out, true, dt);
     assert_eq!(out, [10.0, -20.0, -5.0, 1.0]);
     assert!(!r.rate_limited && r.saturated_joint.is_none());
+}
+
+/// A numerical failure the input checks pass (cause 0 every period) that recurs on the retry:
+/// one episode, one `trip` that asks to be logged, then the recurrence continues it silently and
+/// latches it; the machine reaches Safe and stays there for 3000 periods (before: hold 5,
+/// resume after 10 valid periods, fail again, 300 times in 3000 periods).
+#[test]
+fn recurring_numerical_failure_latches_the_safe_phase() {
+    let (policy, dt) = (FaultPolicy::default(), 1e-3);
+    let mut f = FaultState::default();
+    assert_eq!(f.update(0, &policy, dt), FaultEvent::None);
+    assert!(
+        f.trip(status::NUMERICAL, &policy),
+        "the first failure starts an episode"
+    );
+    let (mut new_episodes, mut recoveries) = (1, 0);
+    let mut phases = Vec::new();
+    for _ in 0..3000 {
+        match f.update(0, &policy, dt) {
+            FaultEvent::Recovered => recoveries += 1,
+            FaultEvent::Entered => new_episodes += 1,
+            FaultEvent::None => {}
+        }
+        // the control law runs (and fails again) in the phases that run it
+        if matches!(f.phase, FaultPhase::Normal | FaultPhase::Recovering)
+            && f.trip(status::NUMERICAL, &policy)
+        {
+            new_episodes += 1;
+        }
+        phases.push(f.phase);
+    }
+    assert_eq!(new_episodes, 1, "one episode");
+    assert_eq!(recoveries, 1, "one retry");
+    assert!(f.cause & status::LATCHED != 0 && f.cause & status::NUMERICAL != 0);
+    let first_safe = phases
+        .iter()
+        .position(|&p| p == FaultPhase::Safe)
+        .expect("reaches Safe");
+    assert!(
+        phases[first_safe..].iter().all(|&p| p == FaultPhase::Safe),
+        "stays in Safe"
+    );
+    assert!(
+        first_safe <= 5 + 10 + 500,
+        "Safe after the retry's ramp: {first_safe}"
+    );
+    // a reset (a fresh state) ends the latch
+    let mut g = FaultState::default();
+    assert!(g.trip(status::NUMERICAL, &policy));
+    for _ in 0..10 {
+        g.update(0, &policy, dt);
+    }
+    assert_eq!(
+        g.phase,
+        FaultPhase::Recovering,
+        "without a recurrence the retry succeeds"
+    );
 }
