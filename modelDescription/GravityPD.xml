@@ -2,13 +2,13 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="GravityPD"
-  guid="{a5794c9d-abfa-4b46-f44a-093d6d59e1a8}"
+  guid="{37369601-467f-7689-2f3d-f41a8ec9e307}"
   description="Gravity compensation plus joint PD control of the 7-joint arm &apos;iiwa14&apos;"
   author="tandem contributors"
   version="0.1.0"
   license="Apache-2.0"
   generationTool="tandem 0.1.0 (Rust FMI 2.0 layer)"
-  generationDateAndTime="2026-12-13T07:02:10Z"
+  generationDateAndTime="2026-12-22T13:42:23Z"
   variableNamingConvention="structured"
   numberOfEventIndicators="0">
   <CoSimulation
@@ -194,79 +194,79 @@
       <Boolean start="false"/>
     </ScalarVariable>
     <ScalarVariable name="Kp[1]" valueReference="45" description="stiffness of joint iiwa_joint_1" causality="parameter" variability="tunable">
-      <Real unit="N.m/rad" min="0.0" start="800.0"/>
+      <Real unit="N.m/rad" min="0.0" max="100000000.0" start="800.0"/>
     </ScalarVariable>
     <ScalarVariable name="Kp[2]" valueReference="46" description="stiffness of joint iiwa_joint_2" causality="parameter" variability="tunable">
-      <Real unit="N.m/rad" min="0.0" start="800.0"/>
+      <Real unit="N.m/rad" min="0.0" max="100000000.0" start="800.0"/>
     </ScalarVariable>
     <ScalarVariable name="Kp[3]" valueReference="47" description="stiffness of joint iiwa_joint_3" causality="parameter" variability="tunable">
-      <Real unit="N.m/rad" min="0.0" start="500.0"/>
+      <Real unit="N.m/rad" min="0.0" max="100000000.0" start="500.0"/>
     </ScalarVariable>
     <ScalarVariable name="Kp[4]" valueReference="48" description="stiffness of joint iiwa_joint_4" causality="parameter" variability="tunable">
-      <Real unit="N.m/rad" min="0.0" start="500.0"/>
+      <Real unit="N.m/rad" min="0.0" max="100000000.0" start="500.0"/>
     </ScalarVariable>
     <ScalarVariable name="Kp[5]" valueReference="49" description="stiffness of joint iiwa_joint_5" causality="parameter" variability="tunable">
-      <Real unit="N.m/rad" min="0.0" start="200.0"/>
+      <Real unit="N.m/rad" min="0.0" max="100000000.0" start="200.0"/>
     </ScalarVariable>
     <ScalarVariable name="Kp[6]" valueReference="50" description="stiffness of joint iiwa_joint_6" causality="parameter" variability="tunable">
-      <Real unit="N.m/rad" min="0.0" start="100.0"/>
+      <Real unit="N.m/rad" min="0.0" max="100000000.0" start="100.0"/>
     </ScalarVariable>
     <ScalarVariable name="Kp[7]" valueReference="51" description="stiffness of joint iiwa_joint_7" causality="parameter" variability="tunable">
-      <Real unit="N.m/rad" min="0.0" start="50.0"/>
+      <Real unit="N.m/rad" min="0.0" max="100000000.0" start="50.0"/>
     </ScalarVariable>
     <ScalarVariable name="Kd[1]" valueReference="52" description="damping of joint iiwa_joint_1" causality="parameter" variability="tunable">
-      <Real unit="N.m.s/rad" min="0.0" start="40.0"/>
+      <Real unit="N.m.s/rad" min="0.0" max="1000000.0" start="40.0"/>
     </ScalarVariable>
     <ScalarVariable name="Kd[2]" valueReference="53" description="damping of joint iiwa_joint_2" causality="parameter" variability="tunable">
-      <Real unit="N.m.s/rad" min="0.0" start="40.0"/>
+      <Real unit="N.m.s/rad" min="0.0" max="1000000.0" start="40.0"/>
     </ScalarVariable>
     <ScalarVariable name="Kd[3]" valueReference="54" description="damping of joint iiwa_joint_3" causality="parameter" variability="tunable">
-      <Real unit="N.m.s/rad" min="0.0" start="25.0"/>
+      <Real unit="N.m.s/rad" min="0.0" max="1000000.0" start="25.0"/>
     </ScalarVariable>
     <ScalarVariable name="Kd[4]" valueReference="55" description="damping of joint iiwa_joint_4" causality="parameter" variability="tunable">
-      <Real unit="N.m.s/rad" min="0.0" start="25.0"/>
+      <Real unit="N.m.s/rad" min="0.0" max="1000000.0" start="25.0"/>
     </ScalarVariable>
     <ScalarVariable name="Kd[5]" valueReference="56" description="damping of joint iiwa_joint_5" causality="parameter" variability="tunable">
-      <Real unit="N.m.s/rad" min="0.0" start="10.0"/>
+      <Real unit="N.m.s/rad" min="0.0" max="1000000.0" start="10.0"/>
     </ScalarVariable>
     <ScalarVariable name="Kd[6]" valueReference="57" description="damping of joint iiwa_joint_6" causality="parameter" variability="tunable">
-      <Real unit="N.m.s/rad" min="0.0" start="5.0"/>
+      <Real unit="N.m.s/rad" min="0.0" max="1000000.0" start="5.0"/>
     </ScalarVariable>
     <ScalarVariable name="Kd[7]" valueReference="58" description="damping of joint iiwa_joint_7" causality="parameter" variability="tunable">
-      <Real unit="N.m.s/rad" min="0.0" start="2.5"/>
+      <Real unit="N.m.s/rad" min="0.0" max="1000000.0" start="2.5"/>
     </ScalarVariable>
     <ScalarVariable name="tau_max[1]" valueReference="59" description="torque limit of joint iiwa_joint_1" causality="parameter" variability="fixed">
-      <Real unit="N.m" min="0.0" start="320.0"/>
+      <Real unit="N.m" min="0.0" max="1000000.0" start="320.0"/>
     </ScalarVariable>
     <ScalarVariable name="tau_max[2]" valueReference="60" description="torque limit of joint iiwa_joint_2" causality="parameter" variability="fixed">
-      <Real unit="N.m" min="0.0" start="320.0"/>
+      <Real unit="N.m" min="0.0" max="1000000.0" start="320.0"/>
     </ScalarVariable>
     <ScalarVariable name="tau_max[3]" valueReference="61" description="torque limit of joint iiwa_joint_3" causality="parameter" variability="fixed">
-      <Real unit="N.m" min="0.0" start="176.0"/>
+      <Real unit="N.m" min="0.0" max="1000000.0" start="176.0"/>
     </ScalarVariable>
     <ScalarVariable name="tau_max[4]" valueReference="62" description="torque limit of joint iiwa_joint_4" causality="parameter" variability="fixed">
-      <Real unit="N.m" min="0.0" start="176.0"/>
+      <Real unit="N.m" min="0.0" max="1000000.0" start="176.0"/>
     </ScalarVariable>
     <ScalarVariable name="tau_max[5]" valueReference="63" description="torque limit of joint iiwa_joint_5" causality="parameter" variability="fixed">
-      <Real unit="N.m" min="0.0" start="110.0"/>
+      <Real unit="N.m" min="0.0" max="1000000.0" start="110.0"/>
     </ScalarVariable>
     <ScalarVariable name="tau_max[6]" valueReference="64" description="torque limit of joint iiwa_joint_6" causality="parameter" variability="fixed">
-      <Real unit="N.m" min="0.0" start="40.0"/>
+      <Real unit="N.m" min="0.0" max="1000000.0" start="40.0"/>
     </ScalarVariable>
     <ScalarVariable name="tau_max[7]" valueReference="65" description="torque limit of joint iiwa_joint_7" causality="parameter" variability="fixed">
-      <Real unit="N.m" min="0.0" start="40.0"/>
+      <Real unit="N.m" min="0.0" max="1000000.0" start="40.0"/>
     </ScalarVariable>
     <ScalarVariable name="Ts" valueReference="66" description="control period" causality="parameter" variability="fixed">
       <Real unit="s" min="1e-6" max="1.0" start="0.001"/>
     </ScalarVariable>
     <ScalarVariable name="gravity[1]" valueReference="67" description="gravity acceleration in the base frame [1]" causality="parameter" variability="fixed">
-      <Real unit="m/s2" start="0.0"/>
+      <Real unit="m/s2" min="-100.0" max="100.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="gravity[2]" valueReference="68" description="gravity acceleration in the base frame [2]" causality="parameter" variability="fixed">
-      <Real unit="m/s2" start="0.0"/>
+      <Real unit="m/s2" min="-100.0" max="100.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="gravity[3]" valueReference="69" description="gravity acceleration in the base frame [3]" causality="parameter" variability="fixed">
-      <Real unit="m/s2" start="-9.81"/>
+      <Real unit="m/s2" min="-100.0" max="100.0" start="-9.81"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -2,13 +2,13 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="MultiArmImpedance"
-  guid="{c1cf5552-2a17-fd73-bd60-dfa491451854}"
+  guid="{56d50260-64a7-cf4b-846d-b802becc47a7}"
   description="Cooperative impedance control of 2 arms rigidly holding one object (Caccavale &amp; Villani): object impedance, internal-force impedance and an inverse-dynamics inner loop per arm"
   author="tandem contributors"
   version="0.1.0"
   license="Apache-2.0"
   generationTool="tandem 0.1.0 (Rust FMI 2.0 layer)"
-  generationDateAndTime="2026-12-22T11:35:24Z"
+  generationDateAndTime="2026-12-22T14:14:52Z"
   variableNamingConvention="structured"
   numberOfEventIndicators="0">
   <CoSimulation
@@ -321,154 +321,154 @@
       <Boolean/>
     </ScalarVariable>
     <ScalarVariable name="arm1.base_xyz[1]" valueReference="74" description="base position in the world [1]" causality="parameter" variability="fixed">
-      <Real unit="m" start="-0.85"/>
+      <Real unit="m" min="-1000.0" max="1000.0" start="-0.85"/>
     </ScalarVariable>
     <ScalarVariable name="arm1.base_xyz[2]" valueReference="75" description="base position in the world [2]" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.0"/>
+      <Real unit="m" min="-1000.0" max="1000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm1.base_xyz[3]" valueReference="76" description="base position in the world [3]" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.0"/>
+      <Real unit="m" min="-1000.0" max="1000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm1.base_rpy[1]" valueReference="77" description="base orientation in the world, roll-pitch-yaw (URDF convention) [1]" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" min="-1000.0" max="1000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm1.base_rpy[2]" valueReference="78" description="base orientation in the world, roll-pitch-yaw (URDF convention) [2]" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" min="-1000.0" max="1000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm1.base_rpy[3]" valueReference="79" description="base orientation in the world, roll-pitch-yaw (URDF convention) [3]" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" min="-1000.0" max="1000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm1.grasp_rpy[1]" valueReference="80" description="object frame relative to the flange frame at the grasp, roll-pitch-yaw [1]" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" min="-1000.0" max="1000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm1.grasp_rpy[2]" valueReference="81" description="object frame relative to the flange frame at the grasp, roll-pitch-yaw [2]" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="deg" start="-1.5707963267948966"/>
+      <Real unit="rad" displayUnit="deg" min="-1000.0" max="1000.0" start="-1.5707963267948966"/>
     </ScalarVariable>
     <ScalarVariable name="arm1.grasp_rpy[3]" valueReference="82" description="object frame relative to the flange frame at the grasp, roll-pitch-yaw [3]" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" min="-1000.0" max="1000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm1.stick[1]" valueReference="83" description="virtual stick: from the end-effector point to the object origin, object frame (eqs. 4, 7) [1]" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.15"/>
+      <Real unit="m" min="-1000.0" max="1000.0" start="0.15"/>
     </ScalarVariable>
     <ScalarVariable name="arm1.stick[2]" valueReference="84" description="virtual stick: from the end-effector point to the object origin, object frame (eqs. 4, 7) [2]" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.0"/>
+      <Real unit="m" min="-1000.0" max="1000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm1.stick[3]" valueReference="85" description="virtual stick: from the end-effector point to the object origin, object frame (eqs. 4, 7) [3]" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.0"/>
+      <Real unit="m" min="-1000.0" max="1000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm1.load_share" valueReference="86" description="share lambda_k of the object wrench this arm carries in W-dagger (eq. 5; shares are normalised, &gt; 0)" causality="parameter" variability="fixed">
-      <Real unit="1" min="0.0" start="0.5"/>
+      <Real unit="1" min="0.0" max="1000000.0" start="0.5"/>
     </ScalarVariable>
     <ScalarVariable name="arm1.posture_from_initial" valueReference="87" description="null-space rest posture = the joint angles at the first valid step (else the posture parameter)" causality="parameter" variability="fixed">
       <Boolean start="true"/>
     </ScalarVariable>
     <ScalarVariable name="arm1.posture[1]" valueReference="88" description="null-space rest angle (used unless posture_from_initial) of joint iiwa_joint_1" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" min="-1000.0" max="1000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm1.posture[2]" valueReference="89" description="null-space rest angle (used unless posture_from_initial) of joint iiwa_joint_2" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" min="-1000.0" max="1000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm1.posture[3]" valueReference="90" description="null-space rest angle (used unless posture_from_initial) of joint iiwa_joint_3" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" min="-1000.0" max="1000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm1.posture[4]" valueReference="91" description="null-space rest angle (used unless posture_from_initial) of joint iiwa_joint_4" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" min="-1000.0" max="1000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm1.posture[5]" valueReference="92" description="null-space rest angle (used unless posture_from_initial) of joint iiwa_joint_5" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" min="-1000.0" max="1000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm1.posture[6]" valueReference="93" description="null-space rest angle (used unless posture_from_initial) of joint iiwa_joint_6" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" min="-1000.0" max="1000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm1.posture[7]" valueReference="94" description="null-space rest angle (used unless posture_from_initial) of joint iiwa_joint_7" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" min="-1000.0" max="1000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm1.sensor.negate" valueReference="95" description="flips the sign of arm1.ft.force and arm1.ft.torque: true reads them as the external wrench the environment applies to the robot, false (default) as the wrench the robot applies to the environment" causality="parameter" variability="fixed">
       <Boolean start="false"/>
     </ScalarVariable>
     <ScalarVariable name="arm1.torque_limits[1]" valueReference="96" description="torque limit (&gt; 0; default the URDF effort) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) of joint iiwa_joint_1" causality="parameter" variability="tunable">
-      <Real unit="N.m" start="320.0"/>
+      <Real unit="N.m" min="-1000000.0" max="1000000.0" start="320.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm1.torque_limits[2]" valueReference="97" description="torque limit (&gt; 0; default the URDF effort) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) of joint iiwa_joint_2" causality="parameter" variability="tunable">
-      <Real unit="N.m" start="320.0"/>
+      <Real unit="N.m" min="-1000000.0" max="1000000.0" start="320.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm1.torque_limits[3]" valueReference="98" description="torque limit (&gt; 0; default the URDF effort) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) of joint iiwa_joint_3" causality="parameter" variability="tunable">
-      <Real unit="N.m" start="176.0"/>
+      <Real unit="N.m" min="-1000000.0" max="1000000.0" start="176.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm1.torque_limits[4]" valueReference="99" description="torque limit (&gt; 0; default the URDF effort) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) of joint iiwa_joint_4" causality="parameter" variability="tunable">
-      <Real unit="N.m" start="176.0"/>
+      <Real unit="N.m" min="-1000000.0" max="1000000.0" start="176.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm1.torque_limits[5]" valueReference="100" description="torque limit (&gt; 0; default the URDF effort) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) of joint iiwa_joint_5" causality="parameter" variability="tunable">
-      <Real unit="N.m" start="110.0"/>
+      <Real unit="N.m" min="-1000000.0" max="1000000.0" start="110.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm1.torque_limits[6]" valueReference="101" description="torque limit (&gt; 0; default the URDF effort) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) of joint iiwa_joint_6" causality="parameter" variability="tunable">
-      <Real unit="N.m" start="40.0"/>
+      <Real unit="N.m" min="-1000000.0" max="1000000.0" start="40.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm1.torque_limits[7]" valueReference="102" description="torque limit (&gt; 0; default the URDF effort) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) of joint iiwa_joint_7" causality="parameter" variability="tunable">
-      <Real unit="N.m" start="40.0"/>
+      <Real unit="N.m" min="-1000000.0" max="1000000.0" start="40.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm1.null_stiffness[1]" valueReference="103" description="null-space posture stiffness (&gt;= 0) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) of joint iiwa_joint_1" causality="parameter" variability="tunable">
-      <Real unit="N.m/rad" start="20.0"/>
+      <Real unit="N.m/rad" min="-100000000.0" max="100000000.0" start="20.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm1.null_stiffness[2]" valueReference="104" description="null-space posture stiffness (&gt;= 0) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) of joint iiwa_joint_2" causality="parameter" variability="tunable">
-      <Real unit="N.m/rad" start="20.0"/>
+      <Real unit="N.m/rad" min="-100000000.0" max="100000000.0" start="20.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm1.null_stiffness[3]" valueReference="105" description="null-space posture stiffness (&gt;= 0) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) of joint iiwa_joint_3" causality="parameter" variability="tunable">
-      <Real unit="N.m/rad" start="20.0"/>
+      <Real unit="N.m/rad" min="-100000000.0" max="100000000.0" start="20.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm1.null_stiffness[4]" valueReference="106" description="null-space posture stiffness (&gt;= 0) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) of joint iiwa_joint_4" causality="parameter" variability="tunable">
-      <Real unit="N.m/rad" start="20.0"/>
+      <Real unit="N.m/rad" min="-100000000.0" max="100000000.0" start="20.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm1.null_stiffness[5]" valueReference="107" description="null-space posture stiffness (&gt;= 0) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) of joint iiwa_joint_5" causality="parameter" variability="tunable">
-      <Real unit="N.m/rad" start="20.0"/>
+      <Real unit="N.m/rad" min="-100000000.0" max="100000000.0" start="20.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm1.null_stiffness[6]" valueReference="108" description="null-space posture stiffness (&gt;= 0) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) of joint iiwa_joint_6" causality="parameter" variability="tunable">
-      <Real unit="N.m/rad" start="20.0"/>
+      <Real unit="N.m/rad" min="-100000000.0" max="100000000.0" start="20.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm1.null_stiffness[7]" valueReference="109" description="null-space posture stiffness (&gt;= 0) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) of joint iiwa_joint_7" causality="parameter" variability="tunable">
-      <Real unit="N.m/rad" start="20.0"/>
+      <Real unit="N.m/rad" min="-100000000.0" max="100000000.0" start="20.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm1.null_damping[1]" valueReference="110" description="null-space joint damping (&gt;= 0) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) of joint iiwa_joint_1" causality="parameter" variability="tunable">
-      <Real unit="N.m.s/rad" start="5.0"/>
+      <Real unit="N.m.s/rad" min="-1000000.0" max="1000000.0" start="5.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm1.null_damping[2]" valueReference="111" description="null-space joint damping (&gt;= 0) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) of joint iiwa_joint_2" causality="parameter" variability="tunable">
-      <Real unit="N.m.s/rad" start="5.0"/>
+      <Real unit="N.m.s/rad" min="-1000000.0" max="1000000.0" start="5.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm1.null_damping[3]" valueReference="112" description="null-space joint damping (&gt;= 0) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) of joint iiwa_joint_3" causality="parameter" variability="tunable">
-      <Real unit="N.m.s/rad" start="5.0"/>
+      <Real unit="N.m.s/rad" min="-1000000.0" max="1000000.0" start="5.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm1.null_damping[4]" valueReference="113" description="null-space joint damping (&gt;= 0) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) of joint iiwa_joint_4" causality="parameter" variability="tunable">
-      <Real unit="N.m.s/rad" start="5.0"/>
+      <Real unit="N.m.s/rad" min="-1000000.0" max="1000000.0" start="5.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm1.null_damping[5]" valueReference="114" description="null-space joint damping (&gt;= 0) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) of joint iiwa_joint_5" causality="parameter" variability="tunable">
-      <Real unit="N.m.s/rad" start="5.0"/>
+      <Real unit="N.m.s/rad" min="-1000000.0" max="1000000.0" start="5.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm1.null_damping[6]" valueReference="115" description="null-space joint damping (&gt;= 0) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) of joint iiwa_joint_6" causality="parameter" variability="tunable">
-      <Real unit="N.m.s/rad" start="5.0"/>
+      <Real unit="N.m.s/rad" min="-1000000.0" max="1000000.0" start="5.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm1.null_damping[7]" valueReference="116" description="null-space joint damping (&gt;= 0) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) of joint iiwa_joint_7" causality="parameter" variability="tunable">
-      <Real unit="N.m.s/rad" start="5.0"/>
+      <Real unit="N.m.s/rad" min="-1000000.0" max="1000000.0" start="5.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm1.sensor.bias_force[1]" valueReference="117" description="wrist sensor force tare subtracted from the raw reading, sensor frame - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [1]" causality="parameter" variability="tunable">
-      <Real unit="N" start="0.0"/>
+      <Real unit="N" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm1.sensor.bias_force[2]" valueReference="118" description="wrist sensor force tare subtracted from the raw reading, sensor frame - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [2]" causality="parameter" variability="tunable">
-      <Real unit="N" start="0.0"/>
+      <Real unit="N" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm1.sensor.bias_force[3]" valueReference="119" description="wrist sensor force tare subtracted from the raw reading, sensor frame - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [3]" causality="parameter" variability="tunable">
-      <Real unit="N" start="0.0"/>
+      <Real unit="N" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm1.sensor.bias_torque[1]" valueReference="120" description="wrist sensor moment tare subtracted from the raw reading, sensor frame - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [1]" causality="parameter" variability="tunable">
-      <Real unit="N.m" start="0.0"/>
+      <Real unit="N.m" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm1.sensor.bias_torque[2]" valueReference="121" description="wrist sensor moment tare subtracted from the raw reading, sensor frame - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [2]" causality="parameter" variability="tunable">
-      <Real unit="N.m" start="0.0"/>
+      <Real unit="N.m" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm1.sensor.bias_torque[3]" valueReference="122" description="wrist sensor moment tare subtracted from the raw reading, sensor frame - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [3]" causality="parameter" variability="tunable">
-      <Real unit="N.m" start="0.0"/>
+      <Real unit="N.m" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm1.sensor.cutoff_hz" valueReference="123" description="first-order low-pass cutoff of the wrist wrench (&lt;= 0: no filter) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error)" causality="parameter" variability="tunable">
-      <Real unit="Hz" start="50.0"/>
+      <Real unit="Hz" min="-100000.0" max="100000.0" start="50.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm2.q[1]" valueReference="124" description="measured angle (starts at the home posture arms[k].q0) of joint iiwa_joint_1" causality="input" variability="continuous">
       <Real unit="rad" displayUnit="deg" start="0.0"/>
@@ -693,154 +693,154 @@
       <Boolean/>
     </ScalarVariable>
     <ScalarVariable name="arm2.base_xyz[1]" valueReference="198" description="base position in the world [1]" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.85"/>
+      <Real unit="m" min="-1000.0" max="1000.0" start="0.85"/>
     </ScalarVariable>
     <ScalarVariable name="arm2.base_xyz[2]" valueReference="199" description="base position in the world [2]" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.0"/>
+      <Real unit="m" min="-1000.0" max="1000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm2.base_xyz[3]" valueReference="200" description="base position in the world [3]" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.0"/>
+      <Real unit="m" min="-1000.0" max="1000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm2.base_rpy[1]" valueReference="201" description="base orientation in the world, roll-pitch-yaw (URDF convention) [1]" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" min="-1000.0" max="1000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm2.base_rpy[2]" valueReference="202" description="base orientation in the world, roll-pitch-yaw (URDF convention) [2]" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" min="-1000.0" max="1000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm2.base_rpy[3]" valueReference="203" description="base orientation in the world, roll-pitch-yaw (URDF convention) [3]" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="deg" start="3.141592653589793"/>
+      <Real unit="rad" displayUnit="deg" min="-1000.0" max="1000.0" start="3.141592653589793"/>
     </ScalarVariable>
     <ScalarVariable name="arm2.grasp_rpy[1]" valueReference="204" description="object frame relative to the flange frame at the grasp, roll-pitch-yaw [1]" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="deg" start="3.141592653589793"/>
+      <Real unit="rad" displayUnit="deg" min="-1000.0" max="1000.0" start="3.141592653589793"/>
     </ScalarVariable>
     <ScalarVariable name="arm2.grasp_rpy[2]" valueReference="205" description="object frame relative to the flange frame at the grasp, roll-pitch-yaw [2]" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="deg" start="1.5707963267948966"/>
+      <Real unit="rad" displayUnit="deg" min="-1000.0" max="1000.0" start="1.5707963267948966"/>
     </ScalarVariable>
     <ScalarVariable name="arm2.grasp_rpy[3]" valueReference="206" description="object frame relative to the flange frame at the grasp, roll-pitch-yaw [3]" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" min="-1000.0" max="1000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm2.stick[1]" valueReference="207" description="virtual stick: from the end-effector point to the object origin, object frame (eqs. 4, 7) [1]" causality="parameter" variability="fixed">
-      <Real unit="m" start="-0.15"/>
+      <Real unit="m" min="-1000.0" max="1000.0" start="-0.15"/>
     </ScalarVariable>
     <ScalarVariable name="arm2.stick[2]" valueReference="208" description="virtual stick: from the end-effector point to the object origin, object frame (eqs. 4, 7) [2]" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.0"/>
+      <Real unit="m" min="-1000.0" max="1000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm2.stick[3]" valueReference="209" description="virtual stick: from the end-effector point to the object origin, object frame (eqs. 4, 7) [3]" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.0"/>
+      <Real unit="m" min="-1000.0" max="1000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm2.load_share" valueReference="210" description="share lambda_k of the object wrench this arm carries in W-dagger (eq. 5; shares are normalised, &gt; 0)" causality="parameter" variability="fixed">
-      <Real unit="1" min="0.0" start="0.5"/>
+      <Real unit="1" min="0.0" max="1000000.0" start="0.5"/>
     </ScalarVariable>
     <ScalarVariable name="arm2.posture_from_initial" valueReference="211" description="null-space rest posture = the joint angles at the first valid step (else the posture parameter)" causality="parameter" variability="fixed">
       <Boolean start="true"/>
     </ScalarVariable>
     <ScalarVariable name="arm2.posture[1]" valueReference="212" description="null-space rest angle (used unless posture_from_initial) of joint iiwa_joint_1" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" min="-1000.0" max="1000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm2.posture[2]" valueReference="213" description="null-space rest angle (used unless posture_from_initial) of joint iiwa_joint_2" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" min="-1000.0" max="1000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm2.posture[3]" valueReference="214" description="null-space rest angle (used unless posture_from_initial) of joint iiwa_joint_3" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" min="-1000.0" max="1000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm2.posture[4]" valueReference="215" description="null-space rest angle (used unless posture_from_initial) of joint iiwa_joint_4" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" min="-1000.0" max="1000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm2.posture[5]" valueReference="216" description="null-space rest angle (used unless posture_from_initial) of joint iiwa_joint_5" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" min="-1000.0" max="1000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm2.posture[6]" valueReference="217" description="null-space rest angle (used unless posture_from_initial) of joint iiwa_joint_6" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" min="-1000.0" max="1000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm2.posture[7]" valueReference="218" description="null-space rest angle (used unless posture_from_initial) of joint iiwa_joint_7" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" min="-1000.0" max="1000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm2.sensor.negate" valueReference="219" description="flips the sign of arm2.ft.force and arm2.ft.torque: true reads them as the external wrench the environment applies to the robot, false (default) as the wrench the robot applies to the environment" causality="parameter" variability="fixed">
       <Boolean start="false"/>
     </ScalarVariable>
     <ScalarVariable name="arm2.torque_limits[1]" valueReference="220" description="torque limit (&gt; 0; default the URDF effort) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) of joint iiwa_joint_1" causality="parameter" variability="tunable">
-      <Real unit="N.m" start="320.0"/>
+      <Real unit="N.m" min="-1000000.0" max="1000000.0" start="320.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm2.torque_limits[2]" valueReference="221" description="torque limit (&gt; 0; default the URDF effort) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) of joint iiwa_joint_2" causality="parameter" variability="tunable">
-      <Real unit="N.m" start="320.0"/>
+      <Real unit="N.m" min="-1000000.0" max="1000000.0" start="320.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm2.torque_limits[3]" valueReference="222" description="torque limit (&gt; 0; default the URDF effort) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) of joint iiwa_joint_3" causality="parameter" variability="tunable">
-      <Real unit="N.m" start="176.0"/>
+      <Real unit="N.m" min="-1000000.0" max="1000000.0" start="176.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm2.torque_limits[4]" valueReference="223" description="torque limit (&gt; 0; default the URDF effort) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) of joint iiwa_joint_4" causality="parameter" variability="tunable">
-      <Real unit="N.m" start="176.0"/>
+      <Real unit="N.m" min="-1000000.0" max="1000000.0" start="176.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm2.torque_limits[5]" valueReference="224" description="torque limit (&gt; 0; default the URDF effort) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) of joint iiwa_joint_5" causality="parameter" variability="tunable">
-      <Real unit="N.m" start="110.0"/>
+      <Real unit="N.m" min="-1000000.0" max="1000000.0" start="110.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm2.torque_limits[6]" valueReference="225" description="torque limit (&gt; 0; default the URDF effort) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) of joint iiwa_joint_6" causality="parameter" variability="tunable">
-      <Real unit="N.m" start="40.0"/>
+      <Real unit="N.m" min="-1000000.0" max="1000000.0" start="40.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm2.torque_limits[7]" valueReference="226" description="torque limit (&gt; 0; default the URDF effort) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) of joint iiwa_joint_7" causality="parameter" variability="tunable">
-      <Real unit="N.m" start="40.0"/>
+      <Real unit="N.m" min="-1000000.0" max="1000000.0" start="40.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm2.null_stiffness[1]" valueReference="227" description="null-space posture stiffness (&gt;= 0) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) of joint iiwa_joint_1" causality="parameter" variability="tunable">
-      <Real unit="N.m/rad" start="20.0"/>
+      <Real unit="N.m/rad" min="-100000000.0" max="100000000.0" start="20.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm2.null_stiffness[2]" valueReference="228" description="null-space posture stiffness (&gt;= 0) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) of joint iiwa_joint_2" causality="parameter" variability="tunable">
-      <Real unit="N.m/rad" start="20.0"/>
+      <Real unit="N.m/rad" min="-100000000.0" max="100000000.0" start="20.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm2.null_stiffness[3]" valueReference="229" description="null-space posture stiffness (&gt;= 0) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) of joint iiwa_joint_3" causality="parameter" variability="tunable">
-      <Real unit="N.m/rad" start="20.0"/>
+      <Real unit="N.m/rad" min="-100000000.0" max="100000000.0" start="20.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm2.null_stiffness[4]" valueReference="230" description="null-space posture stiffness (&gt;= 0) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) of joint iiwa_joint_4" causality="parameter" variability="tunable">
-      <Real unit="N.m/rad" start="20.0"/>
+      <Real unit="N.m/rad" min="-100000000.0" max="100000000.0" start="20.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm2.null_stiffness[5]" valueReference="231" description="null-space posture stiffness (&gt;= 0) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) of joint iiwa_joint_5" causality="parameter" variability="tunable">
-      <Real unit="N.m/rad" start="20.0"/>
+      <Real unit="N.m/rad" min="-100000000.0" max="100000000.0" start="20.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm2.null_stiffness[6]" valueReference="232" description="null-space posture stiffness (&gt;= 0) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) of joint iiwa_joint_6" causality="parameter" variability="tunable">
-      <Real unit="N.m/rad" start="20.0"/>
+      <Real unit="N.m/rad" min="-100000000.0" max="100000000.0" start="20.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm2.null_stiffness[7]" valueReference="233" description="null-space posture stiffness (&gt;= 0) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) of joint iiwa_joint_7" causality="parameter" variability="tunable">
-      <Real unit="N.m/rad" start="20.0"/>
+      <Real unit="N.m/rad" min="-100000000.0" max="100000000.0" start="20.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm2.null_damping[1]" valueReference="234" description="null-space joint damping (&gt;= 0) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) of joint iiwa_joint_1" causality="parameter" variability="tunable">
-      <Real unit="N.m.s/rad" start="5.0"/>
+      <Real unit="N.m.s/rad" min="-1000000.0" max="1000000.0" start="5.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm2.null_damping[2]" valueReference="235" description="null-space joint damping (&gt;= 0) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) of joint iiwa_joint_2" causality="parameter" variability="tunable">
-      <Real unit="N.m.s/rad" start="5.0"/>
+      <Real unit="N.m.s/rad" min="-1000000.0" max="1000000.0" start="5.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm2.null_damping[3]" valueReference="236" description="null-space joint damping (&gt;= 0) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) of joint iiwa_joint_3" causality="parameter" variability="tunable">
-      <Real unit="N.m.s/rad" start="5.0"/>
+      <Real unit="N.m.s/rad" min="-1000000.0" max="1000000.0" start="5.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm2.null_damping[4]" valueReference="237" description="null-space joint damping (&gt;= 0) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) of joint iiwa_joint_4" causality="parameter" variability="tunable">
-      <Real unit="N.m.s/rad" start="5.0"/>
+      <Real unit="N.m.s/rad" min="-1000000.0" max="1000000.0" start="5.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm2.null_damping[5]" valueReference="238" description="null-space joint damping (&gt;= 0) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) of joint iiwa_joint_5" causality="parameter" variability="tunable">
-      <Real unit="N.m.s/rad" start="5.0"/>
+      <Real unit="N.m.s/rad" min="-1000000.0" max="1000000.0" start="5.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm2.null_damping[6]" valueReference="239" description="null-space joint damping (&gt;= 0) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) of joint iiwa_joint_6" causality="parameter" variability="tunable">
-      <Real unit="N.m.s/rad" start="5.0"/>
+      <Real unit="N.m.s/rad" min="-1000000.0" max="1000000.0" start="5.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm2.null_damping[7]" valueReference="240" description="null-space joint damping (&gt;= 0) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) of joint iiwa_joint_7" causality="parameter" variability="tunable">
-      <Real unit="N.m.s/rad" start="5.0"/>
+      <Real unit="N.m.s/rad" min="-1000000.0" max="1000000.0" start="5.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm2.sensor.bias_force[1]" valueReference="241" description="wrist sensor force tare subtracted from the raw reading, sensor frame - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [1]" causality="parameter" variability="tunable">
-      <Real unit="N" start="0.0"/>
+      <Real unit="N" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm2.sensor.bias_force[2]" valueReference="242" description="wrist sensor force tare subtracted from the raw reading, sensor frame - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [2]" causality="parameter" variability="tunable">
-      <Real unit="N" start="0.0"/>
+      <Real unit="N" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm2.sensor.bias_force[3]" valueReference="243" description="wrist sensor force tare subtracted from the raw reading, sensor frame - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [3]" causality="parameter" variability="tunable">
-      <Real unit="N" start="0.0"/>
+      <Real unit="N" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm2.sensor.bias_torque[1]" valueReference="244" description="wrist sensor moment tare subtracted from the raw reading, sensor frame - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [1]" causality="parameter" variability="tunable">
-      <Real unit="N.m" start="0.0"/>
+      <Real unit="N.m" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm2.sensor.bias_torque[2]" valueReference="245" description="wrist sensor moment tare subtracted from the raw reading, sensor frame - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [2]" causality="parameter" variability="tunable">
-      <Real unit="N.m" start="0.0"/>
+      <Real unit="N.m" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm2.sensor.bias_torque[3]" valueReference="246" description="wrist sensor moment tare subtracted from the raw reading, sensor frame - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [3]" causality="parameter" variability="tunable">
-      <Real unit="N.m" start="0.0"/>
+      <Real unit="N.m" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm2.sensor.cutoff_hz" valueReference="247" description="first-order low-pass cutoff of the wrist wrench (&lt;= 0: no filter) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error)" causality="parameter" variability="tunable">
-      <Real unit="Hz" start="50.0"/>
+      <Real unit="Hz" min="-100000.0" max="100000.0" start="50.0"/>
     </ScalarVariable>
     <ScalarVariable name="desired.position[1]" valueReference="248" description="desired object position p_ed, world (used unless trajectory.use_builtin); starts at the object&apos;s home position [1]" causality="input" variability="continuous">
       <Real unit="m" start="-5.551115123125783e-17"/>
@@ -1019,7 +1019,7 @@
     <ScalarVariable name="object.angle_error" valueReference="306" description="rotation angle between the desired and the measured object frames" causality="output" variability="discrete" initial="calculated">
       <Real unit="rad" displayUnit="deg"/>
     </ScalarVariable>
-    <ScalarVariable name="status" valueReference="307" description="status bits: 1 fault active, 2 non-finite joint state, 4 joint state out of range, 8 invalid wrench, 16 invalid trajectory, 32 near singular, 64 torque saturated, 128 rate limited, 256 sensor frozen, 512 numerical failure, 1024 recovering, 2048 bad input shape, 4096 an impedance displacement at impedance_limits" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="status" valueReference="307" description="status bits: 1 fault active, 2 non-finite joint state, 4 joint state out of range, 8 invalid wrench, 16 invalid trajectory, 32 near singular, 64 torque saturated, 128 rate limited, 256 sensor frozen, 512 numerical failure, 1024 recovering, 2048 bad input shape, 4096 an impedance displacement at impedance_limits, 8192 a numerical failure recurred on resuming: safe torque latched until reset" causality="output" variability="discrete" initial="calculated">
       <Integer/>
     </ScalarVariable>
     <ScalarVariable name="fault_phase" valueReference="308" description="fault policy phase: 0 normal, 1 hold the last torque, 2 ramp to the safe torque, 3 safe torque (gravity compensation and damping), 4 recovering" causality="output" variability="discrete" initial="calculated">
@@ -1032,613 +1032,613 @@
       <Real unit="s" min="1e-6" max="1.0" start="0.001"/>
     </ScalarVariable>
     <ScalarVariable name="gravity[1]" valueReference="311" description="gravity acceleration in the world [1]" causality="parameter" variability="fixed">
-      <Real unit="m/s2" start="0.0"/>
+      <Real unit="m/s2" min="-100.0" max="100.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="gravity[2]" valueReference="312" description="gravity acceleration in the world [2]" causality="parameter" variability="fixed">
-      <Real unit="m/s2" start="0.0"/>
+      <Real unit="m/s2" min="-100.0" max="100.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="gravity[3]" valueReference="313" description="gravity acceleration in the world [3]" causality="parameter" variability="fixed">
-      <Real unit="m/s2" start="-9.81"/>
+      <Real unit="m/s2" min="-100.0" max="100.0" start="-9.81"/>
     </ScalarVariable>
     <ScalarVariable name="trajectory.use_builtin" valueReference="314" description="follow the built-in quintic waypoint trajectory instead of the desired.* inputs (tunable)" causality="parameter" variability="tunable">
       <Boolean start="true"/>
     </ScalarVariable>
     <ScalarVariable name="trajectory.start_time" valueReference="315" description="time at which the first waypoint segment starts" causality="parameter" variability="fixed">
-      <Real unit="s" start="0.5"/>
+      <Real unit="s" min="-1000000.0" max="1000000.0" start="0.5"/>
     </ScalarVariable>
     <ScalarVariable name="trajectory.start_measured" valueReference="316" description="start at the object pose the arms&apos; kinematics give at the first control step (else trajectory.start.xyz/rpy)" causality="parameter" variability="fixed">
       <Boolean start="true"/>
     </ScalarVariable>
     <ScalarVariable name="trajectory.start.xyz[1]" valueReference="317" description="start position of the trajectory, world (unless start_measured) [1]" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.0"/>
+      <Real unit="m" min="-1000.0" max="1000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="trajectory.start.xyz[2]" valueReference="318" description="start position of the trajectory, world (unless start_measured) [2]" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.0"/>
+      <Real unit="m" min="-1000.0" max="1000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="trajectory.start.xyz[3]" valueReference="319" description="start position of the trajectory, world (unless start_measured) [3]" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.0"/>
+      <Real unit="m" min="-1000.0" max="1000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="trajectory.start.rpy[1]" valueReference="320" description="start orientation of the trajectory, roll-pitch-yaw, world (unless start_measured) [1]" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" min="-1000.0" max="1000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="trajectory.start.rpy[2]" valueReference="321" description="start orientation of the trajectory, roll-pitch-yaw, world (unless start_measured) [2]" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" min="-1000.0" max="1000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="trajectory.start.rpy[3]" valueReference="322" description="start orientation of the trajectory, roll-pitch-yaw, world (unless start_measured) [3]" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" min="-1000.0" max="1000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="trajectory.relative" valueReference="323" description="waypoints are offsets from the start pose (position added, rotation applied in the world frame)" causality="parameter" variability="fixed">
       <Boolean start="true"/>
     </ScalarVariable>
     <ScalarVariable name="trajectory.waypoint1.xyz[1]" valueReference="324" description="goal position of segment 1 (offset from the start if relative), world [1]" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.0"/>
+      <Real unit="m" min="-1000.0" max="1000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="trajectory.waypoint1.xyz[2]" valueReference="325" description="goal position of segment 1 (offset from the start if relative), world [2]" causality="parameter" variability="fixed">
-      <Real unit="m" start="-0.05"/>
+      <Real unit="m" min="-1000.0" max="1000.0" start="-0.05"/>
     </ScalarVariable>
     <ScalarVariable name="trajectory.waypoint1.xyz[3]" valueReference="326" description="goal position of segment 1 (offset from the start if relative), world [3]" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.05"/>
+      <Real unit="m" min="-1000.0" max="1000.0" start="0.05"/>
     </ScalarVariable>
     <ScalarVariable name="trajectory.waypoint1.rpy[1]" valueReference="327" description="goal orientation of segment 1 (rotation of the start if relative), roll-pitch-yaw [1]" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" min="-1000.0" max="1000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="trajectory.waypoint1.rpy[2]" valueReference="328" description="goal orientation of segment 1 (rotation of the start if relative), roll-pitch-yaw [2]" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" min="-1000.0" max="1000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="trajectory.waypoint1.rpy[3]" valueReference="329" description="goal orientation of segment 1 (rotation of the start if relative), roll-pitch-yaw [3]" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" min="-1000.0" max="1000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="trajectory.waypoint1.duration" valueReference="330" description="duration of quintic segment 1 (&gt; 0)" causality="parameter" variability="fixed">
-      <Real unit="s" start="1.5"/>
+      <Real unit="s" min="-1000000.0" max="1000000.0" start="1.5"/>
     </ScalarVariable>
     <ScalarVariable name="trajectory.waypoint2.xyz[1]" valueReference="331" description="goal position of segment 2 (offset from the start if relative), world [1]" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.0"/>
+      <Real unit="m" min="-1000.0" max="1000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="trajectory.waypoint2.xyz[2]" valueReference="332" description="goal position of segment 2 (offset from the start if relative), world [2]" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.07"/>
+      <Real unit="m" min="-1000.0" max="1000.0" start="0.07"/>
     </ScalarVariable>
     <ScalarVariable name="trajectory.waypoint2.xyz[3]" valueReference="333" description="goal position of segment 2 (offset from the start if relative), world [3]" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.05"/>
+      <Real unit="m" min="-1000.0" max="1000.0" start="0.05"/>
     </ScalarVariable>
     <ScalarVariable name="trajectory.waypoint2.rpy[1]" valueReference="334" description="goal orientation of segment 2 (rotation of the start if relative), roll-pitch-yaw [1]" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" min="-1000.0" max="1000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="trajectory.waypoint2.rpy[2]" valueReference="335" description="goal orientation of segment 2 (rotation of the start if relative), roll-pitch-yaw [2]" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" min="-1000.0" max="1000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="trajectory.waypoint2.rpy[3]" valueReference="336" description="goal orientation of segment 2 (rotation of the start if relative), roll-pitch-yaw [3]" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" min="-1000.0" max="1000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="trajectory.waypoint2.duration" valueReference="337" description="duration of quintic segment 2 (&gt; 0)" causality="parameter" variability="fixed">
-      <Real unit="s" start="2.0"/>
+      <Real unit="s" min="-1000000.0" max="1000000.0" start="2.0"/>
     </ScalarVariable>
     <ScalarVariable name="trajectory.waypoint3.xyz[1]" valueReference="338" description="goal position of segment 3 (offset from the start if relative), world [1]" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.0"/>
+      <Real unit="m" min="-1000.0" max="1000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="trajectory.waypoint3.xyz[2]" valueReference="339" description="goal position of segment 3 (offset from the start if relative), world [2]" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.07"/>
+      <Real unit="m" min="-1000.0" max="1000.0" start="0.07"/>
     </ScalarVariable>
     <ScalarVariable name="trajectory.waypoint3.xyz[3]" valueReference="340" description="goal position of segment 3 (offset from the start if relative), world [3]" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.05"/>
+      <Real unit="m" min="-1000.0" max="1000.0" start="0.05"/>
     </ScalarVariable>
     <ScalarVariable name="trajectory.waypoint3.rpy[1]" valueReference="341" description="goal orientation of segment 3 (rotation of the start if relative), roll-pitch-yaw [1]" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" min="-1000.0" max="1000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="trajectory.waypoint3.rpy[2]" valueReference="342" description="goal orientation of segment 3 (rotation of the start if relative), roll-pitch-yaw [2]" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" min="-1000.0" max="1000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="trajectory.waypoint3.rpy[3]" valueReference="343" description="goal orientation of segment 3 (rotation of the start if relative), roll-pitch-yaw [3]" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" min="-1000.0" max="1000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="trajectory.waypoint3.duration" valueReference="344" description="duration of quintic segment 3 (&gt; 0)" causality="parameter" variability="fixed">
-      <Real unit="s" start="1.0"/>
+      <Real unit="s" min="-1000000.0" max="1000000.0" start="1.0"/>
     </ScalarVariable>
     <ScalarVariable name="trajectory.waypoint4.xyz[1]" valueReference="345" description="goal position of segment 4 (offset from the start if relative), world [1]" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.0"/>
+      <Real unit="m" min="-1000.0" max="1000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="trajectory.waypoint4.xyz[2]" valueReference="346" description="goal position of segment 4 (offset from the start if relative), world [2]" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.0"/>
+      <Real unit="m" min="-1000.0" max="1000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="trajectory.waypoint4.xyz[3]" valueReference="347" description="goal position of segment 4 (offset from the start if relative), world [3]" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.0"/>
+      <Real unit="m" min="-1000.0" max="1000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="trajectory.waypoint4.rpy[1]" valueReference="348" description="goal orientation of segment 4 (rotation of the start if relative), roll-pitch-yaw [1]" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" min="-1000.0" max="1000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="trajectory.waypoint4.rpy[2]" valueReference="349" description="goal orientation of segment 4 (rotation of the start if relative), roll-pitch-yaw [2]" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" min="-1000.0" max="1000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="trajectory.waypoint4.rpy[3]" valueReference="350" description="goal orientation of segment 4 (rotation of the start if relative), roll-pitch-yaw [3]" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" min="-1000.0" max="1000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="trajectory.waypoint4.duration" valueReference="351" description="duration of quintic segment 4 (&gt; 0)" causality="parameter" variability="fixed">
-      <Real unit="s" start="2.0"/>
+      <Real unit="s" min="-1000000.0" max="1000000.0" start="2.0"/>
     </ScalarVariable>
     <ScalarVariable name="fault.hold_periods" valueReference="352" description="invalid inputs: periods the last torque is held" causality="parameter" variability="fixed">
-      <Integer min="0" start="5"/>
+      <Integer min="0" max="1000000" start="5"/>
     </ScalarVariable>
     <ScalarVariable name="fault.ramp_time" valueReference="353" description="duration of the ramp to the safe torque and of the blend back on recovery (&gt;= 0)" causality="parameter" variability="fixed">
-      <Real unit="s" start="0.5"/>
+      <Real unit="s" min="-1000000.0" max="1000000.0" start="0.5"/>
     </ScalarVariable>
     <ScalarVariable name="fault.recovery_periods" valueReference="354" description="consecutive valid periods before control resumes (&gt;= 1)" causality="parameter" variability="fixed">
-      <Integer min="0" start="10"/>
+      <Integer min="0" max="1000000" start="10"/>
     </ScalarVariable>
     <ScalarVariable name="fault.safe_damping" valueReference="355" description="joint damping of the safe torque (&gt;= 0)" causality="parameter" variability="fixed">
-      <Real unit="N.m.s/rad" start="5.0"/>
+      <Real unit="N.m.s/rad" min="-1000000.0" max="1000000.0" start="5.0"/>
     </ScalarVariable>
     <ScalarVariable name="fault.position_margin" valueReference="356" description="a joint angle this far outside its limits is absurd (&gt; 0)" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="deg" start="0.5"/>
+      <Real unit="rad" displayUnit="deg" min="-1000.0" max="1000.0" start="0.5"/>
     </ScalarVariable>
     <ScalarVariable name="fault.velocity_factor" valueReference="357" description="a joint speed above this multiple of the URDF limit is absurd (&gt; 0)" causality="parameter" variability="fixed">
-      <Real unit="1" start="5.0"/>
+      <Real unit="1" min="-1000000.0" max="1000000.0" start="5.0"/>
     </ScalarVariable>
     <ScalarVariable name="fault.max_force" valueReference="358" description="a measured force above this norm is absurd (&gt; 0)" causality="parameter" variability="fixed">
-      <Real unit="N" start="100000.0"/>
+      <Real unit="N" min="-1000000.0" max="1000000.0" start="100000.0"/>
     </ScalarVariable>
     <ScalarVariable name="fault.max_moment" valueReference="359" description="a measured moment above this norm is absurd (&gt; 0)" causality="parameter" variability="fixed">
-      <Real unit="N.m" start="10000.0"/>
+      <Real unit="N.m" min="-1000000.0" max="1000000.0" start="10000.0"/>
     </ScalarVariable>
     <ScalarVariable name="fault.frozen_periods" valueReference="360" description="bit-identical wrench readings before a sensor counts as frozen (0: off)" causality="parameter" variability="fixed">
-      <Integer min="0" start="100"/>
+      <Integer min="0" max="1000000" start="100"/>
     </ScalarVariable>
     <ScalarVariable name="object.mass" valueReference="361" description="object mass m_e (&gt; 0) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error)" causality="parameter" variability="tunable">
-      <Real unit="kg" start="3.0"/>
+      <Real unit="kg" min="-100000.0" max="100000.0" start="3.0"/>
     </ScalarVariable>
     <ScalarVariable name="object.inertia[1,1]" valueReference="362" description="object inertia J_e about its origin (centre of mass), object frame (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [1,1]" causality="parameter" variability="tunable">
-      <Real unit="kg.m2" start="0.01125"/>
+      <Real unit="kg.m2" min="-100000.0" max="100000.0" start="0.01125"/>
     </ScalarVariable>
     <ScalarVariable name="object.inertia[1,2]" valueReference="363" description="object inertia J_e about its origin (centre of mass), object frame (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [1,2]" causality="parameter" variability="tunable">
-      <Real unit="kg.m2" start="0.0"/>
+      <Real unit="kg.m2" min="-100000.0" max="100000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="object.inertia[1,3]" valueReference="364" description="object inertia J_e about its origin (centre of mass), object frame (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [1,3]" causality="parameter" variability="tunable">
-      <Real unit="kg.m2" start="0.0"/>
+      <Real unit="kg.m2" min="-100000.0" max="100000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="object.inertia[2,1]" valueReference="365" description="object inertia J_e about its origin (centre of mass), object frame (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [2,1]" causality="parameter" variability="tunable">
-      <Real unit="kg.m2" start="0.0"/>
+      <Real unit="kg.m2" min="-100000.0" max="100000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="object.inertia[2,2]" valueReference="366" description="object inertia J_e about its origin (centre of mass), object frame (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [2,2]" causality="parameter" variability="tunable">
-      <Real unit="kg.m2" start="0.028125"/>
+      <Real unit="kg.m2" min="-100000.0" max="100000.0" start="0.028125"/>
     </ScalarVariable>
     <ScalarVariable name="object.inertia[2,3]" valueReference="367" description="object inertia J_e about its origin (centre of mass), object frame (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [2,3]" causality="parameter" variability="tunable">
-      <Real unit="kg.m2" start="0.0"/>
+      <Real unit="kg.m2" min="-100000.0" max="100000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="object.inertia[3,1]" valueReference="368" description="object inertia J_e about its origin (centre of mass), object frame (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [3,1]" causality="parameter" variability="tunable">
-      <Real unit="kg.m2" start="0.0"/>
+      <Real unit="kg.m2" min="-100000.0" max="100000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="object.inertia[3,2]" valueReference="369" description="object inertia J_e about its origin (centre of mass), object frame (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [3,2]" causality="parameter" variability="tunable">
-      <Real unit="kg.m2" start="0.0"/>
+      <Real unit="kg.m2" min="-100000.0" max="100000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="object.inertia[3,3]" valueReference="370" description="object inertia J_e about its origin (centre of mass), object frame (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [3,3]" causality="parameter" variability="tunable">
-      <Real unit="kg.m2" start="0.028125"/>
+      <Real unit="kg.m2" min="-100000.0" max="100000.0" start="0.028125"/>
     </ScalarVariable>
     <ScalarVariable name="inner_loop.kp_pos[1,1]" valueReference="371" description="inner-loop position gain k_Pp (eq. 10), world (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [1,1]" causality="parameter" variability="tunable">
-      <Real unit="1/s2" start="900.0"/>
+      <Real unit="1/s2" min="-10000000000.0" max="10000000000.0" start="900.0"/>
     </ScalarVariable>
     <ScalarVariable name="inner_loop.kp_pos[1,2]" valueReference="372" description="inner-loop position gain k_Pp (eq. 10), world (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [1,2]" causality="parameter" variability="tunable">
-      <Real unit="1/s2" start="0.0"/>
+      <Real unit="1/s2" min="-10000000000.0" max="10000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="inner_loop.kp_pos[1,3]" valueReference="373" description="inner-loop position gain k_Pp (eq. 10), world (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [1,3]" causality="parameter" variability="tunable">
-      <Real unit="1/s2" start="0.0"/>
+      <Real unit="1/s2" min="-10000000000.0" max="10000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="inner_loop.kp_pos[2,1]" valueReference="374" description="inner-loop position gain k_Pp (eq. 10), world (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [2,1]" causality="parameter" variability="tunable">
-      <Real unit="1/s2" start="0.0"/>
+      <Real unit="1/s2" min="-10000000000.0" max="10000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="inner_loop.kp_pos[2,2]" valueReference="375" description="inner-loop position gain k_Pp (eq. 10), world (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [2,2]" causality="parameter" variability="tunable">
-      <Real unit="1/s2" start="900.0"/>
+      <Real unit="1/s2" min="-10000000000.0" max="10000000000.0" start="900.0"/>
     </ScalarVariable>
     <ScalarVariable name="inner_loop.kp_pos[2,3]" valueReference="376" description="inner-loop position gain k_Pp (eq. 10), world (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [2,3]" causality="parameter" variability="tunable">
-      <Real unit="1/s2" start="0.0"/>
+      <Real unit="1/s2" min="-10000000000.0" max="10000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="inner_loop.kp_pos[3,1]" valueReference="377" description="inner-loop position gain k_Pp (eq. 10), world (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [3,1]" causality="parameter" variability="tunable">
-      <Real unit="1/s2" start="0.0"/>
+      <Real unit="1/s2" min="-10000000000.0" max="10000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="inner_loop.kp_pos[3,2]" valueReference="378" description="inner-loop position gain k_Pp (eq. 10), world (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [3,2]" causality="parameter" variability="tunable">
-      <Real unit="1/s2" start="0.0"/>
+      <Real unit="1/s2" min="-10000000000.0" max="10000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="inner_loop.kp_pos[3,3]" valueReference="379" description="inner-loop position gain k_Pp (eq. 10), world (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [3,3]" causality="parameter" variability="tunable">
-      <Real unit="1/s2" start="900.0"/>
+      <Real unit="1/s2" min="-10000000000.0" max="10000000000.0" start="900.0"/>
     </ScalarVariable>
     <ScalarVariable name="inner_loop.kv_pos[1,1]" valueReference="380" description="inner-loop velocity gain k_Vp (eq. 10), world (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [1,1]" causality="parameter" variability="tunable">
-      <Real unit="1/s" start="60.0"/>
+      <Real unit="1/s" min="-100000.0" max="100000.0" start="60.0"/>
     </ScalarVariable>
     <ScalarVariable name="inner_loop.kv_pos[1,2]" valueReference="381" description="inner-loop velocity gain k_Vp (eq. 10), world (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [1,2]" causality="parameter" variability="tunable">
-      <Real unit="1/s" start="0.0"/>
+      <Real unit="1/s" min="-100000.0" max="100000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="inner_loop.kv_pos[1,3]" valueReference="382" description="inner-loop velocity gain k_Vp (eq. 10), world (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [1,3]" causality="parameter" variability="tunable">
-      <Real unit="1/s" start="0.0"/>
+      <Real unit="1/s" min="-100000.0" max="100000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="inner_loop.kv_pos[2,1]" valueReference="383" description="inner-loop velocity gain k_Vp (eq. 10), world (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [2,1]" causality="parameter" variability="tunable">
-      <Real unit="1/s" start="0.0"/>
+      <Real unit="1/s" min="-100000.0" max="100000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="inner_loop.kv_pos[2,2]" valueReference="384" description="inner-loop velocity gain k_Vp (eq. 10), world (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [2,2]" causality="parameter" variability="tunable">
-      <Real unit="1/s" start="60.0"/>
+      <Real unit="1/s" min="-100000.0" max="100000.0" start="60.0"/>
     </ScalarVariable>
     <ScalarVariable name="inner_loop.kv_pos[2,3]" valueReference="385" description="inner-loop velocity gain k_Vp (eq. 10), world (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [2,3]" causality="parameter" variability="tunable">
-      <Real unit="1/s" start="0.0"/>
+      <Real unit="1/s" min="-100000.0" max="100000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="inner_loop.kv_pos[3,1]" valueReference="386" description="inner-loop velocity gain k_Vp (eq. 10), world (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [3,1]" causality="parameter" variability="tunable">
-      <Real unit="1/s" start="0.0"/>
+      <Real unit="1/s" min="-100000.0" max="100000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="inner_loop.kv_pos[3,2]" valueReference="387" description="inner-loop velocity gain k_Vp (eq. 10), world (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [3,2]" causality="parameter" variability="tunable">
-      <Real unit="1/s" start="0.0"/>
+      <Real unit="1/s" min="-100000.0" max="100000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="inner_loop.kv_pos[3,3]" valueReference="388" description="inner-loop velocity gain k_Vp (eq. 10), world (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [3,3]" causality="parameter" variability="tunable">
-      <Real unit="1/s" start="60.0"/>
+      <Real unit="1/s" min="-100000.0" max="100000.0" start="60.0"/>
     </ScalarVariable>
     <ScalarVariable name="inner_loop.kp_ori[1,1]" valueReference="389" description="inner-loop orientation gain k_Peps on eps = sin(theta/2) r (eq. 11), world (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [1,1]" causality="parameter" variability="tunable">
-      <Real unit="1/s2" start="1800.0"/>
+      <Real unit="1/s2" min="-10000000000.0" max="10000000000.0" start="1800.0"/>
     </ScalarVariable>
     <ScalarVariable name="inner_loop.kp_ori[1,2]" valueReference="390" description="inner-loop orientation gain k_Peps on eps = sin(theta/2) r (eq. 11), world (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [1,2]" causality="parameter" variability="tunable">
-      <Real unit="1/s2" start="0.0"/>
+      <Real unit="1/s2" min="-10000000000.0" max="10000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="inner_loop.kp_ori[1,3]" valueReference="391" description="inner-loop orientation gain k_Peps on eps = sin(theta/2) r (eq. 11), world (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [1,3]" causality="parameter" variability="tunable">
-      <Real unit="1/s2" start="0.0"/>
+      <Real unit="1/s2" min="-10000000000.0" max="10000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="inner_loop.kp_ori[2,1]" valueReference="392" description="inner-loop orientation gain k_Peps on eps = sin(theta/2) r (eq. 11), world (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [2,1]" causality="parameter" variability="tunable">
-      <Real unit="1/s2" start="0.0"/>
+      <Real unit="1/s2" min="-10000000000.0" max="10000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="inner_loop.kp_ori[2,2]" valueReference="393" description="inner-loop orientation gain k_Peps on eps = sin(theta/2) r (eq. 11), world (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [2,2]" causality="parameter" variability="tunable">
-      <Real unit="1/s2" start="1800.0"/>
+      <Real unit="1/s2" min="-10000000000.0" max="10000000000.0" start="1800.0"/>
     </ScalarVariable>
     <ScalarVariable name="inner_loop.kp_ori[2,3]" valueReference="394" description="inner-loop orientation gain k_Peps on eps = sin(theta/2) r (eq. 11), world (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [2,3]" causality="parameter" variability="tunable">
-      <Real unit="1/s2" start="0.0"/>
+      <Real unit="1/s2" min="-10000000000.0" max="10000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="inner_loop.kp_ori[3,1]" valueReference="395" description="inner-loop orientation gain k_Peps on eps = sin(theta/2) r (eq. 11), world (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [3,1]" causality="parameter" variability="tunable">
-      <Real unit="1/s2" start="0.0"/>
+      <Real unit="1/s2" min="-10000000000.0" max="10000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="inner_loop.kp_ori[3,2]" valueReference="396" description="inner-loop orientation gain k_Peps on eps = sin(theta/2) r (eq. 11), world (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [3,2]" causality="parameter" variability="tunable">
-      <Real unit="1/s2" start="0.0"/>
+      <Real unit="1/s2" min="-10000000000.0" max="10000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="inner_loop.kp_ori[3,3]" valueReference="397" description="inner-loop orientation gain k_Peps on eps = sin(theta/2) r (eq. 11), world (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [3,3]" causality="parameter" variability="tunable">
-      <Real unit="1/s2" start="1800.0"/>
+      <Real unit="1/s2" min="-10000000000.0" max="10000000000.0" start="1800.0"/>
     </ScalarVariable>
     <ScalarVariable name="inner_loop.kv_ori[1,1]" valueReference="398" description="inner-loop angular velocity gain k_Veps (eq. 11), world (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [1,1]" causality="parameter" variability="tunable">
-      <Real unit="1/s" start="60.0"/>
+      <Real unit="1/s" min="-100000.0" max="100000.0" start="60.0"/>
     </ScalarVariable>
     <ScalarVariable name="inner_loop.kv_ori[1,2]" valueReference="399" description="inner-loop angular velocity gain k_Veps (eq. 11), world (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [1,2]" causality="parameter" variability="tunable">
-      <Real unit="1/s" start="0.0"/>
+      <Real unit="1/s" min="-100000.0" max="100000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="inner_loop.kv_ori[1,3]" valueReference="400" description="inner-loop angular velocity gain k_Veps (eq. 11), world (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [1,3]" causality="parameter" variability="tunable">
-      <Real unit="1/s" start="0.0"/>
+      <Real unit="1/s" min="-100000.0" max="100000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="inner_loop.kv_ori[2,1]" valueReference="401" description="inner-loop angular velocity gain k_Veps (eq. 11), world (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [2,1]" causality="parameter" variability="tunable">
-      <Real unit="1/s" start="0.0"/>
+      <Real unit="1/s" min="-100000.0" max="100000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="inner_loop.kv_ori[2,2]" valueReference="402" description="inner-loop angular velocity gain k_Veps (eq. 11), world (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [2,2]" causality="parameter" variability="tunable">
-      <Real unit="1/s" start="60.0"/>
+      <Real unit="1/s" min="-100000.0" max="100000.0" start="60.0"/>
     </ScalarVariable>
     <ScalarVariable name="inner_loop.kv_ori[2,3]" valueReference="403" description="inner-loop angular velocity gain k_Veps (eq. 11), world (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [2,3]" causality="parameter" variability="tunable">
-      <Real unit="1/s" start="0.0"/>
+      <Real unit="1/s" min="-100000.0" max="100000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="inner_loop.kv_ori[3,1]" valueReference="404" description="inner-loop angular velocity gain k_Veps (eq. 11), world (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [3,1]" causality="parameter" variability="tunable">
-      <Real unit="1/s" start="0.0"/>
+      <Real unit="1/s" min="-100000.0" max="100000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="inner_loop.kv_ori[3,2]" valueReference="405" description="inner-loop angular velocity gain k_Veps (eq. 11), world (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [3,2]" causality="parameter" variability="tunable">
-      <Real unit="1/s" start="0.0"/>
+      <Real unit="1/s" min="-100000.0" max="100000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="inner_loop.kv_ori[3,3]" valueReference="406" description="inner-loop angular velocity gain k_Veps (eq. 11), world (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [3,3]" causality="parameter" variability="tunable">
-      <Real unit="1/s" start="60.0"/>
+      <Real unit="1/s" min="-100000.0" max="100000.0" start="60.0"/>
     </ScalarVariable>
     <ScalarVariable name="singularity.sigma_threshold" valueReference="407" description="smallest singular value of J below which damped least squares starts (&gt; 0) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error)" causality="parameter" variability="tunable">
-      <Real unit="1" start="0.1"/>
+      <Real unit="1" min="-1000000.0" max="1000000.0" start="0.1"/>
     </ScalarVariable>
     <ScalarVariable name="singularity.max_damping" valueReference="408" description="damped-least-squares lambda^2 at sigma_min = 0, units of J M^-1 J^T (&gt; 0) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error)" causality="parameter" variability="tunable">
-      <Real unit="1" start="0.1"/>
+      <Real unit="1" min="-1000000.0" max="1000000.0" start="0.1"/>
     </ScalarVariable>
     <ScalarVariable name="object_impedance.alpha_p" valueReference="409" description="impedance mass alpha_p m_e (eq. 22); alpha_p &gt; 1 - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error)" causality="parameter" variability="tunable">
-      <Real unit="1" start="1.5"/>
+      <Real unit="1" min="-1000000.0" max="1000000.0" start="1.5"/>
     </ScalarVariable>
     <ScalarVariable name="object_impedance.alpha_eps" valueReference="410" description="impedance inertia alpha_eps J_e (eq. 23); alpha_eps &gt; 1 - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error)" causality="parameter" variability="tunable">
-      <Real unit="1" start="30.0"/>
+      <Real unit="1" min="-1000000.0" max="1000000.0" start="30.0"/>
     </ScalarVariable>
     <ScalarVariable name="object_impedance.damping_p[1,1]" valueReference="411" description="object impedance damping D_pe (eq. 22), world (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [1,1]" causality="parameter" variability="tunable">
-      <Real unit="N.s/m" start="150.0"/>
+      <Real unit="N.s/m" min="-100000000.0" max="100000000.0" start="150.0"/>
     </ScalarVariable>
     <ScalarVariable name="object_impedance.damping_p[1,2]" valueReference="412" description="object impedance damping D_pe (eq. 22), world (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [1,2]" causality="parameter" variability="tunable">
-      <Real unit="N.s/m" start="0.0"/>
+      <Real unit="N.s/m" min="-100000000.0" max="100000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="object_impedance.damping_p[1,3]" valueReference="413" description="object impedance damping D_pe (eq. 22), world (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [1,3]" causality="parameter" variability="tunable">
-      <Real unit="N.s/m" start="0.0"/>
+      <Real unit="N.s/m" min="-100000000.0" max="100000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="object_impedance.damping_p[2,1]" valueReference="414" description="object impedance damping D_pe (eq. 22), world (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [2,1]" causality="parameter" variability="tunable">
-      <Real unit="N.s/m" start="0.0"/>
+      <Real unit="N.s/m" min="-100000000.0" max="100000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="object_impedance.damping_p[2,2]" valueReference="415" description="object impedance damping D_pe (eq. 22), world (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [2,2]" causality="parameter" variability="tunable">
-      <Real unit="N.s/m" start="150.0"/>
+      <Real unit="N.s/m" min="-100000000.0" max="100000000.0" start="150.0"/>
     </ScalarVariable>
     <ScalarVariable name="object_impedance.damping_p[2,3]" valueReference="416" description="object impedance damping D_pe (eq. 22), world (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [2,3]" causality="parameter" variability="tunable">
-      <Real unit="N.s/m" start="0.0"/>
+      <Real unit="N.s/m" min="-100000000.0" max="100000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="object_impedance.damping_p[3,1]" valueReference="417" description="object impedance damping D_pe (eq. 22), world (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [3,1]" causality="parameter" variability="tunable">
-      <Real unit="N.s/m" start="0.0"/>
+      <Real unit="N.s/m" min="-100000000.0" max="100000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="object_impedance.damping_p[3,2]" valueReference="418" description="object impedance damping D_pe (eq. 22), world (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [3,2]" causality="parameter" variability="tunable">
-      <Real unit="N.s/m" start="0.0"/>
+      <Real unit="N.s/m" min="-100000000.0" max="100000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="object_impedance.damping_p[3,3]" valueReference="419" description="object impedance damping D_pe (eq. 22), world (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [3,3]" causality="parameter" variability="tunable">
-      <Real unit="N.s/m" start="150.0"/>
+      <Real unit="N.s/m" min="-100000000.0" max="100000000.0" start="150.0"/>
     </ScalarVariable>
     <ScalarVariable name="object_impedance.stiffness_p.principal[1]" valueReference="420" description="object impedance stiffness K_pe (eq. 22): principal stiffnesses gamma_1..3 (&gt; 0, eq. 17) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [1]" causality="parameter" variability="tunable">
-      <Real unit="N/m" start="1500.0"/>
+      <Real unit="N/m" min="-1000000000.0" max="1000000000.0" start="1500.0"/>
     </ScalarVariable>
     <ScalarVariable name="object_impedance.stiffness_p.principal[2]" valueReference="421" description="object impedance stiffness K_pe (eq. 22): principal stiffnesses gamma_1..3 (&gt; 0, eq. 17) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [2]" causality="parameter" variability="tunable">
-      <Real unit="N/m" start="1500.0"/>
+      <Real unit="N/m" min="-1000000000.0" max="1000000000.0" start="1500.0"/>
     </ScalarVariable>
     <ScalarVariable name="object_impedance.stiffness_p.principal[3]" valueReference="422" description="object impedance stiffness K_pe (eq. 22): principal stiffnesses gamma_1..3 (&gt; 0, eq. 17) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [3]" causality="parameter" variability="tunable">
-      <Real unit="N/m" start="1500.0"/>
+      <Real unit="N/m" min="-1000000000.0" max="1000000000.0" start="1500.0"/>
     </ScalarVariable>
     <ScalarVariable name="object_impedance.stiffness_p.axes[1,1]" valueReference="423" description="object impedance stiffness K_pe (eq. 22): principal axes, row i = unit axis u_i (orthonormal, world frame) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [1,1]" causality="parameter" variability="tunable">
-      <Real unit="1" start="1.0"/>
+      <Real unit="1" min="-1000000.0" max="1000000.0" start="1.0"/>
     </ScalarVariable>
     <ScalarVariable name="object_impedance.stiffness_p.axes[1,2]" valueReference="424" description="object impedance stiffness K_pe (eq. 22): principal axes, row i = unit axis u_i (orthonormal, world frame) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [1,2]" causality="parameter" variability="tunable">
-      <Real unit="1" start="0.0"/>
+      <Real unit="1" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="object_impedance.stiffness_p.axes[1,3]" valueReference="425" description="object impedance stiffness K_pe (eq. 22): principal axes, row i = unit axis u_i (orthonormal, world frame) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [1,3]" causality="parameter" variability="tunable">
-      <Real unit="1" start="0.0"/>
+      <Real unit="1" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="object_impedance.stiffness_p.axes[2,1]" valueReference="426" description="object impedance stiffness K_pe (eq. 22): principal axes, row i = unit axis u_i (orthonormal, world frame) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [2,1]" causality="parameter" variability="tunable">
-      <Real unit="1" start="0.0"/>
+      <Real unit="1" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="object_impedance.stiffness_p.axes[2,2]" valueReference="427" description="object impedance stiffness K_pe (eq. 22): principal axes, row i = unit axis u_i (orthonormal, world frame) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [2,2]" causality="parameter" variability="tunable">
-      <Real unit="1" start="1.0"/>
+      <Real unit="1" min="-1000000.0" max="1000000.0" start="1.0"/>
     </ScalarVariable>
     <ScalarVariable name="object_impedance.stiffness_p.axes[2,3]" valueReference="428" description="object impedance stiffness K_pe (eq. 22): principal axes, row i = unit axis u_i (orthonormal, world frame) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [2,3]" causality="parameter" variability="tunable">
-      <Real unit="1" start="0.0"/>
+      <Real unit="1" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="object_impedance.stiffness_p.axes[3,1]" valueReference="429" description="object impedance stiffness K_pe (eq. 22): principal axes, row i = unit axis u_i (orthonormal, world frame) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [3,1]" causality="parameter" variability="tunable">
-      <Real unit="1" start="0.0"/>
+      <Real unit="1" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="object_impedance.stiffness_p.axes[3,2]" valueReference="430" description="object impedance stiffness K_pe (eq. 22): principal axes, row i = unit axis u_i (orthonormal, world frame) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [3,2]" causality="parameter" variability="tunable">
-      <Real unit="1" start="0.0"/>
+      <Real unit="1" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="object_impedance.stiffness_p.axes[3,3]" valueReference="431" description="object impedance stiffness K_pe (eq. 22): principal axes, row i = unit axis u_i (orthonormal, world frame) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [3,3]" causality="parameter" variability="tunable">
-      <Real unit="1" start="1.0"/>
+      <Real unit="1" min="-1000000.0" max="1000000.0" start="1.0"/>
     </ScalarVariable>
     <ScalarVariable name="object_impedance.damping_eps[1,1]" valueReference="432" description="object impedance rotational damping D_epse (eq. 23), reference frame (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [1,1]" causality="parameter" variability="tunable">
-      <Real unit="N.m.s/rad" start="7.0"/>
+      <Real unit="N.m.s/rad" min="-1000000.0" max="1000000.0" start="7.0"/>
     </ScalarVariable>
     <ScalarVariable name="object_impedance.damping_eps[1,2]" valueReference="433" description="object impedance rotational damping D_epse (eq. 23), reference frame (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [1,2]" causality="parameter" variability="tunable">
-      <Real unit="N.m.s/rad" start="0.0"/>
+      <Real unit="N.m.s/rad" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="object_impedance.damping_eps[1,3]" valueReference="434" description="object impedance rotational damping D_epse (eq. 23), reference frame (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [1,3]" causality="parameter" variability="tunable">
-      <Real unit="N.m.s/rad" start="0.0"/>
+      <Real unit="N.m.s/rad" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="object_impedance.damping_eps[2,1]" valueReference="435" description="object impedance rotational damping D_epse (eq. 23), reference frame (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [2,1]" causality="parameter" variability="tunable">
-      <Real unit="N.m.s/rad" start="0.0"/>
+      <Real unit="N.m.s/rad" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="object_impedance.damping_eps[2,2]" valueReference="436" description="object impedance rotational damping D_epse (eq. 23), reference frame (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [2,2]" causality="parameter" variability="tunable">
-      <Real unit="N.m.s/rad" start="7.0"/>
+      <Real unit="N.m.s/rad" min="-1000000.0" max="1000000.0" start="7.0"/>
     </ScalarVariable>
     <ScalarVariable name="object_impedance.damping_eps[2,3]" valueReference="437" description="object impedance rotational damping D_epse (eq. 23), reference frame (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [2,3]" causality="parameter" variability="tunable">
-      <Real unit="N.m.s/rad" start="0.0"/>
+      <Real unit="N.m.s/rad" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="object_impedance.damping_eps[3,1]" valueReference="438" description="object impedance rotational damping D_epse (eq. 23), reference frame (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [3,1]" causality="parameter" variability="tunable">
-      <Real unit="N.m.s/rad" start="0.0"/>
+      <Real unit="N.m.s/rad" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="object_impedance.damping_eps[3,2]" valueReference="439" description="object impedance rotational damping D_epse (eq. 23), reference frame (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [3,2]" causality="parameter" variability="tunable">
-      <Real unit="N.m.s/rad" start="0.0"/>
+      <Real unit="N.m.s/rad" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="object_impedance.damping_eps[3,3]" valueReference="440" description="object impedance rotational damping D_epse (eq. 23), reference frame (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [3,3]" causality="parameter" variability="tunable">
-      <Real unit="N.m.s/rad" start="7.0"/>
+      <Real unit="N.m.s/rad" min="-1000000.0" max="1000000.0" start="7.0"/>
     </ScalarVariable>
     <ScalarVariable name="object_impedance.stiffness_eps.principal[1]" valueReference="441" description="object impedance rotational stiffness K_epse (eqs. 16-18, 23): principal stiffnesses gamma_1..3 (&gt; 0, eq. 17) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [1]" causality="parameter" variability="tunable">
-      <Real unit="N.m/rad" start="30.0"/>
+      <Real unit="N.m/rad" min="-100000000.0" max="100000000.0" start="30.0"/>
     </ScalarVariable>
     <ScalarVariable name="object_impedance.stiffness_eps.principal[2]" valueReference="442" description="object impedance rotational stiffness K_epse (eqs. 16-18, 23): principal stiffnesses gamma_1..3 (&gt; 0, eq. 17) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [2]" causality="parameter" variability="tunable">
-      <Real unit="N.m/rad" start="30.0"/>
+      <Real unit="N.m/rad" min="-100000000.0" max="100000000.0" start="30.0"/>
     </ScalarVariable>
     <ScalarVariable name="object_impedance.stiffness_eps.principal[3]" valueReference="443" description="object impedance rotational stiffness K_epse (eqs. 16-18, 23): principal stiffnesses gamma_1..3 (&gt; 0, eq. 17) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [3]" causality="parameter" variability="tunable">
-      <Real unit="N.m/rad" start="30.0"/>
+      <Real unit="N.m/rad" min="-100000000.0" max="100000000.0" start="30.0"/>
     </ScalarVariable>
     <ScalarVariable name="object_impedance.stiffness_eps.axes[1,1]" valueReference="444" description="object impedance rotational stiffness K_epse (eqs. 16-18, 23): principal axes, row i = unit axis u_i (orthonormal, world frame) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [1,1]" causality="parameter" variability="tunable">
-      <Real unit="1" start="1.0"/>
+      <Real unit="1" min="-1000000.0" max="1000000.0" start="1.0"/>
     </ScalarVariable>
     <ScalarVariable name="object_impedance.stiffness_eps.axes[1,2]" valueReference="445" description="object impedance rotational stiffness K_epse (eqs. 16-18, 23): principal axes, row i = unit axis u_i (orthonormal, world frame) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [1,2]" causality="parameter" variability="tunable">
-      <Real unit="1" start="0.0"/>
+      <Real unit="1" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="object_impedance.stiffness_eps.axes[1,3]" valueReference="446" description="object impedance rotational stiffness K_epse (eqs. 16-18, 23): principal axes, row i = unit axis u_i (orthonormal, world frame) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [1,3]" causality="parameter" variability="tunable">
-      <Real unit="1" start="0.0"/>
+      <Real unit="1" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="object_impedance.stiffness_eps.axes[2,1]" valueReference="447" description="object impedance rotational stiffness K_epse (eqs. 16-18, 23): principal axes, row i = unit axis u_i (orthonormal, world frame) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [2,1]" causality="parameter" variability="tunable">
-      <Real unit="1" start="0.0"/>
+      <Real unit="1" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="object_impedance.stiffness_eps.axes[2,2]" valueReference="448" description="object impedance rotational stiffness K_epse (eqs. 16-18, 23): principal axes, row i = unit axis u_i (orthonormal, world frame) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [2,2]" causality="parameter" variability="tunable">
-      <Real unit="1" start="1.0"/>
+      <Real unit="1" min="-1000000.0" max="1000000.0" start="1.0"/>
     </ScalarVariable>
     <ScalarVariable name="object_impedance.stiffness_eps.axes[2,3]" valueReference="449" description="object impedance rotational stiffness K_epse (eqs. 16-18, 23): principal axes, row i = unit axis u_i (orthonormal, world frame) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [2,3]" causality="parameter" variability="tunable">
-      <Real unit="1" start="0.0"/>
+      <Real unit="1" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="object_impedance.stiffness_eps.axes[3,1]" valueReference="450" description="object impedance rotational stiffness K_epse (eqs. 16-18, 23): principal axes, row i = unit axis u_i (orthonormal, world frame) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [3,1]" causality="parameter" variability="tunable">
-      <Real unit="1" start="0.0"/>
+      <Real unit="1" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="object_impedance.stiffness_eps.axes[3,2]" valueReference="451" description="object impedance rotational stiffness K_epse (eqs. 16-18, 23): principal axes, row i = unit axis u_i (orthonormal, world frame) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [3,2]" causality="parameter" variability="tunable">
-      <Real unit="1" start="0.0"/>
+      <Real unit="1" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="object_impedance.stiffness_eps.axes[3,3]" valueReference="452" description="object impedance rotational stiffness K_epse (eqs. 16-18, 23): principal axes, row i = unit axis u_i (orthonormal, world frame) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [3,3]" causality="parameter" variability="tunable">
-      <Real unit="1" start="1.0"/>
+      <Real unit="1" min="-1000000.0" max="1000000.0" start="1.0"/>
     </ScalarVariable>
     <ScalarVariable name="internal_impedance.mass_p[1,1]" valueReference="453" description="internal impedance mass M_pI (eq. 26) (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [1,1]" causality="parameter" variability="tunable">
-      <Real unit="kg" start="10.0"/>
+      <Real unit="kg" min="-100000.0" max="100000.0" start="10.0"/>
     </ScalarVariable>
     <ScalarVariable name="internal_impedance.mass_p[1,2]" valueReference="454" description="internal impedance mass M_pI (eq. 26) (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [1,2]" causality="parameter" variability="tunable">
-      <Real unit="kg" start="0.0"/>
+      <Real unit="kg" min="-100000.0" max="100000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="internal_impedance.mass_p[1,3]" valueReference="455" description="internal impedance mass M_pI (eq. 26) (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [1,3]" causality="parameter" variability="tunable">
-      <Real unit="kg" start="0.0"/>
+      <Real unit="kg" min="-100000.0" max="100000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="internal_impedance.mass_p[2,1]" valueReference="456" description="internal impedance mass M_pI (eq. 26) (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [2,1]" causality="parameter" variability="tunable">
-      <Real unit="kg" start="0.0"/>
+      <Real unit="kg" min="-100000.0" max="100000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="internal_impedance.mass_p[2,2]" valueReference="457" description="internal impedance mass M_pI (eq. 26) (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [2,2]" causality="parameter" variability="tunable">
-      <Real unit="kg" start="10.0"/>
+      <Real unit="kg" min="-100000.0" max="100000.0" start="10.0"/>
     </ScalarVariable>
     <ScalarVariable name="internal_impedance.mass_p[2,3]" valueReference="458" description="internal impedance mass M_pI (eq. 26) (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [2,3]" causality="parameter" variability="tunable">
-      <Real unit="kg" start="0.0"/>
+      <Real unit="kg" min="-100000.0" max="100000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="internal_impedance.mass_p[3,1]" valueReference="459" description="internal impedance mass M_pI (eq. 26) (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [3,1]" causality="parameter" variability="tunable">
-      <Real unit="kg" start="0.0"/>
+      <Real unit="kg" min="-100000.0" max="100000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="internal_impedance.mass_p[3,2]" valueReference="460" description="internal impedance mass M_pI (eq. 26) (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [3,2]" causality="parameter" variability="tunable">
-      <Real unit="kg" start="0.0"/>
+      <Real unit="kg" min="-100000.0" max="100000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="internal_impedance.mass_p[3,3]" valueReference="461" description="internal impedance mass M_pI (eq. 26) (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [3,3]" causality="parameter" variability="tunable">
-      <Real unit="kg" start="10.0"/>
+      <Real unit="kg" min="-100000.0" max="100000.0" start="10.0"/>
     </ScalarVariable>
     <ScalarVariable name="internal_impedance.damping_p[1,1]" valueReference="462" description="internal impedance damping D_pI (eq. 26) (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [1,1]" causality="parameter" variability="tunable">
-      <Real unit="N.s/m" start="600.0"/>
+      <Real unit="N.s/m" min="-100000000.0" max="100000000.0" start="600.0"/>
     </ScalarVariable>
     <ScalarVariable name="internal_impedance.damping_p[1,2]" valueReference="463" description="internal impedance damping D_pI (eq. 26) (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [1,2]" causality="parameter" variability="tunable">
-      <Real unit="N.s/m" start="0.0"/>
+      <Real unit="N.s/m" min="-100000000.0" max="100000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="internal_impedance.damping_p[1,3]" valueReference="464" description="internal impedance damping D_pI (eq. 26) (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [1,3]" causality="parameter" variability="tunable">
-      <Real unit="N.s/m" start="0.0"/>
+      <Real unit="N.s/m" min="-100000000.0" max="100000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="internal_impedance.damping_p[2,1]" valueReference="465" description="internal impedance damping D_pI (eq. 26) (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [2,1]" causality="parameter" variability="tunable">
-      <Real unit="N.s/m" start="0.0"/>
+      <Real unit="N.s/m" min="-100000000.0" max="100000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="internal_impedance.damping_p[2,2]" valueReference="466" description="internal impedance damping D_pI (eq. 26) (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [2,2]" causality="parameter" variability="tunable">
-      <Real unit="N.s/m" start="600.0"/>
+      <Real unit="N.s/m" min="-100000000.0" max="100000000.0" start="600.0"/>
     </ScalarVariable>
     <ScalarVariable name="internal_impedance.damping_p[2,3]" valueReference="467" description="internal impedance damping D_pI (eq. 26) (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [2,3]" causality="parameter" variability="tunable">
-      <Real unit="N.s/m" start="0.0"/>
+      <Real unit="N.s/m" min="-100000000.0" max="100000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="internal_impedance.damping_p[3,1]" valueReference="468" description="internal impedance damping D_pI (eq. 26) (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [3,1]" causality="parameter" variability="tunable">
-      <Real unit="N.s/m" start="0.0"/>
+      <Real unit="N.s/m" min="-100000000.0" max="100000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="internal_impedance.damping_p[3,2]" valueReference="469" description="internal impedance damping D_pI (eq. 26) (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [3,2]" causality="parameter" variability="tunable">
-      <Real unit="N.s/m" start="0.0"/>
+      <Real unit="N.s/m" min="-100000000.0" max="100000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="internal_impedance.damping_p[3,3]" valueReference="470" description="internal impedance damping D_pI (eq. 26) (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [3,3]" causality="parameter" variability="tunable">
-      <Real unit="N.s/m" start="600.0"/>
+      <Real unit="N.s/m" min="-100000000.0" max="100000000.0" start="600.0"/>
     </ScalarVariable>
     <ScalarVariable name="internal_impedance.stiffness_p.principal[1]" valueReference="471" description="internal impedance stiffness K_pI (eq. 26): principal stiffnesses gamma_1..3 (&gt; 0, eq. 17) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [1]" causality="parameter" variability="tunable">
-      <Real unit="N/m" start="500.0"/>
+      <Real unit="N/m" min="-1000000000.0" max="1000000000.0" start="500.0"/>
     </ScalarVariable>
     <ScalarVariable name="internal_impedance.stiffness_p.principal[2]" valueReference="472" description="internal impedance stiffness K_pI (eq. 26): principal stiffnesses gamma_1..3 (&gt; 0, eq. 17) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [2]" causality="parameter" variability="tunable">
-      <Real unit="N/m" start="500.0"/>
+      <Real unit="N/m" min="-1000000000.0" max="1000000000.0" start="500.0"/>
     </ScalarVariable>
     <ScalarVariable name="internal_impedance.stiffness_p.principal[3]" valueReference="473" description="internal impedance stiffness K_pI (eq. 26): principal stiffnesses gamma_1..3 (&gt; 0, eq. 17) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [3]" causality="parameter" variability="tunable">
-      <Real unit="N/m" start="500.0"/>
+      <Real unit="N/m" min="-1000000000.0" max="1000000000.0" start="500.0"/>
     </ScalarVariable>
     <ScalarVariable name="internal_impedance.stiffness_p.axes[1,1]" valueReference="474" description="internal impedance stiffness K_pI (eq. 26): principal axes, row i = unit axis u_i (orthonormal, world frame) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [1,1]" causality="parameter" variability="tunable">
-      <Real unit="1" start="1.0"/>
+      <Real unit="1" min="-1000000.0" max="1000000.0" start="1.0"/>
     </ScalarVariable>
     <ScalarVariable name="internal_impedance.stiffness_p.axes[1,2]" valueReference="475" description="internal impedance stiffness K_pI (eq. 26): principal axes, row i = unit axis u_i (orthonormal, world frame) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [1,2]" causality="parameter" variability="tunable">
-      <Real unit="1" start="0.0"/>
+      <Real unit="1" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="internal_impedance.stiffness_p.axes[1,3]" valueReference="476" description="internal impedance stiffness K_pI (eq. 26): principal axes, row i = unit axis u_i (orthonormal, world frame) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [1,3]" causality="parameter" variability="tunable">
-      <Real unit="1" start="0.0"/>
+      <Real unit="1" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="internal_impedance.stiffness_p.axes[2,1]" valueReference="477" description="internal impedance stiffness K_pI (eq. 26): principal axes, row i = unit axis u_i (orthonormal, world frame) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [2,1]" causality="parameter" variability="tunable">
-      <Real unit="1" start="0.0"/>
+      <Real unit="1" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="internal_impedance.stiffness_p.axes[2,2]" valueReference="478" description="internal impedance stiffness K_pI (eq. 26): principal axes, row i = unit axis u_i (orthonormal, world frame) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [2,2]" causality="parameter" variability="tunable">
-      <Real unit="1" start="1.0"/>
+      <Real unit="1" min="-1000000.0" max="1000000.0" start="1.0"/>
     </ScalarVariable>
     <ScalarVariable name="internal_impedance.stiffness_p.axes[2,3]" valueReference="479" description="internal impedance stiffness K_pI (eq. 26): principal axes, row i = unit axis u_i (orthonormal, world frame) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [2,3]" causality="parameter" variability="tunable">
-      <Real unit="1" start="0.0"/>
+      <Real unit="1" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="internal_impedance.stiffness_p.axes[3,1]" valueReference="480" description="internal impedance stiffness K_pI (eq. 26): principal axes, row i = unit axis u_i (orthonormal, world frame) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [3,1]" causality="parameter" variability="tunable">
-      <Real unit="1" start="0.0"/>
+      <Real unit="1" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="internal_impedance.stiffness_p.axes[3,2]" valueReference="481" description="internal impedance stiffness K_pI (eq. 26): principal axes, row i = unit axis u_i (orthonormal, world frame) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [3,2]" causality="parameter" variability="tunable">
-      <Real unit="1" start="0.0"/>
+      <Real unit="1" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="internal_impedance.stiffness_p.axes[3,3]" valueReference="482" description="internal impedance stiffness K_pI (eq. 26): principal axes, row i = unit axis u_i (orthonormal, world frame) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [3,3]" causality="parameter" variability="tunable">
-      <Real unit="1" start="1.0"/>
+      <Real unit="1" min="-1000000.0" max="1000000.0" start="1.0"/>
     </ScalarVariable>
     <ScalarVariable name="internal_impedance.mass_eps[1,1]" valueReference="483" description="internal impedance inertia M_epsI (eq. 27) (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [1,1]" causality="parameter" variability="tunable">
-      <Real unit="kg.m2" start="0.5"/>
+      <Real unit="kg.m2" min="-100000.0" max="100000.0" start="0.5"/>
     </ScalarVariable>
     <ScalarVariable name="internal_impedance.mass_eps[1,2]" valueReference="484" description="internal impedance inertia M_epsI (eq. 27) (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [1,2]" causality="parameter" variability="tunable">
-      <Real unit="kg.m2" start="0.0"/>
+      <Real unit="kg.m2" min="-100000.0" max="100000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="internal_impedance.mass_eps[1,3]" valueReference="485" description="internal impedance inertia M_epsI (eq. 27) (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [1,3]" causality="parameter" variability="tunable">
-      <Real unit="kg.m2" start="0.0"/>
+      <Real unit="kg.m2" min="-100000.0" max="100000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="internal_impedance.mass_eps[2,1]" valueReference="486" description="internal impedance inertia M_epsI (eq. 27) (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [2,1]" causality="parameter" variability="tunable">
-      <Real unit="kg.m2" start="0.0"/>
+      <Real unit="kg.m2" min="-100000.0" max="100000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="internal_impedance.mass_eps[2,2]" valueReference="487" description="internal impedance inertia M_epsI (eq. 27) (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [2,2]" causality="parameter" variability="tunable">
-      <Real unit="kg.m2" start="0.5"/>
+      <Real unit="kg.m2" min="-100000.0" max="100000.0" start="0.5"/>
     </ScalarVariable>
     <ScalarVariable name="internal_impedance.mass_eps[2,3]" valueReference="488" description="internal impedance inertia M_epsI (eq. 27) (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [2,3]" causality="parameter" variability="tunable">
-      <Real unit="kg.m2" start="0.0"/>
+      <Real unit="kg.m2" min="-100000.0" max="100000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="internal_impedance.mass_eps[3,1]" valueReference="489" description="internal impedance inertia M_epsI (eq. 27) (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [3,1]" causality="parameter" variability="tunable">
-      <Real unit="kg.m2" start="0.0"/>
+      <Real unit="kg.m2" min="-100000.0" max="100000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="internal_impedance.mass_eps[3,2]" valueReference="490" description="internal impedance inertia M_epsI (eq. 27) (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [3,2]" causality="parameter" variability="tunable">
-      <Real unit="kg.m2" start="0.0"/>
+      <Real unit="kg.m2" min="-100000.0" max="100000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="internal_impedance.mass_eps[3,3]" valueReference="491" description="internal impedance inertia M_epsI (eq. 27) (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [3,3]" causality="parameter" variability="tunable">
-      <Real unit="kg.m2" start="0.5"/>
+      <Real unit="kg.m2" min="-100000.0" max="100000.0" start="0.5"/>
     </ScalarVariable>
     <ScalarVariable name="internal_impedance.damping_eps[1,1]" valueReference="492" description="internal impedance rotational damping D_epsI (eq. 27) (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [1,1]" causality="parameter" variability="tunable">
-      <Real unit="N.m.s/rad" start="20.0"/>
+      <Real unit="N.m.s/rad" min="-1000000.0" max="1000000.0" start="20.0"/>
     </ScalarVariable>
     <ScalarVariable name="internal_impedance.damping_eps[1,2]" valueReference="493" description="internal impedance rotational damping D_epsI (eq. 27) (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [1,2]" causality="parameter" variability="tunable">
-      <Real unit="N.m.s/rad" start="0.0"/>
+      <Real unit="N.m.s/rad" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="internal_impedance.damping_eps[1,3]" valueReference="494" description="internal impedance rotational damping D_epsI (eq. 27) (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [1,3]" causality="parameter" variability="tunable">
-      <Real unit="N.m.s/rad" start="0.0"/>
+      <Real unit="N.m.s/rad" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="internal_impedance.damping_eps[2,1]" valueReference="495" description="internal impedance rotational damping D_epsI (eq. 27) (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [2,1]" causality="parameter" variability="tunable">
-      <Real unit="N.m.s/rad" start="0.0"/>
+      <Real unit="N.m.s/rad" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="internal_impedance.damping_eps[2,2]" valueReference="496" description="internal impedance rotational damping D_epsI (eq. 27) (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [2,2]" causality="parameter" variability="tunable">
-      <Real unit="N.m.s/rad" start="20.0"/>
+      <Real unit="N.m.s/rad" min="-1000000.0" max="1000000.0" start="20.0"/>
     </ScalarVariable>
     <ScalarVariable name="internal_impedance.damping_eps[2,3]" valueReference="497" description="internal impedance rotational damping D_epsI (eq. 27) (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [2,3]" causality="parameter" variability="tunable">
-      <Real unit="N.m.s/rad" start="0.0"/>
+      <Real unit="N.m.s/rad" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="internal_impedance.damping_eps[3,1]" valueReference="498" description="internal impedance rotational damping D_epsI (eq. 27) (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [3,1]" causality="parameter" variability="tunable">
-      <Real unit="N.m.s/rad" start="0.0"/>
+      <Real unit="N.m.s/rad" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="internal_impedance.damping_eps[3,2]" valueReference="499" description="internal impedance rotational damping D_epsI (eq. 27) (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [3,2]" causality="parameter" variability="tunable">
-      <Real unit="N.m.s/rad" start="0.0"/>
+      <Real unit="N.m.s/rad" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="internal_impedance.damping_eps[3,3]" valueReference="500" description="internal impedance rotational damping D_epsI (eq. 27) (3x3, symmetric positive definite) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [3,3]" causality="parameter" variability="tunable">
-      <Real unit="N.m.s/rad" start="20.0"/>
+      <Real unit="N.m.s/rad" min="-1000000.0" max="1000000.0" start="20.0"/>
     </ScalarVariable>
     <ScalarVariable name="internal_impedance.stiffness_eps.principal[1]" valueReference="501" description="internal impedance rotational stiffness K_epsI (eq. 27): principal stiffnesses gamma_1..3 (&gt; 0, eq. 17) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [1]" causality="parameter" variability="tunable">
-      <Real unit="N.m/rad" start="20.0"/>
+      <Real unit="N.m/rad" min="-100000000.0" max="100000000.0" start="20.0"/>
     </ScalarVariable>
     <ScalarVariable name="internal_impedance.stiffness_eps.principal[2]" valueReference="502" description="internal impedance rotational stiffness K_epsI (eq. 27): principal stiffnesses gamma_1..3 (&gt; 0, eq. 17) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [2]" causality="parameter" variability="tunable">
-      <Real unit="N.m/rad" start="20.0"/>
+      <Real unit="N.m/rad" min="-100000000.0" max="100000000.0" start="20.0"/>
     </ScalarVariable>
     <ScalarVariable name="internal_impedance.stiffness_eps.principal[3]" valueReference="503" description="internal impedance rotational stiffness K_epsI (eq. 27): principal stiffnesses gamma_1..3 (&gt; 0, eq. 17) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [3]" causality="parameter" variability="tunable">
-      <Real unit="N.m/rad" start="20.0"/>
+      <Real unit="N.m/rad" min="-100000000.0" max="100000000.0" start="20.0"/>
     </ScalarVariable>
     <ScalarVariable name="internal_impedance.stiffness_eps.axes[1,1]" valueReference="504" description="internal impedance rotational stiffness K_epsI (eq. 27): principal axes, row i = unit axis u_i (orthonormal, world frame) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [1,1]" causality="parameter" variability="tunable">
-      <Real unit="1" start="1.0"/>
+      <Real unit="1" min="-1000000.0" max="1000000.0" start="1.0"/>
     </ScalarVariable>
     <ScalarVariable name="internal_impedance.stiffness_eps.axes[1,2]" valueReference="505" description="internal impedance rotational stiffness K_epsI (eq. 27): principal axes, row i = unit axis u_i (orthonormal, world frame) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [1,2]" causality="parameter" variability="tunable">
-      <Real unit="1" start="0.0"/>
+      <Real unit="1" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="internal_impedance.stiffness_eps.axes[1,3]" valueReference="506" description="internal impedance rotational stiffness K_epsI (eq. 27): principal axes, row i = unit axis u_i (orthonormal, world frame) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [1,3]" causality="parameter" variability="tunable">
-      <Real unit="1" start="0.0"/>
+      <Real unit="1" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="internal_impedance.stiffness_eps.axes[2,1]" valueReference="507" description="internal impedance rotational stiffness K_epsI (eq. 27): principal axes, row i = unit axis u_i (orthonormal, world frame) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [2,1]" causality="parameter" variability="tunable">
-      <Real unit="1" start="0.0"/>
+      <Real unit="1" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="internal_impedance.stiffness_eps.axes[2,2]" valueReference="508" description="internal impedance rotational stiffness K_epsI (eq. 27): principal axes, row i = unit axis u_i (orthonormal, world frame) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [2,2]" causality="parameter" variability="tunable">
-      <Real unit="1" start="1.0"/>
+      <Real unit="1" min="-1000000.0" max="1000000.0" start="1.0"/>
     </ScalarVariable>
     <ScalarVariable name="internal_impedance.stiffness_eps.axes[2,3]" valueReference="509" description="internal impedance rotational stiffness K_epsI (eq. 27): principal axes, row i = unit axis u_i (orthonormal, world frame) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [2,3]" causality="parameter" variability="tunable">
-      <Real unit="1" start="0.0"/>
+      <Real unit="1" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="internal_impedance.stiffness_eps.axes[3,1]" valueReference="510" description="internal impedance rotational stiffness K_epsI (eq. 27): principal axes, row i = unit axis u_i (orthonormal, world frame) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [3,1]" causality="parameter" variability="tunable">
-      <Real unit="1" start="0.0"/>
+      <Real unit="1" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="internal_impedance.stiffness_eps.axes[3,2]" valueReference="511" description="internal impedance rotational stiffness K_epsI (eq. 27): principal axes, row i = unit axis u_i (orthonormal, world frame) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [3,2]" causality="parameter" variability="tunable">
-      <Real unit="1" start="0.0"/>
+      <Real unit="1" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="internal_impedance.stiffness_eps.axes[3,3]" valueReference="512" description="internal impedance rotational stiffness K_epsI (eq. 27): principal axes, row i = unit axis u_i (orthonormal, world frame) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error) [3,3]" causality="parameter" variability="tunable">
-      <Real unit="1" start="1.0"/>
+      <Real unit="1" min="-1000000.0" max="1000000.0" start="1.0"/>
     </ScalarVariable>
     <ScalarVariable name="limits.torque_rate" valueReference="513" description="torque-rate limit per joint (&gt; 0; inf = off) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error)" causality="parameter" variability="tunable">
-      <Real unit="N.m/s" start="20000.0"/>
+      <Real unit="N.m/s" min="-1000000000.0" max="1000000000.0" start="20000.0"/>
     </ScalarVariable>
     <ScalarVariable name="limits.parameter_time_constant" valueReference="514" description="time constant of the first-order filter through which the gains and impedances (inner loop, object and internal impedance, null-space stiffness and damping) move to a value set while stepping, so that the torque does not jump; limits, switches, bias and posture take effect at once; 0 = immediate - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error)" causality="parameter" variability="tunable">
       <Real unit="s" min="0.0" max="60.0" start="0.05"/>
@@ -1647,16 +1647,16 @@
       <Real unit="rad/s" displayUnit="deg/s" min="0.0" max="1000.0" start="200.0"/>
     </ScalarVariable>
     <ScalarVariable name="impedance_limits.position" valueReference="516" description="largest |delta p| of the object and internal impedances&apos; displacement from the desired frame (&gt; 0, inf = no bound; status bit 4096 when it acts) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error)" causality="parameter" variability="tunable">
-      <Real unit="m" min="0.0" start="0.1"/>
+      <Real unit="m" min="0.0" max="1000.0" start="0.1"/>
     </ScalarVariable>
     <ScalarVariable name="impedance_limits.velocity" valueReference="517" description="largest |d/dt delta p| of the object and internal impedances&apos; displacement from the desired frame (&gt; 0, inf = no bound; status bit 4096 when it acts) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error)" causality="parameter" variability="tunable">
-      <Real unit="m/s" min="0.0" start="0.5"/>
+      <Real unit="m/s" min="0.0" max="1000.0" start="0.5"/>
     </ScalarVariable>
     <ScalarVariable name="impedance_limits.angle" valueReference="518" description="largest rotation angle of the object and internal impedances&apos; displacement from the desired frame (&gt; 0, inf = no bound; status bit 4096 when it acts) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error)" causality="parameter" variability="tunable">
-      <Real unit="rad" displayUnit="deg" min="0.0" start="0.35"/>
+      <Real unit="rad" displayUnit="deg" min="0.0" max="1000.0" start="0.35"/>
     </ScalarVariable>
     <ScalarVariable name="impedance_limits.angular_velocity" valueReference="519" description="largest |delta omega| of the object and internal impedances&apos; displacement from the desired frame (&gt; 0, inf = no bound; status bit 4096 when it acts) - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error)" causality="parameter" variability="tunable">
-      <Real unit="rad/s" displayUnit="deg/s" min="0.0" start="2.0"/>
+      <Real unit="rad/s" displayUnit="deg/s" min="0.0" max="1000.0" start="2.0"/>
     </ScalarVariable>
     <ScalarVariable name="sensing.wrench_compensation" valueReference="520" description="add J^T h (the measured wrench) in eq. 8 - tunable: a value the controller rejects leaves every parameter as it was (fmi2Error)" causality="parameter" variability="tunable">
       <Boolean start="true"/>

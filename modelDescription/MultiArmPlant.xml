@@ -2,13 +2,13 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="MultiArmPlant"
-  guid="{b026fc30-564d-62ca-fd13-fb9950c5ad82}"
+  guid="{3718e1ff-4a9f-ccb2-2fb9-27252036a849}"
   description="2 arms grasping one rigid object through stiff spring-dampers, with a compliant plate"
   author="tandem contributors"
   version="0.1.0"
   license="Apache-2.0"
   generationTool="tandem 0.1.0 (Rust FMI 2.0 layer)"
-  generationDateAndTime="2026-12-22T07:59:26Z"
+  generationDateAndTime="2026-12-22T13:42:23Z"
   variableNamingConvention="structured"
   numberOfEventIndicators="0">
   <CoSimulation
@@ -161,25 +161,25 @@
       <Real unit="N.m"/>
     </ScalarVariable>
     <ScalarVariable name="arm1.q0[1]" valueReference="27" description="initial angle (the grasp starts unstrained at it, or preloaded with grasp.preload) of joint iiwa_joint_1" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" min="-2.96705972839" max="2.96705972839" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm1.q0[2]" valueReference="28" description="initial angle (the grasp starts unstrained at it, or preloaded with grasp.preload) of joint iiwa_joint_2" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="deg" start="0.5885166316724085"/>
+      <Real unit="rad" displayUnit="deg" min="-2.09439510239" max="2.09439510239" start="0.5885166316724085"/>
     </ScalarVariable>
     <ScalarVariable name="arm1.q0[3]" valueReference="29" description="initial angle (the grasp starts unstrained at it, or preloaded with grasp.preload) of joint iiwa_joint_3" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" min="-2.96705972839" max="2.96705972839" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm1.q0[4]" valueReference="30" description="initial angle (the grasp starts unstrained at it, or preloaded with grasp.preload) of joint iiwa_joint_4" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="deg" start="-1.533061181517803"/>
+      <Real unit="rad" displayUnit="deg" min="-2.09439510239" max="2.09439510239" start="-1.533061181517803"/>
     </ScalarVariable>
     <ScalarVariable name="arm1.q0[5]" valueReference="31" description="initial angle (the grasp starts unstrained at it, or preloaded with grasp.preload) of joint iiwa_joint_5" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" min="-2.96705972839" max="2.96705972839" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm1.q0[6]" valueReference="32" description="initial angle (the grasp starts unstrained at it, or preloaded with grasp.preload) of joint iiwa_joint_6" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="deg" start="-0.5507814863952746"/>
+      <Real unit="rad" displayUnit="deg" min="-2.09439510239" max="2.09439510239" start="-0.5507814863952746"/>
     </ScalarVariable>
     <ScalarVariable name="arm1.q0[7]" valueReference="33" description="initial angle (the grasp starts unstrained at it, or preloaded with grasp.preload) of joint iiwa_joint_7" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" min="-3.05432619099" max="3.05432619099" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm2.tau[1]" valueReference="34" description="applied torque (starts at the torque that holds the object at rest at q0) of joint iiwa_joint_1" causality="input" variability="continuous">
       <Real unit="N.m" start="0.0"/>
@@ -263,70 +263,70 @@
       <Real unit="N.m"/>
     </ScalarVariable>
     <ScalarVariable name="arm2.q0[1]" valueReference="61" description="initial angle (the grasp starts unstrained at it, or preloaded with grasp.preload) of joint iiwa_joint_1" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" min="-2.96705972839" max="2.96705972839" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm2.q0[2]" valueReference="62" description="initial angle (the grasp starts unstrained at it, or preloaded with grasp.preload) of joint iiwa_joint_2" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="deg" start="0.588516631672409"/>
+      <Real unit="rad" displayUnit="deg" min="-2.09439510239" max="2.09439510239" start="0.588516631672409"/>
     </ScalarVariable>
     <ScalarVariable name="arm2.q0[3]" valueReference="63" description="initial angle (the grasp starts unstrained at it, or preloaded with grasp.preload) of joint iiwa_joint_3" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" min="-2.96705972839" max="2.96705972839" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm2.q0[4]" valueReference="64" description="initial angle (the grasp starts unstrained at it, or preloaded with grasp.preload) of joint iiwa_joint_4" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="deg" start="-1.533061181517803"/>
+      <Real unit="rad" displayUnit="deg" min="-2.09439510239" max="2.09439510239" start="-1.533061181517803"/>
     </ScalarVariable>
     <ScalarVariable name="arm2.q0[5]" valueReference="65" description="initial angle (the grasp starts unstrained at it, or preloaded with grasp.preload) of joint iiwa_joint_5" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" min="-2.96705972839" max="2.96705972839" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="arm2.q0[6]" valueReference="66" description="initial angle (the grasp starts unstrained at it, or preloaded with grasp.preload) of joint iiwa_joint_6" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="deg" start="-0.5507814863952751"/>
+      <Real unit="rad" displayUnit="deg" min="-2.09439510239" max="2.09439510239" start="-0.5507814863952751"/>
     </ScalarVariable>
     <ScalarVariable name="arm2.q0[7]" valueReference="67" description="initial angle (the grasp starts unstrained at it, or preloaded with grasp.preload) of joint iiwa_joint_7" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" min="-3.05432619099" max="3.05432619099" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="object.mass" valueReference="68" description="object mass" causality="parameter" variability="fixed">
-      <Real unit="kg" min="0.0" start="3.0"/>
+    <ScalarVariable name="object.mass" valueReference="68" description="object mass (at least 1 g)" causality="parameter" variability="fixed">
+      <Real unit="kg" min="0.001" max="100000.0" start="3.0"/>
     </ScalarVariable>
     <ScalarVariable name="object.xyz0[1]" valueReference="69" description="initial object position [1]" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.0"/>
+      <Real unit="m" min="-1000.0" max="1000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="object.xyz0[2]" valueReference="70" description="initial object position [2]" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.0"/>
+      <Real unit="m" min="-1000.0" max="1000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="object.xyz0[3]" valueReference="71" description="initial object position [3]" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.5"/>
+      <Real unit="m" min="-1000.0" max="1000.0" start="0.5"/>
     </ScalarVariable>
     <ScalarVariable name="object.rpy0[1]" valueReference="72" description="initial object orientation, roll-pitch-yaw [1]" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" min="-1000.0" max="1000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="object.rpy0[2]" valueReference="73" description="initial object orientation, roll-pitch-yaw [2]" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" min="-1000.0" max="1000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="object.rpy0[3]" valueReference="74" description="initial object orientation, roll-pitch-yaw [3]" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" min="-1000.0" max="1000.0" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="grasp.stiffness" valueReference="75" description="translational stiffness of each grasp" causality="parameter" variability="fixed">
-      <Real unit="N/m" min="0.0" start="1000000.0"/>
+    <ScalarVariable name="grasp.stiffness" valueReference="75" description="translational stiffness of each grasp (at least 1 N/m: the preload sag f/k stays finite)" causality="parameter" variability="fixed">
+      <Real unit="N/m" min="1.0" max="1000000000.0" start="1000000.0"/>
     </ScalarVariable>
     <ScalarVariable name="grasp.damping" valueReference="76" description="translational damping of each grasp" causality="parameter" variability="fixed">
-      <Real unit="N.s/m" min="0.0" start="2000.0"/>
+      <Real unit="N.s/m" min="0.0" max="100000000.0" start="2000.0"/>
     </ScalarVariable>
-    <ScalarVariable name="grasp.angular_stiffness" valueReference="77" description="rotational stiffness of each grasp" causality="parameter" variability="fixed">
-      <Real unit="N.m/rad" min="0.0" start="10000.0"/>
+    <ScalarVariable name="grasp.angular_stiffness" valueReference="77" description="rotational stiffness of each grasp (at least 0.01 N.m/rad)" causality="parameter" variability="fixed">
+      <Real unit="N.m/rad" min="0.01" max="100000000.0" start="10000.0"/>
     </ScalarVariable>
     <ScalarVariable name="grasp.angular_damping" valueReference="78" description="rotational damping of each grasp" causality="parameter" variability="fixed">
-      <Real unit="N.m.s/rad" min="0.0" start="10.0"/>
+      <Real unit="N.m.s/rad" min="0.0" max="1000000.0" start="10.0"/>
     </ScalarVariable>
     <ScalarVariable name="max_substep" valueReference="79" description="largest integration substep (semi-implicit Euler)" causality="parameter" variability="fixed">
       <Real unit="s" min="1e-7" max="0.01" start="0.0001"/>
     </ScalarVariable>
     <ScalarVariable name="gravity[1]" valueReference="80" description="gravity acceleration in the world [1]" causality="parameter" variability="fixed">
-      <Real unit="m/s2" start="0.0"/>
+      <Real unit="m/s2" min="-100.0" max="100.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="gravity[2]" valueReference="81" description="gravity acceleration in the world [2]" causality="parameter" variability="fixed">
-      <Real unit="m/s2" start="0.0"/>
+      <Real unit="m/s2" min="-100.0" max="100.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="gravity[3]" valueReference="82" description="gravity acceleration in the world [3]" causality="parameter" variability="fixed">
-      <Real unit="m/s2" start="-9.81"/>
+      <Real unit="m/s2" min="-100.0" max="100.0" start="-9.81"/>
     </ScalarVariable>
     <ScalarVariable name="object.position[1]" valueReference="83" description="object centre of mass, world [1]" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>

@@ -2,13 +2,13 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="MultiPointImpedance"
-  guid="{9d32f68e-8fdb-9228-9fa6-a668e09c556e}"
+  guid="{37536842-5932-7db8-b868-4d766a81d655}"
   description="Multi-point impedance control (Tsuji et al.) of the 3-joint arm &apos;planar3&apos;: end-effector impedance in polar coordinates, 1 virtual point(s)"
   author="tandem contributors"
   version="0.1.0"
   license="Apache-2.0"
   generationTool="tandem 0.1.0 (Rust FMI 2.0 layer)"
-  generationDateAndTime="2026-12-22T11:35:24Z"
+  generationDateAndTime="2026-12-22T13:42:23Z"
   variableNamingConvention="structured"
   numberOfEventIndicators="0">
   <CoSimulation
@@ -192,40 +192,40 @@
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="vp.joint3.inertia[1,1]" valueReference="34" description="target inertia M_v of virtual point &apos;joint3&apos; (eq. 14), row along (1.0000, 0.0000, 0.0000), column along (1.0000, 0.0000, 0.0000) (kg); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real unit="kg" start="0.0"/>
+      <Real unit="kg" min="-100000.0" max="100000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="vp.joint3.inertia[1,2]" valueReference="35" description="target inertia M_v of virtual point &apos;joint3&apos; (eq. 14), row along (1.0000, 0.0000, 0.0000), column along (0.0000, 1.0000, 0.0000) (kg); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real unit="kg" start="0.0"/>
+      <Real unit="kg" min="-100000.0" max="100000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="vp.joint3.inertia[2,1]" valueReference="36" description="target inertia M_v of virtual point &apos;joint3&apos; (eq. 14), row along (0.0000, 1.0000, 0.0000), column along (1.0000, 0.0000, 0.0000) (kg); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real unit="kg" start="0.0"/>
+      <Real unit="kg" min="-100000.0" max="100000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="vp.joint3.inertia[2,2]" valueReference="37" description="target inertia M_v of virtual point &apos;joint3&apos; (eq. 14), row along (0.0000, 1.0000, 0.0000), column along (0.0000, 1.0000, 0.0000) (kg); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real unit="kg" start="0.2"/>
+      <Real unit="kg" min="-100000.0" max="100000.0" start="0.2"/>
     </ScalarVariable>
     <ScalarVariable name="vp.joint3.damping[1,1]" valueReference="38" description="target damping B_v of virtual point &apos;joint3&apos; (eq. 14), row along (1.0000, 0.0000, 0.0000), column along (1.0000, 0.0000, 0.0000) (N.s/m); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real unit="N.s/m" start="0.0"/>
+      <Real unit="N.s/m" min="-100000000.0" max="100000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="vp.joint3.damping[1,2]" valueReference="39" description="target damping B_v of virtual point &apos;joint3&apos; (eq. 14), row along (1.0000, 0.0000, 0.0000), column along (0.0000, 1.0000, 0.0000) (N.s/m); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real unit="N.s/m" start="0.0"/>
+      <Real unit="N.s/m" min="-100000000.0" max="100000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="vp.joint3.damping[2,1]" valueReference="40" description="target damping B_v of virtual point &apos;joint3&apos; (eq. 14), row along (0.0000, 1.0000, 0.0000), column along (1.0000, 0.0000, 0.0000) (N.s/m); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real unit="N.s/m" start="0.0"/>
+      <Real unit="N.s/m" min="-100000000.0" max="100000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="vp.joint3.damping[2,2]" valueReference="41" description="target damping B_v of virtual point &apos;joint3&apos; (eq. 14), row along (0.0000, 1.0000, 0.0000), column along (0.0000, 1.0000, 0.0000) (N.s/m); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real unit="N.s/m" start="20.0"/>
+      <Real unit="N.s/m" min="-100000000.0" max="100000000.0" start="20.0"/>
     </ScalarVariable>
     <ScalarVariable name="vp.joint3.stiffness[1,1]" valueReference="42" description="target stiffness K_v of virtual point &apos;joint3&apos; (eq. 14), row along (1.0000, 0.0000, 0.0000), column along (1.0000, 0.0000, 0.0000) (N/m); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real unit="N/m" start="0.0"/>
+      <Real unit="N/m" min="-1000000000.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="vp.joint3.stiffness[1,2]" valueReference="43" description="target stiffness K_v of virtual point &apos;joint3&apos; (eq. 14), row along (1.0000, 0.0000, 0.0000), column along (0.0000, 1.0000, 0.0000) (N/m); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real unit="N/m" start="0.0"/>
+      <Real unit="N/m" min="-1000000000.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="vp.joint3.stiffness[2,1]" valueReference="44" description="target stiffness K_v of virtual point &apos;joint3&apos; (eq. 14), row along (0.0000, 1.0000, 0.0000), column along (1.0000, 0.0000, 0.0000) (N/m); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real unit="N/m" start="0.0"/>
+      <Real unit="N/m" min="-1000000000.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="vp.joint3.stiffness[2,2]" valueReference="45" description="target stiffness K_v of virtual point &apos;joint3&apos; (eq. 14), row along (0.0000, 1.0000, 0.0000), column along (0.0000, 1.0000, 0.0000) (N/m); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real unit="N/m" start="500.0"/>
+      <Real unit="N/m" min="-1000000000.0" max="1000000000.0" start="500.0"/>
     </ScalarVariable>
     <ScalarVariable name="tau[1]" valueReference="46" description="commanded torque τ (eq. 13; 0 before the first step) of joint joint1" causality="output" variability="discrete" initial="exact">
       <Real unit="N.m" start="0.0"/>
@@ -260,7 +260,7 @@
     <ScalarVariable name="singularity_measure" valueReference="56" description="smallest eigenvalue of M_e^½ J M⁻¹ Jᵀ M_e^½ (target over apparent inertia; 0 at a singularity)" causality="output" variability="discrete" initial="exact">
       <Real unit="1" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fault" valueReference="57" description="active fault: 0 none, 1 non-finite input, 2 joint position out of range, 3 joint velocity out of range, 4 numerical failure, 5 input size" causality="output" variability="discrete" initial="exact">
+    <ScalarVariable name="fault" valueReference="57" description="active fault: 0 none, 1 non-finite input, 2 joint position out of range, 3 joint velocity out of range, 4 numerical failure, 5 input size, 6 input beyond its physical bound" causality="output" variability="discrete" initial="exact">
       <Integer start="0"/>
     </ScalarVariable>
     <ScalarVariable name="saturated" valueReference="58" description="some |τ_i| reached tau_max[i]" causality="output" variability="discrete" initial="exact">
@@ -282,40 +282,40 @@
       <Integer start="0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.inertia[1,1]" valueReference="64" description="target inertia M_e of the end effector (eq. 2), row φ (angle about the centre), column φ (angle about the centre) (kg.m2); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real unit="kg.m2" start="0.0135"/>
+      <Real unit="kg.m2" min="-100000.0" max="100000.0" start="0.0135"/>
     </ScalarVariable>
     <ScalarVariable name="ee.inertia[1,2]" valueReference="65" description="target inertia M_e of the end effector (eq. 2), row φ (angle about the centre), column r (distance from the centre) (kg.m); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real start="0.0"/>
+      <Real min="-1000000000.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.inertia[2,1]" valueReference="66" description="target inertia M_e of the end effector (eq. 2), row r (distance from the centre), column φ (angle about the centre) (N.s2/rad); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real start="0.0"/>
+      <Real min="-1000000000.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.inertia[2,2]" valueReference="67" description="target inertia M_e of the end effector (eq. 2), row r (distance from the centre), column r (distance from the centre) (kg); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real unit="kg" start="0.2"/>
+      <Real unit="kg" min="-100000.0" max="100000.0" start="0.2"/>
     </ScalarVariable>
     <ScalarVariable name="ee.damping[1,1]" valueReference="68" description="target damping B_e of the end effector (eq. 2), row φ (angle about the centre), column φ (angle about the centre) (N.m.s/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real unit="N.m.s/rad" start="1.25"/>
+      <Real unit="N.m.s/rad" min="-1000000.0" max="1000000.0" start="1.25"/>
     </ScalarVariable>
     <ScalarVariable name="ee.damping[1,2]" valueReference="69" description="target damping B_e of the end effector (eq. 2), row φ (angle about the centre), column r (distance from the centre) (N.s); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real start="0.0"/>
+      <Real min="-1000000000.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.damping[2,1]" valueReference="70" description="target damping B_e of the end effector (eq. 2), row r (distance from the centre), column φ (angle about the centre) (N.s/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real start="0.0"/>
+      <Real min="-1000000000.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.damping[2,2]" valueReference="71" description="target damping B_e of the end effector (eq. 2), row r (distance from the centre), column r (distance from the centre) (N.s/m); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real unit="N.s/m" start="2.0"/>
+      <Real unit="N.s/m" min="-100000000.0" max="100000000.0" start="2.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.stiffness[1,1]" valueReference="72" description="target stiffness K_e of the end effector (eq. 2), row φ (angle about the centre), column φ (angle about the centre) (N.m/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real unit="N.m/rad" start="32.25"/>
+      <Real unit="N.m/rad" min="-100000000.0" max="100000000.0" start="32.25"/>
     </ScalarVariable>
     <ScalarVariable name="ee.stiffness[1,2]" valueReference="73" description="target stiffness K_e of the end effector (eq. 2), row φ (angle about the centre), column r (distance from the centre) (N); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real unit="N" start="0.0"/>
+      <Real unit="N" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.stiffness[2,1]" valueReference="74" description="target stiffness K_e of the end effector (eq. 2), row r (distance from the centre), column φ (angle about the centre) (N/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real start="0.0"/>
+      <Real min="-1000000000.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.stiffness[2,2]" valueReference="75" description="target stiffness K_e of the end effector (eq. 2), row r (distance from the centre), column r (distance from the centre) (N/m); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real unit="N/m" start="5.0"/>
+      <Real unit="N/m" min="-1000000000.0" max="1000000000.0" start="5.0"/>
     </ScalarVariable>
     <ScalarVariable name="mode" valueReference="76" description="0 conventional impedance control (τ_add = 0), 1 multi-point impedance control; fixed (to switch the sub-task off at run time, set the virtual impedances to zero: rank_class becomes 0)" causality="parameter" variability="fixed">
       <Integer min="0" max="1" start="1"/>
@@ -324,22 +324,22 @@
       <Integer min="0" max="2" start="2"/>
     </ScalarVariable>
     <ScalarVariable name="circle.radius" valueReference="78" description="built-in circle: r_d (&gt; 0)" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.25"/>
+      <Real unit="m" min="-1000.0" max="1000.0" start="0.25"/>
     </ScalarVariable>
     <ScalarVariable name="circle.duration" valueReference="79" description="built-in circle: t_f, duration of the quintic (&gt; 0)" causality="parameter" variability="fixed">
-      <Real unit="s" start="2.0"/>
+      <Real unit="s" min="-1000000.0" max="1000000.0" start="2.0"/>
     </ScalarVariable>
     <ScalarVariable name="circle.start_angle" valueReference="80" description="built-in circle: φ₀" causality="parameter" variability="fixed">
-      <Real unit="rad" displayUnit="deg" start="0.0"/>
+      <Real unit="rad" displayUnit="deg" min="-1000.0" max="1000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="circle.start_time" valueReference="81" description="built-in circle: t₀, time the quintic starts" causality="parameter" variability="fixed">
-      <Real unit="s" start="0.0"/>
+      <Real unit="s" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.centre[1]" valueReference="82" description="centre c of the polar task coordinates (φ, r), world x and y [1]" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.7"/>
+      <Real unit="m" min="-1000.0" max="1000.0" start="0.7"/>
     </ScalarVariable>
     <ScalarVariable name="ee.centre[2]" valueReference="83" description="centre c of the polar task coordinates (φ, r), world x and y [2]" causality="parameter" variability="fixed">
-      <Real unit="m" start="0.3"/>
+      <Real unit="m" min="-1000.0" max="1000.0" start="0.3"/>
     </ScalarVariable>
     <ScalarVariable name="vp_trajectory" valueReference="84" description="desired virtual-point trajectories: 0 hold X_v(t0) (the paper&apos;s choice), 1 the inputs vp.&lt;name&gt;.x_d, dx_d, ddx_d" causality="parameter" variability="fixed">
       <Integer min="0" max="1" start="0"/>
@@ -348,31 +348,31 @@
       <Integer min="0" max="2" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="acceleration_cutoff" valueReference="86" description="cutoff of the acceleration filter (acceleration_source = 2), below 1/(2 control_period)" causality="parameter" variability="fixed">
-      <Real unit="Hz" min="0.0" start="250.0"/>
+      <Real unit="Hz" min="0.0" max="100000.0" start="250.0"/>
     </ScalarVariable>
-    <ScalarVariable name="control_period" valueReference="87" description="control period Δt (&gt; 0): the law runs at t0 + k Δt" causality="parameter" variability="fixed">
-      <Real unit="s" min="0.0" max="1.0" start="0.001"/>
+    <ScalarVariable name="control_period" valueReference="87" description="control period Δt (≥ 1 µs): the law runs at t0 + k Δt" causality="parameter" variability="fixed">
+      <Real unit="s" min="1e-6" max="1.0" start="0.001"/>
     </ScalarVariable>
     <ScalarVariable name="tau_max[1]" valueReference="88" description="torque limit (&gt; 0) of joint joint1" causality="parameter" variability="fixed">
-      <Real unit="N.m" min="0.0" start="200.0"/>
+      <Real unit="N.m" min="0.0" max="1000000.0" start="200.0"/>
     </ScalarVariable>
     <ScalarVariable name="tau_max[2]" valueReference="89" description="torque limit (&gt; 0) of joint joint2" causality="parameter" variability="fixed">
-      <Real unit="N.m" min="0.0" start="200.0"/>
+      <Real unit="N.m" min="0.0" max="1000000.0" start="200.0"/>
     </ScalarVariable>
     <ScalarVariable name="tau_max[3]" valueReference="90" description="torque limit (&gt; 0) of joint joint3" causality="parameter" variability="fixed">
-      <Real unit="N.m" min="0.0" start="200.0"/>
+      <Real unit="N.m" min="0.0" max="1000000.0" start="200.0"/>
     </ScalarVariable>
     <ScalarVariable name="fault.hold_periods" valueReference="91" description="fault policy: control periods the last valid torque is held" causality="parameter" variability="fixed">
-      <Integer min="0" start="5"/>
+      <Integer min="0" max="1000000" start="5"/>
     </ScalarVariable>
     <ScalarVariable name="fault.ramp_periods" valueReference="92" description="fault policy: control periods of the ramp to the safe torque g(q) − D q̇" causality="parameter" variability="fixed">
-      <Integer min="0" start="100"/>
+      <Integer min="0" max="1000000" start="100"/>
     </ScalarVariable>
     <ScalarVariable name="fault.joint_damping" valueReference="93" description="fault policy: joint damping D of the safe torque (stable while D Δt / I &lt; 2)" causality="parameter" variability="fixed">
-      <Real unit="N.m.s/rad" min="0.0" start="2.0"/>
+      <Real unit="N.m.s/rad" min="0.0" max="1000000.0" start="2.0"/>
     </ScalarVariable>
     <ScalarVariable name="null_space_damping" valueReference="94" description="joint damping applied through the projector to null-space motion no virtual row covers (0 in the paper)" causality="parameter" variability="fixed">
-      <Real unit="N.m.s/rad" min="0.0" start="0.0"/>
+      <Real unit="N.m.s/rad" min="0.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="observer.bandwidth" valueReference="95" description="bandwidth K_O of the disturbance observer whose estimate d̂ (output disturbance) is added to τ (eq. 8): a generalized-momentum observer on the model&apos;s M, C, g minus the measured forces, so it takes up link mass and inertia errors and friction; 0 = off" causality="parameter" variability="fixed">
       <Real unit="rad/s" displayUnit="deg/s" min="0.0" max="10000.0" start="200.0"/>
@@ -381,7 +381,7 @@
       <Real unit="1" min="0.0" max="1.0" start="0.1"/>
     </ScalarVariable>
     <ScalarVariable name="jc_fade_damping" valueReference="97" description="joint damping D that replaces the faded sub-task near a rank loss of J_c: the sub-task sent is w τ_add − (1 − w) N D q̇ (≥ 0)" causality="parameter" variability="fixed">
-      <Real unit="N.m.s/rad" min="0.0" start="2.0"/>
+      <Real unit="N.m.s/rad" min="0.0" max="1000000.0" start="2.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.sensor.negate" valueReference="98" description="flips the sign of ee.force and ee.moment: true reads them as the wrench the robot applies to the environment, false (default) as the external wrench the environment applies to the robot" causality="parameter" variability="fixed">
       <Boolean start="false"/>

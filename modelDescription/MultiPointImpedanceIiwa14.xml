@@ -2,13 +2,13 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="MultiPointImpedanceIiwa14"
-  guid="{f449757e-c0da-0169-f87e-02fc8470c0db}"
+  guid="{c8df39b8-d09e-1ee5-9c25-8425dcd11247}"
   description="Multi-point impedance control (Tsuji et al.) of the 7-joint arm &apos;iiwa14&apos;: end-effector impedance in pose coordinates, 1 virtual point(s)"
   author="tandem contributors"
   version="0.1.0"
   license="Apache-2.0"
   generationTool="tandem 0.1.0 (Rust FMI 2.0 layer)"
-  generationDateAndTime="2026-12-22T11:35:24Z"
+  generationDateAndTime="2026-12-22T13:42:23Z"
   variableNamingConvention="structured"
   numberOfEventIndicators="0">
   <CoSimulation
@@ -249,13 +249,13 @@
       <Real unit="m" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="vp.elbow.inertia[1,1]" valueReference="53" description="target inertia M_v of virtual point &apos;elbow&apos; (eq. 14), row along (0.0000, 1.0000, 0.0000), column along (0.0000, 1.0000, 0.0000) (kg); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real unit="kg" start="1.0"/>
+      <Real unit="kg" min="-100000.0" max="100000.0" start="1.0"/>
     </ScalarVariable>
     <ScalarVariable name="vp.elbow.damping[1,1]" valueReference="54" description="target damping B_v of virtual point &apos;elbow&apos; (eq. 14), row along (0.0000, 1.0000, 0.0000), column along (0.0000, 1.0000, 0.0000) (N.s/m); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real unit="N.s/m" start="30.0"/>
+      <Real unit="N.s/m" min="-100000000.0" max="100000000.0" start="30.0"/>
     </ScalarVariable>
     <ScalarVariable name="vp.elbow.stiffness[1,1]" valueReference="55" description="target stiffness K_v of virtual point &apos;elbow&apos; (eq. 14), row along (0.0000, 1.0000, 0.0000), column along (0.0000, 1.0000, 0.0000) (N/m); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real unit="N/m" start="300.0"/>
+      <Real unit="N/m" min="-1000000000.0" max="1000000000.0" start="300.0"/>
     </ScalarVariable>
     <ScalarVariable name="tau[1]" valueReference="56" description="commanded torque τ (eq. 13; 0 before the first step) of joint iiwa_joint_1" causality="output" variability="discrete" initial="exact">
       <Real unit="N.m" start="0.0"/>
@@ -326,7 +326,7 @@
     <ScalarVariable name="singularity_measure" valueReference="78" description="smallest eigenvalue of M_e^½ J M⁻¹ Jᵀ M_e^½ (target over apparent inertia; 0 at a singularity)" causality="output" variability="discrete" initial="exact">
       <Real unit="1" start="0.0"/>
     </ScalarVariable>
-    <ScalarVariable name="fault" valueReference="79" description="active fault: 0 none, 1 non-finite input, 2 joint position out of range, 3 joint velocity out of range, 4 numerical failure, 5 input size" causality="output" variability="discrete" initial="exact">
+    <ScalarVariable name="fault" valueReference="79" description="active fault: 0 none, 1 non-finite input, 2 joint position out of range, 3 joint velocity out of range, 4 numerical failure, 5 input size, 6 input beyond its physical bound" causality="output" variability="discrete" initial="exact">
       <Integer start="0"/>
     </ScalarVariable>
     <ScalarVariable name="saturated" valueReference="80" description="some |τ_i| reached tau_max[i]" causality="output" variability="discrete" initial="exact">
@@ -360,328 +360,328 @@
       <Integer start="0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.inertia[1,1]" valueReference="90" description="target inertia M_e of the end effector (eq. 2), row position x, column position x (kg); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real unit="kg" start="2.0"/>
+      <Real unit="kg" min="-100000.0" max="100000.0" start="2.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.inertia[1,2]" valueReference="91" description="target inertia M_e of the end effector (eq. 2), row position x, column position y (kg); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real unit="kg" start="0.0"/>
+      <Real unit="kg" min="-100000.0" max="100000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.inertia[1,3]" valueReference="92" description="target inertia M_e of the end effector (eq. 2), row position x, column position z (kg); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real unit="kg" start="0.0"/>
+      <Real unit="kg" min="-100000.0" max="100000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.inertia[1,4]" valueReference="93" description="target inertia M_e of the end effector (eq. 2), row position x, column rotation vector x (N.s2/rad); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real start="0.0"/>
+      <Real min="-1000000000.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.inertia[1,5]" valueReference="94" description="target inertia M_e of the end effector (eq. 2), row position x, column rotation vector y (N.s2/rad); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real start="0.0"/>
+      <Real min="-1000000000.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.inertia[1,6]" valueReference="95" description="target inertia M_e of the end effector (eq. 2), row position x, column rotation vector z (N.s2/rad); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real start="0.0"/>
+      <Real min="-1000000000.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.inertia[2,1]" valueReference="96" description="target inertia M_e of the end effector (eq. 2), row position y, column position x (kg); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real unit="kg" start="0.0"/>
+      <Real unit="kg" min="-100000.0" max="100000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.inertia[2,2]" valueReference="97" description="target inertia M_e of the end effector (eq. 2), row position y, column position y (kg); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real unit="kg" start="2.0"/>
+      <Real unit="kg" min="-100000.0" max="100000.0" start="2.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.inertia[2,3]" valueReference="98" description="target inertia M_e of the end effector (eq. 2), row position y, column position z (kg); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real unit="kg" start="0.0"/>
+      <Real unit="kg" min="-100000.0" max="100000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.inertia[2,4]" valueReference="99" description="target inertia M_e of the end effector (eq. 2), row position y, column rotation vector x (N.s2/rad); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real start="0.0"/>
+      <Real min="-1000000000.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.inertia[2,5]" valueReference="100" description="target inertia M_e of the end effector (eq. 2), row position y, column rotation vector y (N.s2/rad); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real start="0.0"/>
+      <Real min="-1000000000.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.inertia[2,6]" valueReference="101" description="target inertia M_e of the end effector (eq. 2), row position y, column rotation vector z (N.s2/rad); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real start="0.0"/>
+      <Real min="-1000000000.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.inertia[3,1]" valueReference="102" description="target inertia M_e of the end effector (eq. 2), row position z, column position x (kg); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real unit="kg" start="0.0"/>
+      <Real unit="kg" min="-100000.0" max="100000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.inertia[3,2]" valueReference="103" description="target inertia M_e of the end effector (eq. 2), row position z, column position y (kg); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real unit="kg" start="0.0"/>
+      <Real unit="kg" min="-100000.0" max="100000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.inertia[3,3]" valueReference="104" description="target inertia M_e of the end effector (eq. 2), row position z, column position z (kg); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real unit="kg" start="2.0"/>
+      <Real unit="kg" min="-100000.0" max="100000.0" start="2.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.inertia[3,4]" valueReference="105" description="target inertia M_e of the end effector (eq. 2), row position z, column rotation vector x (N.s2/rad); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real start="0.0"/>
+      <Real min="-1000000000.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.inertia[3,5]" valueReference="106" description="target inertia M_e of the end effector (eq. 2), row position z, column rotation vector y (N.s2/rad); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real start="0.0"/>
+      <Real min="-1000000000.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.inertia[3,6]" valueReference="107" description="target inertia M_e of the end effector (eq. 2), row position z, column rotation vector z (N.s2/rad); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real start="0.0"/>
+      <Real min="-1000000000.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.inertia[4,1]" valueReference="108" description="target inertia M_e of the end effector (eq. 2), row rotation vector x, column position x (kg.m); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real start="0.0"/>
+      <Real min="-1000000000.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.inertia[4,2]" valueReference="109" description="target inertia M_e of the end effector (eq. 2), row rotation vector x, column position y (kg.m); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real start="0.0"/>
+      <Real min="-1000000000.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.inertia[4,3]" valueReference="110" description="target inertia M_e of the end effector (eq. 2), row rotation vector x, column position z (kg.m); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real start="0.0"/>
+      <Real min="-1000000000.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.inertia[4,4]" valueReference="111" description="target inertia M_e of the end effector (eq. 2), row rotation vector x, column rotation vector x (kg.m2); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real unit="kg.m2" start="0.05"/>
+      <Real unit="kg.m2" min="-100000.0" max="100000.0" start="0.05"/>
     </ScalarVariable>
     <ScalarVariable name="ee.inertia[4,5]" valueReference="112" description="target inertia M_e of the end effector (eq. 2), row rotation vector x, column rotation vector y (kg.m2); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real unit="kg.m2" start="0.0"/>
+      <Real unit="kg.m2" min="-100000.0" max="100000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.inertia[4,6]" valueReference="113" description="target inertia M_e of the end effector (eq. 2), row rotation vector x, column rotation vector z (kg.m2); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real unit="kg.m2" start="0.0"/>
+      <Real unit="kg.m2" min="-100000.0" max="100000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.inertia[5,1]" valueReference="114" description="target inertia M_e of the end effector (eq. 2), row rotation vector y, column position x (kg.m); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real start="0.0"/>
+      <Real min="-1000000000.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.inertia[5,2]" valueReference="115" description="target inertia M_e of the end effector (eq. 2), row rotation vector y, column position y (kg.m); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real start="0.0"/>
+      <Real min="-1000000000.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.inertia[5,3]" valueReference="116" description="target inertia M_e of the end effector (eq. 2), row rotation vector y, column position z (kg.m); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real start="0.0"/>
+      <Real min="-1000000000.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.inertia[5,4]" valueReference="117" description="target inertia M_e of the end effector (eq. 2), row rotation vector y, column rotation vector x (kg.m2); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real unit="kg.m2" start="0.0"/>
+      <Real unit="kg.m2" min="-100000.0" max="100000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.inertia[5,5]" valueReference="118" description="target inertia M_e of the end effector (eq. 2), row rotation vector y, column rotation vector y (kg.m2); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real unit="kg.m2" start="0.05"/>
+      <Real unit="kg.m2" min="-100000.0" max="100000.0" start="0.05"/>
     </ScalarVariable>
     <ScalarVariable name="ee.inertia[5,6]" valueReference="119" description="target inertia M_e of the end effector (eq. 2), row rotation vector y, column rotation vector z (kg.m2); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real unit="kg.m2" start="0.0"/>
+      <Real unit="kg.m2" min="-100000.0" max="100000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.inertia[6,1]" valueReference="120" description="target inertia M_e of the end effector (eq. 2), row rotation vector z, column position x (kg.m); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real start="0.0"/>
+      <Real min="-1000000000.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.inertia[6,2]" valueReference="121" description="target inertia M_e of the end effector (eq. 2), row rotation vector z, column position y (kg.m); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real start="0.0"/>
+      <Real min="-1000000000.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.inertia[6,3]" valueReference="122" description="target inertia M_e of the end effector (eq. 2), row rotation vector z, column position z (kg.m); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real start="0.0"/>
+      <Real min="-1000000000.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.inertia[6,4]" valueReference="123" description="target inertia M_e of the end effector (eq. 2), row rotation vector z, column rotation vector x (kg.m2); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real unit="kg.m2" start="0.0"/>
+      <Real unit="kg.m2" min="-100000.0" max="100000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.inertia[6,5]" valueReference="124" description="target inertia M_e of the end effector (eq. 2), row rotation vector z, column rotation vector y (kg.m2); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real unit="kg.m2" start="0.0"/>
+      <Real unit="kg.m2" min="-100000.0" max="100000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.inertia[6,6]" valueReference="125" description="target inertia M_e of the end effector (eq. 2), row rotation vector z, column rotation vector z (kg.m2); symmetric, positive definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real unit="kg.m2" start="0.05"/>
+      <Real unit="kg.m2" min="-100000.0" max="100000.0" start="0.05"/>
     </ScalarVariable>
     <ScalarVariable name="ee.damping[1,1]" valueReference="126" description="target damping B_e of the end effector (eq. 2), row position x, column position x (N.s/m); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real unit="N.s/m" start="60.0"/>
+      <Real unit="N.s/m" min="-100000000.0" max="100000000.0" start="60.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.damping[1,2]" valueReference="127" description="target damping B_e of the end effector (eq. 2), row position x, column position y (N.s/m); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real unit="N.s/m" start="0.0"/>
+      <Real unit="N.s/m" min="-100000000.0" max="100000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.damping[1,3]" valueReference="128" description="target damping B_e of the end effector (eq. 2), row position x, column position z (N.s/m); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real unit="N.s/m" start="0.0"/>
+      <Real unit="N.s/m" min="-100000000.0" max="100000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.damping[1,4]" valueReference="129" description="target damping B_e of the end effector (eq. 2), row position x, column rotation vector x (N.s/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real start="0.0"/>
+      <Real min="-1000000000.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.damping[1,5]" valueReference="130" description="target damping B_e of the end effector (eq. 2), row position x, column rotation vector y (N.s/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real start="0.0"/>
+      <Real min="-1000000000.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.damping[1,6]" valueReference="131" description="target damping B_e of the end effector (eq. 2), row position x, column rotation vector z (N.s/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real start="0.0"/>
+      <Real min="-1000000000.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.damping[2,1]" valueReference="132" description="target damping B_e of the end effector (eq. 2), row position y, column position x (N.s/m); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real unit="N.s/m" start="0.0"/>
+      <Real unit="N.s/m" min="-100000000.0" max="100000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.damping[2,2]" valueReference="133" description="target damping B_e of the end effector (eq. 2), row position y, column position y (N.s/m); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real unit="N.s/m" start="60.0"/>
+      <Real unit="N.s/m" min="-100000000.0" max="100000000.0" start="60.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.damping[2,3]" valueReference="134" description="target damping B_e of the end effector (eq. 2), row position y, column position z (N.s/m); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real unit="N.s/m" start="0.0"/>
+      <Real unit="N.s/m" min="-100000000.0" max="100000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.damping[2,4]" valueReference="135" description="target damping B_e of the end effector (eq. 2), row position y, column rotation vector x (N.s/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real start="0.0"/>
+      <Real min="-1000000000.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.damping[2,5]" valueReference="136" description="target damping B_e of the end effector (eq. 2), row position y, column rotation vector y (N.s/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real start="0.0"/>
+      <Real min="-1000000000.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.damping[2,6]" valueReference="137" description="target damping B_e of the end effector (eq. 2), row position y, column rotation vector z (N.s/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real start="0.0"/>
+      <Real min="-1000000000.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.damping[3,1]" valueReference="138" description="target damping B_e of the end effector (eq. 2), row position z, column position x (N.s/m); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real unit="N.s/m" start="0.0"/>
+      <Real unit="N.s/m" min="-100000000.0" max="100000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.damping[3,2]" valueReference="139" description="target damping B_e of the end effector (eq. 2), row position z, column position y (N.s/m); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real unit="N.s/m" start="0.0"/>
+      <Real unit="N.s/m" min="-100000000.0" max="100000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.damping[3,3]" valueReference="140" description="target damping B_e of the end effector (eq. 2), row position z, column position z (N.s/m); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real unit="N.s/m" start="60.0"/>
+      <Real unit="N.s/m" min="-100000000.0" max="100000000.0" start="60.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.damping[3,4]" valueReference="141" description="target damping B_e of the end effector (eq. 2), row position z, column rotation vector x (N.s/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real start="0.0"/>
+      <Real min="-1000000000.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.damping[3,5]" valueReference="142" description="target damping B_e of the end effector (eq. 2), row position z, column rotation vector y (N.s/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real start="0.0"/>
+      <Real min="-1000000000.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.damping[3,6]" valueReference="143" description="target damping B_e of the end effector (eq. 2), row position z, column rotation vector z (N.s/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real start="0.0"/>
+      <Real min="-1000000000.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.damping[4,1]" valueReference="144" description="target damping B_e of the end effector (eq. 2), row rotation vector x, column position x (N.s); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real start="0.0"/>
+      <Real min="-1000000000.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.damping[4,2]" valueReference="145" description="target damping B_e of the end effector (eq. 2), row rotation vector x, column position y (N.s); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real start="0.0"/>
+      <Real min="-1000000000.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.damping[4,3]" valueReference="146" description="target damping B_e of the end effector (eq. 2), row rotation vector x, column position z (N.s); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real start="0.0"/>
+      <Real min="-1000000000.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.damping[4,4]" valueReference="147" description="target damping B_e of the end effector (eq. 2), row rotation vector x, column rotation vector x (N.m.s/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real unit="N.m.s/rad" start="2.0"/>
+      <Real unit="N.m.s/rad" min="-1000000.0" max="1000000.0" start="2.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.damping[4,5]" valueReference="148" description="target damping B_e of the end effector (eq. 2), row rotation vector x, column rotation vector y (N.m.s/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real unit="N.m.s/rad" start="0.0"/>
+      <Real unit="N.m.s/rad" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.damping[4,6]" valueReference="149" description="target damping B_e of the end effector (eq. 2), row rotation vector x, column rotation vector z (N.m.s/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real unit="N.m.s/rad" start="0.0"/>
+      <Real unit="N.m.s/rad" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.damping[5,1]" valueReference="150" description="target damping B_e of the end effector (eq. 2), row rotation vector y, column position x (N.s); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real start="0.0"/>
+      <Real min="-1000000000.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.damping[5,2]" valueReference="151" description="target damping B_e of the end effector (eq. 2), row rotation vector y, column position y (N.s); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real start="0.0"/>
+      <Real min="-1000000000.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.damping[5,3]" valueReference="152" description="target damping B_e of the end effector (eq. 2), row rotation vector y, column position z (N.s); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real start="0.0"/>
+      <Real min="-1000000000.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.damping[5,4]" valueReference="153" description="target damping B_e of the end effector (eq. 2), row rotation vector y, column rotation vector x (N.m.s/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real unit="N.m.s/rad" start="0.0"/>
+      <Real unit="N.m.s/rad" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.damping[5,5]" valueReference="154" description="target damping B_e of the end effector (eq. 2), row rotation vector y, column rotation vector y (N.m.s/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real unit="N.m.s/rad" start="2.0"/>
+      <Real unit="N.m.s/rad" min="-1000000.0" max="1000000.0" start="2.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.damping[5,6]" valueReference="155" description="target damping B_e of the end effector (eq. 2), row rotation vector y, column rotation vector z (N.m.s/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real unit="N.m.s/rad" start="0.0"/>
+      <Real unit="N.m.s/rad" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.damping[6,1]" valueReference="156" description="target damping B_e of the end effector (eq. 2), row rotation vector z, column position x (N.s); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real start="0.0"/>
+      <Real min="-1000000000.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.damping[6,2]" valueReference="157" description="target damping B_e of the end effector (eq. 2), row rotation vector z, column position y (N.s); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real start="0.0"/>
+      <Real min="-1000000000.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.damping[6,3]" valueReference="158" description="target damping B_e of the end effector (eq. 2), row rotation vector z, column position z (N.s); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real start="0.0"/>
+      <Real min="-1000000000.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.damping[6,4]" valueReference="159" description="target damping B_e of the end effector (eq. 2), row rotation vector z, column rotation vector x (N.m.s/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real unit="N.m.s/rad" start="0.0"/>
+      <Real unit="N.m.s/rad" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.damping[6,5]" valueReference="160" description="target damping B_e of the end effector (eq. 2), row rotation vector z, column rotation vector y (N.m.s/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real unit="N.m.s/rad" start="0.0"/>
+      <Real unit="N.m.s/rad" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.damping[6,6]" valueReference="161" description="target damping B_e of the end effector (eq. 2), row rotation vector z, column rotation vector z (N.m.s/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real unit="N.m.s/rad" start="2.0"/>
+      <Real unit="N.m.s/rad" min="-1000000.0" max="1000000.0" start="2.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.stiffness[1,1]" valueReference="162" description="target stiffness K_e of the end effector (eq. 2), row position x, column position x (N/m); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real unit="N/m" start="600.0"/>
+      <Real unit="N/m" min="-1000000000.0" max="1000000000.0" start="600.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.stiffness[1,2]" valueReference="163" description="target stiffness K_e of the end effector (eq. 2), row position x, column position y (N/m); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real unit="N/m" start="0.0"/>
+      <Real unit="N/m" min="-1000000000.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.stiffness[1,3]" valueReference="164" description="target stiffness K_e of the end effector (eq. 2), row position x, column position z (N/m); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real unit="N/m" start="0.0"/>
+      <Real unit="N/m" min="-1000000000.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.stiffness[1,4]" valueReference="165" description="target stiffness K_e of the end effector (eq. 2), row position x, column rotation vector x (N/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real start="0.0"/>
+      <Real min="-1000000000.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.stiffness[1,5]" valueReference="166" description="target stiffness K_e of the end effector (eq. 2), row position x, column rotation vector y (N/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real start="0.0"/>
+      <Real min="-1000000000.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.stiffness[1,6]" valueReference="167" description="target stiffness K_e of the end effector (eq. 2), row position x, column rotation vector z (N/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real start="0.0"/>
+      <Real min="-1000000000.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.stiffness[2,1]" valueReference="168" description="target stiffness K_e of the end effector (eq. 2), row position y, column position x (N/m); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real unit="N/m" start="0.0"/>
+      <Real unit="N/m" min="-1000000000.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.stiffness[2,2]" valueReference="169" description="target stiffness K_e of the end effector (eq. 2), row position y, column position y (N/m); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real unit="N/m" start="600.0"/>
+      <Real unit="N/m" min="-1000000000.0" max="1000000000.0" start="600.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.stiffness[2,3]" valueReference="170" description="target stiffness K_e of the end effector (eq. 2), row position y, column position z (N/m); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real unit="N/m" start="0.0"/>
+      <Real unit="N/m" min="-1000000000.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.stiffness[2,4]" valueReference="171" description="target stiffness K_e of the end effector (eq. 2), row position y, column rotation vector x (N/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real start="0.0"/>
+      <Real min="-1000000000.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.stiffness[2,5]" valueReference="172" description="target stiffness K_e of the end effector (eq. 2), row position y, column rotation vector y (N/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real start="0.0"/>
+      <Real min="-1000000000.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.stiffness[2,6]" valueReference="173" description="target stiffness K_e of the end effector (eq. 2), row position y, column rotation vector z (N/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real start="0.0"/>
+      <Real min="-1000000000.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.stiffness[3,1]" valueReference="174" description="target stiffness K_e of the end effector (eq. 2), row position z, column position x (N/m); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real unit="N/m" start="0.0"/>
+      <Real unit="N/m" min="-1000000000.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.stiffness[3,2]" valueReference="175" description="target stiffness K_e of the end effector (eq. 2), row position z, column position y (N/m); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real unit="N/m" start="0.0"/>
+      <Real unit="N/m" min="-1000000000.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.stiffness[3,3]" valueReference="176" description="target stiffness K_e of the end effector (eq. 2), row position z, column position z (N/m); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real unit="N/m" start="600.0"/>
+      <Real unit="N/m" min="-1000000000.0" max="1000000000.0" start="600.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.stiffness[3,4]" valueReference="177" description="target stiffness K_e of the end effector (eq. 2), row position z, column rotation vector x (N/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real start="0.0"/>
+      <Real min="-1000000000.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.stiffness[3,5]" valueReference="178" description="target stiffness K_e of the end effector (eq. 2), row position z, column rotation vector y (N/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real start="0.0"/>
+      <Real min="-1000000000.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.stiffness[3,6]" valueReference="179" description="target stiffness K_e of the end effector (eq. 2), row position z, column rotation vector z (N/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real start="0.0"/>
+      <Real min="-1000000000.0" max="1000000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.stiffness[4,1]" valueReference="180" description="target stiffness K_e of the end effector (eq. 2), row rotation vector x, column position x (N); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real unit="N" start="0.0"/>
+      <Real unit="N" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.stiffness[4,2]" valueReference="181" description="target stiffness K_e of the end effector (eq. 2), row rotation vector x, column position y (N); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real unit="N" start="0.0"/>
+      <Real unit="N" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.stiffness[4,3]" valueReference="182" description="target stiffness K_e of the end effector (eq. 2), row rotation vector x, column position z (N); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real unit="N" start="0.0"/>
+      <Real unit="N" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.stiffness[4,4]" valueReference="183" description="target stiffness K_e of the end effector (eq. 2), row rotation vector x, column rotation vector x (N.m/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real unit="N.m/rad" start="20.0"/>
+      <Real unit="N.m/rad" min="-100000000.0" max="100000000.0" start="20.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.stiffness[4,5]" valueReference="184" description="target stiffness K_e of the end effector (eq. 2), row rotation vector x, column rotation vector y (N.m/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real unit="N.m/rad" start="0.0"/>
+      <Real unit="N.m/rad" min="-100000000.0" max="100000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.stiffness[4,6]" valueReference="185" description="target stiffness K_e of the end effector (eq. 2), row rotation vector x, column rotation vector z (N.m/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real unit="N.m/rad" start="0.0"/>
+      <Real unit="N.m/rad" min="-100000000.0" max="100000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.stiffness[5,1]" valueReference="186" description="target stiffness K_e of the end effector (eq. 2), row rotation vector y, column position x (N); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real unit="N" start="0.0"/>
+      <Real unit="N" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.stiffness[5,2]" valueReference="187" description="target stiffness K_e of the end effector (eq. 2), row rotation vector y, column position y (N); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real unit="N" start="0.0"/>
+      <Real unit="N" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.stiffness[5,3]" valueReference="188" description="target stiffness K_e of the end effector (eq. 2), row rotation vector y, column position z (N); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real unit="N" start="0.0"/>
+      <Real unit="N" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.stiffness[5,4]" valueReference="189" description="target stiffness K_e of the end effector (eq. 2), row rotation vector y, column rotation vector x (N.m/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real unit="N.m/rad" start="0.0"/>
+      <Real unit="N.m/rad" min="-100000000.0" max="100000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.stiffness[5,5]" valueReference="190" description="target stiffness K_e of the end effector (eq. 2), row rotation vector y, column rotation vector y (N.m/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real unit="N.m/rad" start="20.0"/>
+      <Real unit="N.m/rad" min="-100000000.0" max="100000000.0" start="20.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.stiffness[5,6]" valueReference="191" description="target stiffness K_e of the end effector (eq. 2), row rotation vector y, column rotation vector z (N.m/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real unit="N.m/rad" start="0.0"/>
+      <Real unit="N.m/rad" min="-100000000.0" max="100000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.stiffness[6,1]" valueReference="192" description="target stiffness K_e of the end effector (eq. 2), row rotation vector z, column position x (N); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real unit="N" start="0.0"/>
+      <Real unit="N" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.stiffness[6,2]" valueReference="193" description="target stiffness K_e of the end effector (eq. 2), row rotation vector z, column position y (N); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real unit="N" start="0.0"/>
+      <Real unit="N" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.stiffness[6,3]" valueReference="194" description="target stiffness K_e of the end effector (eq. 2), row rotation vector z, column position z (N); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real unit="N" start="0.0"/>
+      <Real unit="N" min="-1000000.0" max="1000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.stiffness[6,4]" valueReference="195" description="target stiffness K_e of the end effector (eq. 2), row rotation vector z, column rotation vector x (N.m/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real unit="N.m/rad" start="0.0"/>
+      <Real unit="N.m/rad" min="-100000000.0" max="100000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.stiffness[6,5]" valueReference="196" description="target stiffness K_e of the end effector (eq. 2), row rotation vector z, column rotation vector y (N.m/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real unit="N.m/rad" start="0.0"/>
+      <Real unit="N.m/rad" min="-100000000.0" max="100000000.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.stiffness[6,6]" valueReference="197" description="target stiffness K_e of the end effector (eq. 2), row rotation vector z, column rotation vector z (N.m/rad); symmetric, positive semi-definite: set (i,j) and (j,i) in one call" causality="parameter" variability="tunable">
-      <Real unit="N.m/rad" start="20.0"/>
+      <Real unit="N.m/rad" min="-100000000.0" max="100000000.0" start="20.0"/>
     </ScalarVariable>
     <ScalarVariable name="mode" valueReference="198" description="0 conventional impedance control (τ_add = 0), 1 multi-point impedance control; fixed (to switch the sub-task off at run time, set the virtual impedances to zero: rank_class becomes 0)" causality="parameter" variability="fixed">
       <Integer min="0" max="1" start="1"/>
@@ -696,43 +696,43 @@
       <Integer min="0" max="2" start="0"/>
     </ScalarVariable>
     <ScalarVariable name="acceleration_cutoff" valueReference="202" description="cutoff of the acceleration filter (acceleration_source = 2), below 1/(2 control_period)" causality="parameter" variability="fixed">
-      <Real unit="Hz" min="0.0" start="250.0"/>
+      <Real unit="Hz" min="0.0" max="100000.0" start="250.0"/>
     </ScalarVariable>
-    <ScalarVariable name="control_period" valueReference="203" description="control period Δt (&gt; 0): the law runs at t0 + k Δt" causality="parameter" variability="fixed">
-      <Real unit="s" min="0.0" max="1.0" start="0.001"/>
+    <ScalarVariable name="control_period" valueReference="203" description="control period Δt (≥ 1 µs): the law runs at t0 + k Δt" causality="parameter" variability="fixed">
+      <Real unit="s" min="1e-6" max="1.0" start="0.001"/>
     </ScalarVariable>
     <ScalarVariable name="tau_max[1]" valueReference="204" description="torque limit (&gt; 0) of joint iiwa_joint_1" causality="parameter" variability="fixed">
-      <Real unit="N.m" min="0.0" start="320.0"/>
+      <Real unit="N.m" min="0.0" max="1000000.0" start="320.0"/>
     </ScalarVariable>
     <ScalarVariable name="tau_max[2]" valueReference="205" description="torque limit (&gt; 0) of joint iiwa_joint_2" causality="parameter" variability="fixed">
-      <Real unit="N.m" min="0.0" start="320.0"/>
+      <Real unit="N.m" min="0.0" max="1000000.0" start="320.0"/>
     </ScalarVariable>
     <ScalarVariable name="tau_max[3]" valueReference="206" description="torque limit (&gt; 0) of joint iiwa_joint_3" causality="parameter" variability="fixed">
-      <Real unit="N.m" min="0.0" start="176.0"/>
+      <Real unit="N.m" min="0.0" max="1000000.0" start="176.0"/>
     </ScalarVariable>
     <ScalarVariable name="tau_max[4]" valueReference="207" description="torque limit (&gt; 0) of joint iiwa_joint_4" causality="parameter" variability="fixed">
-      <Real unit="N.m" min="0.0" start="176.0"/>
+      <Real unit="N.m" min="0.0" max="1000000.0" start="176.0"/>
     </ScalarVariable>
     <ScalarVariable name="tau_max[5]" valueReference="208" description="torque limit (&gt; 0) of joint iiwa_joint_5" causality="parameter" variability="fixed">
-      <Real unit="N.m" min="0.0" start="110.0"/>
+      <Real unit="N.m" min="0.0" max="1000000.0" start="110.0"/>
     </ScalarVariable>
     <ScalarVariable name="tau_max[6]" valueReference="209" description="torque limit (&gt; 0) of joint iiwa_joint_6" causality="parameter" variability="fixed">
-      <Real unit="N.m" min="0.0" start="40.0"/>
+      <Real unit="N.m" min="0.0" max="1000000.0" start="40.0"/>
     </ScalarVariable>
     <ScalarVariable name="tau_max[7]" valueReference="210" description="torque limit (&gt; 0) of joint iiwa_joint_7" causality="parameter" variability="fixed">
-      <Real unit="N.m" min="0.0" start="40.0"/>
+      <Real unit="N.m" min="0.0" max="1000000.0" start="40.0"/>
     </ScalarVariable>
     <ScalarVariable name="fault.hold_periods" valueReference="211" description="fault policy: control periods the last valid torque is held" causality="parameter" variability="fixed">
-      <Integer min="0" start="5"/>
+      <Integer min="0" max="1000000" start="5"/>
     </ScalarVariable>
     <ScalarVariable name="fault.ramp_periods" valueReference="212" description="fault policy: control periods of the ramp to the safe torque g(q) − D q̇" causality="parameter" variability="fixed">
-      <Integer min="0" start="100"/>
+      <Integer min="0" max="1000000" start="100"/>
     </ScalarVariable>
     <ScalarVariable name="fault.joint_damping" valueReference="213" description="fault policy: joint damping D of the safe torque (stable while D Δt / I &lt; 2)" causality="parameter" variability="fixed">
-      <Real unit="N.m.s/rad" min="0.0" start="0.5"/>
+      <Real unit="N.m.s/rad" min="0.0" max="1000000.0" start="0.5"/>
     </ScalarVariable>
     <ScalarVariable name="null_space_damping" valueReference="214" description="joint damping applied through the projector to null-space motion no virtual row covers (0 in the paper)" causality="parameter" variability="fixed">
-      <Real unit="N.m.s/rad" min="0.0" start="0.5"/>
+      <Real unit="N.m.s/rad" min="0.0" max="1000000.0" start="0.5"/>
     </ScalarVariable>
     <ScalarVariable name="observer.bandwidth" valueReference="215" description="bandwidth K_O of the disturbance observer whose estimate d̂ (output disturbance) is added to τ (eq. 8): a generalized-momentum observer on the model&apos;s M, C, g minus the measured forces, so it takes up link mass and inertia errors and friction; 0 = off" causality="parameter" variability="fixed">
       <Real unit="rad/s" displayUnit="deg/s" min="0.0" max="10000.0" start="0.0"/>
@@ -741,7 +741,7 @@
       <Real unit="1" min="0.0" max="1.0" start="0.0"/>
     </ScalarVariable>
     <ScalarVariable name="jc_fade_damping" valueReference="217" description="joint damping D that replaces the faded sub-task near a rank loss of J_c: the sub-task sent is w τ_add − (1 − w) N D q̇ (≥ 0)" causality="parameter" variability="fixed">
-      <Real unit="N.m.s/rad" min="0.0" start="2.0"/>
+      <Real unit="N.m.s/rad" min="0.0" max="1000000.0" start="2.0"/>
     </ScalarVariable>
     <ScalarVariable name="ee.sensor.negate" valueReference="218" description="flips the sign of ee.force and ee.moment: true reads them as the wrench the robot applies to the environment, false (default) as the external wrench the environment applies to the robot" causality="parameter" variability="fixed">
       <Boolean start="false"/>

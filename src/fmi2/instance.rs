@@ -6,14 +6,18 @@ use std::collections::HashMap;
 use std::ffi::CString;
 
 use super::Status;
-use super::checks::{self, OutputGuard};
+use super::checks::{self, Num, OutputGuard};
 use super::ffi::fmi2CallbackFunctions;
 use super::logger::{Logger, c_string};
 use super::model::{Experiment, Model, ModelEntry, StepOutcome};
-use super::resources::{Built, build_from_cache, build_from_dir, read_config, resource_dir_from_uri};
+use super::resources::{
+    Built, build_from_cache, build_from_dir, read_config, resource_dir_from_uri,
+};
 use super::snapshot::{self, StateReader, StateWriter};
 use super::state_machine::{Call, State};
-use super::variables::{Causality, Changes, Scalar, SetPhase, Values, VarType, Variable, VariableTable};
+use super::variables::{
+    Causality, Changes, Scalar, SetPhase, Values, VarType, Variable, VariableTable,
+};
 
 pub use super::checks::{COMM_POINT_ABS_TOL, COMM_POINT_REL_TOL};
 /// Largest `nvr` accepted in one call (an absurd count is a caller bug, not a request).
@@ -78,7 +82,11 @@ struct Access {
 
 impl Access {
     fn of(v: &Variable) -> Access {
-        let phases = [SetPhase::Instantiated, SetPhase::Initialization, SetPhase::Stepping];
+        let phases = [
+            SetPhase::Instantiated,
+            SetPhase::Initialization,
+            SetPhase::Stepping,
+        ];
         let plain = v.causality != Causality::Parameter;
         Access {
             index: v.index,
@@ -102,7 +110,10 @@ fn model(built: &mut Built) -> &mut dyn Model {
 
 impl Instance {
     /// fmi2Instantiate. On failure the reason has been logged and `None` is returned.
-    pub fn instantiate(args: InstantiateArgs<'_>, registry: &'static [ModelEntry]) -> Option<Instance> {
+    pub fn instantiate(
+        args: InstantiateArgs<'_>,
+        registry: &'static [ModelEntry],
+    ) -> Option<Instance> {
         let name = args.instance_name.unwrap_or("");
         let log = Logger::from_callback(
             args.callbacks.logger,
@@ -157,7 +168,12 @@ impl Instance {
         Some(inst)
     }
 
-    fn from_built(log: Logger, config_text: String, built: Built, registry: &'static [ModelEntry]) -> Instance {
+    fn from_built(
+        log: Logger,
+        config_text: String,
+        built: Built,
+        registry: &'static [ModelEntry],
+    ) -> Instance {
         let identity = snapshot::sha256(built.guid.as_bytes());
         let values = built.table.start_values.clone();
         let outputs = OutputGuard::new(&built.table);
@@ -219,7 +235,12 @@ impl Instance {
 
     // ---------------------------------------------------------------- life cycle
 
-    pub fn setup_experiment(&mut self, tolerance: Option<f64>, start: f64, stop: Option<f64>) -> Status {
+    pub fn setup_experiment(
+        &mut self,
+        tolerance: Option<f64>,
+        start: f64,
+        stop: Option<f64>,
+    ) -> Status {
         if let Err(e) = checks::experiment(tolerance, start, stop) {
             return self.error(Call::SetupExperiment, format_args!("{e}"));
         }
@@ -259,9 +280,13 @@ impl Instance {
     /// After a call that computed outputs: `None` if all are finite, else puts the previous
     /// outputs back and names the first non-finite one (with a hint for the log line).
     fn outputs_not_finite(&mut self) -> Option<String> {
-        let bad = self.outputs.non_finite(&self.built.table, &self.values.real)?;
+        let bad = self
+            .outputs
+            .non_finite(&self.built.table, &self.values.real)?;
         self.outputs.restore(&mut self.values.real);
-        Some(format!("{bad}; refusing to deliver it (the outputs keep their previous values)"))
+        Some(format!(
+            "{bad}; refusing to deliver it (the outputs keep their previous values)"
+        ))
     }
 
     pub fn exit_initialization_mode(&mut self) -> Status {
@@ -271,10 +296,10 @@ impl Instance {
         }
         let experiment = self.experiment;
         self.outputs.save(&self.values.real);
-        if let Err(e) = self
-            .built
-            .model
-            .exit_initialization(&mut self.values, &experiment, &self.log)
+        if let Err(e) =
+            self.built
+                .model
+                .exit_initialization(&mut self.values, &experiment, &self.log)
         {
             return self.error(call, format_args!("{e}"));
         }
@@ -354,7 +379,13 @@ impl Instance {
     }
 
     /// fmi2GetReal/Integer/Boolean: copies values (converted by `conv`) into `out`.
-    pub fn get<T: Scalar, C>(&mut self, call: Call, vrs: &[u32], out: &mut [C], conv: impl Fn(&T) -> C) -> Status {
+    pub fn get<T: Scalar, C>(
+        &mut self,
+        call: Call,
+        vrs: &[u32],
+        out: &mut [C],
+        conv: impl Fn(&T) -> C,
+    ) -> Status {
         if self.update_initial_values(call) == Status::Error {
             return Status::Error;
         }
@@ -405,7 +436,9 @@ impl Instance {
         let phase = self.phase();
         if !v.settable_in(phase) {
             let why = match phase {
-                SetPhase::Stepping => "after initialization only inputs and tunable parameters can be set",
+                SetPhase::Stepping => {
+                    "after initialization only inputs and tunable parameters can be set"
+                }
                 SetPhase::Initialization => {
                     "in initialization mode only inputs and variables with initial=\"exact\" can be set"
                 }
@@ -427,18 +460,30 @@ impl Instance {
         if matches!(v.causality, Causality::Parameter) {
             if let Some(f) = x.as_f64() {
                 if f.is_nan() {
-                    return Err(self.error(call, format_args!("parameter '{}' = NaN rejected", v.name)));
+                    return Err(
+                        self.error(call, format_args!("parameter '{}' = NaN rejected", v.name))
+                    );
                 }
                 if let Some(lo) = v.min.filter(|&lo| f < lo) {
                     return Err(self.error(
                         call,
-                        format_args!("parameter '{}' = {f} is below its minimum {lo}", v.name),
+                        format_args!(
+                            "parameter '{}' = {} is below its minimum {}",
+                            v.name,
+                            Num(f),
+                            Num(lo)
+                        ),
                     ));
                 }
                 if let Some(hi) = v.max.filter(|&hi| f > hi) {
                     return Err(self.error(
                         call,
-                        format_args!("parameter '{}' = {f} is above its maximum {hi}", v.name),
+                        format_args!(
+                            "parameter '{}' = {} is above its maximum {}",
+                            v.name,
+                            Num(f),
+                            Num(hi)
+                        ),
                     ));
                 }
             }
@@ -449,7 +494,12 @@ impl Instance {
     /// fmi2SetReal/Integer/Boolean/String. All-or-nothing: every value is checked before any is
     /// stored; tunable changes during stepping are offered to the model and rolled back if it
     /// rejects them.
-    pub fn set<T: Scalar>(&mut self, call: Call, vrs: &[u32], value: impl Fn(usize) -> T) -> Status {
+    pub fn set<T: Scalar>(
+        &mut self,
+        call: Call,
+        vrs: &[u32],
+        value: impl Fn(usize) -> T,
+    ) -> Status {
         let mut any_tunable = false;
         let plain = phase_bit(self.phase());
         for (i, &vr) in vrs.iter().enumerate() {
@@ -480,9 +530,16 @@ impl Instance {
                     self.changes.vrs.push(vr);
                 }
             }
-            if let Err(e) = self.built.model.tunables_changed(&mut self.values, &self.changes) {
+            if let Err(e) = self
+                .built
+                .model
+                .tunables_changed(&mut self.values, &self.changes)
+            {
                 self.values = old;
-                return self.error(call, format_args!("{e}; the values accepted before stay in force"));
+                return self.error(
+                    call,
+                    format_args!("{e}; the values accepted before stay in force"),
+                );
             }
             let names: Vec<&str> = self
                 .changes
@@ -498,7 +555,10 @@ impl Instance {
             ));
         } else {
             // plain slices: through the Vecs every store would reload their pointers
-            let (store, access) = (T::store_mut(&mut self.values).as_mut_slice(), self.access.as_slice());
+            let (store, access) = (
+                T::store_mut(&mut self.values).as_mut_slice(),
+                self.access.as_slice(),
+            );
             for (&vr, i) in vrs.iter().zip(0..) {
                 store[access[vr as usize].index as usize] = value(i);
             }
@@ -520,7 +580,10 @@ impl Instance {
             );
         }
         if !t.is_finite() {
-            return self.error(call, format_args!("currentCommunicationPoint = {t} is not finite"));
+            return self.error(
+                call,
+                format_args!("currentCommunicationPoint = {t} is not finite"),
+            );
         }
         let tol = COMM_POINT_REL_TOL * h + COMM_POINT_ABS_TOL * self.time.abs().max(1.0);
         if (t - self.time).abs() > tol {
@@ -547,7 +610,8 @@ impl Instance {
         let status = match outcome {
             StepOutcome::Ok => Status::Ok,
             StepOutcome::Warning(m) => {
-                self.log.warning(format_args!("fmi2DoStep at t = {t} s: {m}"));
+                self.log
+                    .warning(format_args!("fmi2DoStep at t = {t} s: {m}"));
                 Status::Warning
             }
             StepOutcome::Discard(m) => {
@@ -577,11 +641,16 @@ impl Instance {
     pub fn status_kind(&self, call: Call, kind: i32) -> Result<StatusAnswer, Status> {
         use super::ffi::*;
         match kind {
-            FMI2_DO_STEP_STATUS | FMI2_PENDING_STATUS | FMI2_LAST_SUCCESSFUL_TIME | FMI2_TERMINATED => {}
+            FMI2_DO_STEP_STATUS
+            | FMI2_PENDING_STATUS
+            | FMI2_LAST_SUCCESSFUL_TIME
+            | FMI2_TERMINATED => {}
             k => return Err(self.error(call, format_args!("unknown fmi2StatusKind {k}"))),
         }
         Ok(match (call, kind) {
-            (Call::GetRealStatus, FMI2_LAST_SUCCESSFUL_TIME) => StatusAnswer::Real(self.last_successful_time),
+            (Call::GetRealStatus, FMI2_LAST_SUCCESSFUL_TIME) => {
+                StatusAnswer::Real(self.last_successful_time)
+            }
             (Call::GetBooleanStatus, FMI2_TERMINATED) => StatusAnswer::Boolean(false),
             _ => StatusAnswer::NotAvailable,
         })
@@ -620,7 +689,10 @@ impl Instance {
         let payload = snapshot::open(&self.identity, bytes)?;
         let mut r = StateReader::new(payload);
         let state = State::from_u8(r.u8()?).ok_or("FMU state corrupted: unknown machine state")?;
-        if matches!(state, State::StartAndEnd | State::StepInProgress | State::Fatal) {
+        if matches!(
+            state,
+            State::StartAndEnd | State::StepInProgress | State::Fatal
+        ) {
             return Err(format!(
                 "FMU state corrupted: machine state {} cannot be restored",
                 state.name()
@@ -747,11 +819,18 @@ impl Instance {
             .and_then(|_| r.finish());
         if let Err(e) = loaded {
             let current = current.into_bytes();
-            if let Err(back) = self.built.model.load_state(&self.values, &mut StateReader::new(&current)) {
+            if let Err(back) = self
+                .built
+                .model
+                .load_state(&self.values, &mut StateReader::new(&current))
+            {
                 self.state = State::Fatal;
                 return self.error(call, format_args!("the model rejected the saved state ({e}) and could not take its own state back: {back}"));
             }
-            return self.error(call, format_args!("the model rejected the saved state: {e}"));
+            return self.error(
+                call,
+                format_args!("the model rejected the saved state: {e}"),
+            );
         }
         self.values = d.values;
         self.state = d.state;
@@ -777,13 +856,16 @@ impl Instance {
             Some(_) => Status::Ok,
             None => self.error(
                 Call::FreeFMUstate,
-                format_args!("FMUstate {addr:#x} is not a live FMU state of this instance (freed twice?)"),
+                format_args!(
+                    "FMUstate {addr:#x} is not a live FMU state of this instance (freed twice?)"
+                ),
             ),
         }
     }
 
     pub fn serialized_size(&self, addr: usize) -> Result<usize, Status> {
-        self.saved(Call::SerializedFMUstateSize, addr).map(|s| s.bytes.len())
+        self.saved(Call::SerializedFMUstateSize, addr)
+            .map(|s| s.bytes.len())
     }
 
     pub fn serialize(&self, addr: usize, out: &mut [u8]) -> Status {

@@ -118,6 +118,10 @@ impl Model for Probe {
             .real_vec("offset", n)
             .parameter()
             .starts(&(0..n).map(|i| 0.1 * i as f64).collect::<Vec<_>>())
+            // deliberately the whole double range: the layer's guard against non-finite outputs
+            // must be reachable (gain·offset overflows)
+            .min(-f64::MAX)
+            .max(f64::MAX)
             .unit("m")
             .description("offset")
             .add()?;
@@ -252,7 +256,10 @@ impl Model for Probe {
         self.acc = 0.0;
         self.ticks = 0;
         self.rng = 12345;
-        log.event(format_args!("probe initialized, gain = {}", values.get(self.gain)));
+        log.event(format_args!(
+            "probe initialized, gain = {}",
+            values.get(self.gain)
+        ));
         Ok(())
     }
 

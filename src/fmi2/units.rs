@@ -22,7 +22,15 @@ const fn u(name: &'static str, kg: i8, m: i8, s: i8, rad: i8) -> UnitDef {
     }
 }
 
-const fn d(name: &'static str, kg: i8, m: i8, s: i8, rad: i8, display: &'static str, factor: f64) -> UnitDef {
+const fn d(
+    name: &'static str,
+    kg: i8,
+    m: i8,
+    s: i8,
+    rad: i8,
+    display: &'static str,
+    factor: f64,
+) -> UnitDef {
     UnitDef {
         name,
         base: [kg, m, s, 0, 0, 0, 0, rad],
@@ -56,6 +64,31 @@ pub const UNITS: &[UnitDef] = &[
     u("N.m.s2/rad", 1, 2, 0, -1),
     u("1/s2", 0, 0, -2, 0),
 ];
+
+/// The largest magnitude a parameter in `unit` may have when its declaration gives no bound of its
+/// own: beyond it the value has no physical meaning for a robot cell, and products of such values
+/// with bounded states can no longer overflow. The variable table declares ±this as min/max
+/// (fmi2SetReal refuses values outside), so every parameter has a range.
+pub fn parameter_bound(unit: Option<&str>) -> f64 {
+    match unit {
+        // lengths ≤ 1 km, angles ≤ 1000 rad (about 160 turns), gravity-like accelerations ≤ 100 m/s²
+        Some("m") | Some("rad") | Some("m/s") | Some("rad/s") => 1e3,
+        Some("m/s2") => 100.0,
+        Some("rad/s2") => 1e6,
+        // durations ≤ 11.6 days, rates and frequencies ≤ 100 kHz
+        Some("s") => 1e6,
+        Some("1/s") | Some("Hz") => 1e5,
+        Some("1/s2") => 1e10,
+        // masses ≤ 100 t, forces and torques ≤ 1 MN (m), their rates ≤ 1e9 per second
+        Some("kg") | Some("kg.m2") | Some("N.s2/m") | Some("N.m.s2/rad") => 1e5,
+        Some("N") | Some("N.m") | Some("N.m.s/rad") => 1e6,
+        Some("N/s") | Some("N.m/s") | Some("N/m") => 1e9,
+        Some("N.s/m") | Some("N.m/rad") => 1e8,
+        // ratios, factors and counts (Integer parameters: ≤ 10^6 periods)
+        Some("1") => 1e6,
+        _ => 1e9,
+    }
+}
 
 /// The definition of `name`, if known.
 pub fn find(name: &str) -> Option<&'static UnitDef> {

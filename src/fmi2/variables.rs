@@ -350,12 +350,20 @@ impl<T> VarVec<T> {
     }
     /// Value reference of element `i` (0-based).
     pub fn vr(self, i: usize) -> u32 {
-        assert!(i < self.len as usize, "element {i} of a vector of {}", self.len);
+        assert!(
+            i < self.len as usize,
+            "element {i} of a vector of {}",
+            self.len
+        );
         self.vr + i as u32
     }
     /// Element `i` (0-based) as a scalar handle.
     pub fn element(self, i: usize) -> Var<T> {
-        assert!(i < self.len as usize, "element {i} of a vector of {}", self.len);
+        assert!(
+            i < self.len as usize,
+            "element {i} of a vector of {}",
+            self.len
+        );
         Var {
             vr: self.vr + i as u32,
             index: self.index + i as u32,
@@ -364,7 +372,10 @@ impl<T> VarVec<T> {
     }
     /// Was any element among the ones just changed?
     pub fn changed_in(self, changes: &Changes) -> bool {
-        changes.vrs.iter().any(|&vr| vr >= self.vr && vr < self.vr + self.len)
+        changes
+            .vrs
+            .iter()
+            .any(|&vr| vr >= self.vr && vr < self.vr + self.len)
     }
 }
 
@@ -435,14 +446,16 @@ impl Variable {
             }
             SetPhase::Stepping => {
                 self.causality == Causality::Input
-                    || (self.causality == Causality::Parameter && self.variability == Variability::Tunable)
+                    || (self.causality == Causality::Parameter
+                        && self.variability == Variability::Tunable)
             }
         }
     }
 
     /// Is this variable an unknown of the initialization (listed in `<InitialUnknowns>`)?
     pub fn is_initial_unknown(&self) -> bool {
-        (self.causality == Causality::Output && matches!(self.initial, Some(Initial::Approx | Initial::Calculated)))
+        (self.causality == Causality::Output
+            && matches!(self.initial, Some(Initial::Approx | Initial::Calculated)))
             || self.causality == Causality::CalculatedParameter
     }
 }
@@ -561,10 +574,14 @@ impl VariableBuilder {
             if let Dependencies::On(deps) = &v.initial_dependencies {
                 for &d in deps {
                     let Some(k) = self.variables.get(d as usize) else {
-                        return Err(format!("variable '{}' depends on unknown value reference {d}", v.name));
+                        return Err(format!(
+                            "variable '{}' depends on unknown value reference {d}",
+                            v.name
+                        ));
                     };
                     let known = k.causality == Causality::Input
-                        || (k.causality != Causality::CalculatedParameter && k.initial == Some(Initial::Exact));
+                        || (k.causality != Causality::CalculatedParameter
+                            && k.initial == Some(Initial::Exact));
                     if !known {
                         return Err(format!(
                             "variable '{}' depends on '{}', which is not a known of the initialization (an input or a variable with initial=\"exact\")",
@@ -743,7 +760,12 @@ impl<'a, T: Scalar, S> Decl<'a, T, S> {
         }
     }
 
-    fn per_element<X: Clone>(&self, xs: &[X], what: &str, n: usize) -> Result<Vec<Option<X>>, String> {
+    fn per_element<X: Clone>(
+        &self,
+        xs: &[X],
+        what: &str,
+        n: usize,
+    ) -> Result<Vec<Option<X>>, String> {
         match xs.len() {
             0 => Ok(vec![None; n]),
             1 => Ok(vec![Some(xs[0].clone()); n]),
@@ -812,7 +834,9 @@ impl<'a, T: Scalar, S> Decl<'a, T, S> {
                 )
             }
         };
-        if (ty == VarType::Boolean || ty == VarType::String) && (!self.min.is_empty() || !self.max.is_empty()) {
+        if (ty == VarType::Boolean || ty == VarType::String)
+            && (!self.min.is_empty() || !self.max.is_empty())
+        {
             return err(format!("a {} variable has no min/max", ty.name()));
         }
         let with_start = needs_start(causality, initial);
@@ -827,8 +851,18 @@ impl<'a, T: Scalar, S> Decl<'a, T, S> {
             return err("initial=calculated: a start value is not allowed".into());
         }
         let starts = self.per_element(&self.start, "start", n)?;
-        let mins = self.per_element(&self.min, "min", n)?;
-        let maxs = self.per_element(&self.max, "max", n)?;
+        let mut mins = self.per_element(&self.min, "min", n)?;
+        let mut maxs = self.per_element(&self.max, "max", n)?;
+        // every settable Real/Integer parameter gets a range: what it does not declare, its unit does
+        if causality == Causality::Parameter && matches!(ty, VarType::Real | VarType::Integer) {
+            let b = if ty == VarType::Integer {
+                1e6
+            } else {
+                units::parameter_bound(unit)
+            };
+            mins.iter_mut().for_each(|m| _ = m.get_or_insert(-b));
+            maxs.iter_mut().for_each(|m| _ = m.get_or_insert(b));
+        }
         if let Some(d) = &self.element_descriptions {
             if d.len() != n {
                 return err(format!("{} element descriptions for {n} elements", d.len()));
@@ -876,7 +910,11 @@ impl<'a, T: Scalar, S> Decl<'a, T, S> {
             let description = match &self.element_descriptions {
                 Some(d) => d[i].clone(),
                 None if n == 1 => self.description.clone(),
-                None => format!("{} [{}]", self.description, &el[self.name.len() + 1..el.len() - 1]),
+                None => format!(
+                    "{} [{}]",
+                    self.description,
+                    &el[self.name.len() + 1..el.len() - 1]
+                ),
             };
             let value = starts[i].clone().unwrap_or_else(T::zero);
             let start = starts[i].as_ref().map(|s| s.to_start());
@@ -947,7 +985,9 @@ fn check_name(name: &str) -> Result<(), String> {
             None => (part, None),
         };
         let mut chars = ident.chars();
-        let ok_first = chars.next().is_some_and(|c| c.is_ascii_alphabetic() || c == '_');
+        let ok_first = chars
+            .next()
+            .is_some_and(|c| c.is_ascii_alphabetic() || c == '_');
         if !ok_first || !chars.all(|c| c.is_ascii_alphanumeric() || c == '_') {
             return Err(format!(
                 "'{part}' is not an identifier of the structured naming convention"
@@ -956,8 +996,9 @@ fn check_name(name: &str) -> Result<(), String> {
         if let Some(idx) = index {
             let inner = idx.strip_prefix('[').and_then(|s| s.strip_suffix(']'));
             let ok = inner.is_some_and(|s| {
-                s.split(',')
-                    .all(|k| !k.is_empty() && k.bytes().all(|b| b.is_ascii_digit()) && !k.starts_with('0'))
+                s.split(',').all(|k| {
+                    !k.is_empty() && k.bytes().all(|b| b.is_ascii_digit()) && !k.starts_with('0')
+                })
             });
             if !ok {
                 return Err(format!("'{part}' has a malformed array index"));
@@ -1094,7 +1135,12 @@ mod tests {
                 .unwrap_err()
                 .contains("outside")
         );
-        b.real("x").parameter().start(0.0).description("d").add().unwrap();
+        b.real("x")
+            .parameter()
+            .start(0.0)
+            .description("d")
+            .add()
+            .unwrap();
         assert!(
             b.real("x")
                 .parameter()
@@ -1120,7 +1166,11 @@ mod tests {
         use Causality::*;
         use Variability::*;
         assert!(legal_combination(Parameter, Tunable, Some(Initial::Exact)));
-        assert!(!legal_combination(Parameter, Tunable, Some(Initial::Approx)));
+        assert!(!legal_combination(
+            Parameter,
+            Tunable,
+            Some(Initial::Approx)
+        ));
         assert!(legal_combination(Input, Continuous, None));
         assert!(!legal_combination(Input, Fixed, None));
         assert!(legal_combination(Output, Discrete, Some(Initial::Exact)));

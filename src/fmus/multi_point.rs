@@ -1141,10 +1141,10 @@ impl Model for MultiPointFmu {
             .parameter()
             .fixed()
             .start(base.control_period)
-            .min(0.0)
+            .min(1e-6)
             .max(1.0)
             .unit("s")
-            .description("control period Δt (> 0): the law runs at t0 + k Δt")
+            .description("control period Δt (≥ 1 µs): the law runs at t0 + k Δt")
             .add()?;
         let limits: Vec<f64> = ctrl.torque_limits().iter().copied().collect();
         let tau_max = vars

@@ -12,12 +12,19 @@
 
 use crate::control::multi_arm::ft_sensor::wrench_at_sensor;
 use crate::control::multi_arm::grasp::Grasp;
-use crate::dynamics::spatial::{rotate6, rotation_exp, rotation_from_rpy, rotation_log, Mat3, Pose, Vec3, Vec6};
-use crate::dynamics::{compute_all_terms, factor_mass_matrix, gravity, frame_jacobian, frame_velocity, load_urdf_file, Data, Model};
+use crate::dynamics::spatial::{
+    Mat3, Pose, Vec3, Vec6, rotate6, rotation_exp, rotation_from_rpy, rotation_log,
+};
+use crate::dynamics::{
+    Data, Model, compute_all_terms, factor_mass_matrix, frame_jacobian, frame_velocity, gravity,
+    load_urdf_file,
+};
 use crate::linalg::cholesky_solve_in_place;
 use nalgebra::{DMatrix, DVector};
 use serde::Deserialize;
 use std::path::Path;
+
+pub mod stability;
 
 fn default_gravity() -> [f64; 3] {
     [0.0, 0.0, -9.81]
@@ -140,15 +147,33 @@ pub enum PlantError {
     #[error("{0}")]
     Model(String),
     #[error("parameter '{name}' = {value} is invalid: {bound}")]
-    Parameter { name: String, value: String, bound: String },
+    Parameter {
+        name: String,
+        value: String,
+        bound: String,
+    },
     #[error("the mass matrix of arm {arm} is not positive definite")]
     Singular { arm: usize },
-    #[error("communicationStepSize = {h} s needs {substeps:e} substeps of at most max_substep = {max_substep} s; at most {MAX_SUBSTEPS_PER_STEP} are run in one step (use smaller communication steps); the plant did not advance")]
-    StepTooLong { h: f64, substeps: f64, max_substep: f64 },
+    #[error(
+        "the state of arm {arm} became non-finite: the explicit integration diverged (a torque, grasp stiffness or substep beyond what it can integrate); the plant did not advance past it"
+    )]
+    Diverged { arm: usize },
+    #[error(
+        "communicationStepSize = {h} s needs {substeps:e} substeps of at most max_substep = {max_substep} s; at most {MAX_SUBSTEPS_PER_STEP} are run in one step (use smaller communication steps); the plant did not advance"
+    )]
+    StepTooLong {
+        h: f64,
+        substeps: f64,
+        max_substep: f64,
+    },
 }
 
 fn param_err(name: &str, value: impl std::fmt::Debug, bound: &str) -> PlantError {
-    PlantError::Parameter { name: name.to_string(), value: format!("{value:?}"), bound: bound.to_string() }
+    PlantError::Parameter {
+        name: name.to_string(),
+        value: format!("{value:?}"),
+        bound: bound.to_string(),
+    }
 }
 
 /// State and workspace of one arm.
@@ -237,7 +262,10 @@ impl MultiArmPlant {
             .arms
             .iter()
             .enumerate()
-            .map(|(k, a)| load_urdf_file(&resources.join(&a.urdf)).map_err(|e| PlantError::Model(format!("arm {}: {e}", k + 1))))
+            .map(|(k, a)| {
+                load_urdf_file(&resources.join(&a.urdf))
+                    .map_err(|e| PlantError::Model(format!("arm {}: {e}", k + 1)))
+            })
             .collect::<Result<Vec<_>, _>>()?;
         Self::from_models(config, models)
     }
@@ -248,24 +276,48 @@ impl MultiArmPlant {
     pub fn from_models(config: &PlantConfig, models: Vec<Model>) -> Result<Self, PlantError> {
         Self::validate(config)?;
         if models.len() != config.arms.len() {
-            return Err(param_err("arms", models.len(), &format!("needs one model per arm ({})", config.arms.len())));
+            return Err(param_err(
+                "arms",
+                models.len(),
+                &format!("needs one model per arm ({})", config.arms.len()),
+            ));
         }
-        let obj_rot = rotation_from_rpy(config.object.rpy[0], config.object.rpy[1], config.object.rpy[2]);
+        let obj_rot = rotation_from_rpy(
+            config.object.rpy[0],
+            config.object.rpy[1],
+            config.object.rpy[2],
+        );
         let object_pose = Pose::new(obj_rot, Vec3::from(config.object.xyz));
         let mut arms = Vec::with_capacity(config.arms.len());
         for (k, (a, mut model)) in config.arms.iter().zip(models).enumerate() {
             let base = Pose::from_xyz_rpy(a.base_xyz, a.base_rpy);
             // the dynamics core works in the arm's base frame: gravity in base axes
             model.gravity = base.rot.transpose() * Vec3::from(config.gravity);
-            let frame = |name: &str| model.frame_id(name).map_err(|e| PlantError::Model(format!("arm {}: {e}", k + 1)));
+            let frame = |name: &str| {
+                model
+                    .frame_id(name)
+                    .map_err(|e| PlantError::Model(format!("arm {}: {e}", k + 1)))
+            };
             let flange = frame(&a.flange_frame)?;
             let sensor = frame(a.sensor_frame.as_deref().unwrap_or(&a.flange_frame))?;
             let n = model.nv;
             if a.q0.len() != n || a.q0.iter().any(|x| !x.is_finite()) {
-                return Err(param_err(&format!("arms[{k}].q0"), &a.q0, &format!("needs {n} finite entries")));
+                return Err(param_err(
+                    &format!("arms[{k}].q0"),
+                    &a.q0,
+                    &format!("needs {n} finite entries"),
+                ));
             }
-            if !(a.joint_damping.is_empty() || a.joint_damping.len() == n) || a.joint_damping.iter().any(|d| !(d.is_finite() && *d >= 0.0)) {
-                return Err(param_err(&format!("arms[{k}].joint_damping"), &a.joint_damping, &format!("needs 0 or {n} finite entries >= 0")));
+            if !(a.joint_damping.is_empty() || a.joint_damping.len() == n)
+                || a.joint_damping
+                    .iter()
+                    .any(|d| !(d.is_finite() && *d >= 0.0))
+            {
+                return Err(param_err(
+                    &format!("arms[{k}].joint_damping"),
+                    &a.joint_damping,
+                    &format!("needs 0 or {n} finite entries >= 0"),
+                ));
             }
             let mut data = Data::new(&model);
             let q = DVector::from_column_slice(&a.q0);
@@ -273,7 +325,11 @@ impl MultiArmPlant {
             compute_all_terms(&model, &mut data, q.as_slice(), v.as_slice());
             let flange_world = base.compose(&data.frame_pose[flange]);
             let grasp = object_pose.inverse().compose(&flange_world);
-            let damping = if a.joint_damping.is_empty() { DVector::zeros(n) } else { DVector::from_column_slice(&a.joint_damping) };
+            let damping = if a.joint_damping.is_empty() {
+                DVector::zeros(n)
+            } else {
+                DVector::from_column_slice(&a.joint_damping)
+            };
             let mut jac = DMatrix::zeros(6, n);
             frame_jacobian(&model, &data, flange, &mut jac);
             let holding_torque = gravity(&model, &mut data, q.as_slice()).clone();
@@ -300,11 +356,15 @@ impl MultiArmPlant {
         }
         // each arm's share h_k = W† h_e of the weight (eq. 5), at its flange point, world
         let sticks: Vec<Vec3> = arms.iter().map(|a| -a.grasp.pos).collect();
-        let mut split = Grasp::new(&sticks, None).map_err(|m| PlantError::Model(format!("grasp: {m}")))?;
+        let mut split =
+            Grasp::new(&sticks, None).map_err(|m| PlantError::Model(format!("grasp: {m}")))?;
         split.update(&obj_rot);
         let support = -Vec3::from(config.gravity) * config.object.mass;
         let mut shares = vec![Vec6::zeros(); arms.len()];
-        split.motion_wrenches(&Vec6::new(support.x, support.y, support.z, 0.0, 0.0, 0.0), &mut shares);
+        split.motion_wrenches(
+            &Vec6::new(support.x, support.y, support.z, 0.0, 0.0, 0.0),
+            &mut shares,
+        );
         for (arm, h) in arms.iter_mut().zip(&shares) {
             let (f, m) = (Vec3::new(h[0], h[1], h[2]), Vec3::new(h[3], h[4], h[5]));
             let bt = arm.base.rot.transpose();
@@ -316,14 +376,22 @@ impl MultiArmPlant {
                 let flange_world = arm.base.compose(&arm.data.frame_pose[arm.flange]);
                 let grasp_pos = flange_world.pos - f / config.grasp.stiffness;
                 let e_r = -m / config.grasp.angular_stiffness;
-                let grasp_rot = flange_world.rot * rotation_exp(&(flange_world.rot.transpose() * e_r));
-                arm.grasp = object_pose.inverse().compose(&Pose::new(grasp_rot, grasp_pos));
+                let grasp_rot =
+                    flange_world.rot * rotation_exp(&(flange_world.rot.transpose() * e_r));
+                arm.grasp = object_pose
+                    .inverse()
+                    .compose(&Pose::new(grasp_rot, grasp_pos));
             }
         }
         let mut plant = MultiArmPlant {
             config: config.clone(),
             arms,
-            object: ObjectState { pos: object_pose.pos, rot: obj_rot, vel: Vec3::zeros(), omega: Vec3::zeros() },
+            object: ObjectState {
+                pos: object_pose.pos,
+                rot: obj_rot,
+                vel: Vec3::zeros(),
+                omega: Vec3::zeros(),
+            },
             object_inertia: object_inertia(&config.object),
             plate_x: 0.0,
             plate_v: 0.0,
@@ -331,35 +399,58 @@ impl MultiArmPlant {
             time: 0.0,
         };
         plant.evaluate_grasps();
+        stability::check(&plant)?;
         Ok(plant)
     }
 
     /// Checks every physical parameter (positive masses, inertias, stiffnesses; finite values).
     pub fn validate(c: &PlantConfig) -> Result<(), PlantError> {
         if c.arms.is_empty() || c.arms.len() > MAX_ARMS {
-            return Err(param_err("arms", c.arms.len(), &format!("between 1 and {MAX_ARMS} arms")));
+            return Err(param_err(
+                "arms",
+                c.arms.len(),
+                &format!("between 1 and {MAX_ARMS} arms"),
+            ));
         }
         let o = &c.object;
         if !(o.mass.is_finite() && o.mass > 0.0) {
             return Err(param_err("object.mass", o.mass, "must be > 0 kg"));
         }
         // finite first: the eigen-solver is not asked about NaN
-        let finite = o.inertia.iter().chain(&o.inertia_products).all(|x| x.is_finite() && x.abs() < 1e6);
-        let ev = if finite { object_inertia(o).symmetric_eigenvalues() } else { Vec3::zeros() };
+        let finite = o
+            .inertia
+            .iter()
+            .chain(&o.inertia_products)
+            .all(|x| x.is_finite() && x.abs() < 1e6);
+        let ev = if finite {
+            object_inertia(o).symmetric_eigenvalues()
+        } else {
+            Vec3::zeros()
+        };
         let (lo, hi, sum) = (ev.min(), ev.max(), ev.sum());
         if !(finite && lo > 0.0 && sum - hi >= hi * (1.0 - 1e-9)) {
-            return Err(param_err("object.inertia", (o.inertia, o.inertia_products), "a positive definite tensor whose principal moments satisfy the triangle inequality"));
+            return Err(param_err(
+                "object.inertia",
+                (o.inertia, o.inertia_products),
+                "a positive definite tensor whose principal moments satisfy the triangle inequality",
+            ));
         }
         if !o.size.iter().all(|x| x.is_finite() && *x > 0.0) {
             return Err(param_err("object.size", o.size, "must be > 0 m"));
         }
         let g = &c.grasp;
-        for (name, v) in [("grasp.stiffness", g.stiffness), ("grasp.angular_stiffness", g.angular_stiffness)] {
+        for (name, v) in [
+            ("grasp.stiffness", g.stiffness),
+            ("grasp.angular_stiffness", g.angular_stiffness),
+        ] {
             if !(v.is_finite() && v > 0.0) {
                 return Err(param_err(name, v, "must be > 0"));
             }
         }
-        for (name, v) in [("grasp.damping", g.damping), ("grasp.angular_damping", g.angular_damping)] {
+        for (name, v) in [
+            ("grasp.damping", g.damping),
+            ("grasp.angular_damping", g.angular_damping),
+        ] {
             if !(v.is_finite() && v >= 0.0) {
                 return Err(param_err(name, v, "must be >= 0"));
             }
@@ -367,21 +458,36 @@ impl MultiArmPlant {
         if let Some(p) = &c.plate {
             let d = Vec3::from(p.direction);
             if d.norm().is_nan() || (d.norm() - 1.0).abs() >= 1e-6 {
-                return Err(param_err("plate.direction", p.direction, "must be a unit vector"));
+                return Err(param_err(
+                    "plate.direction",
+                    p.direction,
+                    "must be a unit vector",
+                ));
             }
-            for (name, v) in [("plate.stiffness", p.stiffness), ("plate.mass", p.mass), ("plate.contact_stiffness", p.contact_stiffness)] {
+            for (name, v) in [
+                ("plate.stiffness", p.stiffness),
+                ("plate.mass", p.mass),
+                ("plate.contact_stiffness", p.contact_stiffness),
+            ] {
                 if !(v.is_finite() && v > 0.0) {
                     return Err(param_err(name, v, "must be > 0"));
                 }
             }
-            for (name, v) in [("plate.damping", p.damping), ("plate.contact_damping", p.contact_damping)] {
+            for (name, v) in [
+                ("plate.damping", p.damping),
+                ("plate.contact_damping", p.contact_damping),
+            ] {
                 if !(v.is_finite() && v >= 0.0) {
                     return Err(param_err(name, v, "must be >= 0"));
                 }
             }
         }
         if !(c.max_substep.is_finite() && c.max_substep > 0.0 && c.max_substep <= 0.01) {
-            return Err(param_err("max_substep", c.max_substep, "must be in (0, 0.01] s"));
+            return Err(param_err(
+                "max_substep",
+                c.max_substep,
+                "must be in (0, 0.01] s",
+            ));
         }
         if !c.gravity.iter().all(|x| x.is_finite()) {
             return Err(param_err("gravity", c.gravity, "must be finite"));
@@ -398,20 +504,26 @@ impl MultiArmPlant {
         for (k, arm) in self.arms.iter().enumerate() {
             e += 0.5 * arm.v.dot(&(&arm.data.mass_matrix * &arm.v));
             for (i, body) in arm.model.inertias.iter().enumerate() {
-                let c = arm.base.transform_point(&arm.data.body_pose[i].transform_point(&body.com));
+                let c = arm
+                    .base
+                    .transform_point(&arm.data.body_pose[i].transform_point(&body.com));
                 e -= body.mass * g.dot(&c);
             }
             let flange = self.flange_pose(k);
             let e_p = arm.grasp_point - flange.pos;
-            let theta = rotation_log(&(flange.rot.transpose() * self.object.rot * arm.grasp.rot)).norm();
-            e += 0.5 * gs.stiffness * e_p.norm_squared() + 0.5 * gs.angular_stiffness * theta * theta;
+            let theta =
+                rotation_log(&(flange.rot.transpose() * self.object.rot * arm.grasp.rot)).norm();
+            e += 0.5 * gs.stiffness * e_p.norm_squared()
+                + 0.5 * gs.angular_stiffness * theta * theta;
         }
         let o = &self.object;
         let j_world = o.rot * self.object_inertia * o.rot.transpose();
-        e += 0.5 * self.config.object.mass * o.vel.norm_squared() + 0.5 * o.omega.dot(&(j_world * o.omega));
+        e += 0.5 * self.config.object.mass * o.vel.norm_squared()
+            + 0.5 * o.omega.dot(&(j_world * o.omega));
         e -= self.config.object.mass * g.dot(&o.pos);
         if let Some(p) = &self.config.plate {
-            e += 0.5 * p.mass * self.plate_v * self.plate_v + 0.5 * p.stiffness * self.plate_x * self.plate_x;
+            e += 0.5 * p.mass * self.plate_v * self.plate_v
+                + 0.5 * p.stiffness * self.plate_x * self.plate_x;
         }
         e
     }
@@ -440,7 +552,12 @@ impl MultiArmPlant {
         let g = &self.config.grasp;
         let obj = self.object;
         for arm in &mut self.arms {
-            compute_all_terms(&arm.model, &mut arm.data, arm.q.as_slice(), arm.v.as_slice());
+            compute_all_terms(
+                &arm.model,
+                &mut arm.data,
+                arm.q.as_slice(),
+                arm.v.as_slice(),
+            );
             let base_rot = arm.base.rot;
             let flange_local = arm.data.frame_pose[arm.flange];
             let flange = arm.base.compose(&flange_local);
@@ -462,8 +579,22 @@ impl MultiArmPlant {
             // sensor: wrench the flange applies to the object about the flange origin (the force acts
             // at the grasp point), moved to the sensor frame; base axes in between
             let m_on_object = -m_on_flange + e_p.cross(&(-f_on_flange));
-            let on_object = rotate6(&base_rot.transpose(), &Vec6::new(-f_on_flange.x, -f_on_flange.y, -f_on_flange.z, m_on_object.x, m_on_object.y, m_on_object.z));
-            let reading = wrench_at_sensor(&arm.data.frame_pose[arm.sensor], &flange_local.pos, &on_object);
+            let on_object = rotate6(
+                &base_rot.transpose(),
+                &Vec6::new(
+                    -f_on_flange.x,
+                    -f_on_flange.y,
+                    -f_on_flange.z,
+                    m_on_object.x,
+                    m_on_object.y,
+                    m_on_object.z,
+                ),
+            );
+            let reading = wrench_at_sensor(
+                &arm.data.frame_pose[arm.sensor],
+                &flange_local.pos,
+                &on_object,
+            );
             arm.sensor_wrench = if arm.sensor_negate { -reading } else { reading };
             // J^T w with the wrench in the arm's base axes
             frame_jacobian(&arm.model, &arm.data, arm.flange, &mut arm.jac);
@@ -483,7 +614,11 @@ impl MultiArmPlant {
     /// `tau` holds the torques of arm 1, then arm 2, ... (`total_joints` entries). A step of more
     /// than [`MAX_SUBSTEPS_PER_STEP`] substeps is refused and leaves the plant unchanged.
     pub fn step(&mut self, tau: &[f64], h: f64) -> Result<(), PlantError> {
-        assert_eq!(tau.len(), self.total_joints(), "one torque per joint of every arm");
+        assert_eq!(
+            tau.len(),
+            self.total_joints(),
+            "one torque per joint of every arm"
+        );
         if h.is_nan() || h <= 0.0 {
             return Ok(());
         }
@@ -492,7 +627,11 @@ impl MultiArmPlant {
         // substep (an extra substep changes the state by the integration error, ~1e-8 here)
         let n_sub = (h / self.config.max_substep * (1.0 - 1e-9)).ceil().max(1.0);
         if n_sub > MAX_SUBSTEPS_PER_STEP as f64 {
-            return Err(PlantError::StepTooLong { h, substeps: n_sub, max_substep: self.config.max_substep });
+            return Err(PlantError::StepTooLong {
+                h,
+                substeps: n_sub,
+                max_substep: self.config.max_substep,
+            });
         }
         let n_sub = n_sub as usize;
         let dt = h / n_sub as f64;
@@ -527,20 +666,23 @@ impl MultiArmPlant {
                 let pen = (obj.pos + r - surface).dot(&d);
                 if pen > 0.0 {
                     let pen_rate = (obj.vel + obj.omega.cross(&r)).dot(&d) - self.plate_v;
-                    let lambda = (p.contact_stiffness * pen + p.contact_damping * pen_rate).max(0.0);
+                    let lambda =
+                        (p.contact_stiffness * pen + p.contact_damping * pen_rate).max(0.0);
                     contact += lambda;
                     force -= d * lambda;
                     moment -= r.cross(&(d * lambda));
                 }
             }
-            let plate_acc = (contact - p.stiffness * self.plate_x - p.damping * self.plate_v) / p.mass;
+            let plate_acc =
+                (contact - p.stiffness * self.plate_x - p.damping * self.plate_v) / p.mass;
             self.plate_v += dt * plate_acc;
             self.plate_x += dt * self.plate_v;
         }
         self.contact_force = contact;
         // Euler's equations in world axes: J ω̇ + ω × J ω = μ
         let j_world = obj.rot * self.object_inertia * obj.rot.transpose();
-        let alpha = j_world.try_inverse().unwrap_or_else(Mat3::zeros) * (moment - obj.omega.cross(&(j_world * obj.omega)));
+        let alpha = j_world.try_inverse().unwrap_or_else(Mat3::zeros)
+            * (moment - obj.omega.cross(&(j_world * obj.omega)));
         let o = &mut self.object;
         o.vel += force * (dt / self.config.object.mass);
         o.omega += alpha * dt;
@@ -549,9 +691,18 @@ impl MultiArmPlant {
         // arms: M q̈ = τ − C q̇ − g − D q̇ + Jᵀ w_on_flange (terms from `evaluate_grasps`)
         let mut offset = 0;
         for (k, arm) in self.arms.iter_mut().enumerate() {
-            factor_mass_matrix(&mut arm.data).map_err(|_| PlantError::Singular { arm: k })?;
+            factor_mass_matrix(&mut arm.data).map_err(|_| {
+                // a diverged state fails here first: name that, not the symptom
+                let finite = arm.q.iter().chain(arm.v.iter()).all(|x| x.is_finite());
+                if finite {
+                    PlantError::Singular { arm: k }
+                } else {
+                    PlantError::Diverged { arm: k }
+                }
+            })?;
             for i in 0..arm.model.nv {
-                arm.qdd[i] = tau[offset + i] - arm.data.nle[i] - arm.damping[i] * arm.v[i] + arm.rhs[i];
+                arm.qdd[i] =
+                    tau[offset + i] - arm.data.nle[i] - arm.damping[i] * arm.v[i] + arm.rhs[i];
             }
             offset += arm.model.nv;
             cholesky_solve_in_place(&arm.data.mass_chol, arm.qdd.as_mut_slice());

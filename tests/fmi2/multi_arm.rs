@@ -129,7 +129,10 @@ fn variables_connect_one_to_one_with_the_plant_fmu() {
             let names = element_names(&c, &format!("arm{k}.{base}"));
             assert_eq!(names.len(), len, "arm{k}.{base}");
             for name in names {
-                let (cv, pv) = (c.table.by_name(&name).unwrap(), p.table.by_name(&name).unwrap());
+                let (cv, pv) = (
+                    c.table.by_name(&name).unwrap(),
+                    p.table.by_name(&name).unwrap(),
+                );
                 let (want_c, want_p) = if base == "tau" {
                     (Causality::Output, Causality::Input)
                 } else {
@@ -177,7 +180,9 @@ fn the_dual_iiwa14_step_loop_allocates_nothing() {
         .table
         .variables
         .iter()
-        .filter(|v| v.causality == Causality::Output && v.ty == tandem::fmi2::variables::VarType::Real)
+        .filter(|v| {
+            v.causality == Causality::Output && v.ty == tandem::fmi2::variables::VarType::Real
+        })
         .map(|v| v.vr)
         .collect();
     let status_vr = [c.vr("status")];
@@ -185,7 +190,9 @@ fn the_dual_iiwa14_step_loop_allocates_nothing() {
     let mut out = vec![0.0; outputs.len()];
     let mut tau = vec![0.0; w.ctrl_tau.len()];
     let mut status = [0i32];
-    let pos: Vec<u32> = (1..=3).map(|i| p.vr(&format!("object.position[{i}]"))).collect();
+    let pos: Vec<u32> = (1..=3)
+        .map(|i| p.vr(&format!("object.position[{i}]")))
+        .collect();
     let desired: Vec<u32> = (1..=3)
         .map(|i| c.vr(&format!("object.desired.position[{i}]")))
         .collect();
@@ -224,17 +231,26 @@ fn the_dual_iiwa14_step_loop_allocates_nothing() {
         let p4 = plant.get::<f64, f64>(Call::GetReal, &w.plant_out, &mut y, |x| *x);
         COUNTING.with(|c| c.set(false));
         plant_allocations += THREAD_ALLOCATIONS.with(|n| n.get());
-        assert!([p1, p2, p3, p4].iter().all(|s| *s == Status::Ok), "{p1:?} {p2:?} {p3:?} {p4:?}");
+        assert!(
+            [p1, p2, p3, p4].iter().all(|s| *s == Status::Ok),
+            "{p1:?} {p2:?} {p3:?} {p4:?}"
+        );
         // the box (plant) against the desired position the controller used at this step
-        let e: f64 = (0..3).map(|i| (box_pos[i] - box_des[i]).powi(2)).sum::<f64>().sqrt();
+        let e: f64 = (0..3)
+            .map(|i| (box_pos[i] - box_des[i]).powi(2))
+            .sum::<f64>()
+            .sqrt();
         worst_drift = worst_drift.max(e);
-        travelled = travelled.max(((box_pos[0]).powi(2) + box_pos[1].powi(2) + (box_pos[2] - 0.5).powi(2)).sqrt());
+        travelled = travelled
+            .max(((box_pos[0]).powi(2) + box_pos[1].powi(2) + (box_pos[2] - 0.5).powi(2)).sqrt());
         t += H;
     }
     eprintln!(
         "MultiArmImpedance: {allocations} allocations in 1000 closed-loop steps; box moved {travelled:.4} m, within {worst_drift:.2e} m of the desired position"
     );
-    eprintln!("MultiArmPlant: {plant_allocations} allocations in 1000 steps (SetReal, DoStep, GetReal)");
+    eprintln!(
+        "MultiArmPlant: {plant_allocations} allocations in 1000 steps (SetReal, DoStep, GetReal)"
+    );
     assert_eq!(allocations, 0, "allocations in 1000 control steps");
     assert_eq!(plant_allocations, 0, "allocations in 1000 plant steps");
     assert!(
@@ -263,7 +279,11 @@ fn a_nan_input_gives_a_finite_torque_a_status_and_one_log_line() {
     let mut l = Loop::new(&c, &p, &[]);
     let status = [c.vr("status")];
     let phase = [c.vr("fault_phase")];
-    let q3 = l.w.ctrl_in.iter().position(|&vr| vr == c.vr("arm1.q[3]")).unwrap();
+    let q3 =
+        l.w.ctrl_in
+            .iter()
+            .position(|&vr| vr == c.vr("arm1.q[3]"))
+            .unwrap();
     for _ in 0..200 {
         assert_eq!(l.step(|_| {}).0, OK);
     }
@@ -271,7 +291,10 @@ fn a_nan_input_gives_a_finite_torque_a_status_and_one_log_line() {
     let mut statuses = Vec::new();
     for _ in 0..50 {
         let (st, tau) = l.step(|y| y[q3] = f64::NAN);
-        assert!(tau.iter().all(|x| x.is_finite()), "non-finite torque {tau:?}");
+        assert!(
+            tau.iter().all(|x| x.is_finite()),
+            "non-finite torque {tau:?}"
+        );
         statuses.push(st);
         let bits = l.ctrl.get_ints(&status).1[0];
         assert!(
@@ -288,7 +311,11 @@ fn a_nan_input_gives_a_finite_torque_a_status_and_one_log_line() {
     let lines = l.ctrl.lines();
     let faults: Vec<&LogLine> = lines.iter().filter(|l| l.text.contains("fault")).collect();
     assert_eq!(faults.len(), 1, "{lines:?}");
-    assert!(faults[0].text.contains("arm 0: q[2] = NaN"), "{}", faults[0].text);
+    assert!(
+        faults[0].text.contains("arm 0: q[2] = NaN"),
+        "{}",
+        faults[0].text
+    );
     assert_eq!(faults[0].status, WARNING);
     l.ctrl.clear_lines();
     for _ in 0..600 {
@@ -297,7 +324,10 @@ fn a_nan_input_gives_a_finite_torque_a_status_and_one_log_line() {
     }
     let lines = l.ctrl.lines();
     assert_eq!(
-        lines.iter().filter(|l| l.text.contains("resuming control")).count(),
+        lines
+            .iter()
+            .filter(|l| l.text.contains("resuming control"))
+            .count(),
         1,
         "{lines:?}"
     );
@@ -323,7 +353,9 @@ fn an_invalid_tunable_is_rejected_and_the_old_values_stay_in_force() {
         .table
         .variables
         .iter()
-        .filter(|v| v.causality == Causality::Parameter && v.ty == tandem::fmi2::variables::VarType::Real)
+        .filter(|v| {
+            v.causality == Causality::Parameter && v.ty == tandem::fmi2::variables::VarType::Real
+        })
         .map(|v| v.vr)
         .collect();
     let cases: [(&str, f64, &[&str]); 6] = [
@@ -347,7 +379,11 @@ fn an_invalid_tunable_is_rejected_and_the_old_values_stay_in_force() {
             0.3,
             &["object_impedance.stiffness_eps", "orthonormal"],
         ),
-        ("arm2.torque_limits[4]", 0.0, &["arm2.torque_limits[4]", "0", "> 0"]),
+        (
+            "arm2.torque_limits[4]",
+            0.0,
+            &["arm2.torque_limits[4]", "0", "> 0"],
+        ),
         ("object.mass", 0.0, &["object.mass", "0", "> 0"]),
     ];
     for (name, bad, words) in cases {
@@ -355,13 +391,23 @@ fn an_invalid_tunable_is_rejected_and_the_old_values_stay_in_force() {
         let (sc, sp) = (a.ctrl.get_state(), a.plant.get_state());
         let t = a.t;
         a.ctrl.clear_lines();
-        assert_eq!(a.ctrl.set_reals(&vr(name), &[bad]), ERROR, "{name} = {bad} accepted");
+        assert_eq!(
+            a.ctrl.set_reals(&vr(name), &[bad]),
+            ERROR,
+            "{name} = {bad} accepted"
+        );
         let err = a.ctrl.errors().join("\n");
         for w in words {
-            assert!(err.contains(w), "message for {name} = {bad} lacks {w:?}: {err}");
+            assert!(
+                err.contains(w),
+                "message for {name} = {bad} lacks {w:?}: {err}"
+            );
         }
         assert!(err.contains("stay in force"), "{err}");
-        assert!(bits_eq(&a.ctrl.reals(&params), &before), "{name}: a parameter changed");
+        assert!(
+            bits_eq(&a.ctrl.reals(&params), &before),
+            "{name}: a parameter changed"
+        );
         assert_eq!(a.ctrl.step(a.t, H), ERROR, "fmi2Error ends stepping");
         // back to the state before the call: the continuation equals the undisturbed instance's
         assert_eq!(a.ctrl.set_state(sc), OK, "{:?}", a.ctrl.errors());
@@ -371,12 +417,19 @@ fn an_invalid_tunable_is_rejected_and_the_old_values_stay_in_force() {
             let (sa, ta) = a.step(|_| {});
             let (sb, tb) = b.step(|_| {});
             assert_eq!((sa, sb), (OK, OK));
-            assert!(bits_eq(&ta, &tb), "{name}: torques differ after the rejected value");
+            assert!(
+                bits_eq(&ta, &tb),
+                "{name}: torques differ after the rejected value"
+            );
         }
     }
     // a NaN is refused by the layer; a valid value is taken and changes the torques
     let c2 = Loop::new(&c, &p, &[]);
-    assert_eq!(c2.ctrl.set_reals(&vr("object_impedance.alpha_p"), &[f64::NAN]), ERROR);
+    assert_eq!(
+        c2.ctrl
+            .set_reals(&vr("object_impedance.alpha_p"), &[f64::NAN]),
+        ERROR
+    );
     let (mut d, mut e) = (Loop::new(&c, &p, &[]), Loop::new(&c, &p, &[]));
     for _ in 0..100 {
         d.step(|_| {});
@@ -409,20 +462,41 @@ fn invalid_fixed_parameters_are_rejected_at_exit_initialization() {
         ),
         ("arm1.load_share", 0.0, &["arm1.load_share", "0", "> 0"]),
         ("fault.ramp_time", -1.0, &["fault.ramp_time", "-1", ">= 0"]),
-        ("arm2.stick[1]", f64::INFINITY, &["arm2.stick", "inf", "finite"]),
+        (
+            "arm2.stick[1]",
+            f64::INFINITY,
+            &["arm2.stick", "inf", "finite"],
+        ),
     ];
     for (name, bad, words) in cases {
         let f = Fmu::new(api(), &c);
         assert_eq!(f.setup(0.0, None), OK);
         assert_eq!(f.enter(), OK);
+        if bad.is_infinite() {
+            // beyond the declared range: refused at the call, naming the bound
+            assert_eq!(f.set_reals(&[c.vr(name)], &[bad]), ERROR, "{name}");
+            assert!(
+                f.last_text().contains("is above its maximum"),
+                "{}",
+                f.last_text()
+            );
+            continue;
+        }
         assert_eq!(f.set_reals(&[c.vr(name)], &[bad]), OK, "{name}");
         assert_eq!(f.exit(), ERROR, "{name} = {bad} accepted");
         let err = f.errors().join("\n");
         for w in words {
-            assert!(err.contains(w), "message for {name} = {bad} lacks {w:?}: {err}");
+            assert!(
+                err.contains(w),
+                "message for {name} = {bad} lacks {w:?}: {err}"
+            );
         }
     }
-    let ints: [(&str, i32, &[&str]); 1] = [("fault.recovery_periods", 0, &["fault.recovery_periods", "0", ">= 1"])];
+    let ints: [(&str, i32, &[&str]); 1] = [(
+        "fault.recovery_periods",
+        0,
+        &["fault.recovery_periods", "0", ">= 1"],
+    )];
     for (name, bad, words) in ints {
         let f = Fmu::new(api(), &c);
         assert_eq!(f.setup(0.0, None), OK);
@@ -431,7 +505,10 @@ fn invalid_fixed_parameters_are_rejected_at_exit_initialization() {
         assert_eq!(f.exit(), ERROR);
         let err = f.errors().join("\n");
         for w in words {
-            assert!(err.contains(w), "message for {name} = {bad} lacks {w:?}: {err}");
+            assert!(
+                err.contains(w),
+                "message for {name} = {bad} lacks {w:?}: {err}"
+            );
         }
     }
     // the layer's own bounds: mode in 0..=3, control period >= 1e-6 s
@@ -446,7 +523,11 @@ fn invalid_fixed_parameters_are_rejected_at_exit_initialization() {
 fn fmu_state_round_trip_is_bit_identical() {
     let (c, p) = (controller_resources(), plant_resources());
     let mut l = Loop::new(&c, &p, &[]);
-    let q3 = l.w.ctrl_in.iter().position(|&vr| vr == c.vr("arm2.dq[5]")).unwrap();
+    let q3 =
+        l.w.ctrl_in
+            .iter()
+            .position(|&vr| vr == c.vr("arm2.dq[5]"))
+            .unwrap();
     let diag: Vec<u32> = [
         "object.reference.position[3]",
         "arm1.internal.force_norm",
@@ -480,7 +561,10 @@ fn fmu_state_round_trip_is_bit_identical() {
     assert_eq!(l.plant.set_state(sp), OK);
     l.t = t1;
     let second = run(&mut l, 300, Some(50));
-    assert!(bits_eq(&first, &second), "continuation after SetFMUstate differs");
+    assert!(
+        bits_eq(&first, &second),
+        "continuation after SetFMUstate differs"
+    );
     // a state taken inside the fault
     run(&mut l, 10, Some(0));
     let t2 = l.t;
@@ -496,7 +580,11 @@ fn fmu_state_round_trip_is_bit_identical() {
     let (st, restored) = m.ctrl.deserialize(&bytes);
     assert_eq!(st, OK, "{:?}", m.ctrl.errors());
     assert_eq!(m.ctrl.set_state(restored), OK, "{:?}", m.ctrl.errors());
-    assert_eq!(m.plant.set_state(sp), ERROR, "a state of another plant instance");
+    assert_eq!(
+        m.plant.set_state(sp),
+        ERROR,
+        "a state of another plant instance"
+    );
     m.plant = Fmu::new(api(), &p);
     m.plant.init(0.0);
     let pbytes = l.plant.serialize(sp);
@@ -524,11 +612,16 @@ fn outputs_at_initialization_are_the_torques_of_the_first_tick() {
     let plant = Fmu::new(api(), &p);
     plant.init(0.0);
     let mut y = plant.reals(&w.plant_out);
-    let ft_vrs: Vec<u32> = ["arm1.ft.force", "arm1.ft.torque", "arm2.ft.force", "arm2.ft.torque"]
-        .iter()
-        .flat_map(|b| element_names(&c, b))
-        .map(|n| c.vr(&n))
-        .collect();
+    let ft_vrs: Vec<u32> = [
+        "arm1.ft.force",
+        "arm1.ft.torque",
+        "arm2.ft.force",
+        "arm2.ft.torque",
+    ]
+    .iter()
+    .flat_map(|b| element_names(&c, b))
+    .map(|n| c.vr(&n))
+    .collect();
     let ft: Vec<usize> = (0..w.ctrl_in.len())
         .filter(|&i| ft_vrs.contains(&w.ctrl_in[i]))
         .collect();
@@ -536,7 +629,9 @@ fn outputs_at_initialization_are_the_torques_of_the_first_tick() {
     for &i in &ft {
         y[i] = 0.0;
     }
-    let wrench: Vec<u32> = (1..=3).map(|i| c.vr(&format!("arm1.wrench.force[{i}]"))).collect();
+    let wrench: Vec<u32> = (1..=3)
+        .map(|i| c.vr(&format!("arm1.wrench.force[{i}]")))
+        .collect();
     let ctrl = Fmu::new(api(), &c);
     let init = |ctrl: &Fmu| {
         assert_eq!(ctrl.setup(0.0, None), OK);
@@ -571,7 +666,10 @@ fn outputs_at_initialization_are_the_torques_of_the_first_tick() {
     assert_eq!(ctrl.set_reals(&w.ctrl_in, &y), OK);
     assert_eq!(ctrl.step(0.0, H), OK, "{:?}", ctrl.errors());
     let stepped = ctrl.reals(&w.ctrl_tau);
-    assert!(bits_eq(&tau0, &stepped), "DoStep(t0) differs from the initial outputs");
+    assert!(
+        bits_eq(&tau0, &stepped),
+        "DoStep(t0) differs from the initial outputs"
+    );
     // Reset, then the same initialization
     assert_eq!(ctrl.reset(), OK);
     let (again, _) = init(&ctrl);

@@ -18,11 +18,19 @@ fn resources(name: &str, config: &str, urdf: &str) -> Resources {
 }
 
 fn planar() -> Resources {
-    resources("mp-planar", "MultiPointImpedance.toml", "models/planar3.urdf")
+    resources(
+        "mp-planar",
+        "MultiPointImpedance.toml",
+        "models/planar3.urdf",
+    )
 }
 
 fn iiwa() -> Resources {
-    resources("mp-iiwa", "MultiPointImpedance_iiwa14.toml", "models/iiwa14.urdf")
+    resources(
+        "mp-iiwa",
+        "MultiPointImpedance_iiwa14.toml",
+        "models/iiwa14.urdf",
+    )
 }
 
 /// Value references of `base[1]..base[n]`.
@@ -63,7 +71,9 @@ fn joint_inputs(q0: &[f64], k: usize, h: f64, q: &mut [f64], dq: &mut [f64]) {
 /// every Real, Integer and Boolean output after each step (Integer/Boolean as f64).
 fn drive(f: &Fmu, res: &Resources, k0: usize, n: usize, h: f64) -> Vec<f64> {
     let (qv, dqv) = (vec_vrs(res, "q"), vec_vrs(res, "dq"));
-    let q0: Vec<f64> = (1..=qv.len()).map(|i| start_real(res, &format!("q[{i}]"))).collect();
+    let q0: Vec<f64> = (1..=qv.len())
+        .map(|i| start_real(res, &format!("q[{i}]")))
+        .collect();
     let (mut q, mut dq) = (vec![0.0; q0.len()], vec![0.0; q0.len()]);
     let (reals, ints, bools) = (
         outputs(res, VarType::Real),
@@ -87,7 +97,11 @@ fn drive(f: &Fmu, res: &Resources, k0: usize, n: usize, h: f64) -> Vec<f64> {
 /// Get(Real, Integer, Boolean outputs), all through the exported `fmi2*` functions, after
 /// initialization with the given parameters; and the allocations of one tunable SetReal (a
 /// positive control: the layer clones the value store there). Also returns the last outputs.
-fn step_loop_allocations(res: &Resources, steps: usize, ints: &[(&str, i32)]) -> (usize, usize, Vec<f64>) {
+fn step_loop_allocations(
+    res: &Resources,
+    steps: usize,
+    ints: &[(&str, i32)],
+) -> (usize, usize, Vec<f64>) {
     let cb = Callbacks::new();
     let (name, guid, uri) = (cstr("alloc"), cstr(&res.guid), cstr(&res.uri));
     // SAFETY: valid NUL-terminated strings and callbacks that outlive the instance.
@@ -109,20 +123,29 @@ fn step_loop_allocations(res: &Resources, steps: usize, ints: &[(&str, i32)]) ->
     unsafe {
         assert_eq!(abi::fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), OK);
         assert_eq!(abi::fmi2EnterInitializationMode(c), OK);
-        assert_eq!(abi::fmi2SetInteger(c, iv.as_ptr(), iv.len(), ix.as_ptr()), OK);
+        assert_eq!(
+            abi::fmi2SetInteger(c, iv.as_ptr(), iv.len(), ix.as_ptr()),
+            OK
+        );
         assert_eq!(abi::fmi2ExitInitializationMode(c), OK, "{:?}", cb.lines());
     }
     let (qv, dqv) = (vec_vrs(res, "q"), vec_vrs(res, "dq"));
     let m = qv.len();
     let inputs: Vec<u32> = qv.iter().chain(&dqv).copied().collect();
-    let q0: Vec<f64> = (1..=m).map(|i| start_real(res, &format!("q[{i}]"))).collect();
+    let q0: Vec<f64> = (1..=m)
+        .map(|i| start_real(res, &format!("q[{i}]")))
+        .collect();
     let (reals, ints, bools) = (
         outputs(res, VarType::Real),
         outputs(res, VarType::Integer),
         outputs(res, VarType::Boolean),
     );
     let mut values = vec![0.0; 2 * m];
-    let (mut yr, mut yi, mut yb) = (vec![0.0; reals.len()], vec![0; ints.len()], vec![0; bools.len()]);
+    let (mut yr, mut yi, mut yb) = (
+        vec![0.0; reals.len()],
+        vec![0; ints.len()],
+        vec![0; bools.len()],
+    );
     let h = 1e-3;
     THREAD_ALLOCATIONS.with(|n| n.set(0));
     COUNTING.with(|c| c.set(true));
@@ -154,7 +177,11 @@ fn step_loop_allocations(res: &Resources, steps: usize, ints: &[(&str, i32)]) ->
     let control = THREAD_ALLOCATIONS.with(|n| n.get());
     // SAFETY: frees the instance created above, once.
     unsafe { abi::fmi2FreeInstance(c) };
-    let last = yr.iter().copied().chain(yi.iter().map(|&x| x as f64)).collect();
+    let last = yr
+        .iter()
+        .copied()
+        .chain(yi.iter().map(|&x| x as f64))
+        .collect();
     (in_loop, control, last)
 }
 
@@ -163,16 +190,29 @@ fn the_step_loop_allocates_nothing_planar_and_iiwa14() {
     let (p, i) = (planar(), iiwa());
     let cases: [(&str, &Resources, Vec<(&str, i32)>); 5] = [
         ("planar3, paper circle, model source", &p, vec![]),
-        ("planar3, filtered source", &p, vec![("acceleration_source", 2)]),
-        ("planar3, input source", &p, vec![("acceleration_source", 1)]),
+        (
+            "planar3, filtered source",
+            &p,
+            vec![("acceleration_source", 2)],
+        ),
+        (
+            "planar3, input source",
+            &p,
+            vec![("acceleration_source", 1)],
+        ),
         ("planar3, conventional", &p, vec![("mode", 0)]),
         ("iiwa14, pose + elbow", &i, vec![]),
     ];
     for (name, res, ints) in cases {
         let (allocs, control, last) = step_loop_allocations(res, 2000, &ints);
-        eprintln!("{name}: {allocs} allocations in 2000 steps (positive control: {control} in one tunable SetReal)");
+        eprintln!(
+            "{name}: {allocs} allocations in 2000 steps (positive control: {control} in one tunable SetReal)"
+        );
         assert_eq!(allocs, 0, "{name}");
-        assert!(control > 0, "{name}: the counter sees allocations on this thread");
+        assert!(
+            control > 0,
+            "{name}: the counter sees allocations on this thread"
+        );
         assert!(
             last.iter().all(|x| x.is_finite()) && last.iter().any(|&x| x != 0.0),
             "{name}"
@@ -186,7 +226,12 @@ fn init_with(f: &Fmu, res: &Resources, reals: &[(&str, f64)], ints: &[(&str, i32
     assert_eq!(f.setup(0.0, None), OK);
     assert_eq!(f.enter(), OK);
     for (n, x) in reals {
-        assert_eq!(f.set_reals(&[res.vr(n)], &[*x]), OK, "{n}: {:?}", f.errors());
+        assert_eq!(
+            f.set_reals(&[res.vr(n)], &[*x]),
+            OK,
+            "{n}: {:?}",
+            f.errors()
+        );
     }
     for (n, x) in ints {
         assert_eq!(f.set_ints(&[res.vr(n)], &[*x]), OK, "{n}: {:?}", f.errors());
@@ -223,7 +268,10 @@ fn rejected(sets: &[(&str, f64)], expect: &[&str]) {
     for e in expect {
         assert!(text.contains(e), "'{e}' missing in: {text}");
     }
-    assert!(text.contains("the values accepted before stay in force"), "{text}");
+    assert!(
+        text.contains("the values accepted before stay in force"),
+        "{text}"
+    );
     assert!(bits_eq(&a.reals(&tau), &before), "torque changed");
     assert!(bits_eq(&a.reals(&vrs), &old), "value store not restored");
     assert_eq!(
@@ -247,9 +295,19 @@ fn invalid_impedances_set_during_stepping_are_rejected_and_change_nothing() {
         &[("ee.inertia[1,1]", 0.0)],
         &["parameter 'ee.inertia'", "positive definite"],
     );
-    rejected(
-        &[("ee.stiffness[1,1]", f64::INFINITY)],
-        &["parameter 'ee.stiffness'", "inf", "finite"],
+    // a non-finite value is beyond the declared range: refused by the layer at the call
+    let res = planar();
+    let f = Fmu::new(api(), &res);
+    f.init(0.0);
+    assert_eq!(
+        f.set_reals(&[res.vr("ee.stiffness[1,1]")], &[f64::INFINITY]),
+        ERROR
+    );
+    assert!(
+        f.last_text()
+            .contains("parameter 'ee.stiffness[1,1]' = inf is above its maximum"),
+        "{}",
+        f.last_text()
     );
     rejected(
         &[("vp.joint3.inertia[2,2]", -0.2)],
@@ -258,8 +316,15 @@ fn invalid_impedances_set_during_stepping_are_rejected_and_change_nothing() {
     // a valid end-effector change and an invalid virtual one in the same call: both refused
     // (the controller's end-effector impedance is rolled back too: the state comparison)
     rejected(
-        &[("ee.stiffness[1,1]", 40.0), ("vp.joint3.stiffness[2,2]", -1.0)],
-        &["parameter 'vp.joint3.stiffness'", "-1", "vp.joint3.stiffness[2,2] = -1"],
+        &[
+            ("ee.stiffness[1,1]", 40.0),
+            ("vp.joint3.stiffness[2,2]", -1.0),
+        ],
+        &[
+            "parameter 'vp.joint3.stiffness'",
+            "-1",
+            "vp.joint3.stiffness[2,2] = -1",
+        ],
     );
 }
 
@@ -276,14 +341,24 @@ fn accepted_impedance_changes_take_effect_at_the_next_step() {
     }
     drive(&a, &res, 0, 50, 1e-3);
     drive(&b, &res, 0, 50, 1e-3);
-    let k = [res.vr("ee.stiffness[1,1]"), res.vr("vp.joint3.stiffness[2,2]")];
+    let k = [
+        res.vr("ee.stiffness[1,1]"),
+        res.vr("vp.joint3.stiffness[2,2]"),
+    ];
     assert_eq!(a.set_reals(&k, &[40.0, 800.0]), OK, "{:?}", a.errors());
-    assert!(a.lines().iter().any(|l| l.text.contains("tunable parameters changed")));
+    assert!(
+        a.lines()
+            .iter()
+            .any(|l| l.text.contains("tunable parameters changed"))
+    );
     let ya = drive(&a, &res, 50, 1, 1e-3);
     let yb = drive(&b, &res, 50, 1, 1e-3);
     assert!(!bits_eq(&ya, &yb), "the new impedance changes the torque");
     assert_eq!(b.set_reals(&k, &[40.0, 800.0]), OK);
-    assert!(bits_eq(&drive(&a, &res, 51, 20, 1e-3), &drive(&b, &res, 51, 20, 1e-3)));
+    assert!(bits_eq(
+        &drive(&a, &res, 51, 20, 1e-3),
+        &drive(&b, &res, 51, 20, 1e-3)
+    ));
 }
 
 #[test]
@@ -304,11 +379,6 @@ fn invalid_parameters_are_rejected_at_exit_initialization_mode() {
             vec![("vp.joint3.damping[2,2]", -1.0)],
             vec![],
             vec!["parameter 'vp.joint3.damping'", "-1", "semi-definite"],
-        ),
-        (
-            vec![("control_period", 0.0)],
-            vec![],
-            vec!["parameter 'control_period' = 0 rejected: must be finite and > 0"],
         ),
         (
             vec![("acceleration_cutoff", 600.0)],
@@ -333,7 +403,11 @@ fn invalid_parameters_are_rejected_at_exit_initialization_mode() {
     ];
     for (reals, ints, expect) in cases {
         let f = Fmu::new(api(), &res);
-        assert_eq!(init_with(&f, &res, &reals, &ints), ERROR, "{reals:?} {ints:?} accepted");
+        assert_eq!(
+            init_with(&f, &res, &reals, &ints),
+            ERROR,
+            "{reals:?} {ints:?} accepted"
+        );
         let text = f.last_text();
         eprintln!("{reals:?} {ints:?}: {text}");
         assert!(text.starts_with("fmi2ExitInitializationMode: "), "{text}");
@@ -345,7 +419,8 @@ fn invalid_parameters_are_rejected_at_exit_initialization_mode() {
     let f = Fmu::new(api(), &res);
     assert_eq!(f.set_ints(&[res.vr("mode")], &[2]), ERROR);
     assert!(
-        f.last_text().contains("parameter 'mode' = 2 is above its maximum 1"),
+        f.last_text()
+            .contains("parameter 'mode' = 2 is above its maximum 1"),
         "{}",
         f.last_text()
     );
@@ -359,7 +434,11 @@ fn invalid_parameters_are_rejected_at_exit_initialization_mode() {
     let f = Fmu::new(api(), &res);
     f.init(0.0);
     assert_eq!(f.set_ints(&[res.vr("mode")], &[0]), ERROR);
-    assert!(f.last_text().contains("cannot set 'mode'"), "{}", f.last_text());
+    assert!(
+        f.last_text().contains("cannot set 'mode'"),
+        "{}",
+        f.last_text()
+    );
 }
 
 #[test]
@@ -379,7 +458,10 @@ fn a_nan_joint_angle_gives_a_finite_torque_a_fault_output_and_one_log_line() {
         "the layer accepts a NaN input; the model's policy handles it"
     );
     assert_eq!(f.step(20e-3, 1e-3), WARNING);
-    assert!(bits_eq(&f.reals(&tau), &held), "held for fault.hold_periods");
+    assert!(
+        bits_eq(&f.reals(&tau), &held),
+        "held for fault.hold_periods"
+    );
     assert_eq!(f.get_ints(&fault).1, vec![1]);
     let fault_lines = |f: &Fmu| {
         f.lines()
@@ -390,7 +472,11 @@ fn a_nan_joint_angle_gives_a_finite_torque_a_fault_output_and_one_log_line() {
     let lines = fault_lines(&f);
     assert_eq!(lines.len(), 1, "{lines:?}");
     assert_eq!(lines[0].status, WARNING);
-    assert!(lines[0].text.contains("input 'q' element 2"), "{}", lines[0].text);
+    assert!(
+        lines[0].text.contains("input 'q' element 2"),
+        "{}",
+        lines[0].text
+    );
     // the fault persists: no new log line, OK status, the torque stays finite and ramps to the
     // safe torque g(q) − D q̇ (planar3 moves in the horizontal plane: g = 0, D = 2 N m s/rad)
     let mut k = 21;
@@ -411,7 +497,11 @@ fn a_nan_joint_angle_gives_a_finite_torque_a_fault_output_and_one_log_line() {
     assert_eq!(f.set_reals(&q2, &[start_real(&res, "q[2]")]), OK);
     assert_eq!(f.step(k as f64 * 1e-3, 1e-3), OK);
     assert_eq!(f.get_ints(&fault).1, vec![0]);
-    assert!(f.lines().iter().any(|l| l.text.contains("inputs valid again")));
+    assert!(
+        f.lines()
+            .iter()
+            .any(|l| l.text.contains("inputs valid again"))
+    );
     // an infinite external force is the same fault, naming its input
     assert_eq!(f.set_reals(&[res.vr("ee.force[1]")], &[f64::INFINITY]), OK);
     assert_eq!(f.step((k + 1) as f64 * 1e-3, 1e-3), WARNING);
@@ -426,7 +516,11 @@ fn a_nan_joint_angle_gives_a_finite_torque_a_fault_output_and_one_log_line() {
     assert_eq!(init_with(&g, &res, &[], &[("ee_trajectory", 0)]), OK);
     assert_eq!(g.set_reals(&[res.vr("ee.x_d[2]")], &[f64::NAN]), OK);
     assert_eq!(g.step(0.0, 1e-3), WARNING);
-    assert!(g.last_text().contains("input 'x_d' element 2"), "{}", g.last_text());
+    assert!(
+        g.last_text().contains("input 'x_d' element 2"),
+        "{}",
+        g.last_text()
+    );
     assert_eq!(g.get_ints(&fault).1, vec![1]);
     assert!(g.reals(&tau).iter().all(|x| x.is_finite()));
 }
@@ -434,7 +528,11 @@ fn a_nan_joint_angle_gives_a_finite_torque_a_fault_output_and_one_log_line() {
 #[test]
 fn fmu_state_round_trips_continue_bit_identically() {
     for (name, res, ints) in [
-        ("planar3, filtered source", planar(), vec![("acceleration_source", 2)]),
+        (
+            "planar3, filtered source",
+            planar(),
+            vec![("acceleration_source", 2)],
+        ),
         ("planar3, model source", planar(), vec![]),
         ("iiwa14", iiwa(), vec![]),
     ] {
@@ -446,7 +544,10 @@ fn fmu_state_round_trips_continue_bit_identically() {
         let a = drive(&f, &res, 30, 40, 1e-3);
         assert_eq!(f.set_state(s), OK, "{:?}", f.errors());
         let b = drive(&f, &res, 30, 40, 1e-3);
-        assert!(bits_eq(&a, &b), "{name}: continuation after SetFMUstate differs");
+        assert!(
+            bits_eq(&a, &b),
+            "{name}: continuation after SetFMUstate differs"
+        );
         // a fresh instance (default parameters, not initialized) continues from the bytes
         let g = Fmu::new(api(), &res);
         let (st, restored) = g.deserialize(&bytes);
@@ -470,7 +571,9 @@ fn outputs_do_not_depend_on_how_time_is_split_into_steps() {
         let f = Fmu::new(api(), &res);
         f.init(0.0);
         let (qv, dqv) = (vec_vrs(&res, "q"), vec_vrs(&res, "dq"));
-        let q0: Vec<f64> = (1..=3).map(|i| start_real(&res, &format!("q[{i}]"))).collect();
+        let q0: Vec<f64> = (1..=3)
+            .map(|i| start_real(&res, &format!("q[{i}]")))
+            .collect();
         let (mut q, mut dq) = (vec![0.0; 3], vec![0.0; 3]);
         let reals = outputs(&res, VarType::Real);
         let mut t = 0.0;
@@ -527,7 +630,10 @@ fn iiwa14_variables_carry_the_units_of_the_pose_task() {
     let f = Fmu::new(api(), &res);
     f.init(0.0);
     drive(&f, &res, 0, 3, 1e-3);
-    assert_eq!(f.get_ints(&[res.vr("rank_class"), res.vr("jc_rank")]).1, vec![2, 7]);
+    assert_eq!(
+        f.get_ints(&[res.vr("rank_class"), res.vr("jc_rank")]).1,
+        vec![2, 7]
+    );
 }
 
 /// Steps `n` periods with force inputs sign · (a varying F on ee.force, ee.moment and
@@ -538,8 +644,16 @@ fn run_forces(res: &Resources, negate: Option<bool>, sign: f64, n: usize) -> Vec
     assert_eq!(f.setup(0.0, None), OK);
     assert_eq!(f.enter(), OK);
     if let Some(neg) = negate {
-        let flags = [res.vr("ee.sensor.negate"), res.vr("vp.joint3.sensor.negate")];
-        assert_eq!(f.set_bools(&flags, &[neg as i32; 2]), OK, "{:?}", f.errors());
+        let flags = [
+            res.vr("ee.sensor.negate"),
+            res.vr("vp.joint3.sensor.negate"),
+        ];
+        assert_eq!(
+            f.set_bools(&flags, &[neg as i32; 2]),
+            OK,
+            "{:?}",
+            f.errors()
+        );
     }
     assert_eq!(f.exit(), OK, "{:?}", f.errors());
     let vrs: Vec<u32> = ["ee.force", "ee.moment", "vp.joint3.force"]
@@ -566,27 +680,71 @@ fn sensor_negate_reads_the_force_inputs_as_the_robots_force_on_its_environment()
     let res = planar();
     for name in ["ee.sensor.negate", "vp.joint3.sensor.negate"] {
         let v = res.table.by_name(name).unwrap();
-        assert_eq!(v.start, Some(Start::Boolean(false)), "{name}: default is the external force");
+        assert_eq!(
+            v.start,
+            Some(Start::Boolean(false)),
+            "{name}: default is the external force"
+        );
     }
     let n = 300;
     let external = run_forces(&res, Some(false), 1.0, n);
-    assert!(bits_eq(&external, &run_forces(&res, None, 1.0, n)), "false is the default");
+    assert!(
+        bits_eq(&external, &run_forces(&res, None, 1.0, n)),
+        "false is the default"
+    );
     let flipped = run_forces(&res, Some(true), -1.0, n);
-    assert!(bits_eq(&external, &flipped), "negate with −F steps as the default with F");
+    assert!(
+        bits_eq(&external, &flipped),
+        "negate with −F steps as the default with F"
+    );
     let same_sign = run_forces(&res, Some(true), 1.0, n);
     assert!(!bits_eq(&external, &same_sign), "negate with +F differs");
     let tau = vec_vrs(&res, "tau").len();
-    assert!(external.iter().zip(&same_sign).filter(|(a, b)| a != b).count() > n * tau / 2);
+    assert!(
+        external
+            .iter()
+            .zip(&same_sign)
+            .filter(|(a, b)| a != b)
+            .count()
+            > n * tau / 2
+    );
     // the config keys `[end_effector] sensor.negate` and `[[virtual_points]] sensor.negate`
     let text = std::fs::read_to_string(repo().join("configs/MultiPointImpedance.toml")).unwrap();
     let text = text
         .replace("[task]", "sensor = { negate = true }\n\n[task]")
-        .replace("stiffness = { diag = [0.0, 500.0] } }", "stiffness = { diag = [0.0, 500.0] } }\nsensor = { negate = true }");
+        .replace(
+            "stiffness = { diag = [0.0, 500.0] } }",
+            "stiffness = { diag = [0.0, 500.0] } }\nsensor = { negate = true }",
+        );
     let urdf = std::fs::read(repo().join("models/planar3.urdf")).unwrap();
     let keyed = Resources::custom("mp-planar-negate", &text, &[("models/planar3.urdf", &urdf)]);
     for name in ["ee.sensor.negate", "vp.joint3.sensor.negate"] {
         let v = keyed.table.by_name(name).unwrap();
-        assert_eq!(v.start, Some(Start::Boolean(true)), "{name}: start from the config");
+        assert_eq!(
+            v.start,
+            Some(Start::Boolean(true)),
+            "{name}: start from the config"
+        );
     }
     assert!(bits_eq(&external, &run_forces(&keyed, None, -1.0, n)));
+}
+
+/// control_period is declared ≥ 1 µs (before: min 0, so 5e-324 passed the set call and
+/// initialization and the next fmi2DoStep failed): a smaller value is refused at the call.
+#[test]
+fn control_period_below_one_microsecond_is_refused_when_set() {
+    let res = planar();
+    for bad in [0.0, 5e-324, 1e-7] {
+        let f = Fmu::new(api(), &res);
+        assert_eq!(
+            f.set_reals(&[res.vr("control_period")], &[bad]),
+            ERROR,
+            "{bad}"
+        );
+        assert!(
+            f.last_text().contains("is below its minimum 0.000001"),
+            "{}",
+            f.last_text()
+        );
+    }
 }

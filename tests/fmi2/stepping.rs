@@ -23,15 +23,27 @@ fn do_step_checks_the_communication_point_and_the_step_size() {
         ),
         (0.0, 1e-3, "but the FMU is at t = 0.001 s"),
         (1e-3, 0.0, "communicationStepSize = 0 s must be positive"),
-        (1e-3, -1e-3, "communicationStepSize = -0.001 s must be positive"),
+        (
+            1e-3,
+            -1e-3,
+            "communicationStepSize = -0.001 s must be positive",
+        ),
         (1e-3, f64::NAN, "communicationStepSize = NaN"),
-        (f64::NAN, 1e-3, "currentCommunicationPoint = NaN is not finite"),
+        (
+            f64::NAN,
+            1e-3,
+            "currentCommunicationPoint = NaN is not finite",
+        ),
         (1e-3, 0.05, "goes beyond stopTime = 0.01 s"),
     ];
     for (t, h, msg) in cases {
         let f = fresh();
         assert_eq!(f.step(t, h), ERROR, "DoStep({t}, {h})");
-        assert!(f.last_text().contains(msg), "DoStep({t}, {h}): {}", f.last_text());
+        assert!(
+            f.last_text().contains(msg),
+            "DoStep({t}, {h}): {}",
+            f.last_text()
+        );
     }
     // without a stop time: a step the control clock cannot represent, or one that would run
     // more than MAX_TICKS_PER_STEP ticks (the probe's period is 1 ms), is refused with a reason
@@ -44,7 +56,11 @@ fn do_step_checks_the_communication_point_and_the_step_size() {
         f.init(0.0);
         assert_eq!(f.step(0.0, 1e-3), OK);
         assert_eq!(f.step(t0, h), ERROR, "DoStep({t0}, {h})");
-        assert!(f.last_text().contains(msg), "DoStep({t0}, {h}): {}", f.last_text());
+        assert!(
+            f.last_text().contains(msg),
+            "DoStep({t0}, {h}): {}",
+            f.last_text()
+        );
     }
     let f = Fmu::new(api(), &res);
     f.init(0.0);
@@ -67,7 +83,12 @@ fn run_partition(res: &Resources, steps: &[f64]) -> Vec<(f64, Vec<f64>)> {
     let f = Fmu::new(api(), res);
     f.init(0.0);
     let u: Vec<u32> = (1..=2).map(|i| res.vr(&format!("u[{i}]"))).collect();
-    let outs = [res.vr("y[1]"), res.vr("y[2]"), res.vr("acc"), res.vr("ticks")];
+    let outs = [
+        res.vr("y[1]"),
+        res.vr("y[2]"),
+        res.vr("acc"),
+        res.vr("ticks"),
+    ];
     let mut t = 0.0;
     let mut rows = Vec::new();
     for &h in steps {
@@ -109,9 +130,20 @@ fn variable_communication_steps_give_identical_results() {
     let mut compared = 0;
     for k in 1..=40 {
         let t_block = k as f64 * 5e-3;
-        let a = fixed.iter().find(|(t, _)| (t - t_block).abs() < 1e-9).unwrap();
-        let b = var.iter().find(|(t, _)| (t - t_block).abs() < 1e-9).unwrap();
-        assert!(bits_eq(&a.1, &b.1), "at t = {t_block}: {:?} vs {:?}", a.1, b.1);
+        let a = fixed
+            .iter()
+            .find(|(t, _)| (t - t_block).abs() < 1e-9)
+            .unwrap();
+        let b = var
+            .iter()
+            .find(|(t, _)| (t - t_block).abs() < 1e-9)
+            .unwrap();
+        assert!(
+            bits_eq(&a.1, &b.1),
+            "at t = {t_block}: {:?} vs {:?}",
+            a.1,
+            b.1
+        );
         assert_eq!(a.1[3], (k * 5) as f64, "ticks at t = {t_block}");
         compared += 1;
     }
@@ -119,7 +151,11 @@ fn variable_communication_steps_give_identical_results() {
     // steps of 0.3 ms: every tick still runs exactly once
     let odd = run_partition(&res, &vec![0.3e-3; 100]);
     let (t_end, last) = odd.last().unwrap();
-    assert_eq!(last[3], (t_end / 1e-3 - 1e-6).ceil(), "ticks after {t_end} s");
+    assert_eq!(
+        last[3],
+        (t_end / 1e-3 - 1e-6).ceil(),
+        "ticks after {t_end} s"
+    );
 }
 
 #[test]
@@ -128,7 +164,11 @@ fn gravity_pd_variable_steps_match_fixed_steps() {
     let run = |steps: &[f64]| {
         let f = Fmu::new(api(), &res);
         f.init(0.0);
-        let vec = |name: &str| (1..=7).map(|i| res.vr(&format!("{name}[{i}]"))).collect::<Vec<u32>>();
+        let vec = |name: &str| {
+            (1..=7)
+                .map(|i| res.vr(&format!("{name}[{i}]")))
+                .collect::<Vec<u32>>()
+        };
         let (q, tau) = (vec("q"), vec("tau"));
         let mut t = 0.0_f64;
         let mut rows = Vec::new();
@@ -144,7 +184,8 @@ fn gravity_pd_variable_steps_match_fixed_steps() {
     };
     let fixed = run(&vec![1e-3; 50]);
     let var = run(&[
-        0.4e-3, 4.6e-3, 5e-3, 1.5e-3, 3.5e-3, 2.2e-3, 0.3e-3, 2.5e-3, 5e-3, 5e-3, 5e-3, 5e-3, 5e-3, 5e-3,
+        0.4e-3, 4.6e-3, 5e-3, 1.5e-3, 3.5e-3, 2.2e-3, 0.3e-3, 2.5e-3, 5e-3, 5e-3, 5e-3, 5e-3, 5e-3,
+        5e-3,
     ]);
     for k in 1..=10 {
         let tb = k as f64 * 5e-3;
@@ -160,16 +201,35 @@ fn set_rules_by_state_causality_and_variability() {
     let f = Fmu::new(api(), &res);
     // Instantiated: parameters with initial=exact and inputs
     assert_eq!(f.set_reals(&[res.vr("Ts")], &[2e-3]), OK);
-    assert_eq!(f.set_reals(&[res.vr("y[1]")], &[1.0]), OK, "output with initial=exact");
-    assert_eq!(f.set_reals(&[res.vr("y0")], &[1.0]), ERROR, "calculated output");
-    assert!(f.last_text().contains("cannot set 'y0'"), "{}", f.last_text());
+    assert_eq!(
+        f.set_reals(&[res.vr("y[1]")], &[1.0]),
+        OK,
+        "output with initial=exact"
+    );
+    assert_eq!(
+        f.set_reals(&[res.vr("y0")], &[1.0]),
+        ERROR,
+        "calculated output"
+    );
+    assert!(
+        f.last_text().contains("cannot set 'y0'"),
+        "{}",
+        f.last_text()
+    );
     let f = Fmu::new(api(), &res);
-    assert_eq!(f.set_reals(&[res.vr("gain2")], &[1.0]), ERROR, "calculated parameter");
+    assert_eq!(
+        f.set_reals(&[res.vr("gain2")], &[1.0]),
+        ERROR,
+        "calculated parameter"
+    );
     let f = Fmu::new(api(), &res);
     assert_eq!(f.setup(0.0, None), OK);
     assert_eq!(f.enter(), OK);
     // calculated values follow the parameters in initialization mode
-    assert_eq!(f.set_reals(&[res.vr("gain"), res.vr("offset[1]")], &[3.0, 0.5]), OK);
+    assert_eq!(
+        f.set_reals(&[res.vr("gain"), res.vr("offset[1]")], &[3.0, 0.5]),
+        OK
+    );
     assert_eq!(f.reals(&[res.vr("gain2"), res.vr("y0")]), vec![6.0, 1.5]);
     assert_eq!(f.exit(), OK);
     assert_eq!(f.set_reals(&[res.vr("gain")], &[2.0]), OK, "tunable");
@@ -180,15 +240,19 @@ fn set_rules_by_state_causality_and_variability() {
     );
     assert_eq!(f.set_strings(&[res.vr("label")], &["tuned"]), OK);
     assert_eq!(f.step(0.0, 1e-3), OK);
-    assert_eq!(f.get_strings(&[res.vr("echo")]).1, vec!["tuned".to_string()]);
+    assert_eq!(
+        f.get_strings(&[res.vr("echo")]).1,
+        vec!["tuned".to_string()]
+    );
     assert_eq!(
         f.set_reals(&[res.vr("Ts")], &[5e-3]),
         ERROR,
         "fixed parameter after initialization"
     );
     assert!(
-        f.last_text()
-            .contains("cannot set 'Ts' (causality=parameter, variability=fixed) in state StepComplete"),
+        f.last_text().contains(
+            "cannot set 'Ts' (causality=parameter, variability=fixed) in state StepComplete"
+        ),
         "{}",
         f.last_text()
     );
@@ -202,10 +266,15 @@ fn rejected_tunables_leave_the_accepted_values_in_force() {
     assert_eq!(f.set_reals(&[res.vr("gain")], &[2.0]), OK);
     assert_eq!(f.step(0.0, 1e-3), OK);
     // the model rejects gain = 0 (together with an input in the same call: all or nothing)
-    assert_eq!(f.set_reals(&[res.vr("u[1]"), res.vr("gain")], &[9.0, 0.0]), ERROR);
+    assert_eq!(
+        f.set_reals(&[res.vr("u[1]"), res.vr("gain")], &[9.0, 0.0]),
+        ERROR
+    );
     let e = f.last_text();
     assert!(
-        e.contains("parameter 'gain' = 0 must be nonzero; the values accepted before stay in force"),
+        e.contains(
+            "parameter 'gain' = 0 must be nonzero; the values accepted before stay in force"
+        ),
         "{e}"
     );
     assert_eq!(
@@ -250,15 +319,22 @@ fn unknown_references_wrong_types_null_pointers_and_empty_calls() {
     let a = f.api;
     unsafe {
         // nvr = 0 with NULL pointers is a no-op
-        assert_eq!((a.get_real)(f.c, std::ptr::null(), 0, std::ptr::null_mut()), OK);
+        assert_eq!(
+            (a.get_real)(f.c, std::ptr::null(), 0, std::ptr::null_mut()),
+            OK
+        );
         assert_eq!((a.set_real)(f.c, std::ptr::null(), 0, std::ptr::null()), OK);
-        assert_eq!((a.get_string)(f.c, std::ptr::null(), 0, std::ptr::null_mut()), OK);
+        assert_eq!(
+            (a.get_string)(f.c, std::ptr::null(), 0, std::ptr::null_mut()),
+            OK
+        );
     }
     let g = Fmu::new(api(), &res);
     g.init(0.0);
     assert_eq!(g.get_reals(&[n + 7]).0, ERROR);
     assert!(
-        g.last_text().contains(&format!("unknown value reference {}", n + 7)),
+        g.last_text()
+            .contains(&format!("unknown value reference {}", n + 7)),
         "{}",
         g.last_text()
     );
@@ -274,18 +350,27 @@ fn unknown_references_wrong_types_null_pointers_and_empty_calls() {
     let g = Fmu::new(api(), &res);
     g.init(0.0);
     let mut x = [0.0];
-    assert_eq!(unsafe { (a.get_real)(g.c, std::ptr::null(), 1, x.as_mut_ptr()) }, ERROR);
+    assert_eq!(
+        unsafe { (a.get_real)(g.c, std::ptr::null(), 1, x.as_mut_ptr()) },
+        ERROR
+    );
     assert!(g.last_text().contains("vr is NULL with nvr = 1"));
     let g = Fmu::new(api(), &res);
     g.init(0.0);
     let vr = [res.vr("u[1]")];
-    assert_eq!(unsafe { (a.set_real)(g.c, vr.as_ptr(), 1, std::ptr::null()) }, ERROR);
+    assert_eq!(
+        unsafe { (a.set_real)(g.c, vr.as_ptr(), 1, std::ptr::null()) },
+        ERROR
+    );
     assert!(g.last_text().contains("value is NULL with nvr = 1"));
     let g = Fmu::new(api(), &res);
     g.init(0.0);
     let ptrs = [std::ptr::null::<std::ffi::c_char>()];
     let vr = [res.vr("label")];
-    assert_eq!(unsafe { (a.set_string)(g.c, vr.as_ptr(), 1, ptrs.as_ptr()) }, ERROR);
+    assert_eq!(
+        unsafe { (a.set_string)(g.c, vr.as_ptr(), 1, ptrs.as_ptr()) },
+        ERROR
+    );
     assert!(g.last_text().contains("value[0] is NULL"));
     // Booleans: any non-zero is true, read back as 1
     let g = Fmu::new(api(), &res);
@@ -299,7 +384,10 @@ fn unknown_references_wrong_types_null_pointers_and_empty_calls() {
     h.free();
     unsafe { (a.free_instance)(c) };
     let mut y = 0.0;
-    assert_eq!(unsafe { (a.get_real)(c, [0u32].as_ptr(), 1, &mut y) }, ERROR);
+    assert_eq!(
+        unsafe { (a.get_real)(c, [0u32].as_ptr(), 1, &mut y) },
+        ERROR
+    );
 }
 
 /// An output that initialization computes non-finite (the probe's y0 = gain·offset[1] with
@@ -314,11 +402,19 @@ fn non_finite_initial_outputs_are_refused_like_after_a_step() {
         let f = Fmu::new(api(), &res);
         assert_eq!(f.setup(0.0, None), OK);
         assert_eq!(f.enter(), OK);
-        assert_eq!(f.set_reals(&[offset], &[f64::INFINITY]), OK);
+        // the largest finite offset times gain 2 overflows (inf itself is above the declared max)
+        assert_eq!(f.set_reals(&[res.vr("gain")], &[2.0]), OK);
+        assert_eq!(f.set_reals(&[offset], &[f64::MAX]), OK);
         if read_first {
             let (st, _) = f.get_reals(&[y0]);
             assert_eq!(st, ERROR);
-            assert!(f.last_text().contains("fmi2GetReal: the initial values give the non-finite output 'y0' = inf"), "{}", f.last_text());
+            assert!(
+                f.last_text().contains(
+                    "fmi2GetReal: the initial values give the non-finite output 'y0' = inf"
+                ),
+                "{}",
+                f.last_text()
+            );
         } else {
             assert_eq!(f.exit(), ERROR);
             assert!(f.last_text().contains("fmi2ExitInitializationMode: the initial values give the non-finite output 'y0' = inf"), "{}", f.last_text());

@@ -30,4 +30,5 @@ mod misuse;
 mod nonfinite;
 mod params;
 mod persistent;
+mod ranges;
 mod support;
