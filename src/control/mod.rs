@@ -7,6 +7,7 @@
 //! - [`observer`]: the joint-space disturbance observer (d̂ of eq. 8) both controllers use;
 //! - [`joint_torque`]: the end-effector wrench from measured joint torques (no wrist sensor).
 
+pub mod envelope;
 pub mod joint_torque;
 pub mod multi_arm;
 pub mod multi_point;

@@ -128,14 +128,18 @@ pub fn parameters_within_bounds(table: &VariableTable, values: &Values) -> Resul
         }
         if let Some(lo) = v.min.filter(|&lo| x < lo) {
             return Err(format!(
-                "parameter '{}' = {x} is below its minimum {lo}",
-                v.name
+                "parameter '{}' = {} is below its minimum {}",
+                v.name,
+                Num(x),
+                Num(lo)
             ));
         }
         if let Some(hi) = v.max.filter(|&hi| x > hi) {
             return Err(format!(
-                "parameter '{}' = {x} is above its maximum {hi}",
-                v.name
+                "parameter '{}' = {} is above its maximum {}",
+                v.name,
+                Num(x),
+                Num(hi)
             ));
         }
     }
@@ -167,4 +171,19 @@ pub fn restored_times(time: f64, last_successful_time: f64, e: &Experiment) -> R
         }
     }
     Ok(())
+}
+
+/// A number for a message: plain where that is short (`0.000001`, `100`), else in exponent form
+/// (`1e308`, not 309 digits).
+pub struct Num(pub f64);
+
+impl std::fmt::Display for Num {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let a = self.0.abs();
+        if a != 0.0 && a.is_finite() && !(1e-6..1e16).contains(&a) {
+            write!(f, "{:e}", self.0)
+        } else {
+            write!(f, "{}", self.0)
+        }
+    }
 }

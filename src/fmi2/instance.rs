@@ -6,7 +6,7 @@ use std::collections::HashMap;
 use std::ffi::CString;
 
 use super::Status;
-use super::checks::{self, OutputGuard};
+use super::checks::{self, Num, OutputGuard};
 use super::ffi::fmi2CallbackFunctions;
 use super::logger::{Logger, c_string};
 use super::model::{Experiment, Model, ModelEntry, StepOutcome};
@@ -467,13 +467,23 @@ impl Instance {
                 if let Some(lo) = v.min.filter(|&lo| f < lo) {
                     return Err(self.error(
                         call,
-                        format_args!("parameter '{}' = {f} is below its minimum {lo}", v.name),
+                        format_args!(
+                            "parameter '{}' = {} is below its minimum {}",
+                            v.name,
+                            Num(f),
+                            Num(lo)
+                        ),
                     ));
                 }
                 if let Some(hi) = v.max.filter(|&hi| f > hi) {
                     return Err(self.error(
                         call,
-                        format_args!("parameter '{}' = {f} is above its maximum {hi}", v.name),
+                        format_args!(
+                            "parameter '{}' = {} is above its maximum {}",
+                            v.name,
+                            Num(f),
+                            Num(hi)
+                        ),
                     ));
                 }
             }

@@ -118,6 +118,10 @@ impl Model for Probe {
             .real_vec("offset", n)
             .parameter()
             .starts(&(0..n).map(|i| 0.1 * i as f64).collect::<Vec<_>>())
+            // deliberately the whole double range: the layer's guard against non-finite outputs
+            // must be reachable (gain·offset overflows)
+            .min(-f64::MAX)
+            .max(f64::MAX)
             .unit("m")
             .description("offset")
             .add()?;

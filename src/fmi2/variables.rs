@@ -851,8 +851,18 @@ impl<'a, T: Scalar, S> Decl<'a, T, S> {
             return err("initial=calculated: a start value is not allowed".into());
         }
         let starts = self.per_element(&self.start, "start", n)?;
-        let mins = self.per_element(&self.min, "min", n)?;
-        let maxs = self.per_element(&self.max, "max", n)?;
+        let mut mins = self.per_element(&self.min, "min", n)?;
+        let mut maxs = self.per_element(&self.max, "max", n)?;
+        // every settable Real/Integer parameter gets a range: what it does not declare, its unit does
+        if causality == Causality::Parameter && matches!(ty, VarType::Real | VarType::Integer) {
+            let b = if ty == VarType::Integer {
+                1e6
+            } else {
+                units::parameter_bound(unit)
+            };
+            mins.iter_mut().for_each(|m| _ = m.get_or_insert(-b));
+            maxs.iter_mut().for_each(|m| _ = m.get_or_insert(b));
+        }
         if let Some(d) = &self.element_descriptions {
             if d.len() != n {
                 return err(format!("{} element descriptions for {n} elements", d.len()));

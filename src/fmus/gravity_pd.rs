@@ -3,8 +3,9 @@
 //!
 //! At each control tick t_k = t0 + k·Ts, with the inputs held since the last communication point:
 //!   τ = clamp(g(q) + Kp (q_d − q) + Kd (q̇_d − q̇), −τ_max, τ_max)
-//! If an input is not finite, or a measured joint angle is more than [`POSITION_MARGIN`] outside
-//! its URDF limits (a sensor or wiring fault), the last torque is held, `input_fault` is set, and
+//! If an input is not finite, a measured or desired joint angle is more than [`POSITION_MARGIN`]
+//! outside its URDF limits (a sensor or wiring fault, a target beyond any meaning), or a measured
+//! or desired rate above [`VELOCITY_FACTOR`] × the velocity limit, the last torque is held, `input_fault` is set, and
 //! the step returns fmi2Warning once (when the fault appears); valid inputs clear the fault at the
 //! next control tick (logged once).
 
@@ -58,6 +59,45 @@ struct ExperimentConfig {
 
 /// A measured joint angle further than this outside its URDF limits is absurd, rad.
 pub const POSITION_MARGIN: f64 = 0.5;
+/// A measured or desired rate above this multiple of the URDF velocity limit is absurd.
+pub const VELOCITY_FACTOR: f64 = 5.0;
+
+/// The first input beyond its physical bound: (name, 0-based joint, value, bound text).
+fn first_absurd(
+    robot: &Robot,
+    inputs: [(&'static str, &[f64]); 4],
+) -> Option<(&'static str, usize, f64, String)> {
+    let [q, dq, q_d, dq_d] = inputs;
+    for (name, v) in [q, q_d] {
+        for (i, (&x, j)) in v.iter().zip(&robot.joints).enumerate() {
+            let l = &j.limits;
+            if x < l.lower - POSITION_MARGIN || x > l.upper + POSITION_MARGIN {
+                let b = format!(
+                    "more than {POSITION_MARGIN} rad outside the limits [{}, {}] of joint '{}'",
+                    l.lower, l.upper, j.name
+                );
+                return Some((name, i, x, b));
+            }
+        }
+    }
+    for (name, v) in [dq, dq_d] {
+        for (i, (&x, j)) in v.iter().zip(&robot.joints).enumerate() {
+            let vmax = VELOCITY_FACTOR * crate::control::envelope::joint_speed(j.limits.velocity);
+            if x.abs() > vmax {
+                return Some((
+                    name,
+                    i,
+                    x,
+                    format!(
+                        "beyond {VELOCITY_FACTOR} x the velocity limit of joint '{}' ({vmax} rad/s)",
+                        j.name
+                    ),
+                ));
+            }
+        }
+    }
+    None
+}
 
 /// The GravityPD model: handles into the value store plus the preallocated workspace.
 pub struct GravityPd {
@@ -405,22 +445,25 @@ impl Model for GravityPd {
         if ticks.is_empty() {
             return outcome;
         }
-        let absurd = (0..self.robot.nv).find(|&i| {
-            let l = &self.robot.joints[i].limits;
-            self.q_now[i] < l.lower - POSITION_MARGIN || self.q_now[i] > l.upper + POSITION_MARGIN
-        });
+        let absurd = if finite {
+            let inputs = [
+                ("q", self.q_now.as_slice()),
+                ("dq", self.dq_now.as_slice()),
+                ("q_d", self.q_ref.as_slice()),
+                ("dq_d", self.dq_ref.as_slice()),
+            ];
+            first_absurd(&self.robot, inputs)
+        } else {
+            None
+        };
         if !finite || absurd.is_some() {
             if !self.fault {
                 self.fault = true;
-                outcome = StepOutcome::Warning(match absurd.filter(|_| finite) {
+                outcome = StepOutcome::Warning(match absurd {
                     None => "a joint-state input is not finite; holding the last torque".into(),
-                    Some(i) => format!(
-                        "q[{}] = {} rad is more than {POSITION_MARGIN} rad outside the limits [{}, {}] of joint '{}'; holding the last torque",
-                        i + 1,
-                        self.q_now[i],
-                        self.robot.joints[i].limits.lower,
-                        self.robot.joints[i].limits.upper,
-                        self.robot.joints[i].name
+                    Some((name, i, x, bound)) => format!(
+                        "{name}[{}] = {x} is {bound}; holding the last torque",
+                        i + 1
                     ),
                 });
             }
@@ -457,13 +500,19 @@ impl Model for GravityPd {
         values
             .slice_mut(self.tau_g)
             .copy_from_slice(self.data.gravity_torque.as_slice());
-        let err2: f64 = self
-            .q_ref
-            .iter()
-            .zip(self.q_now.iter())
-            .map(|(d, q)| (d - q) * (d - q))
-            .sum();
-        values.set(self.error_norm, err2.sqrt());
+        // scaled, so that no |q_d − q| the checks let through overflows the square
+        let diff = || self.q_ref.iter().zip(self.q_now.iter()).map(|(d, q)| d - q);
+        let scale = diff().fold(0.0f64, |m, x| m.max(x.abs()));
+        let e = if scale > 0.0 {
+            scale
+                * diff()
+                    .map(|x| (x / scale) * (x / scale))
+                    .sum::<f64>()
+                    .sqrt()
+        } else {
+            0.0
+        };
+        values.set(self.error_norm, e);
         values.set(self.input_fault, false);
         outcome
     }

@@ -1147,7 +1147,7 @@ impl Model for MultiArmImpedanceFmu {
             .description("rotation angle between the desired and the measured object frames")
             .add()?;
         let status = vars.integer("status").output().discrete().initial(Initial::Calculated)
-            .description("status bits: 1 fault active, 2 non-finite joint state, 4 joint state out of range, 8 invalid wrench, 16 invalid trajectory, 32 near singular, 64 torque saturated, 128 rate limited, 256 sensor frozen, 512 numerical failure, 1024 recovering, 2048 bad input shape, 4096 an impedance displacement at impedance_limits").add()?;
+            .description("status bits: 1 fault active, 2 non-finite joint state, 4 joint state out of range, 8 invalid wrench, 16 invalid trajectory, 32 near singular, 64 torque saturated, 128 rate limited, 256 sensor frozen, 512 numerical failure, 1024 recovering, 2048 bad input shape, 4096 an impedance displacement at impedance_limits, 8192 a numerical failure recurred on resuming: safe torque latched until reset").add()?;
         let fault_phase = vars.integer("fault_phase").output().discrete().initial(Initial::Calculated)
             .description("fault policy phase: 0 normal, 1 hold the last torque, 2 ramp to the safe torque, 3 safe torque (gravity compensation and damping), 4 recovering").add()?;
 

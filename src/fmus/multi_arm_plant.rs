@@ -12,6 +12,7 @@ use crate::fmi2::{
     BuildContext, DefaultExperiment, Experiment, Logger, Model, ModelInfo, StateReader,
     StateWriter, StepOutcome, Values, Var, VarVec, VariableBuilder,
 };
+use crate::plant::stability::{EFFORT_FACTOR, torque_bound};
 use crate::plant::{MultiArmPlant, PlantConfig};
 
 /// Variable handles of one arm.
@@ -213,7 +214,15 @@ impl Model for MultiArmPlantFmu {
                 .unit("N.m")
                 .description("wrist torque sensor: moment of the flange on the object about the sensor origin, sensor frame")
                 .add()?;
-            let q0 = vars.real_vec(&format!("{p}.q0"), arm.model.nv).parameter().fixed().starts(&cfg.plant.arms[k].q0).unit("rad").element_descriptions(per_joint("initial angle (the grasp starts unstrained at it, or preloaded with grasp.preload)")).add()?;
+            // the URDF joint range (a joint without one: the unit's ±1000 rad)
+            let lim = |x: f64| if x.is_finite() { x } else { 1e3f64.copysign(x) };
+            let (q_lo, q_hi): (Vec<f64>, Vec<f64>) = arm
+                .model
+                .joints
+                .iter()
+                .map(|j| (lim(j.limits.lower), lim(j.limits.upper)))
+                .unzip();
+            let q0 = vars.real_vec(&format!("{p}.q0"), arm.model.nv).parameter().fixed().starts(&cfg.plant.arms[k].q0).mins(&q_lo).maxs(&q_hi).unit("rad").element_descriptions(per_joint("initial angle (the grasp starts unstrained at it, or preloaded with grasp.preload)")).add()?;
             arms.push(ArmVars {
                 tau,
                 q,
@@ -230,9 +239,9 @@ impl Model for MultiArmPlantFmu {
             .parameter()
             .fixed()
             .start(o.mass)
-            .min(0.0)
+            .min(1e-3)
             .unit("kg")
-            .description("object mass")
+            .description("object mass (at least 1 g)")
             .add()?;
         let object_xyz = vars
             .real_vec("object.xyz0", 3)
@@ -250,15 +259,7 @@ impl Model for MultiArmPlantFmu {
             .unit("rad")
             .description("initial object orientation, roll-pitch-yaw")
             .add()?;
-        let grasp_stiffness = vars
-            .real("grasp.stiffness")
-            .parameter()
-            .fixed()
-            .start(g.stiffness)
-            .min(0.0)
-            .unit("N/m")
-            .description("translational stiffness of each grasp")
-            .add()?;
+        let grasp_stiffness = vars.real("grasp.stiffness").parameter().fixed().start(g.stiffness).min(1.0).unit("N/m").description("translational stiffness of each grasp (at least 1 N/m: the preload sag f/k stays finite)").add()?;
         let grasp_damping = vars
             .real("grasp.damping")
             .parameter()
@@ -273,9 +274,9 @@ impl Model for MultiArmPlantFmu {
             .parameter()
             .fixed()
             .start(g.angular_stiffness)
-            .min(0.0)
+            .min(1e-2)
             .unit("N.m/rad")
-            .description("rotational stiffness of each grasp")
+            .description("rotational stiffness of each grasp (at least 0.01 N.m/rad)")
             .add()?;
         let grasp_angular_damping = vars
             .real("grasp.angular_damping")
@@ -428,6 +429,22 @@ impl Model for MultiArmPlantFmu {
                     k + 1,
                     i + 1,
                     tau[i]
+                ));
+            }
+            // a finite torque no actuator of the arm could give is refused like a non-finite one
+            let joints = &self.plant.arms[k].model.joints;
+            if let Some(i) = tau
+                .iter()
+                .zip(joints)
+                .position(|(t, j)| !(t.abs() <= torque_bound(j.limits.effort)))
+            {
+                return StepOutcome::Discard(format!(
+                    "input arm{}.tau[{}] = {} N.m is beyond {EFFORT_FACTOR} x the effort limit of joint '{}' ({} N.m); the plant did not advance",
+                    k + 1,
+                    i + 1,
+                    tau[i],
+                    joints[i].name,
+                    torque_bound(joints[i].limits.effort)
                 ));
             }
             self.tau_now[offset..offset + tau.len()].copy_from_slice(tau);

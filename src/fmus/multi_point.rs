@@ -731,7 +731,7 @@ Faults (fault output, once in the log, fmi2Warning on the step it appears): NaN/
 q beyond the URDF limits, q̇ far beyond the velocity limits: the last valid torque is held for
 fault.hold_periods, then ramped over fault.ramp_periods to g(q) − fault.joint_damping q̇; the
 torque is always finite and within ±tau_max. Codes: 0 none, 1 non-finite input, 2 joint
-position out of range, 3 joint velocity out of range, 4 numerical failure, 5 input size.
+position out of range, 3 joint velocity out of range, 4 numerical failure, 5 input size, 6 a finite input beyond its physical bound.
 Timing: the law runs at t_k = t0 + k·control_period with the inputs of the communication point;
 outputs change only in fmi2DoStep (no direct feedthrough).
 Run time: the impedance matrices (ee.*, vp.<name>.*) are tunable; each change is validated
@@ -1011,7 +1011,7 @@ impl Model for MultiPointFmu {
             .output()
             .initial(Initial::Exact)
             .start(0)
-            .description("active fault: 0 none, 1 non-finite input, 2 joint position out of range, 3 joint velocity out of range, 4 numerical failure, 5 input size")
+            .description("active fault: 0 none, 1 non-finite input, 2 joint position out of range, 3 joint velocity out of range, 4 numerical failure, 5 input size, 6 input beyond its physical bound")
             .add()?;
         let saturated = vars
             .boolean("saturated")
@@ -1170,10 +1170,10 @@ impl Model for MultiPointFmu {
             .parameter()
             .fixed()
             .start(base.control_period)
-            .min(0.0)
+            .min(1e-6)
             .max(1.0)
             .unit("s")
-            .description("control period Δt (> 0): the law runs at t0 + k Δt")
+            .description("control period Δt (≥ 1 µs): the law runs at t0 + k Δt")
             .add()?;
         let limits: Vec<f64> = ctrl.torque_limits().iter().copied().collect();
         let tau_max = vars

@@ -24,6 +24,8 @@ use nalgebra::{DMatrix, DVector};
 use serde::Deserialize;
 use std::path::Path;
 
+pub mod stability;
+
 fn default_gravity() -> [f64; 3] {
     [0.0, 0.0, -9.81]
 }
@@ -152,6 +154,10 @@ pub enum PlantError {
     },
     #[error("the mass matrix of arm {arm} is not positive definite")]
     Singular { arm: usize },
+    #[error(
+        "the state of arm {arm} became non-finite: the explicit integration diverged (a torque, grasp stiffness or substep beyond what it can integrate); the plant did not advance past it"
+    )]
+    Diverged { arm: usize },
     #[error(
         "communicationStepSize = {h} s needs {substeps:e} substeps of at most max_substep = {max_substep} s; at most {MAX_SUBSTEPS_PER_STEP} are run in one step (use smaller communication steps); the plant did not advance"
     )]
@@ -393,6 +399,7 @@ impl MultiArmPlant {
             time: 0.0,
         };
         plant.evaluate_grasps();
+        stability::check(&plant)?;
         Ok(plant)
     }
 
@@ -684,7 +691,15 @@ impl MultiArmPlant {
         // arms: M q̈ = τ − C q̇ − g − D q̇ + Jᵀ w_on_flange (terms from `evaluate_grasps`)
         let mut offset = 0;
         for (k, arm) in self.arms.iter_mut().enumerate() {
-            factor_mass_matrix(&mut arm.data).map_err(|_| PlantError::Singular { arm: k })?;
+            factor_mass_matrix(&mut arm.data).map_err(|_| {
+                // a diverged state fails here first: name that, not the symptom
+                let finite = arm.q.iter().chain(arm.v.iter()).all(|x| x.is_finite());
+                if finite {
+                    PlantError::Singular { arm: k }
+                } else {
+                    PlantError::Diverged { arm: k }
+                }
+            })?;
             for i in 0..arm.model.nv {
                 arm.qdd[i] =
                     tau[offset + i] - arm.data.nle[i] - arm.damping[i] * arm.v[i] + arm.rhs[i];

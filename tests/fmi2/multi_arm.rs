@@ -472,6 +472,16 @@ fn invalid_fixed_parameters_are_rejected_at_exit_initialization() {
         let f = Fmu::new(api(), &c);
         assert_eq!(f.setup(0.0, None), OK);
         assert_eq!(f.enter(), OK);
+        if bad.is_infinite() {
+            // beyond the declared range: refused at the call, naming the bound
+            assert_eq!(f.set_reals(&[c.vr(name)], &[bad]), ERROR, "{name}");
+            assert!(
+                f.last_text().contains("is above its maximum"),
+                "{}",
+                f.last_text()
+            );
+            continue;
+        }
         assert_eq!(f.set_reals(&[c.vr(name)], &[bad]), OK, "{name}");
         assert_eq!(f.exit(), ERROR, "{name} = {bad} accepted");
         let err = f.errors().join("\n");

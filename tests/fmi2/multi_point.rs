@@ -295,9 +295,19 @@ fn invalid_impedances_set_during_stepping_are_rejected_and_change_nothing() {
         &[("ee.inertia[1,1]", 0.0)],
         &["parameter 'ee.inertia'", "positive definite"],
     );
-    rejected(
-        &[("ee.stiffness[1,1]", f64::INFINITY)],
-        &["parameter 'ee.stiffness'", "inf", "finite"],
+    // a non-finite value is beyond the declared range: refused by the layer at the call
+    let res = planar();
+    let f = Fmu::new(api(), &res);
+    f.init(0.0);
+    assert_eq!(
+        f.set_reals(&[res.vr("ee.stiffness[1,1]")], &[f64::INFINITY]),
+        ERROR
+    );
+    assert!(
+        f.last_text()
+            .contains("parameter 'ee.stiffness[1,1]' = inf is above its maximum"),
+        "{}",
+        f.last_text()
     );
     rejected(
         &[("vp.joint3.inertia[2,2]", -0.2)],
@@ -369,11 +379,6 @@ fn invalid_parameters_are_rejected_at_exit_initialization_mode() {
             vec![("vp.joint3.damping[2,2]", -1.0)],
             vec![],
             vec!["parameter 'vp.joint3.damping'", "-1", "semi-definite"],
-        ),
-        (
-            vec![("control_period", 0.0)],
-            vec![],
-            vec!["parameter 'control_period' = 0 rejected: must be finite and > 0"],
         ),
         (
             vec![("acceleration_cutoff", 600.0)],
@@ -722,4 +727,24 @@ fn sensor_negate_reads_the_force_inputs_as_the_robots_force_on_its_environment()
         );
     }
     assert!(bits_eq(&external, &run_forces(&keyed, None, -1.0, n)));
+}
+
+/// control_period is declared ≥ 1 µs (before: min 0, so 5e-324 passed the set call and
+/// initialization and the next fmi2DoStep failed): a smaller value is refused at the call.
+#[test]
+fn control_period_below_one_microsecond_is_refused_when_set() {
+    let res = planar();
+    for bad in [0.0, 5e-324, 1e-7] {
+        let f = Fmu::new(api(), &res);
+        assert_eq!(
+            f.set_reals(&[res.vr("control_period")], &[bad]),
+            ERROR,
+            "{bad}"
+        );
+        assert!(
+            f.last_text().contains("is below its minimum 0.000001"),
+            "{}",
+            f.last_text()
+        );
+    }
 }

@@ -402,7 +402,9 @@ fn non_finite_initial_outputs_are_refused_like_after_a_step() {
         let f = Fmu::new(api(), &res);
         assert_eq!(f.setup(0.0, None), OK);
         assert_eq!(f.enter(), OK);
-        assert_eq!(f.set_reals(&[offset], &[f64::INFINITY]), OK);
+        // the largest finite offset times gain 2 overflows (inf itself is above the declared max)
+        assert_eq!(f.set_reals(&[res.vr("gain")], &[2.0]), OK);
+        assert_eq!(f.set_reals(&[offset], &[f64::MAX]), OK);
         if read_first {
             let (st, _) = f.get_reals(&[y0]);
             assert_eq!(st, ERROR);

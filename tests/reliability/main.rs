@@ -29,4 +29,6 @@ mod hostile;
 mod misuse;
 mod nonfinite;
 mod params;
+mod persistent;
+mod ranges;
 mod support;

@@ -182,34 +182,41 @@ fn gravity_pd_invalid_parameters() {
         false,
         &["parameter 'tau_max[2]' = -1 is below its minimum 0"],
     );
-    // infinite gains and limits pass the declared bounds: the model refuses them
-    tunable_rejected(
+    // infinite or absurd gains, limits and gravity are beyond the declared (physical) ranges
+    rejected_when_set(
         c,
-        &[("Kp[2]", f64::INFINITY)],
-        &["parameter 'Kp[2]' = inf", "finite"],
+        "Kp[2]",
+        f64::INFINITY,
+        true,
+        &["parameter 'Kp[2]' = inf is above its maximum 100000000"],
     );
-    tunable_rejected(
+    rejected_when_set(
         c,
-        &[("Kd[1]", 5.0), ("Kd[4]", f64::INFINITY)],
-        &["parameter 'Kd[4]' = inf", "finite"],
+        "Kd[4]",
+        1e308,
+        true,
+        &["parameter 'Kd[4]' = 1e308 is above its maximum 1000000"],
     );
-    rejected_at_init(
+    rejected_when_set(
         c,
-        &[("Kp[5]", f64::INFINITY)],
-        &[],
-        &["parameter 'Kp[5]' = inf", "finite"],
+        "tau_max[1]",
+        f64::INFINITY,
+        false,
+        &["parameter 'tau_max[1]' = inf is above its maximum"],
     );
-    rejected_at_init(
+    rejected_when_set(
         c,
-        &[("tau_max[1]", f64::INFINITY)],
-        &[],
-        &["parameter 'tau_max[1]' = inf", "finite"],
+        "gravity[3]",
+        -1e308,
+        false,
+        &["parameter 'gravity[3]' = -1e308 is below its minimum -100"],
     );
-    rejected_at_init(
+    rejected_when_set(
         c,
-        &[("gravity[3]", f64::NEG_INFINITY)],
-        &[],
-        &["parameter 'gravity[3]' = -inf must be finite"],
+        "gravity[1]",
+        101.0,
+        false,
+        &["parameter 'gravity[1]' = 101 is above its maximum 100"],
     );
 }
 
@@ -255,18 +262,19 @@ fn multi_point_invalid_parameters() {
             &[],
             &["parameter 'ee.damping'", "symmetric"],
         );
-        rejected_at_init(
+        rejected_when_set(
             c,
-            &[("control_period", 0.0)],
-            &[],
-            &["parameter 'control_period' = 0", "> 0"],
+            "control_period",
+            5e-324,
+            false,
+            &["parameter 'control_period' = 5e-324 is below its minimum 0.000001"],
         );
         rejected_when_set(
             c,
             "control_period",
             -1e-3,
             false,
-            &["parameter 'control_period' = -0.001 is below its minimum 0"],
+            &["parameter 'control_period' = -0.001 is below its minimum 0.000001"],
         );
         rejected_at_init(
             c,
@@ -276,40 +284,50 @@ fn multi_point_invalid_parameters() {
         );
     }
     let c = "MultiPointImpedance.toml";
+    rejected_when_set(
+        c,
+        "ee.centre[1]",
+        1e308,
+        false,
+        &["parameter 'ee.centre[1]' = 1e308 is above its maximum 1000"],
+    );
     tunable_rejected(
         c,
         &[("vp.joint3.stiffness[2,2]", -5.0)],
         &["parameter 'vp.joint3.stiffness'", "-5", "semi-definite"],
     );
-    tunable_rejected(
+    rejected_when_set(
         c,
-        &[("vp.joint3.inertia[2,2]", f64::INFINITY)],
-        &["parameter 'vp.joint3.inertia'", "inf", "finite"],
+        "vp.joint3.inertia[2,2]",
+        f64::INFINITY,
+        true,
+        &["parameter 'vp.joint3.inertia[2,2]' = inf is above its maximum"],
     );
 }
 
 #[test]
 fn plant_invalid_parameters() {
     let c = "MultiArmPlant.toml";
-    rejected_at_init(
+    rejected_when_set(
         c,
-        &[("object.mass", 0.0)],
-        &[],
-        &["object.mass", "0", "must be > 0 kg"],
+        "object.mass",
+        0.0,
+        false,
+        &["parameter 'object.mass' = 0 is below its minimum 0.001"],
     );
     rejected_when_set(
         c,
         "object.mass",
         -2.0,
         false,
-        &["parameter 'object.mass' = -2 is below its minimum 0"],
+        &["parameter 'object.mass' = -2 is below its minimum 0.001"],
     );
     rejected_when_set(
         c,
         "grasp.stiffness",
         -1.0,
         false,
-        &["parameter 'grasp.stiffness' = -1 is below its minimum 0"],
+        &["parameter 'grasp.stiffness' = -1 is below its minimum 1"],
     );
     rejected_when_set(
         c,
@@ -325,23 +343,32 @@ fn plant_invalid_parameters() {
         false,
         &["parameter 'max_substep' = 0.5 is above its maximum 0.01"],
     );
-    rejected_at_init(
+    rejected_when_set(
         c,
-        &[("gravity[2]", f64::INFINITY)],
-        &[],
-        &["gravity", "must be finite"],
+        "gravity[2]",
+        f64::INFINITY,
+        false,
+        &["parameter 'gravity[2]' = inf is above its maximum 100"],
     );
-    rejected_at_init(
+    rejected_when_set(
         c,
-        &[("grasp.stiffness", f64::INFINITY)],
-        &[],
-        &["grasp.stiffness", "inf"],
+        "grasp.stiffness",
+        f64::INFINITY,
+        false,
+        &["parameter 'grasp.stiffness' = inf is above its maximum"],
+    );
+    rejected_when_set(
+        c,
+        "arm1.q0[1]",
+        10.0,
+        false,
+        &["parameter 'arm1.q0[1]' = 10 is above its maximum"],
     );
 }
 
 /// The cooperative controller. Its grasp matrix W = [W_1 W_2], W_k = [[I, 0], [S(r_k), I]], has
 /// rank 6 for any sticks r_k (each block is invertible), so no stick makes it rank-deficient:
-/// the sticks are only required to be finite (checked below).
+/// the sticks are only required to be within their declared range (checked below).
 #[test]
 fn multi_arm_invalid_parameters() {
     let c = "MultiArmImpedance.toml";
@@ -413,10 +440,33 @@ fn multi_arm_invalid_parameters() {
         false,
         &["parameter 'arm1.stick[2]' = NaN rejected"],
     );
-    rejected_at_init(
+    rejected_when_set(
         c,
-        &[("arm2.stick[3]", f64::INFINITY)],
-        &[],
-        &["arm2.stick", "inf", "finite"],
+        "arm2.stick[3]",
+        f64::INFINITY,
+        false,
+        &["parameter 'arm2.stick[3]' = inf is above its maximum 1000"],
+    );
+    // finite but absurd: sensor bias and gravity (before: accepted, then fmi2Error at DoStep)
+    rejected_when_set(
+        c,
+        "arm1.sensor.bias_force[1]",
+        1e308,
+        true,
+        &["parameter 'arm1.sensor.bias_force[1]' = 1e308 is above its maximum 1000000"],
+    );
+    rejected_when_set(
+        c,
+        "arm2.sensor.bias_torque[3]",
+        -1e308,
+        true,
+        &["parameter 'arm2.sensor.bias_torque[3]' = -1e308 is below its minimum -1000000"],
+    );
+    rejected_when_set(
+        c,
+        "gravity[3]",
+        -1e308,
+        false,
+        &["parameter 'gravity[3]' = -1e308 is below its minimum -100"],
     );
 }

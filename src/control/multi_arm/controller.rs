@@ -34,10 +34,12 @@ use super::kernel::{ArmKernel, LanePair, PairTorqueInputs};
 use super::motion::Motion;
 use super::orientation::Quaternion;
 use super::safety::{
-    FaultEvent, FaultPhase, FaultPolicy, FaultState, MessageBuffer, TorqueLimits, status,
+    FaultEvent, FaultPhase, FaultPolicy, FaultState, MessageBuffer, TorqueLimits, desired_beyond,
+    status,
 };
 use super::trajectory::{PiecewiseTrajectory, Waypoint};
 use super::tuning;
+use crate::control::envelope::Envelope;
 use crate::control::joint_torque::{JointTorqueWrench, WrenchSource};
 use crate::control::observer::DisturbanceObserver;
 use crate::dynamics::fixed::NotPositiveDefinite;
@@ -186,6 +188,9 @@ struct Arm {
     q_min: Vec<f64>,
     q_max: Vec<f64>,
     dq_max: Vec<f64>,
+    /// |stick| (m) and the envelope of meaningful desired object motions (`envelope`)
+    stick: f64,
+    envelope: Envelope,
     /// null-space posture is taken from the first valid state
     posture_from_initial: bool,
     posture_captured: bool,
@@ -271,12 +276,13 @@ type ReferenceState = (ImpedanceState, Vec6, Motion, Quaternion, bool);
 
 impl Arm {
     /// q ∈ [lower − margin, upper + margin], |q̇| ≤ factor · vmax: the bounds of `validate_inputs`.
-    fn set_input_bounds(&mut self, policy: &FaultPolicy) {
+    fn set_input_bounds(&mut self, policy: &FaultPolicy, dt: f64) {
         for i in 0..self.lower.len() {
             self.q_min[i] = self.lower[i] - policy.position_margin;
             self.q_max[i] = self.upper[i] + policy.position_margin;
             self.dq_max[i] = policy.velocity_factor * self.vmax[i];
         }
+        self.envelope = Envelope::new(&self.model, self.stick, policy.velocity_factor, dt);
     }
 
     fn reference_state(&self) -> ReferenceState {
@@ -555,6 +561,8 @@ impl MultiArmController {
                 q_min: vec![0.0; n],
                 q_max: vec![0.0; n],
                 dq_max: vec![0.0; n],
+                stick: sticks[k].norm(),
+                envelope: Envelope::new(&model, sticks[k].norm(), params.fault.velocity_factor, dt),
                 lower,
                 upper,
                 vmax,
@@ -584,7 +592,7 @@ impl MultiArmController {
             });
         }
         for a in arms.iter_mut() {
-            a.set_input_bounds(&params.fault);
+            a.set_input_bounds(&params.fault, dt);
         }
         let t = &config.trajectory;
         let waypoints: Vec<Waypoint> = t
@@ -882,7 +890,7 @@ impl MultiArmController {
             a.limits.limits.copy_from(&p.torque_limits);
             a.limits.rate = params.torque_rate;
             a.sensor.set_params(p.sensor, dt);
-            a.set_input_bounds(&params.fault);
+            a.set_input_bounds(&params.fault, dt);
             a.observer.bandwidth = params.observer_bandwidth;
             if !a.observer.enabled() {
                 a.observer.reset();
@@ -1079,12 +1087,6 @@ impl MultiArmController {
         match event {
             FaultEvent::Entered => self.on_fault_entered(cause),
             FaultEvent::Recovered => {
-                self.messages.new_line();
-                let _ = write!(
-                    self.messages,
-                    "multi-arm controller: inputs valid for {} periods, resuming control (blending over {} s)",
-                    policy.recovery_periods, policy.ramp_time
-                );
                 for a in self.arms.iter_mut() {
                     a.tau_from.copy_from(&a.tau_out);
                 }
@@ -1099,10 +1101,26 @@ impl MultiArmController {
             FaultPhase::Normal | FaultPhase::Recovering
         ) {
             match self.control(inputs) {
-                Ok(w) => warnings |= w,
+                Ok(w) => {
+                    warnings |= w;
+                    // logged only once the control law has run again (a failed retry is silent)
+                    if event == FaultEvent::Recovered {
+                        self.messages.new_line();
+                        let _ = write!(
+                            self.messages,
+                            "multi-arm controller: inputs valid for {} periods, resuming control (blending over {} s)",
+                            policy.recovery_periods, policy.ramp_time
+                        );
+                    }
+                }
                 Err(c) => {
-                    self.fault.trip(c, &policy);
-                    self.on_fault_entered(c);
+                    if self.fault.trip(c, &policy) {
+                        self.on_fault_entered(c);
+                    } else {
+                        for a in self.arms.iter_mut() {
+                            a.tau_hold.copy_from(&a.tau_out);
+                        }
+                    }
                 }
             }
         }
@@ -1416,6 +1434,16 @@ impl MultiArmController {
                         status::INVALID_TRAJECTORY,
                         format_args!("the desired quaternion has norm {nq}, outside [0.5, 2]"),
                     );
+                } else if let Some((what, x, bound)) =
+                    desired_beyond(d, self.arms.iter().map(|a| (&a.base.pos, &a.envelope)))
+                {
+                    note(
+                        &mut cause,
+                        status::INVALID_TRAJECTORY,
+                        format_args!(
+                            "the desired object {what} = {x} exceeds its physical bound {bound}"
+                        ),
+                    );
                 }
             }
         }
@@ -1433,6 +1461,12 @@ impl MultiArmController {
             p.ramp_time,
             p.safe_damping
         );
+        if cause & status::NUMERICAL != 0 {
+            let _ = write!(
+                self.messages,
+                "; control is retried once, a recurrence latches the safe torque until reset"
+            );
+        }
         for a in self.arms.iter_mut() {
             a.tau_hold.copy_from(&a.tau_out);
         }

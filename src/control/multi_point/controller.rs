@@ -9,6 +9,7 @@ use std::path::Path;
 use nalgebra::{DMatrix, DVector};
 
 use super::actuation::{self, ActuationState};
+use super::bounds::InputBounds;
 use super::config::{
     AccelerationSource, ControlMode, Definiteness, EndEffectorTrajectory, MultiPointConfig,
     MultiPointError, TaskConfig, VirtualTrajectory, check_symmetric_definite, directions,
@@ -58,6 +59,8 @@ pub enum FaultCode {
     NumericalFailure = 4,
     /// an input vector of the wrong length (inputs not made by `Inputs::new` for this controller)
     InputSize = 5,
+    /// a finite input beyond its physical bound (`bounds`: wrench, q̈, desired coordinates)
+    InputBeyondBound = 6,
 }
 
 /// Which input (or stage) a fault points at.
@@ -476,6 +479,8 @@ pub struct MultiPointController {
     q_lower: DVector<f64>,
     q_upper: DVector<f64>,
     v_limit: DVector<f64>,
+    /// physical bounds of the other finite inputs
+    bounds: InputBounds,
     terms: Terms,
     s: Scratch,
     pub(crate) st: RunState,
@@ -729,6 +734,7 @@ impl MultiPointController {
             .iter()
             .enumerate()
             .all(|(i, j)| j.kind == JointKind::Revolute && j.parent == i.checked_sub(1));
+        let bounds = InputBounds::new(&model, &task, l, config);
         let mut c = MultiPointController {
             config: config.clone(),
             data: Data::new(&model),
@@ -753,6 +759,7 @@ impl MultiPointController {
             q_lower,
             q_upper,
             v_limit,
+            bounds,
             terms,
             s,
             st,
@@ -1019,7 +1026,7 @@ impl MultiPointController {
                 });
             }
         }
-        None
+        self.bounds.first_beyond(inp, &self.config)
     }
 
     /// The first input of the wrong length (`check_inputs` found one).

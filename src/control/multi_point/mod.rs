@@ -108,6 +108,7 @@
 //! ```
 
 pub mod actuation;
+mod bounds;
 pub mod config;
 pub mod controller;
 mod kernel;

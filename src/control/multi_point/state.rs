@@ -96,6 +96,7 @@ fn fault_from(v: u64) -> Result<FaultCode, MultiPointError> {
         3 => FaultCode::JointVelocityOutOfRange,
         4 => FaultCode::NumericalFailure,
         5 => FaultCode::InputSize,
+        6 => FaultCode::InputBeyondBound,
         _ => return Err(MultiPointError::State(format!("fault code {v} unknown"))),
     })
 }
