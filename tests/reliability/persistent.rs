@@ -27,6 +27,19 @@ fn reading_every_input(config: &str) -> &'static [(&'static str, i32)] {
     }
 }
 
+/// The joint-torque inputs are read only with the joint-torque sensing source: set it for them.
+fn source_for(config: &str, input: &str) -> Vec<(String, i32)> {
+    if !input.contains("joint_torque") {
+        return Vec::new();
+    }
+    match config {
+        "MultiArmImpedance.toml" => (1..=2)
+            .map(|k| (format!("arm{k}.sensing.source"), 1))
+            .collect(),
+        _ => vec![("ee.sensing.source".to_string(), 1)],
+    }
+}
+
 /// The first element of every Real input vector (one per input kind), e.g. `desired.position[1]`.
 fn input_kinds(res: &Resources) -> Vec<String> {
     let mut out: Vec<String> = Vec::new();
@@ -55,12 +68,16 @@ fn persistent_case(config: &str, input: &str, bad: f64) -> Option<String> {
     let f = Fmu::new(api(), &res);
     assert_eq!(f.setup(0.0, None), OK);
     assert_eq!(f.enter(), OK);
-    for (n, x) in reading_every_input(config) {
-        let vr = res.vr(n);
+    let settings = reading_every_input(config)
+        .iter()
+        .map(|(n, x)| (n.to_string(), *x))
+        .chain(source_for(config, input));
+    for (n, x) in settings {
+        let vr = res.vr(&n);
         let s = if res.table.by_vr(vr).unwrap().ty == VarType::Boolean {
-            f.set_bools(&[vr], &[*x])
+            f.set_bools(&[vr], &[x])
         } else {
-            f.set_ints(&[vr], &[*x])
+            f.set_ints(&[vr], &[x])
         };
         assert_eq!(s, OK, "{config} {n}");
     }

@@ -21,6 +21,9 @@ pub(crate) struct InputBounds {
     ddx: Vec<f64>,
     /// |X_v^d|, |Ẋ_v^d|, |Ẍ_v^d| bounds of every virtual row (lengths)
     xv: [f64; 3],
+    /// |τ_J,i| bound of the `joint_torque` source, 10 × the torque limit, N.m (m); None: the
+    /// force inputs are read instead
+    pub joint_torque: Option<Vec<f64>>,
 }
 
 impl InputBounds {
@@ -54,6 +57,7 @@ impl InputBounds {
             dx: rows.iter().map(|r| r[1]).collect(),
             ddx: rows.iter().map(|r| r[2]).collect(),
             xv: length,
+            joint_torque: None,
         }
     }
 
@@ -78,10 +82,14 @@ impl InputBounds {
                 .and_then(|i| beyond(input, i))
         };
         let w = &inp.ee_wrench;
-        if !(envelope::norm(&w[..3]) <= MAX_FORCE) {
+        if let Some(bound) = &self.joint_torque {
+            let r = per_element("joint_torque", inp.joint_torque.as_slice(), bound);
+            if r.is_some() {
+                return r;
+            }
+        } else if !(envelope::norm(&w[..3]) <= MAX_FORCE) {
             return beyond("ee_wrench", 0);
-        }
-        if !(envelope::norm(&w[3..]) <= MAX_MOMENT) {
+        } else if !(envelope::norm(&w[3..]) <= MAX_MOMENT) {
             return beyond("ee_wrench", 3);
         }
         if c.mode == ControlMode::MultiPoint {

@@ -768,6 +768,7 @@ impl MultiPointController {
         c.rebuild_small_kernel();
         if config.end_effector.sensor.source == WrenchSource::JointTorque {
             let stage = JointTorqueStage::new(&c.model, Inputs::new(&c), &c.torque_limit);
+            c.bounds.joint_torque = Some(c.torque_limit.iter().map(|t| 10.0 * t).collect());
             c.joint_torque_stage = Some(Box::new(stage));
         }
         Ok(c)

@@ -89,3 +89,26 @@ fn joint_torque_wrench_drives_the_object_impedance() {
         "{moved} vs {moved_wrist}"
     );
 }
+
+/// With joint-torque sensing the measured joint torques are checked as a wrench is: NaN or
+/// beyond 10 × the torque limit is a bad wrench (status bit 8, the fault policy), while the wrist
+/// inputs (NaN here) are not read.
+#[test]
+fn bad_joint_torques_are_bad_wrenches() {
+    use tandem::control::multi_arm::status;
+    for bad in [f64::NAN, 1e4] {
+        let cfg = joint_torque_config(false);
+        let mut plant = Plant::from_config(&cfg, None, BOX_START, &default_guesses());
+        let r = run(&cfg, &mut plant, 0.6, |n, p| {
+            for a in p.arms.iter_mut() {
+                a.sensor = Vec6::repeat(f64::NAN);
+            }
+            if n >= 300 {
+                p.arms[1].joint_torque[2] = bad;
+            }
+        });
+        assert!(r.statuses.contains(&StepStatus::Fault), "{bad}: {r:?}");
+        assert!(r.status_bits & status::INVALID_WRENCH != 0, "{bad}: {r:?}");
+        assert!(r.peak_tau.is_finite());
+    }
+}
