@@ -23,8 +23,8 @@
 //! **d̂ with joint torque sensing** is what the link-side sensor does not see: the torque sent
 //! less τ_J, the joint's friction, filtered at the observer's bandwidth. (Observing the full
 //! torque balance again, as with a wrist sensor, would estimate τ̂_ext a second time at another
-//! bandwidth: that cascade has a gain above 1 near its bandwidth and oscillated against the
-//! contact on MuJoCo, 17-24 N peak to peak on the dual iiwa14 cell.)
+//! bandwidth: the two in cascade pass a(2s + a)/(s + a)², whose gain exceeds 1 near a, and the
+//! loop through a stiff contact oscillates.)
 //!
 //! **What it cannot tell apart.** A link mass or inertia error looks like a wrench at the end
 //! effector. `b` is a tare: with `tare` on, for the first [`TARE_TIME_CONSTANTS`] time constants

@@ -489,7 +489,7 @@ fn joint_torque_source_continues_bit_identically_from_a_state() {
     let q0 = cfg.initial_posture.clone().unwrap();
     let mut sim = Sim::new(&cfg, &q0);
     let loads = no_loads(1);
-    let mut step = |sim: &mut Sim| {
+    let step = |sim: &mut Sim| {
         let held = sim.out.tau.clone();
         sim.step(&loads, &mut |_, inp: &mut Inputs| {
             inp.joint_torque.copy_from(&held);

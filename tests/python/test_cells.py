@@ -73,6 +73,7 @@ def test_cell_verifies(verified):
         c = _check(verified, "joint_torque_sensing", "steady contact force, perturbed plant")
         assert c["error"] < 1e-3, c
         assert abs(jt["baseline"]["steady_contact_force_no_tare_N"] - 35.60) < 0.1, jt["baseline"]
+        assert 8.0 < jt["baseline"]["ripple_perturbed_N"] < 12.5, jt["baseline"]  # 10.2 N
     # the acceptance tolerances, read back from the report (each check compares MuJoCo with its prediction)
     for figure, tol in (("final position error", 0.01), ("final orientation error", 0.01)):
         c = _check(verified, "free_space", figure)

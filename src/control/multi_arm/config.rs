@@ -552,10 +552,7 @@ pub const DEFAULT_OBSERVER_BANDWIDTH: f64 = 200.0;
 /// Largest K_O accepted, rad/s.
 pub const MAX_OBSERVER_BANDWIDTH: f64 = 1000.0;
 
-/// K_W of the default, K_W T = 0.2 at the shipped 1 ms period, as K_O. On MuJoCo's cells pushing
-/// a 5000 N/m plate with links ±10 % and joint friction, the stick-slip ripple the link-mass error
-/// leaves on the iiwa pair falls with K_W: 8.2 N peak to peak at 50 rad/s, 5.7 at 100, 4.6 at 200,
-/// 4.1 at 400 (the UR5e pair: 0.05 N at all four).
+/// K_W of the default, K_W T = 0.2 at the shipped 1 ms period, as K_O (docs/cells.md).
 pub const DEFAULT_JOINT_TORQUE_BANDWIDTH: f64 = 200.0;
 
 fn default_joint_torque_bandwidth() -> f64 {
