@@ -196,19 +196,7 @@ fn tau_vrs(spec: &Spec, res: &Resources) -> Vec<u32> {
 /// One bad-input case on one FMU: (description, input element, bad value).
 fn run_case(spec: &Spec, what: &str, input: &str, bad: f64, ints: &[(&str, i32)]) {
     let res = packaged(spec.config);
-    let f = Fmu::new(api(), &res);
-    assert_eq!(f.setup(0.0, None), OK);
-    assert_eq!(f.enter(), OK);
-    for (n, x) in ints {
-        let vr = res.vr(n);
-        let s = if res.table.by_vr(vr).unwrap().ty == VarType::Boolean {
-            f.set_bools(&[vr], &[*x])
-        } else {
-            f.set_ints(&[vr], &[*x])
-        };
-        assert_eq!(s, OK, "{n}");
-    }
-    assert_eq!(f.exit(), OK, "{:?}", f.errors());
+    let f = initialised_with(&res, ints.iter().map(|(n, x)| (n.to_string(), *x)));
     let tau = tau_vrs(spec, &res);
     let all =
         |bases: &[&str]| -> Vec<u32> { bases.iter().flat_map(|b| vec_vrs(&res, b)).collect() };

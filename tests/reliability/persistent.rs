@@ -65,23 +65,11 @@ fn flagged(config: &str, f: &Fmu, res: &Resources) -> bool {
 /// What one persistent bad input did over `STEPS` steps (None: it behaved as required).
 fn persistent_case(config: &str, input: &str, bad: f64) -> Option<String> {
     let res = packaged(config);
-    let f = Fmu::new(api(), &res);
-    assert_eq!(f.setup(0.0, None), OK);
-    assert_eq!(f.enter(), OK);
     let settings = reading_every_input(config)
         .iter()
         .map(|(n, x)| (n.to_string(), *x))
         .chain(source_for(config, input));
-    for (n, x) in settings {
-        let vr = res.vr(&n);
-        let s = if res.table.by_vr(vr).unwrap().ty == VarType::Boolean {
-            f.set_bools(&[vr], &[x])
-        } else {
-            f.set_ints(&[vr], &[x])
-        };
-        assert_eq!(s, OK, "{config} {n}");
-    }
-    assert_eq!(f.exit(), OK, "{config}: {:?}", f.errors());
+    let f = initialised_with(&res, settings);
     let tau: Vec<u32> = vrs_of(&res, Causality::Output, VarType::Real)
         .into_iter()
         .filter(|&vr| res.table.by_vr(vr).unwrap().name.contains("tau"))

@@ -241,3 +241,25 @@ fn every_packaged_fmu_builds_and_is_listed() {
         assert!(!res.table.variables.is_empty());
     }
 }
+
+/// `res`'s FMU set up at t = 0 and initialised with the Integer or Boolean `settings` (name,
+/// value) set in initialization mode; asserts every call returns fmi2OK.
+pub fn initialised_with<'a>(
+    res: &'a Resources,
+    settings: impl IntoIterator<Item = (String, i32)>,
+) -> Fmu<'a> {
+    let f = Fmu::new(api(), res);
+    assert_eq!(f.setup(0.0, None), OK);
+    assert_eq!(f.enter(), OK);
+    for (n, x) in settings {
+        let vr = res.vr(&n);
+        let s = if res.table.by_vr(vr).unwrap().ty == VarType::Boolean {
+            f.set_bools(&[vr], &[x])
+        } else {
+            f.set_ints(&[vr], &[x])
+        };
+        assert_eq!(s, OK, "{n}");
+    }
+    assert_eq!(f.exit(), OK, "{:?}", f.errors());
+    f
+}
